@@ -1,0 +1,112 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use clap::Args;
+use glam::DVec3;
+use lightlab::scene::Scene;
+use lightlab::shading::{Evaluation, Facing, LightKind, Model, SurfacePoint, evaluate};
+use serde::Deserialize;
+use serde_json::{Value, json};
+
+#[derive(Args, Debug)]
+pub struct EvalArgs {
+    /// Scene file (TOML).
+    pub scene: PathBuf,
+    /// JSON file: `[{"position":[x,y,z],"normal":[x,y,z]}, ...]` in world space.
+    pub points: PathBuf,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PointIn {
+    position: [f64; 3],
+    normal: [f64; 3],
+}
+
+/// Largest points file read, bytes.
+const MAX_POINTS_BYTES: u64 = 64 * 1024 * 1024;
+
+pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
+    let scene = lightlab::scene::load(&a.scene)?;
+    let len = std::fs::metadata(&a.points).with_context(|| format!("{}: cannot read the points file", a.points.display()))?.len();
+    if len > MAX_POINTS_BYTES {
+        bail!("{}: the file is {len} bytes; at most {MAX_POINTS_BYTES} are read", a.points.display());
+    }
+    let text = std::fs::read_to_string(&a.points).with_context(|| format!("{}: cannot read the points file", a.points.display()))?;
+    let points: Vec<PointIn> = serde_json::from_str(&text).map_err(|e| {
+        anyhow::anyhow!(
+            "{}:{}:{}: {e} (expected [{{\"position\":[x,y,z],\"normal\":[x,y,z]}}, ...])",
+            a.points.display(),
+            e.line(),
+            e.column()
+        )
+    })?;
+    for (i, p) in points.iter().enumerate() {
+        if p.position.iter().chain(&p.normal).any(|x| !x.is_finite()) {
+            bail!("{}: point {i} has a coordinate that is not a finite number", a.points.display());
+        }
+    }
+    let samples: Vec<Value> = points.iter().map(|p| sample(&scene, p)).collect();
+    let out = json!({ "model": scene.model.name(), "samples": samples });
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(ExitCode::SUCCESS)
+}
+
+fn v(x: DVec3) -> Value {
+    json!([x.x, x.y, x.z])
+}
+
+/// The JSON record of one evaluation (shared with tests through the CLI's output).
+fn sample(scene: &Scene, p: &PointIn) -> Value {
+    let position = DVec3::from_array(p.position);
+    let normal = DVec3::from_array(p.normal);
+    // Facing from the geometry: the side of the surface the eye is on.
+    let facing = if normal.dot(scene.camera.eye - position) >= 0.0 { Facing::Front } else { Facing::Back };
+    let e: Evaluation = evaluate(&scene.lighting(), &scene.material, &SurfacePoint { position, normal, facing }, &scene.viewer());
+    let spec_key = if scene.model == Model::OpenGl { "n_dot_h" } else { "v_dot_r" };
+    let lights: Vec<Value> = e
+        .lights
+        .iter()
+        .map(|t| {
+            let kind = scene.lights[t.index].kind;
+            let mut o = json!({
+                "index": t.index,
+                "type": kind.name(),
+                "L": v(t.l),
+                "n_dot_l": t.n_dot_l,
+                spec_key: t.spec_cos,
+                if scene.model == Model::OpenGl { "H" } else { "R" }: v(t.r_or_h),
+                "f_rad": t.f_rad,
+                "f_ang": t.f_ang,
+                "ambient": v(t.ambient),
+                "diffuse": v(t.diffuse),
+                "specular": v(t.specular),
+            });
+            if let Some(d) = t.distance {
+                o["distance"] = json!(d);
+            }
+            if let (LightKind::Spot { .. }, Some(c)) = (kind, t.spot_cos) {
+                o["cos_phi"] = json!(c);
+            }
+            o
+        })
+        .collect();
+    let pt = &e.point;
+    json!({
+        "position": p.position,
+        "normal": p.normal,
+        "facing": if facing == Facing::Front { "front" } else { "back" },
+        "color": v(pt.color),
+        "unclamped": v(pt.unclamped),
+        "terms": {
+            "N": v(pt.normal),
+            "V": v(pt.view),
+            "emission": v(pt.emission),
+            "ambient": v(pt.ambient),
+            "diffuse": v(pt.diffuse),
+            "specular": v(pt.specular),
+            "lights": lights,
+        }
+    })
+}

@@ -1,0 +1,76 @@
+//! Command-line interface: argument definitions and dispatch.
+
+mod eval;
+mod render;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// lightlab — explore the classic illumination model (ambient, diffuse, specular, attenuation,
+/// spotlights; textbook and OpenGL 1.x) interactively or headless.
+#[derive(Parser, Debug)]
+#[command(version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Render a scene file to a PNG image (no display needed).
+    Render(render::RenderArgs),
+    /// Evaluate the model at world-space points and print every term as JSON.
+    Eval(eval::EvalArgs),
+}
+
+/// Which renderer draws the image.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Backend {
+    /// The double-precision CPU reference renderer.
+    Cpu,
+}
+
+/// `WIDTHxHEIGHT`, each 1 to 8192, at most 40 megapixels in all.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Size {
+    pub width: u32,
+    pub height: u32,
+}
+
+/// Largest image side, pixels (WebGPU's default texture limit).
+pub const MAX_SIDE: u32 = 8192;
+/// Largest image, pixels.
+pub const MAX_PIXELS: u64 = 40_000_000;
+
+pub fn parse_size(s: &str) -> Result<Size, String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT (for example 512x512)"))?;
+    let side = |v: &str, what: &str| -> Result<u32, String> {
+        let n: u64 = v.trim().parse().map_err(|_| format!("{what} `{v}` is not a whole number"))?;
+        if n == 0 || n > MAX_SIDE as u64 {
+            return Err(format!("{what} {n} is out of range; allowed 1 to {MAX_SIDE}"));
+        }
+        Ok(n as u32)
+    };
+    let (width, height) = (side(w, "width")?, side(h, "height")?);
+    if width as u64 * height as u64 > MAX_PIXELS {
+        return Err(format!("{width}x{height} is {} pixels; at most {MAX_PIXELS} are allowed", width as u64 * height as u64));
+    }
+    Ok(Size { width, height })
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    match cli.command {
+        None => {
+            use clap::CommandFactory;
+            let mut cmd = Cli::command();
+            cmd.print_help()?;
+            println!("\n(The interactive explorer opens here once it is built; see the README.)");
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Render(a)) => render::run(a),
+        Some(Command::Eval(a)) => eval::run(a),
+    }
+}

@@ -1,0 +1,12 @@
+//! lightlab: the classic illumination model (ambient, Lambert diffuse, Phong specular,
+//! attenuation, spotlights) and OpenGL 1.x fixed-function lighting, rendered exactly on the
+//! CPU in f64 and fast on the GPU with wgpu.
+//!
+//! Layers, each using only those below it:
+//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
+
+pub mod cpu;
+pub mod mesh;
+pub mod output;
+pub mod scene;
+pub mod shading;

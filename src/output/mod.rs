@@ -1,0 +1,72 @@
+//! Turning linear intensities into stored pixels, and writing PNG files.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+/// How a linear intensity in `[0, 1]` becomes an 8-bit value.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Encoding {
+    /// `round(255·clamp(I, 0, 1))`: the formula's value is the pixel's value, as
+    /// fixed-function OpenGL wrote it to an 8-bit framebuffer.
+    #[default]
+    Linear,
+    /// The sRGB transfer function applied to `clamp(I, 0, 1)`, then rounded.
+    Srgb,
+}
+
+/// The sRGB transfer function (IEC 61966-2-1) for linear `c` in `[0, 1]`.
+pub fn srgb_encode(c: f64) -> f64 {
+    if c <= 0.0031308 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
+}
+
+/// One channel to 8 bits. NaN (which the renderers never produce) maps to 0.
+pub fn encode_channel(c: f64, enc: Encoding) -> u8 {
+    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+    let c = match enc {
+        Encoding::Linear => c,
+        Encoding::Srgb => srgb_encode(c),
+    };
+    (255.0 * c).round() as u8
+}
+
+/// Why an image could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum WriteError {
+    #[error("{path}: cannot write the PNG: {message}")]
+    Write { path: std::path::PathBuf, message: String },
+}
+
+/// Writes tightly packed RGB8 pixels to `path` as PNG, atomically (temporary file in the same
+/// folder, then renamed), so a failure never leaves a half-written image.
+pub fn write_png_rgb8(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Result<(), WriteError> {
+    let err = |m: String| WriteError::Write { path: path.to_path_buf(), message: m };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let img = image::RgbImage::from_raw(width, height, rgb.to_vec()).ok_or_else(|| err("pixel buffer size mismatch".into()))?;
+    let mut tmp = tempfile::Builder::new().prefix(".lightlab-").suffix(".png").tempfile_in(&dir).map_err(|e| err(e.to_string()))?;
+    img.write_to(&mut std::io::BufWriter::new(tmp.as_file_mut()), image::ImageFormat::Png).map_err(|e| err(e.to_string()))?;
+    tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
+    tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn encodings() {
+        assert_eq!(encode_channel(0.5, Encoding::Linear), 128); // 127.5 rounds half away from zero
+        assert_eq!(encode_channel(0.2, Encoding::Linear), 51);
+        assert_eq!(encode_channel(7.0, Encoding::Linear), 255);
+        assert_eq!(encode_channel(-1.0, Encoding::Linear), 0);
+        assert_eq!(encode_channel(f64::NAN, Encoding::Linear), 0);
+        // sRGB(0.5) = 0.7354 → 187.5 → 188
+        assert_eq!(encode_channel(0.5, Encoding::Srgb), 188);
+        assert_eq!(encode_channel(1.0, Encoding::Srgb), 255);
+    }
+}

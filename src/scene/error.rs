@@ -1,0 +1,51 @@
+use std::fmt;
+use std::path::PathBuf;
+
+/// One thing wrong in a scene file, located by line and column (1-based) and key path
+/// (e.g. `light[2].cutoff`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    pub line: usize,
+    pub column: usize,
+    /// Dotted key path; empty for syntax errors.
+    pub key: String,
+    pub message: String,
+}
+
+/// Why a scene could not be loaded or saved.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    #[error("{path}: cannot read the scene file: {source}")]
+    Read { path: PathBuf, source: std::io::Error },
+    #[error("{path}: cannot write the scene file: {source}")]
+    Write { path: PathBuf, source: std::io::Error },
+    #[error("{}", format_invalid(path, problems))]
+    Invalid { path: PathBuf, problems: Vec<Problem> },
+}
+
+impl SceneError {
+    /// The problems of an invalid file (empty for I/O errors).
+    pub fn problems(&self) -> &[Problem] {
+        match self {
+            SceneError::Invalid { problems, .. } => problems,
+            _ => &[],
+        }
+    }
+}
+
+fn format_invalid(path: &std::path::Path, problems: &[Problem]) -> String {
+    let mut s = String::new();
+    for (i, p) in problems.iter().enumerate() {
+        if i > 0 {
+            s.push('\n');
+        }
+        s.push_str(&format!("{}:{}:{}: {}", path.display(), p.line, p.column, p));
+    }
+    s
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.key.is_empty() { write!(f, "{}", self.message) } else { write!(f, "`{}`: {}", self.key, self.message) }
+    }
+}

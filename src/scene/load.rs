@@ -1,0 +1,485 @@
+//! Reading a scene file: TOML → raw spanned structs → a validated [`Scene`], with every problem
+//! located by line, column and key.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use glam::DVec3;
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::ranges::{self, COLOR_MAX, COORD_MAX};
+use super::{Camera, Object, Problem, Scene, SceneError, Shading, Shape, MAX_LIGHTS, presets};
+use crate::shading::{Attenuation, Light, LightKind, Material, Model, Rgb};
+
+type S<T> = Spanned<T>;
+
+/// Largest scene file read, bytes (a scene is a few hundred bytes; this only stops mistakes).
+pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    model: Option<S<String>>,
+    shading: Option<S<String>>,
+    two_sided: Option<S<bool>>,
+    background: Option<S<[f64; 3]>>,
+    camera: Option<S<RawCamera>>,
+    ambient: Option<S<RawAmbient>>,
+    material: Option<S<RawMaterial>>,
+    object: Option<S<RawObject>>,
+    #[serde(default)]
+    light: Vec<S<RawLight>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCamera {
+    eye: Option<S<[f64; 3]>>,
+    target: Option<S<[f64; 3]>>,
+    up: Option<S<[f64; 3]>>,
+    fov_y: Option<S<f64>>,
+    local_viewer: Option<S<bool>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawAmbient {
+    color: Option<S<[f64; 3]>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMaterial {
+    preset: Option<S<String>>,
+    ambient: Option<S<[f64; 3]>>,
+    diffuse: Option<S<[f64; 3]>>,
+    specular: Option<S<[f64; 3]>>,
+    emission: Option<S<[f64; 3]>>,
+    shininess: Option<S<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObject {
+    shape: Option<S<String>>,
+    detail: Option<S<i64>>,
+    obj: Option<S<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLight {
+    #[serde(rename = "type")]
+    kind: Option<S<String>>,
+    enabled: Option<S<bool>>,
+    color: Option<S<[f64; 3]>>,
+    ambient: Option<S<[f64; 3]>>,
+    diffuse: Option<S<[f64; 3]>>,
+    specular: Option<S<[f64; 3]>>,
+    position: Option<S<[f64; 3]>>,
+    direction: Option<S<[f64; 3]>>,
+    cutoff: Option<S<f64>>,
+    exponent: Option<S<f64>>,
+    attenuation: Option<S<[f64; 3]>>,
+}
+
+/// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let read_err = |source| SceneError::Read { path: path.to_path_buf(), source };
+    let meta = std::fs::metadata(path).map_err(read_err)?;
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(SceneError::Invalid {
+            path: path.to_path_buf(),
+            problems: vec![Problem {
+                line: 1,
+                column: 1,
+                key: String::new(),
+                message: format!("the file is {} bytes; a scene file may be at most {MAX_FILE_BYTES} bytes", meta.len()),
+            }],
+        });
+    }
+    let bytes = std::fs::read(path).map_err(read_err)?;
+    let text = String::from_utf8(bytes).map_err(|e| SceneError::Invalid {
+        path: path.to_path_buf(),
+        problems: vec![Problem {
+            line: 1,
+            column: 1,
+            key: String::new(),
+            message: format!("the file is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()),
+        }],
+    })?;
+    parse(&text, path, path.parent())
+}
+
+/// Parses and validates scene text. `path` is only used in messages; relative OBJ paths
+/// resolve against `base_dir` (the current directory when `None`).
+pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, SceneError> {
+    let mut cx = Cx { src: text, problems: Vec::new() };
+    let scene = match toml::from_str::<RawScene>(text) {
+        Ok(raw) => Some(cx.scene(raw, base_dir)),
+        Err(e) => {
+            let at = e.span().map(|s| s.start).unwrap_or(0);
+            let message = e.message().trim().replace('\n', " ");
+            cx.push(at..at, "", message);
+            None
+        }
+    };
+    match scene {
+        Some(s) if cx.problems.is_empty() => Ok(s),
+        _ => Err(SceneError::Invalid { path: path.to_path_buf(), problems: cx.problems }),
+    }
+}
+
+struct Cx<'a> {
+    src: &'a str,
+    problems: Vec<Problem>,
+}
+
+fn fmt_num(x: f64) -> String {
+    if x.abs() >= 1e6 && x.is_finite() { format!("{x:e}") } else { format!("{x}") }
+}
+
+impl Cx<'_> {
+    fn push(&mut self, span: Range<usize>, key: &str, message: String) {
+        let at = span.start.min(self.src.len());
+        let before = &self.src[..at];
+        let line = before.matches('\n').count() + 1;
+        let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+        self.problems.push(Problem { line, column, key: key.to_string(), message });
+    }
+
+    fn number(&mut self, v: &S<f64>, key: &str, min: f64, max: f64, range: &str) -> f64 {
+        let x = *v.get_ref();
+        if !x.is_finite() {
+            self.push(v.span(), key, format!("{} is not a finite number; allowed: {range}", fmt_num(x)));
+        } else if x < min || x > max {
+            self.push(v.span(), key, format!("{} is out of range; allowed: {range}", fmt_num(x)));
+        }
+        if x.is_finite() { x.clamp(min, max) } else { min }
+    }
+
+    fn rgb(&mut self, v: &S<[f64; 3]>, key: &str) -> Rgb {
+        let c = *v.get_ref();
+        for (i, x) in c.iter().enumerate() {
+            if !x.is_finite() || *x < 0.0 || *x > COLOR_MAX {
+                let ch = ["red", "green", "blue"][i];
+                self.push(
+                    v.span(),
+                    key,
+                    format!("{ch} channel {} is out of range; allowed: 0 to {COLOR_MAX} (linear RGB)", fmt_num(*x)),
+                );
+                return Rgb::ZERO;
+            }
+        }
+        Rgb::from_array(c)
+    }
+
+    fn vector(&mut self, v: &S<[f64; 3]>, key: &str, nonzero: bool) -> DVec3 {
+        let c = *v.get_ref();
+        if c.iter().any(|x| !x.is_finite() || x.abs() > COORD_MAX) {
+            self.push(v.span(), key, format!("{c:?} has a coordinate that is not finite or beyond ±{COORD_MAX:e}"));
+            return DVec3::ZERO;
+        }
+        let d = DVec3::from_array(c);
+        if nonzero && d == DVec3::ZERO {
+            self.push(v.span(), key, "must not be the zero vector (it gives a direction)".into());
+        }
+        d
+    }
+
+    fn choice<T: Copy>(&mut self, v: &S<String>, key: &str, allowed: &[(&str, T)]) -> Option<T> {
+        let s = v.get_ref().as_str();
+        if let Some((_, t)) = allowed.iter().find(|(n, _)| *n == s) {
+            return Some(*t);
+        }
+        let names: Vec<String> = allowed.iter().map(|(n, _)| format!("\"{n}\"")).collect();
+        self.push(v.span(), key, format!("\"{s}\" is not one of {}", names.join(", ")));
+        None
+    }
+
+    fn missing(&mut self, span: Range<usize>, key: &str, why: &str) {
+        self.push(span, key, format!("missing: {why}"));
+    }
+
+    fn scene(&mut self, raw: RawScene, base_dir: Option<&Path>) -> Scene {
+        let mut scene = Scene::default();
+        if let Some(m) = &raw.model {
+            scene.model =
+                self.choice(m, "model", &[("textbook", Model::Textbook), ("opengl", Model::OpenGl)]).unwrap_or_default();
+        }
+        let model = scene.model;
+        if let Some(s) = &raw.shading {
+            scene.shading =
+                self.choice(s, "shading", &[("pixel", Shading::Pixel), ("vertex", Shading::Vertex)]).unwrap_or_default();
+        }
+        scene.two_sided = raw.two_sided.map(|b| b.into_inner()).unwrap_or(false);
+        scene.background = match &raw.background {
+            Some(b) => {
+                let c = self.rgb(b, "background");
+                if c.max_element() > 1.0 {
+                    self.push(b.span(), "background", "each channel must be in 0 to 1".into());
+                }
+                c
+            }
+            None => Rgb::ZERO,
+        };
+        scene.camera = self.camera(raw.camera.as_ref(), model);
+        scene.ambient = match raw.ambient.as_ref().and_then(|a| a.get_ref().color.as_ref()) {
+            Some(c) => self.rgb(c, "ambient.color"),
+            None => Rgb::splat(0.2),
+        };
+        let (material, preset) = self.material(raw.material.as_ref(), model);
+        scene.material = material;
+        scene.material_preset = preset;
+        scene.object = self.object(raw.object.as_ref(), base_dir);
+        if raw.light.len() > MAX_LIGHTS {
+            let span = raw.light[MAX_LIGHTS].span();
+            self.push(span, "light", format!("{} lights; at most {MAX_LIGHTS} are allowed", raw.light.len()));
+        }
+        scene.lights = raw.light.iter().enumerate().take(MAX_LIGHTS).map(|(i, l)| self.light(l, i, model)).collect();
+        scene
+    }
+
+    fn camera(&mut self, raw: Option<&S<RawCamera>>, model: Model) -> Camera {
+        let mut cam = Camera { local_viewer: Scene::default_local_viewer(model), ..Camera::default() };
+        let Some(raw) = raw else { return cam };
+        let span = raw.span();
+        let r = raw.get_ref();
+        if let Some(v) = &r.eye {
+            cam.eye = self.vector(v, "camera.eye", false);
+        }
+        if let Some(v) = &r.target {
+            cam.target = self.vector(v, "camera.target", false);
+        }
+        if let Some(v) = &r.up {
+            cam.up = self.vector(v, "camera.up", true);
+        }
+        if let Some(v) = &r.fov_y {
+            cam.fov_y = self.number(
+                v,
+                "camera.fov_y",
+                ranges::FOV_MIN,
+                ranges::FOV_MAX,
+                &format!("{} to {} degrees", ranges::FOV_MIN, ranges::FOV_MAX),
+            );
+        }
+        if let Some(b) = &r.local_viewer {
+            cam.local_viewer = *b.get_ref();
+        }
+        let dir = cam.target - cam.eye;
+        if dir == DVec3::ZERO {
+            let s = r.eye.as_ref().map(|e| e.span()).unwrap_or(span);
+            self.push(s, "camera.eye", "the eye must not be at the target (the view direction would be undefined)".into());
+        } else if cam.up != DVec3::ZERO {
+            let f = crate::shading::safe_normalize(dir);
+            let u = crate::shading::safe_normalize(cam.up);
+            if f.cross(u).length() < 1e-9 {
+                let s = r.up.as_ref().map(|e| e.span()).unwrap_or(span);
+                self.push(s, "camera.up", "must not be parallel to the view direction (target − eye)".into());
+            }
+        }
+        cam
+    }
+
+    fn material(&mut self, raw: Option<&S<RawMaterial>>, model: Model) -> (Material, Option<String>) {
+        let mut m = Material::default();
+        let Some(raw) = raw else { return (m, None) };
+        let r = raw.get_ref();
+        let mut preset = None;
+        if let Some(p) = &r.preset {
+            match presets::find(p.get_ref()) {
+                Some(found) => {
+                    m = found.material;
+                    preset = Some(found.name.clone());
+                }
+                None => self.push(
+                    p.span(),
+                    "material.preset",
+                    format!("unknown preset \"{}\"; known presets: {}", p.get_ref(), presets::names()),
+                ),
+            }
+        }
+        if let Some(c) = &r.ambient {
+            m.ambient = self.rgb(c, "material.ambient");
+        }
+        if let Some(c) = &r.diffuse {
+            m.diffuse = self.rgb(c, "material.diffuse");
+        }
+        if let Some(c) = &r.specular {
+            m.specular = self.rgb(c, "material.specular");
+        }
+        if let Some(c) = &r.emission {
+            m.emission = self.rgb(c, "material.emission");
+        }
+        if let Some(v) = &r.shininess {
+            let max = ranges::exponent_max(model);
+            m.shininess = self.number(v, "material.shininess", 0.0, max, &exponent_range_text(model));
+        }
+        (m, preset)
+    }
+
+    fn object(&mut self, raw: Option<&S<RawObject>>, base_dir: Option<&Path>) -> Object {
+        let Some(raw) = raw else { return Object::default() };
+        let r = raw.get_ref();
+        if let Some(p) = &r.obj {
+            if let Some(s) = &r.shape {
+                self.push(s.span(), "object.shape", "give either `shape` or `obj`, not both".into());
+            }
+            if let Some(d) = &r.detail {
+                self.push(d.span(), "object.detail", "`detail` applies to built-in shapes, not to `obj` files".into());
+            }
+            let rel = PathBuf::from(p.get_ref());
+            let path = match base_dir {
+                Some(dir) if rel.is_relative() => dir.join(&rel),
+                _ => rel,
+            };
+            if !path.is_file() {
+                self.push(p.span(), "object.obj", format!("OBJ file {} does not exist or is not a file", path.display()));
+            }
+            return Object::Obj { path };
+        }
+        let names: Vec<(&str, Shape)> = Shape::ALL.iter().map(|s| (s.name(), *s)).collect();
+        let shape = match &r.shape {
+            Some(s) => self.choice(s, "object.shape", &names).unwrap_or(Shape::Sphere),
+            None => Shape::Sphere,
+        };
+        let (lo, hi) = shape.detail_range();
+        let detail = match &r.detail {
+            Some(d) => {
+                let v = *d.get_ref();
+                if v < lo as i64 || v > hi as i64 {
+                    self.push(
+                        d.span(),
+                        "object.detail",
+                        format!("{v} is out of range; allowed for a {}: {lo} to {hi}", shape.name()),
+                    );
+                    shape.default_detail()
+                } else {
+                    v as u32
+                }
+            }
+            None => shape.default_detail(),
+        };
+        Object::Shape { shape, detail }
+    }
+
+    fn light(&mut self, raw: &S<RawLight>, i: usize, model: Model) -> Light {
+        let span = raw.span();
+        let r = raw.get_ref();
+        let k = |name: &str| format!("light[{i}].{name}");
+        let kind_name = match &r.kind {
+            Some(t) => self.choice(t, &k("type"), &[("directional", 0), ("point", 1), ("spot", 2)]),
+            None => {
+                self.missing(span.clone(), &k("type"), "`type` = \"directional\", \"point\" or \"spot\"");
+                None
+            }
+        };
+        let color = r.color.as_ref().map(|c| self.rgb(c, &k("color"))).unwrap_or(Rgb::ONE);
+        let mut light = Light::white(LightKind::Directional { direction: DVec3::NEG_Z });
+        light.diffuse = r.diffuse.as_ref().map(|c| self.rgb(c, &k("diffuse"))).unwrap_or(color);
+        light.specular = r.specular.as_ref().map(|c| self.rgb(c, &k("specular"))).unwrap_or(color);
+        light.ambient = r.ambient.as_ref().map(|c| self.rgb(c, &k("ambient"))).unwrap_or(Rgb::ZERO);
+        light.enabled = r.enabled.as_ref().map(|b| *b.get_ref()).unwrap_or(true);
+        let Some(kind) = kind_name else { return light };
+        let kind_word = ["directional", "point", "spot"][kind];
+
+        // Keys a kind does not use are errors, so that a typo'd `type` is noticed.
+        let unused = |cx: &mut Self, present: Option<Range<usize>>, key: &str, users: &str| {
+            if let Some(s) = present {
+                cx.push(s, &k(key), format!("a {kind_word} light has no `{key}` (only {users} lights do)"));
+            }
+        };
+        let sp = |o: &Option<S<[f64; 3]>>| o.as_ref().map(|v| v.span());
+        let spf = |o: &Option<S<f64>>| o.as_ref().map(|v| v.span());
+        if kind == 0 {
+            unused(self, sp(&r.position), "position", "point and spot");
+            unused(self, sp(&r.attenuation), "attenuation", "point and spot");
+        }
+        if kind != 2 {
+            unused(self, spf(&r.cutoff), "cutoff", "spot");
+            unused(self, spf(&r.exponent), "exponent", "spot");
+        }
+        if kind == 1 {
+            unused(self, sp(&r.direction), "direction", "directional and spot");
+        }
+
+        let mut position = DVec3::ZERO;
+        if kind != 0 {
+            match &r.position {
+                Some(p) => position = self.vector(p, &k("position"), false),
+                None => self.missing(span.clone(), &k("position"), &format!("a {kind_word} light needs `position` = [x, y, z]")),
+            }
+        }
+        let mut direction = DVec3::NEG_Z;
+        if kind != 1 {
+            match &r.direction {
+                Some(d) => direction = self.vector(d, &k("direction"), true),
+                None => self.missing(
+                    span.clone(),
+                    &k("direction"),
+                    &format!("a {kind_word} light needs `direction` = [x, y, z], where its light travels"),
+                ),
+            }
+        }
+        let mut attenuation = Attenuation::default();
+        if let Some(a) = &r.attenuation {
+            let c = *a.get_ref();
+            if c.iter().any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX) {
+                self.push(
+                    a.span(),
+                    &k("attenuation"),
+                    format!(
+                        "{c:?}: each of [a0, a1, a2] must be a finite number from 0 to {:e} (OpenGL rejects negative attenuation)",
+                        ranges::ATTENUATION_MAX
+                    ),
+                );
+            } else {
+                attenuation = Attenuation(c);
+            }
+        }
+        light.kind = match kind {
+            0 => LightKind::Directional { direction },
+            1 => LightKind::Point { position, attenuation },
+            _ => {
+                let cutoff = match &r.cutoff {
+                    Some(c) => {
+                        let x = *c.get_ref();
+                        if !x.is_finite() || !ranges::cutoff_allowed(model, x) {
+                            self.push(
+                                c.span(),
+                                &k("cutoff"),
+                                format!(
+                                    "{} is out of range for model = \"{}\"; allowed: {}",
+                                    fmt_num(x),
+                                    model.name(),
+                                    ranges::cutoff_range_text(model)
+                                ),
+                            );
+                            45.0
+                        } else {
+                            x
+                        }
+                    }
+                    None => {
+                        self.missing(span.clone(), &k("cutoff"), "a spot light needs `cutoff`, its cone's half-angle in degrees");
+                        45.0
+                    }
+                };
+                let exponent = match &r.exponent {
+                    Some(e) => self.number(e, &k("exponent"), 0.0, ranges::exponent_max(model), &exponent_range_text(model)),
+                    None => 0.0,
+                };
+                LightKind::Spot { position, direction, cutoff, exponent, attenuation }
+            }
+        };
+        light
+    }
+}
+
+fn exponent_range_text(model: Model) -> String {
+    match model {
+        Model::Textbook => format!("0 to {:e}", ranges::EXPONENT_MAX_TEXTBOOK),
+        Model::OpenGl => "0 to 128 (OpenGL's limit; use model = \"textbook\" for larger values)".into(),
+    }
+}

@@ -1,0 +1,26 @@
+//! The illumination model of the lecture (Hearn & Baker) and of OpenGL 1.x fixed-function
+//! lighting, evaluated in `f64` at one surface point, with every term reported apart.
+//!
+//! This module is pure: it depends on `std`, `glam` and `serde` only, so the GPU renderer,
+//! the CPU reference renderer, the explorer UI and the CLI all share one definition.
+//!
+//! Colour space: every colour and intensity here is *linear* RGB, each channel a plain
+//! number (0 = black, 1 = the display's full intensity). Nothing is gamma-encoded.
+
+mod eval;
+mod light;
+mod material;
+mod maths;
+mod term;
+
+pub use eval::{Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with, spot_factor};
+pub use light::{Attenuation, Light, LightKind};
+pub use material::Material;
+pub use term::Term;
+pub use maths::{angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe};
+
+/// A linear RGB triple (red, green, blue), each channel ≥ 0; 1.0 is full display intensity.
+pub type Rgb = glam::DVec3;
+
+#[cfg(test)]
+mod tests;
