@@ -5,6 +5,7 @@
 //! Layers, each using only those below it:
 //! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
 
+pub mod compare;
 pub mod cpu;
 pub mod mesh;
 pub mod output;

@@ -1,5 +1,6 @@
 //! Command-line interface: argument definitions and dispatch.
 
+mod compare;
 mod eval;
 mod render;
 
@@ -22,6 +23,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Evaluate the model at world-space points and print every term as JSON.
     Eval(eval::EvalArgs),
+    /// Compare two PNG images (8-bit differences, RMSE, FLIP) and optionally fail past thresholds.
+    Compare(compare::CompareArgs),
 }
 
 /// Which renderer draws the image.
@@ -72,5 +75,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Some(Command::Render(a)) => render::run(a),
         Some(Command::Eval(a)) => eval::run(a),
+        Some(Command::Compare(a)) => compare::run(a),
     }
 }

@@ -121,7 +121,8 @@ pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, 
         Err(e) => {
             let at = e.span().map(|s| s.start).unwrap_or(0);
             let message = e.message().trim().replace('\n', " ");
-            cx.push(at..at, "", message);
+            let key = key_at(text, at);
+            cx.push(at..at, &key, message);
             None
         }
     };
@@ -475,6 +476,38 @@ impl Cx<'_> {
         };
         light
     }
+}
+
+/// The dotted key path (`material.shininess`, `light[1].cutoff`) of the `key = value` line
+/// holding byte `offset`, found from the text itself (for TOML and type errors, which the
+/// parser reports by position only). Empty when the line is not a key/value pair.
+fn key_at(src: &str, offset: usize) -> String {
+    let offset = offset.min(src.len());
+    let line_start = src[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let line_end = src[offset..].find('\n').map(|i| offset + i).unwrap_or(src.len());
+    let line = &src[line_start..line_end];
+    let Some((key, _)) = line.split_once('=') else { return String::new() };
+    let key = key.trim().trim_matches('"');
+    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+        return String::new();
+    }
+    // The table in effect: the last header above, counting `[[light]]` entries.
+    let mut table = String::new();
+    let mut lights = 0usize;
+    for l in src[..line_start].lines() {
+        let t = l.trim();
+        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+            if name == "light" {
+                lights += 1;
+                table = format!("light[{}]", lights - 1);
+            } else {
+                table = name.to_string();
+            }
+        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+            table = name.to_string();
+        }
+    }
+    if table.is_empty() { key.to_string() } else { format!("{table}.{key}") }
 }
 
 fn exponent_range_text(model: Model) -> String {

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# System packages lightlab's tests need on Debian/Ubuntu (run as root, or with sudo):
+# Mesa's software Vulkan driver (lavapipe) so wgpu finds an adapter without a GPU, and
+# Xvfb + ImageMagick + xdotool for the real-window screenshot script.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+  libvulkan1 mesa-vulkan-drivers \
+  libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0 \
+  xvfb imagemagick xdotool g++ pkg-config >/dev/null

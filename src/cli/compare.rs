@@ -1,0 +1,90 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::Args;
+use lightlab::compare::{Thresholds, compare};
+
+/// Compare two PNG images: max per-channel difference (8-bit steps), RMSE, share of pixels more
+/// than 1 and 4 steps off, FLIP mean / 95th / 99th percentile. Exits with status 2 when a
+/// given threshold is exceeded.
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// Reference image (PNG).
+    pub reference: PathBuf,
+    /// Image under test (PNG, same size).
+    pub test: PathBuf,
+    /// Write the FLIP error heat map here (PNG).
+    #[arg(long)]
+    pub diff: Option<PathBuf>,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Fail when any channel differs by more than this many 8-bit steps.
+    #[arg(long)]
+    pub max_diff: Option<u8>,
+    /// Fail when the RMSE (8-bit steps) exceeds this.
+    #[arg(long)]
+    pub max_rmse: Option<f64>,
+    /// Fail when more than this share (0..1) of pixels is more than 1 step off.
+    #[arg(long)]
+    pub max_share_over_1: Option<f64>,
+    /// Fail when more than this share (0..1) of pixels is more than 4 steps off.
+    #[arg(long)]
+    pub max_share_over_4: Option<f64>,
+    /// Fail when the mean FLIP error exceeds this.
+    #[arg(long)]
+    pub max_flip_mean: Option<f64>,
+    /// Fail when the 95th percentile of FLIP exceeds this.
+    #[arg(long)]
+    pub max_flip_p95: Option<f64>,
+    /// Fail when the 99th percentile of FLIP exceeds this.
+    #[arg(long)]
+    pub max_flip_p99: Option<f64>,
+}
+
+fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
+    let img = image::open(path).with_context(|| format!("{}: cannot read the image", path.display()))?;
+    Ok(img.to_rgb8())
+}
+
+pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
+    let (r, t) = (read(&a.reference)?, read(&a.test)?);
+    let c = compare(&r, &t).with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;
+    let limits = Thresholds {
+        max_diff: a.max_diff,
+        rmse: a.max_rmse,
+        share_over_1: a.max_share_over_1,
+        share_over_4: a.max_share_over_4,
+        flip_mean: a.max_flip_mean,
+        flip_p95: a.max_flip_p95,
+        flip_p99: a.max_flip_p99,
+    };
+    let failures = c.failures(&limits);
+    if let Some(d) = &a.diff {
+        let img = c.diff_image();
+        lightlab::output::write_png_rgb8(d, img.width(), img.height(), img.as_raw())?;
+    }
+    if a.json {
+        let v = serde_json::json!({
+            "width": c.width, "height": c.height, "max_diff": c.max_diff, "rmse": c.rmse,
+            "share_over_1": c.share_over_1, "share_over_4": c.share_over_4,
+            "flip_mean": c.flip_mean, "flip_p95": c.flip_p95, "flip_p99": c.flip_p99,
+            "pass": failures.is_empty(), "failures": failures,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("size          {}x{}", c.width, c.height);
+        println!("max_diff      {} steps", c.max_diff);
+        println!("rmse          {:.4} steps", c.rmse);
+        println!("share_over_1  {:.4}%", 100.0 * c.share_over_1);
+        println!("share_over_4  {:.4}%", 100.0 * c.share_over_4);
+        println!("flip_mean     {:.6}", c.flip_mean);
+        println!("flip_p95      {:.6}", c.flip_p95);
+        println!("flip_p99      {:.6}", c.flip_p99);
+        for f in &failures {
+            eprintln!("lightlab: FAIL: {f}");
+        }
+    }
+    Ok(if failures.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(2) })
+}

@@ -1,0 +1,239 @@
+//! The `lightlab` binary end to end: shipped scenes render, broken scene files fail with an
+//! error naming file, line, key and range, `eval` prints the model's terms.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_lightlab"))
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the lightlab binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn shipped_scenes() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("assets/scenes"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    assert!(v.len() >= 6, "the shipped scenes are missing");
+    v
+}
+
+#[test]
+fn every_shipped_scene_renders_on_the_cpu() {
+    let dir = tempfile::tempdir().unwrap();
+    for scene in shipped_scenes() {
+        let out = dir.path().join("out.png");
+        let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu", "--size", "160x120"]);
+        assert!(o.status.success(), "{}: {}", scene.display(), stderr(&o));
+        let img = image::open(&out).unwrap().to_rgb8();
+        assert_eq!(img.dimensions(), (160, 120));
+        // The object covers a good part of the frame and something in it is lit.
+        let lit = img.pixels().filter(|p| p.0.iter().any(|&c| c > 40)).count();
+        assert!(lit > 160 * 120 / 10, "{}: only {lit} lit pixels", scene.display());
+        std::fs::remove_file(&out).unwrap();
+    }
+}
+
+#[test]
+fn cpu_render_is_deterministic_and_encodes_linear_by_default() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/lecture-point-light.toml");
+    let a = dir.path().join("a.png");
+    let b = dir.path().join("b.png");
+    let s = dir.path().join("s.png");
+    for (p, extra) in [(&a, None), (&b, None), (&s, Some("--srgb"))] {
+        let mut args = vec!["render", scene.to_str().unwrap(), "-o", p.to_str().unwrap(), "--backend", "cpu", "--size", "96x96"];
+        args.extend(extra);
+        assert!(run(&args).status.success());
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap(), "two renders differ");
+    // sRGB encoding brightens every mid-tone pixel.
+    let (la, ls) = (image::open(&a).unwrap().to_rgb8(), image::open(&s).unwrap().to_rgb8());
+    let centre = (48, 48);
+    assert!(ls.get_pixel(centre.0, centre.1).0[0] > la.get_pixel(centre.0, centre.1).0[0]);
+}
+
+#[test]
+fn term_images_add_up_to_the_full_image() {
+    // With nothing over 1, emission + ambient + diffuse + specular = full (within rounding:
+    // each term is rounded to 8 bits on its own, so up to 2 steps apart).
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/lecture-point-light.toml");
+    let mut imgs = Vec::new();
+    for term in ["full", "emission", "ambient", "diffuse", "specular"] {
+        let p = dir.path().join(format!("{term}.png"));
+        let o = run(&["render", scene.to_str().unwrap(), "-o", p.to_str().unwrap(), "--backend", "cpu", "--size", "64x64", "--term", term]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        imgs.push(image::open(&p).unwrap().to_rgb8());
+    }
+    let mut worst = 0i32;
+    for (i, full) in imgs[0].pixels().enumerate() {
+        let sum: i32 = imgs[1..].iter().map(|im| im.as_raw()[3 * i] as i32).sum();
+        if full.0[0] < 250 {
+            worst = worst.max((sum - full.0[0] as i32).abs());
+        }
+    }
+    assert!(worst <= 2, "terms do not add up: worst {worst} steps");
+}
+
+fn write_scene(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// A minimal valid scene, into which each broken case splices its mistake.
+const BASE: &str = r#"model = "opengl"
+[object]
+shape = "sphere"
+[[light]]
+type = "point"
+position = [1.0, 1.0, 1.0]
+"#;
+
+#[test]
+fn broken_scene_files_name_file_line_key_and_range() {
+    let dir = tempfile::tempdir().unwrap();
+    // (file text, expected fragments of the message)
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        ("syntax", "model = \"opengl\"\n[object\nshape = \"sphere\"\n".into(), vec![":2:"]),
+        ("unknown-key", format!("{BASE}brightness = 2\n"), vec![":7:", "brightness"]),
+        ("wrong-type", format!("{BASE}[material]\nshininess = \"high\"\n"), vec![":8:", "shininess"]),
+        ("nan", format!("{BASE}[material]\nshininess = nan\n"), vec![":8:", "material.shininess", "finite"]),
+        ("out-of-range", format!("{BASE}[material]\nshininess = 200.0\n"), vec![":8:", "material.shininess", "0 to 128"]),
+        (
+            "cutoff",
+            "model = \"opengl\"\n[[light]]\ntype = \"spot\"\nposition = [0.0, 1.0, 0.0]\ndirection = [0.0, -1.0, 0.0]\ncutoff = 95.0\n".into(),
+            vec![":6:", "light[0].cutoff", "0 to 90", "180"],
+        ),
+        ("light-type", "[[light]]\ntype = \"laser\"\n".into(), vec![":2:", "light[0].type", "\"spot\""]),
+        (
+            "unused-key",
+            "[[light]]\ntype = \"point\"\nposition = [0.0, 1.0, 0.0]\ncutoff = 30.0\n".into(),
+            vec![":4:", "light[0].cutoff", "point light has no `cutoff`"],
+        ),
+        ("missing-position", "[[light]]\ntype = \"point\"\n".into(), vec![":1:", "light[0].position", "missing"]),
+        (
+            "negative-attenuation",
+            "[[light]]\ntype = \"point\"\nposition = [0.0, 1.0, 0.0]\nattenuation = [1.0, -0.5, 0.0]\n".into(),
+            vec![":4:", "light[0].attenuation", "negative"],
+        ),
+        ("preset", format!("{BASE}[material]\npreset = \"unobtainium\"\n"), vec![":8:", "material.preset", "pewter"]),
+        ("obj-missing", "[object]\nobj = \"nowhere.obj\"\n".into(), vec![":2:", "object.obj", "does not exist"]),
+        ("eye-at-target", "[camera]\neye = [0.0, 0.0, 0.0]\n".into(), vec![":2:", "camera.eye", "target"]),
+        ("zero-direction", "[[light]]\ntype = \"directional\"\ndirection = [0.0, 0.0, 0.0]\n".into(), vec![":3:", "zero vector"]),
+        ("colour", format!("{BASE}color = [1.0, 2.0, -1.0]\n"), vec![":7:", "light[0].color", "blue", "0 to 1000"]),
+        ("detail", "[object]\nshape = \"torus\"\ndetail = 2\n".into(), vec![":3:", "object.detail", "4 to 1024"]),
+        ("array-length", "[ambient]\ncolor = [0.1, 0.2]\n".into(), vec![":2:", "length"]),
+    ];
+    for (name, text, expect) in cases {
+        let scene = write_scene(dir.path(), &format!("{name}.toml"), &text);
+        let out = dir.path().join(format!("{name}.png"));
+        let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu", "--size", "32x32"]);
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{name}: accepted");
+        assert_eq!(o.status.code(), Some(1), "{name}: {err}");
+        assert!(err.contains(&format!("{name}.toml:")), "{name}: message lacks the file: {err}");
+        for e in expect {
+            assert!(err.contains(e), "{name}: message lacks `{e}`: {err}");
+        }
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(!out.exists(), "{name}: an image was written");
+    }
+}
+
+#[test]
+fn bad_arguments_are_refused_before_work_starts() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/lecture-point-light.toml");
+    let out = dir.path().join("x.png");
+    let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--size", "100000x100000"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("1 to 8192"), "{}", stderr(&o));
+    let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--size", "8192x8192"]);
+    assert!(stderr(&o).contains("at most 40000000"), "{}", stderr(&o));
+    let o = run(&["render", scene.to_str().unwrap(), "-o", "/nonexistent-dir/x.png", "--backend", "cpu", "--size", "8x8"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("/nonexistent-dir/x.png"), "{}", stderr(&o));
+    let o = run(&["render", "/no/such/scene.toml", "-o", out.to_str().unwrap(), "--backend", "cpu"]);
+    assert!(stderr(&o).contains("/no/such/scene.toml: cannot read"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
+#[test]
+fn a_failed_render_keeps_the_previous_image() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("keep.png");
+    std::fs::write(&out, b"previous").unwrap();
+    let bad = write_scene(dir.path(), "bad.toml", "model = \"nope\"\n");
+    let o = run(&["render", bad.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu"]);
+    assert!(!o.status.success());
+    assert_eq!(std::fs::read(&out).unwrap(), b"previous");
+}
+
+#[test]
+fn eval_prints_the_lectures_terms() {
+    // Textbook, Ia = 0.5, ka 0.1, kd 0.6, ks 0.3, ns 10, light at (0,0,2) with [1,0.5,0.25]:
+    // at P = 0 with N = z: f_rad = 1/3, N·L = 1, V·R = 1, I = 0.05 + (0.6 + 0.3)/3 = 0.35.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = write_scene(
+        dir.path(),
+        "s.toml",
+        "[camera]\neye = [0.0, 0.0, 5.0]\n[ambient]\ncolor = [0.5, 0.5, 0.5]\n[material]\nambient = [0.1, 0.1, 0.1]\n\
+         diffuse = [0.6, 0.6, 0.6]\nspecular = [0.3, 0.3, 0.3]\nshininess = 10.0\n[[light]]\ntype = \"point\"\n\
+         position = [0.0, 0.0, 2.0]\nattenuation = [1.0, 0.5, 0.25]\n",
+    );
+    let pts = dir.path().join("p.json");
+    std::fs::write(&pts, r#"[{"position":[0,0,0],"normal":[0,0,1]}, {"position":[0,0,0],"normal":[0,0,-1]}]"#).unwrap();
+    let o = run(&["eval", scene.to_str().unwrap(), pts.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s0 = &v["samples"][0];
+    let c = s0["color"][0].as_f64().unwrap();
+    assert!((c - 0.35).abs() < 1e-12, "{c}");
+    let l = &s0["terms"]["lights"][0];
+    assert!((l["f_rad"].as_f64().unwrap() - 1.0 / 3.0).abs() < 1e-12);
+    assert_eq!(l["distance"].as_f64(), Some(2.0));
+    assert!((l["v_dot_r"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    // The second point faces away from the eye: back facing, lit by ambient only.
+    assert_eq!(v["samples"][1]["facing"], "back");
+    assert!((v["samples"][1]["color"][0].as_f64().unwrap() - 0.05).abs() < 1e-12);
+
+    std::fs::write(&pts, "[{\"position\":[0,0,0]}]").unwrap();
+    let o = run(&["eval", scene.to_str().unwrap(), pts.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("p.json:1:"), "{}", stderr(&o));
+}
+
+#[test]
+fn compare_reports_and_fails_past_thresholds() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a.png");
+    let b = dir.path().join("b.png");
+    image::RgbImage::from_pixel(32, 32, image::Rgb([100, 100, 100])).save(&a).unwrap();
+    let mut img = image::RgbImage::from_pixel(32, 32, image::Rgb([100, 100, 100]));
+    img.put_pixel(3, 3, image::Rgb([110, 100, 100]));
+    img.save(&b).unwrap();
+    let o = run(&["compare", a.to_str().unwrap(), a.to_str().unwrap(), "--max-diff", "0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let diff = dir.path().join("d.png");
+    let o = run(&["compare", a.to_str().unwrap(), b.to_str().unwrap(), "--max-diff", "4", "--json", "--diff", diff.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["max_diff"], 10);
+    assert_eq!(v["pass"], false);
+    assert!(diff.exists());
+}
