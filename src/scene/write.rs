@@ -54,7 +54,8 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
     let m = &scene.material;
     let _ = writeln!(o, "\n[material]");
     if let Some(p) = &scene.material_preset {
-        let _ = writeln!(o, "# started from preset {}", quote(p));
+        // The numbers below override every value of the preset; it is kept as a label.
+        let _ = writeln!(o, "preset = {}", quote(p));
     }
     let _ = writeln!(o, "ambient = {}\ndiffuse = {}\nspecular = {}", v3(m.ambient), v3(m.diffuse), v3(m.specular));
     let _ = writeln!(o, "emission = {}\nshininess = {}", v3(m.emission), f(m.shininess));
