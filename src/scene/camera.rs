@@ -42,11 +42,14 @@ impl Camera {
     }
 
     /// Near and far planes that enclose a bounding sphere (`center`, `radius`) with margin;
-    /// the near plane never comes closer than `far·1e-4` (camera inside the object).
+    /// the near plane lies in `[far·1e-4, far/2]`.
     pub fn clip_planes(&self, center: DVec3, radius: f64) -> (f64, f64) {
         let dist = (self.eye - center).length();
         let far = (dist + 2.0 * radius).max(1e-3);
-        let near = (dist - 2.0 * radius).max(far * 1e-4);
+        // Never closer than far·1e-4 (camera inside the object), and never so close to `far`
+        // that the projection degenerates (an object 1e20 away whose radius is below f64's
+        // resolution at that distance).
+        let near = (dist - 2.0 * radius).max(far * 1e-4).min(far * 0.5);
         (near, far)
     }
 
