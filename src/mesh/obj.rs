@@ -16,8 +16,8 @@ pub const MAX_TRIANGLES: usize = 4_000_000;
 /// Why an OBJ file could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
-    #[error("{path}: cannot read the OBJ file: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    #[error("{path}: cannot read the OBJ file: {reason}")]
+    Read { path: PathBuf, reason: std::io::Error },
     #[error("{path}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default())]
     Invalid { path: PathBuf, line: Option<usize>, message: String },
 }
@@ -94,7 +94,7 @@ fn scan(text: &str) -> Scan {
 /// unit sphere. Polygons are triangulated; normals come from the file when every vertex has
 /// one, and are generated (area-weighted) otherwise.
 pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
-    let read_err = |source| MeshError::Read { path: path.to_path_buf(), source };
+    let read_err = |reason| MeshError::Read { path: path.to_path_buf(), reason };
     let meta = std::fs::metadata(path).map_err(read_err)?;
     if !meta.is_file() {
         return Err(invalid(path, None, "is not a file"));

@@ -15,10 +15,10 @@ pub struct Problem {
 /// Why a scene could not be loaded or saved.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{path}: cannot read the scene file: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
-    #[error("{path}: cannot write the scene file: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
+    #[error("{path}: cannot read the scene file: {reason}")]
+    Read { path: PathBuf, reason: std::io::Error },
+    #[error("{path}: cannot write the scene file: {reason}")]
+    Write { path: PathBuf, reason: std::io::Error },
     #[error("{}", format_invalid(path, problems))]
     Invalid { path: PathBuf, problems: Vec<Problem> },
 }

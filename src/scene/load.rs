@@ -86,7 +86,7 @@ struct RawLight {
 
 /// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let read_err = |source| SceneError::Read { path: path.to_path_buf(), source };
+    let read_err = |reason| SceneError::Read { path: path.to_path_buf(), reason };
     let meta = std::fs::metadata(path).map_err(read_err)?;
     if meta.len() > MAX_FILE_BYTES {
         return Err(SceneError::Invalid {
@@ -165,11 +165,8 @@ impl Cx<'_> {
         for (i, x) in c.iter().enumerate() {
             if !x.is_finite() || *x < 0.0 || *x > COLOR_MAX {
                 let ch = ["red", "green", "blue"][i];
-                self.push(
-                    v.span(),
-                    key,
-                    format!("{ch} channel {} is out of range; allowed: 0 to {COLOR_MAX} (linear RGB)", fmt_num(*x)),
-                );
+                let what = if x.is_finite() { "is out of range" } else { "is not a finite number" };
+                self.push(v.span(), key, format!("{ch} channel {} {what}; allowed: 0 to {COLOR_MAX} (linear RGB)", fmt_num(*x)));
                 return Rgb::ZERO;
             }
         }

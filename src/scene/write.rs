@@ -123,7 +123,7 @@ fn relative_to(path: &Path, dir: Option<&Path>) -> PathBuf {
 /// Writes `scene` to `path` atomically: the TOML goes to a temporary file in the same folder,
 /// is flushed to disk, and then renamed over `path`. On any failure `path` is untouched.
 pub fn save_atomic(scene: &Scene, path: &Path) -> Result<(), SceneError> {
-    let err = |source| SceneError::Write { path: path.to_path_buf(), source };
+    let err = |reason| SceneError::Write { path: path.to_path_buf(), reason };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
