@@ -5,8 +5,11 @@
 //! Layers, each using only those below it:
 //! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
 
+pub mod app;
+pub mod bench;
 pub mod compare;
 pub mod cpu;
+pub mod gpu;
 pub mod mesh;
 pub mod output;
 pub mod scene;

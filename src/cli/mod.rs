@@ -1,5 +1,6 @@
 //! Command-line interface: argument definitions and dispatch.
 
+mod bench;
 mod compare;
 mod eval;
 mod render;
@@ -25,11 +26,15 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compare two PNG images (8-bit differences, RMSE, FLIP) and optionally fail past thresholds.
     Compare(compare::CompareArgs),
+    /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
+    Bench(bench::BenchArgs),
 }
 
 /// Which renderer draws the image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
+    /// The wgpu renderer (f32 shaders; a software adapter such as Mesa's lavapipe works).
+    Gpu,
     /// The double-precision CPU reference renderer.
     Cpu,
 }
@@ -67,14 +72,12 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         None => {
-            use clap::CommandFactory;
-            let mut cmd = Cli::command();
-            cmd.print_help()?;
-            println!("\n(The interactive explorer opens here once it is built; see the README.)");
+            lightlab::app::run().map_err(|e| anyhow::anyhow!("the explorer failed: {e}"))?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Render(a)) => render::run(a),
         Some(Command::Eval(a)) => eval::run(a),
         Some(Command::Compare(a)) => compare::run(a),
+        Some(Command::Bench(a)) => bench::run(a),
     }
 }

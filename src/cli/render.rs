@@ -21,7 +21,7 @@ pub struct RenderArgs {
     #[arg(long, default_value = "512x512", value_parser = parse_size)]
     pub size: Size,
     /// Renderer.
-    #[arg(long, value_enum, default_value_t = Backend::Cpu)]
+    #[arg(long, value_enum, default_value_t = Backend::Gpu)]
     pub backend: Backend,
     /// Store sRGB-encoded values instead of round(255·clamp(I)).
     #[arg(long)]
@@ -83,14 +83,23 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
     let background = a.background.unwrap_or(scene.background);
     let t1 = Instant::now();
+    let mut adapter = String::new();
     let rgb = match a.backend {
         Backend::Cpu => render(&scene, &mesh, &opts).to_rgb8(background, encoding),
+        Backend::Gpu => {
+            let mut gpu = lightlab::gpu::Headless::new()?;
+            adapter = format!(" on {}", gpu.adapter_description());
+            let mut scene = scene.clone();
+            scene.background = background;
+            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true };
+            gpu.render(&scene, &mesh, opts.width, opts.height, &draw, false)?.0
+        }
     };
     let t_render = t1.elapsed();
     write_png_rgb8(&a.output, opts.width, opts.height, &rgb).with_context(|| "the image was not written")?;
     if a.verbose {
         eprintln!(
-            "lightlab: {} triangles, load {:.1} ms, render ({:?}) {:.1} ms, {}x{}",
+            "lightlab: {} triangles, load {:.1} ms, render ({:?}{adapter}) {:.1} ms, {}x{}",
             mesh.triangle_count(),
             t_load.as_secs_f64() * 1e3,
             a.backend,

@@ -44,6 +44,58 @@ fn shade_point(scene: &Scene, p: DVec3, n: DVec3, facing: Facing, term: Term) ->
 /// vertices, clamps, and interpolates the colours (the unclamped values are interpolated
 /// alongside for the over-range view).
 pub fn render(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
+    render_with(scene, mesh, opts, false)
+}
+
+/// How the accuracy reference is made (see [`render_reference`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReferenceOptions {
+    /// Use the shape's exact normal at each pixel (sphere, torus) instead of the interpolated
+    /// vertex normal, when the object is a built-in shape that has one.
+    pub analytic_normals: bool,
+    /// Samples per pixel side (1 = one sample at the centre; 3 = 3×3 box-filtered).
+    pub supersample: u32,
+}
+
+impl Default for ReferenceOptions {
+    fn default() -> Self {
+        Self { analytic_normals: true, supersample: 3 }
+    }
+}
+
+/// The accuracy reference: per-pixel f64 shading with analytic normals where the shape has
+/// them, and `supersample²` samples per pixel averaged in linear light (edges antialiased,
+/// the background blended in). Returns encoded RGB8, like [`Image::to_rgb8`].
+pub fn render_reference(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, r: &ReferenceOptions, encoding: crate::output::Encoding) -> Vec<u8> {
+    let k = r.supersample.clamp(1, 8);
+    let big = RenderOptions { width: opts.width * k, height: opts.height * k, term: opts.term };
+    let mut s = scene.clone();
+    s.shading = Shading::Pixel;
+    let img = render_with(&s, mesh, &big, r.analytic_normals);
+    let (w, h) = (opts.width as usize, opts.height as usize);
+    let bw = big.width as usize;
+    let mut out = Vec::with_capacity(w * h * 3);
+    for y in 0..h {
+        for x in 0..w {
+            let mut acc = Rgb::ZERO;
+            for j in 0..k as usize {
+                for i in 0..k as usize {
+                    let idx = (y * k as usize + j) * bw + x * k as usize + i;
+                    acc += if img.covered[idx] { img.color[idx] } else { scene.background };
+                }
+            }
+            let c = acc / (k * k) as f64;
+            out.extend([c.x, c.y, c.z].map(|v| crate::output::encode_channel(v, encoding)));
+        }
+    }
+    out
+}
+
+fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {
+    let analytic_shape = match (&scene.object, analytic) {
+        (crate::scene::Object::Shape { shape, .. }, true) => Some(*shape),
+        _ => None,
+    };
     let coverage = rasterize(scene, mesh, opts.width, opts.height);
     let n = coverage.fragments.len();
     let mut img = Image::new(opts.width, opts.height);
@@ -72,7 +124,10 @@ pub fn render(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
             match &vertex_colors {
                 None => {
                     let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
-                    let nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
+                    let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
+                    if let Some(exact) = analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
+                        nn = exact;
+                    }
                     let (un, cl) = shade_point(scene, p, nn, f.facing, term);
                     Some((cl, un))
                 }

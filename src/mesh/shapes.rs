@@ -11,7 +11,7 @@ pub fn build_shape(shape: Shape, detail: u32) -> Mesh {
     let n = detail.clamp(lo, hi);
     match shape {
         Shape::Sphere => sphere(n),
-        Shape::Torus => torus(n, 0.7, 0.3),
+        Shape::Torus => torus(n, TORUS_RING, TORUS_TUBE),
         Shape::Cube => cube(n, 0.6),
         Shape::Plane => plane(n),
         Shape::Cylinder => cylinder(n),
@@ -38,6 +38,23 @@ fn grid(mesh: &mut Mesh, nu: u32, nv: u32, f: impl Fn(f64, f64) -> (DVec3, DVec3
         }
     }
 }
+
+/// The exact surface normal of `shape` at (or near) `p`, for shapes whose curved surface has
+/// one that the mesh only approximates: the sphere and the torus. `None` for the others
+/// (their flat faces already carry exact normals).
+pub fn analytic_normal(shape: Shape, p: DVec3) -> Option<DVec3> {
+    match shape {
+        Shape::Sphere => Some(crate::shading::safe_normalize(p)),
+        Shape::Torus => {
+            let ring = crate::shading::safe_normalize(DVec3::new(p.x, p.y, 0.0)) * TORUS_RING;
+            Some(crate::shading::safe_normalize(p - ring))
+        }
+        _ => None,
+    }
+}
+
+const TORUS_RING: f64 = 0.7;
+const TORUS_TUBE: f64 = 0.3;
 
 fn sphere(segments: u32) -> Mesh {
     let mut m = Mesh::default();
@@ -151,6 +168,12 @@ mod tests {
             assert!(m.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-12));
             let (_, r) = m.bounds();
             assert!(r <= 1.5, "{shape:?} radius {r}");
+            // Analytic normals agree with the vertex normals at the vertices.
+            for (p, n) in m.positions.iter().zip(&m.normals) {
+                if let Some(a) = analytic_normal(shape, *p) {
+                    assert!((a - *n).length() < 1e-9, "{shape:?} at {p}");
+                }
+            }
         }
     }
 }

@@ -1,0 +1,408 @@
+// lightlab — the illumination model on the GPU (f32), a line-by-line port of
+// src/shading/eval.rs and src/shading/maths.rs with the same answer for every degenerate case.
+//
+// This file is self-contained (it parses and validates on its own); scene.wgsl, which holds the
+// entry points, is appended to it at pipeline creation (WGSL has no #include).
+//
+// Every uniform struct here is mirrored, field for field, by a #[repr(C)] struct in
+// src/gpu/uniforms.rs; tests/shader_layout.rs checks that the sizes agree.
+//
+// Colours are linear RGB. Values the shader needs are precomputed on the CPU in f64 and cast:
+// ka·Ia, kd·Ld, ks·Ls, ka·La, the unit L of directional lights, the unit spot axis, cos of the
+// spot cutoff, and the infinite viewer's unit V.
+
+const KIND_DIRECTIONAL: u32 = 0u;
+const KIND_POINT: u32 = 1u;
+const KIND_SPOT: u32 = 2u;
+
+const MODEL_TEXTBOOK: u32 = 0u;
+const MODEL_OPENGL: u32 = 1u;
+
+const TERM_FULL: u32 = 0u;
+const TERM_EMISSION: u32 = 1u;
+const TERM_AMBIENT: u32 = 2u;
+const TERM_DIFFUSE: u32 = 3u;
+const TERM_SPECULAR: u32 = 4u;
+
+const ENCODING_LINEAR: u32 = 0u;
+const ENCODING_SRGB: u32 = 1u;
+
+// Same as scene::MAX_LIGHTS.
+const MAX_LIGHTS: u32 = 64u;
+// Same as shading::RADIAL_DENOMINATOR_MIN.
+const RADIAL_DENOMINATOR_MIN: f32 = 1e-12;
+const F32_MAX: f32 = 3.40282347e38;
+
+// Mirrors gpu::uniforms::FrameUniforms (160 bytes).
+struct FrameUniforms {
+    // World → clip space (cpu::scene_frame's view_projection, cast to f32).
+    view_proj: mat4x4<f32>,
+    // xyz: eye position, world space.
+    eye: vec4<f32>,
+    // xyz: unit vector from the camera target to the eye (the infinite viewer's V).
+    view_dir: vec4<f32>,
+    // rgb: ka·Ia (scene ambient times the material's ambient reflectance).
+    base_ambient: vec4<f32>,
+    // rgb: ke.
+    emission: vec4<f32>,
+    // ns.
+    shininess: f32,
+    // Number of entries of `lights.items` in use (the enabled lights, packed).
+    light_count: u32,
+    // Term::index: 0 full, 1 emission, 2 ambient, 3 diffuse, 4 specular.
+    term: u32,
+    // 0: round(255·clamp(I)); 1: sRGB transfer function first.
+    encoding: u32,
+    // 0 textbook, 1 OpenGL.
+    model: u32,
+    // 1: back faces are lit with −N.
+    two_sided: u32,
+    // 1: V = normalize(eye − P); 0: V = view_dir.
+    local_viewer: u32,
+    _pad0: u32,
+}
+
+// Mirrors gpu::uniforms::LightUniform (112 bytes).
+struct LightUniform {
+    // xyz: position (point and spot lights).
+    position: vec4<f32>,
+    // xyz: directional: unit L (towards the light); spot: unit axis (where it shines).
+    direction: vec4<f32>,
+    // rgb: ka·La (OpenGL only; zero in the textbook model).
+    ambient: vec4<f32>,
+    // rgb: kd·Ld (the textbook's kd·Il).
+    diffuse: vec4<f32>,
+    // rgb: ks·Ls (the textbook's ks·Il).
+    specular: vec4<f32>,
+    // xyz: radial attenuation coefficients a0, a1, a2.
+    attenuation: vec4<f32>,
+    // cos θ of the cutoff (−2 for the textbook's 180°: every direction is inside).
+    spot_cos_cutoff: f32,
+    // al.
+    spot_exponent: f32,
+    // KIND_*.
+    kind: u32,
+    // 0: no cone, factor 1 (OpenGL's cutoff 180, and every non-spot light); 1: cone.
+    spot_cone: u32,
+}
+
+// Mirrors gpu::uniforms::LightsUniform (64 · 112 bytes).
+struct LightsUniform {
+    items: array<LightUniform, 64>,
+}
+
+@group(0) @binding(0) var<uniform> frame: FrameUniforms;
+@group(0) @binding(1) var<uniform> lights: LightsUniform;
+
+// Specialisation (gpu::pipeline::PipelineKey). The defaults are the "all features" pipeline:
+// everything is read from the uniforms and every code path is compiled in.
+// MODEL: 0 textbook, 1 OpenGL, 2 read frame.model.
+override MODEL: u32 = 2u;
+// TERM: 0..4 as Term::index, 5 read frame.term.
+override TERM: u32 = 5u;
+// LIGHT_COUNT: ≥ 0 a fixed count, −1 read frame.light_count.
+override LIGHT_COUNT: i32 = -1;
+// TWO_SIDED, LOCAL_VIEWER: 0 off, 1 on, 2 read the uniform.
+override TWO_SIDED: u32 = 2u;
+override LOCAL_VIEWER: u32 = 2u;
+// Which code paths exist. False removes the path (the scene has no such light / feature).
+override HAS_DIRECTIONAL: bool = true;
+override HAS_POINT: bool = true;
+override HAS_SPOT: bool = true;
+override HAS_ATTENUATION: bool = true;
+override HAS_EMISSION: bool = true;
+
+fn model() -> u32 {
+    if (MODEL == 2u) {
+        return frame.model;
+    }
+    return MODEL;
+}
+
+fn term() -> u32 {
+    if (TERM == 5u) {
+        return frame.term;
+    }
+    return TERM;
+}
+
+fn light_count() -> u32 {
+    if (LIGHT_COUNT < 0) {
+        return min(frame.light_count, MAX_LIGHTS);
+    }
+    return min(u32(LIGHT_COUNT), MAX_LIGHTS);
+}
+
+fn two_sided() -> bool {
+    if (TWO_SIDED == 2u) {
+        return frame.two_sided != 0u;
+    }
+    return TWO_SIDED == 1u;
+}
+
+fn local_viewer() -> bool {
+    if (LOCAL_VIEWER == 2u) {
+        return frame.local_viewer != 0u;
+    }
+    return LOCAL_VIEWER == 1u;
+}
+
+// True unless x is ±inf or NaN. Tests the exponent bits, so no compiler assumption about NaN
+// (fast-math) can remove it.
+fn is_finite_f32(x: f32) -> bool {
+    return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;
+}
+
+fn all_finite(v: vec3<f32>) -> bool {
+    return is_finite_f32(v.x) && is_finite_f32(v.y) && is_finite_f32(v.z);
+}
+
+// NaN → 0, +inf → F32_MAX, −inf → 0 (the model's values are ≥ 0): what reaches a pixel is
+// always finite.
+fn finite_or_max(x: f32) -> f32 {
+    if (is_finite_f32(x)) {
+        return x;
+    }
+    if (x > 0.0) {
+        return F32_MAX;
+    }
+    return 0.0;
+}
+
+fn finite3(v: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(finite_or_max(v.x), finite_or_max(v.y), finite_or_max(v.z));
+}
+
+// shading::safe_normalize: zero for a zero or non-finite vector; divides by the largest
+// component magnitude first so that neither the squares overflow nor underflow.
+fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
+    if (!all_finite(v)) {
+        return vec3<f32>(0.0);
+    }
+    let a = abs(v);
+    let m = max(a.x, max(a.y, a.z));
+    if (!(m > 0.0)) {
+        return vec3<f32>(0.0);
+    }
+    let s = v / m;
+    let len = length(s);
+    if (!(len > 0.0)) {
+        return vec3<f32>(0.0);
+    }
+    return s / len;
+}
+
+// |v| without overflow (eval.rs's safe_length); a non-finite vector is "infinitely" far.
+fn safe_length(v: vec3<f32>) -> f32 {
+    if (!all_finite(v)) {
+        return F32_MAX;
+    }
+    let a = abs(v);
+    let m = max(a.x, max(a.y, a.z));
+    if (!(m > 0.0)) {
+        return 0.0;
+    }
+    return m * length(v / m);
+}
+
+// ln(1 + x) for x > −1, accurate to a few f32 ulps also for tiny |x| (where log(1 + x) loses
+// every digit): for |x| < 0.25 the series 2·atanh(s) = 2(s + s³/3 + s⁵/5 + …), s = x/(2 + x)
+// (|s| ≤ 1/7, so the terms to s¹¹ leave a truncation error below 1e-10 relative); elsewhere
+// log(1 + x), where 1 + x is exact or nearly so.
+fn log1p_f32(x: f32) -> f32 {
+    if (abs(x) < 0.25) {
+        let s = x / (2.0 + x);
+        let s2 = s * s;
+        let series = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0)))));
+        return 2.0 * s * series;
+    }
+    return log(1.0 + x);
+}
+
+// shading::guarded_pow for a cosine x ≤ 1: x ≤ 0 gives 1 when e = 0 (0^0 = 1) and 0 otherwise;
+// x > 0 gives x^e = exp(e·ln x), with ln x through log1p_f32(x − 1) near 1 (x − 1 is exact for
+// x in [0.5, 1]) so that huge exponents stay accurate. x is clamped to ≤ 1 first (a rounded
+// cosine of 1 + 1 ulp must not blow up to infinity with e = 1e30). WGSL's pow is not used: it
+// is undefined for x < 0 and for x = 0 with e ≤ 0.
+fn guarded_pow(x: f32, e: f32) -> f32 {
+    if (!(x > 0.0)) {
+        return select(0.0, 1.0, e == 0.0);
+    }
+    if (e == 0.0) {
+        return 1.0;
+    }
+    let xc = min(x, 1.0);
+    var l: f32;
+    if (xc > 0.5) {
+        l = log1p_f32(xc - 1.0);
+    } else {
+        l = log(xc);
+    }
+    return exp(e * l);
+}
+
+// eval.rs's cos_power: cos^e of the angle between unit vectors a and b, 0 where a·b ≤ 0.
+// 1 − a·b = |a − b|²/2 keeps full relative precision for tiny angles, and
+// x^e = exp(e·ln(1 − |a−b|²/2)) through log1p_f32, so exponents up to 1e30 stay accurate.
+fn cos_power(a: vec3<f32>, b: vec3<f32>, e: f32) -> f32 {
+    let d = a - b;
+    let half_d2 = 0.5 * dot(d, d);
+    if (!(half_d2 < 1.0)) {
+        return 0.0;
+    }
+    if (e == 0.0) {
+        return 1.0;
+    }
+    return exp(e * log1p_f32(-half_d2));
+}
+
+// shading::radial_attenuation: 1 / max(a0 + d·(a1 + a2·d), 1e-12), Horner form so that a zero
+// coefficient times a huge distance is never 0·∞; a non-finite denominator gives 0.
+fn radial_attenuation(a: vec3<f32>, d: f32) -> f32 {
+    let denom = a.x + d * (a.y + a.z * d);
+    if (!is_finite_f32(denom)) {
+        return 0.0;
+    }
+    return 1.0 / max(denom, RADIAL_DENOMINATOR_MIN);
+}
+
+// shading::spot_factor with the cutoff precomputed: no cone → 1 (OpenGL's 180); inside the
+// cone (cos φ ≥ cos θ, the edge is inside) → guarded_pow(cos φ, al); outside → 0.
+fn spot_factor(light: LightUniform, cos_phi: f32) -> f32 {
+    if (light.spot_cone == 0u) {
+        return 1.0;
+    }
+    if (cos_phi >= light.spot_cos_cutoff) {
+        return guarded_pow(cos_phi, light.spot_exponent);
+    }
+    return 0.0;
+}
+
+// The terms of the model at one point (PointTerms without the per-light detail). Unclamped,
+// linear RGB.
+struct Terms {
+    emission: vec3<f32>,
+    ambient: vec3<f32>,
+    diffuse: vec3<f32>,
+    specular: vec3<f32>,
+}
+
+// shading::evaluate_with. `p` and `normal` are world space; `normal` need not be unit length
+// (zero gives no diffuse or specular light). `back`: the back of the surface is seen.
+fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
+    var n = safe_normalize(normal);
+    if (two_sided() && back) {
+        n = -n;
+    }
+    var v: vec3<f32>;
+    if (local_viewer()) {
+        v = safe_normalize(frame.eye.xyz - p);
+    } else {
+        v = frame.view_dir.xyz;
+    }
+    let textbook = model() == MODEL_TEXTBOOK;
+    let shininess = frame.shininess;
+
+    var t: Terms;
+    t.emission = vec3<f32>(0.0);
+    if (HAS_EMISSION) {
+        t.emission = frame.emission.rgb;
+    }
+    t.ambient = frame.base_ambient.rgb;
+    t.diffuse = vec3<f32>(0.0);
+    t.specular = vec3<f32>(0.0);
+
+    let count = light_count();
+    for (var i = 0u; i < count; i = i + 1u) {
+        let light = lights.items[i];
+        var l = vec3<f32>(0.0);
+        var scale = 1.0;
+        var positional = true;
+        if (HAS_DIRECTIONAL) {
+            if (!(HAS_POINT || HAS_SPOT) || light.kind == KIND_DIRECTIONAL) {
+                positional = false;
+                l = light.direction.xyz;
+            }
+        }
+        if ((HAS_POINT || HAS_SPOT) && positional) {
+            let to_light = light.position.xyz - p;
+            l = safe_normalize(to_light);
+            if (HAS_ATTENUATION) {
+                scale = radial_attenuation(light.attenuation.xyz, safe_length(to_light));
+            }
+            if (HAS_SPOT) {
+                if (!HAS_POINT || light.kind == KIND_SPOT) {
+                    let cos_phi = dot(-l, light.direction.xyz);
+                    scale = scale * spot_factor(light, cos_phi);
+                }
+            }
+        }
+        let n_dot_l = dot(n, l);
+        if (textbook) {
+            // Phong: R = 2(N·L)N − L, specular (V·R)^ns; only where N·L > 0.
+            if (n_dot_l > 0.0 && scale > 0.0) {
+                t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
+                let r = 2.0 * n_dot_l * n - l;
+                let c = cos_power(v, r, shininess);
+                if (c > 0.0) {
+                    t.specular = t.specular + scale * c * light.specular.rgb;
+                }
+            }
+        } else {
+            // OpenGL: Blinn's H = normalize(L + V), per-light ambient, specular only where
+            // N·L > 0.
+            if (scale > 0.0) {
+                t.ambient = t.ambient + scale * light.ambient.rgb;
+                if (n_dot_l > 0.0) {
+                    t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
+                    let h = safe_normalize(l + v);
+                    let c = cos_power(n, h, shininess);
+                    if (c > 0.0) {
+                        t.specular = t.specular + scale * c * light.specular.rgb;
+                    }
+                }
+            }
+        }
+    }
+    return t;
+}
+
+// PointTerms::term: the selected term, unclamped, made finite.
+fn select_term(t: Terms, which: u32) -> vec3<f32> {
+    var c: vec3<f32>;
+    switch which {
+        case 1u: {
+            c = t.emission;
+        }
+        case 2u: {
+            c = t.ambient;
+        }
+        case 3u: {
+            c = t.diffuse;
+        }
+        case 4u: {
+            c = t.specular;
+        }
+        default: {
+            c = t.emission + t.ambient + t.diffuse + t.specular;
+        }
+    }
+    return finite3(c);
+}
+
+// output::srgb_encode for c in [0, 1].
+fn srgb_encode(c: vec3<f32>) -> vec3<f32> {
+    let hi = 1.055 * pow(max(c, vec3<f32>(0.0031308)), vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(hi, 12.92 * c, c <= vec3<f32>(0.0031308));
+}
+
+// output::encode_channel, ending in an exact multiple of 1/255: round(255·enc(clamp(c, 0, 1)))
+// with halves rounded up (as f64::round does for these non-negative values; WGSL's round()
+// rounds halves to even), so the Rgba8Unorm target stores exactly that byte.
+fn encode_8bit(c: vec3<f32>, encoding: u32) -> vec3<f32> {
+    var x = clamp(finite3(c), vec3<f32>(0.0), vec3<f32>(1.0));
+    if (encoding == ENCODING_SRGB) {
+        x = srgb_encode(x);
+    }
+    return floor(x * 255.0 + vec3<f32>(0.5)) / 255.0;
+}

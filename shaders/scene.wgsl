@@ -1,0 +1,89 @@
+// lightlab — entry points. Appended to lighting.wgsl at pipeline creation.
+//
+// Two colour attachments:
+//   @location(0) Rgba8Unorm: the displayed pixel, the selected term clamped and encoded
+//                (linear or sRGB) and rounded to an exact byte, alpha 1.
+//   @location(1) Rgba32Float: the selected term unclamped (linear), alpha 1 where the object
+//                covers the pixel (the target is cleared to 0).
+
+struct VertexIn {
+    // World space.
+    @location(0) position: vec3<f32>,
+    // World space, unit length (zero for degenerate geometry).
+    @location(1) normal: vec3<f32>,
+}
+
+struct FragmentOut {
+    @location(0) color: vec4<f32>,
+    @location(1) unclamped: vec4<f32>,
+}
+
+// ---- Per-pixel (Phong) shading: position and normal interpolated perspective-correctly, the
+// normal renormalised (safe_normalize in shade), the model evaluated at the pixel centre.
+
+struct PixelVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+}
+
+@vertex
+fn vs_pixel(v: VertexIn) -> PixelVaryings {
+    var out: PixelVaryings;
+    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    out.world = v.position;
+    out.normal = v.normal;
+    return out;
+}
+
+@fragment
+fn fs_pixel(in: PixelVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
+    let c = select_term(shade(in.world, in.normal, !front), term());
+    var out: FragmentOut;
+    out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
+    out.unclamped = vec4<f32>(c, 1.0);
+    return out;
+}
+
+// ---- Per-vertex (Gouraud) shading: the model evaluated at the vertices, clamped, and the
+// colours interpolated (the unclamped values alongside, for the over-range view). With
+// two-sided lighting the back colour is computed too and the fragment picks by facing.
+
+struct VertexVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) front_color: vec3<f32>,
+    @location(1) front_unclamped: vec3<f32>,
+    @location(2) back_color: vec3<f32>,
+    @location(3) back_unclamped: vec3<f32>,
+}
+
+@vertex
+fn vs_vertex(v: VertexIn) -> VertexVaryings {
+    var out: VertexVaryings;
+    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    let which = term();
+    let front = select_term(shade(v.position, v.normal, false), which);
+    var back = front;
+    if (two_sided()) {
+        back = select_term(shade(v.position, v.normal, true), which);
+    }
+    out.front_color = clamp(front, vec3<f32>(0.0), vec3<f32>(1.0));
+    out.front_unclamped = front;
+    out.back_color = clamp(back, vec3<f32>(0.0), vec3<f32>(1.0));
+    out.back_unclamped = back;
+    return out;
+}
+
+@fragment
+fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
+    var c = in.front_color;
+    var u = in.front_unclamped;
+    if (!front) {
+        c = in.back_color;
+        u = in.back_unclamped;
+    }
+    var out: FragmentOut;
+    out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
+    out.unclamped = vec4<f32>(finite3(u), 1.0);
+    return out;
+}

@@ -1,0 +1,101 @@
+//! The editable numbers of Nate Robins' lightmaterial and lightposition tutors (range,
+//! default and drag step), shipped in `assets/nate-tutor-cells.tsv` and compiled in.
+
+use std::sync::OnceLock;
+
+const TABLE: &str = include_str!("../../assets/nate-tutor-cells.tsv");
+
+/// How one number is edited: its allowed range, its default, how much one dragged point
+/// changes it, and how many decimals it is shown with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spec {
+    /// Smallest value a drag can reach.
+    pub min: f64,
+    /// Largest value a drag can reach.
+    pub max: f64,
+    /// Value restored by a double-click.
+    pub default: f64,
+    /// Change per point dragged.
+    pub step: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+}
+
+impl Spec {
+    /// A spec from its parts.
+    pub const fn new(min: f64, max: f64, default: f64, step: f64, decimals: usize) -> Self {
+        Self { min, max, default, step, decimals }
+    }
+
+    /// `v` clamped to the range (NaN becomes the default).
+    pub fn clamp(&self, v: f64) -> f64 {
+        if v.is_nan() { self.default } else { v.clamp(self.min, self.max) }
+    }
+
+    /// `v` formatted with this spec's decimals.
+    pub fn format(&self, v: f64) -> String {
+        format!("{v:.*}", self.decimals)
+    }
+}
+
+/// One row of the table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// `lightmaterial.c` or `lightposition.c`.
+    pub file: String,
+    /// The C array (or scalar) name, e.g. `light_pos`.
+    pub array: String,
+    /// Index in the array; `None` for scalars.
+    pub index: Option<usize>,
+    /// The numbers.
+    pub spec: Spec,
+}
+
+/// Every row of the shipped table.
+pub fn rows() -> &'static [Row] {
+    static ROWS: OnceLock<Vec<Row>> = OnceLock::new();
+    ROWS.get_or_init(|| parse(TABLE))
+}
+
+/// The spec of `array[index]` in `file`, if the table has it.
+pub fn find(file: &str, array: &str, index: Option<usize>) -> Option<Spec> {
+    rows().iter().find(|r| r.file == file && r.array == array && r.index == index).map(|r| r.spec)
+}
+
+fn parse(text: &str) -> Vec<Row> {
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.starts_with('#') || line.starts_with("file\t") || line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split('\t').collect();
+        if f.len() < 8 {
+            continue;
+        }
+        let num = |i: usize| f[i].trim().parse::<f64>().ok();
+        let (Some(min), Some(max), Some(default), Some(step)) = (num(3), num(4), num(5), num(6)) else { continue };
+        let decimals = f[7].trim().trim_start_matches("%.").trim_end_matches('f').parse().unwrap_or(2);
+        let index = f[2].trim().parse().ok();
+        out.push(Row {
+            file: f[0].to_string(),
+            array: f[1].to_string(),
+            index,
+            spec: Spec { min, max, default, step, decimals },
+        });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_is_read() {
+        assert!(rows().len() >= 60, "{}", rows().len());
+        let s = find("lightmaterial.c", "spot_cutoff", None).expect("spot_cutoff row");
+        assert_eq!((s.min, s.max, s.default, s.step, s.decimals), (0.0, 91.0, 91.0, 1.0, 0));
+        let p = find("lightmaterial.c", "light_pos", Some(0)).expect("light_pos[0]");
+        assert_eq!((p.min, p.max, p.default, p.step, p.decimals), (-5.0, 5.0, -2.0, 0.01, 2));
+    }
+}

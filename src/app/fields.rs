@@ -1,0 +1,411 @@
+//! Every number of the scene that the command view shows: how to read it from the scene,
+//! how to write it back (keeping the scene valid), its drag spec and its explanation.
+
+use glam::DVec3;
+
+use super::cells::{self, Spec};
+use crate::scene::{Scene, ranges};
+use crate::shading::{Attenuation, LightKind, Model};
+
+/// One editable number. Light fields carry the light's index, colour and vector fields the
+/// channel / coordinate (0 = x or red … 3 = w).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Field {
+    /// `GL_POSITION` `(x, y, z, w)`; w = 0 is a directional light (xyz = −direction).
+    LightPos(usize, usize),
+    /// `GL_AMBIENT` of a light.
+    LightAmbient(usize, usize),
+    /// `GL_DIFFUSE` of a light (`Il` of the diffuse term).
+    LightDiffuse(usize, usize),
+    /// `GL_SPECULAR` of a light (`Il` of the specular term).
+    LightSpecular(usize, usize),
+    /// The textbook `Il`: diffuse and specular intensity at once.
+    LightColor(usize, usize),
+    /// `GL_SPOT_DIRECTION`.
+    SpotDir(usize, usize),
+    /// `GL_SPOT_EXPONENT`.
+    SpotExponent(usize),
+    /// `GL_SPOT_CUTOFF`.
+    SpotCutoff(usize),
+    /// Constant (0), linear (1), quadratic (2) attenuation.
+    Atten(usize, usize),
+    /// Material `ka`.
+    MatAmbient(usize),
+    /// Material `kd`.
+    MatDiffuse(usize),
+    /// Material `ks`.
+    MatSpecular(usize),
+    /// Material `ke`.
+    MatEmission(usize),
+    /// Material `ns`.
+    Shininess,
+    /// Scene ambient `Ia` (`GL_LIGHT_MODEL_AMBIENT`).
+    ModelAmbient(usize),
+    /// `GL_LIGHT_MODEL_LOCAL_VIEWER`, 0 or 1.
+    LocalViewer,
+    /// `GL_LIGHT_MODEL_TWO_SIDE`, 0 or 1.
+    TwoSided,
+    /// Camera eye coordinate.
+    Eye(usize),
+    /// Camera target coordinate.
+    Target(usize),
+    /// Camera up coordinate.
+    Up(usize),
+    /// Vertical field of view, degrees.
+    Fov,
+}
+
+const LM: &str = "lightmaterial.c";
+const LP: &str = "lightposition.c";
+
+/// Index into a vector by coordinate.
+fn comp(v: DVec3, i: usize) -> f64 {
+    v.to_array().get(i).copied().unwrap_or(0.0)
+}
+
+fn set_comp(v: &mut DVec3, i: usize, x: f64) {
+    let mut a = v.to_array();
+    if let Some(c) = a.get_mut(i) {
+        *c = x;
+    }
+    *v = DVec3::from_array(a);
+}
+
+impl Field {
+    /// The light this field belongs to, if any.
+    pub fn light(&self) -> Option<usize> {
+        match *self {
+            Field::LightPos(l, _)
+            | Field::LightAmbient(l, _)
+            | Field::LightDiffuse(l, _)
+            | Field::LightSpecular(l, _)
+            | Field::LightColor(l, _)
+            | Field::SpotDir(l, _)
+            | Field::SpotExponent(l)
+            | Field::SpotCutoff(l)
+            | Field::Atten(l, _) => Some(l),
+            _ => None,
+        }
+    }
+
+    /// Range, default, step and decimals in `model` (Nate's table where it has the value).
+    pub fn spec(&self, model: Model) -> Spec {
+        let t = |file: &str, array: &str, index: Option<usize>, fallback: Spec| cells::find(file, array, index).unwrap_or(fallback);
+        let color = Spec::new(0.0, 1.0, 1.0, 0.01, 2);
+        match *self {
+            Field::LightPos(_, i) => t(LM, "light_pos", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.01, 2)),
+            Field::LightAmbient(_, i) => t(LM, "light_Ka", Some(i), color),
+            Field::LightDiffuse(_, i) | Field::LightColor(_, i) => t(LM, "light_Kd", Some(i), color),
+            Field::LightSpecular(_, i) => t(LM, "light_Ks", Some(i), color),
+            Field::SpotDir(_, i) => t(LM, "spot_direction", Some(i), Spec::new(-1.0, 1.0, 0.0, 0.01, 2)),
+            Field::SpotExponent(_) => t(LM, "spot_exponent", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0)),
+            Field::SpotCutoff(_) => match model {
+                // Nate's cell runs to 91, which stands for 180 (no spotlight).
+                Model::OpenGl => t(LM, "spot_cutoff", None, Spec::new(0.0, 91.0, 91.0, 1.0, 0)),
+                Model::Textbook => Spec::new(0.0, 180.0, 180.0, 1.0, 0),
+            },
+            Field::Atten(_, k) => {
+                let name = ["Kc", "Kl", "Kq"].get(k).copied().unwrap_or("Kc");
+                t(LM, name, None, Spec::new(0.0, 5.0, 0.0, 0.01, 2))
+            }
+            Field::MatAmbient(i) => t(LM, "material_Ka", Some(i), color),
+            Field::MatDiffuse(i) => t(LM, "material_Kd", Some(i), color),
+            Field::MatSpecular(i) => t(LM, "material_Ks", Some(i), color),
+            Field::MatEmission(i) => t(LM, "material_Ke", Some(i), color),
+            Field::Shininess => t(LM, "material_Se", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0)),
+            Field::ModelAmbient(i) => t(LM, "lmodel_Ka", Some(i), color),
+            Field::LocalViewer => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
+            Field::TwoSided => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
+            Field::Eye(i) => t(LP, "lookat", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.1, 2)),
+            Field::Target(i) => t(LP, "lookat", Some(i + 3), Spec::new(-5.0, 5.0, 0.0, 0.1, 2)),
+            Field::Up(i) => t(LP, "lookat", Some(i + 6), Spec::new(-2.0, 2.0, 0.0, 0.1, 2)),
+            Field::Fov => Spec::new(ranges::FOV_MIN, ranges::FOV_MAX, 40.0, 1.0, 0),
+        }
+    }
+
+    /// The value as the command view edits it (`None` if the field does not exist, e.g. a
+    /// light index past the end). The OpenGL cutoff 180 reads as 91, Nate's stand-in.
+    pub fn get(&self, scene: &Scene) -> Option<f64> {
+        let light = |l: usize| scene.lights.get(l);
+        Some(match *self {
+            Field::LightPos(l, i) => match light(l)?.kind {
+                LightKind::Directional { direction } => {
+                    if i == 3 {
+                        0.0
+                    } else {
+                        -comp(direction, i)
+                    }
+                }
+                LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
+                    if i == 3 {
+                        1.0
+                    } else {
+                        comp(position, i)
+                    }
+                }
+            },
+            Field::LightAmbient(l, i) => comp(light(l)?.ambient, i),
+            Field::LightDiffuse(l, i) | Field::LightColor(l, i) => comp(light(l)?.diffuse, i),
+            Field::LightSpecular(l, i) => comp(light(l)?.specular, i),
+            Field::SpotDir(l, i) => match light(l)?.kind {
+                LightKind::Spot { direction, .. } => comp(direction, i),
+                _ => comp(DVec3::NEG_Z, i),
+            },
+            Field::SpotExponent(l) => match light(l)?.kind {
+                LightKind::Spot { exponent, .. } => exponent,
+                _ => 0.0,
+            },
+            Field::SpotCutoff(l) => {
+                let c = match light(l)?.kind {
+                    LightKind::Spot { cutoff, .. } => cutoff,
+                    _ => 180.0,
+                };
+                if scene.model == Model::OpenGl && c > 90.0 { 91.0 } else { c }
+            }
+            Field::Atten(l, k) => light(l)?.kind.attenuation()?.0.get(k).copied()?,
+            Field::MatAmbient(i) => comp(scene.material.ambient, i),
+            Field::MatDiffuse(i) => comp(scene.material.diffuse, i),
+            Field::MatSpecular(i) => comp(scene.material.specular, i),
+            Field::MatEmission(i) => comp(scene.material.emission, i),
+            Field::Shininess => scene.material.shininess,
+            Field::ModelAmbient(i) => comp(scene.ambient, i),
+            Field::LocalViewer => f64::from(u8::from(scene.camera.local_viewer)),
+            Field::TwoSided => f64::from(u8::from(scene.two_sided)),
+            Field::Eye(i) => comp(scene.camera.eye, i),
+            Field::Target(i) => comp(scene.camera.target, i),
+            Field::Up(i) => comp(scene.camera.up, i),
+            Field::Fov => scene.camera.fov_y,
+        })
+    }
+
+    /// The text shown for the value (the OpenGL cutoff stand-in 91 shows as 180).
+    pub fn display(&self, scene: &Scene) -> String {
+        let spec = self.spec(scene.model);
+        match self.get(scene) {
+            Some(v) if matches!(self, Field::SpotCutoff(_)) && scene.model == Model::OpenGl && v > 90.0 => "180".into(),
+            Some(v) => spec.format(v),
+            None => "?".into(),
+        }
+    }
+
+    /// Writes `v` (clamped to the spec) into the scene, keeping it valid: a zero direction
+    /// or an eye at the target is refused, w switches a light between directional and
+    /// positional, spot values turn a point light into a spotlight. Returns whether the
+    /// scene changed.
+    pub fn set(&self, scene: &mut Scene, v: f64) -> bool {
+        let before = scene.clone();
+        let model = scene.model;
+        let v = self.spec(model).clamp(v);
+        let rgb_max = ranges::COLOR_MAX;
+        match *self {
+            Field::LightPos(l, i) => {
+                let Some(light) = scene.lights.get_mut(l) else { return false };
+                match (&mut light.kind, i) {
+                    (LightKind::Directional { direction }, 3) => {
+                        if v >= 0.5 {
+                            light.kind = LightKind::Point { position: -*direction, attenuation: Attenuation::default() };
+                        }
+                    }
+                    (LightKind::Directional { direction }, i) => {
+                        let mut p = -*direction;
+                        set_comp(&mut p, i, v);
+                        if p != DVec3::ZERO {
+                            *direction = -p;
+                        }
+                    }
+                    (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, 3) => {
+                        if v < 0.5 {
+                            let d = if *position == DVec3::ZERO { DVec3::NEG_Z } else { -*position };
+                            light.kind = LightKind::Directional { direction: d };
+                        }
+                    }
+                    (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, i) => set_comp(position, i, v),
+                }
+            }
+            Field::LightAmbient(l, i) => {
+                if let Some(light) = scene.lights.get_mut(l) {
+                    set_comp(&mut light.ambient, i, v.clamp(0.0, rgb_max));
+                }
+            }
+            Field::LightDiffuse(l, i) => {
+                if let Some(light) = scene.lights.get_mut(l) {
+                    set_comp(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
+                }
+            }
+            Field::LightSpecular(l, i) => {
+                if let Some(light) = scene.lights.get_mut(l) {
+                    set_comp(&mut light.specular, i, v.clamp(0.0, rgb_max));
+                }
+            }
+            Field::LightColor(l, i) => {
+                if let Some(light) = scene.lights.get_mut(l) {
+                    set_comp(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
+                    set_comp(&mut light.specular, i, v.clamp(0.0, rgb_max));
+                }
+            }
+            Field::SpotDir(l, _) | Field::SpotExponent(l) | Field::SpotCutoff(l) => {
+                let Some(light) = scene.lights.get_mut(l) else { return false };
+                // A point light is a spotlight with cutoff 180: make it one to edit the cone.
+                if let LightKind::Point { position, attenuation } = light.kind {
+                    let axis = if position == DVec3::ZERO { DVec3::NEG_Z } else { -position };
+                    light.kind = LightKind::Spot { position, direction: axis, cutoff: 180.0, exponent: 0.0, attenuation };
+                }
+                if let LightKind::Spot { direction, exponent, cutoff, .. } = &mut light.kind {
+                    match *self {
+                        Field::SpotDir(_, i) => {
+                            let mut d = *direction;
+                            set_comp(&mut d, i, v);
+                            if d != DVec3::ZERO {
+                                *direction = d;
+                            }
+                        }
+                        Field::SpotExponent(_) => *exponent = v.clamp(0.0, ranges::exponent_max(model)),
+                        _ => {
+                            let c = if model == Model::OpenGl && v > 90.0 { 180.0 } else { v.clamp(0.0, 180.0) };
+                            *cutoff = c;
+                        }
+                    }
+                }
+            }
+            Field::Atten(l, k) => {
+                if let Some(light) = scene.lights.get_mut(l)
+                    && let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind
+                    && let Some(a) = attenuation.0.get_mut(k)
+                {
+                    *a = v.clamp(0.0, ranges::ATTENUATION_MAX);
+                }
+            }
+            Field::MatAmbient(i) => set_comp(&mut scene.material.ambient, i, v.clamp(0.0, rgb_max)),
+            Field::MatDiffuse(i) => set_comp(&mut scene.material.diffuse, i, v.clamp(0.0, rgb_max)),
+            Field::MatSpecular(i) => set_comp(&mut scene.material.specular, i, v.clamp(0.0, rgb_max)),
+            Field::MatEmission(i) => set_comp(&mut scene.material.emission, i, v.clamp(0.0, rgb_max)),
+            Field::Shininess => scene.material.shininess = v.clamp(0.0, ranges::exponent_max(model)),
+            Field::ModelAmbient(i) => set_comp(&mut scene.ambient, i, v.clamp(0.0, rgb_max)),
+            Field::LocalViewer => scene.camera.local_viewer = v >= 0.5,
+            Field::TwoSided => scene.two_sided = v >= 0.5,
+            Field::Eye(i) | Field::Target(i) | Field::Up(i) => {
+                let mut cam = scene.camera;
+                match *self {
+                    Field::Eye(_) => set_comp(&mut cam.eye, i, v),
+                    Field::Target(_) => set_comp(&mut cam.target, i, v),
+                    _ => set_comp(&mut cam.up, i, v),
+                }
+                if camera_valid(&cam) {
+                    scene.camera = cam;
+                }
+            }
+            Field::Fov => scene.camera.fov_y = v.clamp(ranges::FOV_MIN, ranges::FOV_MAX),
+        }
+        *scene != before
+    }
+
+    /// The one-line explanation shown under the command view.
+    pub fn explain(&self, model: Model) -> String {
+        let gl = model == Model::OpenGl;
+        let ch = |i: usize| ["red", "green", "blue", "alpha"].get(i).copied().unwrap_or("");
+        let xyz = |i: usize| ["x", "y", "z", "w"].get(i).copied().unwrap_or("");
+        match *self {
+            Field::LightPos(l, 3) => format!(
+                "GL_POSITION w of light {l}: 1 = positional (point or spot) light at (x, y, z), 0 = directional light shining from (x, y, z) towards the origin"
+            ),
+            Field::LightPos(l, i) => format!(
+                "{} of light {l}: {} coordinate of its position (w = 1) or of the direction it shines from (w = 0), world units",
+                if gl { "GL_POSITION" } else { "light position" },
+                xyz(i)
+            ),
+            Field::LightAmbient(l, i) => format!("GL_AMBIENT of light {l}, {}: ambient light it adds wherever it reaches (Ka·La)", ch(i)),
+            Field::LightDiffuse(l, i) => format!("GL_DIFFUSE of light {l}, {}: its intensity Il in the diffuse term kd·Il·(N·L)", ch(i)),
+            Field::LightSpecular(l, i) => format!("GL_SPECULAR of light {l}, {}: its intensity Il in the specular term ks·Il·(N·H)^s", ch(i)),
+            Field::LightColor(l, i) => format!("Il of light {l}, {}: its intensity in the diffuse and specular terms", ch(i)),
+            Field::SpotDir(l, i) => format!(
+                "{} of light {l}, {}: the axis of the spotlight cone (where it points)",
+                if gl { "GL_SPOT_DIRECTION" } else { "spot direction" },
+                xyz(i)
+            ),
+            Field::SpotExponent(l) => format!(
+                "{} of light {l}: al in f_ang = cos^al(φ); higher = light concentrated towards the cone's axis",
+                if gl { "GL_SPOT_EXPONENT" } else { "spot exponent" }
+            ),
+            Field::SpotCutoff(l) => {
+                if gl {
+                    format!("GL_SPOT_CUTOFF of light {l}: half-angle of the spotlight cone in degrees (0 to 90); 180 = not a spotlight")
+                } else {
+                    format!("θl of light {l}: half-angle of the spotlight cone in degrees; points outside it get no light; 180 = no cone")
+                }
+            }
+            Field::Atten(l, k) => {
+                let (gl_name, sym, what) = match k {
+                    0 => ("GL_CONSTANT_ATTENUATION", "a0", "constant"),
+                    1 => ("GL_LINEAR_ATTENUATION", "a1", "linear: grows with distance d"),
+                    _ => ("GL_QUADRATIC_ATTENUATION", "a2", "quadratic: grows with d²"),
+                };
+                format!(
+                    "{} of light {l}: {sym} in f_rad = 1/(a0 + a1·d + a2·d²), the {what} part of the fall-off",
+                    if gl { gl_name } else { sym }
+                )
+            }
+            Field::MatAmbient(i) => format!("{}, {}: fraction of the ambient light reflected", if gl { "GL_AMBIENT of the material" } else { "ka" }, ch(i)),
+            Field::MatDiffuse(i) => format!("{}, {}: fraction of the light scattered equally in every direction (Lambert)", if gl { "GL_DIFFUSE of the material" } else { "kd" }, ch(i)),
+            Field::MatSpecular(i) => format!("{}, {}: fraction of the light reflected as a highlight", if gl { "GL_SPECULAR of the material" } else { "ks" }, ch(i)),
+            Field::MatEmission(i) => format!("{}, {}: light the surface gives off by itself, added unlit", if gl { "GL_EMISSION" } else { "ke" }, ch(i)),
+            Field::Shininess => {
+                if gl {
+                    "GL_SHININESS: exponent s of (N·H)^s, 0 to 128; higher = smaller, sharper highlight".into()
+                } else {
+                    "ns: Phong exponent of (V·R)^ns; higher = smaller, sharper highlight".into()
+                }
+            }
+            Field::ModelAmbient(i) => format!("{}, {}: ambient light everywhere in the scene", if gl { "GL_LIGHT_MODEL_AMBIENT" } else { "Ia" }, ch(i)),
+            Field::LocalViewer => "GL_LIGHT_MODEL_LOCAL_VIEWER: 1 = V runs from each point to the eye, 0 = V is the same everywhere (eye infinitely far)".into(),
+            Field::TwoSided => "GL_LIGHT_MODEL_TWO_SIDE: 1 = back faces are lit with the reversed normal, 0 = back faces use the front's lighting".into(),
+            Field::Eye(i) => format!("gluLookAt eye {}: where the camera is", xyz(i)),
+            Field::Target(i) => format!("gluLookAt center {}: the point the camera looks at", xyz(i)),
+            Field::Up(i) => format!("gluLookAt up {}: which way is up on the screen", xyz(i)),
+            Field::Fov => "gluPerspective fovy: vertical field of view in degrees".into(),
+        }
+    }
+}
+
+/// Whether a camera can be used: eye away from the target and up not along the view.
+pub fn camera_valid(cam: &crate::scene::Camera) -> bool {
+    let dir = cam.target - cam.eye;
+    if dir.length() < 1e-6 || cam.up.length() < 1e-9 {
+        return false;
+    }
+    dir.normalize().cross(cam.up.normalize()).length() > 1e-6
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn w_switches_the_light_kind() {
+        let mut s = Scene::default();
+        assert_eq!(Field::LightPos(0, 3).get(&s), Some(1.0));
+        assert!(Field::LightPos(0, 3).set(&mut s, 0.0));
+        assert!(matches!(s.lights[0].kind, LightKind::Directional { .. }));
+        assert_eq!(Field::LightPos(0, 0).get(&s), Some(-2.0));
+        assert!(Field::LightPos(0, 3).set(&mut s, 1.0));
+        assert_eq!(s.lights[0].kind.position(), Some(DVec3::new(-2.0, 2.0, 2.0)));
+    }
+
+    #[test]
+    fn opengl_cutoff_91_means_180() {
+        let mut s = Scene { model: Model::OpenGl, ..Scene::default() };
+        assert_eq!(Field::SpotCutoff(0).get(&s), Some(91.0));
+        assert!(Field::SpotCutoff(0).set(&mut s, 30.0));
+        assert!(matches!(s.lights[0].kind, LightKind::Spot { cutoff, .. } if cutoff == 30.0));
+        Field::SpotCutoff(0).set(&mut s, 91.0);
+        assert!(matches!(s.lights[0].kind, LightKind::Spot { cutoff, .. } if cutoff == 180.0));
+        assert_eq!(Field::SpotCutoff(0).display(&s), "180");
+    }
+
+    #[test]
+    fn values_are_clamped() {
+        let mut s = Scene::default();
+        Field::MatDiffuse(0).set(&mut s, 7.0);
+        assert_eq!(s.material.diffuse.x, 1.0);
+        assert!(!Field::Eye(2).set(&mut s, 0.0) || camera_valid(&s.camera));
+    }
+}

@@ -1,0 +1,47 @@
+//! The meshes of the scene's object, built once per object (not per frame).
+
+use std::sync::Arc;
+
+use crate::mesh::{self, Mesh};
+use crate::scene::{Object, Shape};
+
+/// The full-detail mesh the renderers draw and a coarse one for the world view.
+#[derive(Default)]
+pub struct MeshCache {
+    object: Option<Object>,
+    full: Option<Result<Arc<Mesh>, String>>,
+    coarse: Option<Arc<Mesh>>,
+}
+
+impl MeshCache {
+    fn refresh(&mut self, object: &Object) {
+        if self.object.as_ref() == Some(object) {
+            return;
+        }
+        self.object = Some(object.clone());
+        let full = mesh::build(object).map(Arc::new).map_err(|e| e.to_string());
+        self.coarse = match object {
+            Object::Shape { shape, detail } => {
+                let coarse = match shape {
+                    Shape::Cube | Shape::Plane => (*detail).min(6),
+                    _ => (*detail).min(32),
+                };
+                Some(Arc::new(mesh::build_shape(*shape, coarse.max(shape.detail_range().0))))
+            }
+            Object::Obj { .. } => full.as_ref().ok().cloned(),
+        };
+        self.full = Some(full);
+    }
+
+    /// The object's mesh, or why it could not be built.
+    pub fn full(&mut self, object: &Object) -> Result<Arc<Mesh>, String> {
+        self.refresh(object);
+        self.full.clone().unwrap_or_else(|| Err("no mesh".into()))
+    }
+
+    /// A mesh of at most a few thousand triangles for the world view's painter.
+    pub fn coarse(&mut self, object: &Object) -> Option<Arc<Mesh>> {
+        self.refresh(object);
+        self.coarse.clone()
+    }
+}

@@ -1,0 +1,481 @@
+//! The interactive explorer (eframe + egui), in the spirit of Nate Robins' OpenGL
+//! lightmaterial / lightposition tutors: a screen view of the lit object, a world view of the
+//! scene from outside, a command view whose numbers can be dragged, and panels for the
+//! material, the lights, the light model and the object.
+//!
+//! The screen view is drawn by [`crate::gpu::Renderer`] on eframe's wgpu device into the
+//! renderer's own colour + depth texture, shown as an egui texture. Nothing repaints unless
+//! something changed (no continuous repaint).
+
+mod cells;
+pub mod fields;
+mod files;
+mod help;
+mod meshes;
+pub mod panels;
+pub mod state;
+mod theme;
+pub mod viewport;
+pub mod views;
+
+use std::collections::HashMap;
+use std::time::Instant;
+
+use egui::{Key, Modifiers, Rect, RichText};
+
+pub use cells::{Spec, find as find_cell, rows as cell_rows};
+pub use fields::Field;
+pub use files::{SHIPPED, scenes_dir, shipped};
+pub use state::{Tab, UiState, Views};
+
+use crate::scene::Scene;
+use crate::shading::{Model, Term};
+use meshes::MeshCache;
+use viewport::Viewport;
+use views::command::Edit;
+
+/// The key under which the state is stored between runs.
+pub const STORAGE_KEY: &str = "lightlab-state";
+
+/// Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`run`]).
+struct Bench {
+    frames: usize,
+    times: Vec<f64>,
+    last: Option<Instant>,
+}
+
+/// The explorer.
+pub struct App {
+    /// Everything persistent: the scene and the UI settings.
+    pub state: UiState,
+    /// The screen view's renderer.
+    pub viewport: Viewport,
+    /// Meshes of the object, built once per object.
+    pub meshes: MeshCache,
+    /// Width / height of the screen view (for the world view's camera frustum).
+    pub screen_aspect: f64,
+    /// The light being dragged in the world view.
+    pub world_drag: Option<usize>,
+    /// Where the world view was drawn last frame.
+    pub world_rect: Option<Rect>,
+    /// The command-view number being dragged.
+    pub cmd_edit: Option<Edit>,
+    /// The command-view number under the pointer this frame.
+    pub cmd_hover: Option<Field>,
+    /// The command-view number under the pointer last frame (drawn highlighted).
+    pub cmd_hover_prev: Option<Field>,
+    /// The command-view number edited last (its explanation stays on the bottom line).
+    pub cmd_last: Option<Field>,
+    /// Where each command-view number was drawn this frame (tests press and drag them).
+    pub cell_rects: HashMap<Field, Rect>,
+    /// The status line.
+    pub status: String,
+    /// The OBJ path typed in the object tab.
+    pub obj_path: String,
+    /// A scene that did not open: its name and its problems, one per line.
+    pub load_errors: Option<(String, Vec<String>)>,
+    /// Whether the help overlay is shown.
+    pub help_open: bool,
+    /// Frames drawn so far.
+    pub frames: u64,
+    applied_scale: f32,
+    started: Option<Instant>,
+    bench: Option<Bench>,
+}
+
+impl App {
+    /// The app as eframe creates it: the theme, the state restored from `cc.storage` (unless
+    /// `LIGHTLAB_FRESH` is set), and the GPU renderer on eframe's wgpu device.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
+        let restored = if fresh { None } else { cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY)) };
+        let state = restored.map(UiState::validated).unwrap_or_default();
+        Self::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state)
+    }
+
+    /// The app with a given state; `render_state` is eframe's wgpu state (the CPU stand-in
+    /// draws the screen view without one).
+    pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, state: UiState) -> Self {
+        theme::apply(ctx);
+        ctx.set_zoom_factor(state.ui_scale);
+        let bench = std::env::var("LIGHTLAB_BENCH_FRAMES")
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+            .map(|frames| Bench { frames, times: Vec::new(), last: None });
+        let mut app = Self {
+            applied_scale: state.ui_scale,
+            state,
+            viewport: Viewport::new(render_state),
+            meshes: MeshCache::default(),
+            screen_aspect: 1.3,
+            world_drag: None,
+            world_rect: None,
+            cmd_edit: None,
+            cmd_hover: None,
+            cmd_hover_prev: None,
+            cmd_last: None,
+            cell_rects: HashMap::new(),
+            status: "Ready. F1 or ? shows the keyboard shortcuts.".into(),
+            obj_path: String::new(),
+            load_errors: None,
+            help_open: false,
+            frames: 0,
+            started: None,
+            bench,
+        };
+        if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS").ok().and_then(|s| s.parse::<usize>().ok()) {
+            app.state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS)).map(panels::lights::new_light).collect();
+        }
+        if let Some(e) = &app.viewport.error {
+            app.status = e.clone();
+        }
+        app
+    }
+
+    /// Replaces the scene (and what `r` resets to) with `scene`, called `name`.
+    pub fn set_scene(&mut self, scene: Scene, name: &str) {
+        self.state.load_scene(scene, name);
+        self.cmd_edit = None;
+        self.world_drag = None;
+    }
+
+    /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
+    pub fn world_gizmo(&self, i: usize) -> Option<egui::Pos2> {
+        let proj = views::world::Projector::new(&self.state.world_camera, self.world_rect?);
+        proj.project(views::world::handle(self.state.scene.lights.get(i)?)).map(|(p, _)| p)
+    }
+
+    /// Resets the scene to the one last opened (the default scene at first).
+    pub fn reset(&mut self) {
+        let home = self.state.home_scene.clone();
+        self.state.scene = home;
+        self.state.selected_light = 0;
+        self.cmd_edit = None;
+        self.status = format!("Reset to {}", self.state.scene_name);
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        let typing = ctx.egui_wants_keyboard_input();
+        let (mut open, mut save) = (false, false);
+        let mut pressed = Vec::new();
+        ctx.input_mut(|i| {
+            open = i.consume_key(Modifiers::COMMAND, Key::O);
+            save = i.consume_key(Modifiers::COMMAND, Key::S);
+            if i.key_pressed(Key::F1) {
+                pressed.push(Key::F1);
+            }
+            if i.key_pressed(Key::Escape) {
+                pressed.push(Key::Escape);
+            }
+            if !typing && !i.modifiers.command && !i.modifiers.alt {
+                for k in [Key::Questionmark, Key::R, Key::Num1, Key::Num2, Key::Num3, Key::M, Key::V, Key::T] {
+                    if i.key_pressed(k) {
+                        pressed.push(k);
+                    }
+                }
+            }
+        });
+        if open {
+            let p = std::path::PathBuf::from(self.state.scene_path.trim());
+            let _ = self.open_scene(&p);
+        }
+        if save {
+            let p = std::path::PathBuf::from(self.state.scene_path.trim());
+            let _ = self.save_scene(&p);
+        }
+        for k in pressed {
+            match k {
+                Key::F1 | Key::Questionmark => self.help_open = !self.help_open,
+                Key::Escape => {
+                    self.help_open = false;
+                    self.load_errors = None;
+                }
+                Key::R => self.reset(),
+                Key::Num1 => self.toggle_view(0),
+                Key::Num2 => self.toggle_view(1),
+                Key::Num3 => self.toggle_view(2),
+                Key::M => {
+                    let m = if self.state.scene.model == Model::OpenGl { Model::Textbook } else { Model::OpenGl };
+                    panels::light_model::set_model(&mut self.state.scene, m);
+                }
+                Key::V => {
+                    use crate::scene::Shading;
+                    let s = &mut self.state.scene.shading;
+                    *s = if *s == Shading::Pixel { Shading::Vertex } else { Shading::Pixel };
+                }
+                Key::T => {
+                    let i = Term::ALL.iter().position(|t| *t == self.state.term).unwrap_or(0);
+                    self.state.term = Term::ALL[(i + 1) % Term::ALL.len()];
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn toggle_view(&mut self, which: usize) {
+        let v = &mut self.state.views;
+        let flag = match which {
+            0 => &mut v.screen,
+            1 => &mut v.world,
+            _ => &mut v.command,
+        };
+        *flag = !*flag;
+        if !v.screen && !v.world && !v.command {
+            v.screen = true;
+        }
+    }
+
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::top("top-bar").show(ui, |ui| {
+            ui.add_space(3.0);
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("lightlab").size(21.0).strong().color(theme::ACCENT));
+                ui.separator();
+                ui.label("Scene");
+                let current = self.state.scene_name.clone();
+                egui::ComboBox::from_id_salt("scene-combo").selected_text(current).width(190.0).show_ui(ui, |ui| {
+                    for (name, text) in SHIPPED {
+                        if ui.selectable_label(self.state.scene_name == name, name).on_hover_text(files::description(text)).clicked() {
+                            let _ = self.open_shipped(name);
+                        }
+                    }
+                    if ui.selectable_label(false, "default").on_hover_text("The built-in default scene").clicked() {
+                        self.set_scene(Scene::default(), "default");
+                    }
+                });
+                ui.separator();
+                ui.label("Views");
+                let v = &mut self.state.views;
+                ui.toggle_value(&mut v.screen, "Screen").on_hover_text("The lit object (key 1)");
+                ui.toggle_value(&mut v.world, "World").on_hover_text("The scene from outside: camera, lights, axes (key 2)");
+                ui.toggle_value(&mut v.command, "Command").on_hover_text("The settings as code; drag the numbers (key 3)");
+                if !v.screen && !v.world && !v.command {
+                    v.screen = true;
+                }
+                ui.separator();
+                let s = &mut self.state.scene;
+                let mut m = s.model;
+                ui.selectable_value(&mut m, Model::Textbook, "Textbook").on_hover_text("The lecture's model (key m)");
+                ui.selectable_value(&mut m, Model::OpenGl, "OpenGL").on_hover_text("OpenGL 1.x fixed-function lighting (key m)");
+                if m != s.model {
+                    panels::light_model::set_model(s, m);
+                }
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    if ui.button("❓ Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
+                        self.help_open = !self.help_open;
+                    }
+                    if ui.button("⟲ Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
+                        self.reset();
+                    }
+                    ui.add(
+                        egui::DragValue::new(&mut self.state.ui_scale)
+                            .range(0.5..=3.0)
+                            .speed(0.01)
+                            .custom_formatter(|v, _| format!("{:.0} %", v * 100.0))
+                            .custom_parser(|s| s.trim().trim_end_matches('%').trim().parse::<f64>().ok().map(|v| v / 100.0)),
+                    )
+                    .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
+                    ui.label("UI");
+                });
+            });
+            ui.add_space(2.0);
+        });
+    }
+
+    fn status_bar(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::bottom("status-bar").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label(RichText::new(&self.status).small());
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    let tris = self.meshes.full(&self.state.scene.object).map(|m| m.triangle_count()).unwrap_or(0);
+                    ui.label(
+                        RichText::new(format!(
+                            "{} · {} triangles · {} lights · render {:.1} ms",
+                            self.viewport.backend_name(),
+                            tris,
+                            self.state.scene.lights.len(),
+                            self.viewport.last_render_ms
+                        ))
+                        .small()
+                        .color(ui.visuals().weak_text_color()),
+                    );
+                });
+            });
+        });
+    }
+
+    fn left_panel(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::left("controls").resizable(true).default_size(372.0).min_size(300.0).show(ui, |ui| {
+            ui.add_space(4.0);
+            ui.horizontal_wrapped(|ui| {
+                for t in Tab::ALL {
+                    ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
+                }
+            });
+            ui.separator();
+            egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match self.state.tab {
+                Tab::Material => panels::material::show(ui, self),
+                Tab::Lights => panels::lights::show(ui, self),
+                Tab::LightModel => panels::light_model::show(ui, self),
+                Tab::Object => panels::object::show(ui, self),
+                Tab::Files => files::show(ui, self),
+            });
+        });
+    }
+
+    fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
+        let mut drawn = None;
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let full = ui.available_rect_before_wrap();
+            let v = self.state.views;
+            let graphics = v.screen || v.world;
+            let gap = 4.0;
+            let (gfx, cmd) = if graphics && v.command {
+                let w = (full.width() * 0.46).clamp(380.0, 600.0).min(full.width() - 200.0).max(150.0);
+                let split = full.max.x - w;
+                (Rect::from_min_max(full.min, egui::pos2(split - gap * 0.5, full.max.y)), Some(Rect::from_min_max(egui::pos2(split + gap * 0.5, full.min.y), full.max)))
+            } else if graphics {
+                (full, None)
+            } else {
+                (Rect::NOTHING, Some(full))
+            };
+            if v.screen && v.world {
+                let mid = gfx.center().y;
+                views::screen::show(ui, self, Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)));
+                views::world::show(ui, self, Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max));
+            } else if v.screen {
+                views::screen::show(ui, self, gfx);
+            } else if v.world {
+                views::world::show(ui, self, gfx);
+            }
+            drawn = Some(self.state.scene.clone());
+            if let Some(r) = cmd {
+                self.cell_rects.clear();
+                views::command::show(ui, self, r);
+            }
+            ui.allocate_rect(full, egui::Sense::hover());
+        });
+        drawn
+    }
+
+    fn error_window(&mut self, ctx: &egui::Context) {
+        let Some((file, lines)) = self.load_errors.clone() else { return };
+        let mut open = true;
+        egui::Window::new("Scene not opened")
+            .id(egui::Id::unique("lightlab-errors"))
+            .open(&mut open)
+            .collapsible(false)
+            .anchor(egui::Align2::CENTER_TOP, [0.0, 80.0])
+            .default_width(640.0)
+            .show(ctx, |ui| {
+                ui.label(RichText::new(format!("{file} has errors, so nothing was opened; the current scene is unchanged.")).strong());
+                ui.add_space(4.0);
+                egui::ScrollArea::vertical().max_height(260.0).show(ui, |ui| {
+                    for l in &lines {
+                        ui.label(RichText::new(l).monospace().color(egui::Color32::from_rgb(255, 140, 120)));
+                    }
+                });
+                ui.add_space(4.0);
+                if ui.button("Close").clicked() {
+                    self.load_errors = None;
+                }
+            });
+        if !open {
+            self.load_errors = None;
+        }
+    }
+
+    fn bench_step(&mut self, ctx: &egui::Context) {
+        let Some(b) = &mut self.bench else { return };
+        let now = Instant::now();
+        if let Some(last) = b.last {
+            b.times.push((now - last).as_secs_f64() * 1e3);
+        }
+        b.last = Some(now);
+        if b.times.len() >= b.frames {
+            let mut t = b.times.clone();
+            t.sort_by(f64::total_cmp);
+            let mean = t.iter().sum::<f64>() / t.len().max(1) as f64;
+            let pick = |q: f64| t.get(((t.len() as f64 - 1.0) * q).round() as usize).copied().unwrap_or(0.0);
+            eprintln!(
+                "lightlab bench: {} frames, {} lights, {} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
+                t.len(),
+                self.state.scene.lights.len(),
+                self.viewport.backend_name(),
+                mean,
+                pick(0.5),
+                pick(0.95),
+                self.viewport.last_render_ms
+            );
+            self.bench = None;
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            return;
+        }
+        // Orbit a little so that every frame renders the scene anew.
+        views::screen::orbit(&mut self.state.scene.camera, egui::vec2(2.0, 0.0));
+        ctx.request_repaint();
+    }
+}
+
+impl eframe::App for App {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        if self.frames == 0
+            && let Some(t0) = self.started
+        {
+            eprintln!("lightlab: first frame {:.0} ms after start", t0.elapsed().as_secs_f64() * 1e3);
+        }
+        self.frames += 1;
+        let z = ctx.zoom_factor();
+        if (z - self.applied_scale).abs() > 1e-4 {
+            self.state.ui_scale = z;
+            self.applied_scale = z;
+        }
+        self.shortcuts(&ctx);
+        self.top_bar(ui);
+        self.status_bar(ui);
+        self.left_panel(ui);
+        let drawn = self.central(ui);
+        help::show(&ctx, &mut self.help_open);
+        self.error_window(&ctx);
+        if (self.state.ui_scale - self.applied_scale).abs() > 1e-4 {
+            self.applied_scale = self.state.ui_scale;
+            ctx.set_zoom_factor(self.state.ui_scale);
+        }
+        // An edit made after the views were drawn (command view, windows) shows next frame.
+        if drawn.as_ref() != Some(&self.state.scene) {
+            ctx.request_repaint();
+        }
+        self.bench_step(&ctx);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, STORAGE_KEY, &self.state);
+    }
+}
+
+/// Opens the explorer window (1280×800, wgpu renderer on eframe's device).
+///
+/// Environment: `LIGHTLAB_FRESH=1` ignores the stored state; `LIGHTLAB_BENCH_FRAMES=N`
+/// renders N frames (orbiting the camera), prints frame-time statistics to stderr and quits;
+/// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights.
+pub fn run() -> eframe::Result {
+    let started = Instant::now();
+    let options = eframe::NativeOptions {
+        renderer: eframe::Renderer::Wgpu,
+        viewport: egui::ViewportBuilder::default()
+            .with_title("lightlab — the classic illumination model")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([800.0, 560.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "lightlab",
+        options,
+        Box::new(move |cc| {
+            let mut app = App::new(cc);
+            app.started = Some(started);
+            Ok(Box::new(app))
+        }),
+    )
+}

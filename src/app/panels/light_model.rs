@@ -1,0 +1,82 @@
+//! The light-model tab: textbook or OpenGL, per-pixel or per-vertex, Ia, local viewer,
+//! two-sided lighting, and what the screen view shows (term, encoding, background).
+
+use egui::Ui;
+
+use super::{heading, note, rgb_row};
+use crate::app::App;
+use crate::output::Encoding;
+use crate::scene::{Scene, Shading};
+use crate::shading::{LightKind, Model, Term};
+
+/// Switches the scene's model, bringing values the new model does not allow into its range
+/// (OpenGL: shininess and spot exponent at most 128, cutoff 0 to 90 or 180).
+pub fn set_model(scene: &mut Scene, model: Model) {
+    scene.model = model;
+    if model == Model::OpenGl {
+        scene.material.shininess = scene.material.shininess.min(128.0);
+        for l in &mut scene.lights {
+            if let LightKind::Spot { cutoff, exponent, .. } = &mut l.kind {
+                *exponent = exponent.min(128.0);
+                if *cutoff > 90.0 && *cutoff != 180.0 {
+                    *cutoff = 90.0;
+                }
+            }
+        }
+    }
+}
+
+/// Draws the tab.
+pub fn show(ui: &mut Ui, app: &mut App) {
+    heading(ui, "Light model");
+    let scene = &mut app.state.scene;
+    ui.horizontal(|ui| {
+        let mut m = scene.model;
+        ui.selectable_value(&mut m, Model::Textbook, "Textbook")
+            .on_hover_text("The lecture's model: Phong reflection vector R, local viewer by default, Il per light");
+        ui.selectable_value(&mut m, Model::OpenGl, "OpenGL 1.x")
+            .on_hover_text("Fixed-function OpenGL: Blinn half vector H, per-light ambient, limits of 128 and 90°");
+        if m != scene.model {
+            set_model(scene, m);
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.selectable_value(&mut scene.shading, Shading::Pixel, "Per-pixel")
+            .on_hover_text("Phong shading: the normal is interpolated and the model evaluated at every pixel");
+        ui.selectable_value(&mut scene.shading, Shading::Vertex, "Per-vertex")
+            .on_hover_text("Gouraud shading: the model is evaluated at the vertices and the colours interpolated (as GL 1.x)");
+    });
+    ui.add_space(4.0);
+    rgb_row(ui, "ia", "Ia", "Scene ambient intensity (GL_LIGHT_MODEL_AMBIENT)", &mut scene.ambient, 10.0);
+    ui.checkbox(&mut scene.camera.local_viewer, "Local viewer")
+        .on_hover_text("On: V runs from each point to the eye. Off: V is the same everywhere (eye infinitely far), OpenGL's default");
+    ui.checkbox(&mut scene.two_sided, "Two-sided lighting")
+        .on_hover_text("Back faces are lit with the reversed normal (GL_LIGHT_MODEL_TWO_SIDE)");
+    ui.add_space(8.0);
+    heading(ui, "Display");
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Term");
+        for t in Term::ALL {
+            ui.selectable_value(&mut app.state.term, t, t.name()).on_hover_text(match t {
+                Term::Full => "Everything: emission + ambient + diffuse + specular",
+                Term::Emission => "ke only",
+                Term::Ambient => "ka·Ia (+ the lights' ambient in OpenGL)",
+                Term::Diffuse => "Σ diffuse terms kd·Il·(N·L)",
+                Term::Specular => "Σ specular terms",
+            });
+        }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Pixels");
+        ui.selectable_value(&mut app.state.encoding, Encoding::Linear, "linear")
+            .on_hover_text("pixel = round(255·I): the formula's value is the pixel's value, as GL 1.x wrote it");
+        ui.selectable_value(&mut app.state.encoding, Encoding::Srgb, "sRGB")
+            .on_hover_text("The sRGB transfer function applied to I (physically based display)");
+    });
+    let mut bg = scene.background;
+    if rgb_row(ui, "bg", "Back", "Background colour", &mut bg, 1.0) {
+        scene.background = bg.clamp(glam::DVec3::ZERO, glam::DVec3::ONE);
+    }
+    ui.add_space(6.0);
+    note(ui, "Keys 1 2 3 toggle the screen, world and command views.");
+}

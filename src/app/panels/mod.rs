@@ -1,0 +1,81 @@
+//! The left panel's tabs and the small widgets they share.
+
+pub mod light_model;
+pub mod lights;
+pub mod material;
+pub mod object;
+
+use egui::{DragValue, RichText, Ui};
+use glam::DVec3;
+
+use crate::shading::Rgb;
+
+/// A colour swatch (the byte shown is `255·value`, as the linear encoding stores it) and one
+/// drag value per channel in `[0, max]`. Returns whether the colour changed.
+pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max: f64) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new(label).strong())).on_hover_text(tip);
+        let to8 = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+        let mut bytes = [to8(rgb.x), to8(rgb.y), to8(rgb.z)];
+        let before = bytes;
+        ui.push_id(id, |ui| {
+            if ui.color_edit_button_srgb(&mut bytes).on_hover_text(tip).changed() && bytes != before {
+                *rgb = Rgb::new(bytes[0] as f64, bytes[1] as f64, bytes[2] as f64) / 255.0;
+                changed = true;
+            }
+            for (i, ch) in ["R", "G", "B"].iter().enumerate() {
+                let mut v = rgb.to_array()[i];
+                let r = ui.add(DragValue::new(&mut v).range(0.0..=max).speed(0.005).fixed_decimals(2).prefix(format!("{ch} ")));
+                let r = r.on_hover_text(format!("{tip} ({ch})"));
+                if r.changed() {
+                    let mut a = rgb.to_array();
+                    a[i] = v;
+                    *rgb = Rgb::from_array(a);
+                    changed = true;
+                }
+            }
+        });
+    });
+    changed
+}
+
+/// Three drag values for a vector; a zero result is refused when `nonzero`. Returns whether
+/// it changed.
+pub fn vec3_row(ui: &mut Ui, id: &str, label: &str, tip: &str, v: &mut DVec3, limit: f64, speed: f64, nonzero: bool) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong())).on_hover_text(tip);
+        ui.push_id(id, |ui| {
+            let mut a = v.to_array();
+            for (i, ch) in ["x", "y", "z"].iter().enumerate() {
+                if ui
+                    .add(DragValue::new(&mut a[i]).range(-limit..=limit).speed(speed).fixed_decimals(2).prefix(format!("{ch} ")))
+                    .on_hover_text(tip)
+                    .changed()
+                {
+                    changed = true;
+                }
+            }
+            let nv = DVec3::from_array(a);
+            if changed && (!nonzero || nv.length() > 1e-9) {
+                *v = nv;
+            } else {
+                changed = false;
+            }
+        });
+    });
+    changed
+}
+
+/// A section heading.
+pub fn heading(ui: &mut Ui, text: &str) {
+    ui.add_space(4.0);
+    ui.label(RichText::new(text).heading());
+    ui.add_space(2.0);
+}
+
+/// A dim explanatory line.
+pub fn note(ui: &mut Ui, text: &str) {
+    ui.label(RichText::new(text).small().color(ui.visuals().weak_text_color()));
+}

@@ -1,0 +1,74 @@
+//! The object tab: built-in shapes with their detail, the shipped OBJ models, any OBJ file.
+
+use std::path::{Path, PathBuf};
+
+use egui::{DragValue, RichText, Ui};
+
+use super::{heading, note};
+use crate::app::App;
+use crate::scene::{Object, Shape};
+
+/// The folder of the shipped OBJ models.
+pub fn models_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join("models")
+}
+
+/// The shipped OBJ models, sorted by name.
+pub fn shipped_models() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(models_dir())
+        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("obj"))).collect())
+        .unwrap_or_default();
+    v.sort();
+    v
+}
+
+/// Draws the tab.
+pub fn show(ui: &mut Ui, app: &mut App) {
+    heading(ui, "Object");
+    let scene = &mut app.state.scene;
+    ui.horizontal_wrapped(|ui| {
+        for s in Shape::ALL {
+            let selected = matches!(scene.object, Object::Shape { shape, .. } if shape == s);
+            if ui.selectable_label(selected, s.name()).clicked() && !selected {
+                scene.object = Object::Shape { shape: s, detail: s.default_detail() };
+            }
+        }
+    });
+    if let Object::Shape { shape, detail } = &mut scene.object {
+        let (lo, hi) = shape.detail_range();
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("Detail").strong());
+            ui.add(DragValue::new(detail).range(lo..=hi).speed(0.3).prefix("detail "))
+                .on_hover_text("Segments or subdivisions: coarse meshes show what per-vertex shading loses");
+            ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false));
+        });
+    }
+    ui.add_space(6.0);
+    ui.label(RichText::new("Models").strong());
+    for p in shipped_models() {
+        let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let selected = matches!(&scene.object, Object::Obj { path } if *path == p);
+        if ui.selectable_label(selected, format!("{name}.obj")).clicked() {
+            scene.object = Object::Obj { path: p.clone() };
+        }
+    }
+    ui.add_space(6.0);
+    ui.label(RichText::new("OBJ file").strong());
+    ui.horizontal(|ui| {
+        ui.add(egui::TextEdit::singleline(&mut app.obj_path).desired_width(200.0).hint_text("path/to/model.obj"));
+        if ui.button("Open OBJ").clicked() {
+            let path = PathBuf::from(app.obj_path.trim());
+            match crate::mesh::build(&Object::Obj { path: path.clone() }) {
+                Ok(_) => {
+                    scene.object = Object::Obj { path };
+                    app.status = format!("Opened {}", app.obj_path.trim());
+                }
+                Err(e) => app.status = format!("OBJ not opened: {e}"),
+            }
+        }
+    });
+    if let Object::Obj { path } = &scene.object {
+        note(ui, &format!("Showing {}", path.display()));
+    }
+    note(ui, "OBJ models are scaled to fit the unit sphere; missing normals are generated.");
+}

@@ -1,0 +1,173 @@
+//! The explorer's persistent state: the scene being edited plus the UI settings, restored on
+//! the next start.
+
+use serde::{Deserialize, Serialize};
+
+use crate::output::Encoding;
+use crate::scene::{Camera, Scene};
+use crate::shading::Term;
+
+/// The left panel's tabs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Tab {
+    /// ka, kd, ks, ke, ns and the presets.
+    #[default]
+    Material,
+    /// The light list and the selected light.
+    Lights,
+    /// Ia, local viewer, two-sided, model, shading.
+    LightModel,
+    /// Shape, detail, OBJ models.
+    Object,
+    /// Open, save, export.
+    Files,
+}
+
+impl Tab {
+    /// Every tab in display order.
+    pub const ALL: [Tab; 5] = [Tab::Material, Tab::Lights, Tab::LightModel, Tab::Object, Tab::Files];
+
+    /// The tab's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            Tab::Material => "Material",
+            Tab::Lights => "Lights",
+            Tab::LightModel => "Light model",
+            Tab::Object => "Object",
+            Tab::Files => "Files",
+        }
+    }
+}
+
+/// Which views the central area shows side by side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Views {
+    /// The lit object as the scene camera sees it.
+    pub screen: bool,
+    /// The scene from outside: object, camera, lights, axes.
+    pub world: bool,
+    /// The settings as code / as the lecture's equation.
+    pub command: bool,
+}
+
+impl Default for Views {
+    fn default() -> Self {
+        Self { screen: true, world: false, command: true }
+    }
+}
+
+/// The outside camera of the world-space view (orbiting the origin).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WorldCamera {
+    /// Angle around the y axis, radians.
+    pub yaw: f64,
+    /// Elevation above the xz plane, radians.
+    pub pitch: f64,
+    /// Distance from the origin, world units.
+    pub distance: f64,
+}
+
+impl Default for WorldCamera {
+    fn default() -> Self {
+        Self { yaw: 0.75, pitch: 0.45, distance: 11.0 }
+    }
+}
+
+/// Everything the explorer remembers between runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct UiState {
+    /// The scene being edited.
+    pub scene: Scene,
+    /// The camera a double-click in the screen view returns to (the loaded scene's).
+    pub home_camera: Camera,
+    /// The scene `r` resets to: the one last opened (the default scene at first).
+    pub home_scene: Scene,
+    /// The left panel's open tab.
+    pub tab: Tab,
+    /// The central views shown.
+    pub views: Views,
+    /// Which term of the model the screen view shows.
+    pub term: Term,
+    /// How intensities become pixels.
+    pub encoding: Encoding,
+    /// UI zoom factor (1 = 100 %).
+    pub ui_scale: f32,
+    /// The world view's camera.
+    pub world_camera: WorldCamera,
+    /// The light shown in the lights panel.
+    pub selected_light: usize,
+    /// The scene file path typed in the files panel.
+    pub scene_path: String,
+    /// The PNG path typed in the files panel.
+    pub export_path: String,
+    /// The exported image's size, pixels.
+    pub export_size: [u32; 2],
+    /// The name of the shipped scene or preset last loaded, shown in the title bar.
+    pub scene_name: String,
+}
+
+impl Default for UiState {
+    fn default() -> Self {
+        let scene = Scene::default();
+        Self {
+            home_camera: scene.camera,
+            home_scene: scene.clone(),
+            scene,
+            tab: Tab::default(),
+            views: Views::default(),
+            term: Term::Full,
+            encoding: Encoding::Linear,
+            ui_scale: 1.0,
+            world_camera: WorldCamera::default(),
+            selected_light: 0,
+            scene_path: "scene.toml".into(),
+            export_path: "lightlab.png".into(),
+            export_size: [1024, 1024],
+            scene_name: "default".into(),
+        }
+    }
+}
+
+impl UiState {
+    /// The state with `scene` loaded: its camera becomes the home camera.
+    pub fn load_scene(&mut self, scene: Scene, name: &str) {
+        self.home_camera = scene.camera;
+        self.home_scene = scene.clone();
+        self.scene = scene;
+        self.selected_light = 0;
+        self.scene_name = name.to_string();
+    }
+
+    /// Checks a restored state: the scene must survive a round trip through the scene-file
+    /// format (so every value is in range); otherwise the default scene is used.
+    pub fn validated(mut self) -> Self {
+        let text = crate::scene::to_toml(&self.scene, None);
+        match crate::scene::parse(&text, std::path::Path::new("<restored state>"), None) {
+            Ok(mut s) => {
+                s.material_preset = self.scene.material_preset.take();
+                self.scene = s;
+            }
+            Err(_) => {
+                self.scene = Scene::default();
+                self.home_camera = self.scene.camera;
+            }
+        }
+        let home = crate::scene::to_toml(&self.home_scene, None);
+        match crate::scene::parse(&home, std::path::Path::new("<restored state>"), None) {
+            Ok(mut s) => {
+                s.material_preset = self.home_scene.material_preset.take();
+                self.home_scene = s;
+            }
+            Err(_) => self.home_scene = Scene::default(),
+        }
+        if !super::fields::camera_valid(&self.home_camera) {
+            self.home_camera = self.scene.camera;
+        }
+        if !(0.5..=3.0).contains(&self.ui_scale) {
+            self.ui_scale = 1.0;
+        }
+        self.export_size = self.export_size.map(|v| v.clamp(16, 8192));
+        self
+    }
+}

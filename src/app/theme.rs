@@ -1,0 +1,37 @@
+//! A dark theme with large text and strong contrast, for projectors.
+
+use egui::{Color32, FontFamily, FontId, Stroke, TextStyle, Theme};
+
+/// Accent colour (selection, focus).
+pub const ACCENT: Color32 = Color32::from_rgb(255, 190, 70);
+
+/// Applies the theme to `ctx`.
+pub fn apply(ctx: &egui::Context) {
+    ctx.set_theme(Theme::Dark);
+    ctx.style_mut_of(Theme::Dark, |style| {
+        style.text_styles = [
+            (TextStyle::Small, FontId::new(13.0, FontFamily::Proportional)),
+            (TextStyle::Body, FontId::new(15.5, FontFamily::Proportional)),
+            (TextStyle::Button, FontId::new(15.5, FontFamily::Proportional)),
+            (TextStyle::Heading, FontId::new(20.0, FontFamily::Proportional)),
+            (TextStyle::Monospace, FontId::new(14.0, FontFamily::Monospace)),
+        ]
+        .into();
+        style.spacing.item_spacing = egui::vec2(8.0, 6.0);
+        style.spacing.button_padding = egui::vec2(8.0, 3.0);
+        style.spacing.interact_size.y = 24.0;
+        let v = &mut style.visuals;
+        v.panel_fill = Color32::from_rgb(28, 30, 36);
+        v.window_fill = Color32::from_rgb(34, 36, 44);
+        v.extreme_bg_color = Color32::from_rgb(16, 17, 21);
+        v.faint_bg_color = Color32::from_rgb(36, 38, 46);
+        v.override_text_color = Some(Color32::from_rgb(228, 230, 235));
+        v.selection.bg_fill = Color32::from_rgb(150, 105, 25);
+        v.selection.stroke = Stroke::new(1.0, ACCENT);
+        v.hyperlink_color = ACCENT;
+        v.widgets.inactive.weak_bg_fill = Color32::from_rgb(48, 51, 61);
+        v.widgets.inactive.bg_fill = Color32::from_rgb(48, 51, 61);
+        v.widgets.hovered.weak_bg_fill = Color32::from_rgb(66, 70, 84);
+        v.widgets.active.weak_bg_fill = Color32::from_rgb(90, 80, 50);
+    });
+}

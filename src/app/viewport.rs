@@ -1,0 +1,196 @@
+//! The screen view's image: the scene rendered by [`crate::gpu::Renderer`] on eframe's own
+//! wgpu device into the renderer's colour texture, which is registered with egui-wgpu and
+//! shown as an egui texture. It is re-rendered only when the scene, the term, the encoding or
+//! the size changes. Without a wgpu render state (never in the app, only in odd test set-ups)
+//! the f64 CPU renderer draws a reduced-size stand-in.
+
+use std::time::Instant;
+
+use egui::load::SizedTexture;
+
+use super::meshes::MeshCache;
+use crate::gpu::{DrawOptions, Renderer};
+use crate::mesh::Mesh;
+use crate::output::Encoding;
+use crate::scene::Scene;
+use crate::shading::Term;
+
+/// What one image depends on.
+#[derive(Clone, Debug, PartialEq)]
+struct Key {
+    scene: Scene,
+    term: Term,
+    encoding: Encoding,
+    size: [u32; 2],
+}
+
+/// Largest side rendered by the CPU stand-in (the f64 renderer is slow).
+const CPU_MAX_SIDE: u32 = 360;
+
+struct Gpu {
+    state: egui_wgpu::RenderState,
+    renderer: Renderer,
+    /// A second renderer for PNG export at other sizes (created on first use).
+    export: Option<Renderer>,
+    texture: Option<egui::TextureId>,
+    generation: u64,
+}
+
+/// The screen view's renderer and its texture.
+pub struct Viewport {
+    gpu: Option<Gpu>,
+    cpu_texture: Option<egui::TextureHandle>,
+    last: Option<Key>,
+    /// Milliseconds the last render took on the CPU side (prepare + record + submit).
+    pub last_render_ms: f64,
+    /// Number of renders so far.
+    pub renders: u64,
+    /// Why the last render failed, if it did.
+    pub error: Option<String>,
+    adapter: String,
+}
+
+fn rgba_to_rgb(rgba: &[u8]) -> Vec<u8> {
+    rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect()
+}
+
+impl Viewport {
+    /// A viewport drawing with the GPU renderer on `state`'s device, or with the CPU stand-in
+    /// when there is no render state. A renderer that cannot be created is reported in
+    /// [`Viewport::error`] and the CPU stand-in is used.
+    pub fn new(state: Option<&egui_wgpu::RenderState>) -> Self {
+        let mut error = None;
+        let mut adapter = "CPU (f64 reference)".to_string();
+        let gpu = state.and_then(|s| match Renderer::new(&s.device, &s.queue) {
+            Ok(renderer) => {
+                let info = s.adapter.get_info();
+                adapter = format!("GPU: {} ({:?})", info.name, info.backend);
+                Some(Gpu { state: s.clone(), renderer, export: None, texture: None, generation: 0 })
+            }
+            Err(e) => {
+                error = Some(format!("GPU renderer unavailable: {e}"));
+                None
+            }
+        });
+        Self { gpu, cpu_texture: None, last: None, last_render_ms: 0.0, renders: 0, error, adapter }
+    }
+
+    /// Which renderer draws the view, for the status bar.
+    pub fn backend_name(&self) -> &str {
+        &self.adapter
+    }
+
+    /// Whether the GPU renderer is in use.
+    pub fn is_gpu(&self) -> bool {
+        self.gpu.is_some()
+    }
+
+    /// Renders if anything changed and returns the texture to show; `size` in pixels.
+    pub fn update(
+        &mut self,
+        ctx: &egui::Context,
+        meshes: &mut MeshCache,
+        scene: &Scene,
+        term: Term,
+        encoding: Encoding,
+        size: [u32; 2],
+    ) -> Option<SizedTexture> {
+        let size = [size[0].clamp(1, 8192), size[1].clamp(1, 8192)];
+        let rsize = if self.gpu.is_some() {
+            size
+        } else {
+            let scale = (CPU_MAX_SIDE as f64 / size[0].max(size[1]) as f64).min(1.0);
+            [((size[0] as f64 * scale) as u32).max(1), ((size[1] as f64 * scale) as u32).max(1)]
+        };
+        let key = Key { scene: scene.clone(), term, encoding, size: rsize };
+        let fresh = match &self.gpu {
+            Some(g) => g.texture.is_none(),
+            None => self.cpu_texture.is_none(),
+        };
+        if self.last.as_ref() != Some(&key) || fresh {
+            let t0 = Instant::now();
+            let result = meshes.full(&scene.object).and_then(|mesh| self.render(ctx, scene, &mesh, term, encoding, rsize));
+            self.error = result.err();
+            self.last = Some(key);
+            self.renders += 1;
+            self.last_render_ms = t0.elapsed().as_secs_f64() * 1e3;
+        }
+        let id = match &self.gpu {
+            Some(g) => g.texture?,
+            None => self.cpu_texture.as_ref()?.id(),
+        };
+        Some(SizedTexture::new(id, egui::vec2(size[0] as f32, size[1] as f32)))
+    }
+
+    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &Mesh, term: Term, encoding: Encoding, size: [u32; 2]) -> Result<(), String> {
+        match &mut self.gpu {
+            Some(g) => {
+                let (device, queue) = (&g.state.device, &g.state.queue);
+                g.renderer.resize(device, size[0], size[1]).map_err(|e| e.to_string())?;
+                let opts = DrawOptions { term, encoding, specialised: true };
+                g.renderer.prepare(device, queue, scene, mesh, &opts).map_err(|e| e.to_string())?;
+                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab viewport") });
+                g.renderer.paint(&mut encoder);
+                queue.submit([encoder.finish()]);
+                let view = g.renderer.color_view().ok_or("the renderer has no target")?;
+                let mut egui_renderer = g.state.renderer.write();
+                match g.texture {
+                    None => {
+                        g.texture = Some(egui_renderer.register_native_texture(device, view, wgpu::FilterMode::Linear));
+                    }
+                    Some(id) if g.generation != g.renderer.targets_generation() => {
+                        egui_renderer.update_egui_texture_from_wgpu_texture(device, view, wgpu::FilterMode::Linear, id);
+                    }
+                    Some(_) => {}
+                }
+                g.generation = g.renderer.targets_generation();
+                Ok(())
+            }
+            None => {
+                let opts = crate::cpu::RenderOptions { width: size[0], height: size[1], term };
+                let rgb = crate::cpu::render(scene, mesh, &opts).to_rgb8(scene.background, encoding);
+                let image = egui::ColorImage::from_rgb([size[0] as usize, size[1] as usize], &rgb);
+                match &mut self.cpu_texture {
+                    Some(t) => t.set(image, egui::TextureOptions::LINEAR),
+                    None => self.cpu_texture = Some(ctx.load_texture("lightlab-viewport", image, egui::TextureOptions::LINEAR)),
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// The pixels now shown (RGB8, width, height), read back from the GPU texture; `None`
+    /// before the first render or with the CPU stand-in.
+    pub fn read_rgb8(&self) -> Option<(u32, u32, Vec<u8>)> {
+        let g = self.gpu.as_ref()?;
+        let tex = g.renderer.color_texture()?;
+        let rgba = crate::gpu::read_texture(&g.state.device, &g.state.queue, tex, 4).ok()?;
+        Some((tex.width(), tex.height(), rgba_to_rgb(&rgba)))
+    }
+
+    /// Renders `scene` at `width`×`height` off screen with the same renderer (a second
+    /// instance on the same device) and returns RGB8; the CPU renderer without a GPU.
+    pub fn render_offscreen(&mut self, scene: &Scene, mesh: &Mesh, term: Term, encoding: Encoding, width: u32, height: u32) -> Result<Vec<u8>, String> {
+        match &mut self.gpu {
+            Some(g) => {
+                let (device, queue) = (&g.state.device, &g.state.queue);
+                if g.export.is_none() {
+                    g.export = Some(Renderer::new(device, queue).map_err(|e| e.to_string())?);
+                }
+                let r = g.export.as_mut().ok_or("no export renderer")?;
+                r.resize(device, width, height).map_err(|e| e.to_string())?;
+                r.prepare(device, queue, scene, mesh, &DrawOptions { term, encoding, specialised: true }).map_err(|e| e.to_string())?;
+                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab export") });
+                r.paint(&mut encoder);
+                queue.submit([encoder.finish()]);
+                let tex = r.color_texture().ok_or("the renderer has no target")?;
+                let rgba = crate::gpu::read_texture(device, queue, tex, 4).map_err(|e| e.to_string())?;
+                Ok(rgba_to_rgb(&rgba))
+            }
+            None => {
+                let opts = crate::cpu::RenderOptions { width, height, term };
+                Ok(crate::cpu::render(scene, mesh, &opts).to_rgb8(scene.background, encoding))
+            }
+        }
+    }
+}

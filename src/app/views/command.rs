@@ -1,0 +1,401 @@
+//! The command view: the current settings as OpenGL 1.x code (OpenGL model) or as the
+//! lecture's equation with its numbers (textbook model). Every number can be pressed and
+//! dragged up or down to change it (Nate Robins' click-and-drag cells); double-click restores
+//! its default. The number under edit is highlighted and explained on the bottom line.
+
+use egui::{Color32, CursorIcon, Label, RichText, Sense, Ui};
+
+use crate::app::App;
+use crate::app::fields::Field;
+use crate::shading::{LightKind, Model};
+
+/// A drag in progress on one number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edit {
+    /// The number being dragged.
+    pub field: Field,
+    /// Its value when the drag started.
+    pub start: f64,
+    /// Points dragged upwards so far.
+    pub dragged: f32,
+}
+
+const CODE: Color32 = Color32::from_rgb(170, 178, 190);
+const KEYWORD: Color32 = Color32::from_rgb(120, 170, 255);
+const COMMENT: Color32 = Color32::from_rgb(110, 140, 110);
+const NUMBER: Color32 = Color32::from_rgb(255, 200, 90);
+const HIGHLIGHT: Color32 = Color32::from_rgb(255, 200, 90);
+
+fn t(ui: &mut Ui, s: &str, c: Color32) {
+    ui.add(Label::new(RichText::new(s).monospace().color(c)).selectable(false).wrap_mode(egui::TextWrapMode::Extend));
+}
+
+/// One draggable number.
+fn num(ui: &mut Ui, app: &mut App, field: Field) {
+    let scene = &app.state.scene;
+    let text = field.display(scene);
+    let active = app.cmd_edit.map(|e| e.field) == Some(field);
+    let mut rt = RichText::new(text).monospace().color(NUMBER);
+    if active {
+        rt = rt.color(Color32::BLACK).background_color(HIGHLIGHT);
+    } else if app.cmd_hover_prev == Some(field) {
+        rt = rt.background_color(Color32::from_rgb(70, 60, 30));
+    }
+    let resp = ui
+        .push_id(field, |ui| ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag())))
+        .inner
+        .on_hover_cursor(CursorIcon::ResizeVertical);
+    app.cell_rects.insert(field, resp.rect);
+    if resp.hovered() || resp.dragged() {
+        app.cmd_hover = Some(field);
+    }
+    let model = app.state.scene.model;
+    if resp.drag_started()
+        && let Some(v) = field.get(&app.state.scene)
+    {
+        app.cmd_edit = Some(Edit { field, start: v, dragged: 0.0 });
+    }
+    if resp.dragged()
+        && let Some(edit) = app.cmd_edit.as_mut().filter(|e| e.field == field)
+    {
+        edit.dragged -= resp.drag_delta().y;
+        let spec = field.spec(model);
+        let v = spec.clamp(edit.start + (edit.dragged.round() as f64) * spec.step);
+        // Snap to the shown decimals so that 0.1 + 0.2 shows and saves as 0.3.
+        let p = 10f64.powi(spec.decimals as i32 + 2);
+        field.set(&mut app.state.scene, (v * p).round() / p);
+        app.cmd_last = Some(field);
+    }
+    if resp.drag_stopped() {
+        app.cmd_edit = None;
+        app.cmd_last = Some(field);
+    }
+    if resp.double_clicked() {
+        let spec = field.spec(model);
+        field.set(&mut app.state.scene, spec.default);
+        app.cmd_last = Some(field);
+    }
+}
+
+/// `{ a, b, c, d }` with editable channels and a fixed alpha of 1.
+fn vec4(ui: &mut Ui, app: &mut App, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
+    t(ui, "{ ", CODE);
+    for i in 0..3 {
+        num(ui, app, f(i));
+        t(ui, ", ", CODE);
+    }
+    match alpha {
+        Some(a) => num(ui, app, a),
+        None => t(ui, "1.00", Color32::from_gray(110)),
+    }
+    t(ui, " };", CODE);
+}
+
+fn vec3(ui: &mut Ui, app: &mut App, f: impl Fn(usize) -> Field) {
+    t(ui, "( ", CODE);
+    for i in 0..3 {
+        num(ui, app, f(i));
+        if i < 2 {
+            t(ui, ", ", CODE);
+        }
+    }
+    t(ui, " )", CODE);
+}
+
+fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
+    ui.horizontal(|ui| {
+        ui.spacing_mut().item_spacing.x = 0.0;
+        add(ui);
+    });
+}
+
+fn gl_code(ui: &mut Ui, app: &mut App) {
+    let vlen = app.state.scene.lights.len();
+    row(ui, |ui| t(ui, "/* camera */", COMMENT));
+    row(ui, |ui| {
+        t(ui, "gluPerspective(", KEYWORD);
+        num(ui, app, Field::Fov);
+        t(ui, ", aspect, zNear, zFar);", CODE);
+    });
+    let look: [(&str, fn(usize) -> Field, &str); 3] =
+        [("gluLookAt(", Field::Eye, ",   /* eye */"), ("          ", Field::Target, ",   /* center */"), ("          ", Field::Up, ");  /* up */")];
+    for (lead, f, tail) in look {
+        row(ui, |ui| {
+            t(ui, lead, KEYWORD);
+            for i in 0..3 {
+                num(ui, app, f(i));
+                if i < 2 {
+                    t(ui, ", ", CODE);
+                }
+            }
+            t(ui, tail, CODE);
+        });
+    }
+    ui.add_space(6.0);
+    for l in 0..vlen {
+        let Some(light) = app.state.scene.lights.get(l).copied() else { break };
+        let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
+        let gl = format!("GL_LIGHT{l}");
+        row(ui, |ui| t(ui, &format!("/* light {l}: {} */", light.kind.name()), COMMENT));
+        row(ui, |ui| {
+            t(ui, &format!("GLfloat light{l}_pos[] = "), dim);
+            vec4(ui, app, |i| Field::LightPos(l, i), Some(Field::LightPos(l, 3)));
+        });
+        row(ui, |ui| {
+            t(ui, &format!("GLfloat light{l}_Ka[]  = "), dim);
+            vec4(ui, app, |i| Field::LightAmbient(l, i), None);
+        });
+        row(ui, |ui| {
+            t(ui, &format!("GLfloat light{l}_Kd[]  = "), dim);
+            vec4(ui, app, |i| Field::LightDiffuse(l, i), None);
+        });
+        row(ui, |ui| {
+            t(ui, &format!("GLfloat light{l}_Ks[]  = "), dim);
+            vec4(ui, app, |i| Field::LightSpecular(l, i), None);
+        });
+        for (what, arr) in [("GL_POSITION", "pos"), ("GL_AMBIENT", "Ka"), ("GL_DIFFUSE", "Kd"), ("GL_SPECULAR", "Ks")] {
+            row(ui, |ui| {
+                t(ui, "glLightfv", KEYWORD);
+                t(ui, &format!("({gl}, {what}, light{l}_{arr});"), dim);
+            });
+        }
+        if light.kind.position().is_some() {
+            if matches!(light.kind, LightKind::Spot { .. }) {
+                row(ui, |ui| {
+                    t(ui, &format!("GLfloat spot{l}_dir[]   = "), dim);
+                    t(ui, "{ ", CODE);
+                    for i in 0..3 {
+                        num(ui, app, Field::SpotDir(l, i));
+                        if i < 2 {
+                            t(ui, ", ", CODE);
+                        }
+                    }
+                    t(ui, " };", CODE);
+                });
+                row(ui, |ui| {
+                    t(ui, "glLightfv", KEYWORD);
+                    t(ui, &format!("({gl}, GL_SPOT_DIRECTION, spot{l}_dir);"), dim);
+                });
+                row(ui, |ui| {
+                    t(ui, "glLightf", KEYWORD);
+                    t(ui, &format!("({gl}, GL_SPOT_EXPONENT, "), dim);
+                    num(ui, app, Field::SpotExponent(l));
+                    t(ui, ");", dim);
+                });
+            }
+            row(ui, |ui| {
+                t(ui, "glLightf", KEYWORD);
+                t(ui, &format!("({gl}, GL_SPOT_CUTOFF, "), dim);
+                num(ui, app, Field::SpotCutoff(l));
+                t(ui, ");", dim);
+            });
+            for (k, name) in ["GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"].iter().enumerate() {
+                row(ui, |ui| {
+                    t(ui, "glLightf", KEYWORD);
+                    t(ui, &format!("({gl}, {name}, "), dim);
+                    num(ui, app, Field::Atten(l, k));
+                    t(ui, ");", dim);
+                });
+            }
+        }
+        row(ui, |ui| t(ui, &format!("{}({gl});", if light.enabled { "glEnable" } else { "glDisable" }), KEYWORD));
+        ui.add_space(6.0);
+    }
+    row(ui, |ui| t(ui, "/* material */", COMMENT));
+    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+        ("Ka", "GL_AMBIENT", Field::MatAmbient),
+        ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
+        ("Ks", "GL_SPECULAR", Field::MatSpecular),
+        ("Ke", "GL_EMISSION", Field::MatEmission),
+    ];
+    for (arr, _, f) in mats {
+        row(ui, |ui| {
+            t(ui, &format!("GLfloat material_{arr}[] = "), CODE);
+            vec4(ui, app, f, None);
+        });
+    }
+    row(ui, |ui| {
+        t(ui, "GLfloat material_Se = ", CODE);
+        num(ui, app, Field::Shininess);
+        t(ui, ";", CODE);
+    });
+    let face = if app.state.scene.two_sided { "GL_FRONT_AND_BACK" } else { "GL_FRONT" };
+    for (arr, what, _) in mats {
+        row(ui, |ui| {
+            t(ui, "glMaterialfv", KEYWORD);
+            t(ui, &format!("({face}, {what}, material_{arr});"), CODE);
+        });
+    }
+    row(ui, |ui| {
+        t(ui, "glMaterialf", KEYWORD);
+        t(ui, &format!("({face}, GL_SHININESS, material_Se);"), CODE);
+    });
+    ui.add_space(6.0);
+    row(ui, |ui| t(ui, "/* light model */", COMMENT));
+    row(ui, |ui| {
+        t(ui, "GLfloat lmodel_Ka[] = ", CODE);
+        vec4(ui, app, Field::ModelAmbient, None);
+    });
+    row(ui, |ui| {
+        t(ui, "glLightModelfv", KEYWORD);
+        t(ui, "(GL_LIGHT_MODEL_AMBIENT, lmodel_Ka);", CODE);
+    });
+    row(ui, |ui| {
+        t(ui, "glLightModeli", KEYWORD);
+        t(ui, "(GL_LIGHT_MODEL_LOCAL_VIEWER, ", CODE);
+        num(ui, app, Field::LocalViewer);
+        t(ui, ");", CODE);
+    });
+    row(ui, |ui| {
+        t(ui, "glLightModeli", KEYWORD);
+        t(ui, "(GL_LIGHT_MODEL_TWO_SIDE, ", CODE);
+        num(ui, app, Field::TwoSided);
+        t(ui, ");", CODE);
+    });
+    let shade = match app.state.scene.shading {
+        crate::scene::Shading::Vertex => "glShadeModel(GL_SMOOTH);   /* per-vertex (Gouraud) */",
+        crate::scene::Shading::Pixel => "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
+    };
+    row(ui, |ui| t(ui, shade, COMMENT));
+    row(ui, |ui| t(ui, "glEnable(GL_LIGHTING);", KEYWORD));
+}
+
+fn textbook(ui: &mut Ui, app: &mut App) {
+    row(ui, |ui| {
+        t(ui, "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD);
+    });
+    row(ui, |ui| t(ui, "    R = 2(N·L)N − L,  f_rad = 1/(a0 + a1·d + a2·d²),  f_ang = cos^al φ", COMMENT));
+    ui.add_space(6.0);
+    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+        ("ka", "ambient reflectance", Field::MatAmbient),
+        ("kd", "diffuse reflectance", Field::MatDiffuse),
+        ("ks", "specular reflectance", Field::MatSpecular),
+        ("ke", "emission", Field::MatEmission),
+    ];
+    for (sym, what, f) in mats {
+        row(ui, |ui| {
+            t(ui, &format!("{sym} = "), CODE);
+            vec3(ui, app, f);
+            t(ui, &format!("   {what}"), COMMENT);
+        });
+    }
+    row(ui, |ui| {
+        t(ui, "ns = ", CODE);
+        num(ui, app, Field::Shininess);
+        t(ui, "   Phong exponent", COMMENT);
+    });
+    row(ui, |ui| {
+        t(ui, "Ia = ", CODE);
+        vec3(ui, app, Field::ModelAmbient);
+        t(ui, "   ambient intensity", COMMENT);
+    });
+    ui.add_space(6.0);
+    for l in 0..app.state.scene.lights.len() {
+        let Some(light) = app.state.scene.lights.get(l).copied() else { break };
+        let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
+        let state = if light.enabled { "" } else { "  (off)" };
+        row(ui, |ui| t(ui, &format!("light {l}: {}{state}", light.kind.name()), KEYWORD));
+        row(ui, |ui| {
+            let what = if light.kind.position().is_some() { "  position = " } else { "  shines from " };
+            t(ui, what, dim);
+            vec3(ui, app, |i| Field::LightPos(l, i));
+            t(ui, "   w = ", COMMENT);
+            num(ui, app, Field::LightPos(l, 3));
+        });
+        if light.diffuse == light.specular {
+            row(ui, |ui| {
+                t(ui, "  Il = ", dim);
+                vec3(ui, app, |i| Field::LightColor(l, i));
+            });
+        } else {
+            row(ui, |ui| {
+                t(ui, "  Il (diffuse)  = ", dim);
+                vec3(ui, app, |i| Field::LightDiffuse(l, i));
+            });
+            row(ui, |ui| {
+                t(ui, "  Il (specular) = ", dim);
+                vec3(ui, app, |i| Field::LightSpecular(l, i));
+            });
+        }
+        if light.kind.position().is_some() {
+            row(ui, |ui| {
+                t(ui, "  f_rad = 1/( ", dim);
+                num(ui, app, Field::Atten(l, 0));
+                t(ui, " + ", dim);
+                num(ui, app, Field::Atten(l, 1));
+                t(ui, "·d + ", dim);
+                num(ui, app, Field::Atten(l, 2));
+                t(ui, "·d² )", dim);
+            });
+            if let LightKind::Spot { .. } = light.kind {
+                row(ui, |ui| {
+                    t(ui, "  axis = ", dim);
+                    vec3(ui, app, |i| Field::SpotDir(l, i));
+                });
+                row(ui, |ui| {
+                    t(ui, "  f_ang = cos^", dim);
+                    num(ui, app, Field::SpotExponent(l));
+                    t(ui, " φ   for φ ≤ θl = ", dim);
+                    num(ui, app, Field::SpotCutoff(l));
+                    t(ui, "°", dim);
+                });
+            } else {
+                row(ui, |ui| {
+                    t(ui, "  f_ang = 1   (θl = ", dim);
+                    num(ui, app, Field::SpotCutoff(l));
+                    t(ui, "°: not a spotlight)", dim);
+                });
+            }
+        } else {
+            row(ui, |ui| t(ui, "  f_rad = f_ang = 1   (infinitely far)", dim));
+        }
+        ui.add_space(4.0);
+    }
+    row(ui, |ui| {
+        t(ui, "local viewer = ", CODE);
+        num(ui, app, Field::LocalViewer);
+        t(ui, if app.state.scene.camera.local_viewer { "   V = normalize(eye − P)" } else { "   V = normalize(eye − target) everywhere" }, COMMENT);
+    });
+    row(ui, |ui| {
+        t(ui, "two-sided    = ", CODE);
+        num(ui, app, Field::TwoSided);
+    });
+    row(ui, |ui| {
+        t(ui, "eye = ", CODE);
+        vec3(ui, app, Field::Eye);
+        t(ui, "  target = ", CODE);
+        vec3(ui, app, Field::Target);
+    });
+    row(ui, |ui| {
+        t(ui, "fov = ", CODE);
+        num(ui, app, Field::Fov);
+        t(ui, "°", CODE);
+    });
+}
+
+/// Draws the view into `rect`.
+pub fn show(ui: &mut Ui, app: &mut App, rect: egui::Rect) {
+    ui.painter().rect_filled(rect, 0.0, Color32::from_rgb(22, 24, 30));
+    app.cmd_hover_prev = app.cmd_hover.take();
+    let explain_h = 46.0;
+    let code_rect = egui::Rect::from_min_max(rect.min + egui::vec2(8.0, 4.0), egui::pos2(rect.max.x - 4.0, rect.max.y - explain_h));
+    let mut code_ui = ui.new_child(egui::UiBuilder::new().max_rect(code_rect).layout(egui::Layout::top_down(egui::Align::Min)));
+    code_ui.set_clip_rect(code_rect);
+    code_ui.spacing_mut().item_spacing.y = 1.0;
+    egui::ScrollArea::both().id_salt("command-scroll").auto_shrink([false, false]).show(&mut code_ui, |ui| {
+        ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
+        match app.state.scene.model {
+            Model::OpenGl => gl_code(ui, app),
+            Model::Textbook => textbook(ui, app),
+        }
+    });
+    let shown = app.cmd_edit.map(|e| e.field).or(app.cmd_hover).or(app.cmd_last);
+    let text = match shown {
+        Some(f) => f.explain(app.state.scene.model),
+        None => "Press a number and drag up or down to change it; double-click it for its default.".into(),
+    };
+    let bar = egui::Rect::from_min_max(egui::pos2(rect.min.x, rect.max.y - explain_h), rect.max);
+    ui.painter().rect_filled(bar, 0.0, Color32::from_rgb(34, 37, 46));
+    let mut bar_ui = ui.new_child(egui::UiBuilder::new().max_rect(bar.shrink2(egui::vec2(8.0, 4.0))));
+    bar_ui.add(Label::new(RichText::new(text).color(Color32::from_rgb(235, 225, 190))).wrap());
+}

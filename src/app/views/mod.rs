@@ -1,0 +1,5 @@
+//! The central views: screen space, world space and the command view.
+
+pub mod command;
+pub mod screen;
+pub mod world;

@@ -1,0 +1,83 @@
+//! The screen-space view: the lit object as the scene camera sees it. Drag to orbit the
+//! camera around its target, scroll to zoom, double-click to reset the camera.
+
+use egui::{Align2, Color32, FontId, Rect, Sense, Ui, Vec2};
+use glam::{DQuat, DVec3};
+
+use crate::app::App;
+use crate::scene::Camera;
+
+/// Radians of orbit per point dragged.
+const ORBIT_PER_POINT: f64 = 0.01;
+
+/// Rotates the eye around the target: `d.x` around the up axis, `d.y` over the top, never
+/// crossing the poles (where up and the view direction would be parallel).
+pub fn orbit(cam: &mut Camera, d: Vec2) {
+    let up = cam.up.try_normalize().unwrap_or(DVec3::Y);
+    let offset = cam.eye - cam.target;
+    let dist = offset.length();
+    if dist < 1e-9 {
+        return;
+    }
+    let yawed = DQuat::from_axis_angle(up, -d.x as f64 * ORBIT_PER_POINT) * offset;
+    let Some(right) = up.cross(yawed).try_normalize() else { return };
+    let pitched = DQuat::from_axis_angle(right, d.y as f64 * ORBIT_PER_POINT) * yawed;
+    let polar = (pitched / dist).dot(up).clamp(-1.0, 1.0).acos();
+    cam.eye = cam.target + if (0.02..std::f64::consts::PI - 0.02).contains(&polar) { pitched } else { yawed };
+}
+
+/// Moves the eye towards (`scroll` > 0) or away from the target.
+pub fn zoom(cam: &mut Camera, scroll: f32) {
+    let offset = cam.eye - cam.target;
+    let dist = offset.length();
+    if dist < 1e-9 {
+        return;
+    }
+    let new = (dist * (-(scroll as f64) * 0.002).exp()).clamp(0.3, 100.0);
+    cam.eye = cam.target + offset * (new / dist);
+}
+
+/// Draws the view into `rect`.
+pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
+    let id = ui.scope_id().with("screen-view");
+    let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
+        "The lit object as the scene camera sees it.\nDrag: orbit the camera · Scroll: zoom · Double-click: reset the camera",
+    );
+    let cam = &mut app.state.scene.camera;
+    if response.dragged() {
+        orbit(cam, response.drag_delta());
+    }
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta().y);
+        if scroll != 0.0 {
+            zoom(cam, scroll);
+        }
+    }
+    if response.double_clicked() {
+        let local = cam.local_viewer;
+        *cam = Camera { local_viewer: local, ..app.state.home_camera };
+    }
+    app.screen_aspect = (rect.width() / rect.height().max(1.0)) as f64;
+
+    let ppp = ui.ctx().pixels_per_point();
+    let size = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 0.0, Color32::BLACK);
+    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &app.state.scene, app.state.term, app.state.encoding, size);
+    if let Some(t) = texture {
+        painter.image(t.id, rect, Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
+    }
+    if let Some(e) = &app.viewport.error {
+        painter.text(rect.center(), Align2::CENTER_CENTER, e, FontId::proportional(15.0), Color32::from_rgb(255, 120, 100));
+    }
+    let s = &app.state.scene;
+    let label = format!(
+        "{} model · per-{} · {} · {}",
+        if s.model == crate::shading::Model::OpenGl { "OpenGL" } else { "textbook" },
+        s.shading.name(),
+        app.state.term.name(),
+        if app.state.encoding == crate::output::Encoding::Srgb { "sRGB" } else { "linear" },
+    );
+    painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "SCREEN", FontId::proportional(13.0), Color32::from_gray(150));
+    painter.text(rect.right_top() + egui::vec2(-8.0, 6.0), Align2::RIGHT_TOP, label, FontId::proportional(13.0), Color32::from_gray(150));
+}

@@ -1,0 +1,324 @@
+//! The world-space view: the scene from outside. The object (shaded per vertex with the
+//! scene's own lighting, as the scene camera sees it), the scene camera as a frustum, the xyz
+//! axes and every light as a gizmo in its own colour. Dragging a light moves it in the view
+//! plane; dragging elsewhere orbits this outside camera; scrolling zooms.
+
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui, Vec2};
+use glam::{DMat4, DVec3, DVec4};
+
+use crate::app::App;
+use crate::app::state::WorldCamera;
+use crate::output::encode_channel;
+use crate::scene::{Camera, Scene};
+use crate::shading::{Facing, Light, LightKind, Rgb, SurfacePoint, evaluate_with};
+
+/// Distance from the origin at which a directional light's gizmo is drawn.
+pub const DIRECTIONAL_HANDLE: f64 = 3.0;
+/// How close (points) the pointer must be to grab a light.
+const GRAB_RADIUS: f32 = 16.0;
+
+/// World → view-rectangle projection of the outside camera.
+pub struct Projector {
+    view_projection: DMat4,
+    right: DVec3,
+    up: DVec3,
+    rect: Rect,
+    tan_half: f64,
+}
+
+impl Projector {
+    /// The projector of `wc` drawing into `rect`.
+    pub fn new(wc: &WorldCamera, rect: Rect) -> Self {
+        let eye = DVec3::new(wc.pitch.cos() * wc.yaw.sin(), wc.pitch.sin(), wc.pitch.cos() * wc.yaw.cos()) * wc.distance;
+        let cam = Camera { eye, target: DVec3::ZERO, up: DVec3::Y, fov_y: 40.0, local_viewer: false };
+        let frame = cam.frame((rect.width() / rect.height().max(1.0)) as f64, DVec3::ZERO, wc.distance);
+        let right = frame.view.row(0).truncate();
+        let up = frame.view.row(1).truncate();
+        Self { view_projection: frame.view_projection, right, up, rect, tan_half: (20.0f64).to_radians().tan() }
+    }
+
+    /// Screen position and view depth of `p`, `None` behind the camera.
+    pub fn project(&self, p: DVec3) -> Option<(Pos2, f64)> {
+        let c: DVec4 = self.view_projection * p.extend(1.0);
+        if c.w < 1e-3 {
+            return None;
+        }
+        let (x, y) = (c.x / c.w, c.y / c.w);
+        let pos = egui::pos2(
+            self.rect.left() + ((x + 1.0) * 0.5) as f32 * self.rect.width(),
+            self.rect.top() + ((1.0 - y) * 0.5) as f32 * self.rect.height(),
+        );
+        Some((pos, c.w))
+    }
+
+    /// The world displacement, in the view plane through `at`, of a pointer move `d`.
+    pub fn unproject_delta(&self, at: DVec3, d: Vec2) -> DVec3 {
+        let depth = self.project(at).map(|(_, z)| z).unwrap_or(1.0);
+        let per_point = 2.0 * depth * self.tan_half / self.rect.height().max(1.0) as f64;
+        (self.right * d.x as f64 - self.up * d.y as f64) * per_point
+    }
+}
+
+/// Where a light's gizmo is grabbed: its position, or for a directional light the point at
+/// [`DIRECTIONAL_HANDLE`] it shines from.
+pub fn handle(light: &Light) -> DVec3 {
+    match light.kind {
+        LightKind::Directional { direction } => -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE,
+        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => position,
+    }
+}
+
+/// Moves light `light`'s handle by `delta` (world units).
+pub fn move_light(light: &mut Light, delta: DVec3) {
+    let limit = 1e6;
+    match &mut light.kind {
+        LightKind::Directional { direction } => {
+            let h = -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE + delta;
+            if let Some(n) = h.try_normalize() {
+                *direction = -n * direction.length().max(1e-6);
+            }
+        }
+        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
+            *position = (*position + delta).clamp(DVec3::splat(-limit), DVec3::splat(limit));
+        }
+    }
+}
+
+/// A light's display colour (its diffuse intensity, brightened to be visible).
+pub fn light_color(light: &Light) -> Color32 {
+    let c = if light.diffuse.max_element() > 1e-6 { light.diffuse } else { light.specular };
+    let m = c.max_element();
+    if m < 0.05 {
+        return Color32::from_gray(170);
+    }
+    let c = c / m.max(1.0);
+    let c = c * (0.35 / c.max_element()).max(1.0);
+    Color32::from_rgb(to_u8(c.x), to_u8(c.y), to_u8(c.z))
+}
+
+fn to_u8(v: f64) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// Draws the view into `rect` and handles its input.
+pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
+    let id = ui.scope_id().with("world-view");
+    let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
+        "The scene from outside.\nDrag a light to move it · Drag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
+    );
+    app.world_rect = Some(rect);
+    let proj = Projector::new(&app.state.world_camera, rect);
+    if response.drag_started() {
+        app.world_drag = None;
+        if let Some(p) = response.interact_pointer_pos() {
+            let mut best = (GRAB_RADIUS, None);
+            for (i, l) in app.state.scene.lights.iter().enumerate() {
+                if let Some((s, _)) = proj.project(handle(l)) {
+                    let d = s.distance(p);
+                    if d < best.0 {
+                        best = (d, Some(i));
+                    }
+                }
+            }
+            app.world_drag = best.1;
+            if let Some(i) = best.1 {
+                app.state.selected_light = i;
+            }
+        }
+    }
+    if response.dragged() {
+        let d = response.drag_delta();
+        match app.world_drag {
+            Some(i) => {
+                if let Some(l) = app.state.scene.lights.get_mut(i) {
+                    let delta = proj.unproject_delta(handle(l), d);
+                    move_light(l, delta);
+                }
+            }
+            None => {
+                let wc = &mut app.state.world_camera;
+                wc.yaw -= d.x as f64 * 0.01;
+                wc.pitch = (wc.pitch + d.y as f64 * 0.01).clamp(-1.5, 1.5);
+            }
+        }
+    }
+    if response.drag_stopped() {
+        app.world_drag = None;
+    }
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta().y);
+        if scroll != 0.0 {
+            let wc = &mut app.state.world_camera;
+            wc.distance = (wc.distance * (-(scroll as f64) * 0.002).exp()).clamp(2.0, 80.0);
+        }
+    }
+    if response.double_clicked() {
+        app.state.world_camera = WorldCamera::default();
+    }
+    let proj = Projector::new(&app.state.world_camera, rect);
+
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 0.0, Color32::from_rgb(18, 20, 26));
+    draw_grid(&painter, &proj);
+    draw_axes(&painter, &proj);
+    let scene = &app.state.scene;
+    if let Some(mesh) = app.meshes.coarse(&scene.object) {
+        painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding));
+    }
+    draw_camera(&painter, &proj, scene, app.screen_aspect);
+    for (i, l) in scene.lights.iter().enumerate() {
+        draw_light(&painter, &proj, i, l, app.world_drag == Some(i) || app.state.selected_light == i);
+    }
+    painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "WORLD", FontId::proportional(13.0), Color32::from_gray(150));
+    painter.text(
+        rect.left_bottom() + egui::vec2(8.0, -6.0),
+        Align2::LEFT_BOTTOM,
+        "drag a light to move it · drag elsewhere to orbit",
+        FontId::proportional(13.0),
+        Color32::from_gray(130),
+    );
+}
+
+fn line(painter: &egui::Painter, proj: &Projector, a: DVec3, b: DVec3, stroke: Stroke) {
+    if let (Some((pa, _)), Some((pb, _))) = (proj.project(a), proj.project(b)) {
+        painter.line_segment([pa, pb], stroke);
+    }
+}
+
+fn draw_grid(painter: &egui::Painter, proj: &Projector) {
+    let stroke = Stroke::new(1.0, Color32::from_rgb(38, 42, 52));
+    for k in -4..=4 {
+        let t = k as f64;
+        line(painter, proj, DVec3::new(t, 0.0, -4.0), DVec3::new(t, 0.0, 4.0), stroke);
+        line(painter, proj, DVec3::new(-4.0, 0.0, t), DVec3::new(4.0, 0.0, t), stroke);
+    }
+}
+
+fn draw_axes(painter: &egui::Painter, proj: &Projector) {
+    let axes = [
+        (DVec3::X, Color32::from_rgb(230, 80, 80), "x"),
+        (DVec3::Y, Color32::from_rgb(90, 210, 90), "y"),
+        (DVec3::Z, Color32::from_rgb(90, 140, 255), "z"),
+    ];
+    for (dir, color, name) in axes {
+        line(painter, proj, DVec3::ZERO, dir * 2.0, Stroke::new(2.0, color));
+        if let Some((p, _)) = proj.project(dir * 2.2) {
+            painter.text(p, Align2::CENTER_CENTER, name, FontId::proportional(15.0), color);
+        }
+    }
+}
+
+/// The object as an egui mesh, shaded at its vertices with the scene's lighting, triangles
+/// sorted back to front (the painter has no depth buffer).
+fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, encoding: crate::output::Encoding) -> egui::Shape {
+    let lighting = scene.lighting();
+    let viewer = scene.viewer();
+    let shade = |i: usize, facing: Facing| -> Color32 {
+        let p = SurfacePoint { position: mesh.positions[i], normal: mesh.normals[i], facing };
+        let c: Rgb = evaluate_with(&lighting, &scene.material, &p, &viewer, |_| {}).color;
+        Color32::from_rgb(encode_channel(c.x, encoding), encode_channel(c.y, encoding), encode_channel(c.z, encoding))
+    };
+    let front: Vec<Color32> = (0..mesh.positions.len()).map(|i| shade(i, Facing::Front)).collect();
+    let back: Vec<Color32> =
+        if scene.two_sided { (0..mesh.positions.len()).map(|i| shade(i, Facing::Back)).collect() } else { front.clone() };
+    let projected: Vec<Option<(Pos2, f64)>> = mesh.positions.iter().map(|p| proj.project(*p)).collect();
+    let mut tris: Vec<(f64, [usize; 3], bool)> = Vec::with_capacity(mesh.triangle_count());
+    for t in mesh.indices.chunks_exact(3) {
+        let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
+        let (Some(a), Some(b), Some(c)) = (projected[idx[0]], projected[idx[1]], projected[idx[2]]) else { continue };
+        // Screen y runs down: counter-clockwise in the world shows as negative area here.
+        let area = (b.0.x - a.0.x) * (c.0.y - a.0.y) - (b.0.y - a.0.y) * (c.0.x - a.0.x);
+        tris.push((a.1 + b.1 + c.1, idx, area < 0.0));
+    }
+    tris.sort_by(|x, y| y.0.total_cmp(&x.0));
+    let mut out = egui::Mesh::default();
+    for (_, idx, is_front) in tris {
+        let base = out.vertices.len() as u32;
+        for &i in &idx {
+            if let Some((p, _)) = projected[i] {
+                out.colored_vertex(p, if is_front { front[i] } else { back[i] });
+            }
+        }
+        out.add_triangle(base, base + 1, base + 2);
+    }
+    egui::Shape::mesh(out)
+}
+
+fn draw_camera(painter: &egui::Painter, proj: &Projector, scene: &Scene, aspect: f64) {
+    let cam = &scene.camera;
+    let Some(fwd) = (cam.target - cam.eye).try_normalize() else { return };
+    let Some(right) = fwd.cross(cam.up).try_normalize() else { return };
+    let up = right.cross(fwd);
+    let d = 0.7;
+    let hh = d * (cam.fov_y.to_radians() * 0.5).tan();
+    let hw = hh * aspect.clamp(0.2, 5.0);
+    let c = cam.eye + fwd * d;
+    let corners = [c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh, c - right * hw + up * hh];
+    let stroke = Stroke::new(1.5, Color32::from_rgb(220, 220, 230));
+    for k in 0..4 {
+        line(painter, proj, cam.eye, corners[k], stroke);
+        line(painter, proj, corners[k], corners[(k + 1) % 4], stroke);
+    }
+    // The "up" tick on the top edge.
+    line(painter, proj, c + up * hh, c + up * hh * 1.4, stroke);
+    if let (Some((e, _)), Some((t, _))) = (proj.project(cam.eye), proj.project(cam.target)) {
+        painter.add(egui::Shape::dashed_line(&[e, t], Stroke::new(1.0, Color32::from_gray(120)), 5.0, 4.0));
+        painter.circle_filled(e, 4.0, Color32::WHITE);
+        painter.text(e + egui::vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "eye", FontId::proportional(14.0), Color32::from_gray(220));
+    }
+}
+
+fn draw_light(painter: &egui::Painter, proj: &Projector, i: usize, light: &Light, selected: bool) {
+    let color = if light.enabled { light_color(light) } else { Color32::from_gray(90) };
+    let thin = Stroke::new(1.0, color.gamma_multiply(0.6));
+    let thick = Stroke::new(2.0, color);
+    let h = handle(light);
+    let Some((hp, _)) = proj.project(h) else { return };
+    match light.kind {
+        LightKind::Point { position, .. } => {
+            line(painter, proj, position, DVec3::ZERO, thin);
+        }
+        LightKind::Directional { direction } => {
+            let n = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
+            let tip = h + n * 1.4;
+            if let Some((tp, _)) = proj.project(tip) {
+                painter.arrow(hp, tp - hp, thick);
+            }
+            line(painter, proj, tip, DVec3::ZERO, thin);
+        }
+        LightKind::Spot { position, direction, cutoff, .. } => {
+            let axis = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
+            let len = 1.0;
+            if cutoff < 89.0 {
+                let r = len * cutoff.to_radians().tan();
+                let a = axis.any_orthonormal_vector();
+                let b = axis.cross(a);
+                let ring: Vec<DVec3> = (0..=32)
+                    .map(|k| {
+                        let t = k as f64 / 32.0 * std::f64::consts::TAU;
+                        position + axis * len + (a * t.cos() + b * t.sin()) * r
+                    })
+                    .collect();
+                let pts: Vec<Pos2> = ring.iter().filter_map(|p| proj.project(*p).map(|x| x.0)).collect();
+                if pts.len() == ring.len() {
+                    painter.add(egui::Shape::line(pts, thick));
+                }
+                for k in [0, 8, 16, 24] {
+                    line(painter, proj, position, ring[k], thin);
+                }
+            }
+            if let Some((tp, _)) = proj.project(position + axis * len) {
+                painter.arrow(hp, tp - hp, thick);
+            }
+        }
+    }
+    if light.enabled {
+        painter.circle_filled(hp, 7.0, color);
+    } else {
+        painter.circle_stroke(hp, 7.0, Stroke::new(2.0, color));
+    }
+    if selected {
+        painter.circle_stroke(hp, 11.0, Stroke::new(1.5, Color32::WHITE));
+    }
+    painter.text(hp + egui::vec2(12.0, -10.0), Align2::LEFT_BOTTOM, format!("L{i}"), FontId::proportional(14.0), color);
+}

@@ -1,0 +1,149 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, bail};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use lightlab::bench::{self, Config, Measurement};
+use lightlab::gpu::Headless;
+
+use super::{Size, parse_size};
+
+/// Measure the speed-for-accuracy trade on scenes: frame time and error against the f64
+/// reference for each setting (shading, mesh detail, GPU f32 vs CPU f64, specialised vs
+/// all-features pipeline, resolution scale), plus scaling with pixels, triangles and lights.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Scene files (default: every assets/scenes/*.toml under the current directory).
+    pub scenes: Vec<PathBuf>,
+    /// Image size.
+    #[arg(long, default_value = "256x256", value_parser = parse_size)]
+    pub size: Size,
+    /// Frames timed per setting (after warm-up).
+    #[arg(long, default_value_t = 15)]
+    pub frames: usize,
+    /// Folder for bench.csv, bench.json and one plot PNG per scene.
+    #[arg(long, default_value = "bench-out")]
+    pub out: PathBuf,
+    /// Skip the CPU renderer's timings.
+    #[arg(long)]
+    pub no_cpu: bool,
+    /// Skip the scaling measurements (pixels, triangles, lights).
+    #[arg(long)]
+    pub no_scaling: bool,
+}
+
+fn default_scenes() -> anyhow::Result<Vec<PathBuf>> {
+    let dir = PathBuf::from("assets/scenes");
+    let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .with_context(|| format!("{}: no scenes given and no shipped scenes here; pass scene files", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    Ok(v)
+}
+
+pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
+    if a.frames == 0 || a.frames > 10_000 {
+        bail!("--frames {} is out of range; allowed 1 to 10000", a.frames);
+    }
+    let paths = if a.scenes.is_empty() { default_scenes()? } else { a.scenes.clone() };
+    let scenes: Vec<(String, lightlab::scene::Scene)> = paths
+        .iter()
+        .map(|p| Ok((p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(), lightlab::scene::load(p)?)))
+        .collect::<anyhow::Result<_>>()?;
+    std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create the output folder", a.out.display()))?;
+
+    let t0 = Instant::now();
+    let mut gpu = Headless::new()?;
+    let startup_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let cfg = Config { width: a.size.width, height: a.size.height, frames: a.frames, cpu: !a.no_cpu, ..Config::default() };
+    let total: usize = scenes.iter().map(|(_, s)| bench::settings_for(s, &cfg).len()).sum::<usize>() + if a.no_scaling { 0 } else { 18 };
+    let bar = ProgressBar::new(total as u64);
+    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    let mut rows: Vec<Measurement> = Vec::new();
+    for (name, scene) in &scenes {
+        let r = bench::measure_scene(name, scene, &cfg, Some(&mut gpu), |label| {
+            bar.set_message(format!("{name}: {label}"));
+            bar.inc(1);
+        })?;
+        let plot = a.out.join(format!("{name}.png"));
+        bench::draw_tradeoff_plot(&plot, &format!("{name}: error vs frame time ({}x{})", cfg.width, cfg.height), &r)
+            .map_err(|e| anyhow::anyhow!("{}: cannot draw the plot: {e}", plot.display()))?;
+        rows.extend(r);
+    }
+    let scaling = if a.no_scaling {
+        Vec::new()
+    } else {
+        bench::measure_scaling(&mut gpu, a.frames, |label| {
+            bar.set_message(format!("scaling: {label}"));
+            bar.inc(1);
+        })?
+    };
+    bar.finish_and_clear();
+
+    println!("adapter: {}", gpu.adapter_description());
+    println!("device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n", cfg.width, cfg.height, cfg.frames);
+    println!("{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>6}", "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "pareto");
+    for r in &rows {
+        println!(
+            "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>6}",
+            r.scene,
+            r.label,
+            r.triangles,
+            r.first_frame_ms,
+            r.median_ms,
+            r.max_diff,
+            r.rmse,
+            r.flip_mean,
+            if r.pareto { "*" } else { "" }
+        );
+    }
+    for s in &scaling {
+        println!(
+            "\nscaling with {}: {:.6} ms per unit (+{:.3} ms), R² {:.3}; points {:?}",
+            s.quantity,
+            s.fit.slope,
+            s.fit.intercept,
+            s.fit.r2,
+            s.points.iter().map(|(x, y)| (*x, (y * 1000.0).round() / 1000.0)).collect::<Vec<_>>()
+        );
+    }
+    let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
+    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "pareto"])?;
+    for r in &rows {
+        let s = &r.setting;
+        w.write_record([
+            r.scene.clone(),
+            r.label.clone(),
+            s.knob.to_string(),
+            format!("{:?}", s.backend).to_lowercase(),
+            s.shading.name().to_string(),
+            s.detail.map(|d| d.to_string()).unwrap_or_default(),
+            s.specialised.to_string(),
+            s.scale.to_string(),
+            r.triangles.to_string(),
+            r.width.to_string(),
+            r.height.to_string(),
+            format!("{:.4}", r.first_frame_ms),
+            format!("{:.4}", r.median_ms),
+            r.max_diff.to_string(),
+            format!("{:.5}", r.rmse),
+            format!("{:.6}", r.flip_mean),
+            format!("{:.6}", r.share_over_4),
+            r.pareto.to_string(),
+        ])?;
+    }
+    w.flush()?;
+    let json = serde_json::json!({
+        "adapter": gpu.adapter_description(),
+        "device_startup_ms": startup_ms,
+        "rows": rows,
+        "scaling": scaling,
+    });
+    std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?).context("cannot write bench.json")?;
+    println!("\nwrote {}/bench.csv, bench.json and one plot per scene", a.out.display());
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,40 @@
+//! The wgpu renderer: the same illumination model as [`crate::shading`], in f32 WGSL
+//! (`shaders/lighting.wgsl`, `shaders/scene.wgsl`), drawn into the renderer's own targets.
+//!
+//! One [`Renderer`] serves both the headless path ([`Headless`], used by the CLI and the tests)
+//! and the interactive explorer, which creates it on eframe's device:
+//!
+//! ```no_run
+//! # fn demo(device: &wgpu::Device, queue: &wgpu::Queue, scene: &lightlab::scene::Scene,
+//! #         mesh: &lightlab::mesh::Mesh) -> Result<(), lightlab::gpu::GpuError> {
+//! use lightlab::gpu::{DrawOptions, Renderer};
+//! let mut renderer = Renderer::new(device, queue)?;
+//! renderer.resize(device, 640, 480)?;
+//! renderer.prepare(device, queue, scene, mesh, &DrawOptions::default())?;
+//! let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+//! renderer.paint(&mut encoder);
+//! queue.submit([encoder.finish()]);
+//! let _view = renderer.color_view(); // register with egui_wgpu; re-register when
+//!                                     // `targets_generation()` changes (after a resize)
+//! # Ok(()) }
+//! ```
+//!
+//! Conventions shared with [`crate::cpu`]: the camera matrices come from
+//! [`crate::cpu::scene_frame`] (cast to f32), pixel centres at `(x + 0.5, y + 0.5)`, depth
+//! `0..1` with test "less" and clear 1, no culling, front faces counter-clockwise on screen,
+//! and pixels stored as `round(255·enc(clamp(I)))` exactly as [`crate::output::encode_channel`].
+
+mod device;
+mod error;
+mod headless;
+mod pipeline;
+mod readback;
+mod renderer;
+pub mod uniforms;
+
+pub use device::{GpuContext, create_headless};
+pub use error::GpuError;
+pub use headless::{GpuImage, Headless};
+pub use pipeline::{LIGHTING_WGSL, PipelineKey, Pipelines, SCENE_WGSL, Specialisation, shader_source};
+pub use readback::{ReadbackTarget, read_texture};
+pub use renderer::{COLOR_FORMAT, DEPTH_FORMAT, DrawOptions, Renderer, UNCLAMPED_FORMATS};

@@ -1,0 +1,261 @@
+//! Shader specialisation and the pipeline cache.
+//!
+//! A [`PipelineKey`] names everything that selects code in the shader. Its
+//! [`Specialisation`] becomes WGSL override constants, so the driver compiles only what the
+//! scene needs (a fixed light count it can unroll, no spotlight code without spotlights, …);
+//! [`PipelineKey::all_features`] leaves every override at its default (every path compiled,
+//! model, term, light count, two-sided and local viewer read from the uniforms) and is kept for
+//! comparison. Pipelines are cached by key: an edit that keeps the key builds nothing.
+
+use std::collections::HashMap;
+
+use super::GpuError;
+use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
+use crate::scene::{Scene, Shading};
+use crate::shading::{LightKind, Model, Term};
+
+/// `shaders/lighting.wgsl`: uniform structs, overrides and the lighting functions.
+pub const LIGHTING_WGSL: &str = include_str!("../../shaders/lighting.wgsl");
+/// `shaders/scene.wgsl`: the entry points (to be appended to [`LIGHTING_WGSL`]).
+pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
+
+/// The complete shader module: `lighting.wgsl` followed by `scene.wgsl`.
+pub fn shader_source() -> String {
+    format!("{LIGHTING_WGSL}\n{SCENE_WGSL}")
+}
+
+/// What a scene needs from the shader, fixed at pipeline creation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Specialisation {
+    pub model: Model,
+    /// Number of enabled lights, 0 to `scene::MAX_LIGHTS`.
+    pub light_count: u32,
+    pub has_directional: bool,
+    pub has_point: bool,
+    pub has_spot: bool,
+    /// Some enabled positional light has attenuation other than `[1, 0, 0]`.
+    pub attenuation: bool,
+    /// The material's emission is not black.
+    pub emission: bool,
+    pub two_sided: bool,
+    pub local_viewer: bool,
+    pub term: Term,
+}
+
+impl Specialisation {
+    /// What `scene` shows as `term`.
+    pub fn of(scene: &Scene, term: Term) -> Self {
+        let mut s = Specialisation {
+            model: scene.model,
+            light_count: 0,
+            has_directional: false,
+            has_point: false,
+            has_spot: false,
+            attenuation: false,
+            emission: scene.material.emission != crate::shading::Rgb::ZERO,
+            two_sided: scene.two_sided,
+            local_viewer: scene.camera.local_viewer,
+            term,
+        };
+        for light in scene.lights.iter().filter(|l| l.enabled) {
+            s.light_count += 1;
+            match light.kind {
+                LightKind::Directional { .. } => s.has_directional = true,
+                LightKind::Point { .. } => s.has_point = true,
+                LightKind::Spot { .. } => s.has_spot = true,
+            }
+            if let Some(a) = light.kind.attenuation() {
+                s.attenuation |= !a.is_none();
+            }
+        }
+        s
+    }
+
+    /// The WGSL override constants (names as in `lighting.wgsl`).
+    fn constants(&self) -> Vec<(&'static str, f64)> {
+        let b = |x: bool| if x { 1.0 } else { 0.0 };
+        vec![
+            (
+                "MODEL",
+                match self.model {
+                    Model::Textbook => 0.0,
+                    Model::OpenGl => 1.0,
+                },
+            ),
+            ("TERM", self.term.index() as f64),
+            ("LIGHT_COUNT", self.light_count as f64),
+            ("TWO_SIDED", b(self.two_sided)),
+            ("LOCAL_VIEWER", b(self.local_viewer)),
+            ("HAS_DIRECTIONAL", b(self.has_directional)),
+            ("HAS_POINT", b(self.has_point)),
+            ("HAS_SPOT", b(self.has_spot)),
+            ("HAS_ATTENUATION", b(self.attenuation)),
+            ("HAS_EMISSION", b(self.emission)),
+        ]
+    }
+}
+
+/// Everything that selects a render pipeline.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    /// Per-pixel or per-vertex (different entry points).
+    pub shading: Shading,
+    /// Format of colour attachment 0 (the displayed image).
+    pub format: wgpu::TextureFormat,
+    /// Format of colour attachment 1 (the unclamped term).
+    pub unclamped_format: wgpu::TextureFormat,
+    /// `None`: the all-features pipeline.
+    pub specialisation: Option<Specialisation>,
+}
+
+impl PipelineKey {
+    /// The specialised key for `scene` showing `term`.
+    pub fn specialised(scene: &Scene, term: Term, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
+        PipelineKey { shading: scene.shading, format, unclamped_format, specialisation: Some(Specialisation::of(scene, term)) }
+    }
+
+    /// The all-features key: one pipeline per shading mode and format for every scene.
+    pub fn all_features(shading: Shading, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
+        PipelineKey { shading, format, unclamped_format, specialisation: None }
+    }
+}
+
+/// The shader module, layouts and the cache of pipelines built from them.
+#[derive(Debug)]
+pub struct Pipelines {
+    module: wgpu::ShaderModule,
+    bind_group_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    built: usize,
+}
+
+fn uniform_entry(binding: u32, size: usize) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: wgpu::BufferSize::new(size as u64),
+        },
+        count: None,
+    }
+}
+
+impl Pipelines {
+    /// Compiles the shader module (validated by wgpu's naga) and creates the layouts.
+    pub fn new(device: &wgpu::Device) -> Result<Self, GpuError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("lightlab scene.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+        });
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("lightlab uniforms"),
+            entries: &[
+                uniform_entry(0, std::mem::size_of::<FrameUniforms>()),
+                uniform_entry(1, std::mem::size_of::<LightsUniform>()),
+            ],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("lightlab pipeline layout"),
+            bind_group_layouts: &[Some(&bind_group_layout)],
+            immediate_size: 0,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Pipeline(e.to_string()));
+        }
+        Ok(Pipelines { module, bind_group_layout, layout, cache: HashMap::new(), built: 0 })
+    }
+
+    /// The layout of bind group 0 (binding 0: `FrameUniforms`, 1: `LightsUniform`).
+    pub fn bind_group_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.bind_group_layout
+    }
+
+    /// How many pipelines have been built (cache misses) since creation.
+    pub fn built(&self) -> usize {
+        self.built
+    }
+
+    /// The pipeline for `key`, built on first use.
+    pub fn get(&mut self, device: &wgpu::Device, key: &PipelineKey) -> Result<&wgpu::RenderPipeline, GpuError> {
+        if !self.cache.contains_key(key) {
+            let p = self.build(device, key)?;
+            self.built += 1;
+            self.cache.insert(*key, p);
+        }
+        self.cache.get(key).ok_or_else(|| GpuError::Pipeline("pipeline cache lost an entry".into()))
+    }
+
+    fn build(&self, device: &wgpu::Device, key: &PipelineKey) -> Result<wgpu::RenderPipeline, GpuError> {
+        let constants = key.specialisation.map(|s| s.constants()).unwrap_or_default();
+        let options = wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false };
+        let (vs, fs) = match key.shading {
+            Shading::Pixel => ("vs_pixel", "fs_pixel"),
+            Shading::Vertex => ("vs_vertex", "fs_vertex"),
+        };
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let vertex_layout = wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Vertex>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &attributes,
+        };
+        let targets = [
+            Some(wgpu::ColorTargetState { format: key.format, blend: None, write_mask: wgpu::ColorWrites::ALL }),
+            Some(wgpu::ColorTargetState {
+                format: key.unclamped_format,
+                blend: None,
+                write_mask: wgpu::ColorWrites::ALL,
+            }),
+        ];
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(match (key.shading, key.specialisation.is_some()) {
+                (Shading::Pixel, true) => "lightlab per-pixel (specialised)",
+                (Shading::Pixel, false) => "lightlab per-pixel (all features)",
+                (Shading::Vertex, true) => "lightlab per-vertex (specialised)",
+                (Shading::Vertex, false) => "lightlab per-vertex (all features)",
+            }),
+            layout: Some(&self.layout),
+            vertex: wgpu::VertexState {
+                module: &self.module,
+                entry_point: Some(vs),
+                compilation_options: options.clone(),
+                buffers: &[Some(vertex_layout)],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                strip_index_format: None,
+                // Counter-clockwise on screen is the front, as in cpu::rasterize; nothing is
+                // culled (back faces are drawn, lit two-sided or not).
+                front_face: wgpu::FrontFace::Ccw,
+                cull_mode: None,
+                unclipped_depth: false,
+                polygon_mode: wgpu::PolygonMode::Fill,
+                conservative: false,
+            },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: super::DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &self.module,
+                entry_point: Some(fs),
+                compilation_options: options,
+                targets: &targets,
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Pipeline(e.to_string()));
+        }
+        Ok(pipeline)
+    }
+}

@@ -1,0 +1,398 @@
+//! The one GPU renderer, shared by the headless path and the explorer.
+
+use bytemuck::Zeroable;
+use wgpu::util::DeviceExt;
+
+use super::pipeline::{PipelineKey, Pipelines};
+use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
+use super::GpuError;
+use crate::mesh::Mesh;
+use crate::output::{Encoding, encode_channel};
+use crate::scene::{MAX_LIGHTS, Scene};
+use crate::shading::Term;
+
+/// Format of the displayed colour target: bytes exactly as the CPU path writes them
+/// (`round(255·enc(clamp(I)))`, linear or sRGB-encoded values stored in a *non*-sRGB format,
+/// alpha 255).
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Preferred formats of the unclamped target, best first: the selected term before clamping,
+/// linear; alpha 1 where the object covers the pixel, 0 elsewhere (cleared to zero). The first
+/// one the device can render to is used (Rgba32Float on Vulkan; OpenGL ES devices may only
+/// render to Rgba16Float, or to neither, in which case the target holds the clamped value).
+pub const UNCLAMPED_FORMATS: [wgpu::TextureFormat; 3] =
+    [wgpu::TextureFormat::Rgba32Float, wgpu::TextureFormat::Rgba16Float, wgpu::TextureFormat::Rgba8Unorm];
+/// Depth format (cleared to 1, test "less").
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// What to draw besides the scene itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawOptions {
+    /// Which term of the model the image shows.
+    pub term: Term,
+    /// How the colour target stores intensities.
+    pub encoding: Encoding,
+    /// Use the pipeline specialised for the scene (true) or the all-features one (false).
+    pub specialised: bool,
+}
+
+impl Default for DrawOptions {
+    /// The full model, linear encoding, specialised pipeline.
+    fn default() -> Self {
+        DrawOptions { term: Term::Full, encoding: Encoding::Linear, specialised: true }
+    }
+}
+
+#[derive(Debug)]
+struct Targets {
+    width: u32,
+    height: u32,
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
+    unclamped: wgpu::Texture,
+    unclamped_view: wgpu::TextureView,
+    _depth: wgpu::Texture,
+    depth_view: wgpu::TextureView,
+}
+
+#[derive(Debug)]
+struct GpuMesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    index_count: u32,
+}
+
+/// Draws a [`Scene`] into its own colour, unclamped and depth targets.
+///
+/// Use: [`Renderer::new`] once per device, [`Renderer::resize`] whenever the image size
+/// changes, [`Renderer::prepare`] after every edit (cheap when nothing but uniforms changed),
+/// [`Renderer::paint`] to record the pass, then show [`Renderer::color_view`] or read it back.
+#[derive(Debug)]
+pub struct Renderer {
+    pipelines: Pipelines,
+    frame_buffer: wgpu::Buffer,
+    lights_buffer: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+    targets: Option<Targets>,
+    targets_generation: u64,
+    mesh: Option<GpuMesh>,
+    mesh_fingerprint: Option<u64>,
+    mesh_uploads: usize,
+    pipeline: Option<wgpu::RenderPipeline>,
+    key: Option<PipelineKey>,
+    clear: wgpu::Color,
+    unclamped_format: wgpu::TextureFormat,
+}
+
+/// Whether `device` accepts a render-attachment texture of `format` (tried in an error scope,
+/// so that a refusal is an answer, not a panic).
+fn renderable(device: &wgpu::Device, format: wgpu::TextureFormat) -> bool {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let t = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("lightlab format probe"),
+        size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let ok = pollster::block_on(scope.pop()).is_none();
+    t.destroy();
+    ok
+}
+
+/// A cheap content hash of a mesh (every bit of every position, normal and index), used to
+/// skip re-uploading unchanged geometry.
+fn mesh_fingerprint(mesh: &Mesh) -> u64 {
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+    let mut h: u64 = 0;
+    let mut mix = |x: u64| h = (h.rotate_left(5) ^ x).wrapping_mul(K);
+    mix(mesh.positions.len() as u64);
+    mix(mesh.normals.len() as u64);
+    mix(mesh.indices.len() as u64);
+    for p in &mesh.positions {
+        mix(p.x.to_bits());
+        mix(p.y.to_bits());
+        mix(p.z.to_bits());
+    }
+    for n in &mesh.normals {
+        mix(n.x.to_bits());
+        mix(n.y.to_bits());
+        mix(n.z.to_bits());
+    }
+    for c in mesh.indices.chunks(2) {
+        mix(c[0] as u64 | (c.get(1).copied().unwrap_or(u32::MAX) as u64) << 32);
+    }
+    h
+}
+
+impl Renderer {
+    /// Creates the shader module, layouts and uniform buffers on `device` (headless or
+    /// eframe's). No targets yet: call [`Renderer::resize`].
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, GpuError> {
+        let unclamped_format = UNCLAMPED_FORMATS
+            .into_iter()
+            .find(|f| renderable(device, *f))
+            .ok_or_else(|| GpuError::Pipeline("the device cannot render to Rgba8Unorm".into()))?;
+        let pipelines = Pipelines::new(device)?;
+        let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lightlab FrameUniforms"),
+            size: std::mem::size_of::<FrameUniforms>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let lights_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("lightlab LightsUniform"),
+            size: std::mem::size_of::<LightsUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        queue.write_buffer(&frame_buffer, 0, bytemuck::bytes_of(&FrameUniforms::zeroed()));
+        queue.write_buffer(&lights_buffer, 0, bytemuck::bytes_of(&LightsUniform::zeroed()));
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("lightlab uniforms"),
+            layout: pipelines.bind_group_layout(),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: lights_buffer.as_entire_binding() },
+            ],
+        });
+        Ok(Renderer {
+            pipelines,
+            frame_buffer,
+            lights_buffer,
+            bind_group,
+            targets: None,
+            targets_generation: 0,
+            mesh: None,
+            mesh_fingerprint: None,
+            mesh_uploads: 0,
+            pipeline: None,
+            key: None,
+            clear: wgpu::Color::BLACK,
+            unclamped_format,
+        })
+    }
+
+    /// Makes the targets `width`×`height` pixels (each 1 to the device's texture limit). Does
+    /// nothing when the size is unchanged; otherwise the old views become invalid and
+    /// [`Renderer::targets_generation`] increases.
+    pub fn resize(&mut self, device: &wgpu::Device, width: u32, height: u32) -> Result<(), GpuError> {
+        let max = device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(GpuError::Size { width, height, max });
+        }
+        if let Some(t) = &self.targets
+            && t.width == width
+            && t.height == height
+        {
+            return Ok(());
+        }
+        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        let make = |label, format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let shown = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let color = make("lightlab colour", COLOR_FORMAT, shown);
+        let unclamped = make("lightlab unclamped", self.unclamped_format, shown);
+        let depth = make("lightlab depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(GpuError::Pipeline(format!("the render targets could not be created: {e}")));
+        }
+        let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
+        self.targets = Some(Targets {
+            width,
+            height,
+            color_view: view(&color),
+            unclamped_view: view(&unclamped),
+            depth_view: view(&depth),
+            color,
+            unclamped,
+            _depth: depth,
+        });
+        self.targets_generation += 1;
+        Ok(())
+    }
+
+    /// Uploads everything `paint` needs to draw `scene` (whose mesh is `mesh`) with `opts`:
+    /// the uniforms always; the vertex and index buffers only when the mesh's content changed;
+    /// a new pipeline only when the [`PipelineKey`] is new. Call after [`Renderer::resize`].
+    pub fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, mesh: &Mesh, opts: &DrawOptions) -> Result<(), GpuError> {
+        let (width, height) = match &self.targets {
+            Some(t) => (t.width, t.height),
+            None => return Err(GpuError::NoTarget),
+        };
+        let enabled = scene.lights.iter().filter(|l| l.enabled).count();
+        if enabled > MAX_LIGHTS {
+            return Err(GpuError::TooManyLights { count: enabled, max: MAX_LIGHTS });
+        }
+
+        // Geometry.
+        let fingerprint = mesh_fingerprint(mesh);
+        if self.mesh_fingerprint != Some(fingerprint) {
+            self.mesh = None;
+            self.mesh_fingerprint = None;
+            self.mesh = self.upload_mesh(device, mesh)?;
+            self.mesh_fingerprint = Some(fingerprint);
+            self.mesh_uploads += 1;
+        }
+
+        // Pipeline.
+        let key = if opts.specialised {
+            PipelineKey::specialised(scene, opts.term, COLOR_FORMAT, self.unclamped_format)
+        } else {
+            PipelineKey::all_features(scene.shading, COLOR_FORMAT, self.unclamped_format)
+        };
+        if self.key != Some(key) || self.pipeline.is_none() {
+            self.pipeline = Some(self.pipelines.get(device, &key)?.clone());
+            self.key = Some(key);
+        }
+
+        // Uniforms: the same camera matrices as the CPU renderer.
+        let frame = crate::cpu::scene_frame(scene, mesh, width, height);
+        let (lights, count) = LightsUniform::from_scene(scene);
+        let uniforms = FrameUniforms::new(scene, &frame.view_projection, count, opts.term, opts.encoding);
+        queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniforms));
+        queue.write_buffer(&self.lights_buffer, 0, bytemuck::bytes_of(&lights));
+
+        // Background, encoded as the CPU path does, as an exact byte value.
+        let bg = scene.background.to_array().map(|c| encode_channel(c, opts.encoding) as f64 / 255.0);
+        self.clear = wgpu::Color { r: bg[0], g: bg[1], b: bg[2], a: 1.0 };
+        Ok(())
+    }
+
+    fn upload_mesh(&self, device: &wgpu::Device, mesh: &Mesh) -> Result<Option<GpuMesh>, GpuError> {
+        let index_count = (mesh.indices.len() / 3 * 3) as u32;
+        if index_count == 0 || mesh.positions.is_empty() {
+            return Ok(None);
+        }
+        let max = device.limits().max_buffer_size;
+        let vbytes = (mesh.positions.len() * std::mem::size_of::<Vertex>()) as u64;
+        let ibytes = index_count as u64 * 4;
+        if vbytes.max(ibytes) > max {
+            return Err(GpuError::MeshTooLarge { bytes: vbytes.max(ibytes), max });
+        }
+        let nv = mesh.positions.len() as u32;
+        let vertices: Vec<Vertex> = mesh
+            .positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let n = mesh.normals.get(i).copied().unwrap_or_default();
+                Vertex { position: p.as_vec3().to_array(), normal: n.as_vec3().to_array() }
+            })
+            .collect();
+        // An index past the vertex list (never produced by mesh::build) would read out of
+        // bounds: point it at vertex 0 instead.
+        let indices: Vec<u32> = mesh.indices[..index_count as usize].iter().map(|&i| if i < nv { i } else { 0 }).collect();
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lightlab vertices"),
+            contents: bytemuck::cast_slice(&vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lightlab indices"),
+            contents: bytemuck::cast_slice(&indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        Ok(Some(GpuMesh { vertices, indices, index_count }))
+    }
+
+    /// Records the render pass into the renderer's own targets: clear to the scene's
+    /// background (colour), zero (unclamped) and 1 (depth), then draw the mesh. Does nothing
+    /// before [`Renderer::resize`].
+    pub fn paint(&self, encoder: &mut wgpu::CommandEncoder) {
+        let Some(t) = &self.targets else { return };
+        let attachment = |view, clear| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+            })
+        };
+        let colors = [attachment(&t.color_view, self.clear), attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT)];
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("lightlab scene"),
+            color_attachments: &colors,
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &t.depth_view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        if let (Some(pipeline), Some(mesh)) = (&self.pipeline, &self.mesh) {
+            pass.set_pipeline(pipeline);
+            pass.set_bind_group(0, &self.bind_group, &[]);
+            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        }
+    }
+
+    /// The displayed image (format [`COLOR_FORMAT`]); `None` before [`Renderer::resize`].
+    pub fn color_view(&self) -> Option<&wgpu::TextureView> {
+        self.targets.as_ref().map(|t| &t.color_view)
+    }
+
+    /// The displayed image's texture.
+    pub fn color_texture(&self) -> Option<&wgpu::Texture> {
+        self.targets.as_ref().map(|t| &t.color)
+    }
+
+    /// The unclamped selected term (format [`Renderer::unclamped_format`]; Rgba32Float is not
+    /// filterable: read it with `textureLoad`); alpha marks coverage.
+    pub fn unclamped_view(&self) -> Option<&wgpu::TextureView> {
+        self.targets.as_ref().map(|t| &t.unclamped_view)
+    }
+
+    /// The format of the unclamped target (the first of [`UNCLAMPED_FORMATS`] the device can
+    /// render to).
+    pub fn unclamped_format(&self) -> wgpu::TextureFormat {
+        self.unclamped_format
+    }
+
+    /// The unclamped target's texture.
+    pub fn unclamped_texture(&self) -> Option<&wgpu::Texture> {
+        self.targets.as_ref().map(|t| &t.unclamped)
+    }
+
+    /// Current target size in pixels, `None` before [`Renderer::resize`].
+    pub fn size(&self) -> Option<(u32, u32)> {
+        self.targets.as_ref().map(|t| (t.width, t.height))
+    }
+
+    /// Increases each time `resize` replaces the targets (a UI must then re-register the view).
+    pub fn targets_generation(&self) -> u64 {
+        self.targets_generation
+    }
+
+    /// Render pipelines built so far (pipeline-cache misses).
+    pub fn pipelines_built(&self) -> usize {
+        self.pipelines.built()
+    }
+
+    /// Times the vertex and index buffers were (re)uploaded.
+    pub fn mesh_uploads(&self) -> usize {
+        self.mesh_uploads
+    }
+
+    /// The key of the pipeline the last `prepare` selected.
+    pub fn current_key(&self) -> Option<&PipelineKey> {
+        self.key.as_ref()
+    }
+}

@@ -1,0 +1,436 @@
+//! The GPU renderer (f32 WGSL) against the f64 CPU reference, pixel by pixel.
+//!
+//! These tests need a wgpu adapter (Mesa's lavapipe is enough: `apt-get install
+//! mesa-vulkan-drivers`). Without one they FAIL, with the adapter error; they never skip.
+//!
+//! Pixels are split three ways:
+//! * coverage mismatch: covered by one renderer only (pixel centres a hair from a silhouette
+//!   edge, where the GPU's fixed-point rasteriser and the f64 edge functions disagree); each
+//!   must lie on the CPU's coverage boundary;
+//! * edge: covered by both but next to a coverage boundary or to a pixel whose visible
+//!   triangle is not connected to this one's (a self-occlusion silhouette or a crease such as
+//!   a cube edge), where the two renderers may see different surfaces; reported, bounded
+//!   loosely;
+//! * interior: everything else; the bound below applies.
+//!
+//! Bound on interior pixels: at most 2 steps of 1/255 per channel. Every value in the model is
+//! ≤ 1 in magnitude or is scaled back into [0, 1] before storing, and each f32 operation has a
+//! relative error of ~6e-8 (a few ulp for exp/log/sqrt); the shader's chains are a few tens of
+//! operations, so the colour is off by ~1e-6 — about 3e-4 of a step, far below the half step
+//! that rounding to 8 bits forgives. What remains is the rounding boundary: a value within
+//! 1e-6 of k + 0.5 steps rounds to k on one side and k + 1 on the other, so 1 step occurs
+//! (rarely). The GPU's interpolated positions and normals (from snapped vertex positions) move
+//! a value by a further tiny fraction of a step. 2 steps leaves room for both at once.
+
+use std::path::{Path, PathBuf};
+
+use glam::DVec3;
+use lightlab::cpu::{self, Coverage, Image, RenderOptions};
+use lightlab::gpu::{DrawOptions, GpuImage, Headless};
+use lightlab::mesh::{self, Mesh};
+use lightlab::output::Encoding;
+use lightlab::scene::{self, Object, Scene, Shading, Shape};
+use lightlab::shading::{Attenuation, Light, LightKind, Material, Model, Rgb, Term};
+
+const SIZE: u32 = 256;
+/// Interior pixels: largest allowed per-channel difference, 8-bit steps (see the module docs).
+const INTERIOR_MAX: u8 = 2;
+
+fn gpu() -> Headless {
+    match Headless::new() {
+        Ok(h) => {
+            eprintln!("GPU adapter: {}", h.adapter_description());
+            h
+        }
+        Err(e) => panic!("these tests need a GPU adapter and none could be created: {e}"),
+    }
+}
+
+fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    assert!(!paths.is_empty(), "no scenes in {}", dir.display());
+    paths
+        .into_iter()
+        .map(|p| {
+            let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            let scene = scene::load(&p).unwrap_or_else(|e| panic!("{e}"));
+            let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
+            (name, scene, mesh)
+        })
+        .collect()
+}
+
+/// The figures of one GPU-vs-CPU comparison.
+#[derive(Debug, Default)]
+struct Stats {
+    cpu_covered: usize,
+    gpu_covered: usize,
+    /// Covered by one renderer only.
+    coverage_mismatch: usize,
+    /// Mismatched pixels that are not on the CPU's coverage boundary (must be 0).
+    mismatch_off_boundary: usize,
+    interior: usize,
+    interior_max: u8,
+    interior_nonzero: usize,
+    edge: usize,
+    edge_max: u8,
+    edge_over_2: usize,
+    /// Background pixels (uncovered in both) that differ (must be 0).
+    background_diff: usize,
+    /// Largest |gpu − cpu| / max(1, |cpu|) of the unclamped term over interior pixels.
+    unclamped_rel: f64,
+    /// Non-finite unclamped GPU values (must be 0).
+    non_finite: usize,
+}
+
+impl Stats {
+    fn line(&self, label: &str) -> String {
+        format!(
+            "{label:<44} cov cpu {:>6} gpu {:>6} mism {:>4} | interior {:>6} max {} (≠0: {:>5}) | edge {:>5} max {:>3} (>2: {:>4}) | unclamped rel {:.1e}",
+            self.cpu_covered,
+            self.gpu_covered,
+            self.coverage_mismatch,
+            self.interior,
+            self.interior_max,
+            self.interior_nonzero,
+            self.edge,
+            self.edge_max,
+            self.edge_over_2,
+            self.unclamped_rel
+        )
+    }
+
+    fn check(&self, label: &str) {
+        assert_eq!(self.mismatch_off_boundary, 0, "{label}: coverage differs away from a silhouette");
+        assert_eq!(self.background_diff, 0, "{label}: background pixels differ");
+        assert_eq!(self.non_finite, 0, "{label}: non-finite values reached the unclamped target");
+        assert!(self.interior > 0, "{label}: no interior pixels to compare");
+        assert!(
+            self.interior_max <= INTERIOR_MAX,
+            "{label}: interior pixels differ by up to {} steps (allowed {INTERIOR_MAX})",
+            self.interior_max
+        );
+        // Coverage may differ only in a thin line along the silhouette.
+        assert!(
+            self.coverage_mismatch * 50 <= self.cpu_covered.max(1),
+            "{label}: {} coverage mismatches among {} covered pixels",
+            self.coverage_mismatch,
+            self.cpu_covered
+        );
+    }
+}
+
+fn shares_vertex(mesh: &Mesh, a: u32, b: u32) -> bool {
+    if a == b {
+        return true;
+    }
+    let ta = &mesh.indices[3 * a as usize..3 * a as usize + 3];
+    let tb = &mesh.indices[3 * b as usize..3 * b as usize + 3];
+    ta.iter().any(|i| tb.contains(i))
+}
+
+fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding, gpu: &GpuImage) -> Stats {
+    let (w, h) = (cpu_img.width as usize, cpu_img.height as usize);
+    let cpu_rgb = cpu_img.to_rgb8(bg, enc);
+    let gpu_cov = gpu.covered.as_ref().expect("coverage was read back");
+    let gpu_un = gpu.unclamped.as_ref().expect("unclamped image was read back");
+    let mut s = Stats::default();
+    let at = |x: i64, y: i64| -> Option<usize> {
+        (x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h).then(|| y as usize * w + x as usize)
+    };
+    for y in 0..h as i64 {
+        for x in 0..w as i64 {
+            let i = y as usize * w + x as usize;
+            let (cc, gc) = (cpu_img.covered[i], gpu_cov[i]);
+            s.cpu_covered += cc as usize;
+            s.gpu_covered += gc as usize;
+            if gpu_un[i].iter().any(|v| !v.is_finite()) {
+                s.non_finite += 1;
+            }
+            let d = (0..3).map(|c| cpu_rgb[3 * i + c].abs_diff(gpu.rgb8[3 * i + c])).max().unwrap_or(0);
+            if !cc && !gc {
+                s.background_diff += (d != 0) as usize;
+                continue;
+            }
+            let neighbours = (-1..=1).flat_map(|dy| (-1..=1).map(move |dx| (x + dx, y + dy)));
+            if cc != gc {
+                s.coverage_mismatch += 1;
+                let on_boundary = neighbours.clone().any(|(nx, ny)| at(nx, ny).is_none_or(|j| cpu_img.covered[j] != cc));
+                s.mismatch_off_boundary += (!on_boundary) as usize;
+                continue;
+            }
+            let tri = cov.fragments[i].map(|f| f.triangle);
+            let interior = neighbours.into_iter().all(|(nx, ny)| match at(nx, ny) {
+                None => false,
+                Some(j) => {
+                    cpu_img.covered[j]
+                        && gpu_cov[j]
+                        && match (tri, cov.fragments[j].map(|f| f.triangle)) {
+                            (Some(a), Some(b)) => shares_vertex(mesh, a, b),
+                            _ => false,
+                        }
+                }
+            });
+            if interior {
+                s.interior += 1;
+                s.interior_max = s.interior_max.max(d);
+                s.interior_nonzero += (d != 0) as usize;
+                let cu = cpu_img.unclamped[i].to_array();
+                for c in 0..3 {
+                    let rel = (gpu_un[i][c] as f64 - cu[c]).abs() / cu[c].abs().max(1.0);
+                    s.unclamped_rel = s.unclamped_rel.max(rel);
+                }
+            } else {
+                s.edge += 1;
+                s.edge_max = s.edge_max.max(d);
+                s.edge_over_2 += (d > 2) as usize;
+            }
+        }
+    }
+    s
+}
+
+fn run_case(gpu: &mut Headless, label: &str, scene: &Scene, mesh: &Mesh, term: Term, enc: Encoding, specialised: bool) -> Stats {
+    let cpu_img = cpu::render(scene, mesh, &RenderOptions { width: SIZE, height: SIZE, term });
+    let cov = cpu::rasterize(scene, mesh, SIZE, SIZE);
+    let opts = DrawOptions { term, encoding: enc, specialised };
+    let g = gpu.render_image(scene, mesh, SIZE, SIZE, &opts, true).unwrap_or_else(|e| panic!("{label}: {e}"));
+    let s = compare(&cpu_img, &cov, mesh, scene.background, enc, &g);
+    println!("{}", s.line(label));
+    s
+}
+
+#[test]
+fn shipped_scenes_both_shading_modes() {
+    let mut gpu = gpu();
+    let mut all = Vec::new();
+    for (name, scene, mesh) in shipped_scenes() {
+        for shading in [Shading::Pixel, Shading::Vertex] {
+            let mut scene = scene.clone();
+            scene.shading = shading;
+            let label = format!("{name} / {}", shading.name());
+            let s = run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true);
+            all.push((label, s));
+        }
+    }
+    for (label, s) in &all {
+        s.check(label);
+    }
+}
+
+#[test]
+fn srgb_encoding_matches() {
+    let mut gpu = gpu();
+    for (name, scene, mesh) in shipped_scenes().into_iter().take(3) {
+        let mut scene = scene.clone();
+        scene.background = Rgb::new(0.1, 0.2, 0.3);
+        let label = format!("{name} / {} / srgb", scene.shading.name());
+        run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Srgb, true).check(&label);
+    }
+}
+
+/// A flat sheet seen from below, lit from below: only two-sided lighting lights it (with −N),
+/// and only if the GPU takes "front" to mean what the CPU does (counter-clockwise on screen).
+/// A second camera above sees the front, where the light is behind the sheet.
+#[test]
+fn two_sided_lighting_and_facing() {
+    let mut gpu = gpu();
+    let base = Scene {
+        model: Model::OpenGl,
+        two_sided: true,
+        background: Rgb::new(0.0, 0.0, 0.2),
+        camera: lightlab::scene::Camera {
+            eye: DVec3::new(0.4, -2.5, 1.2),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fov_y: 45.0,
+            local_viewer: true,
+        },
+        ambient: Rgb::splat(0.1),
+        material: Material {
+            ambient: Rgb::new(0.3, 0.2, 0.1),
+            diffuse: Rgb::new(0.7, 0.5, 0.3),
+            specular: Rgb::splat(0.6),
+            emission: Rgb::ZERO,
+            shininess: 30.0,
+        },
+        material_preset: None,
+        object: Object::Shape { shape: Shape::Plane, detail: 12 },
+        lights: vec![Light::white(LightKind::Point { position: DVec3::new(-0.5, -1.5, 0.8), attenuation: Attenuation::default() })],
+        ..Scene::default()
+    };
+    let mesh = mesh::build(&base.object).expect("plane");
+    for (view, eye) in [("from below", DVec3::new(0.4, -2.5, 1.2)), ("from above", DVec3::new(0.3, 2.5, 1.4))] {
+        for two_sided in [true, false] {
+            for shading in [Shading::Pixel, Shading::Vertex] {
+                let mut scene = base.clone();
+                scene.camera.eye = eye;
+                scene.two_sided = two_sided;
+                scene.shading = shading;
+                let label = format!("plane {view} / two_sided {two_sided} / {}", shading.name());
+                run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true).check(&label);
+            }
+        }
+    }
+    // The lit underside really is lit (so the comparison above was not between two black
+    // images): its diffuse term is far above the ambient floor.
+    let mut scene = base.clone();
+    scene.shading = Shading::Pixel;
+    let g = gpu.render_image(&scene, &mesh, SIZE, SIZE, &DrawOptions { term: Term::Diffuse, ..DrawOptions::default() }, true).expect("render");
+    let lit = g.unclamped.as_ref().expect("unclamped").iter().filter(|c| c[0] > 0.2).count();
+    println!("two-sided underside: {lit} pixels with diffuse red > 0.2");
+    assert!(lit > 1000, "the underside seen from below is not lit two-sided ({lit} pixels)");
+}
+
+#[test]
+fn term_isolation_matches() {
+    let mut gpu = gpu();
+    for (name, scene, mesh) in shipped_scenes() {
+        if !(name.starts_with("spotlight") || name.starts_with("nate") || name.starts_with("gouraud")) {
+            continue;
+        }
+        let mut scene = scene.clone();
+        scene.material.emission = Rgb::new(0.12, 0.05, 0.0);
+        for term in Term::ALL {
+            let label = format!("{name} / {} / {}", scene.shading.name(), term.name());
+            run_case(&mut gpu, &label, &scene, &mesh, term, Encoding::Linear, true).check(&label);
+        }
+    }
+}
+
+/// Degenerate parameters: 0^0 (shininess 0, spot exponent 0), a huge exponent, every
+/// attenuation coefficient zero (the 1e-12 floor: unclamped values near 1e12), a textbook spot
+/// with cutoff 180, an OpenGL spot with cutoff 180, a disabled light, a light inside the sphere.
+#[test]
+fn degenerate_parameters_stay_finite_and_agree() {
+    let mut gpu = gpu();
+    let sphere = Object::Shape { shape: Shape::Sphere, detail: 48 };
+    let mesh = mesh::build(&sphere).expect("sphere");
+    // Lights are placed off the sphere grid's symmetry lines: with shininess 0 (OpenGL) the
+    // specular term jumps from ks·Ls to 0 at N·L = 0, and with a 1e12 gain so does the clamped
+    // diffuse term; a vertex exactly on that terminator has a sign of N·L that is rounding noise
+    // in both f64 and f32, and Gouraud shading spreads the flip over its triangles.
+    let spot = |cutoff, exponent| {
+        Light::white(LightKind::Spot {
+            position: DVec3::new(0.17, 2.05, 1.93),
+            direction: DVec3::new(0.0, -1.0, -1.0),
+            cutoff,
+            exponent,
+            attenuation: Attenuation::default(),
+        })
+    };
+    let mut off = Light::white(LightKind::Directional { direction: DVec3::new(0.0, 0.0, -1.0) });
+    off.enabled = false;
+    let cases: Vec<(&str, Model, f64, Vec<Light>)> = vec![
+        ("ns 0, spot al 0 cutoff 180", Model::Textbook, 0.0, vec![spot(180.0, 0.0)]),
+        ("ns 1e30", Model::Textbook, 1e30, vec![spot(180.0, 2.0)]),
+        ("ns 1e4, spot al 1e4", Model::Textbook, 1e4, vec![spot(30.0, 1e4)]),
+        ("opengl spot 180, disabled light", Model::OpenGl, 128.0, vec![spot(180.0, 5.0), off]),
+        ("opengl ns 0, spot al 0", Model::OpenGl, 0.0, vec![spot(45.0, 0.0)]),
+        (
+            "zero attenuation (floor 1e-12)",
+            Model::Textbook,
+            20.0,
+            vec![Light::white(LightKind::Point { position: DVec3::new(0.11, 0.07, 2.03), attenuation: Attenuation([0.0, 0.0, 0.0]) })],
+        ),
+        (
+            "light inside the sphere",
+            Model::OpenGl,
+            10.0,
+            vec![Light::white(LightKind::Point { position: DVec3::ZERO, attenuation: Attenuation([0.0, 1.0, 0.0]) })],
+        ),
+    ];
+    for (label, model, ns, lights) in cases {
+        for shading in [Shading::Pixel, Shading::Vertex] {
+            for specialised in [true, false] {
+                let scene = Scene {
+                    model,
+                    shading,
+                    material: Material { specular: Rgb::splat(0.5), shininess: ns, ..Material::default() },
+                    object: sphere.clone(),
+                    lights: lights.clone(),
+                    camera: lightlab::scene::Camera { local_viewer: model == Model::Textbook, ..Default::default() },
+                    ..Scene::default()
+                };
+                let label = format!("{label} / {} / {}", shading.name(), if specialised { "spec" } else { "all" });
+                for term in [Term::Full, Term::Specular] {
+                    let s = run_case(&mut gpu, &format!("{label} / {}", term.name()), &scene, &mesh, term, Encoding::Linear, specialised);
+                    s.check(&label);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn specialised_and_all_features_agree() {
+    let mut gpu = gpu();
+    for (name, scene, mesh) in shipped_scenes() {
+        for shading in [Shading::Pixel, Shading::Vertex] {
+            let mut scene = scene.clone();
+            scene.shading = shading;
+            let render = |gpu: &mut Headless, specialised| {
+                let o = DrawOptions { specialised, ..DrawOptions::default() };
+                gpu.render_image(&scene, &mesh, SIZE, SIZE, &o, false).unwrap_or_else(|e| panic!("{name}: {e}")).rgb8
+            };
+            let a = render(&mut gpu, true);
+            let b = render(&mut gpu, false);
+            let max = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+            let n = a.chunks_exact(3).zip(b.chunks_exact(3)).filter(|(p, q)| p != q).count();
+            println!("{name:<24} {:<6} specialised vs all-features: max {max} steps, {n} pixels differ", shading.name());
+            assert!(max <= 1, "{name} / {}: specialised and all-features pipelines differ by {max} steps", shading.name());
+        }
+    }
+}
+
+#[test]
+fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
+    let mut gpu = gpu();
+    let (_, scene, mesh) = shipped_scenes().into_iter().find(|(n, ..)| n.starts_with("three")).expect("three-lights scene");
+    let opts = DrawOptions::default();
+    gpu.render_image(&scene, &mesh, 64, 64, &opts, false).expect("first render");
+    let (built, uploads) = (gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
+    assert_eq!((built, uploads), (1, 1));
+
+    // Edits that keep the key: colours, positions, material numbers, camera, background.
+    let mut edited = scene.clone();
+    edited.lights[0].diffuse = Rgb::new(0.3, 0.9, 0.1);
+    edited.lights[1].kind = LightKind::Point { position: DVec3::new(1.0, 2.0, 3.0), attenuation: Attenuation::default() };
+    edited.material.shininess = 7.0;
+    edited.camera.eye = DVec3::new(0.5, 0.5, 4.0);
+    edited.background = Rgb::splat(0.5);
+    let before = gpu.render_image(&scene, &mesh, 64, 64, &opts, false).expect("render").rgb8;
+    let after = gpu.render_image(&edited, &mesh, 64, 64, &opts, false).expect("render").rgb8;
+    assert_ne!(before, after, "the edit changed nothing visible");
+    assert_eq!(gpu.renderer.pipelines_built(), built, "an edit that keeps the key built a pipeline");
+    assert_eq!(gpu.renderer.mesh_uploads(), uploads, "an unchanged mesh was uploaded again");
+
+    // A new key builds exactly one pipeline, and going back reuses the cached one.
+    let sel = DrawOptions { term: Term::Specular, ..opts };
+    gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
+    assert_eq!(gpu.renderer.pipelines_built(), built + 1);
+    gpu.render_image(&edited, &mesh, 64, 64, &opts, false).expect("render");
+    gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
+    assert_eq!(gpu.renderer.pipelines_built(), built + 1, "a cached key was built again");
+
+    // The all-features pipeline covers any scene: a different light count needs no new one.
+    let all = DrawOptions { specialised: false, ..opts };
+    gpu.render_image(&edited, &mesh, 64, 64, &all, false).expect("render");
+    let n = gpu.renderer.pipelines_built();
+    let mut fewer = edited.clone();
+    fewer.lights.truncate(1);
+    gpu.render_image(&fewer, &mesh, 64, 64, &all, false).expect("render");
+    assert_eq!(gpu.renderer.pipelines_built(), n);
+
+    // A different mesh is uploaded.
+    let other = mesh::build(&Object::Shape { shape: Shape::Torus, detail: 16 }).expect("torus");
+    gpu.render_image(&edited, &other, 64, 64, &opts, false).expect("render");
+    assert_eq!(gpu.renderer.mesh_uploads(), uploads + 1);
+    println!("pipelines built: {}, mesh uploads: {}", gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
+}

@@ -1,0 +1,273 @@
+//! The explorer driven through its widgets with egui_kittest (wgpu, no display needed):
+//! edits change the scene and the rendered pixels, shipped scenes load, a broken file shows
+//! its errors and keeps the scene, and whole-window snapshots of every panel and view.
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use lightlab::app::{App, Field, SHIPPED, Tab, UiState};
+use lightlab::shading::{LightKind, Model};
+
+fn harness() -> Harness<'static, App> {
+    Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(App::new)
+}
+
+/// The screen view's pixels as rendered by the GPU renderer.
+fn pixels(h: &Harness<'_, App>) -> Vec<u8> {
+    let (w, ht, rgb) = h.state().viewport.read_rgb8().expect("the viewport was rendered on the GPU");
+    assert!(w > 100 && ht > 100, "{w}x{ht}");
+    rgb
+}
+
+fn differing(a: &[u8], b: &[u8]) -> usize {
+    if a.len() != b.len() {
+        return usize::MAX;
+    }
+    a.chunks(3).zip(b.chunks(3)).filter(|(x, y)| x != y).count()
+}
+
+#[test]
+fn default_state_renders_on_the_gpu_and_settles() {
+    let mut h = harness();
+    h.run();
+    assert!(h.state().viewport.is_gpu(), "{}", h.state().viewport.backend_name());
+    assert!(h.state().viewport.error.is_none(), "{:?}", h.state().viewport.error);
+    let px = pixels(&h);
+    // The lit sphere is there: some pixels are bright, the corners are background.
+    assert!(px.chunks(3).any(|p| p[0] > 150), "nothing bright in the viewport");
+    assert_eq!(&px[..3], &[0, 0, 0]);
+    // No continuous repaint: with nothing changing, a run settles in a few steps.
+    let renders = h.state().viewport.renders;
+    let steps = h.run();
+    assert!(steps <= 3, "the app kept repainting ({steps} steps)");
+    assert_eq!(h.state().viewport.renders, renders, "re-rendered with nothing changed");
+    h.snapshot("ui/default");
+}
+
+#[test]
+fn material_drag_value_changes_scene_and_pixels() {
+    let mut h = harness();
+    h.run();
+    let before = pixels(&h);
+    h.get_by_role_and_label(Role::SpinButton, "ns").set_value_accesskit(4.0);
+    h.run();
+    assert_eq!(h.state().state.scene.material.shininess, 4.0);
+    let after = pixels(&h);
+    assert!(differing(&before, &after) > 500, "the highlight did not change ({} pixels)", differing(&before, &after));
+}
+
+#[test]
+fn light_kind_switch_changes_scene_and_pixels() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Lights").click();
+    h.run();
+    let before = pixels(&h);
+    h.get_by_label("Directional").click();
+    h.run();
+    assert!(matches!(h.state().state.scene.lights[0].kind, LightKind::Directional { .. }));
+    let after = pixels(&h);
+    assert!(differing(&before, &after) > 500, "{}", differing(&before, &after));
+    h.get_by_label("Spot").click();
+    h.run();
+    assert!(matches!(h.state().state.scene.lights[0].kind, LightKind::Spot { cutoff, .. } if cutoff == 30.0));
+    h.snapshot("ui/lights-panel");
+}
+
+#[test]
+fn command_view_drag_changes_scene_and_pixels() {
+    let mut h = harness();
+    h.run();
+    let before = pixels(&h);
+    let rect = *h.state().cell_rects.get(&Field::Shininess).expect("ns is in the command view");
+    let start = rect.center();
+    let ns0 = h.state().state.scene.material.shininess;
+    h.hover_at(start);
+    h.step();
+    h.drag_at(start);
+    h.step();
+    for k in 1..=10 {
+        h.hover_at(start - egui::vec2(0.0, 2.0 * k as f32));
+        h.step();
+    }
+    // While dragging, the number is highlighted and explained.
+    h.get_by_label_contains("Phong exponent of (V·R)^ns");
+    h.drop_at(start - egui::vec2(0.0, 20.0));
+    h.run();
+    let ns = h.state().state.scene.material.shininess;
+    assert_eq!(ns, ns0 + 20.0, "20 points up at step 1");
+    let after = pixels(&h);
+    assert!(differing(&before, &after) > 200, "{}", differing(&before, &after));
+}
+
+#[test]
+fn command_view_opengl_cutoff_makes_a_spotlight() {
+    let mut h = harness();
+    h.state_mut().state.scene.model = Model::OpenGl;
+    h.run();
+    assert_eq!(h.state().state.scene.lights[0].kind.name(), "point");
+    let rect = *h.state().cell_rects.get(&Field::SpotCutoff(0)).expect("GL_SPOT_CUTOFF cell");
+    let start = rect.center();
+    h.hover_at(start);
+    h.step();
+    h.drag_at(start);
+    h.step();
+    for k in 1..=8 {
+        h.hover_at(start + egui::vec2(0.0, 8.0 * k as f32));
+        h.step();
+    }
+    h.drop_at(start + egui::vec2(0.0, 64.0));
+    h.run();
+    // 91 (= 180) dragged down 64 points at step 1: 27 degrees.
+    match h.state().state.scene.lights[0].kind {
+        LightKind::Spot { cutoff, .. } => assert_eq!(cutoff, 27.0),
+        k => panic!("not a spot: {k:?}"),
+    }
+    h.snapshot("ui/command-opengl");
+}
+
+#[test]
+fn every_shipped_scene_loads_and_renders() {
+    let mut h = harness();
+    h.run();
+    for (name, _) in SHIPPED {
+        let expected = lightlab::app::shipped(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        h.state_mut().open_shipped(name).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        h.run();
+        let app = h.state();
+        assert_eq!(app.state.scene, expected, "{name}");
+        assert!(app.viewport.error.is_none(), "{name}: {:?}", app.viewport.error);
+        assert!(pixels(&h).chunks(3).any(|p| p.iter().any(|c| *c > 40)), "{name}: black image");
+    }
+    h.state_mut().open_shipped("three-lights").expect("three-lights");
+    h.run();
+    h.snapshot("ui/scene-three-lights");
+}
+
+#[test]
+fn broken_file_shows_the_errors_and_keeps_the_scene() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("broken.toml");
+    std::fs::write(&path, "model = \"opengl\"\n[material]\nshininess = 500.0\n[[light]]\ntype = \"laser\"\n").expect("write");
+    let mut h = harness();
+    h.run();
+    h.state_mut().state.scene.material.shininess = 77.0;
+    h.run();
+    let before = h.state().state.scene.clone();
+    let err = h.state_mut().open_scene(&path).expect_err("the file is broken");
+    assert!(err.iter().any(|l| l.contains("broken.toml:3:") && l.contains("material.shininess")), "{err:?}");
+    assert!(err.iter().any(|l| l.contains("broken.toml:5:") && l.contains("laser")), "{err:?}");
+    h.run();
+    assert_eq!(h.state().state.scene, before, "the scene changed");
+    h.get_by_label_contains("nothing was opened");
+    h.get_by_label_contains("material.shininess");
+    h.snapshot("ui/broken-file");
+    h.get_by_label("Close").click();
+    h.run();
+    assert!(h.state().load_errors.is_none());
+}
+
+#[test]
+fn save_then_open_round_trips_through_the_files_tab() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("saved.toml");
+    let mut h = harness();
+    h.run();
+    h.state_mut().state.scene.material.shininess = 12.5;
+    h.state_mut().state.scene.lights[0].diffuse = glam::DVec3::new(0.3, 0.6, 0.9);
+    h.state_mut().state.scene_path = path.display().to_string();
+    h.state_mut().state.tab = Tab::Files;
+    h.run();
+    h.get_by_label("💾 Save").click();
+    h.run();
+    assert!(path.is_file(), "{}", h.state().status);
+    let saved = h.state().state.scene.clone();
+    // The file is the one `lightlab render` reads.
+    assert_eq!(lightlab::scene::load(&path).expect("saved file loads"), saved);
+    h.state_mut().state.scene.material.shininess = 99.0;
+    h.get_by_label("📂 Open").click();
+    h.run();
+    assert_eq!(h.state().state.scene, saved);
+    h.snapshot("ui/files-panel");
+    let png = dir.path().join("view.png");
+    h.state_mut().export_png(&png, 320, 240).expect("export");
+    let img = image::open(&png).expect("png");
+    assert_eq!((img.width(), img.height()), (320, 240));
+}
+
+#[test]
+fn panel_and_view_snapshots() {
+    let mut h = harness();
+    h.run();
+    for (tab, name) in [(Tab::Material, "material-panel"), (Tab::LightModel, "light-model-panel"), (Tab::Object, "object-panel")] {
+        h.state_mut().state.tab = tab;
+        h.run();
+        h.snapshot(&format!("ui/{name}"));
+    }
+    h.state_mut().state.tab = Tab::Lights;
+    h.state_mut().state.views.world = true;
+    h.run();
+    h.snapshot("ui/world-screen-command");
+    h.state_mut().state.views.screen = false;
+    h.state_mut().state.views.command = false;
+    h.run();
+    h.snapshot("ui/world-view");
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(h.state().help_open);
+    h.get_by_label_contains("reset the scene");
+    h.snapshot("ui/help");
+}
+
+#[test]
+fn world_view_drag_moves_the_light() {
+    let mut h = harness();
+    h.state_mut().state.views = lightlab::app::Views { screen: false, world: true, command: false };
+    h.run();
+    let p0 = h.state().state.scene.lights[0].kind.position().expect("point light");
+    // Find the light's gizmo: the label "L0" is painted next to it, so project it ourselves.
+    let gizmo = h.state().world_gizmo(0).expect("gizmo on screen");
+    h.hover_at(gizmo);
+    h.step();
+    h.drag_at(gizmo);
+    h.step();
+    for k in 1..=5 {
+        h.hover_at(gizmo + egui::vec2(8.0 * k as f32, 0.0));
+        h.step();
+    }
+    h.drop_at(gizmo + egui::vec2(40.0, 0.0));
+    h.run();
+    let p1 = h.state().state.scene.lights[0].kind.position().expect("point light");
+    assert!((p1 - p0).length() > 0.2, "{p0} → {p1}");
+    assert_eq!(h.state().world_drag, None);
+}
+
+#[test]
+fn state_persists_between_runs() {
+    #[derive(Default)]
+    struct Mem(std::collections::HashMap<String, String>);
+    impl eframe::Storage for Mem {
+        fn get_string(&self, key: &str) -> Option<String> {
+            self.0.get(key).cloned()
+        }
+        fn set_string(&mut self, key: &str, value: String) {
+            self.0.insert(key.to_string(), value);
+        }
+        fn remove_string(&mut self, key: &str) {
+            self.0.remove(key);
+        }
+        fn flush(&mut self) {}
+    }
+    let mut h = harness();
+    h.run();
+    h.state_mut().open_shipped("spotlight-attenuation").expect("scene");
+    h.state_mut().state.tab = Tab::Object;
+    h.state_mut().state.ui_scale = 1.25;
+    let mut mem = Mem::default();
+    eframe::App::save(h.state_mut(), &mut mem);
+    let restored: UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
+    let restored = restored.validated();
+    assert_eq!(restored.scene, h.state().state.scene);
+    assert_eq!(restored.tab, Tab::Object);
+    assert_eq!(restored.ui_scale, 1.25);
+}
