@@ -81,6 +81,12 @@ pub struct Measurement {
     pub flip_mean: f64,
     /// Share of pixels more than 4 steps off.
     pub share_over_4: f64,
+    /// Precision alone: share of pixels more than 2 steps from the CPU f64 renderer at the
+    /// same setting (same mesh, shading and size); edge pixels whose coverage differs make up
+    /// most of it. Zero for the CPU setting itself.
+    pub f64_share_over_2: f64,
+    /// Precision alone: the largest difference from the CPU f64 renderer at the same setting.
+    pub f64_max_diff: u8,
     /// On the Pareto front of (time, FLIP) within its scene.
     pub pareto: bool,
 }
@@ -249,6 +255,15 @@ pub fn measure_scene(
         }
         let img = image::RgbImage::from_raw(cfg.width, cfg.height, first).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
         let c = compare(&reference, &img)?;
+        let (f64_share_over_2, f64_max_diff) = if setting.backend == Backend::Gpu {
+            let cpu_setting = Setting { backend: Backend::Cpu, ..setting };
+            let cpu = frame(None, &s, &mesh, &cpu_setting, cfg.width, cfg.height)?;
+            let a = image::RgbImage::from_raw(cfg.width, cfg.height, cpu).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
+            let p = compare(&a, &img)?;
+            (p.share_over_2, p.max_diff)
+        } else {
+            (0.0, 0)
+        };
         let label = setting.label();
         progress(&label);
         rows.push(Measurement {
@@ -264,6 +279,8 @@ pub fn measure_scene(
             rmse: c.rmse,
             flip_mean: c.flip_mean,
             share_over_4: c.share_over_4,
+            f64_share_over_2,
+            f64_max_diff,
             pareto: false,
         });
     }
@@ -373,6 +390,8 @@ mod tests {
             rmse: 0.0,
             flip_mean: e,
             share_over_4: 0.0,
+            f64_share_over_2: 0.0,
+            f64_max_diff: 0,
             pareto: false,
         };
         let mut rows = vec![mk(1.0, 0.5), mk(2.0, 0.1), mk(3.0, 0.2), mk(0.5, 0.9)];

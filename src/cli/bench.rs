@@ -86,10 +86,11 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
 
     println!("adapter: {}", gpu.adapter_description());
     println!("device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n", cfg.width, cfg.height, cfg.frames);
-    println!("{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>6}", "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "pareto");
+    println!("error columns: max / rmse / FLIP against the f64 reference; f64>2: share of pixels more than 2 steps from the CPU f64 render of the same setting (precision alone)");
+    println!("{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>7} {:>6}", "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "f64>2", "pareto");
     for r in &rows {
         println!(
-            "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>6}",
+            "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>6.2}% {:>6}",
             r.scene,
             r.label,
             r.triangles,
@@ -98,6 +99,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             r.max_diff,
             r.rmse,
             r.flip_mean,
+            100.0 * r.f64_share_over_2,
             if r.pareto { "*" } else { "" }
         );
     }
@@ -112,7 +114,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
-    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "pareto"])?;
+    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "f64_share_over_2", "f64_max_diff", "pareto"])?;
     for r in &rows {
         let s = &r.setting;
         w.write_record([
@@ -133,6 +135,8 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             format!("{:.5}", r.rmse),
             format!("{:.6}", r.flip_mean),
             format!("{:.6}", r.share_over_4),
+            format!("{:.6}", r.f64_share_over_2),
+            r.f64_max_diff.to_string(),
             r.pareto.to_string(),
         ])?;
     }

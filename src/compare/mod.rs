@@ -27,6 +27,8 @@ pub struct Comparison {
     pub rmse: f64,
     /// Share of pixels (0..1) with some channel more than 1 step off.
     pub share_over_1: f64,
+    /// Share of pixels (0..1) with some channel more than 2 steps off.
+    pub share_over_2: f64,
     /// Share of pixels (0..1) with some channel more than 4 steps off.
     pub share_over_4: f64,
     /// Mean FLIP error (0 = identical, 1 = as different as can be).
@@ -93,7 +95,7 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
     let (a, b) = (reference.as_raw(), test.as_raw());
     let mut max_diff = 0u8;
     let mut sq = 0f64;
-    let (mut over1, mut over4) = (0usize, 0usize);
+    let (mut over1, mut over2, mut over4) = (0usize, 0usize, 0usize);
     for (pa, pb) in a.chunks_exact(3).zip(b.chunks_exact(3)) {
         let mut m = 0u8;
         for c in 0..3 {
@@ -103,6 +105,7 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
         }
         max_diff = max_diff.max(m);
         over1 += (m > 1) as usize;
+        over2 += (m > 2) as usize;
         over4 += (m > 4) as usize;
     }
     let n = (w as usize * h as usize) as f64;
@@ -118,6 +121,7 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
         max_diff,
         rmse: (sq / (3.0 * n)).sqrt(),
         share_over_1: over1 as f64 / n,
+        share_over_2: over2 as f64 / n,
         share_over_4: over4 as f64 / n,
         flip_mean: pool.mean() as f64,
         flip_p95: pool.get_percentile(0.95, false) as f64,
