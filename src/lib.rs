@@ -5,10 +5,13 @@
 //! Layers, each using only those below it:
 //! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
 
+#[cfg(feature = "app")]
 pub mod app;
+#[cfg(feature = "gpu")]
 pub mod bench;
 pub mod compare;
 pub mod cpu;
+#[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod mesh;
 pub mod output;

@@ -5,7 +5,7 @@ mod shapes;
 
 use glam::DVec3;
 
-pub use obj::{MeshError, MAX_OBJ_BYTES, MAX_TRIANGLES, load_obj};
+pub use obj::{MAX_OBJ_BYTES, MAX_TRIANGLES, MeshError, load_obj, parse_obj};
 pub use shapes::{analytic_normal, build_shape};
 
 use crate::scene::Object;

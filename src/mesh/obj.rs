@@ -103,7 +103,15 @@ pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
         return Err(invalid(path, None, format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", meta.len())));
     }
     let bytes = std::fs::read(path).map_err(read_err)?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| {
+    parse_obj(&bytes, path)
+}
+
+/// Parses OBJ text already in memory (`path` names it in messages); see [`load_obj`].
+pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
+    if bytes.len() as u64 > MAX_OBJ_BYTES {
+        return Err(invalid(path, None, format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", bytes.len())));
+    }
+    let text = std::str::from_utf8(bytes).map_err(|e| {
         let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
         invalid(path, Some(line), "the file is not UTF-8 text")
     })?;
