@@ -20,7 +20,7 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Render a scene file to a PNG image (no display needed).
+    /// Render a scene file to a PNG image, or several scenes or a lesson to a folder of images and a contact sheet (no display needed).
     Render(render::RenderArgs),
     /// Evaluate the model at world-space points and print every term as JSON.
     Eval(eval::EvalArgs),

@@ -1,4 +1,4 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -6,15 +6,23 @@ use anyhow::Context;
 use clap::Args;
 use lightlab::cpu::{RenderOptions, render};
 use lightlab::output::{Encoding, write_png_rgb8};
+use lightlab::mesh::Mesh;
+use lightlab::scene::Scene;
 use lightlab::shading::{Rgb, Term};
 
 use super::{Backend, Size, parse_size};
 
 #[derive(Args, Debug)]
+#[command(after_help = "One scene and -o FILE.png writes that image. Several scenes, a lesson (--lesson), or -o naming a folder \
+write numbered images (01-NAME.png, ...) and contact-sheet.png, a grid of every image with its caption, into that folder.")]
 pub struct RenderArgs {
-    /// Scene file (TOML).
-    pub scene: PathBuf,
-    /// Output PNG file.
+    /// Scene files (TOML).
+    #[arg(required_unless_present = "lesson", conflicts_with = "lesson", value_name = "SCENE")]
+    pub scenes: Vec<PathBuf>,
+    /// Render every step of a lesson (its folder or its lesson.toml) into the folder -o names.
+    #[arg(long, value_name = "LESSON")]
+    pub lesson: Option<PathBuf>,
+    /// Output PNG file (one scene), or output folder (several scenes, or a lesson); the folder is created if needed.
     #[arg(short, long)]
     pub output: PathBuf,
     /// Image size, WIDTHxHEIGHT.
@@ -32,6 +40,9 @@ pub struct RenderArgs {
     /// Background colour `R,G,B` in 0..1 (overrides the scene's).
     #[arg(long, value_parser = parse_rgb)]
     pub background: Option<Rgb>,
+    /// Columns of the contact sheet (folder output only; default: about as many as rows).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub columns: Option<u32>,
     /// Print timing to stderr.
     #[arg(long)]
     pub verbose: bool,
@@ -75,28 +86,24 @@ pub fn parse_rgb(s: &str) -> Result<Rgb, String> {
 }
 
 pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
+    let to_folder = a.lesson.is_some() || a.scenes.len() > 1 || names_a_folder(&a.output);
+    if to_folder {
+        return run_handout(&a);
+    }
+    if a.columns.is_some() {
+        anyhow::bail!("--columns is for folder output only (several scenes or --lesson, -o FOLDER/)");
+    }
+    let Some(scene_path) = a.scenes.first() else { anyhow::bail!("no scene file given") };
     let t0 = Instant::now();
-    let scene = lightlab::scene::load(&a.scene)?;
+    let scene = lightlab::scene::load(scene_path)?;
     let mesh = lightlab::mesh::build(&scene.object)?;
     let t_load = t0.elapsed();
-    let opts = RenderOptions { width: a.size.width, height: a.size.height, term: a.term.into() };
-    let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
-    let background = a.background.unwrap_or(scene.background);
     let t1 = Instant::now();
-    let mut adapter = String::new();
-    let rgb = match a.backend {
-        Backend::Cpu => render(&scene, &mesh, &opts).to_rgb8(background, encoding),
-        Backend::Gpu => {
-            let mut gpu = lightlab::gpu::Headless::new()?;
-            adapter = format!(" on {}", gpu.adapter_description());
-            let mut scene = scene.clone();
-            scene.background = background;
-            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true };
-            gpu.render(&scene, &mesh, opts.width, opts.height, &draw, false)?.0
-        }
-    };
+    let mut gpu = None;
+    let rgb = render_rgb(&scene, &mesh, &a, &mut gpu)?;
+    let adapter = gpu.as_ref().map(|g| format!(" on {}", g.adapter_description())).unwrap_or_default();
     let t_render = t1.elapsed();
-    write_png_rgb8(&a.output, opts.width, opts.height, &rgb).with_context(|| "the image was not written")?;
+    write_png_rgb8(&a.output, a.size.width, a.size.height, &rgb).with_context(|| "the image was not written")?;
     if a.verbose {
         eprintln!(
             "lightlab: {} triangles, load {:.1} ms, render ({:?}{adapter}) {:.1} ms, {}x{}",
@@ -104,9 +111,160 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
             t_load.as_secs_f64() * 1e3,
             a.backend,
             t_render.as_secs_f64() * 1e3,
-            opts.width,
-            opts.height
+            a.size.width,
+            a.size.height
         );
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// `-o` names a folder: an existing directory, or a path ending in a separator.
+fn names_a_folder(p: &Path) -> bool {
+    p.is_dir() || p.as_os_str().to_string_lossy().ends_with(['/', std::path::MAIN_SEPARATOR])
+}
+
+/// Renders `scene` with the options of `a` (size, term, encoding, background, backend) to
+/// tightly packed RGB8. The GPU device is created on first use and kept in `gpu`.
+pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Option<lightlab::gpu::Headless>) -> anyhow::Result<Vec<u8>> {
+    let opts = RenderOptions { width: a.size.width, height: a.size.height, term: a.term.into() };
+    let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
+    let background = a.background.unwrap_or(scene.background);
+    Ok(match a.backend {
+        Backend::Cpu => render(scene, mesh, &opts).to_rgb8(background, encoding),
+        Backend::Gpu => {
+            let g = match gpu {
+                Some(g) => g,
+                None => gpu.insert(lightlab::gpu::Headless::new()?),
+            };
+            let mut scene = scene.clone();
+            scene.background = background;
+            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true };
+            g.render(&scene, mesh, opts.width, opts.height, &draw, false)?.0
+        }
+    })
+}
+
+/// One image of a handout: the scene and what it is called.
+struct Job {
+    scene: Scene,
+    /// File name without `.png`: `01-why-lighting`.
+    stem: String,
+    /// Caption on the contact sheet: `1. Why lighting?`.
+    caption: String,
+}
+
+/// Loads every scene of the command line, or the lesson: all problems are reported before
+/// any work starts.
+fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
+    if let Some(dir) = &a.lesson {
+        let lesson = lightlab::lesson::load(dir)?;
+        let jobs = (0..lesson.len())
+            .filter_map(|i| lesson.step(i).map(|s| (i, s)))
+            .map(|(i, s)| Job { scene: s.scene.clone(), stem: lesson.file_stem(i), caption: format!("{}. {}", i + 1, s.title) })
+            .collect();
+        return Ok((jobs, Some(lesson.title.clone())));
+    }
+    let mut jobs = Vec::new();
+    let mut errors = Vec::new();
+    for (i, p) in a.scenes.iter().enumerate() {
+        if p.join(lightlab::lesson::LESSON_FILE).is_file() {
+            errors.push(format!("{}: is a lesson folder; render it with --lesson {}", p.display(), p.display()));
+            continue;
+        }
+        match lightlab::scene::load(p) {
+            Ok(scene) => {
+                let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| p.display().to_string());
+                let stem = p.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let stem = lightlab::lesson::numbered_stem(i, a.scenes.len(), &stem);
+                jobs.push(Job { scene, stem, caption: format!("{}. {name}", i + 1) });
+            }
+            Err(e) => errors.push(e.to_string()),
+        }
+    }
+    if !errors.is_empty() {
+        anyhow::bail!("{}", errors.join("\n"));
+    }
+    Ok((jobs, None))
+}
+
+/// The output folder, created if missing. Returns whether it was created (so that a failed
+/// run can remove it again).
+fn output_folder(out: &Path) -> anyhow::Result<bool> {
+    if out.is_dir() {
+        return Ok(false);
+    }
+    if out.exists() {
+        anyhow::bail!("{}: exists and is not a folder; with several scenes or a lesson, -o names a folder", out.display());
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create the output folder", out.display()))?;
+    Ok(true)
+}
+
+/// Several scenes or a lesson: numbered images and a contact sheet, into a folder. Everything
+/// is written to a hidden staging folder inside it first and moved into place at the end, so a
+/// failure leaves nothing half-done behind.
+fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
+    use lightlab::output::contact_sheet::{self, Layout, Tile};
+
+    let (jobs, title) = jobs(a)?;
+    let columns = a.columns.unwrap_or_else(|| contact_sheet::default_columns(jobs.len()));
+    let layout = Layout::fit(jobs.len(), a.size.width, a.size.height, columns, title.is_some())?;
+    let out = a.output.as_path();
+    let created = output_folder(out)?;
+    let result = (|| -> anyhow::Result<Vec<String>> {
+        let staging = tempfile::Builder::new()
+            .prefix(".lightlab-handout-")
+            .tempdir_in(out)
+            .with_context(|| format!("{}: cannot write into the output folder", out.display()))?;
+        let bar = indicatif::ProgressBar::new(jobs.len() as u64 + 1);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        let mut gpu = None;
+        let mut tiles = Vec::with_capacity(jobs.len());
+        let mut names = Vec::with_capacity(jobs.len() + 1);
+        for job in &jobs {
+            bar.set_message(job.stem.clone());
+            let t0 = Instant::now();
+            let mesh = lightlab::mesh::build(&job.scene.object).with_context(|| format!("{}: the scene's object", job.caption))?;
+            let rgb = render_rgb(&job.scene, &mesh, a, &mut gpu)?;
+            let name = format!("{}.png", job.stem);
+            write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
+                .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
+            if a.verbose {
+                let line = format!("lightlab: {name}: {} triangles, {:.1} ms", mesh.triangle_count(), t0.elapsed().as_secs_f64() * 1e3);
+                if bar.is_hidden() { eprintln!("{line}") } else { bar.println(line) }
+            }
+            let tile = Tile { width: a.size.width, height: a.size.height, rgb, caption: job.caption.clone() };
+            tiles.push(tile.scaled(layout.tile_w, layout.tile_h));
+            names.push(name);
+            bar.inc(1);
+        }
+        bar.set_message("contact-sheet.png");
+        let sheet_name = "contact-sheet.png".to_string();
+        contact_sheet::write(&staging.path().join(&sheet_name), &tiles, columns, title.as_deref())
+            .with_context(|| format!("{}: the contact sheet was not written", out.join(&sheet_name).display()))?;
+        names.push(sheet_name);
+        for name in &names {
+            std::fs::rename(staging.path().join(name), out.join(name))
+                .with_context(|| format!("{}: cannot move the image into place", out.join(name).display()))?;
+        }
+        bar.finish_and_clear();
+        Ok(names)
+    })();
+    match result {
+        Ok(names) => {
+            if a.verbose {
+                eprintln!("lightlab: wrote {} images and {} into {}", names.len() - 1, names.last().map(String::as_str).unwrap_or(""), out.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            if created {
+                let _ = std::fs::remove_dir(out);
+            }
+            Err(e)
+        }
+    }
 }

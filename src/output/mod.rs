@@ -1,5 +1,8 @@
 //! Turning linear intensities into stored pixels, and writing PNG files.
 
+#[cfg(feature = "gpu")]
+pub mod contact_sheet;
+
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};

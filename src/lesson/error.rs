@@ -1,0 +1,79 @@
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use crate::scene::SceneError;
+
+/// One thing wrong in a lesson file, located by line and column (1-based) and key path
+/// (e.g. `step[2].scene`).
+#[derive(Debug)]
+pub struct LessonProblem {
+    /// Line in `lesson.toml`, 1-based.
+    pub line: usize,
+    /// Column in `lesson.toml`, 1-based, in characters.
+    pub column: usize,
+    /// Dotted key path, `step[i].key` for step keys (0-based `i`); empty for syntax errors.
+    pub key: String,
+    /// What is wrong, in words.
+    pub message: String,
+    /// When a step's scene file is broken: the scene's own error, with its own locations.
+    pub scene_error: Option<SceneError>,
+}
+
+/// Why a lesson could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum LessonError {
+    /// The lesson file could not be read at all.
+    #[error("{path}: cannot read the lesson file: {reason}")]
+    Read {
+        /// The `lesson.toml` (or the path given, when it is neither a folder nor a file).
+        path: PathBuf,
+        /// The I/O error.
+        reason: std::io::Error,
+    },
+    /// The lesson file was read but has mistakes; every one found is listed.
+    #[error("{}", format_invalid(path, problems))]
+    Invalid {
+        /// The `lesson.toml`.
+        path: PathBuf,
+        /// Every mistake found, in file order (never empty).
+        problems: Vec<LessonProblem>,
+    },
+}
+
+impl LessonError {
+    /// The problems of an invalid lesson (empty for I/O errors).
+    pub fn problems(&self) -> &[LessonProblem] {
+        match self {
+            LessonError::Invalid { problems, .. } => problems,
+            LessonError::Read { .. } => &[],
+        }
+    }
+}
+
+fn format_invalid(path: &Path, problems: &[LessonProblem]) -> String {
+    let mut s = String::new();
+    for (i, p) in problems.iter().enumerate() {
+        if i > 0 {
+            s.push('\n');
+        }
+        s.push_str(&format!("{}:{}:{}: {}", path.display(), p.line, p.column, p));
+    }
+    s
+}
+
+impl fmt::Display for LessonProblem {
+    /// `` `key`: message ``, then the scene's own errors indented on the following lines.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.key.is_empty() {
+            write!(f, "{}", self.message)?;
+        } else {
+            write!(f, "`{}`: {}", self.key, self.message)?;
+        }
+        if let Some(e) = &self.scene_error {
+            for line in e.to_string().lines() {
+                write!(f, "\n    {line}")?;
+            }
+        }
+        Ok(())
+    }
+}

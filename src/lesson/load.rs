@@ -1,0 +1,244 @@
+//! Reading `lesson.toml`: TOML → raw spanned structs → a validated [`Lesson`], with every
+//! problem located by line, column and key.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::{Lesson, LessonError, LessonProblem, Step};
+use crate::scene;
+
+type S<T> = Spanned<T>;
+
+/// The name of the lesson file inside a lesson folder.
+pub const LESSON_FILE: &str = "lesson.toml";
+/// Largest lesson file or step text read, bytes (these are short texts; this only stops mistakes).
+pub const MAX_FILE_BYTES: u64 = 1024 * 1024;
+/// Most steps a lesson may have.
+pub const MAX_STEPS: usize = 200;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLesson {
+    title: Option<S<String>>,
+    #[serde(default)]
+    step: Vec<S<RawStep>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStep {
+    title: Option<S<String>>,
+    scene: Option<S<String>>,
+    text: Option<S<String>>,
+    #[serde(rename = "try")]
+    try_this: Option<S<Vec<S<String>>>>,
+}
+
+/// Reads and validates a lesson: `path` is the lesson folder or its `lesson.toml`. Every
+/// step's scene and text file is read too (paths relative to the lesson folder).
+///
+/// Errors name the file, line, column and key; a broken step scene carries the scene's own
+/// located errors ([`LessonProblem::scene_error`]).
+pub fn load(path: &Path) -> Result<Lesson, LessonError> {
+    let file = if path.is_dir() { path.join(LESSON_FILE) } else { path.to_path_buf() };
+    let read_err = |reason| LessonError::Read { path: file.clone(), reason };
+    let meta = std::fs::metadata(&file).map_err(read_err)?;
+    let whole_file = |message: String| LessonError::Invalid {
+        path: file.clone(),
+        problems: vec![LessonProblem { line: 1, column: 1, key: String::new(), message, scene_error: None }],
+    };
+    if !meta.is_file() {
+        return Err(whole_file("not a file (give a lesson folder or its lesson.toml)".into()));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(whole_file(format!("the file is {} bytes; a lesson file may be at most {MAX_FILE_BYTES} bytes", meta.len())));
+    }
+    let bytes = std::fs::read(&file).map_err(read_err)?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        whole_file(format!("the file is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+    })?;
+    let dir = match file.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    parse(&text, &file, &dir)
+}
+
+/// Parses and validates lesson text. `path` is only used in messages; the step files are
+/// read from `dir`.
+pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError> {
+    let mut cx = Cx { src: text, problems: Vec::new() };
+    let lesson = match toml::from_str::<RawLesson>(text) {
+        Ok(raw) => Some(cx.lesson(raw, path, dir)),
+        Err(e) => {
+            let at = e.span().map(|s| s.start).unwrap_or(0);
+            let message = e.message().trim().replace('\n', " ");
+            let key = key_at(text, at);
+            cx.push(at..at, &key, message, None);
+            None
+        }
+    };
+    match lesson {
+        Some(l) if cx.problems.is_empty() => Ok(l),
+        _ => Err(LessonError::Invalid { path: path.to_path_buf(), problems: cx.problems }),
+    }
+}
+
+struct Cx<'a> {
+    src: &'a str,
+    problems: Vec<LessonProblem>,
+}
+
+impl Cx<'_> {
+    fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
+        let at = span.start.min(self.src.len());
+        let before = &self.src[..at];
+        let line = before.matches('\n').count() + 1;
+        let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+        self.problems.push(LessonProblem { line, column, key: key.to_string(), message, scene_error });
+    }
+
+    /// A required, non-empty string.
+    fn required(&mut self, v: Option<&S<String>>, at: Range<usize>, key: &str, what: &str) -> Option<String> {
+        match v {
+            None => {
+                self.push(at, key, format!("missing: every step needs {what}"), None);
+                None
+            }
+            Some(s) if s.get_ref().trim().is_empty() => {
+                self.push(s.span(), key, "must not be empty".into(), None);
+                None
+            }
+            Some(s) => Some(s.get_ref().trim().to_string()),
+        }
+    }
+
+    fn lesson(&mut self, raw: RawLesson, path: &Path, dir: &Path) -> Lesson {
+        let title = match &raw.title {
+            None => {
+                self.push(0..0, "title", "missing: the lesson needs a title (title = \"...\")".into(), None);
+                String::new()
+            }
+            Some(t) if t.get_ref().trim().is_empty() => {
+                self.push(t.span(), "title", "must not be empty".into(), None);
+                String::new()
+            }
+            Some(t) => t.get_ref().trim().to_string(),
+        };
+        if raw.step.is_empty() {
+            self.push(0..0, "step", "the lesson has no steps; add one [[step]] table per step".into(), None);
+        }
+        if raw.step.len() > MAX_STEPS {
+            let at = raw.step[MAX_STEPS].span();
+            self.push(at, "step", format!("{} steps; a lesson may have at most {MAX_STEPS}", raw.step.len()), None);
+        }
+        let mut steps = Vec::new();
+        for (i, s) in raw.step.iter().enumerate().take(MAX_STEPS) {
+            if let Some(step) = self.step(i, s, dir) {
+                steps.push(step);
+            }
+        }
+        Lesson { title, dir: dir.to_path_buf(), file: path.to_path_buf(), steps }
+    }
+
+    fn step(&mut self, i: usize, raw: &S<RawStep>, dir: &Path) -> Option<Step> {
+        let at = raw.span();
+        let r = raw.get_ref();
+        let key = |k: &str| format!("step[{i}].{k}");
+        let title = self.required(r.title.as_ref(), at.clone(), &key("title"), "a title (title = \"...\")");
+        let scene_name = self.required(r.scene.as_ref(), at.clone(), &key("scene"), "a scene file (scene = \"NAME.toml\")");
+        let text_name = self.required(r.text.as_ref(), at.clone(), &key("text"), "a text file (text = \"NAME.md\")");
+
+        let mut try_this = Vec::new();
+        if let Some(list) = &r.try_this {
+            for (j, t) in list.get_ref().iter().enumerate() {
+                if t.get_ref().trim().is_empty() {
+                    self.push(t.span(), &format!("step[{i}].try[{j}]"), "must not be empty".into(), None);
+                } else {
+                    try_this.push(t.get_ref().trim().to_string());
+                }
+            }
+        }
+
+        let scene = scene_name.zip(r.scene.as_ref()).and_then(|(name, v)| {
+            let p = dir.join(&name);
+            if !p.is_file() {
+                self.push(v.span(), &key("scene"), format!("scene file {name} does not exist or is not a file (looked for {})", p.display()), None);
+                return None;
+            }
+            match scene::load(&p) {
+                Ok(s) => Some((s, p)),
+                Err(e) => {
+                    let what = match &e {
+                        scene::SceneError::Invalid { problems, .. } if problems.len() == 1 => "an error".to_string(),
+                        scene::SceneError::Invalid { problems, .. } => format!("{} errors", problems.len()),
+                        _ => "an error".to_string(),
+                    };
+                    self.push(v.span(), &key("scene"), format!("scene file {name} has {what}:"), Some(e));
+                    None
+                }
+            }
+        });
+
+        let text = text_name.zip(r.text.as_ref()).and_then(|(name, v)| {
+            let p = dir.join(&name);
+            match read_text(&p) {
+                Ok(t) => Some((t, p)),
+                Err(why) => {
+                    self.push(v.span(), &key("text"), format!("text file {name} {why}"), None);
+                    None
+                }
+            }
+        });
+
+        let (title, (scene, scene_path), (text, text_path)) = (title?, scene?, text?);
+        Some(Step { title, scene, scene_path, text, text_path, try_this })
+    }
+}
+
+/// Reads a step's Markdown text, or says why not (completing "text file NAME ...").
+fn read_text(p: &Path) -> Result<String, String> {
+    let meta = match std::fs::metadata(p) {
+        Ok(m) if m.is_file() => m,
+        Ok(_) => return Err(format!("is not a file ({})", p.display())),
+        Err(e) => return Err(format!("cannot be read: {e} (looked for {})", p.display())),
+    };
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(format!("is {} bytes; a step text may be at most {MAX_FILE_BYTES} bytes", meta.len()));
+    }
+    let bytes = std::fs::read(p).map_err(|e| format!("cannot be read: {e}"))?;
+    String::from_utf8(bytes).map_err(|e| format!("is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+}
+
+/// The dotted key of the `key = value` line at `offset`, with its table (`step[i]` for the
+/// i-th `[[step]]`); empty when the line is not a key line.
+fn key_at(src: &str, offset: usize) -> String {
+    let offset = offset.min(src.len());
+    let line_start = src[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let line_end = src[offset..].find('\n').map(|i| offset + i).unwrap_or(src.len());
+    let line = &src[line_start..line_end];
+    let Some((key, _)) = line.split_once('=') else { return String::new() };
+    let key = key.trim().trim_matches('"');
+    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+        return String::new();
+    }
+    let mut table = String::new();
+    let mut steps = 0usize;
+    for l in src[..line_start].lines() {
+        let t = l.trim();
+        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+            if name == "step" {
+                steps += 1;
+                table = format!("step[{}]", steps - 1);
+            } else {
+                table = name.to_string();
+            }
+        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+            table = name.to_string();
+        }
+    }
+    if table.is_empty() { key.to_string() } else { format!("{table}.{key}") }
+}

@@ -1,0 +1,146 @@
+//! Lessons: a guided walk through the illumination model, one scene per step.
+//!
+//! A lesson is a folder of plain files, so a teacher can write one with a text editor:
+//!
+//! ```text
+//! assets/lessons/illumination/
+//!     lesson.toml          title, and one [[step]] table per step
+//!     01-why-lighting.toml the step's scene (an ordinary scene file, see the README)
+//!     01-why-lighting.md   the step's text (Markdown)
+//!     ...
+//! ```
+//!
+//! `lesson.toml`:
+//!
+//! ```toml
+//! title = "The illumination model"
+//!
+//! [[step]]
+//! title = "Why lighting?"
+//! scene = "01-why-lighting.toml"      # relative to the lesson folder
+//! text = "01-why-lighting.md"         # relative to the lesson folder
+//! try = ["Turn the light off", "Raise ka"]   # optional: short things to try
+//! ```
+//!
+//! [`load`] reads the lesson, every step's scene and text, and reports every mistake it finds
+//! with the file, line, column and key (see [`LessonError`]).
+
+mod error;
+mod load;
+
+use std::path::{Path, PathBuf};
+
+use crate::scene::Scene;
+
+pub use error::{LessonError, LessonProblem};
+pub use load::{load, parse, LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS};
+
+/// A loaded, validated lesson.
+#[derive(Clone, Debug)]
+pub struct Lesson {
+    /// The lesson's title (`title` in `lesson.toml`).
+    pub title: String,
+    /// The lesson folder; step files are resolved against it.
+    pub dir: PathBuf,
+    /// The `lesson.toml` file itself.
+    pub file: PathBuf,
+    /// The steps, in order; never empty.
+    pub steps: Vec<Step>,
+}
+
+/// One step of a lesson: a scene to look at, a text to read and things to try.
+#[derive(Clone, Debug)]
+pub struct Step {
+    /// The step's title.
+    pub title: String,
+    /// The step's scene, loaded and validated.
+    pub scene: Scene,
+    /// Where the scene was loaded from (the lesson folder joined with `scene`).
+    pub scene_path: PathBuf,
+    /// The step's text, Markdown, as written in the file.
+    pub text: String,
+    /// Where the text was loaded from.
+    pub text_path: PathBuf,
+    /// Short "what to try" suggestions (`try` in `lesson.toml`); may be empty.
+    pub try_this: Vec<String>,
+}
+
+impl Lesson {
+    /// Number of steps (at least 1).
+    pub fn len(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// Always false: a lesson has at least one step. (Present for API symmetry with `len`.)
+    pub fn is_empty(&self) -> bool {
+        self.steps.is_empty()
+    }
+
+    /// The step at `index` (0-based), if there is one.
+    pub fn step(&self, index: usize) -> Option<&Step> {
+        self.steps.get(index)
+    }
+
+    /// The index after `index`, staying on the last step (for "next" / PageDown / →).
+    pub fn next_index(&self, index: usize) -> usize {
+        (index + 1).min(self.steps.len().saturating_sub(1))
+    }
+
+    /// The index before `index`, staying on the first step (for "previous" / PageUp / ←).
+    pub fn previous_index(&self, index: usize) -> usize {
+        index.saturating_sub(1).min(self.steps.len().saturating_sub(1))
+    }
+
+    /// The file stem used for step `index` in handouts: `01-why-lighting` (1-based number,
+    /// zero-padded to at least two digits, then the title up to its first `:` as a [`slug`],
+    /// so that "Radial attenuation: 1/(a0 + a1·d + a2·d²)" gives `08-radial-attenuation`).
+    pub fn file_stem(&self, index: usize) -> String {
+        let title = self.steps.get(index).map(|s| s.title.as_str()).unwrap_or("");
+        let head = title.split(':').next().unwrap_or(title);
+        numbered_stem(index, self.steps.len(), head)
+    }
+}
+
+/// `NN-slug` for item `index` (0-based) of `count`: the number is 1-based and zero-padded to
+/// at least two digits (more when `count` needs them).
+pub fn numbered_stem(index: usize, count: usize, name: &str) -> String {
+    let width = count.max(1).to_string().len().max(2);
+    let slug = slug(name);
+    if slug.is_empty() { format!("{:0width$}", index + 1) } else { format!("{:0width$}-{slug}", index + 1) }
+}
+
+/// A file-name-safe form of `s`: lower-case ASCII letters and digits, other runs replaced by
+/// one `-`, no leading or trailing `-`, at most 48 characters. `"Specular & ns"` → `"specular-ns"`.
+pub fn slug(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.is_empty() && !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    let mut out: String = out.chars().take(48).collect();
+    while out.ends_with('-') {
+        out.pop();
+    }
+    out
+}
+
+/// The folder that holds the lessons shipped with lightlab (`assets/lessons` in the source tree).
+pub fn shipped_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join("lessons")
+}
+
+/// The shipped lesson folders (each holding a `lesson.toml`), sorted by name. Empty when the
+/// folder cannot be read (for example when the binary runs away from its source tree).
+pub fn shipped() -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(shipped_dir()) else { return Vec::new() };
+    let mut v: Vec<PathBuf> =
+        entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join(LESSON_FILE).is_file()).collect();
+    v.sort();
+    v
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,208 @@
+//! Handouts: `lightlab render` of several scenes or of a lesson writes every image, numbered,
+//! and a contact sheet of the documented size into a folder; failures are clear and leave
+//! nothing behind; one scene with `-o FILE.png` is unchanged.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use lightlab::output::contact_sheet::{self, Layout};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_lightlab")).args(args).output().expect("the lightlab binary runs")
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("UTF-8 path")
+}
+
+fn dims(p: &Path) -> (u32, u32) {
+    image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())).to_rgb8().dimensions()
+}
+
+/// The folder's file names, sorted; fails if a staging folder or temporary file was left.
+fn listing(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> =
+        std::fs::read_dir(dir).expect("read output").map(|e| e.expect("entry").file_name().to_string_lossy().into_owned()).collect();
+    v.sort();
+    assert!(v.iter().all(|n| !n.starts_with('.')), "temporary files left in {}: {v:?}", dir.display());
+    v
+}
+
+const SCENES: [&str; 3] = ["lecture-point-light.toml", "three-lights.toml", "spotlight-attenuation.toml"];
+
+fn scene_paths() -> Vec<PathBuf> {
+    SCENES.iter().map(|n| root().join("assets/scenes").join(n)).collect()
+}
+
+#[test]
+fn several_scenes_give_numbered_images_and_a_contact_sheet() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let out = d.path().join("handout");
+    let paths = scene_paths();
+    let mut args = vec!["render"];
+    args.extend(paths.iter().map(|p| s(p)));
+    args.extend(["-o", s(&out), "--backend", "cpu", "--size", "120x90"]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        listing(&out),
+        ["01-lecture-point-light.png", "02-three-lights.png", "03-spotlight-attenuation.png", "contact-sheet.png"]
+    );
+    for n in ["01-lecture-point-light.png", "02-three-lights.png", "03-spotlight-attenuation.png"] {
+        assert_eq!(dims(&out.join(n)), (120, 90), "{n}");
+    }
+    // Default columns: ceil(√3) = 2; no title row for plain scenes.
+    let l = Layout::fit(3, 120, 90, contact_sheet::default_columns(3), false).expect("layout");
+    assert_eq!((l.columns, l.rows), (2, 2));
+    assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
+    assert_eq!(l.width, 2 * l.margin + 2 * 120 + l.gap);
+    // The image on the sheet is the rendered image (same size, so copied exactly).
+    let sheet = image::open(out.join("contact-sheet.png")).expect("sheet").to_rgb8();
+    let first = image::open(out.join("01-lecture-point-light.png")).expect("image").to_rgb8();
+    let (x0, y0) = l.tile_origin(0);
+    assert_eq!(sheet.get_pixel(x0 + 60, y0 + 45), first.get_pixel(60, 45));
+
+    // Again with --columns 3, into the existing folder: one row, files replaced.
+    args.extend(["--columns", "3"]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let l3 = Layout::fit(3, 120, 90, 3, false).expect("layout");
+    assert_eq!(l3.rows, 1);
+    assert_eq!(dims(&out.join("contact-sheet.png")), (l3.width, l3.height));
+    assert_eq!(listing(&out).len(), 4);
+}
+
+#[test]
+fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
+    let lesson_dir = lightlab::lesson::shipped_dir().join("illumination");
+    let lesson = lightlab::lesson::load(&lesson_dir).unwrap_or_else(|e| panic!("{e}"));
+    let d = tempfile::tempdir().expect("tempdir");
+    let out = d.path().join("lesson-out");
+    let o = run(&["render", "--lesson", s(&lesson_dir), "-o", s(&out), "--backend", "cpu", "--size", "96x96"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut expected: Vec<String> = (0..lesson.len()).map(|i| format!("{}.png", lesson.file_stem(i))).collect();
+    expected.push("contact-sheet.png".into());
+    expected.sort();
+    assert_eq!(listing(&out), expected);
+    for i in 0..lesson.len() {
+        assert_eq!(dims(&out.join(format!("{}.png", lesson.file_stem(i)))), (96, 96));
+    }
+    let l = Layout::fit(lesson.len(), 96, 96, contact_sheet::default_columns(lesson.len()), true).expect("layout");
+    assert!(l.title_h > 0);
+    assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
+    // The lesson file itself may be given instead of its folder.
+    let out2 = d.path().join("by-file");
+    let o = run(&["render", "--lesson", s(&lesson_dir.join("lesson.toml")), "-o", s(&out2), "--backend", "cpu", "--size", "32x32"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(listing(&out2).len(), lesson.len() + 1);
+}
+
+#[test]
+fn one_scene_into_a_folder_is_a_handout_and_one_scene_to_a_file_is_unchanged() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let scene = &scene_paths()[0];
+    let folder = format!("{}/", s(&d.path().join("one")));
+    let o = run(&["render", s(scene), "-o", &folder, "--backend", "cpu", "--size", "40x30"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(listing(Path::new(&folder)), ["01-lecture-point-light.png", "contact-sheet.png"]);
+    let file = d.path().join("one.png");
+    let o = run(&["render", s(scene), "-o", s(&file), "--backend", "cpu", "--size", "40x30"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(dims(&file), (40, 30));
+    let o = run(&["render", s(scene), "-o", s(&file), "--backend", "cpu", "--columns", "2"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--columns"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_broken_scene_or_lesson_writes_nothing() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let bad = d.path().join("bad.toml");
+    std::fs::write(&bad, "[material]\nshininess = \"high\"\n").expect("write");
+    let out = d.path().join("out");
+    let good = &scene_paths()[0];
+    let o = run(&["render", s(good), s(&bad), "-o", s(&out), "--backend", "cpu", "--size", "16x16"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("bad.toml:2:13: `material.shininess`"), "{}", stderr(&o));
+    assert!(!out.exists(), "the output folder was created");
+
+    // A lesson whose step scene is broken: the lesson's location and the scene's.
+    let lesson = d.path().join("lesson");
+    std::fs::create_dir(&lesson).expect("mkdir");
+    std::fs::write(lesson.join("lesson.toml"), "title = \"L\"\n[[step]]\ntitle = \"A\"\nscene = \"../bad.toml\"\ntext = \"a.md\"\n")
+        .expect("write");
+    std::fs::write(lesson.join("a.md"), "A.\n").expect("write");
+    let o = run(&["render", "--lesson", s(&lesson), "-o", s(&out), "--backend", "cpu", "--size", "16x16"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(e.contains("lesson.toml:4:9: `step[0].scene`") && e.contains("bad.toml:2:13:"), "{e}");
+    assert!(!out.exists());
+
+    // A lesson folder given as a scene.
+    let o = run(&["render", s(good), s(&lesson), "-o", s(&out), "--backend", "cpu"]);
+    assert!(stderr(&o).contains("--lesson"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
+#[test]
+fn an_unusable_output_folder_is_a_clear_error() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let paths = scene_paths();
+    // -o is an existing file.
+    let file = d.path().join("file.png");
+    std::fs::write(&file, b"keep").expect("write");
+    let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", s(&file), "--backend", "cpu", "--size", "16x16"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("is not a folder"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&file).expect("read"), b"keep");
+    // -o cannot be created.
+    let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", "/proc/lightlab-handout", "--backend", "cpu", "--size", "16x16"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("/proc/lightlab-handout: cannot create the output folder"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"));
+    // A read-only folder (skipped as root, who may write anywhere).
+    let ro = d.path().join("ro");
+    std::fs::create_dir(&ro).expect("mkdir");
+    let mut perm = std::fs::metadata(&ro).expect("meta").permissions();
+    perm.set_readonly(true);
+    std::fs::set_permissions(&ro, perm).expect("chmod");
+    if std::fs::write(ro.join("probe"), b"x").is_err() {
+        let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", s(&ro), "--backend", "cpu", "--size", "16x16"]);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(stderr(&o).contains("cannot write into the output folder"), "{}", stderr(&o));
+        assert!(listing(&ro).is_empty());
+    }
+}
+
+#[test]
+fn gpu_handout_matches_the_cpu_one() {
+    // Runs on whatever adapter wgpu finds; fails (never skips) without one.
+    let d = tempfile::tempdir().expect("tempdir");
+    let paths = scene_paths();
+    let mut outs = Vec::new();
+    for backend in ["gpu", "cpu"] {
+        let out = d.path().join(backend);
+        let mut args = vec!["render"];
+        args.extend(paths.iter().map(|p| s(p)));
+        args.extend(["-o", s(&out), "--backend", backend, "--size", "64x48"]);
+        let o = run(&args);
+        assert!(o.status.success(), "{backend}: {}", stderr(&o));
+        outs.push(out);
+    }
+    assert_eq!(listing(&outs[0]), listing(&outs[1]));
+    for name in listing(&outs[0]) {
+        let (g, c) = (image::open(outs[0].join(&name)).expect("gpu").to_rgb8(), image::open(outs[1].join(&name)).expect("cpu").to_rgb8());
+        assert_eq!(g.dimensions(), c.dimensions(), "{name}");
+        let diff: u64 = g.as_raw().iter().zip(c.as_raw()).map(|(a, b)| a.abs_diff(*b) as u64).sum();
+        let mean = diff as f64 / g.as_raw().len() as f64;
+        assert!(mean < 2.0, "{name}: GPU and CPU differ by {mean:.2} steps on average");
+    }
+}
