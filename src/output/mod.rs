@@ -50,11 +50,25 @@ pub fn write_png_rgb8(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Resul
         _ => std::path::PathBuf::from("."),
     };
     let img = image::RgbImage::from_raw(width, height, rgb.to_vec()).ok_or_else(|| err("pixel buffer size mismatch".into()))?;
-    let mut tmp = tempfile::Builder::new().prefix(".lightlab-").suffix(".png").tempfile_in(&dir).map_err(|e| err(e.to_string()))?;
+    let mut tmp = new_file_builder(".png").tempfile_in(&dir).map_err(|e| err(e.to_string()))?;
     img.write_to(&mut std::io::BufWriter::new(tmp.as_file_mut()), image::ImageFormat::Png).map_err(|e| err(e.to_string()))?;
     tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
     tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
     Ok(())
+}
+
+/// A temporary-file builder for atomic saves: hidden name in the target folder, and (on Unix)
+/// the ordinary `rw-r--r--` mode rather than tempfile's private `rw-------`, so a saved
+/// image or scene can be shared like any other file.
+pub fn new_file_builder(suffix: &str) -> tempfile::Builder<'_, '_> {
+    let mut b = tempfile::Builder::new();
+    b.prefix(".lightlab-").suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    b
 }
 
 #[cfg(test)]

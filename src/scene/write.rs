@@ -129,7 +129,7 @@ pub fn save_atomic(scene: &Scene, path: &Path) -> Result<(), SceneError> {
         _ => PathBuf::from("."),
     };
     let text = to_toml(scene, Some(&dir));
-    let mut tmp = tempfile::NamedTempFile::new_in(&dir).map_err(err)?;
+    let mut tmp = crate::output::new_file_builder(".toml").tempfile_in(&dir).map_err(err)?;
     tmp.write_all(text.as_bytes()).map_err(err)?;
     tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;
