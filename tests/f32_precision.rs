@@ -2,12 +2,19 @@
 //! ns grows? The naive `pow(dot(V, R), ns)` loses the angle once cos φ rounds to 1 in f32
 //! (φ below ~3.5e-4 rad); computing `1 − cos φ = |V − R|²/2` from the difference vector and
 //! `x^ns = exp(ns·log1p(−|V−R|²/2))` keeps it. This test measures both in f32 arithmetic
-//! (mirroring `shaders/lighting.wgsl`) and prints the table quoted in the README.
+//! (mirroring `cos_power` and `log1p_f32` of `shaders/lighting.wgsl`) and prints the table quoted in the README.
 
-/// f32 `log1p(−x)` for `0 ≤ x < 1`: a series for small x (where `ln(1 − x)` in f32 would
-/// round `1 − x` first), the plain log otherwise. Mirrors the shader's `log1p_neg`.
-fn log1p_neg(x: f32) -> f32 {
-    if x < 1e-3 { -x * (1.0 + x * (0.5 + x * (1.0 / 3.0 + x * 0.25))) } else { (1.0 - x).ln() }
+/// f32 `log1p(x)`, exactly as the shader's `log1p_f32` in `shaders/lighting.wgsl`: an atanh
+/// series `2s(1 + s²/3 + s⁴/5 + …)` with `s = x/(2 + x)` for |x| < 0.25 (where `ln(1 + x)` in
+/// f32 would round `1 + x` first), the plain log otherwise.
+fn log1p_f32(x: f32) -> f32 {
+    if x.abs() < 0.25 {
+        let s = x / (2.0 + x);
+        let s2 = s * s;
+        let series = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0)))));
+        return 2.0 * s * series;
+    }
+    (1.0 + x).ln()
 }
 
 fn unit(phi: f32) -> [f32; 3] {
@@ -27,7 +34,7 @@ fn robust(phi: f32, ns: f32) -> f32 {
     if half_d2 >= 1.0 {
         return 0.0;
     }
-    (ns * log1p_neg(half_d2)).exp()
+    (ns * log1p_f32(-half_d2)).exp()
 }
 
 fn reference(phi: f32, ns: f32) -> f64 {

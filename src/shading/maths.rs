@@ -51,6 +51,9 @@ pub const RADIAL_DENOMINATOR_MIN: f64 = 1e-12;
 /// cone's edge (`cos φ = cos θ`) is inside. `cos φ ≤ 0` (possible with cutoffs above 90°)
 /// follows [`guarded_pow`]: `1` for `al = 0`, else `0`.
 pub fn angular_attenuation(cos_phi: f64, cos_cutoff: f64, exponent: f64) -> f64 {
+    // A dot product of unit vectors can exceed 1 by an ulp; with exponents up to 1e30 that
+    // ulp would become infinity. A cosine is at most 1.
+    let cos_phi = cos_phi.min(1.0);
     if cos_phi >= cos_cutoff { guarded_pow(cos_phi, exponent) } else { 0.0 }
 }
 
@@ -101,5 +104,7 @@ mod tests {
         assert_eq!(angular_attenuation(c, c, 2.0), c * c); // on the edge: inside
         assert_eq!(angular_attenuation(c - 1e-12, c, 2.0), 0.0);
         assert_eq!(angular_attenuation(1.0, c, 0.0), 1.0);
+        // One ulp above 1 (a rounded dot product) with a huge exponent stays 1, not infinity.
+        assert_eq!(angular_attenuation(1.0 + f64::EPSILON, c, 1e30), 1.0);
     }
 }
