@@ -6,8 +6,12 @@
 //! 1920×1080, with readback (RGB8 to the CPU) and without (prepare + paint + submit + wait for
 //! the GPU).
 //!
-//! Mesa's on-disk shader cache is switched off (MESA_SHADER_CACHE_DISABLE=true unless already
-//! set) so that "first frame" includes the compilation every run.
+//! Mesa's on-disk shader cache is pointed at a fresh, empty folder (unless MESA_SHADER_CACHE_DIR
+//! or MESA_SHADER_CACHE_DISABLE is set) so that each distinct pipeline's first frame includes a
+//! real compilation. The all-features pipelines are the same for every scene, so from their
+//! second scene on their "first frame" can be served from that cache. (Disabling the cache
+//! altogether is not representative: lavapipe then runs per-vertex pipelines several times
+//! slower at steady state.)
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -23,9 +27,14 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-fn median(mut v: Vec<Duration>) -> Duration {
+/// "median/min" in milliseconds.
+fn stats(mut v: Vec<Duration>) -> String {
     v.sort();
-    v[v.len() / 2]
+    format!("{:.1}/{:.1}", ms(v[v.len() / 2]), ms(v[0]))
+}
+
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg").map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ")).unwrap_or_else(|_| "n/a".into())
 }
 
 fn frame_no_readback(h: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOptions) -> Duration {
@@ -40,10 +49,14 @@ fn frame_no_readback(h: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOp
 }
 
 fn main() {
-    if std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none() {
+    let _cache_dir = if std::env::var_os("MESA_SHADER_CACHE_DIR").is_none() && std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none() {
+        let dir = tempfile::tempdir().expect("temporary folder");
         // SAFETY: no other thread exists yet.
-        unsafe { std::env::set_var("MESA_SHADER_CACHE_DISABLE", "true") };
-    }
+        unsafe { std::env::set_var("MESA_SHADER_CACHE_DIR", dir.path()) };
+        Some(dir)
+    } else {
+        None
+    };
     let t = Instant::now();
     let mut h = match Headless::new() {
         Ok(h) => h,
@@ -55,10 +68,11 @@ fn main() {
     let startup = t.elapsed();
     println!("adapter: {}", h.adapter_description());
     println!("device start-up (instance, adapter, device, shader module): {:.1} ms", ms(startup));
-    println!("steady = median of {FRAMES} frames; 'no rb' = prepare + paint + submit + wait, 'rb' = the same plus RGB8 readback");
+    println!("load average at start: {} ({} CPUs)", load_average(), std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    println!("steady = median/min of {FRAMES} frames in ms; 'no rb' = prepare + paint + submit + wait, 'rb' = the same plus RGB8 readback");
     println!();
     println!(
-        "{:<24} {:<10} {:>7} {:>11} | {:>12} {:>12} | {:>13} {:>13}",
+        "{:<24} {:<10} {:>6} {:>10} | {:>12} {:>12} | {:>13} {:>15}",
         "scene", "pipeline", "tris", "first [ms]", "512² rb", "512² no rb", "1920×1080 rb", "1920×1080 no rb"
     );
 
@@ -91,19 +105,20 @@ fn main() {
                     })
                     .collect();
                 let no_rb: Vec<Duration> = (0..FRAMES).map(|_| frame_no_readback(&mut h, &scene, &mesh, &opts)).collect();
-                cells.push((median(rb), median(no_rb)));
+                cells.push((stats(rb), stats(no_rb)));
             }
             println!(
-                "{:<24} {:<10} {:>7} {:>11.1} | {:>12.2} {:>12.2} | {:>13.2} {:>13.2}",
+                "{:<24} {:<10} {:>6} {:>10.1} | {:>12} {:>12} | {:>13} {:>15}",
                 name,
                 if specialised { "special." } else { "all-feat." },
                 mesh.triangle_count(),
                 ms(first),
-                ms(cells[0].0),
-                ms(cells[0].1),
-                ms(cells[1].0),
-                ms(cells[1].1)
+                cells[0].0,
+                cells[0].1,
+                cells[1].0,
+                cells[1].1
             );
         }
     }
+    println!("load average at end: {}", load_average());
 }

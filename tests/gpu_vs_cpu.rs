@@ -22,6 +22,8 @@
 //! (rarely). The GPU's interpolated positions and normals (from snapped vertex positions) move
 //! a value by a further tiny fraction of a step. 2 steps leaves room for both at once.
 
+#![cfg(feature = "gpu")]
+
 use std::path::{Path, PathBuf};
 
 use glam::DVec3;
@@ -433,4 +435,62 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     gpu.render_image(&edited, &other, 64, 64, &opts, false).expect("render");
     assert_eq!(gpu.renderer.mesh_uploads(), uploads + 1);
     println!("pipelines built: {}, mesh uploads: {}", gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
+}
+
+#[cfg(feature = "app")]
+fn lightlab_cmd() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+}
+
+/// `render --backend gpu` and `--backend cpu` store the same pixels for `--srgb`, `--term` and
+/// `--background` (the GPU is the default backend).
+#[cfg(feature = "app")]
+#[test]
+fn cli_backends_agree() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/lecture-point-light.toml");
+    for extra in [&["--srgb"][..], &["--term", "diffuse"][..], &["--background", "0.2,0.3,0.4", "--srgb"][..]] {
+        let mut images = Vec::new();
+        for backend in [None, Some("cpu")] {
+            let out = dir.path().join(format!("{}.png", backend.unwrap_or("default")));
+            let mut cmd = lightlab_cmd();
+            cmd.arg("render").arg(&scene).arg("-o").arg(&out).args(["--size", "128x128"]).args(extra);
+            if let Some(b) = backend {
+                cmd.args(["--backend", b]);
+            }
+            let o = cmd.output().expect("run lightlab");
+            assert!(o.status.success(), "lightlab render {extra:?} {backend:?} failed: {}", String::from_utf8_lossy(&o.stderr));
+            images.push(image::open(&out).expect("png").to_rgb8());
+        }
+        let (g, c) = (&images[0], &images[1]);
+        let over = g.pixels().zip(c.pixels()).filter(|(p, q)| (0..3).any(|i| p[i].abs_diff(q[i]) > 2)).count();
+        println!("CLI {extra:?}: {over} of {} pixels differ by more than 2 steps", 128 * 128);
+        assert!(over * 500 <= 128 * 128, "CLI {extra:?}: {over} pixels differ between the GPU and CPU backends");
+    }
+}
+
+/// Without any adapter, `render --backend gpu` exits non-zero with the advice, and no panic.
+#[cfg(feature = "app")]
+#[test]
+fn cli_without_adapter_fails_cleanly() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/three-lights.toml");
+    let o = lightlab_cmd()
+        .arg("render")
+        .arg(&scene)
+        .arg("-o")
+        .arg(dir.path().join("x.png"))
+        .args(["--backend", "gpu"])
+        // Vulkan only, and no Vulkan driver: no adapter at all.
+        .env("WGPU_BACKEND", "vulkan")
+        .env("VK_ICD_FILENAMES", dir.path().join("no-such-icd.json"))
+        .env("VK_DRIVER_FILES", dir.path().join("no-such-icd.json"))
+        .output()
+        .expect("run lightlab");
+    let err = String::from_utf8_lossy(&o.stderr);
+    println!("stderr: {err}");
+    assert!(!o.status.success(), "expected failure without an adapter");
+    assert!(err.contains("no GPU adapter"), "message does not say what is missing: {err}");
+    assert!(err.contains("mesa-vulkan-drivers") && err.contains("--backend cpu"), "message does not say how to fix it: {err}");
+    assert!(!err.contains("panicked"), "lightlab panicked: {err}");
 }

@@ -1,6 +1,8 @@
 //! Every WGSL file parses and validates with naga, and the uniform structs the WGSL declares
 //! have exactly the size and member offsets of their Rust mirrors in `lightlab::gpu::uniforms`.
 
+#![cfg(feature = "gpu")]
+
 use std::mem::{offset_of, size_of};
 use std::path::Path;
 

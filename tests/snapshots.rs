@@ -12,6 +12,8 @@
 //!
 //! Needs a wgpu adapter (Mesa's lavapipe is enough); without one the test FAILS.
 
+#![cfg(feature = "gpu")]
+
 use std::path::{Path, PathBuf};
 
 use lightlab::compare::{Thresholds, compare};

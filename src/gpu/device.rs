@@ -5,9 +5,13 @@ use super::GpuError;
 /// A wgpu instance, adapter, device and queue for off-screen rendering.
 #[derive(Debug)]
 pub struct GpuContext {
+    /// The wgpu instance (backends from `WGPU_BACKEND`, default all).
     pub instance: wgpu::Instance,
+    /// The adapter chosen (a real GPU if there is one, else a software one).
     pub adapter: wgpu::Adapter,
+    /// The device, with every limit the adapter offers.
     pub device: wgpu::Device,
+    /// The device's queue.
     pub queue: wgpu::Queue,
     /// Name, backend and driver of the adapter in use.
     pub info: wgpu::AdapterInfo,

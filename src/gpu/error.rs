@@ -15,7 +15,12 @@ pub enum GpuError {
     },
     /// The adapter refused to create a device.
     #[error("the GPU adapter `{adapter}` could not create a device: {message}")]
-    RequestDevice { adapter: String, message: String },
+    RequestDevice {
+        /// The adapter's name.
+        adapter: String,
+        /// What wgpu reported.
+        message: String,
+    },
     /// A shader or pipeline failed validation (a bug in lightlab).
     #[error("the GPU pipeline could not be created: {0}")]
     Pipeline(String),
@@ -24,13 +29,30 @@ pub enum GpuError {
     NoTarget,
     /// The requested image size is zero or above the device's texture limit.
     #[error("image size {width}x{height} is not allowed: each side must be 1 to {max}")]
-    Size { width: u32, height: u32, max: u32 },
+    Size {
+        /// Requested width, pixels.
+        width: u32,
+        /// Requested height, pixels.
+        height: u32,
+        /// The device's largest texture side, pixels.
+        max: u32,
+    },
     /// More lights than the uniform array holds.
     #[error("{count} lights; the GPU renderer takes at most {max}")]
-    TooManyLights { count: usize, max: usize },
+    TooManyLights {
+        /// Enabled lights in the scene.
+        count: usize,
+        /// `scene::MAX_LIGHTS`.
+        max: usize,
+    },
     /// The mesh does not fit in one GPU buffer.
     #[error("the mesh needs a {bytes}-byte GPU buffer; this device allows at most {max} bytes")]
-    MeshTooLarge { bytes: u64, max: u64 },
+    MeshTooLarge {
+        /// Size of the larger of the vertex and index buffers.
+        bytes: u64,
+        /// The device's `max_buffer_size`.
+        max: u64,
+    },
     /// Reading the image back from the GPU failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),

@@ -8,7 +8,9 @@ use crate::scene::Scene;
 /// One image read back from the GPU, row-major from the top-left pixel.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GpuImage {
+    /// Width, pixels.
     pub width: u32,
+    /// Height, pixels.
     pub height: u32,
     /// Tightly packed RGB8, exactly what the CPU path's `Image::to_rgb8` stores.
     pub rgb8: Vec<u8>,
@@ -18,10 +20,15 @@ pub struct GpuImage {
     pub covered: Option<Vec<bool>>,
 }
 
+/// Tightly packed RGB8, and the unclamped selected term per pixel when it was asked for.
+pub type Rgb8AndUnclamped = (Vec<u8>, Option<Vec<[f32; 3]>>);
+
 /// A headless device with a renderer: what the CLI, the tests and the benchmark use.
 #[derive(Debug)]
 pub struct Headless {
+    /// Instance, adapter, device and queue.
     pub gpu: GpuContext,
+    /// The renderer, created on `gpu.device`.
     pub renderer: Renderer,
 }
 
@@ -76,7 +83,7 @@ impl Headless {
 
     /// Renders and returns tightly packed RGB8 and, when `want_unclamped`, the unclamped
     /// selected term per pixel (linear, zero on the background).
-    pub fn render(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, want_unclamped: bool) -> Result<(Vec<u8>, Option<Vec<[f32; 3]>>), GpuError> {
+    pub fn render(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, want_unclamped: bool) -> Result<Rgb8AndUnclamped, GpuError> {
         let img = self.render_image(scene, mesh, width, height, opts, want_unclamped)?;
         Ok((img.rgb8, img.unclamped))
     }

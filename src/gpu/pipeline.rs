@@ -27,18 +27,25 @@ pub fn shader_source() -> String {
 /// What a scene needs from the shader, fixed at pipeline creation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Specialisation {
+    /// Which model's code is compiled.
     pub model: Model,
     /// Number of enabled lights, 0 to `scene::MAX_LIGHTS`.
     pub light_count: u32,
+    /// Some enabled light is directional.
     pub has_directional: bool,
+    /// Some enabled light is a point light.
     pub has_point: bool,
+    /// Some enabled light is a spotlight.
     pub has_spot: bool,
     /// Some enabled positional light has attenuation other than `[1, 0, 0]`.
     pub attenuation: bool,
     /// The material's emission is not black.
     pub emission: bool,
+    /// Two-sided lighting.
     pub two_sided: bool,
+    /// Local viewer (`V` towards the eye at each point).
     pub local_viewer: bool,
+    /// The term the image shows.
     pub term: Term,
 }
 

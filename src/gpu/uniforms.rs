@@ -53,6 +53,7 @@ pub struct FrameUniforms {
     pub two_sided: u32,
     /// 1 for the local viewer.
     pub local_viewer: u32,
+    /// Padding to a multiple of 16 bytes; zero.
     pub _pad0: u32,
 }
 
@@ -189,7 +190,9 @@ impl FrameUniforms {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct Vertex {
+    /// World-space position.
     pub position: [f32; 3],
+    /// World-space normal (unit, or zero for degenerate geometry).
     pub normal: [f32; 3],
 }
 
