@@ -2,7 +2,7 @@
 //! turn, and each setting's frame time and error against the f64 reference are measured.
 //!
 //! The reference is the CPU renderer in f64 with per-pixel shading, the finest mesh the shape
-//! allows (512 segments), analytic normals where the shape has them, and 3×3 supersampling.
+//! allows (512 segments), analytic normals where the shape has them, and 4×4 supersampling.
 //! Error is measured on the final 8-bit images with [`crate::compare`].
 
 mod fit;
@@ -159,7 +159,7 @@ pub fn reference_image(scene: &Scene, mesh_of_scene: &Mesh, width: u32, height: 
         _ => mesh_of_scene.clone(),
     };
     let opts = RenderOptions { width, height, ..Default::default() };
-    let rgb = crate::cpu::render_reference(scene, &fine, &opts, &ReferenceOptions::default(), Encoding::Linear);
+    let rgb = crate::cpu::render_reference(scene, &fine, &opts, &ReferenceOptions { analytic_normals: true, supersample: 4 }, Encoding::Linear);
     Ok(image::RgbImage::from_raw(width, height, rgb).unwrap_or_else(|| image::RgbImage::new(width, height)))
 }
 
