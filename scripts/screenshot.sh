@@ -23,5 +23,7 @@ sleep 1
 DISPLAY="$display" LIGHTLAB_FRESH=1 "$bin" &
 app=$!
 sleep "$wait_s"
+DISPLAY="$display" xdotool mousemove 1279 799 2>/dev/null || true
+sleep 0.5
 DISPLAY="$display" import -window root "$out"
 echo "wrote $out"

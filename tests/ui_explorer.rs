@@ -9,7 +9,17 @@ use lightlab::app::{App, Field, SHIPPED, Tab, UiState};
 use lightlab::shading::{LightKind, Model};
 
 fn harness() -> Harness<'static, App> {
-    Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(App::new)
+    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    // The render time in the status bar varies from run to run: keep it out of the snapshots.
+    h.state_mut().show_timings = false;
+    h
+}
+
+/// `tests/output/ui` (relative, so that the paths shown in snapshots do not vary).
+fn out_dir() -> std::path::PathBuf {
+    let d = std::path::PathBuf::from("tests/output/ui");
+    std::fs::create_dir_all(&d).expect("tests/output/ui");
+    d
 }
 
 /// The screen view's pixels as rendered by the GPU renderer.
@@ -146,8 +156,8 @@ fn every_shipped_scene_loads_and_renders() {
 
 #[test]
 fn broken_file_shows_the_errors_and_keeps_the_scene() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let path = dir.path().join("broken.toml");
+    // A fixed relative path: it is shown in the snapshot.
+    let path = out_dir().join("broken.toml");
     std::fs::write(&path, "model = \"opengl\"\n[material]\nshininess = 500.0\n[[light]]\ntype = \"laser\"\n").expect("write");
     let mut h = harness();
     h.run();
@@ -169,8 +179,8 @@ fn broken_file_shows_the_errors_and_keeps_the_scene() {
 
 #[test]
 fn save_then_open_round_trips_through_the_files_tab() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let path = dir.path().join("saved.toml");
+    let path = out_dir().join("saved.toml");
+    let _ = std::fs::remove_file(&path);
     let mut h = harness();
     h.run();
     h.state_mut().state.scene.material.shininess = 12.5;
@@ -178,18 +188,18 @@ fn save_then_open_round_trips_through_the_files_tab() {
     h.state_mut().state.scene_path = path.display().to_string();
     h.state_mut().state.tab = Tab::Files;
     h.run();
-    h.get_by_label("💾 Save").click();
+    h.get_by_label("Save").click();
     h.run();
     assert!(path.is_file(), "{}", h.state().status);
     let saved = h.state().state.scene.clone();
     // The file is the one `lightlab render` reads.
     assert_eq!(lightlab::scene::load(&path).expect("saved file loads"), saved);
     h.state_mut().state.scene.material.shininess = 99.0;
-    h.get_by_label("📂 Open").click();
+    h.get_by_label("Open").click();
     h.run();
     assert_eq!(h.state().state.scene, saved);
     h.snapshot("ui/files-panel");
-    let png = dir.path().join("view.png");
+    let png = out_dir().join("view.png");
     h.state_mut().export_png(&png, 320, 240).expect("export");
     let img = image::open(&png).expect("png");
     assert_eq!((img.width(), img.height()), (320, 240));
@@ -202,7 +212,7 @@ fn panel_and_view_snapshots() {
     for (tab, name) in [(Tab::Material, "material-panel"), (Tab::LightModel, "light-model-panel"), (Tab::Object, "object-panel")] {
         h.state_mut().state.tab = tab;
         h.run();
-        h.snapshot(&format!("ui/{name}"));
+        h.snapshot(format!("ui/{name}"));
     }
     h.state_mut().state.tab = Tab::Lights;
     h.state_mut().state.views.world = true;

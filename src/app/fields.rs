@@ -247,7 +247,7 @@ impl Field {
                 let Some(light) = scene.lights.get_mut(l) else { return false };
                 // A point light is a spotlight with cutoff 180: make it one to edit the cone.
                 if let LightKind::Point { position, attenuation } = light.kind {
-                    let axis = if position == DVec3::ZERO { DVec3::NEG_Z } else { -position };
+                    let axis = (-position).try_normalize().unwrap_or(DVec3::NEG_Z);
                     light.kind = LightKind::Spot { position, direction: axis, cutoff: 180.0, exponent: 0.0, attenuation };
                 }
                 if let LightKind::Spot { direction, exponent, cutoff, .. } = &mut light.kind {

@@ -121,11 +121,11 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.add(egui::TextEdit::singleline(&mut app.state.scene_path).desired_width(f32::INFINITY).hint_text("path/to/scene.toml"))
         .on_hover_text("The same TOML that `lightlab render` reads");
     ui.horizontal(|ui| {
-        if ui.button("📂 Open").on_hover_text("Open this scene file (Ctrl+O)").clicked() {
+        if ui.button("Open").on_hover_text("Open this scene file (Ctrl+O)").clicked() {
             let p = PathBuf::from(app.state.scene_path.trim());
             let _ = app.open_scene(&p);
         }
-        if ui.button("💾 Save").on_hover_text("Save the scene to this file (Ctrl+S)").clicked() {
+        if ui.button("Save").on_hover_text("Save the scene to this file (Ctrl+S)").clicked() {
             let p = PathBuf::from(app.state.scene_path.trim());
             let _ = app.save_scene(&p);
         }
@@ -154,7 +154,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             }
         }
     });
-    if ui.button("🖼 Export").on_hover_text("Render the screen view at this size and save it").clicked() {
+    if ui.button("Export PNG").on_hover_text("Render the screen view at this size and save it").clicked() {
         let p = PathBuf::from(app.state.export_path.trim());
         let [w, h] = app.state.export_size;
         let _ = app.export_png(&p, w, h);

@@ -24,7 +24,7 @@ impl MeshCache {
             Object::Shape { shape, detail } => {
                 let coarse = match shape {
                     Shape::Cube | Shape::Plane => (*detail).min(6),
-                    _ => (*detail).min(32),
+                    _ => (*detail).min(48),
                 };
                 Some(Arc::new(mesh::build_shape(*shape, coarse.max(shape.detail_range().0))))
             }

@@ -11,6 +11,7 @@ mod cells;
 pub mod fields;
 mod files;
 mod help;
+pub mod instruments;
 mod meshes;
 pub mod panels;
 pub mod state;
@@ -76,16 +77,22 @@ pub struct App {
     pub load_errors: Option<(String, Vec<String>)>,
     /// Whether the help overlay is shown.
     pub help_open: bool,
+    /// The teaching instruments (inspector, plots, term views, over-range, compare).
+    pub instruments: instruments::Instruments,
     /// Frames drawn so far.
     pub frames: u64,
+    /// Whether the status bar shows the render time (off in snapshot tests: it varies).
+    pub show_timings: bool,
     applied_scale: f32,
+    /// Whether [`eframe::App::save`] stores the state (off with `LIGHTLAB_FRESH` and benches).
+    persist: bool,
     started: Option<Instant>,
     bench: Option<Bench>,
 }
 
 impl App {
     /// The app as eframe creates it: the theme, the state restored from `cc.storage` (unless
-    /// `LIGHTLAB_FRESH` is set), and the GPU renderer on eframe's wgpu device.
+    /// `LIGHTLAB_FRESH` is set; benches and `LIGHTLAB_FRESH` runs store nothing either), and the GPU renderer on eframe's wgpu device.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
         let restored = if fresh { None } else { cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY)) };
@@ -119,10 +126,16 @@ impl App {
             obj_path: String::new(),
             load_errors: None,
             help_open: false,
+            instruments: Default::default(),
             frames: 0,
+            show_timings: true,
+            persist: std::env::var_os("LIGHTLAB_FRESH").is_none(),
             started: None,
             bench,
         };
+        if app.bench.is_some() {
+            app.persist = false;
+        }
         if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS").ok().and_then(|s| s.parse::<usize>().ok()) {
             app.state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS)).map(panels::lights::new_light).collect();
         }
@@ -231,7 +244,7 @@ impl App {
             ui.horizontal(|ui| {
                 ui.label(RichText::new("lightlab").size(21.0).strong().color(theme::ACCENT));
                 ui.separator();
-                ui.label("Scene");
+                let label = ui.label("Scene");
                 let current = self.state.scene_name.clone();
                 egui::ComboBox::from_id_salt("scene-combo").selected_text(current).width(190.0).show_ui(ui, |ui| {
                     for (name, text) in SHIPPED {
@@ -242,13 +255,17 @@ impl App {
                     if ui.selectable_label(false, "default").on_hover_text("The built-in default scene").clicked() {
                         self.set_scene(Scene::default(), "default");
                     }
-                });
+                })
+                .response
+                .labelled_by(label.id);
                 ui.separator();
                 ui.label("Views");
                 let v = &mut self.state.views;
                 ui.toggle_value(&mut v.screen, "Screen").on_hover_text("The lit object (key 1)");
                 ui.toggle_value(&mut v.world, "World").on_hover_text("The scene from outside: camera, lights, axes (key 2)");
                 ui.toggle_value(&mut v.command, "Command").on_hover_text("The settings as code; drag the numbers (key 3)");
+                ui.toggle_value(&mut self.instruments.state.open, "Instruments")
+                    .on_hover_text("Pixel inspector, plots, term views, over-range view and comparison");
                 if !v.screen && !v.world && !v.command {
                     v.screen = true;
                 }
@@ -261,10 +278,10 @@ impl App {
                     panels::light_model::set_model(s, m);
                 }
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    if ui.button("❓ Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
+                    if ui.button("Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
                         self.help_open = !self.help_open;
                     }
-                    if ui.button("⟲ Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
+                    if ui.button("Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
                         self.reset();
                     }
                     ui.add(
@@ -288,13 +305,13 @@ impl App {
                 ui.label(RichText::new(&self.status).small());
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                     let tris = self.meshes.full(&self.state.scene.object).map(|m| m.triangle_count()).unwrap_or(0);
+                    let timing = if self.show_timings { format!(" · render {:.1} ms", self.viewport.last_render_ms) } else { String::new() };
                     ui.label(
                         RichText::new(format!(
-                            "{} · {} triangles · {} lights · render {:.1} ms",
+                            "{} · {} triangles · {} lights{timing}",
                             self.viewport.backend_name(),
                             tris,
                             self.state.scene.lights.len(),
-                            self.viewport.last_render_ms
                         ))
                         .small()
                         .color(ui.visuals().weak_text_color()),
@@ -305,11 +322,12 @@ impl App {
     }
 
     fn left_panel(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::left("controls").resizable(true).default_size(372.0).min_size(300.0).show(ui, |ui| {
+        egui::Panel::left("controls").resizable(true).default_size(360.0).min_size(300.0).show(ui, |ui| {
             ui.add_space(4.0);
             ui.horizontal_wrapped(|ui| {
+                ui.spacing_mut().item_spacing.x = 3.0;
                 for t in Tab::ALL {
-                    ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
+                    ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(15.0));
                 }
             });
             ui.separator();
@@ -324,21 +342,26 @@ impl App {
     }
 
     fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
+        let v = self.state.views;
+        let graphics = v.screen || v.world;
+        if v.command && graphics {
+            egui::Panel::right("command-panel")
+                .resizable(true)
+                .default_size(470.0)
+                .min_size(320.0)
+                .frame(egui::Frame::NONE)
+                .show(ui, |ui| {
+                    let r = ui.max_rect();
+                    self.cell_rects.clear();
+                    views::command::show(ui, self, r);
+                    ui.allocate_rect(r, egui::Sense::hover());
+                });
+        }
         let mut drawn = None;
         egui::CentralPanel::no_frame().show(ui, |ui| {
-            let full = ui.available_rect_before_wrap();
-            let v = self.state.views;
-            let graphics = v.screen || v.world;
+            let gfx = ui.available_rect_before_wrap();
+            ui.painter().rect_filled(gfx, 0.0, ui.visuals().panel_fill);
             let gap = 4.0;
-            let (gfx, cmd) = if graphics && v.command {
-                let w = (full.width() * 0.46).clamp(380.0, 600.0).min(full.width() - 200.0).max(150.0);
-                let split = full.max.x - w;
-                (Rect::from_min_max(full.min, egui::pos2(split - gap * 0.5, full.max.y)), Some(Rect::from_min_max(egui::pos2(split + gap * 0.5, full.min.y), full.max)))
-            } else if graphics {
-                (full, None)
-            } else {
-                (Rect::NOTHING, Some(full))
-            };
             if v.screen && v.world {
                 let mid = gfx.center().y;
                 views::screen::show(ui, self, Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)));
@@ -349,11 +372,10 @@ impl App {
                 views::world::show(ui, self, gfx);
             }
             drawn = Some(self.state.scene.clone());
-            if let Some(r) = cmd {
+            if v.command && !graphics {
                 self.cell_rects.clear();
-                views::command::show(ui, self, r);
+                views::command::show(ui, self, gfx);
             }
-            ui.allocate_rect(full, egui::Sense::hover());
         });
         drawn
     }
@@ -437,6 +459,7 @@ impl eframe::App for App {
         self.left_panel(ui);
         let drawn = self.central(ui);
         help::show(&ctx, &mut self.help_open);
+        instruments::hook(&ctx, self);
         self.error_window(&ctx);
         if (self.state.ui_scale - self.applied_scale).abs() > 1e-4 {
             self.applied_scale = self.state.ui_scale;
@@ -450,13 +473,15 @@ impl eframe::App for App {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, STORAGE_KEY, &self.state);
+        if self.persist {
+            eframe::set_value(storage, STORAGE_KEY, &self.state);
+        }
     }
 }
 
 /// Opens the explorer window (1280×800, wgpu renderer on eframe's device).
 ///
-/// Environment: `LIGHTLAB_FRESH=1` ignores the stored state; `LIGHTLAB_BENCH_FRAMES=N`
+/// Environment: `LIGHTLAB_FRESH=1` neither restores nor stores the state; `LIGHTLAB_BENCH_FRAMES=N`
 /// renders N frames (orbiting the camera), prints frame-time statistics to stderr and quits;
 /// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights.
 pub fn run() -> eframe::Result {

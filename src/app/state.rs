@@ -52,7 +52,7 @@ pub struct Views {
 
 impl Default for Views {
     fn default() -> Self {
-        Self { screen: true, world: false, command: true }
+        Self { screen: true, world: true, command: true }
     }
 }
 
@@ -93,6 +93,9 @@ pub struct UiState {
     pub encoding: Encoding,
     /// UI zoom factor (1 = 100 %).
     pub ui_scale: f32,
+    /// Resolution of the screen view's image relative to the display (1 = one rendered pixel
+    /// per screen pixel; less is faster on a software GPU).
+    pub render_scale: f32,
     /// The world view's camera.
     pub world_camera: WorldCamera,
     /// The light shown in the lights panel.
@@ -119,6 +122,7 @@ impl Default for UiState {
             term: Term::Full,
             encoding: Encoding::Linear,
             ui_scale: 1.0,
+            render_scale: 1.0,
             world_camera: WorldCamera::default(),
             selected_light: 0,
             scene_path: "scene.toml".into(),
@@ -163,6 +167,9 @@ impl UiState {
         }
         if !super::fields::camera_valid(&self.home_camera) {
             self.home_camera = self.scene.camera;
+        }
+        if !(0.25..=1.0).contains(&self.render_scale) {
+            self.render_scale = 1.0;
         }
         if !(0.5..=3.0).contains(&self.ui_scale) {
             self.ui_scale = 1.0;

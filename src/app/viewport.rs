@@ -64,7 +64,8 @@ impl Viewport {
         let gpu = state.and_then(|s| match Renderer::new(&s.device, &s.queue) {
             Ok(renderer) => {
                 let info = s.adapter.get_info();
-                adapter = format!("GPU: {} ({:?})", info.name, info.backend);
+                let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
+                adapter = format!("GPU {name} ({:?})", info.backend);
                 Some(Gpu { state: s.clone(), renderer, export: None, texture: None, generation: 0 })
             }
             Err(e) => {

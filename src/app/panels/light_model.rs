@@ -73,6 +73,13 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         ui.selectable_value(&mut app.state.encoding, Encoding::Srgb, "sRGB")
             .on_hover_text("The sRGB transfer function applied to I (physically based display)");
     });
+    ui.horizontal(|ui| {
+        ui.label("Resolution");
+        for (v, name) in [(1.0f32, "100 %"), (0.75, "75 %"), (0.5, "50 %")] {
+            ui.selectable_value(&mut app.state.render_scale, v, name)
+                .on_hover_text("Pixels rendered per screen pixel in the screen view; lower is faster on a software GPU");
+        }
+    });
     let mut bg = scene.background;
     if rgb_row(ui, "bg", "Back", "Background colour", &mut bg, 1.0) {
         scene.background = bg.clamp(glam::DVec3::ZERO, glam::DVec3::ONE);

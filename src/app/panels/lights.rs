@@ -39,7 +39,7 @@ pub fn set_kind(light: &mut Light, kind: Kind) {
     if kind_of(light) == kind {
         return;
     }
-    let towards_origin = |p: DVec3| if p.length() > 1e-9 { -p } else { DVec3::NEG_Z };
+    let towards_origin = |p: DVec3| (-p).try_normalize().unwrap_or(DVec3::NEG_Z);
     let (position, attenuation) = match light.kind {
         LightKind::Directional { direction } => (-direction.try_normalize().unwrap_or(DVec3::NEG_Z) * 3.0, Attenuation::default()),
         LightKind::Point { position, attenuation } | LightKind::Spot { position, attenuation, .. } => (position, attenuation),
@@ -77,11 +77,11 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     heading(ui, &format!("Lights ({n})"));
     ui.horizontal(|ui| {
         let can_add = n < MAX_UI_LIGHTS;
-        if ui.add_enabled(can_add, egui::Button::new("➕ Add light")).on_hover_text("Add a white point light (up to 8)").clicked() {
+        if ui.add_enabled(can_add, egui::Button::new("Add light")).on_hover_text("Add a white point light (up to 8)").clicked() {
             app.state.scene.lights.push(new_light(n));
             app.state.selected_light = n;
         }
-        if ui.add_enabled(n > 0, egui::Button::new("➖ Remove")).on_hover_text("Remove the selected light").clicked()
+        if ui.add_enabled(n > 0, egui::Button::new("Remove")).on_hover_text("Remove the selected light").clicked()
             && app.state.selected_light < n
         {
             app.state.scene.lights.remove(app.state.selected_light);
@@ -100,7 +100,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                 if ui.selectable_label(app.state.selected_light == i, text).clicked() {
                     app.state.selected_light = i;
                 }
-                if ui.small_button("✖").on_hover_text("Remove this light").clicked() {
+                if ui.small_button("×").on_hover_text("Remove this light").clicked() {
                     remove = Some(i);
                 }
             });
@@ -172,12 +172,13 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     }
     if let LightKind::Spot { cutoff, exponent, .. } = &mut light.kind {
         ui.horizontal(|ui| {
-            ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
+            let label = ui
+                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
                 .on_hover_text("θl: the cone's half-angle in degrees; 180 = no cone");
             let max = if model == Model::OpenGl { 90.0 } else { 180.0 };
             let mut c = if *cutoff > max { max } else { *cutoff };
             let no_cone = *cutoff == 180.0;
-            if ui.add_enabled(!no_cone, egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0)).changed() {
+            if ui.add_enabled(!no_cone, egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0)).labelled_by(label.id).changed() {
                 *cutoff = c;
             }
             let mut nc = no_cone;
@@ -186,10 +187,11 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             }
         });
         ui.horizontal(|ui| {
-            ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
+            let label = ui
+                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
                 .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
             let max = super::material::exponent_ui_max(model);
-            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1));
+            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1)).labelled_by(label.id);
         });
     }
     ui.add_space(6.0);

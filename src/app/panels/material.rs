@@ -24,7 +24,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     let scene = &mut app.state.scene;
     let gl = scene.model == Model::OpenGl;
     ui.horizontal(|ui| {
-        ui.label("Preset");
+        let label = ui.label("Preset");
         let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
         egui::ComboBox::from_id_salt("material-preset").selected_text(current.replace('_', " ")).height(500.0).show_ui(ui, |ui| {
             for p in presets::all() {
@@ -34,7 +34,9 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                     scene.material_preset = Some(p.name.clone());
                 }
             }
-        });
+        })
+        .response
+        .labelled_by(label.id);
     });
     note(ui, "The classic OpenGL materials (Nate Robins' tutors and the Red Book).");
     ui.add_space(6.0);
@@ -50,13 +52,13 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     changed |= rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0);
     changed |= rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0);
     ui.horizontal(|ui| {
-        ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
+        let label = ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
         let max = exponent_ui_max(if gl { Model::OpenGl } else { Model::Textbook });
         let r = ui
             .add(DragValue::new(&mut m.shininess).range(0.0..=max).speed(0.5).max_decimals(2).prefix("ns "))
             .on_hover_text(if gl { "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight" } else { "ns: the Phong exponent of (V·R)^ns" });
         changed |= r.changed();
-        let r = ui.add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false).logarithmic(false));
+        let r = ui.add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false)).labelled_by(label.id);
         changed |= r.changed();
     });
     if changed {

@@ -42,6 +42,7 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
 
 /// Three drag values for a vector; a zero result is refused when `nonzero`. Returns whether
 /// it changed.
+#[allow(clippy::too_many_arguments)]
 pub fn vec3_row(ui: &mut Ui, id: &str, label: &str, tip: &str, v: &mut DVec3, limit: f64, speed: f64, nonzero: bool) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {

@@ -37,10 +37,10 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     if let Object::Shape { shape, detail } = &mut scene.object {
         let (lo, hi) = shape.detail_range();
         ui.horizontal(|ui| {
-            ui.label(RichText::new("Detail").strong());
+            let label = ui.label(RichText::new("Detail").strong());
             ui.add(DragValue::new(detail).range(lo..=hi).speed(0.3).prefix("detail "))
                 .on_hover_text("Segments or subdivisions: coarse meshes show what per-vertex shading loses");
-            ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false));
+            ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false)).labelled_by(label.id);
         });
     }
     ui.add_space(6.0);

@@ -16,8 +16,8 @@ pub struct Edit {
     pub field: Field,
     /// Its value when the drag started.
     pub start: f64,
-    /// Points dragged upwards so far.
-    pub dragged: f32,
+    /// Height of the pointer when the button went down (the drag is measured from it).
+    pub origin_y: f32,
 }
 
 const CODE: Color32 = Color32::from_rgb(170, 178, 190);
@@ -25,6 +25,9 @@ const KEYWORD: Color32 = Color32::from_rgb(120, 170, 255);
 const COMMENT: Color32 = Color32::from_rgb(110, 140, 110);
 const NUMBER: Color32 = Color32::from_rgb(255, 200, 90);
 const HIGHLIGHT: Color32 = Color32::from_rgb(255, 200, 90);
+
+/// A field of a vector or colour, by channel.
+type Channel = fn(usize) -> Field;
 
 fn t(ui: &mut Ui, s: &str, c: Color32) {
     ui.add(Label::new(RichText::new(s).monospace().color(c)).selectable(false).wrap_mode(egui::TextWrapMode::Extend));
@@ -42,7 +45,10 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
         rt = rt.background_color(Color32::from_rgb(70, 60, 30));
     }
     let resp = ui
-        .push_id(field, |ui| ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag())))
+        // A stable id: the cell keeps its drag when rows appear above it (w or cutoff edits).
+        .scope_builder(egui::UiBuilder::new().scope_id(egui::Id::unique(("lightlab-cell", field))), |ui| {
+            ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag()))
+        })
         .inner
         .on_hover_cursor(CursorIcon::ResizeVertical);
     app.cell_rects.insert(field, resp.rect);
@@ -53,14 +59,17 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
     if resp.drag_started()
         && let Some(v) = field.get(&app.state.scene)
     {
-        app.cmd_edit = Some(Edit { field, start: v, dragged: 0.0 });
+        let origin = ui.input(|i| i.pointer.press_origin().or(i.pointer.interact_pos())).map(|p| p.y).unwrap_or(resp.rect.center().y);
+        app.cmd_edit = Some(Edit { field, start: v, origin_y: origin });
     }
+    let pointer_y = ui.input(|i| i.pointer.interact_pos()).map(|p| p.y);
     if resp.dragged()
-        && let Some(edit) = app.cmd_edit.as_mut().filter(|e| e.field == field)
+        && let Some(edit) = app.cmd_edit.filter(|e| e.field == field)
+        && let Some(y) = pointer_y
     {
-        edit.dragged -= resp.drag_delta().y;
+        // value = start + points dragged upwards × step, as in Nate Robins' tutors.
         let spec = field.spec(model);
-        let v = spec.clamp(edit.start + (edit.dragged.round() as f64) * spec.step);
+        let v = spec.clamp(edit.start + ((edit.origin_y - y).round() as f64) * spec.step);
         // Snap to the shown decimals so that 0.1 + 0.2 shows and saves as 0.3.
         let p = 10f64.powi(spec.decimals as i32 + 2);
         field.set(&mut app.state.scene, (v * p).round() / p);
@@ -117,7 +126,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::Fov);
         t(ui, ", aspect, zNear, zFar);", CODE);
     });
-    let look: [(&str, fn(usize) -> Field, &str); 3] =
+    let look: [(&str, Channel, &str); 3] =
         [("gluLookAt(", Field::Eye, ",   /* eye */"), ("          ", Field::Target, ",   /* center */"), ("          ", Field::Up, ");  /* up */")];
     for (lead, f, tail) in look {
         row(ui, |ui| {
@@ -202,7 +211,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         ui.add_space(6.0);
     }
     row(ui, |ui| t(ui, "/* material */", COMMENT));
-    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+    let mats: [(&str, &str, Channel); 4] = [
         ("Ka", "GL_AMBIENT", Field::MatAmbient),
         ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
         ("Ks", "GL_SPECULAR", Field::MatSpecular),
@@ -261,12 +270,12 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
 }
 
 fn textbook(ui: &mut Ui, app: &mut App) {
-    row(ui, |ui| {
-        t(ui, "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD);
-    });
-    row(ui, |ui| t(ui, "    R = 2(N·L)N − L,  f_rad = 1/(a0 + a1·d + a2·d²),  f_ang = cos^al φ", COMMENT));
+    row(ui, |ui| t(ui, "I = ke + ka·Ia", KEYWORD));
+    row(ui, |ui| t(ui, "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD));
+    row(ui, |ui| t(ui, "R = 2(N·L)N − L       f_ang = cos^al φ", COMMENT));
+    row(ui, |ui| t(ui, "f_rad = 1/(a0 + a1·d + a2·d²)", COMMENT));
     ui.add_space(6.0);
-    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+    let mats: [(&str, &str, Channel); 4] = [
         ("ka", "ambient reflectance", Field::MatAmbient),
         ("kd", "diffuse reflectance", Field::MatDiffuse),
         ("ks", "specular reflectance", Field::MatSpecular),
@@ -335,7 +344,7 @@ fn textbook(ui: &mut Ui, app: &mut App) {
                 row(ui, |ui| {
                     t(ui, "  f_ang = cos^", dim);
                     num(ui, app, Field::SpotExponent(l));
-                    t(ui, " φ   for φ ≤ θl = ", dim);
+                    t(ui, " φ   for φ <= θl = ", dim);
                     num(ui, app, Field::SpotCutoff(l));
                     t(ui, "°", dim);
                 });
@@ -361,9 +370,11 @@ fn textbook(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::TwoSided);
     });
     row(ui, |ui| {
-        t(ui, "eye = ", CODE);
+        t(ui, "eye    = ", CODE);
         vec3(ui, app, Field::Eye);
-        t(ui, "  target = ", CODE);
+    });
+    row(ui, |ui| {
+        t(ui, "target = ", CODE);
         vec3(ui, app, Field::Target);
     });
     row(ui, |ui| {

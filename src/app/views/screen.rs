@@ -21,7 +21,7 @@ pub fn orbit(cam: &mut Camera, d: Vec2) {
     }
     let yawed = DQuat::from_axis_angle(up, -d.x as f64 * ORBIT_PER_POINT) * offset;
     let Some(right) = up.cross(yawed).try_normalize() else { return };
-    let pitched = DQuat::from_axis_angle(right, d.y as f64 * ORBIT_PER_POINT) * yawed;
+    let pitched = DQuat::from_axis_angle(right, -d.y as f64 * ORBIT_PER_POINT) * yawed;
     let polar = (pitched / dist).dot(up).clamp(-1.0, 1.0).acos();
     cam.eye = cam.target + if (0.02..std::f64::consts::PI - 0.02).contains(&polar) { pitched } else { yawed };
 }
@@ -35,6 +35,17 @@ pub fn zoom(cam: &mut Camera, scroll: f32) {
     }
     let new = (dist * (-(scroll as f64) * 0.002).exp()).clamp(0.3, 100.0);
     cam.eye = cam.target + offset * (new / dist);
+}
+
+/// The scene as the view shows it: in a view taller than wide the field of view applies to
+/// the width, so that the object is never cut off at the sides.
+pub fn fit_fov(scene: &crate::scene::Scene, aspect: f32) -> crate::scene::Scene {
+    let mut s = scene.clone();
+    if aspect < 1.0 && aspect > 0.0 {
+        let half = (s.camera.fov_y.to_radians() * 0.5).tan() / aspect as f64;
+        s.camera.fov_y = (2.0 * half.atan()).to_degrees().clamp(crate::scene::ranges::FOV_MIN, crate::scene::ranges::FOV_MAX);
+    }
+    s
 }
 
 /// Draws the view into `rect`.
@@ -59,11 +70,12 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     }
     app.screen_aspect = (rect.width() / rect.height().max(1.0)) as f64;
 
-    let ppp = ui.ctx().pixels_per_point();
+    let ppp = ui.ctx().pixels_per_point() * app.state.render_scale.clamp(0.25, 1.0);
     let size = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::BLACK);
-    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &app.state.scene, app.state.term, app.state.encoding, size);
+    let shown = fit_fov(&app.state.scene, rect.width() / rect.height().max(1.0));
+    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &shown, app.state.term, app.state.encoding, size);
     if let Some(t) = texture {
         painter.image(t.id, rect, Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
     }
@@ -80,4 +92,5 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     );
     painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "SCREEN", FontId::proportional(13.0), Color32::from_gray(150));
     painter.text(rect.right_top() + egui::vec2(-8.0, 6.0), Align2::RIGHT_TOP, label, FontId::proportional(13.0), Color32::from_gray(150));
+    crate::app::instruments::screen_hook(ui, &response, rect, &shown, size, app);
 }

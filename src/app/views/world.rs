@@ -163,7 +163,9 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     draw_axes(&painter, &proj);
     let scene = &app.state.scene;
     if let Some(mesh) = app.meshes.coarse(&scene.object) {
-        painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding));
+        // Closed objects hide their back faces; the plane is seen from both sides.
+        let cull = !matches!(scene.object, crate::scene::Object::Shape { shape: crate::scene::Shape::Plane, .. });
+        painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding, cull));
     }
     draw_camera(&painter, &proj, scene, app.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
@@ -210,7 +212,7 @@ fn draw_axes(painter: &egui::Painter, proj: &Projector) {
 
 /// The object as an egui mesh, shaded at its vertices with the scene's lighting, triangles
 /// sorted back to front (the painter has no depth buffer).
-fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, encoding: crate::output::Encoding) -> egui::Shape {
+fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, encoding: crate::output::Encoding, cull: bool) -> egui::Shape {
     let lighting = scene.lighting();
     let viewer = scene.viewer();
     let shade = |i: usize, facing: Facing| -> Color32 {
@@ -228,6 +230,9 @@ fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, enco
         let (Some(a), Some(b), Some(c)) = (projected[idx[0]], projected[idx[1]], projected[idx[2]]) else { continue };
         // Screen y runs down: counter-clockwise in the world shows as negative area here.
         let area = (b.0.x - a.0.x) * (c.0.y - a.0.y) - (b.0.y - a.0.y) * (c.0.x - a.0.x);
+        if cull && area >= 0.0 {
+            continue;
+        }
         tris.push((a.1 + b.1 + c.1, idx, area < 0.0));
     }
     tris.sort_by(|x, y| y.0.total_cmp(&x.0));
@@ -245,7 +250,8 @@ fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, enco
 }
 
 fn draw_camera(painter: &egui::Painter, proj: &Projector, scene: &Scene, aspect: f64) {
-    let cam = &scene.camera;
+    let shown = super::screen::fit_fov(scene, aspect as f32);
+    let cam = &shown.camera;
     let Some(fwd) = (cam.target - cam.eye).try_normalize() else { return };
     let Some(right) = fwd.cross(cam.up).try_normalize() else { return };
     let up = right.cross(fwd);

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Takes docs/instruments-*.png: the explorer's teaching instruments at 1280x800 under a
+# virtual X server (the default scene, a point pinned on the sphere, then each tab).
+# Usage: scripts/screenshot-instruments.sh [seconds to wait for the window]
+# Needs xvfb, xdotool and imagemagick. LIGHTLAB_BIN picks the binary (default: release).
+# The clicks are at fixed positions of the default 1280x800 layout.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+wait_s="${1:-8}"
+bin="${LIGHTLAB_BIN:-target/release/lightlab}"
+[ -x "$bin" ] || cargo build --release
+mkdir -p docs
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
+chmod 700 "$XDG_RUNTIME_DIR"
+display=":${LIGHTLAB_DISPLAY:-98}"
+Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp &
+xvfb=$!
+app=
+cleanup() {
+    [ -n "$app" ] && kill "$app" 2>/dev/null || true
+    kill "$xvfb" 2>/dev/null || true
+}
+trap cleanup EXIT
+sleep 1
+export DISPLAY="$display"
+LIGHTLAB_FRESH=1 "$bin" &
+app=$!
+sleep "$wait_s"
+click() { xdotool mousemove "$1" "$2" click 1; sleep "${3:-1.5}"; }
+shot() { xdotool mousemove 1279 799; sleep 0.8; import -window root "docs/instruments-$1.png"; echo "wrote docs/instruments-$1.png"; }
+click 691 17          # the top bar's Instruments toggle
+click 505 190 2.5     # pin a point on the lit side of the sphere
+shot inspector
+click 731 111 2.5     # Plots
+shot plots
+click 795 111 3       # Terms
+shot terms
+click 880 111 3       # Over-range
+shot over-range
+click 977 111 3       # Compare
+shot compare

@@ -1,0 +1,248 @@
+//! Teaching instruments: a pixel inspector that writes the lecture's equation with the
+//! numbers put in, live plots of the attenuation functions and the specular lobe, the
+//! term-by-term views, an over-range view and a split-screen comparison.
+//!
+//! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
+//! serde state of its own ([`InstrumentsState`]); the explorer shows them in one window
+//! ([`Instruments::window`]) and hooks the pixel inspector into the screen view
+//! ([`screen_hook`]). Images are made by the f64 CPU reference renderer at thumbnail size and
+//! cached: nothing is recomputed, and nothing repaints, while the scene stays the same.
+
+pub mod compare;
+pub mod inspector;
+pub mod over_range;
+pub mod plots;
+pub mod terms;
+
+use egui::{Color32, Rect, RichText, TextureHandle, TextureOptions};
+use serde::{Deserialize, Serialize};
+
+use crate::cpu::Image;
+use crate::mesh::Mesh;
+use crate::output::{Encoding, encode_channel};
+use crate::scene::Scene;
+use crate::shading::{Rgb, Term};
+
+pub use inspector::{Pin, pick};
+
+/// The instruments window's tabs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum InstrumentTab {
+    /// The pixel inspector: every factor of the model at the pinned point.
+    #[default]
+    Inspector,
+    /// f_rad(d), f_ang(φ) and the specular lobe.
+    Plots,
+    /// Emission, ambient, diffuse, specular and the full sum side by side.
+    Terms,
+    /// Pixels whose unclamped intensity exceeds 1.
+    OverRange,
+    /// Two settings side by side, with a difference image.
+    Compare,
+}
+
+impl InstrumentTab {
+    /// Every tab, in display order.
+    pub const ALL: [InstrumentTab; 5] =
+        [InstrumentTab::Inspector, InstrumentTab::Plots, InstrumentTab::Terms, InstrumentTab::OverRange, InstrumentTab::Compare];
+
+    /// The tab's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            InstrumentTab::Inspector => "Inspector",
+            InstrumentTab::Plots => "Plots",
+            InstrumentTab::Terms => "Terms",
+            InstrumentTab::OverRange => "Over-range",
+            InstrumentTab::Compare => "Compare",
+        }
+    }
+}
+
+/// Everything the instruments remember (plain data, serialisable).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct InstrumentsState {
+    /// Whether the instruments window is open.
+    pub open: bool,
+    /// The open tab.
+    pub tab: InstrumentTab,
+    /// The pixel inspector's settings and pinned point.
+    pub inspector: inspector::InspectorState,
+    /// The term views' settings.
+    pub terms: terms::TermsState,
+    /// The over-range view's settings.
+    pub over_range: over_range::OverRangeState,
+    /// The comparison's settings (and saved snapshot).
+    pub compare: compare::CompareState,
+}
+
+/// The instruments: their state and the images they cache.
+#[derive(Default)]
+pub struct Instruments {
+    /// Persistent settings.
+    pub state: InstrumentsState,
+    /// Where the screen view was drawn last frame (tests click into it).
+    pub screen_rect: Option<Rect>,
+    terms_cache: terms::TermsCache,
+    over_cache: over_range::OverRangeCache,
+    compare_cache: compare::CompareCache,
+}
+
+/// What the instruments look at.
+#[derive(Clone, Copy)]
+pub struct Inputs<'a> {
+    /// The scene being edited.
+    pub scene: &'a Scene,
+    /// Its object's mesh (`None` when it could not be built).
+    pub mesh: Option<&'a Mesh>,
+    /// How intensities become pixels in the images.
+    pub encoding: Encoding,
+}
+
+impl Instruments {
+    /// Shows the instruments window (when open). `term` is the screen view's term: the term
+    /// views set it. Returns whether the window changed something outside itself (the caller
+    /// repaints then).
+    pub fn window(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        if !self.state.open {
+            return false;
+        }
+        let mut open = true;
+        let before = *term;
+        egui::Window::new("Instruments")
+            .id(egui::Id::unique("lightlab-instruments"))
+            .open(&mut open)
+            .default_pos(ctx.content_rect().right_top() + egui::vec2(-672.0, 56.0))
+            .default_size([660.0, 640.0])
+            .min_width(520.0)
+            .resizable(true)
+            .show(ctx, |ui| self.ui(ui, inputs, term));
+        if !open {
+            self.state.open = false;
+        }
+        before != *term
+    }
+
+    /// The instruments' contents (tab bar and the open tab), for a window or a panel.
+    pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
+        ui.horizontal(|ui| {
+            for t in InstrumentTab::ALL {
+                ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
+            }
+        });
+        ui.separator();
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match self.state.tab {
+            InstrumentTab::Inspector => inspector::show(ui, inputs, &mut self.state.inspector),
+            InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
+            InstrumentTab::Terms => terms::show(ui, inputs, &mut self.state.terms, &mut self.terms_cache, term),
+            InstrumentTab::OverRange => over_range::show(ui, inputs, &mut self.state.over_range, &mut self.over_cache),
+            InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &mut self.compare_cache),
+        });
+    }
+}
+
+/// The explorer's hook, called after the central views: marks the pinned point with its
+/// arrows in the world view (when shown) and shows the instruments window.
+pub fn hook(ctx: &egui::Context, app: &mut super::App) {
+    if app.instruments.state.open
+        && app.state.views.world
+        && let (Some(rect), Some(pin)) = (app.world_rect, app.instruments.state.inspector.pin)
+    {
+        let proj = super::views::world::Projector::new(&app.state.world_camera, rect);
+        let painter = ctx.layer_painter(egui::LayerId::background()).with_clip_rect(rect);
+        inspector::paint_world_marker(&painter, &proj, &app.state.scene, &pin, &app.instruments.state.inspector);
+    }
+    let mesh = app.meshes.full(&app.state.scene.object).ok();
+    let inputs = Inputs { scene: &app.state.scene, mesh: mesh.as_deref(), encoding: app.state.encoding };
+    if app.instruments.window(ctx, inputs, &mut app.state.term) {
+        ctx.request_repaint();
+    }
+}
+
+/// The screen view's hook: a click on the object pins the point under the pointer (while the
+/// instruments are open), and the pinned point is marked with its N, L, V and R (or H) arrows.
+/// `shown` is the scene exactly as the view rendered it, `size` the image size in pixels.
+pub fn screen_hook(ui: &egui::Ui, response: &egui::Response, rect: Rect, shown: &Scene, size: [u32; 2], app: &mut super::App) {
+    let inst = &mut app.instruments;
+    inst.screen_rect = Some(rect);
+    if !inst.state.open {
+        return;
+    }
+    let Ok(mesh) = app.meshes.full(&shown.object) else { return };
+    if response.clicked()
+        && let Some(pos) = response.interact_pointer_pos()
+    {
+        let ppp = ui.ctx().pixels_per_point();
+        let local = (pos - rect.min) * ppp;
+        if local.x >= 0.0 && local.y >= 0.0 {
+            let (px, py) = (local.x.floor() as u32, local.y.floor() as u32);
+            let pin = pick(shown, &mesh, size[0], size[1], px, py);
+            app.status = match &pin {
+                Some(p) => format!("Pinned pixel ({px}, {py}): P = {}", inspector::fmt_vec(p.position)),
+                None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
+            };
+            inst.state.inspector.pin = pin;
+            if pin.is_some() && !matches!(inst.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots) {
+                inst.state.tab = InstrumentTab::Inspector;
+            }
+        }
+    }
+    if let Some(pin) = inst.state.inspector.pin {
+        let painter = ui.painter_at(rect);
+        inspector::paint_screen_marker(&painter, rect, ui.ctx().pixels_per_point(), shown, &mesh, size, &pin, &inst.state.inspector);
+    }
+}
+
+/// The explorer's theme, for tests that show one instrument on its own.
+pub fn apply_theme(ctx: &egui::Context) {
+    super::theme::apply(ctx);
+}
+
+/// The scene with only light `index` enabled (the others switched off), or the scene itself
+/// when `index` is `None` or out of range.
+pub fn solo(scene: &Scene, index: Option<usize>) -> Scene {
+    let mut s = scene.clone();
+    if let Some(i) = index
+        && i < s.lights.len()
+    {
+        for (k, l) in s.lights.iter_mut().enumerate() {
+            l.enabled = l.enabled && k == i;
+        }
+    }
+    s
+}
+
+/// An RGBA egui image of `img` (background where nothing is covered), encoded like the screen
+/// view.
+pub fn color_image(img: &Image, background: Rgb, encoding: Encoding) -> egui::ColorImage {
+    let rgb = img.to_rgb8(background, encoding);
+    egui::ColorImage::from_rgb([img.width as usize, img.height as usize], &rgb)
+}
+
+/// Loads or replaces a cached texture.
+fn set_texture(ctx: &egui::Context, slot: &mut Option<TextureHandle>, name: &str, image: egui::ColorImage) {
+    match slot {
+        Some(t) => t.set(image, TextureOptions::LINEAR),
+        None => *slot = Some(ctx.load_texture(name, image, TextureOptions::LINEAR)),
+    }
+}
+
+/// One 8-bit channel of a linear value as the screen shows it.
+fn to_u8(v: f64, encoding: Encoding) -> u8 {
+    encode_channel(v, encoding)
+}
+
+/// A bold caption over a thumbnail.
+fn caption(ui: &mut egui::Ui, text: &str) {
+    ui.label(RichText::new(text).strong().size(15.0));
+}
+
+/// A dim explanatory line.
+fn note(ui: &mut egui::Ui, text: &str) {
+    ui.label(RichText::new(text).color(ui.visuals().weak_text_color()));
+}
+
+/// The colour of light `i` in the instruments (the world view's gizmo colour).
+fn light_color(scene: &Scene, i: usize) -> Color32 {
+    scene.lights.get(i).map(super::views::world::light_color).unwrap_or(Color32::LIGHT_GRAY)
+}

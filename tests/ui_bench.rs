@@ -1,0 +1,54 @@
+//! Frame time of the explorer at 1280×800 with the default scene and with 8 lights, measured
+//! headless with egui_kittest on wgpu (lavapipe here): each frame orbits the camera, so the
+//! GPU renderer draws the scene anew, and the whole window is rendered and read back.
+//! `cargo test --release --test ui_bench -- --ignored --nocapture`
+
+use std::time::Instant;
+
+use egui_kittest::Harness;
+use lightlab::app::App;
+
+fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_scale: f32) -> (f64, f64, f64) {
+    let mut h: Harness<'static, App> =
+        Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    if lights > 1 {
+        h.state_mut().state.scene.lights = (0..lights).map(lightlab::app::panels::lights::new_light).collect();
+    }
+    h.state_mut().state.views = views;
+    h.state_mut().state.render_scale = render_scale;
+    h.run();
+    let _ = h.render();
+    let mut times = Vec::with_capacity(frames);
+    let mut step_ms = 0.0;
+    for _ in 0..frames {
+        let t0 = Instant::now();
+        lightlab::app::views::screen::orbit(&mut h.state_mut().state.scene.camera, egui::vec2(2.0, 0.0));
+        h.step();
+        step_ms += t0.elapsed().as_secs_f64() * 1e3;
+        let _ = h.render().expect("render");
+        times.push(t0.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    (times.iter().sum::<f64>() / frames as f64, times[frames / 2], step_ms / frames as f64)
+}
+
+#[test]
+#[ignore = "timing, run on demand"]
+fn frame_time_1280x800() {
+    use lightlab::app::Views;
+    let all = Views::default();
+    let screen_only = Views { screen: true, world: false, command: false };
+    for (lights, views, scale, name) in [
+        (1, all, 1.0, "all views"),
+        (8, all, 1.0, "all views"),
+        (1, all, 0.5, "all views, 50 % resolution"),
+        (8, all, 0.5, "all views, 50 % resolution"),
+        (1, screen_only, 1.0, "screen only"),
+        (8, screen_only, 1.0, "screen only"),
+    ] {
+        let (mean, median, step) = measure(lights, 40, views, scale);
+        println!(
+            "ui_bench: {lights} light(s), {name}: frame (ui pass + GPU scene + egui paint + readback) mean {mean:.1} ms, median {median:.1} ms; ui pass alone {step:.1} ms"
+        );
+    }
+}
