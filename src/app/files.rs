@@ -115,6 +115,21 @@ impl App {
     }
 }
 
+/// The system's file dialog (rfd), starting in the folder of `current` when it has one and
+/// filtering on `ext`. Where no dialog service runs (e.g. a bare X server) it returns `None`
+/// and the path field stays the way to name a file.
+fn dialog(current: &str, what: &str, ext: &str) -> rfd::FileDialog {
+    let mut d = rfd::FileDialog::new().add_filter(what, &[ext]);
+    let p = PathBuf::from(current.trim());
+    if let Some(dir) = p.parent().filter(|d| d.is_dir()) {
+        d = d.set_directory(dir);
+    }
+    if let Some(name) = p.file_name() {
+        d = d.set_file_name(name.to_string_lossy());
+    }
+    d
+}
+
 /// Draws the files tab.
 pub fn show(ui: &mut Ui, app: &mut App) {
     heading(ui, "Scene file");
@@ -128,6 +143,20 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         if ui.button("Save").on_hover_text("Save the scene to this file (Ctrl+S)").clicked() {
             let p = PathBuf::from(app.state.scene_path.trim());
             let _ = app.save_scene(&p);
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("Browse…").on_hover_text("Choose a scene file with the system's file dialog").clicked() {
+            if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").pick_file() {
+                app.state.scene_path = p.display().to_string();
+                let _ = app.open_scene(&p);
+            }
+        }
+        if ui.button("Save as…").on_hover_text("Choose where to save with the system's file dialog").clicked() {
+            if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").save_file() {
+                app.state.scene_path = p.display().to_string();
+                let _ = app.save_scene(&p);
+            }
         }
     });
     note(ui, "A file with errors opens nothing: the errors are listed and your work stays.");
@@ -159,6 +188,15 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         let [w, h] = app.state.export_size;
         let _ = app.export_png(&p, w, h);
     }
+    ui.horizontal(|ui| {
+        if ui.button("Export as…").on_hover_text("Choose the PNG file with the system's file dialog").clicked() {
+            if let Some(p) = dialog(&app.state.export_path, "PNG image", "png").save_file() {
+                app.state.export_path = p.display().to_string();
+                let [w, h] = app.state.export_size;
+                let _ = app.export_png(&p, w, h);
+            }
+        }
+    });
     ui.add_space(6.0);
     ui.label(RichText::new(&app.status).small());
 }
