@@ -406,3 +406,28 @@ fn clicking_the_screen_view_pins_a_point() {
     let steps = h.run();
     assert!(steps <= 3, "kept repainting ({steps} steps)");
 }
+
+#[test]
+fn one_light_term_view_applies_to_the_screen_view() {
+    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
+    h.state_mut().open_shipped("three-lights").expect("three-lights ships");
+    h.run();
+    let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    {
+        let app = h.state_mut();
+        app.instruments.state.open = true;
+        app.instruments.state.tab = InstrumentTab::Terms;
+        app.instruments.state.terms.solo = Some(1);
+    }
+    h.run();
+    let one = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    assert_eq!(all.len(), one.len());
+    // Light 1 is green: alone, the red channel is nearly gone.
+    let red = |px: &[u8]| px.chunks(3).map(|p| p[0] as u64).sum::<u64>();
+    assert!(red(&one) * 3 < red(&all), "red {} vs {}", red(&one), red(&all));
+    // The scene itself is unchanged (a copy is drawn), and closing the instruments restores it.
+    assert!(h.state().state.scene.lights.iter().all(|l| l.enabled));
+    h.state_mut().instruments.state.open = false;
+    h.run();
+    assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, all);
+}

@@ -108,7 +108,7 @@ impl Instruments {
             return false;
         }
         let mut open = true;
-        let before = *term;
+        let before = (*term, self.state.terms.clone());
         egui::Window::new("Instruments")
             .id(egui::Id::unique("lightlab-instruments"))
             .open(&mut open)
@@ -120,7 +120,7 @@ impl Instruments {
         if !open {
             self.state.open = false;
         }
-        before != *term
+        before != (*term, self.state.terms.clone()) || !open
     }
 
     /// The instruments' contents (tab bar and the open tab), for a window or a panel.
@@ -187,10 +187,24 @@ pub fn screen_hook(ui: &egui::Ui, response: &egui::Response, rect: Rect, shown: 
             }
         }
     }
+    let t = &inst.state.terms;
+    if let (Some(i), true) = (t.solo, t.solo_in_screen)
+        && i < shown.lights.len()
+    {
+        let text = format!("light {i} only (instruments · terms)");
+        ui.painter_at(rect).text(rect.left_bottom() + egui::vec2(8.0, -8.0), egui::Align2::LEFT_BOTTOM, text, egui::FontId::proportional(15.0), super::theme::ACCENT);
+    }
     if let Some(pin) = inst.state.inspector.pin {
         let painter = ui.painter_at(rect);
         inspector::paint_screen_marker(&painter, rect, ui.ctx().pixels_per_point(), shown, &mesh, size, &pin, &inst.state.inspector);
     }
+}
+
+/// The scene the screen view shows: `shown` itself, or with one light alone while the term
+/// views' "one light" choice applies to the screen view and the instruments are open.
+pub fn screen_scene(inst: &Instruments, shown: Scene) -> Scene {
+    let t = &inst.state.terms;
+    if inst.state.open && t.solo.is_some() && t.solo_in_screen { solo(&shown, t.solo) } else { shown }
 }
 
 /// The explorer's theme, for tests that show one instrument on its own.

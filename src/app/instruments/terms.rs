@@ -17,11 +17,19 @@ use crate::shading::Term;
 pub const THUMB: u32 = 150;
 
 /// The term views' settings.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct TermsState {
     /// Show one light only (index into the scene's lights), or every light.
     pub solo: Option<usize>,
+    /// The screen view shows that one light alone too (while the instruments are open).
+    pub solo_in_screen: bool,
+}
+
+impl Default for TermsState {
+    fn default() -> Self {
+        Self { solo: None, solo_in_screen: true }
+    }
 }
 
 /// The term images last made.
@@ -70,6 +78,9 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
         ui.selectable_value(&mut state.solo, None, "all");
         for i in 0..scene.lights.len() {
             ui.selectable_value(&mut state.solo, Some(i), format!("light {i} only"));
+        }
+        if state.solo.is_some() {
+            ui.checkbox(&mut state.solo_in_screen, "in the screen view too");
         }
     });
     let Some(mesh) = inputs.mesh else {

@@ -86,4 +86,5 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     }
     ui.add_space(6.0);
     note(ui, "Keys 1 2 3 toggle the screen, world and command views.");
+    super::quality::show(ui, app);
 }

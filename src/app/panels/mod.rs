@@ -4,6 +4,7 @@ pub mod light_model;
 pub mod lights;
 pub mod material;
 pub mod object;
+pub mod quality;
 
 use egui::{DragValue, RichText, Ui};
 use glam::DVec3;

@@ -75,6 +75,7 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::BLACK);
     let shown = fit_fov(&app.state.scene, rect.width() / rect.height().max(1.0));
+    let shown = crate::app::instruments::screen_scene(&app.instruments, shown);
     let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &shown, app.state.term, app.state.encoding, size);
     if let Some(t) = texture {
         painter.image(t.id, rect, Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);

@@ -1,0 +1,125 @@
+//! The speed-for-accuracy control: a quick measurement of the current scene on this machine,
+//! showing the cost and error of the current setting next to the alternatives (shading mode,
+//! mesh detail, pipeline), so a teacher can show why Gouraud shading loses the highlight on a
+//! coarse sphere and what it costs to get it back.
+
+use std::sync::{Arc, Mutex};
+
+use egui::{RichText, Ui};
+
+use super::{heading, note};
+use crate::app::App;
+use crate::bench::{Config, Measurement, measure_scene};
+use crate::scene::{Object, Scene};
+
+#[derive(Default)]
+struct Quality {
+    running: bool,
+    rows: Vec<Measurement>,
+    /// The scene the rows were measured for (its TOML), to flag stale figures.
+    measured: String,
+    error: Option<String>,
+}
+
+type Shared = Arc<Mutex<Quality>>;
+
+/// The quick benchmark: small image, few frames, the scene's own detail ×1, ×2, ×4 (and ÷2).
+fn config(scene: &Scene) -> Config {
+    let details = match scene.object {
+        Object::Shape { shape, detail } => {
+            let (lo, hi) = shape.detail_range();
+            let mut v: Vec<u32> = [detail / 2, detail * 2, detail * 4].into_iter().filter(|d| *d >= lo && *d <= hi).collect();
+            v.dedup();
+            v
+        }
+        Object::Obj { .. } => Vec::new(),
+    };
+    Config { width: 160, height: 160, frames: 3, warmup: 1, details, scales: Vec::new(), cpu: false }
+}
+
+/// Runs the quick measurement the control shows (its own headless device; blocking).
+pub fn quick_measure(scene: &Scene) -> Result<Vec<Measurement>, String> {
+    let mut g = crate::gpu::Headless::new().map_err(|e| e.to_string())?;
+    measure_scene("current", scene, &config(scene), Some(&mut g), |_| {}).map_err(|e| e.to_string())
+}
+
+fn start(shared: &Shared, scene: Scene, ctx: egui::Context) {
+    if let Ok(mut q) = shared.lock() {
+        q.running = true;
+        q.error = None;
+    }
+    let shared = shared.clone();
+    std::thread::spawn(move || {
+        let signature = crate::scene::to_toml(&scene, None);
+        let result = quick_measure(&scene);
+        if let Ok(mut q) = shared.lock() {
+            q.running = false;
+            match result {
+                Ok(rows) => {
+                    q.rows = rows;
+                    q.measured = signature;
+                }
+                Err(e) => q.error = Some(e),
+            }
+        }
+        ctx.request_repaint();
+    });
+}
+
+/// Draws the control: a Measure button and the table of settings.
+pub fn show(ui: &mut Ui, app: &mut App) {
+    let id = ui.make_persistent_id("lightlab-quality");
+    let shared: Shared = ui.data_mut(|d| d.get_temp_mut_or_default::<Shared>(id).clone());
+    ui.add_space(8.0);
+    heading(ui, "Speed and accuracy");
+    note(
+        ui,
+        "Measures this scene on this machine: frame time (GPU, 160×160, readback included) and error against the \
+         f64 reference (per-pixel, finest mesh, analytic normals, 4×4 supersampled).",
+    );
+    let Ok(q) = shared.lock() else { return };
+    let running = q.running;
+    if ui.add_enabled(!running, egui::Button::new(if running { "Measuring…" } else { "Measure" })).clicked() {
+        drop(q);
+        start(&shared, app.state.scene.clone(), ui.ctx().clone());
+        return;
+    }
+    if running {
+        ui.spinner();
+        ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
+        return;
+    }
+    if let Some(e) = &q.error {
+        ui.colored_label(ui.visuals().error_fg_color, e);
+    }
+    if q.rows.is_empty() {
+        return;
+    }
+    if q.measured != crate::scene::to_toml(&app.state.scene, None) {
+        note(ui, "Measured for an earlier setting: press Measure again.");
+    }
+    egui::Grid::new("quality-table").striped(true).num_columns(4).show(ui, |ui| {
+        for h in ["setting", "ms", "FLIP", "max"] {
+            ui.label(RichText::new(h).strong());
+        }
+        ui.end_row();
+        for r in &q.rows {
+            let s = &r.setting;
+            let detail = s.detail.map(|d| format!(", {d} seg")).unwrap_or_default();
+            let pipeline = if s.specialised { "" } else { ", all-features" };
+            let mut text = RichText::new(format!("{}{detail}{pipeline}{}", s.shading.name(), if r.pareto { " *" } else { "" }));
+            if s.knob == "scene" {
+                text = text.strong().color(ui.visuals().selection.stroke.color);
+            }
+            ui.label(text).on_hover_text(format!(
+                "{} triangles; first frame {:.1} ms; RMSE {:.2} steps; * = on the Pareto front (nothing is both faster and more accurate)",
+                r.triangles, r.first_frame_ms, r.rmse
+            ));
+            ui.label(format!("{:.1}", r.median_ms));
+            ui.label(format!("{:.4}", r.flip_mean));
+            ui.label(format!("{}", r.max_diff));
+            ui.end_row();
+        }
+    });
+    note(ui, "The first row is the current setting. FLIP: 0 = identical to the reference; max: largest difference in 8-bit steps.");
+}

@@ -1,0 +1,50 @@
+//! The explorer's speed-for-accuracy control: pressing Measure on the coarse Gouraud sphere
+//! lists the current setting and its alternatives, and the figures say that per-pixel shading
+//! gets the highlight back (lower error) and what finer meshes cost. Needs a GPU adapter.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use lightlab::app::panels::quality::quick_measure;
+use lightlab::app::{App, Tab};
+use lightlab::scene::Shading;
+
+#[test]
+fn measure_lists_the_settings_and_their_cost() {
+    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    h.state_mut().show_timings = false;
+    h.run();
+    h.state_mut().open_shipped("gouraud-coarse").expect("scene");
+    h.state_mut().state.tab = Tab::LightModel;
+    h.run();
+    h.get_by_label("Measure").click();
+    let start = std::time::Instant::now();
+    loop {
+        // The spinner repaints while the measurement runs: step instead of run.
+        h.step();
+        if h.query_by_label("Measure").is_some() && h.query_all_by_label_contains("seg").count() > 0 {
+            break;
+        }
+        assert!(start.elapsed().as_secs() < 120, "the measurement did not finish");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    h.run();
+    // The current setting (vertex, the scene's 12 segments) and the alternatives are listed.
+    assert!(h.query_all_by_label_contains("vertex").count() >= 3, "vertex rows missing");
+    assert!(h.query_all_by_label_contains("pixel").count() >= 3, "pixel rows missing");
+    assert_eq!(h.query_all_by_label_contains("48 seg").count(), 2, "the ×4 detail rows (vertex and pixel) are missing");
+}
+
+#[test]
+fn the_figures_show_what_per_pixel_shading_buys() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/gouraud-coarse.toml");
+    let scene = lightlab::scene::load(path.as_ref()).expect("scene");
+    let rows = quick_measure(&scene).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
+    let own = rows.iter().find(|r| r.setting.knob == "scene").expect("current setting");
+    assert_eq!(own.setting.shading, Shading::Vertex);
+    let pixel = rows.iter().find(|r| r.setting.knob == "shading").expect("per-pixel row");
+    assert_eq!(pixel.setting.shading, Shading::Pixel);
+    assert!(pixel.flip_mean < 0.8 * own.flip_mean, "pixel {} vs vertex {}", pixel.flip_mean, own.flip_mean);
+    // Finer meshes cost triangles: the ×4 row has 16× the triangles.
+    let fine = rows.iter().find(|r| r.setting.detail == Some(48) && r.setting.shading == Shading::Vertex).expect("48 segments");
+    assert_eq!(fine.triangles, 16 * own.triangles);
+}
