@@ -76,7 +76,7 @@ pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError>
         Err(e) => {
             let at = e.span().map(|s| s.start).unwrap_or(0);
             let message = e.message().trim().replace('\n', " ");
-            let key = key_at(text, at);
+            let key = scene::locate::key_at(text, at);
             cx.push(at..at, &key, message, None);
             None
         }
@@ -94,10 +94,7 @@ struct Cx<'a> {
 
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
-        let at = span.start.min(self.src.len());
-        let before = &self.src[..at];
-        let line = before.matches('\n').count() + 1;
-        let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+        let (line, column) = scene::locate::line_col(self.src, span.start);
         self.problems.push(LessonProblem { line, column, key: key.to_string(), message, scene_error });
     }
 
@@ -213,32 +210,3 @@ fn read_text(p: &Path) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|e| format!("is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
 }
 
-/// The dotted key of the `key = value` line at `offset`, with its table (`step[i]` for the
-/// i-th `[[step]]`); empty when the line is not a key line.
-fn key_at(src: &str, offset: usize) -> String {
-    let offset = offset.min(src.len());
-    let line_start = src[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
-    let line_end = src[offset..].find('\n').map(|i| offset + i).unwrap_or(src.len());
-    let line = &src[line_start..line_end];
-    let Some((key, _)) = line.split_once('=') else { return String::new() };
-    let key = key.trim().trim_matches('"');
-    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
-        return String::new();
-    }
-    let mut table = String::new();
-    let mut steps = 0usize;
-    for l in src[..line_start].lines() {
-        let t = l.trim();
-        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
-            if name == "step" {
-                steps += 1;
-                table = format!("step[{}]", steps - 1);
-            } else {
-                table = name.to_string();
-            }
-        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
-            table = name.to_string();
-        }
-    }
-    if table.is_empty() { key.to_string() } else { format!("{table}.{key}") }
-}

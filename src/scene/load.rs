@@ -121,7 +121,7 @@ pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, 
         Err(e) => {
             let at = e.span().map(|s| s.start).unwrap_or(0);
             let message = e.message().trim().replace('\n', " ");
-            let key = key_at(text, at);
+            let key = super::locate::key_at(text, at);
             cx.push(at..at, &key, message);
             None
         }
@@ -143,10 +143,7 @@ fn fmt_num(x: f64) -> String {
 
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String) {
-        let at = span.start.min(self.src.len());
-        let before = &self.src[..at];
-        let line = before.matches('\n').count() + 1;
-        let column = before.rsplit('\n').next().map(|l| l.chars().count()).unwrap_or(0) + 1;
+        let (line, column) = super::locate::line_col(self.src, span.start);
         self.problems.push(Problem { line, column, key: key.to_string(), message });
     }
 
@@ -473,38 +470,6 @@ impl Cx<'_> {
         };
         light
     }
-}
-
-/// The dotted key path (`material.shininess`, `light[1].cutoff`) of the `key = value` line
-/// holding byte `offset`, found from the text itself (for TOML and type errors, which the
-/// parser reports by position only). Empty when the line is not a key/value pair.
-fn key_at(src: &str, offset: usize) -> String {
-    let offset = offset.min(src.len());
-    let line_start = src[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
-    let line_end = src[offset..].find('\n').map(|i| offset + i).unwrap_or(src.len());
-    let line = &src[line_start..line_end];
-    let Some((key, _)) = line.split_once('=') else { return String::new() };
-    let key = key.trim().trim_matches('"');
-    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
-        return String::new();
-    }
-    // The table in effect: the last header above, counting `[[light]]` entries.
-    let mut table = String::new();
-    let mut lights = 0usize;
-    for l in src[..line_start].lines() {
-        let t = l.trim();
-        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
-            if name == "light" {
-                lights += 1;
-                table = format!("light[{}]", lights - 1);
-            } else {
-                table = name.to_string();
-            }
-        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
-            table = name.to_string();
-        }
-    }
-    if table.is_empty() { key.to_string() } else { format!("{table}.{key}") }
 }
 
 fn exponent_range_text(model: Model) -> String {

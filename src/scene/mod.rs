@@ -4,6 +4,7 @@
 mod camera;
 mod error;
 mod load;
+pub mod locate;
 pub mod presets;
 pub mod ranges;
 mod write;
