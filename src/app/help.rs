@@ -3,7 +3,7 @@
 use egui::{Align2, RichText};
 
 /// Shortcut, meaning.
-pub const SHORTCUTS: [(&str, &str); 12] = [
+pub const SHORTCUTS: [(&str, &str); 14] = [
     ("F1  or  ?", "show / hide this help"),
     ("r", "reset the scene to the one last opened (the default scene at first)"),
     ("1  2  3", "show / hide the screen, world and command views"),
@@ -15,7 +15,9 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     ("Screen view", "drag: orbit the camera · scroll: zoom · double-click: reset the camera"),
     ("World view", "drag a light: move it · drag elsewhere: orbit · scroll: zoom"),
     ("Command view", "press a number and drag up/down to change it · double-click: its default"),
-    ("Esc", "close this help or the error list"),
+    ("Right/PageDown  Left/PageUp", "lesson: next / previous step (Home / End: first / last)"),
+    ("F5", "presentation mode: full screen, large type (Tab or h: show / hide the panels)"),
+    ("Esc", "close this help or the error list, else leave presentation, else close the lesson"),
 ];
 
 /// Shows the overlay while `*open`.

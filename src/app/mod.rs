@@ -11,6 +11,7 @@ mod cells;
 pub mod fields;
 mod files;
 mod help;
+pub mod lesson_view;
 pub mod instruments;
 mod meshes;
 pub mod panels;
@@ -26,6 +27,7 @@ use egui::{Key, Modifiers, Rect, RichText};
 
 pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
+pub use lesson_view::{LessonSession, StepMove};
 pub use files::{SHIPPED, scenes_dir, shipped};
 pub use state::{Tab, UiState, Views};
 
@@ -77,6 +79,18 @@ pub struct App {
     pub load_errors: Option<(String, Vec<String>)>,
     /// Whether the help overlay is shown.
     pub help_open: bool,
+    /// The lesson open (lesson mode), if any.
+    pub lesson: Option<LessonSession>,
+    /// The lesson folder typed in the Lesson menu.
+    pub lesson_path: String,
+    /// Whether presentation mode is on (F5): full screen, large type, panels hidden.
+    pub presenting: bool,
+    /// In presentation mode, whether the side panels are shown (Tab or h).
+    pub presentation_panels: bool,
+    /// The egui context (kept to check which characters the fonts can draw).
+    ctx: Option<egui::Context>,
+    /// Whether the app runs in a real window (presentation then goes full screen).
+    pub real_window: bool,
     /// The teaching instruments (inspector, plots, term views, over-range, compare).
     pub instruments: instruments::Instruments,
     /// Frames drawn so far.
@@ -126,6 +140,12 @@ impl App {
             obj_path: String::new(),
             load_errors: None,
             help_open: false,
+            lesson: None,
+            lesson_path: String::new(),
+            presenting: false,
+            presentation_panels: false,
+            real_window: false,
+            ctx: Some(ctx.clone()),
             instruments: Default::default(),
             frames: 0,
             show_timings: true,
@@ -169,6 +189,9 @@ impl App {
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
         let typing = ctx.egui_wants_keyboard_input();
+        let editing = ctx.text_edit_focused();
+        let in_lesson = self.lesson.is_some();
+        let presenting = self.presenting;
         let (mut open, mut save) = (false, false);
         let mut pressed = Vec::new();
         ctx.input_mut(|i| {
@@ -176,6 +199,23 @@ impl App {
             save = i.consume_key(Modifiers::COMMAND, Key::S);
             if i.key_pressed(Key::F1) {
                 pressed.push(Key::F1);
+            }
+            if !editing && i.consume_key(Modifiers::NONE, Key::F5) {
+                pressed.push(Key::F5);
+            }
+            if !editing && in_lesson && !i.modifiers.command && !i.modifiers.alt {
+                for k in [Key::ArrowRight, Key::PageDown, Key::ArrowLeft, Key::PageUp, Key::Home, Key::End] {
+                    if i.consume_key(Modifiers::NONE, k) {
+                        pressed.push(k);
+                    }
+                }
+            }
+            if !editing && presenting {
+                for k in [Key::Tab, Key::H] {
+                    if i.consume_key(Modifiers::NONE, k) {
+                        pressed.push(k);
+                    }
+                }
             }
             if i.key_pressed(Key::Escape) {
                 pressed.push(Key::Escape);
@@ -200,9 +240,21 @@ impl App {
             match k {
                 Key::F1 | Key::Questionmark => self.help_open = !self.help_open,
                 Key::Escape => {
-                    self.help_open = false;
-                    self.load_errors = None;
+                    if self.help_open || self.load_errors.is_some() {
+                        self.help_open = false;
+                        self.load_errors = None;
+                    } else if self.presenting {
+                        self.set_presenting(ctx, false);
+                    } else if self.lesson.is_some() {
+                        self.close_lesson(ctx);
+                    }
                 }
+                Key::F5 => self.set_presenting(ctx, !self.presenting),
+                Key::ArrowRight | Key::PageDown => self.lesson_move(StepMove::Next),
+                Key::ArrowLeft | Key::PageUp => self.lesson_move(StepMove::Previous),
+                Key::Home => self.lesson_move(StepMove::First),
+                Key::End => self.lesson_move(StepMove::Last),
+                Key::Tab | Key::H => self.presentation_panels = !self.presentation_panels,
                 Key::R => self.reset(),
                 Key::Num1 => self.toggle_view(0),
                 Key::Num2 => self.toggle_view(1),
@@ -246,7 +298,7 @@ impl App {
                 ui.separator();
                 let label = ui.label("Scene");
                 let current = self.state.scene_name.clone();
-                egui::ComboBox::from_id_salt("scene-combo").selected_text(current).width(190.0).show_ui(ui, |ui| {
+                egui::ComboBox::from_id_salt("scene-combo").selected_text(current).width(160.0).show_ui(ui, |ui| {
                     for (name, text) in SHIPPED {
                         if ui.selectable_label(self.state.scene_name == name, name).on_hover_text(files::description(text)).clicked() {
                             let _ = self.open_shipped(name);
@@ -270,6 +322,13 @@ impl App {
                     v.screen = true;
                 }
                 ui.separator();
+                self.lesson_menu(ui);
+                let present = ui.selectable_label(self.presenting, "Present").on_hover_text("Presentation: full screen, large type (F5)");
+                if present.clicked() {
+                    let ctx = ui.ctx().clone();
+                    self.set_presenting(&ctx, !self.presenting);
+                }
+                ui.add_space(4.0);
                 let s = &mut self.state.scene;
                 let mut m = s.model;
                 ui.selectable_value(&mut m, Model::Textbook, "Textbook").on_hover_text("The lecture's model (key m)");
@@ -344,7 +403,10 @@ impl App {
     fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
         let v = self.state.views;
         let graphics = v.screen || v.world;
-        if v.command && graphics {
+        // Beside a lesson on a narrow window the command view would squeeze the screen view
+        // to nothing: it then waits until the window is wider (or the lesson closes).
+        let room = self.lesson.is_none() || ui.available_rect_before_wrap().width() >= 880.0;
+        if v.command && graphics && room {
             egui::Panel::right("command-panel")
                 .resizable(true)
                 .default_size(470.0)
@@ -454,10 +516,15 @@ impl eframe::App for App {
             self.applied_scale = z;
         }
         self.shortcuts(&ctx);
-        self.top_bar(ui);
-        self.status_bar(ui);
-        self.left_panel(ui);
-        let drawn = self.central(ui);
+        let drawn = if self.presenting {
+            self.presentation(ui)
+        } else {
+            self.top_bar(ui);
+            self.status_bar(ui);
+            self.left_panel(ui);
+            self.lesson_panel(ui);
+            self.central(ui)
+        };
         help::show(&ctx, &mut self.help_open);
         instruments::hook(&ctx, self);
         self.error_window(&ctx);
@@ -500,6 +567,7 @@ pub fn run() -> eframe::Result {
         Box::new(move |cc| {
             let mut app = App::new(cc);
             app.started = Some(started);
+            app.real_window = true;
             Ok(Box::new(app))
         }),
     )

@@ -1,0 +1,431 @@
+//! Lesson mode and presentation mode: a lesson's steps shown beside the screen view, stepped
+//! with the arrow keys or a presentation remote (PageUp / PageDown), and a full-screen
+//! presentation layout in large type (F5).
+
+use std::path::Path;
+
+use egui::text::{LayoutJob, TextFormat};
+use egui::{Color32, FontFamily, FontId, RichText, Ui};
+
+use super::{App, theme};
+use crate::lesson::{self, Lesson};
+
+/// A lesson open in the explorer and the step shown.
+#[derive(Clone, Debug)]
+pub struct LessonSession {
+    /// The lesson.
+    pub lesson: Lesson,
+    /// The step shown (0-based).
+    pub index: usize,
+}
+
+impl LessonSession {
+    /// The step shown.
+    pub fn step(&self) -> Option<&lesson::Step> {
+        self.lesson.step(self.index)
+    }
+}
+
+/// Where a lesson step moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepMove {
+    /// The next step (→, PageDown).
+    Next,
+    /// The previous step (←, PageUp).
+    Previous,
+    /// The first step (Home).
+    First,
+    /// The last step (End).
+    Last,
+}
+
+impl App {
+    /// Opens the lesson folder (or `lesson.toml`) at `path` and shows its first step. On
+    /// failure nothing changes (the current scene and lesson stay) and the located problems
+    /// are shown in the error window.
+    pub fn open_lesson(&mut self, path: &Path) -> Result<(), Vec<String>> {
+        match lesson::load(path) {
+            Ok(l) => {
+                let title = self.printable_status(&l.title);
+                self.lesson = Some(LessonSession { lesson: l, index: 0 });
+                self.load_errors = None;
+                self.show_lesson_step();
+                self.status = format!("Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)");
+                Ok(())
+            }
+            Err(e) => {
+                let lines: Vec<String> = e.to_string().lines().map(str::to_string).collect();
+                self.load_errors = Some((path.display().to_string(), lines.clone()));
+                self.status = format!("The lesson {} was not opened: it has errors", path.display());
+                Err(lines)
+            }
+        }
+    }
+
+    /// Opens the first shipped lesson (`assets/lessons/illumination`).
+    pub fn open_shipped_lesson(&mut self) -> Result<(), Vec<String>> {
+        match lesson::shipped().first() {
+            Some(p) => self.open_lesson(&p.clone()),
+            None => {
+                let dir = lesson::shipped_dir();
+                let lines = vec![format!("{}: no lesson found (the folder cannot be read)", dir.display())];
+                self.load_errors = Some((dir.display().to_string(), lines.clone()));
+                Err(lines)
+            }
+        }
+    }
+
+    /// Closes the lesson (the scene of the step shown stays) and leaves presentation mode.
+    pub fn close_lesson(&mut self, ctx: &egui::Context) {
+        if self.lesson.take().is_some() {
+            self.status = "Lesson closed".into();
+        }
+        if self.presenting {
+            self.set_presenting(ctx, false);
+        }
+    }
+
+    /// Moves to another step of the open lesson and loads its scene.
+    pub fn lesson_move(&mut self, m: StepMove) {
+        let Some(s) = &mut self.lesson else { return };
+        let last = s.lesson.len().saturating_sub(1);
+        let i = match m {
+            StepMove::Next => s.lesson.next_index(s.index),
+            StepMove::Previous => s.lesson.previous_index(s.index),
+            StepMove::First => 0,
+            StepMove::Last => last,
+        };
+        if i != s.index {
+            s.index = i;
+            self.show_lesson_step();
+        }
+    }
+
+    /// Goes to step `index` (0-based, clamped) of the open lesson.
+    pub fn lesson_go(&mut self, index: usize) {
+        let Some(s) = &mut self.lesson else { return };
+        s.index = index.min(s.lesson.len().saturating_sub(1));
+        self.show_lesson_step();
+    }
+
+    /// Loads the scene of the step shown into the viewport (it also becomes what `r` resets to).
+    fn show_lesson_step(&mut self) {
+        let Some(s) = &self.lesson else { return };
+        let Some(step) = s.step() else { return };
+        let scene = step.scene.clone();
+        let name = step.scene_path.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let path = step.scene_path.display().to_string();
+        let msg = format!("Step {} of {}: {}", s.index + 1, s.lesson.len(), step.title);
+        let msg = self.printable_status(&msg);
+        self.set_scene(scene, &name);
+        self.state.scene_path = path;
+        self.status = msg;
+    }
+
+    /// `msg` made drawable by the status bar's font (see [`printable`]), when the context is known.
+    fn printable_status(&self, msg: &str) -> String {
+        match &self.ctx {
+            Some(ctx) => printable(ctx, msg, &FontFamily::Proportional),
+            None => msg.chars().map(|c| if c.is_ascii() { c } else { '?' }).collect(),
+        }
+    }
+
+    /// Enters or leaves presentation mode (full screen in a real window).
+    pub fn set_presenting(&mut self, ctx: &egui::Context, on: bool) {
+        self.presenting = on;
+        self.presentation_panels = false;
+        if self.real_window {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
+        }
+        self.status = if on { "Presentation: F5 or Esc leaves, Tab or h shows the panels".into() } else { "Presentation ended".into() };
+    }
+
+    /// The presentation layout: the lesson in large type beside the screen view, filling the
+    /// window; with the panels shown (Tab or h) the top bar, status bar and controls come back.
+    pub(super) fn presentation(&mut self, ui: &mut Ui) -> Option<crate::scene::Scene> {
+        if self.presentation_panels {
+            self.top_bar(ui);
+            self.status_bar(ui);
+            self.left_panel(ui);
+            self.lesson_panel(ui);
+            return self.central(ui);
+        }
+        self.lesson_panel(ui);
+        let mut drawn = None;
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let r = ui.available_rect_before_wrap();
+            ui.painter().rect_filled(r, 0.0, Color32::BLACK);
+            super::views::screen::show(ui, self, r);
+            drawn = Some(self.state.scene.clone());
+            if self.lesson.is_none() {
+                let hint = "Presentation — F5 or Esc leaves · Tab shows the panels";
+                ui.painter().text(
+                    r.left_bottom() + egui::vec2(16.0, -16.0),
+                    egui::Align2::LEFT_BOTTOM,
+                    hint,
+                    FontId::proportional(18.0),
+                    ui.visuals().weak_text_color(),
+                );
+            }
+        });
+        drawn
+    }
+
+    /// The lesson panel: step number and title, the text and the "Try this" list.
+    pub(super) fn lesson_panel(&mut self, ui: &mut Ui) {
+        if self.lesson.is_none() {
+            return;
+        }
+        let big = self.presenting;
+        let scale = if big { 1.85 } else { 1.0 };
+        let width = ui.ctx().content_rect().width();
+        let size = if big { (width * 0.45).clamp(420.0, 1000.0) } else { 430.0 };
+        let mut panel = egui::Panel::right("lesson-panel").resizable(!big).default_size(size).min_size(if big { size } else { 320.0 });
+        if big {
+            panel = panel.max_size(size);
+        }
+        let mut action = None;
+        let mut close = false;
+        panel.show(ui, |ui| {
+            let Some(s) = &self.lesson else { return };
+            let Some(step) = s.step() else { return };
+            let p = |ui: &Ui, t: &str| printable(ui.ctx(), t, &FontFamily::Proportional);
+            ui.add_space(8.0 * scale);
+            ui.label(RichText::new(p(ui, &s.lesson.title)).size(13.0 * scale).color(ui.visuals().weak_text_color()));
+            ui.label(RichText::new(format!("Step {} of {}", s.index + 1, s.lesson.len())).size(14.0 * scale).color(theme::ACCENT));
+            ui.add_space(2.0 * scale);
+            ui.label(RichText::new(p(ui, &step.title)).size(22.0 * scale).strong());
+            ui.separator();
+            let nav_h = 36.0 * scale;
+            egui::ScrollArea::vertical()
+                .auto_shrink([false, false])
+                .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
+                .show(ui, |ui| {
+                    markdown(ui, &step.text, 15.0 * scale);
+                    if !step.try_this.is_empty() {
+                        ui.add_space(10.0 * scale);
+                        ui.label(RichText::new("Try this").size(17.0 * scale).strong().color(theme::ACCENT));
+                        for t in &step.try_this {
+                            bullet(ui, inline_job(ui, t, 15.0 * scale), 15.0 * scale);
+                        }
+                    }
+                });
+            ui.separator();
+            ui.horizontal(|ui| {
+                let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
+                if ui.add_enabled(s.index > 0, b("< Previous")).on_hover_text("Previous step (← or PageUp)").clicked() {
+                    action = Some(StepMove::Previous);
+                }
+                if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next >")).on_hover_text("Next step (→ or PageDown)").clicked() {
+                    action = Some(StepMove::Next);
+                }
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    if ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked() {
+                        close = true;
+                    }
+                });
+            });
+        });
+        if let Some(m) = action {
+            self.lesson_move(m);
+        }
+        if close {
+            let ctx = ui.ctx().clone();
+            self.close_lesson(&ctx);
+        }
+    }
+
+    /// The "Lesson" menu of the top bar: the shipped lessons, a folder by path, close.
+    pub(super) fn lesson_menu(&mut self, ui: &mut Ui) {
+        ui.menu_button("Lesson", |ui| {
+            for p in lesson::shipped() {
+                let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                if ui.button(format!("Open {name}")).on_hover_text(p.display().to_string()).clicked() {
+                    let _ = self.open_lesson(&p);
+                    ui.close();
+                }
+            }
+            ui.separator();
+            ui.label("Lesson folder:");
+            ui.horizontal(|ui| {
+                ui.add(egui::TextEdit::singleline(&mut self.lesson_path).desired_width(260.0).hint_text("path/to/lesson"));
+                if ui.button("Open").clicked() {
+                    let p = std::path::PathBuf::from(self.lesson_path.trim());
+                    let _ = self.open_lesson(&p);
+                    ui.close();
+                }
+            });
+            if self.lesson.is_some() {
+                ui.separator();
+                if ui.button("Close lesson").clicked() {
+                    let ctx = ui.ctx().clone();
+                    self.close_lesson(&ctx);
+                    ui.close();
+                }
+            }
+        })
+        .response
+        .on_hover_text("Open a lesson: a guided walk through the model, one scene per step");
+    }
+}
+
+/// `text` with every character the font `family` cannot draw replaced by an ASCII stand-in
+/// (`→` by `->`, `≤` by `<=`, …; `?` when there is none), so that any lesson text renders.
+pub fn printable(ctx: &egui::Context, text: &str, family: &FontFamily) -> String {
+    let font = FontId::new(14.0, family.clone());
+    ctx.fonts_mut(|f| {
+        if f.has_glyphs(&font, text) {
+            return text.to_string();
+        }
+        let mut out = String::with_capacity(text.len());
+        for c in text.chars() {
+            if c.is_whitespace() || f.has_glyph(&font, c) {
+                out.push(c);
+                continue;
+            }
+            let stand_in = match c {
+                '→' => "->",
+                '←' => "<-",
+                '⇒' => "=>",
+                '≤' => "<=",
+                '≥' => ">=",
+                '≈' => "~",
+                '≠' => "!=",
+                '−' | '–' | '—' => "-",
+                '²' => "^2",
+                '³' => "^3",
+                '·' | '×' => "*",
+                '°' => " deg",
+                'Σ' => "sum",
+                '“' | '”' => "\"",
+                '‘' | '’' => "'",
+                '…' => "...",
+                _ => "?",
+            };
+            out.push_str(stand_in);
+        }
+        out
+    })
+}
+
+/// A bullet line: `•` then `job`, wrapped with a hanging indent.
+fn bullet(ui: &mut Ui, job: LayoutJob, size: f32) {
+    ui.horizontal_top(|ui| {
+        ui.add_space(size * 0.4);
+        ui.label(RichText::new("•").size(size).color(theme::ACCENT));
+        ui.add(egui::Label::new(job).wrap());
+    });
+}
+
+/// `text` with `` `code` `` and `**bold**` spans, as one wrapping layout job.
+fn inline_job(ui: &Ui, text: &str, size: f32) -> LayoutJob {
+    let normal = TextFormat { font_id: FontId::new(size, FontFamily::Proportional), color: ui.visuals().text_color(), ..Default::default() };
+    let strong = TextFormat { color: ui.visuals().strong_text_color(), ..normal.clone() };
+    let code = TextFormat {
+        font_id: FontId::new(size * 0.95, FontFamily::Monospace),
+        color: Color32::from_rgb(255, 214, 140),
+        background: ui.visuals().code_bg_color,
+        ..Default::default()
+    };
+    let mut job = LayoutJob::default();
+    let (mut in_code, mut in_bold) = (false, false);
+    let mut rest = text;
+    while !rest.is_empty() {
+        let next_code = rest.find('`');
+        let next_bold = if in_code { None } else { rest.find("**") };
+        let (cut, marker) = match (next_code, next_bold) {
+            (Some(c), Some(b)) if b < c => (b, 2),
+            (Some(c), _) => (c, 1),
+            (None, Some(b)) => (b, 2),
+            (None, None) => (rest.len(), 0),
+        };
+        let fmt = if in_code {
+            &code
+        } else if in_bold {
+            &strong
+        } else {
+            &normal
+        };
+        if cut > 0 {
+            job.append(&printable(ui.ctx(), &rest[..cut], &fmt.font_id.family), 0.0, fmt.clone());
+        }
+        match marker {
+            1 => in_code = !in_code,
+            2 => in_bold = !in_bold,
+            _ => {}
+        }
+        rest = rest.get(cut + marker..).unwrap_or("");
+    }
+    job
+}
+
+/// Shows a little Markdown: `#` headings, paragraphs (lines joined), `-`/`*` bullet lists,
+/// indented (4 spaces) or fenced code blocks, and inline `` `code` `` / `**bold**`.
+pub fn markdown(ui: &mut Ui, text: &str, size: f32) {
+    let mut para = String::new();
+    let mut code_block: Vec<&str> = Vec::new();
+    let mut fenced = false;
+    let flush_para = |ui: &mut Ui, para: &mut String| {
+        if !para.trim().is_empty() {
+            let job = inline_job(ui, para.trim(), size);
+            ui.add(egui::Label::new(job).wrap());
+            ui.add_space(size * 0.5);
+        }
+        para.clear();
+    };
+    let flush_code = |ui: &mut Ui, lines: &mut Vec<&str>| {
+        if !lines.is_empty() {
+            let t = printable(ui.ctx(), &lines.join("\n"), &FontFamily::Monospace);
+            egui::Frame::new().fill(ui.visuals().code_bg_color).inner_margin(size * 0.4).corner_radius(4.0).show(ui, |ui| {
+                ui.label(RichText::new(t).monospace().size(size * 0.9).color(Color32::from_rgb(255, 214, 140)));
+            });
+            ui.add_space(size * 0.5);
+        }
+        lines.clear();
+    };
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            if fenced {
+                flush_code(ui, &mut code_block);
+            } else {
+                flush_para(ui, &mut para);
+            }
+            fenced = !fenced;
+            continue;
+        }
+        if fenced {
+            code_block.push(line);
+            continue;
+        }
+        if let Some(code) = line.strip_prefix("    ").or_else(|| line.strip_prefix('\t'))
+            && para.is_empty()
+        {
+            code_block.push(code);
+            continue;
+        }
+        flush_code(ui, &mut code_block);
+        let t = line.trim();
+        if t.is_empty() {
+            flush_para(ui, &mut para);
+        } else if t.starts_with('#') {
+            flush_para(ui, &mut para);
+            let level = t.chars().take_while(|c| *c == '#').count();
+            let h = t.trim_start_matches('#').trim();
+            let s = size * if level <= 1 { 1.45 } else if level == 2 { 1.25 } else { 1.1 };
+            ui.add_space(size * 0.3);
+            ui.label(RichText::new(printable(ui.ctx(), h, &FontFamily::Proportional)).size(s).strong());
+            ui.add_space(size * 0.2);
+        } else if let Some(item) = t.strip_prefix("- ").or_else(|| t.strip_prefix("* ")) {
+            flush_para(ui, &mut para);
+            let job = inline_job(ui, item, size);
+            bullet(ui, job, size);
+        } else {
+            if !para.is_empty() {
+                para.push(' ');
+            }
+            para.push_str(t);
+        }
+    }
+    flush_code(ui, &mut code_block);
+    flush_para(ui, &mut para);
+}
