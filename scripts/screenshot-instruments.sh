@@ -28,7 +28,7 @@ app=$!
 sleep "$wait_s"
 click() { xdotool mousemove "$1" "$2" click 1; sleep "${3:-1.5}"; }
 shot() { xdotool mousemove 1279 799; sleep 0.8; import -window root "docs/instruments-$1.png"; echo "wrote docs/instruments-$1.png"; }
-click 691 17          # the top bar's Instruments toggle
+click 661 17          # the top bar's Instruments toggle
 click 505 190 2.5     # pin a point on the lit side of the sphere
 shot inspector
 click 731 111 2.5     # Plots

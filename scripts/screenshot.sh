@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Takes docs/screenshot.png of the explorer at 1280x800 under a virtual X server.
 # Usage: scripts/screenshot.sh [output.png] [seconds to wait]   (needs xvfb, imagemagick)
+# LIGHTLAB_BIN picks the binary (default: target/release/lightlab, built if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-docs/screenshot.png}"
 wait_s="${2:-6}"
-bin=target/release/lightlab
+bin="${LIGHTLAB_BIN:-target/release/lightlab}"
 [ -x "$bin" ] || cargo build --release
 mkdir -p "$(dirname "$out")"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
