@@ -8,24 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 wait_s="${1:-8}"
 bin="${LIGHTLAB_BIN:-target/release/lightlab}"
-[ -x "$bin" ] || cargo build --release
 mkdir -p docs
-export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
-chmod 700 "$XDG_RUNTIME_DIR"
-display=":${LIGHTLAB_DISPLAY:-98}"
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp &
-xvfb=$!
-app=
-cleanup() {
-    [ -n "$app" ] && kill "$app" 2>/dev/null || true
-    kill "$xvfb" 2>/dev/null || true
-}
-trap cleanup EXIT
-sleep 1
-export DISPLAY="$display"
-LIGHTLAB_FRESH=1 "$bin" &
-app=$!
-sleep "$wait_s"
+LIGHTLAB_DISPLAY="${LIGHTLAB_DISPLAY:-98}"
+. scripts/xvfb-app.sh
 click() { xdotool mousemove "$1" "$2" click 1; sleep "${3:-1.5}"; }
 shot() { xdotool mousemove 1279 799; sleep 0.8; import -window root "docs/instruments-$1.png"; echo "wrote docs/instruments-$1.png"; }
 click 661 17          # the top bar's Instruments toggle
