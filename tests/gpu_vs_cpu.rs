@@ -201,7 +201,7 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
 fn run_case(gpu: &mut Headless, label: &str, scene: &Scene, mesh: &Mesh, term: Term, enc: Encoding, specialised: bool) -> Stats {
     let cpu_img = cpu::render(scene, mesh, &RenderOptions { width: SIZE, height: SIZE, term });
     let cov = cpu::rasterize(scene, mesh, SIZE, SIZE);
-    let opts = DrawOptions { term, encoding: enc, specialised };
+    let opts = DrawOptions { term, encoding: enc, specialised, samples: 1 };
     let g = gpu.render_image(scene, mesh, SIZE, SIZE, &opts, true).unwrap_or_else(|e| panic!("{label}: {e}"));
     let s = compare(&cpu_img, &cov, mesh, scene.background, enc, &g);
     println!("{}", s.line(label));

@@ -128,7 +128,7 @@ impl Viewport {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 g.renderer.resize(device, size[0], size[1]).map_err(|e| e.to_string())?;
-                let opts = DrawOptions { term, encoding, specialised: true };
+                let opts = DrawOptions { term, encoding, specialised: true, samples: 1 };
                 g.renderer.prepare(device, queue, scene, mesh, &opts).map_err(|e| e.to_string())?;
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab viewport") });
                 g.renderer.paint(&mut encoder);
@@ -180,7 +180,7 @@ impl Viewport {
                 }
                 let r = g.export.as_mut().ok_or("no export renderer")?;
                 r.resize(device, width, height).map_err(|e| e.to_string())?;
-                r.prepare(device, queue, scene, mesh, &DrawOptions { term, encoding, specialised: true }).map_err(|e| e.to_string())?;
+                r.prepare(device, queue, scene, mesh, &DrawOptions { term, encoding, specialised: true, samples: 1 }).map_err(|e| e.to_string())?;
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab export") });
                 r.paint(&mut encoder);
                 queue.submit([encoder.finish()]);

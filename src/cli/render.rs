@@ -43,6 +43,11 @@ pub struct RenderArgs {
     /// Columns of the contact sheet (folder output only; default: about as many as rows).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=64))]
     pub columns: Option<u32>,
+    /// Multisample anti-aliasing: samples per pixel (GPU only; 1 = off, 4 works on every
+    /// GPU, others as the GPU allows). Smooths the silhouette; lighting is still computed once
+    /// per pixel.
+    #[arg(long, default_value_t = 1, value_name = "SAMPLES", value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub msaa: u32,
     /// Print timing to stderr.
     #[arg(long)]
     pub verbose: bool,
@@ -86,6 +91,9 @@ pub fn parse_rgb(s: &str) -> Result<Rgb, String> {
 }
 
 pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
+    if a.msaa > 1 && a.backend == Backend::Cpu {
+        anyhow::bail!("--msaa {} needs the GPU renderer; the CPU renderer takes one sample per pixel (drop --backend cpu, or --msaa)", a.msaa);
+    }
     let to_folder = a.lesson.is_some() || a.scenes.len() > 1 || names_a_folder(&a.output);
     if to_folder {
         return run_handout(&a);
@@ -138,7 +146,7 @@ pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Option<l
             };
             let mut scene = scene.clone();
             scene.background = background;
-            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true };
+            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true, samples: a.msaa };
             g.render(&scene, mesh, opts.width, opts.height, &draw, false)?.0
         }
     })

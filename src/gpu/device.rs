@@ -46,7 +46,9 @@ async fn create_headless_async() -> Result<GpuContext, GpuError> {
     let info = adapter.get_info();
     let desc = wgpu::DeviceDescriptor {
         label: Some("lightlab headless"),
-        required_features: wgpu::Features::empty(),
+        // Where the adapter reports its own format capabilities, use them: that is what makes
+        // sample counts other than WebGPU's guaranteed 4 (2, 8, 16) available.
+        required_features: adapter.features() & wgpu::Features::TEXTURE_ADAPTER_SPECIFIC_FORMAT_FEATURES,
         // Everything the adapter offers (large images need its texture limit).
         required_limits: adapter.limits(),
         ..Default::default()

@@ -53,6 +53,20 @@ pub enum GpuError {
         /// The device's `max_buffer_size`.
         max: u64,
     },
+    /// The sample count asked for is not one the device can render with.
+    #[error("{asked} samples per pixel is not available on this GPU; allowed: {}", supported.iter().map(u32::to_string).collect::<Vec<_>>().join(", "))]
+    Samples {
+        /// The requested sample count.
+        asked: u32,
+        /// What the device allows, ascending (1 = no multisampling).
+        supported: Vec<u32>,
+    },
+    /// The unclamped image was asked for with multisampling, which does not draw it.
+    #[error("the unclamped image is drawn only without multisampling (samples = 1); {samples} were asked for")]
+    UnclampedWithMultisampling {
+        /// The sample count in use.
+        samples: u32,
+    },
     /// Reading the image back from the GPU failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),

@@ -50,6 +50,9 @@ impl Headless {
     /// Renders `scene` at `width`×`height` and returns RGB8 and, when `unclamped` is true, the
     /// unclamped selected term and the coverage.
     pub fn render_image(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, unclamped: bool) -> Result<GpuImage, GpuError> {
+        if unclamped && opts.samples > 1 {
+            return Err(GpuError::UnclampedWithMultisampling { samples: opts.samples });
+        }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer.resize(device, width, height)?;
         self.renderer.prepare(device, queue, scene, mesh, opts)?;

@@ -113,17 +113,24 @@ pub struct PipelineKey {
     pub unclamped_format: wgpu::TextureFormat,
     /// `None`: the all-features pipeline.
     pub specialisation: Option<Specialisation>,
+    /// Samples per pixel (1: no multisampling; above 1 the unclamped attachment is left out).
+    pub samples: u32,
 }
 
 impl PipelineKey {
     /// The specialised key for `scene` showing `term`.
     pub fn specialised(scene: &Scene, term: Term, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
-        PipelineKey { shading: scene.shading, format, unclamped_format, specialisation: Some(Specialisation::of(scene, term)) }
+        PipelineKey { shading: scene.shading, format, unclamped_format, specialisation: Some(Specialisation::of(scene, term)), samples: 1 }
+    }
+
+    /// The same key with `samples` samples per pixel.
+    pub fn with_samples(self, samples: u32) -> Self {
+        PipelineKey { samples, ..self }
     }
 
     /// The all-features key: one pipeline per shading mode and format for every scene.
     pub fn all_features(shading: Shading, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
-        PipelineKey { shading, format, unclamped_format, specialisation: None }
+        PipelineKey { shading, format, unclamped_format, specialisation: None, samples: 1 }
     }
 }
 
@@ -209,14 +216,11 @@ impl Pipelines {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         };
-        let targets = [
-            Some(wgpu::ColorTargetState { format: key.format, blend: None, write_mask: wgpu::ColorWrites::ALL }),
-            Some(wgpu::ColorTargetState {
-                format: key.unclamped_format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            }),
-        ];
+        let colour = Some(wgpu::ColorTargetState { format: key.format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        let unclamped = Some(wgpu::ColorTargetState { format: key.unclamped_format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        // Rgba32Float cannot be multisampled: with MSAA the shader's second output (the
+        // unclamped term) has no target and is ignored.
+        let targets = if key.samples > 1 { vec![colour] } else { vec![colour, unclamped] };
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(match (key.shading, key.specialisation.is_some()) {
@@ -250,7 +254,7 @@ impl Pipelines {
                 stencil: wgpu::StencilState::default(),
                 bias: wgpu::DepthBiasState::default(),
             }),
-            multisample: wgpu::MultisampleState::default(),
+            multisample: wgpu::MultisampleState { count: key.samples, mask: !0, alpha_to_coverage_enabled: false },
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some(fs),

@@ -33,14 +33,22 @@ pub struct DrawOptions {
     pub encoding: Encoding,
     /// Use the pipeline specialised for the scene (true) or the all-features one (false).
     pub specialised: bool,
+    /// Samples per pixel of multisample anti-aliasing (MSAA): 1 is off; otherwise one of
+    /// [`Renderer::sample_counts`] (4 on every WebGPU device). Lighting is still computed once
+    /// per pixel and fragment; only coverage and depth are sampled more often, so edges are
+    /// smoothed. With more than 1 sample the unclamped target is not drawn.
+    pub samples: u32,
 }
 
 impl Default for DrawOptions {
     /// The full model, linear encoding, specialised pipeline.
     fn default() -> Self {
-        DrawOptions { term: Term::Full, encoding: Encoding::Linear, specialised: true }
+        DrawOptions { term: Term::Full, encoding: Encoding::Linear, specialised: true, samples: 1 }
     }
 }
+
+/// Sample counts above 1 that are tried when a renderer is created.
+const MSAA_CANDIDATES: [u32; 4] = [2, 4, 8, 16];
 
 #[derive(Debug)]
 struct Targets {
@@ -50,8 +58,19 @@ struct Targets {
     color_view: wgpu::TextureView,
     unclamped: wgpu::Texture,
     unclamped_view: wgpu::TextureView,
+    /// The sample-count-dependent attachments.
+    sampled: Sampled,
+}
+
+/// Depth, and with MSAA the multisampled colour attachment that resolves into the colour
+/// target; rebuilt when the sample count changes.
+#[derive(Debug)]
+struct Sampled {
+    samples: u32,
     _depth: wgpu::Texture,
     depth_view: wgpu::TextureView,
+    /// `Some` when `samples > 1`.
+    msaa_color: Option<(wgpu::Texture, wgpu::TextureView)>,
 }
 
 #[derive(Debug)]
@@ -81,6 +100,7 @@ pub struct Renderer {
     key: Option<PipelineKey>,
     clear: wgpu::Color,
     unclamped_format: wgpu::TextureFormat,
+    sample_counts: Vec<u32>,
 }
 
 /// Whether `device` accepts a render-attachment texture of `format` (tried in an error scope,
@@ -100,6 +120,64 @@ fn renderable(device: &wgpu::Device, format: wgpu::TextureFormat) -> bool {
     let ok = pollster::block_on(scope.pop()).is_none();
     t.destroy();
     ok
+}
+
+/// Whether `device` accepts `samples`-sample render attachments of both [`COLOR_FORMAT`] and
+/// [`DEPTH_FORMAT`] (tried in an error scope).
+fn multisampleable(device: &wgpu::Device, samples: u32) -> bool {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let textures: Vec<wgpu::Texture> = [COLOR_FORMAT, DEPTH_FORMAT]
+        .into_iter()
+        .map(|format| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("lightlab sample-count probe"),
+                size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            })
+        })
+        .collect();
+    let ok = pollster::block_on(scope.pop()).is_none();
+    for t in textures {
+        t.destroy();
+    }
+    ok
+}
+
+/// Creates the depth (and, above one sample, the multisampled colour) attachments.
+fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Result<Sampled, GpuError> {
+    let make = |label, format| {
+        device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        })
+    };
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let depth = make("lightlab depth", DEPTH_FORMAT);
+    let msaa = (samples > 1).then(|| make("lightlab multisampled colour", COLOR_FORMAT));
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(GpuError::Pipeline(format!("the {samples}-sample render targets could not be created: {e}")));
+    }
+    let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
+    Ok(Sampled {
+        samples,
+        depth_view: view(&depth),
+        _depth: depth,
+        msaa_color: msaa.map(|t| {
+            let v = view(&t);
+            (t, v)
+        }),
+    })
 }
 
 /// A cheap content hash of a mesh (every bit of every position, normal and index), used to
@@ -136,6 +214,7 @@ impl Renderer {
             .find(|f| renderable(device, *f))
             .ok_or_else(|| GpuError::Pipeline("the device cannot render to Rgba8Unorm".into()))?;
         let pipelines = Pipelines::new(device)?;
+        let sample_counts = std::iter::once(1).chain(MSAA_CANDIDATES.into_iter().filter(|&n| multisampleable(device, n))).collect();
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("lightlab FrameUniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
@@ -172,6 +251,7 @@ impl Renderer {
             key: None,
             clear: wgpu::Color::BLACK,
             unclamped_format,
+            sample_counts,
         })
     }
 
@@ -183,12 +263,11 @@ impl Renderer {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(GpuError::Size { width, height, max });
         }
-        if let Some(t) = &self.targets
-            && t.width == width
-            && t.height == height
-        {
-            return Ok(());
-        }
+        let samples = match &self.targets {
+            Some(t) if t.width == width && t.height == height => return Ok(()),
+            Some(t) => t.sampled.samples,
+            None => 1,
+        };
         let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
         let make = |label, format, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
@@ -206,20 +285,19 @@ impl Renderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let color = make("lightlab colour", COLOR_FORMAT, shown);
         let unclamped = make("lightlab unclamped", self.unclamped_format, shown);
-        let depth = make("lightlab depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Pipeline(format!("the render targets could not be created: {e}")));
         }
+        let sampled = make_sampled(device, width, height, samples)?;
         let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
         self.targets = Some(Targets {
             width,
             height,
             color_view: view(&color),
             unclamped_view: view(&unclamped),
-            depth_view: view(&depth),
             color,
             unclamped,
-            _depth: depth,
+            sampled,
         });
         self.targets_generation += 1;
         Ok(())
@@ -233,6 +311,14 @@ impl Renderer {
             Some(t) => (t.width, t.height),
             None => return Err(GpuError::NoTarget),
         };
+        if !self.sample_counts.contains(&opts.samples) {
+            return Err(GpuError::Samples { asked: opts.samples, supported: self.sample_counts.clone() });
+        }
+        if let Some(t) = &mut self.targets
+            && t.sampled.samples != opts.samples
+        {
+            t.sampled = make_sampled(device, width, height, opts.samples)?;
+        }
         let enabled = scene.lights.iter().filter(|l| l.enabled).count();
         if enabled > MAX_LIGHTS {
             return Err(GpuError::TooManyLights { count: enabled, max: MAX_LIGHTS });
@@ -253,7 +339,8 @@ impl Renderer {
             PipelineKey::specialised(scene, opts.term, COLOR_FORMAT, self.unclamped_format)
         } else {
             PipelineKey::all_features(scene.shading, COLOR_FORMAT, self.unclamped_format)
-        };
+        }
+        .with_samples(opts.samples);
         if self.key != Some(key) || self.pipeline.is_none() {
             self.pipeline = Some(self.pipelines.get(device, &key)?.clone());
             self.key = Some(key);
@@ -310,7 +397,9 @@ impl Renderer {
     }
 
     /// Records the render pass into the renderer's own targets: clear to the scene's
-    /// background (colour), zero (unclamped) and 1 (depth), then draw the mesh. Does nothing
+    /// background (colour), zero (unclamped) and 1 (depth), then draw the mesh. With
+    /// multisampling the pass draws into the multisampled colour attachment, which is resolved
+    /// (averaged) into the colour target, and the unclamped target is left out. Does nothing
     /// before [`Renderer::resize`].
     pub fn paint(&self, encoder: &mut wgpu::CommandEncoder) {
         let Some(t) = &self.targets else { return };
@@ -322,12 +411,20 @@ impl Renderer {
                 ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
             })
         };
-        let colors = [attachment(&t.color_view, self.clear), attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT)];
+        let colors = match &t.sampled.msaa_color {
+            None => vec![attachment(&t.color_view, self.clear), attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT)],
+            Some((_, msaa_view)) => vec![Some(wgpu::RenderPassColorAttachment {
+                view: msaa_view,
+                depth_slice: None,
+                resolve_target: Some(&t.color_view),
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(self.clear), store: wgpu::StoreOp::Discard },
+            })],
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("lightlab scene"),
             color_attachments: &colors,
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &t.depth_view,
+                view: &t.sampled.depth_view,
                 depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                 stencil_ops: None,
             }),
@@ -355,9 +452,11 @@ impl Renderer {
     }
 
     /// The unclamped selected term (format [`Renderer::unclamped_format`]; Rgba32Float is not
-    /// filterable: read it with `textureLoad`); alpha marks coverage.
+    /// filterable: read it with `textureLoad`); alpha marks coverage. `None` before
+    /// [`Renderer::resize`] and while the renderer is set to multisample (the pass does not
+    /// draw it then).
     pub fn unclamped_view(&self) -> Option<&wgpu::TextureView> {
-        self.targets.as_ref().map(|t| &t.unclamped_view)
+        self.targets.as_ref().filter(|t| t.sampled.samples == 1).map(|t| &t.unclamped_view)
     }
 
     /// The format of the unclamped target (the first of [`UNCLAMPED_FORMATS`] the device can
@@ -366,9 +465,21 @@ impl Renderer {
         self.unclamped_format
     }
 
-    /// The unclamped target's texture.
+    /// The unclamped target's texture (`None` as for [`Renderer::unclamped_view`]).
     pub fn unclamped_texture(&self) -> Option<&wgpu::Texture> {
-        self.targets.as_ref().map(|t| &t.unclamped)
+        self.targets.as_ref().filter(|t| t.sampled.samples == 1).map(|t| &t.unclamped)
+    }
+
+    /// The sample counts [`DrawOptions::samples`] may take on this device, ascending; always
+    /// starts with 1 (no multisampling). WebGPU guarantees 4; 2, 8 and 16 depend on the
+    /// adapter.
+    pub fn sample_counts(&self) -> &[u32] {
+        &self.sample_counts
+    }
+
+    /// The sample count of the current targets (1 before the first multisampled `prepare`).
+    pub fn samples(&self) -> u32 {
+        self.targets.as_ref().map_or(1, |t| t.sampled.samples)
     }
 
     /// Current target size in pixels, `None` before [`Renderer::resize`].
