@@ -237,3 +237,50 @@ fn compare_reports_and_fails_past_thresholds() {
     assert_eq!(v["pass"], false);
     assert!(diff.exists());
 }
+
+#[test]
+fn msaa_renders_smoother_edges_and_bad_counts_are_refused() {
+    // Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/lecture-point-light.toml");
+    let scene = scene.to_str().unwrap();
+    let png = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let (one, four, bad) = (png("one.png"), png("four.png"), png("bad.png"));
+    for (out, n) in [(&one, "1"), (&four, "4")] {
+        let o = run(&["render", scene, "-o", out, "--size", "64x64", "--msaa", n]);
+        assert!(o.status.success(), "--msaa {n}: {}", stderr(&o));
+    }
+    assert_ne!(std::fs::read(&one).unwrap(), std::fs::read(&four).unwrap(), "4 samples change the silhouette");
+    let o = run(&["render", scene, "-o", &bad, "--size", "64x64", "--msaa", "3"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("3 samples per pixel is not available") && stderr(&o).contains("allowed: 1, "), "{}", stderr(&o));
+    let o = run(&["render", scene, "-o", &bad, "--msaa", "4", "--backend", "cpu"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--msaa 4 needs the GPU renderer"), "{}", stderr(&o));
+    let o = run(&["render", scene, "-o", &bad, "--msaa", "0"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("0 is not in 1..=64"), "{}", stderr(&o));
+    assert!(!Path::new(&bad).exists());
+}
+
+#[test]
+fn bench_writes_its_table_csv_json_and_plot() {
+    // Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/gouraud-coarse.toml");
+    let out = dir.path().join("bench");
+    let o = run(&["bench", scene.to_str().unwrap(), "--size", "48x48", "--frames", "1", "--no-scaling", "--no-cpu", "--msaa", "3,4", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("skipped 3"), "{stdout}");
+    assert!(stdout.contains("msaa4"), "{stdout}");
+    let csv = std::fs::read_to_string(out.join("bench.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "samples").expect("a samples column");
+    let samples: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(col).unwrap()).collect();
+    assert!(samples.contains(&"4") && samples.contains(&"1") && !samples.contains(&"3"), "{samples:?}");
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
+    assert_eq!(json["rows"].as_array().unwrap().len(), csv.lines().count() - 1);
+    let plot = image::open(out.join("gouraud-coarse.png")).unwrap();
+    assert_eq!((plot.width(), plot.height()), (900, 560));
+}

@@ -43,6 +43,8 @@ pub struct Setting {
     pub specialised: bool,
     /// Render at `scale ×` the size, then resample to the size (2 = 2×2 supersampling).
     pub scale: f64,
+    /// GPU only: samples per pixel of multisample anti-aliasing (1 = off).
+    pub samples: u32,
     /// Which knob this setting varies from the scene's own setting (for the report).
     pub knob: &'static str,
 }
@@ -56,7 +58,8 @@ impl Setting {
         };
         let d = self.detail.map(|d| format!(" d{d}")).unwrap_or_default();
         let p = if self.backend == Backend::Gpu { if self.specialised { " specialised" } else { " all-features" } } else { "" };
-        format!("{b} {}{d}{p} x{}", self.shading.name(), self.scale)
+        let m = if self.samples > 1 { format!(" msaa{}", self.samples) } else { String::new() };
+        format!("{b} {}{d}{p}{m} x{}", self.shading.name(), self.scale)
     }
 }
 
@@ -83,10 +86,12 @@ pub struct Measurement {
     pub share_over_4: f64,
     /// Precision alone: share of pixels more than 2 steps from the CPU f64 renderer at the
     /// same setting (same mesh, shading and size); edge pixels whose coverage differs make up
-    /// most of it. Zero for the CPU setting itself.
-    pub f64_share_over_2: f64,
-    /// Precision alone: the largest difference from the CPU f64 renderer at the same setting.
-    pub f64_max_diff: u8,
+    /// most of it. Zero for the CPU setting itself; `None` with multisampling, which the CPU
+    /// renderer does not do (its silhouette differs by design).
+    pub f64_share_over_2: Option<f64>,
+    /// Precision alone: the largest difference from the CPU f64 renderer at the same setting
+    /// (`None` as above).
+    pub f64_max_diff: Option<u8>,
     /// On the Pareto front of (time, FLIP) within its scene.
     pub pareto: bool,
 }
@@ -103,19 +108,21 @@ pub struct Config {
     pub details: Vec<u32>,
     /// Resolution scales tried (1 is always measured).
     pub scales: Vec<f64>,
+    /// MSAA sample counts tried (above 1; those the GPU lacks are skipped).
+    pub msaa: Vec<u32>,
     /// Also time the CPU renderer.
     pub cpu: bool,
 }
 
 impl Default for Config {
     fn default() -> Self {
-        Self { width: 256, height: 256, frames: 15, warmup: 3, details: vec![8, 16, 32, 64, 128, 256, 512], scales: vec![0.5, 2.0], cpu: true }
+        Self { width: 256, height: 256, frames: 15, warmup: 3, details: vec![8, 16, 32, 64, 128, 256, 512], scales: vec![0.5, 2.0], msaa: vec![2, 4, 8], cpu: true }
     }
 }
 
 /// The settings measured for `scene`: its own, then one knob at a time.
 pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
-    let base = Setting { backend: Backend::Gpu, shading: scene.shading, detail: None, specialised: true, scale: 1.0, knob: "scene" };
+    let base = Setting { backend: Backend::Gpu, shading: scene.shading, detail: None, specialised: true, scale: 1.0, samples: 1, knob: "scene" };
     let mut v = vec![base];
     let other = if scene.shading == Shading::Pixel { Shading::Vertex } else { Shading::Pixel };
     v.push(Setting { shading: other, knob: "shading", ..base });
@@ -133,6 +140,11 @@ pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
     for &s in &cfg.scales {
         if s != 1.0 {
             v.push(Setting { scale: s, knob: "resolution", ..base });
+        }
+    }
+    for &n in &cfg.msaa {
+        if n > 1 {
+            v.push(Setting { samples: n, knob: "multisampling", ..base });
         }
     }
     if cfg.cpu {
@@ -209,7 +221,7 @@ fn frame(gpu: Option<&mut Headless>, scene: &Scene, mesh: &Mesh, setting: &Setti
     let rgb = match setting.backend {
         Backend::Gpu => {
             let g = gpu.ok_or(crate::gpu::GpuError::NoAdapter { details: "no GPU context was given to the benchmark".into() })?;
-            let opts = DrawOptions { specialised: setting.specialised, ..Default::default() };
+            let opts = DrawOptions { specialised: setting.specialised, samples: setting.samples, ..Default::default() };
             g.render_image(scene, mesh, rw, rh, &opts, false)?.rgb8
         }
         Backend::Cpu => crate::cpu::render(scene, mesh, &RenderOptions { width: rw, height: rh, ..Default::default() })
@@ -219,7 +231,8 @@ fn frame(gpu: Option<&mut Headless>, scene: &Scene, mesh: &Mesh, setting: &Setti
 }
 
 /// Measures every setting of [`settings_for`] on one scene. `progress` is called after each
-/// setting with its label.
+/// setting with its label. Multisampled settings whose sample count the GPU lacks are skipped
+/// (their label is passed to `progress` with "skipped").
 pub fn measure_scene(
     name: &str,
     scene: &Scene,
@@ -230,7 +243,12 @@ pub fn measure_scene(
     let base_mesh = mesh::build(&scene.object)?;
     let reference = reference_image(scene, &base_mesh, cfg.width, cfg.height)?;
     let mut rows = Vec::new();
+    let sample_counts = gpu.as_deref().map(|g| g.renderer.sample_counts().to_vec()).unwrap_or_default();
     for setting in settings_for(scene, cfg) {
+        if setting.samples > 1 && !sample_counts.contains(&setting.samples) {
+            progress(&format!("{} skipped: not on this GPU", setting.label()));
+            continue;
+        }
         let mut s = scene.clone();
         s.shading = setting.shading;
         let mesh = match (setting.detail, &scene.object) {
@@ -255,14 +273,16 @@ pub fn measure_scene(
         }
         let img = image::RgbImage::from_raw(cfg.width, cfg.height, first).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
         let c = compare(&reference, &img)?;
-        let (f64_share_over_2, f64_max_diff) = if setting.backend == Backend::Gpu {
+        let (f64_share_over_2, f64_max_diff) = if setting.samples > 1 {
+            (None, None)
+        } else if setting.backend == Backend::Gpu {
             let cpu_setting = Setting { backend: Backend::Cpu, ..setting };
             let cpu = frame(None, &s, &mesh, &cpu_setting, cfg.width, cfg.height)?;
             let a = image::RgbImage::from_raw(cfg.width, cfg.height, cpu).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
             let p = compare(&a, &img)?;
-            (p.share_over_2, p.max_diff)
+            (Some(p.share_over_2), Some(p.max_diff))
         } else {
-            (0.0, 0)
+            (Some(0.0), Some(0))
         };
         let label = setting.label();
         progress(&label);
@@ -379,7 +399,7 @@ mod tests {
     fn pareto_front() {
         let mk = |t: f64, e: f64| Measurement {
             scene: String::new(),
-            setting: Setting { backend: Backend::Gpu, shading: Shading::Pixel, detail: None, specialised: true, scale: 1.0, knob: "" },
+            setting: Setting { backend: Backend::Gpu, shading: Shading::Pixel, detail: None, specialised: true, scale: 1.0, samples: 1, knob: "" },
             label: String::new(),
             triangles: 0,
             width: 1,
@@ -390,8 +410,8 @@ mod tests {
             rmse: 0.0,
             flip_mean: e,
             share_over_4: 0.0,
-            f64_share_over_2: 0.0,
-            f64_max_diff: 0,
+            f64_share_over_2: None,
+            f64_max_diff: None,
             pareto: false,
         };
         let mut rows = vec![mk(1.0, 0.5), mk(2.0, 0.1), mk(3.0, 0.2), mk(0.5, 0.9)];

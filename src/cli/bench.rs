@@ -12,7 +12,7 @@ use super::{Size, parse_size};
 
 /// Measure the speed-for-accuracy trade on scenes: frame time and error against the f64
 /// reference for each setting (shading, mesh detail, GPU f32 vs CPU f64, specialised vs
-/// all-features pipeline, resolution scale), plus scaling with pixels, triangles and lights.
+/// all-features pipeline, multisampling, resolution scale), plus scaling with pixels, triangles and lights.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
     /// Scene files (default: every assets/scenes/*.toml under the current directory).
@@ -29,6 +29,9 @@ pub struct BenchArgs {
     /// Skip the CPU renderer's timings.
     #[arg(long)]
     pub no_cpu: bool,
+    /// MSAA sample counts to try, comma-separated (those the GPU lacks are skipped; 1 alone: none).
+    #[arg(long, value_delimiter = ',', default_values_t = [2u32, 4, 8], value_parser = clap::value_parser!(u32).range(1..=64))]
+    pub msaa: Vec<u32>,
     /// Skip the scaling measurements (pixels, triangles, lights).
     #[arg(long)]
     pub no_scaling: bool,
@@ -59,7 +62,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     let t0 = Instant::now();
     let mut gpu = Headless::new()?;
     let startup_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let cfg = Config { width: a.size.width, height: a.size.height, frames: a.frames, cpu: !a.no_cpu, ..Config::default() };
+    let cfg = Config { width: a.size.width, height: a.size.height, frames: a.frames, cpu: !a.no_cpu, msaa: a.msaa.clone(), ..Config::default() };
     let total: usize = scenes.iter().map(|(_, s)| bench::settings_for(s, &cfg).len()).sum::<usize>() + if a.no_scaling { 0 } else { 18 };
     let bar = ProgressBar::new(total as u64);
     bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
@@ -85,12 +88,18 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
 
     println!("adapter: {}", gpu.adapter_description());
+    let missing: Vec<String> = cfg.msaa.iter().filter(|n| **n > 1 && !gpu.renderer.sample_counts().contains(n)).map(|n| n.to_string()).collect();
+    println!(
+        "multisampling: this GPU offers {:?} samples per pixel{}",
+        gpu.renderer.sample_counts(),
+        if missing.is_empty() { String::new() } else { format!("; skipped {}", missing.join(", ")) }
+    );
     println!("device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n", cfg.width, cfg.height, cfg.frames);
     println!("error columns: max / rmse / FLIP against the f64 reference; f64>2: share of pixels more than 2 steps from the CPU f64 render of the same setting (precision alone)");
     println!("{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>7} {:>6}", "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "f64>2", "pareto");
     for r in &rows {
         println!(
-            "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>6.2}% {:>6}",
+            "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>7} {:>6}",
             r.scene,
             r.label,
             r.triangles,
@@ -99,7 +108,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             r.max_diff,
             r.rmse,
             r.flip_mean,
-            100.0 * r.f64_share_over_2,
+            r.f64_share_over_2.map(|v| format!("{:.2}%", 100.0 * v)).unwrap_or_else(|| "-".into()),
             if r.pareto { "*" } else { "" }
         );
     }
@@ -114,7 +123,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
-    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "f64_share_over_2", "f64_max_diff", "pareto"])?;
+    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "samples", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "f64_share_over_2", "f64_max_diff", "pareto"])?;
     for r in &rows {
         let s = &r.setting;
         w.write_record([
@@ -125,6 +134,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             s.shading.name().to_string(),
             s.detail.map(|d| d.to_string()).unwrap_or_default(),
             s.specialised.to_string(),
+            s.samples.to_string(),
             s.scale.to_string(),
             r.triangles.to_string(),
             r.width.to_string(),
@@ -135,8 +145,8 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             format!("{:.5}", r.rmse),
             format!("{:.6}", r.flip_mean),
             format!("{:.6}", r.share_over_4),
-            format!("{:.6}", r.f64_share_over_2),
-            r.f64_max_diff.to_string(),
+            r.f64_share_over_2.map(|v| format!("{v:.6}")).unwrap_or_default(),
+            r.f64_max_diff.map(|v| v.to_string()).unwrap_or_default(),
             r.pareto.to_string(),
         ])?;
     }

@@ -34,7 +34,7 @@ fn config(scene: &Scene) -> Config {
         }
         Object::Obj { .. } => Vec::new(),
     };
-    Config { width: 160, height: 160, frames: 3, warmup: 1, details, scales: Vec::new(), cpu: false }
+    Config { width: 160, height: 160, frames: 3, warmup: 1, details, scales: Vec::new(), msaa: vec![4], cpu: false }
 }
 
 /// Runs the quick measurement the control shows (its own headless device; blocking).
