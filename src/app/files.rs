@@ -104,7 +104,7 @@ impl App {
                 return Err(format!("{width}x{height}: each side must be 1 to 8192 pixels"));
             }
             let mesh = self.meshes.full(&self.state.scene.object)?;
-            let rgb = self.viewport.render_offscreen(&self.state.scene, &mesh, self.state.term, self.state.encoding, width, height)?;
+            let rgb = self.viewport.render_offscreen(&self.state.scene, &mesh, &self.state.draw_options(), width, height)?;
             crate::output::write_png_rgb8(path, width, height, &rgb).map_err(|e| e.to_string())
         })();
         self.status = match &result {

@@ -96,6 +96,9 @@ pub struct UiState {
     /// Resolution of the screen view's image relative to the display (1 = one rendered pixel
     /// per screen pixel; less is faster on a software GPU).
     pub render_scale: f32,
+    /// Multisample anti-aliasing of the screen view and of exported PNGs: samples per pixel,
+    /// 1 (off) or a count the GPU offers (4 everywhere); smooths the silhouette only.
+    pub samples: u32,
     /// The world view's camera.
     pub world_camera: WorldCamera,
     /// The light shown in the lights panel.
@@ -123,6 +126,7 @@ impl Default for UiState {
             encoding: Encoding::Linear,
             ui_scale: 1.0,
             render_scale: 1.0,
+            samples: 1,
             world_camera: WorldCamera::default(),
             selected_light: 0,
             scene_path: "scene.toml".into(),
@@ -134,6 +138,12 @@ impl Default for UiState {
 }
 
 impl UiState {
+    /// How the screen view and exported PNGs are drawn: the chosen term, encoding and
+    /// multisampling, with the pipeline specialised to the scene.
+    pub fn draw_options(&self) -> crate::gpu::DrawOptions {
+        crate::gpu::DrawOptions { term: self.term, encoding: self.encoding, specialised: true, samples: self.samples }
+    }
+
     /// The state with `scene` loaded: its camera becomes the home camera.
     pub fn load_scene(&mut self, scene: Scene, name: &str) {
         self.home_camera = scene.camera;
@@ -170,6 +180,9 @@ impl UiState {
         }
         if !(0.25..=1.0).contains(&self.render_scale) {
             self.render_scale = 1.0;
+        }
+        if ![1, 2, 4, 8, 16].contains(&self.samples) {
+            self.samples = 1;
         }
         if !(0.5..=3.0).contains(&self.ui_scale) {
             self.ui_scale = 1.0;

@@ -1,7 +1,7 @@
 //! The screen view's image: the scene rendered by [`crate::gpu::Renderer`] on eframe's own
 //! wgpu device into the renderer's colour texture, which is registered with egui-wgpu and
-//! shown as an egui texture. It is re-rendered only when the scene, the term, the encoding or
-//! the size changes. Without a wgpu render state (never in the app, only in odd test set-ups)
+//! shown as an egui texture. It is re-rendered only when the scene, the drawing options (term,
+//! encoding, multisampling) or the size changes. Without a wgpu render state (never in the app, only in odd test set-ups)
 //! the f64 CPU renderer draws a reduced-size stand-in.
 
 use std::time::Instant;
@@ -11,16 +11,13 @@ use egui::load::SizedTexture;
 use super::meshes::MeshCache;
 use crate::gpu::{DrawOptions, Renderer};
 use crate::mesh::Mesh;
-use crate::output::Encoding;
 use crate::scene::Scene;
-use crate::shading::Term;
 
 /// What one image depends on.
 #[derive(Clone, Debug, PartialEq)]
 struct Key {
     scene: Scene,
-    term: Term,
-    encoding: Encoding,
+    opts: DrawOptions,
     size: [u32; 2],
 }
 
@@ -86,16 +83,30 @@ impl Viewport {
         self.gpu.is_some()
     }
 
+    /// The MSAA sample counts the view can use, ascending from 1 (just `[1]` with the CPU
+    /// stand-in).
+    pub fn sample_counts(&self) -> Vec<u32> {
+        self.gpu.as_ref().map_or_else(|| vec![1], |g| g.renderer.sample_counts().to_vec())
+    }
+
+    /// `samples` if the GPU offers it, else 1 (a count saved on another machine).
+    fn usable_samples(&self, samples: u32) -> u32 {
+        match &self.gpu {
+            Some(g) if g.renderer.sample_counts().contains(&samples) => samples,
+            _ => 1,
+        }
+    }
+
     /// Renders if anything changed and returns the texture to show; `size` in pixels.
     pub fn update(
         &mut self,
         ctx: &egui::Context,
         meshes: &mut MeshCache,
         scene: &Scene,
-        term: Term,
-        encoding: Encoding,
+        opts: DrawOptions,
         size: [u32; 2],
     ) -> Option<SizedTexture> {
+        let opts = DrawOptions { samples: self.usable_samples(opts.samples), ..opts };
         let size = [size[0].clamp(1, 8192), size[1].clamp(1, 8192)];
         let rsize = if self.gpu.is_some() {
             size
@@ -103,14 +114,14 @@ impl Viewport {
             let scale = (CPU_MAX_SIDE as f64 / size[0].max(size[1]) as f64).min(1.0);
             [((size[0] as f64 * scale) as u32).max(1), ((size[1] as f64 * scale) as u32).max(1)]
         };
-        let key = Key { scene: scene.clone(), term, encoding, size: rsize };
+        let key = Key { scene: scene.clone(), opts, size: rsize };
         let fresh = match &self.gpu {
             Some(g) => g.texture.is_none(),
             None => self.cpu_texture.is_none(),
         };
         if self.last.as_ref() != Some(&key) || fresh {
             let t0 = Instant::now();
-            let result = meshes.full(&scene.object).and_then(|mesh| self.render(ctx, scene, &mesh, term, encoding, rsize));
+            let result = meshes.full(&scene.object).and_then(|mesh| self.render(ctx, scene, &mesh, &opts, rsize));
             self.error = result.err();
             self.last = Some(key);
             self.renders += 1;
@@ -123,13 +134,12 @@ impl Viewport {
         Some(SizedTexture::new(id, egui::vec2(size[0] as f32, size[1] as f32)))
     }
 
-    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &Mesh, term: Term, encoding: Encoding, size: [u32; 2]) -> Result<(), String> {
+    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, size: [u32; 2]) -> Result<(), String> {
         match &mut self.gpu {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 g.renderer.resize(device, size[0], size[1]).map_err(|e| e.to_string())?;
-                let opts = DrawOptions { term, encoding, specialised: true, samples: 1 };
-                g.renderer.prepare(device, queue, scene, mesh, &opts).map_err(|e| e.to_string())?;
+                g.renderer.prepare(device, queue, scene, mesh, opts).map_err(|e| e.to_string())?;
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab viewport") });
                 g.renderer.paint(&mut encoder);
                 queue.submit([encoder.finish()]);
@@ -148,8 +158,8 @@ impl Viewport {
                 Ok(())
             }
             None => {
-                let opts = crate::cpu::RenderOptions { width: size[0], height: size[1], term };
-                let rgb = crate::cpu::render(scene, mesh, &opts).to_rgb8(scene.background, encoding);
+                let cpu = crate::cpu::RenderOptions { width: size[0], height: size[1], term: opts.term };
+                let rgb = crate::cpu::render(scene, mesh, &cpu).to_rgb8(scene.background, opts.encoding);
                 let image = egui::ColorImage::from_rgb([size[0] as usize, size[1] as usize], &rgb);
                 match &mut self.cpu_texture {
                     Some(t) => t.set(image, egui::TextureOptions::LINEAR),
@@ -170,8 +180,10 @@ impl Viewport {
     }
 
     /// Renders `scene` at `width`×`height` off screen with the same renderer (a second
-    /// instance on the same device) and returns RGB8; the CPU renderer without a GPU.
-    pub fn render_offscreen(&mut self, scene: &Scene, mesh: &Mesh, term: Term, encoding: Encoding, width: u32, height: u32) -> Result<Vec<u8>, String> {
+    /// instance on the same device) and returns RGB8; `opts.samples` falls back to 1 where
+    /// the GPU lacks it. Without a GPU, the CPU renderer (one sample).
+    pub fn render_offscreen(&mut self, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, width: u32, height: u32) -> Result<Vec<u8>, String> {
+        let opts = DrawOptions { samples: self.usable_samples(opts.samples), ..*opts };
         match &mut self.gpu {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
@@ -180,7 +192,7 @@ impl Viewport {
                 }
                 let r = g.export.as_mut().ok_or("no export renderer")?;
                 r.resize(device, width, height).map_err(|e| e.to_string())?;
-                r.prepare(device, queue, scene, mesh, &DrawOptions { term, encoding, specialised: true, samples: 1 }).map_err(|e| e.to_string())?;
+                r.prepare(device, queue, scene, mesh, &opts).map_err(|e| e.to_string())?;
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab export") });
                 r.paint(&mut encoder);
                 queue.submit([encoder.finish()]);
@@ -189,8 +201,8 @@ impl Viewport {
                 Ok(rgba_to_rgb(&rgba))
             }
             None => {
-                let opts = crate::cpu::RenderOptions { width, height, term };
-                Ok(crate::cpu::render(scene, mesh, &opts).to_rgb8(scene.background, encoding))
+                let cpu = crate::cpu::RenderOptions { width, height, term: opts.term };
+                Ok(crate::cpu::render(scene, mesh, &cpu).to_rgb8(scene.background, opts.encoding))
             }
         }
     }

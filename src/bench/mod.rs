@@ -153,6 +153,17 @@ pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
     v
 }
 
+/// `scene` changed to `setting`'s shading and mesh detail (the other knobs are render options,
+/// not part of the scene).
+pub fn apply_setting(scene: &Scene, setting: &Setting) -> Scene {
+    let mut s = scene.clone();
+    s.shading = setting.shading;
+    if let (Some(d), Object::Shape { shape, .. }) = (setting.detail, &scene.object) {
+        s.object = Object::Shape { shape: *shape, detail: d };
+    }
+    s
+}
+
 /// Why a benchmark could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum BenchError {
@@ -249,13 +260,9 @@ pub fn measure_scene(
             progress(&format!("{} skipped: not on this GPU", setting.label()));
             continue;
         }
-        let mut s = scene.clone();
-        s.shading = setting.shading;
+        let s = apply_setting(scene, &setting);
         let mesh = match (setting.detail, &scene.object) {
-            (Some(d), Object::Shape { shape, .. }) => {
-                s.object = Object::Shape { shape: *shape, detail: d };
-                mesh::build_shape(*shape, d)
-            }
+            (Some(d), Object::Shape { shape, .. }) => mesh::build_shape(*shape, d),
             _ => base_mesh.clone(),
         };
         let t0 = Instant::now();

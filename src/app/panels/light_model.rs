@@ -80,6 +80,17 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                 .on_hover_text("Pixels rendered per screen pixel in the screen view; lower is faster on a software GPU");
         }
     });
+    let counts = app.viewport.sample_counts();
+    ui.horizontal(|ui| {
+        ui.label("Edges");
+        for n in counts {
+            let name = if n == 1 { "1 sample".to_string() } else { format!("{n}× MSAA") };
+            ui.selectable_value(&mut app.state.samples, n, name).on_hover_text(
+                "Multisample anti-aliasing: coverage is tested this many times per pixel, so the silhouette is smoothed; \
+                 lighting is still computed once per pixel. Also used for exported PNGs.",
+            );
+        }
+    });
     let mut bg = scene.background;
     if rgb_row(ui, "bg", "Back", "Background colour", &mut bg, 1.0) {
         scene.background = bg.clamp(glam::DVec3::ZERO, glam::DVec3::ONE);

@@ -1,7 +1,7 @@
 //! The speed-for-accuracy control: a quick measurement of the current scene on this machine,
 //! showing the cost and error of the current setting next to the alternatives (shading mode,
-//! mesh detail, pipeline), so a teacher can show why Gouraud shading loses the highlight on a
-//! coarse sphere and what it costs to get it back.
+//! mesh detail, multisampling, pipeline), so a teacher can show why Gouraud shading loses the
+//! highlight on a coarse sphere and what it costs to get it back, and choose one with **Use**.
 
 use std::sync::{Arc, Mutex};
 
@@ -9,15 +9,15 @@ use egui::{RichText, Ui};
 
 use super::{heading, note};
 use crate::app::App;
-use crate::bench::{Config, Measurement, measure_scene};
+use crate::bench::{Config, Measurement, Setting, apply_setting, measure_scene};
 use crate::scene::{Object, Scene};
 
 #[derive(Default)]
 struct Quality {
     running: bool,
     rows: Vec<Measurement>,
-    /// The scene the rows were measured for (its TOML), to flag stale figures.
-    measured: String,
+    /// The scene the rows were measured for.
+    measured: Option<Scene>,
     error: Option<String>,
 }
 
@@ -50,14 +50,13 @@ fn start(shared: &Shared, scene: Scene, ctx: egui::Context) {
     }
     let shared = shared.clone();
     std::thread::spawn(move || {
-        let signature = crate::scene::to_toml(&scene, None);
         let result = quick_measure(&scene);
         if let Ok(mut q) = shared.lock() {
             q.running = false;
             match result {
                 Ok(rows) => {
                     q.rows = rows;
-                    q.measured = signature;
+                    q.measured = Some(scene);
                 }
                 Err(e) => q.error = Some(e),
             }
@@ -92,23 +91,31 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     if let Some(e) = &q.error {
         ui.colored_label(ui.visuals().error_fg_color, e);
     }
+    let Some(measured) = q.measured.clone() else { return };
     if q.rows.is_empty() {
         return;
     }
-    if q.measured != crate::scene::to_toml(&app.state.scene, None) {
+    // The row whose setting is the one now shown (the scene as measured, changed by that row).
+    let is_current = |s: &Setting| s.specialised && s.scale == 1.0 && app.state.samples == s.samples && apply_setting(&measured, s) == app.state.scene;
+    // Use is offered only while the figures are for the scene as it is (else it would undo edits).
+    let fresh = q.rows.iter().any(|r| is_current(&r.setting));
+    if !fresh {
         note(ui, "Measured for an earlier setting: press Measure again.");
     }
-    egui::Grid::new("quality-table").striped(true).num_columns(4).show(ui, |ui| {
-        for h in ["setting", "ms", "FLIP", "max"] {
+    let mut chosen: Option<Setting> = None;
+    egui::Grid::new("quality-table").striped(true).num_columns(5).show(ui, |ui| {
+        for h in ["setting", "ms", "FLIP", "max", ""] {
             ui.label(RichText::new(h).strong());
         }
         ui.end_row();
         for r in &q.rows {
             let s = &r.setting;
+            let current = is_current(s);
             let detail = s.detail.map(|d| format!(", {d} seg")).unwrap_or_default();
             let pipeline = if s.specialised { "" } else { ", all-features" };
-            let mut text = RichText::new(format!("{}{detail}{pipeline}{}", s.shading.name(), if r.pareto { " *" } else { "" }));
-            if s.knob == "scene" {
+            let msaa = if s.samples > 1 { format!(", {}× MSAA", s.samples) } else { String::new() };
+            let mut text = RichText::new(format!("{}{detail}{msaa}{pipeline}{}", s.shading.name(), if r.pareto { " *" } else { "" }));
+            if current {
                 text = text.strong().color(ui.visuals().selection.stroke.color);
             }
             ui.label(text).on_hover_text(format!(
@@ -118,8 +125,27 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             ui.label(format!("{:.1}", r.median_ms));
             ui.label(format!("{:.4}", r.flip_mean));
             ui.label(format!("{}", r.max_diff));
+            // The all-features pipeline is the same image, only slower: nothing to choose.
+            if current {
+                ui.label("current");
+            } else if fresh && s.specialised && s.scale == 1.0 {
+                if ui.small_button("Use").on_hover_text("Switch the explorer to this setting").clicked() {
+                    chosen = Some(*s);
+                }
+            } else {
+                ui.label("");
+            }
             ui.end_row();
         }
     });
-    note(ui, "The first row is the current setting. FLIP: 0 = identical to the reference; max: largest difference in 8-bit steps.");
+    note(
+        ui,
+        "The highlighted row is the current setting; Use switches to another. FLIP: 0 = identical to the reference; \
+         max: largest difference in 8-bit steps.",
+    );
+    drop(q);
+    if let Some(s) = chosen {
+        app.state.scene = apply_setting(&measured, &s);
+        app.state.samples = s.samples;
+    }
 }

@@ -76,7 +76,7 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     painter.rect_filled(rect, 0.0, Color32::BLACK);
     let shown = fit_fov(&app.state.scene, rect.width() / rect.height().max(1.0));
     let shown = crate::app::instruments::screen_scene(&app.instruments, shown);
-    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &shown, app.state.term, app.state.encoding, size);
+    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &shown, app.state.draw_options(), size);
     if let Some(t) = texture {
         painter.image(t.id, rect, Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
     }
@@ -84,8 +84,10 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
         painter.text(rect.center(), Align2::CENTER_CENTER, e, FontId::proportional(15.0), Color32::from_rgb(255, 120, 100));
     }
     let s = &app.state.scene;
+    let samples = app.state.samples;
+    let msaa = if samples > 1 && app.viewport.sample_counts().contains(&samples) { format!(" · {samples}× MSAA") } else { String::new() };
     let label = format!(
-        "{} model · per-{} · {} · {}",
+        "{} model · per-{} · {} · {}{msaa}",
         if s.model == crate::shading::Model::OpenGl { "OpenGL" } else { "textbook" },
         s.shading.name(),
         app.state.term.name(),
