@@ -1,7 +1,8 @@
 //! GPU frame timings (not a test; nothing is asserted). `cargo bench --bench gpu_frame`.
 //!
 //! Prints, for the adapter wgpu picks: device start-up; then for every shipped scene and for the
-//! specialised and the all-features pipeline, on a fresh renderer: the first frame (shader
+//! specialised pipeline, the all-features pipeline and the specialised one with 4× MSAA, on a
+//! fresh renderer: the first frame (shader
 //! compilation, mesh upload, readback) and the steady frame (median of FRAMES) at 512×512 and
 //! 1920×1080, with readback (RGB8 to the CPU) and without (prepare + paint + submit + wait for
 //! the GPU).
@@ -87,8 +88,8 @@ fn main() {
         let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
         let scene = lightlab::scene::load(&path).expect("scene");
         let mesh = lightlab::mesh::build(&scene.object).expect("mesh");
-        for specialised in [true, false] {
-            let opts = DrawOptions { specialised, ..DrawOptions::default() };
+        for (specialised, samples) in [(true, 1), (false, 1), (true, 4)] {
+            let opts = DrawOptions { specialised, samples, ..DrawOptions::default() };
             // A fresh renderer: nothing compiled, nothing uploaded.
             h.renderer = Renderer::new(&h.gpu.device, &h.gpu.queue).expect("renderer");
             let t = Instant::now();
@@ -110,7 +111,11 @@ fn main() {
             println!(
                 "{:<24} {:<10} {:>6} {:>10.1} | {:>12} {:>12} | {:>13} {:>15}",
                 name,
-                if specialised { "special." } else { "all-feat." },
+                match (specialised, samples) {
+                    (true, 1) => "special.",
+                    (false, _) => "all-feat.",
+                    _ => "spec.+4×ms",
+                },
                 mesh.triangle_count(),
                 ms(first),
                 cells[0].0,

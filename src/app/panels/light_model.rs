@@ -81,6 +81,10 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         }
     });
     let counts = app.viewport.sample_counts();
+    if !counts.contains(&app.state.samples) {
+        // Saved on a GPU with other sample counts: the view draws with 1, so show that.
+        app.state.samples = 1;
+    }
     ui.horizontal(|ui| {
         ui.label("Edges");
         for n in counts {
