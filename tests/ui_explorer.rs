@@ -2,6 +2,8 @@
 //! edits change the scene and the rendered pixels, shipped scenes load, a broken file shows
 //! its errors and keeps the scene, and whole-window snapshots of every panel and view.
 
+mod common;
+
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -254,26 +256,12 @@ fn world_view_drag_moves_the_light() {
 
 #[test]
 fn state_persists_between_runs() {
-    #[derive(Default)]
-    struct Mem(std::collections::HashMap<String, String>);
-    impl eframe::Storage for Mem {
-        fn get_string(&self, key: &str) -> Option<String> {
-            self.0.get(key).cloned()
-        }
-        fn set_string(&mut self, key: &str, value: String) {
-            self.0.insert(key.to_string(), value);
-        }
-        fn remove_string(&mut self, key: &str) {
-            self.0.remove(key);
-        }
-        fn flush(&mut self) {}
-    }
     let mut h = harness();
     h.run();
     h.state_mut().open_shipped("spotlight-attenuation").expect("scene");
     h.state_mut().state.tab = Tab::Object;
     h.state_mut().state.ui_scale = 1.25;
-    let mut mem = Mem::default();
+    let mut mem = common::MemoryStorage::default();
     eframe::App::save(h.state_mut(), &mut mem);
     let restored: UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
     let restored = restored.validated();

@@ -3,6 +3,8 @@
 //! keys a keyboard or a presentation remote sends, a broken lesson shows its located errors and
 //! keeps the scene, and 1920×1080 snapshots of a step in normal and presentation mode.
 
+mod common;
+
 use egui::Key;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -200,4 +202,53 @@ fn lesson_snapshots_in_normal_and_presentation_mode() {
     assert!(!h.state().presenting);
     assert!(h.query_by_label("Reset").is_some());
     assert_step(&h, &l, 3);
+}
+
+/// A harness whose app starts from `state`, as `App::new` does with a restored state.
+fn restored_harness(state: lightlab::app::UiState) -> Harness<'static, App> {
+    let mut h = Harness::builder().with_size(egui::vec2(1920.0, 1080.0)).wgpu().build_eframe(move |cc| {
+        App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.validated())
+    });
+    h.state_mut().show_timings = false;
+    h
+}
+
+#[test]
+fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
+    let l = shipped_lesson();
+    let mut h = harness();
+    h.run();
+    h.state_mut().open_shipped_lesson().expect("the shipped lesson opens");
+    h.state_mut().lesson_go(2);
+    h.run();
+    // The student edits the step's scene: that work must survive the restart.
+    h.state_mut().state.scene.material.shininess = 77.0;
+    h.run();
+    let mut mem = common::MemoryStorage::default();
+    eframe::App::save(h.state_mut(), &mut mem);
+    let saved: lightlab::app::UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
+    let place = saved.lesson.clone().expect("the open lesson is saved");
+    assert_eq!(place.step, 2);
+    assert!(std::path::Path::new(&place.path).is_absolute(), "{}", place.path);
+
+    let mut h = restored_harness(saved.clone());
+    h.run();
+    let s = h.state().lesson.as_ref().expect("the lesson is open again");
+    assert_eq!((s.index, s.lesson.title.as_str()), (2, l.title.as_str()));
+    assert_eq!(h.state().state.scene.material.shininess, 77.0, "the edited scene, not the step's file");
+    assert!(h.state().status.contains("Reopened the lesson"), "{}", h.state().status);
+    h.get_by_label(&format!("Step 3 of {}", l.len()));
+    // Stepping on works as before.
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert_step(&h, &l, 3);
+
+    // A lesson that has gone away since: nothing is reopened, the scene stays, the status says why.
+    let mut gone = saved;
+    gone.lesson = Some(lightlab::app::LessonPlace { path: "/no/such/lesson".into(), step: 4 });
+    let mut h = restored_harness(gone);
+    h.run();
+    assert!(h.state().lesson.is_none());
+    assert_eq!(h.state().state.scene.material.shininess, 77.0);
+    assert!(h.state().status.contains("not reopened") && h.state().status.contains("/no/such/lesson"), "{}", h.state().status);
 }

@@ -17,6 +17,8 @@ pub struct LessonSession {
     pub lesson: Lesson,
     /// The step shown (0-based).
     pub index: usize,
+    /// The path it was opened from (folder or `lesson.toml`), as given.
+    pub path: String,
 }
 
 impl LessonSession {
@@ -47,7 +49,7 @@ impl App {
         match lesson::load(path) {
             Ok(l) => {
                 let title = self.printable_status(&l.title);
-                self.lesson = Some(LessonSession { lesson: l, index: 0 });
+                self.lesson = Some(LessonSession { lesson: l, index: 0, path: std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string() });
                 self.load_errors = None;
                 self.show_lesson_step();
                 self.status = format!("Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)");
@@ -58,6 +60,31 @@ impl App {
                 self.load_errors = Some((path.display().to_string(), lines.clone()));
                 self.status = format!("The lesson {} was not opened: it has errors", path.display());
                 Err(lines)
+            }
+        }
+    }
+
+    /// Where the open lesson is (its path as opened and the step), for the saved state.
+    pub fn lesson_place(&self) -> Option<super::state::LessonPlace> {
+        self.lesson.as_ref().map(|s| super::state::LessonPlace { path: s.path.clone(), step: s.index })
+    }
+
+    /// Reopens the lesson of the saved state at its step, keeping the scene as it was saved
+    /// (the user's edits to a step survive a restart). A lesson that can no longer be opened
+    /// is reported in the status bar; the scene stays.
+    pub fn reopen_lesson(&mut self) {
+        let Some(place) = self.state.lesson.clone() else { return };
+        match lesson::load(Path::new(&place.path)) {
+            Ok(l) => {
+                let index = place.step.min(l.len().saturating_sub(1));
+                let title = self.printable_status(&l.title);
+                self.lesson = Some(LessonSession { lesson: l, index, path: place.path });
+                self.status = format!("Reopened the lesson \"{title}\" at step {} (your scene is as you left it)", index + 1);
+            }
+            Err(e) => {
+                let first = e.to_string().lines().next().unwrap_or_default().to_string();
+                self.state.lesson = None;
+                self.status = self.printable_status(&format!("The lesson open last time was not reopened: {first}"));
             }
         }
     }

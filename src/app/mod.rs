@@ -29,7 +29,7 @@ pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
 pub use lesson_view::{LessonSession, StepMove};
 pub use files::{SHIPPED, scenes_dir, shipped};
-pub use state::{Tab, UiState, Views};
+pub use state::{LessonPlace, Tab, UiState, Views};
 
 use crate::scene::Scene;
 use crate::shading::{Model, Term};
@@ -102,6 +102,8 @@ pub struct App {
     persist: bool,
     started: Option<Instant>,
     bench: Option<Bench>,
+    /// Reopen the saved lesson on the first frame (fonts are needed for its title).
+    reopen_on_start: bool,
 }
 
 impl App {
@@ -111,7 +113,15 @@ impl App {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
         let restored = if fresh { None } else { cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY)) };
         let state = restored.map(UiState::validated).unwrap_or_default();
-        Self::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state)
+        Self::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state)
+    }
+
+    /// The app resuming a saved `state`: as [`App::with_state`], and on the first frame the
+    /// lesson that was open is reopened at its step (see [`App::reopen_lesson`]).
+    pub fn restored(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, state: UiState) -> Self {
+        let mut app = Self::with_state(ctx, render_state, state);
+        app.reopen_on_start = true;
+        app
     }
 
     /// The app with a given state; `render_state` is eframe's wgpu state (the CPU stand-in
@@ -152,6 +162,7 @@ impl App {
             persist: std::env::var_os("LIGHTLAB_FRESH").is_none(),
             started: None,
             bench,
+            reopen_on_start: false,
         };
         if app.bench.is_some() {
             app.persist = false;
@@ -509,6 +520,9 @@ impl eframe::App for App {
         {
             eprintln!("lightlab: first frame {:.0} ms after start", t0.elapsed().as_secs_f64() * 1e3);
         }
+        if std::mem::take(&mut self.reopen_on_start) {
+            self.reopen_lesson();
+        }
         self.frames += 1;
         let z = ctx.zoom_factor();
         if (z - self.applied_scale).abs() > 1e-4 {
@@ -540,6 +554,7 @@ impl eframe::App for App {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.state.lesson = self.lesson_place();
         if self.persist {
             eframe::set_value(storage, STORAGE_KEY, &self.state);
         }

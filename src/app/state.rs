@@ -73,6 +73,15 @@ impl Default for WorldCamera {
     }
 }
 
+/// Where the open lesson was: what the explorer reopens on the next run.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LessonPlace {
+    /// The lesson folder (or its `lesson.toml`), as opened.
+    pub path: String,
+    /// The step shown, 0-based.
+    pub step: usize,
+}
+
 /// Everything the explorer remembers between runs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -111,6 +120,8 @@ pub struct UiState {
     pub export_size: [u32; 2],
     /// The name of the shipped scene or preset last loaded, shown in the title bar.
     pub scene_name: String,
+    /// The lesson open when the explorer last saved its state, and its step.
+    pub lesson: Option<LessonPlace>,
 }
 
 impl Default for UiState {
@@ -133,6 +144,7 @@ impl Default for UiState {
             export_path: "lightlab.png".into(),
             export_size: [1024, 1024],
             scene_name: "default".into(),
+            lesson: None,
         }
     }
 }
