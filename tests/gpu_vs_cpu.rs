@@ -437,6 +437,46 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     println!("pipelines built: {}, mesh uploads: {}", gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
 }
 
+/// `prepare_shared` skips hashing a mesh it already holds, yet a changed mesh (a new `Arc`, or
+/// the same content changed through `prepare`) is still uploaded, and equal content in a new
+/// `Arc` is not.
+#[test]
+fn shared_meshes_are_uploaded_only_when_their_content_changes() {
+    use std::sync::Arc;
+    let mut g = Headless::new().unwrap_or_else(|e| panic!("this test needs a GPU adapter: {e}"));
+    let scene = Scene::default();
+    let opts = DrawOptions::default();
+    let draw = |g: &mut Headless, m: &Arc<Mesh>| -> Vec<u8> {
+        g.renderer.resize(&g.gpu.device, 48, 48).expect("resize");
+        g.renderer.prepare_shared(&g.gpu.device, &g.gpu.queue, &scene, m, &opts).expect("prepare");
+        let mut enc = g.gpu.device.create_command_encoder(&Default::default());
+        g.renderer.paint(&mut enc);
+        g.gpu.queue.submit([enc.finish()]);
+        lightlab::gpu::read_texture(&g.gpu.device, &g.gpu.queue, g.renderer.color_texture().expect("target"), 4).expect("readback")
+    };
+    let a = Arc::new(mesh::build_shape(Shape::Sphere, 32));
+    let first = draw(&mut g, &a);
+    assert_eq!(g.renderer.mesh_uploads(), 1);
+    assert_eq!(draw(&mut g, &a), first);
+    assert_eq!(g.renderer.mesh_uploads(), 1, "the same Arc again");
+    let same_content = Arc::new((*a).clone());
+    assert_eq!(draw(&mut g, &same_content), first);
+    assert_eq!(g.renderer.mesh_uploads(), 1, "equal content in a new Arc is not uploaded");
+    let mut moved = (*a).clone();
+    for p in &mut moved.positions {
+        p.x += 0.3;
+    }
+    let moved = Arc::new(moved);
+    assert_ne!(draw(&mut g, &moved), first, "the moved sphere is drawn moved");
+    assert_eq!(g.renderer.mesh_uploads(), 2);
+    // `prepare` with a plain reference forgets the shared mesh: the next `prepare_shared`
+    // hashes again and sees the change back.
+    g.render_image(&scene, &a, 48, 48, &opts, false).expect("render");
+    assert_eq!(g.renderer.mesh_uploads(), 3);
+    assert_eq!(draw(&mut g, &moved), draw(&mut g, &moved));
+    assert_eq!(g.renderer.mesh_uploads(), 4, "back to the moved sphere: uploaded again");
+}
+
 #[cfg(feature = "app")]
 fn lightlab_cmd() -> std::process::Command {
     std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))

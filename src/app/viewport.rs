@@ -134,12 +134,12 @@ impl Viewport {
         Some(SizedTexture::new(id, egui::vec2(size[0] as f32, size[1] as f32)))
     }
 
-    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, size: [u32; 2]) -> Result<(), String> {
+    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &std::sync::Arc<Mesh>, opts: &DrawOptions, size: [u32; 2]) -> Result<(), String> {
         match &mut self.gpu {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 g.renderer.resize(device, size[0], size[1]).map_err(|e| e.to_string())?;
-                g.renderer.prepare(device, queue, scene, mesh, opts).map_err(|e| e.to_string())?;
+                g.renderer.prepare_shared(device, queue, scene, mesh, opts).map_err(|e| e.to_string())?;
                 let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab viewport") });
                 g.renderer.paint(&mut encoder);
                 queue.submit([encoder.finish()]);

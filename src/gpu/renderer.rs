@@ -95,6 +95,11 @@ pub struct Renderer {
     targets_generation: u64,
     mesh: Option<GpuMesh>,
     mesh_fingerprint: Option<u64>,
+    /// The shared mesh last prepared with [`Renderer::prepare_shared`]: while this clone is
+    /// held nobody can change that mesh, so the same pointer means the same content.
+    shared_mesh: Option<std::sync::Arc<Mesh>>,
+    /// `Mesh::bounds` of the uploaded mesh (centre, radius), for the camera's near/far planes.
+    mesh_bounds: (glam::DVec3, f64),
     mesh_uploads: usize,
     pipeline: Option<wgpu::RenderPipeline>,
     key: Option<PipelineKey>,
@@ -181,28 +186,23 @@ fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) ->
 }
 
 /// A cheap content hash of a mesh (every bit of every position, normal and index), used to
-/// skip re-uploading unchanged geometry.
+/// skip re-uploading unchanged geometry. Three independent lanes (one per coordinate, or per
+/// index of a triangle) keep the multiplications from waiting on each other.
 fn mesh_fingerprint(mesh: &Mesh) -> u64 {
     const K: u64 = 0x517c_c1b7_2722_0a95;
-    let mut h: u64 = 0;
-    let mut mix = |x: u64| h = (h.rotate_left(5) ^ x).wrapping_mul(K);
-    mix(mesh.positions.len() as u64);
-    mix(mesh.normals.len() as u64);
-    mix(mesh.indices.len() as u64);
-    for p in &mesh.positions {
-        mix(p.x.to_bits());
-        mix(p.y.to_bits());
-        mix(p.z.to_bits());
+    let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(K);
+    let mut lanes = [mesh.positions.len() as u64, mesh.normals.len() as u64, mesh.indices.len() as u64];
+    for v in mesh.positions.iter().chain(&mesh.normals) {
+        lanes = [mix(lanes[0], v.x.to_bits()), mix(lanes[1], v.y.to_bits()), mix(lanes[2], v.z.to_bits())];
     }
-    for n in &mesh.normals {
-        mix(n.x.to_bits());
-        mix(n.y.to_bits());
-        mix(n.z.to_bits());
+    let mut tris = mesh.indices.chunks_exact(3);
+    for t in &mut tris {
+        lanes = [mix(lanes[0], t[0] as u64), mix(lanes[1], t[1] as u64), mix(lanes[2], t[2] as u64)];
     }
-    for c in mesh.indices.chunks(2) {
-        mix(c[0] as u64 | (c.get(1).copied().unwrap_or(u32::MAX) as u64) << 32);
+    for (i, &x) in tris.remainder().iter().enumerate() {
+        lanes[i] = mix(lanes[i], x as u64 | 1 << 40);
     }
-    h
+    mix(mix(lanes[0], lanes[1]), lanes[2])
 }
 
 impl Renderer {
@@ -246,6 +246,8 @@ impl Renderer {
             targets_generation: 0,
             mesh: None,
             mesh_fingerprint: None,
+            shared_mesh: None,
+            mesh_bounds: (glam::DVec3::ZERO, 1.0),
             mesh_uploads: 0,
             pipeline: None,
             key: None,
@@ -306,7 +308,33 @@ impl Renderer {
     /// Uploads everything `paint` needs to draw `scene` (whose mesh is `mesh`) with `opts`:
     /// the uniforms always; the vertex and index buffers only when the mesh's content changed;
     /// a new pipeline only when the [`PipelineKey`] is new. Call after [`Renderer::resize`].
+    ///
+    /// Finding out whether the mesh changed means hashing it (about 1 ms per 100,000
+    /// triangles); [`Renderer::prepare_shared`] skips that for a mesh held in an `Arc`.
     pub fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, mesh: &Mesh, opts: &DrawOptions) -> Result<(), GpuError> {
+        self.shared_mesh = None;
+        self.prepare_inner(device, queue, scene, mesh, opts, false)
+    }
+
+    /// As [`Renderer::prepare`] for a mesh shared through an `Arc`: when it is the same `Arc`
+    /// as last time the mesh is known to be unchanged (an `Arc` with another owner cannot be
+    /// mutated) and is not hashed again. What the explorer uses on every edit.
+    pub fn prepare_shared(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        mesh: &std::sync::Arc<Mesh>,
+        opts: &DrawOptions,
+    ) -> Result<(), GpuError> {
+        let same = self.shared_mesh.as_ref().is_some_and(|m| std::sync::Arc::ptr_eq(m, mesh)) && self.mesh_fingerprint.is_some();
+        self.shared_mesh = None;
+        self.prepare_inner(device, queue, scene, mesh, opts, same)?;
+        self.shared_mesh = Some(mesh.clone());
+        Ok(())
+    }
+
+    fn prepare_inner(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, known_unchanged: bool) -> Result<(), GpuError> {
         let (width, height) = match &self.targets {
             Some(t) => (t.width, t.height),
             None => return Err(GpuError::NoTarget),
@@ -325,11 +353,14 @@ impl Renderer {
         }
 
         // Geometry.
-        let fingerprint = mesh_fingerprint(mesh);
-        if self.mesh_fingerprint != Some(fingerprint) {
+        let fingerprint = if known_unchanged { self.mesh_fingerprint } else { Some(mesh_fingerprint(mesh)) };
+        if let Some(fingerprint) = fingerprint
+            && self.mesh_fingerprint != Some(fingerprint)
+        {
             self.mesh = None;
             self.mesh_fingerprint = None;
             self.mesh = self.upload_mesh(device, mesh)?;
+            self.mesh_bounds = mesh.bounds();
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
         }
@@ -346,8 +377,10 @@ impl Renderer {
             self.key = Some(key);
         }
 
-        // Uniforms: the same camera matrices as the CPU renderer.
-        let frame = crate::cpu::scene_frame(scene, mesh, width, height);
+        // Uniforms: the same camera matrices as the CPU renderer (`cpu::scene_frame`), from the
+        // bounds kept with the uploaded mesh.
+        let (centre, radius) = self.mesh_bounds;
+        let frame = scene.camera.frame(width as f64 / height as f64, centre, radius);
         let (lights, count) = LightsUniform::from_scene(scene);
         let uniforms = FrameUniforms::new(scene, &frame.view_projection, count, opts.term, opts.encoding);
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniforms));
@@ -505,5 +538,32 @@ impl Renderer {
     /// The key of the pipeline the last `prepare` selected.
     pub fn current_key(&self) -> Option<&PipelineKey> {
         self.key.as_ref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::mesh_fingerprint;
+    use crate::mesh::build_shape;
+    use crate::scene::Shape;
+
+    #[test]
+    fn the_fingerprint_sees_every_kind_of_change() {
+        let m = build_shape(Shape::Torus, 16);
+        let h = mesh_fingerprint(&m);
+        assert_eq!(mesh_fingerprint(&m.clone()), h, "equal content, equal fingerprint");
+        let mut a = m.clone();
+        a.positions[7].y = f64::from_bits(a.positions[7].y.to_bits() ^ 1);
+        let mut b = m.clone();
+        b.normals[3].z = -b.normals[3].z;
+        let mut c = m.clone();
+        c.indices.swap(0, 1);
+        let mut d = m.clone();
+        d.indices.truncate(d.indices.len() - 3);
+        let mut e = m.clone();
+        e.positions.swap(1, 2);
+        for (name, x) in [("one bit of a position", a), ("a normal", b), ("winding", c), ("a triangle less", d), ("two vertices swapped", e)] {
+            assert_ne!(mesh_fingerprint(&x), h, "{name}");
+        }
     }
 }
