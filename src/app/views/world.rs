@@ -1,11 +1,13 @@
 //! The world-space view: the scene from outside. The object (shaded per vertex with the
 //! scene's own lighting, as the scene camera sees it), the scene camera as a frustum, the xyz
 //! axes and every light as a gizmo in its own colour. Dragging a light moves it in the view
-//! plane; dragging elsewhere orbits this outside camera; scrolling zooms.
+//! plane; dragging elsewhere orbits this outside camera; scrolling zooms. What the object
+//! hides (see [`super::occlusion`]) is drawn faintly.
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui, Vec2};
 use glam::{DMat4, DVec3, DVec4};
 
+use super::occlusion::{self, Occlusion, faint};
 use crate::app::App;
 use crate::app::state::WorldCamera;
 use crate::output::encode_channel;
@@ -19,6 +21,8 @@ const GRAB_RADIUS: f32 = 16.0;
 
 /// World → view-rectangle projection of the outside camera.
 pub struct Projector {
+    /// The outside camera.
+    pub camera: Camera,
     view_projection: DMat4,
     right: DVec3,
     up: DVec3,
@@ -34,7 +38,7 @@ impl Projector {
         let frame = cam.frame((rect.width() / rect.height().max(1.0)) as f64, DVec3::ZERO, wc.distance);
         let right = frame.view.row(0).truncate();
         let up = frame.view.row(1).truncate();
-        Self { view_projection: frame.view_projection, right, up, rect, tan_half: (20.0f64).to_radians().tan() }
+        Self { camera: cam, view_projection: frame.view_projection, right, up, rect, tan_half: (20.0f64).to_radians().tan() }
     }
 
     /// Screen position and view depth of `p`, `None` behind the camera.
@@ -159,17 +163,31 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
 
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::from_rgb(18, 20, 26));
-    draw_grid(&painter, &proj);
-    draw_axes(&painter, &proj);
     let scene = &app.state.scene;
+    let mut occ: Option<std::sync::Arc<Occlusion>> = None;
     if let Some(mesh) = app.meshes.coarse(&scene.object) {
         // Closed objects hide their back faces; the plane is seen from both sides.
         let cull = !matches!(scene.object, crate::scene::Object::Shape { shape: crate::scene::Shape::Plane, .. });
         painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding, cull));
+        // The occlusion image is remade only when the outside camera, the view or the mesh changes.
+        let occ_id = id.with("occlusion");
+        let cached: Option<std::sync::Arc<Occlusion>> = ui.data(|d| d.get_temp(occ_id));
+        occ = Some(match cached {
+            Some(o) if o.is_for(&proj.camera, &mesh, rect) => o,
+            _ => {
+                let o = std::sync::Arc::new(Occlusion::new(&proj.camera, mesh, rect));
+                ui.data_mut(|d| d.insert_temp(occ_id, o.clone()));
+                o
+            }
+        });
     }
-    draw_camera(&painter, &proj, scene, app.screen_aspect);
+    let occ = occ.as_deref();
+    // Drawn after the object, each part faint where the object hides it.
+    draw_grid(&painter, &proj, occ);
+    draw_axes(&painter, &proj, occ);
+    draw_camera(&painter, &proj, occ, scene, app.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
-        draw_light(&painter, &proj, i, l, app.world_drag == Some(i) || app.state.selected_light == i);
+        draw_light(&painter, &proj, occ, i, l, app.world_drag == Some(i) || app.state.selected_light == i);
     }
     painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "WORLD", FontId::proportional(13.0), Color32::from_gray(150));
     painter.text(
@@ -181,31 +199,51 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     );
 }
 
-fn line(painter: &egui::Painter, proj: &Projector, a: DVec3, b: DVec3, stroke: Stroke) {
+/// A world line, faint where the object hides it.
+fn line(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, a: DVec3, b: DVec3, stroke: Stroke) {
     if let (Some((pa, _)), Some((pb, _))) = (proj.project(a), proj.project(b)) {
-        painter.line_segment([pa, pb], stroke);
+        occlusion::segment(painter, occ, (a, pa), (b, pb), stroke, Some(Stroke::new(stroke.width, faint(stroke.color))));
     }
 }
 
-fn draw_grid(painter: &egui::Painter, proj: &Projector) {
+/// `color`, faint when the object hides `p` (drawn at `at`).
+fn seen(occ: Option<&Occlusion>, p: DVec3, at: Pos2, color: Color32) -> Color32 {
+    if occ.is_some_and(|o| o.hidden(p, at)) { faint(color) } else { color }
+}
+
+/// The screen segment from `a` towards `b` up to where the object first hides it.
+fn visible_part(occ: Option<&Occlusion>, a: (DVec3, Pos2), b: (DVec3, Pos2)) -> [Pos2; 2] {
+    let n = 48;
+    let end = (1..=n)
+        .map(|k| k as f64 / n as f64)
+        .find(|&t| occ.is_some_and(|o| o.hidden(a.0.lerp(b.0, t), a.1.lerp(b.1, t as f32))))
+        .unwrap_or(1.0);
+    [a.1, a.1.lerp(b.1, end as f32)]
+}
+
+fn draw_grid(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>) {
     let stroke = Stroke::new(1.0, Color32::from_rgb(38, 42, 52));
     for k in -4..=4 {
         let t = k as f64;
-        line(painter, proj, DVec3::new(t, 0.0, -4.0), DVec3::new(t, 0.0, 4.0), stroke);
-        line(painter, proj, DVec3::new(-4.0, 0.0, t), DVec3::new(4.0, 0.0, t), stroke);
+        // The floor is not shown through the object.
+        for (a, b) in [(DVec3::new(t, 0.0, -4.0), DVec3::new(t, 0.0, 4.0)), (DVec3::new(-4.0, 0.0, t), DVec3::new(4.0, 0.0, t))] {
+            if let (Some((pa, _)), Some((pb, _))) = (proj.project(a), proj.project(b)) {
+                occlusion::segment(painter, occ, (a, pa), (b, pb), stroke, None);
+            }
+        }
     }
 }
 
-fn draw_axes(painter: &egui::Painter, proj: &Projector) {
+fn draw_axes(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>) {
     let axes = [
         (DVec3::X, Color32::from_rgb(230, 80, 80), "x"),
         (DVec3::Y, Color32::from_rgb(90, 210, 90), "y"),
         (DVec3::Z, Color32::from_rgb(90, 140, 255), "z"),
     ];
     for (dir, color, name) in axes {
-        line(painter, proj, DVec3::ZERO, dir * 2.0, Stroke::new(2.0, color));
+        line(painter, proj, occ, DVec3::ZERO, dir * 2.0, Stroke::new(2.0, color));
         if let Some((p, _)) = proj.project(dir * 2.2) {
-            painter.text(p, Align2::CENTER_CENTER, name, FontId::proportional(15.0), color);
+            painter.text(p, Align2::CENTER_CENTER, name, FontId::proportional(15.0), seen(occ, dir * 2.2, p, color));
         }
     }
 }
@@ -249,7 +287,7 @@ fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, enco
     egui::Shape::mesh(out)
 }
 
-fn draw_camera(painter: &egui::Painter, proj: &Projector, scene: &Scene, aspect: f64) {
+fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, scene: &Scene, aspect: f64) {
     let shown = super::screen::fit_fov(scene, aspect as f32);
     let cam = &shown.camera;
     let Some(fwd) = (cam.target - cam.eye).try_normalize() else { return };
@@ -262,35 +300,47 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, scene: &Scene, aspect:
     let corners = [c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh, c - right * hw + up * hh];
     let stroke = Stroke::new(1.5, Color32::from_rgb(220, 220, 230));
     for k in 0..4 {
-        line(painter, proj, cam.eye, corners[k], stroke);
-        line(painter, proj, corners[k], corners[(k + 1) % 4], stroke);
+        line(painter, proj, occ, cam.eye, corners[k], stroke);
+        line(painter, proj, occ, corners[k], corners[(k + 1) % 4], stroke);
     }
     // The "up" tick on the top edge.
-    line(painter, proj, c + up * hh, c + up * hh * 1.4, stroke);
+    line(painter, proj, occ, c + up * hh, c + up * hh * 1.4, stroke);
     if let (Some((e, _)), Some((t, _))) = (proj.project(cam.eye), proj.project(cam.target)) {
-        painter.add(egui::Shape::dashed_line(&[e, t], Stroke::new(1.0, Color32::from_gray(120)), 5.0, 4.0));
-        painter.circle_filled(e, 4.0, Color32::WHITE);
-        painter.text(e + egui::vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "eye", FontId::proportional(14.0), Color32::from_gray(220));
+        // The line of sight ends inside the object: only its visible part is dashed.
+        let sight = Stroke::new(1.0, Color32::from_gray(120));
+        painter.add(egui::Shape::dashed_line(&visible_part(occ, (cam.eye, e), (cam.target, t)), sight, 5.0, 4.0));
+        painter.circle_filled(e, 4.0, seen(occ, cam.eye, e, Color32::WHITE));
+        painter.text(e + egui::vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "eye", FontId::proportional(14.0), seen(occ, cam.eye, e, Color32::from_gray(220)));
     }
 }
 
-fn draw_light(painter: &egui::Painter, proj: &Projector, i: usize, light: &Light, selected: bool) {
+fn draw_light(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, i: usize, light: &Light, selected: bool) {
     let color = if light.enabled { light_color(light) } else { Color32::from_gray(90) };
     let thin = Stroke::new(1.0, color.gamma_multiply(0.6));
     let thick = Stroke::new(2.0, color);
     let h = handle(light);
     let Some((hp, _)) = proj.project(h) else { return };
+    // An arrow from the handle: its shaft faint where hidden, its head as its tip is.
+    let arrow = |tip: DVec3| {
+        if let Some((tp, _)) = proj.project(tip) {
+            line(painter, proj, occ, h, tip, thick);
+            let head = Stroke::new(2.0, seen(occ, tip, tp, color));
+            let back = (hp - tp).normalized() * 10.0;
+            for angle in [-0.45f32, 0.45] {
+                painter.line_segment([tp, tp + egui::emath::Rot2::from_angle(angle) * back], head);
+            }
+        }
+    };
+    let line = |a: DVec3, b: DVec3, stroke: Stroke| line(painter, proj, occ, a, b, stroke);
     match light.kind {
         LightKind::Point { position, .. } => {
-            line(painter, proj, position, DVec3::ZERO, thin);
+            line(position, DVec3::ZERO, thin);
         }
         LightKind::Directional { direction } => {
             let n = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
             let tip = h + n * 1.4;
-            if let Some((tp, _)) = proj.project(tip) {
-                painter.arrow(hp, tp - hp, thick);
-            }
-            line(painter, proj, tip, DVec3::ZERO, thin);
+            arrow(tip);
+            line(tip, DVec3::ZERO, thin);
         }
         LightKind::Spot { position, direction, cutoff, .. } => {
             let axis = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
@@ -305,26 +355,25 @@ fn draw_light(painter: &egui::Painter, proj: &Projector, i: usize, light: &Light
                         position + axis * len + (a * t.cos() + b * t.sin()) * r
                     })
                     .collect();
-                let pts: Vec<Pos2> = ring.iter().filter_map(|p| proj.project(*p).map(|x| x.0)).collect();
-                if pts.len() == ring.len() {
-                    painter.add(egui::Shape::line(pts, thick));
+                for k in 0..32 {
+                    line(ring[k], ring[k + 1], thick);
                 }
                 for k in [0, 8, 16, 24] {
-                    line(painter, proj, position, ring[k], thin);
+                    line(position, ring[k], thin);
                 }
             }
-            if let Some((tp, _)) = proj.project(position + axis * len) {
-                painter.arrow(hp, tp - hp, thick);
-            }
+            arrow(position + axis * len);
         }
     }
+    // Behind the object the handle is drawn faintly, but stays grabbable.
+    let color = seen(occ, h, hp, color);
     if light.enabled {
         painter.circle_filled(hp, 7.0, color);
     } else {
         painter.circle_stroke(hp, 7.0, Stroke::new(2.0, color));
     }
     if selected {
-        painter.circle_stroke(hp, 11.0, Stroke::new(1.5, Color32::WHITE));
+        painter.circle_stroke(hp, 11.0, Stroke::new(1.5, seen(occ, h, hp, Color32::WHITE)));
     }
     painter.text(hp + egui::vec2(12.0, -10.0), Align2::LEFT_BOTTOM, format!("L{i}"), FontId::proportional(14.0), color);
 }
