@@ -166,9 +166,15 @@ fn term_images_sum_to_the_full_image_cpu() {
 
 #[test]
 fn term_images_sum_to_the_full_image_gpu() {
-    // f32 on the GPU's unclamped target: within 1e-5·max(1, |full|).
+    // On the GPU's unclamped target: within 1e-5·max(1, |full|) in f32 (Vulkan, Metal, DX12);
+    // OpenGL ES devices that only render to Rgba16Float store each term rounded to 11 bits, so
+    // four terms and the full value may differ by 5 half-ulps: 3e-3·max(1, |full|).
     let mut gpu = lightlab::gpu::Headless::new().expect("a wgpu adapter (install mesa-vulkan-drivers)");
-    assert_eq!(gpu.renderer.unclamped_format(), wgpu::TextureFormat::Rgba32Float, "this check needs the Rgba32Float target");
+    let rel = match gpu.renderer.unclamped_format() {
+        wgpu::TextureFormat::Rgba32Float => 1e-5,
+        wgpu::TextureFormat::Rgba16Float => 3e-3,
+        other => panic!("this check needs a float unclamped target, the device gave {other:?}"),
+    };
     for (name, s) in sum_check_scenes() {
         let m = mesh_of(&s);
         let mut images = Vec::new();
@@ -181,7 +187,7 @@ fn term_images_sum_to_the_full_image_gpu() {
         for i in 0..full.len() {
             for c in 0..3 {
                 let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
-                let tol = 1e-5 * full[i][c].abs().max(1.0);
+                let tol = rel * full[i][c].abs().max(1.0);
                 assert!((sum - full[i][c]).abs() <= tol, "{name} pixel {i} channel {c}: {sum} vs {}", full[i][c]);
             }
         }
