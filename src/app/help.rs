@@ -3,13 +3,14 @@
 use egui::{Align2, RichText};
 
 /// Shortcut, meaning.
-pub const SHORTCUTS: [(&str, &str); 14] = [
+pub const SHORTCUTS: [(&str, &str); 15] = [
     ("F1  or  ?", "show / hide this help"),
     ("r", "reset the scene to the one last opened (the default scene at first)"),
     ("1  2  3", "show / hide the screen, world and command views"),
     ("m", "switch the model: textbook or OpenGL 1.x"),
     ("v", "switch shading: per-pixel or per-vertex"),
     ("t", "show the next term: full, emission, ambient, diffuse, specular"),
+    ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a change to the scene (Ctrl+Y also redoes)"),
     ("Ctrl+O / Ctrl+S", "open / save the scene file named in the Files tab"),
     ("Ctrl +  /  Ctrl −", "larger / smaller UI (also the UI scale box)"),
     ("Screen view", "drag: orbit the camera · scroll: zoom · double-click: reset the camera"),

@@ -11,6 +11,7 @@ mod cells;
 pub mod fields;
 mod files;
 mod help;
+pub mod history;
 pub mod lesson_view;
 pub mod instruments;
 mod meshes;
@@ -104,6 +105,8 @@ pub struct App {
     bench: Option<Bench>,
     /// Reopen the saved lesson on the first frame (fonts are needed for its title).
     reopen_on_start: bool,
+    /// Undo / redo of the scene (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y).
+    pub history: history::History,
 }
 
 impl App {
@@ -163,6 +166,7 @@ impl App {
             started: None,
             bench,
             reopen_on_start: false,
+            history: Default::default(),
         };
         if app.bench.is_some() {
             app.persist = false;
@@ -178,9 +182,33 @@ impl App {
 
     /// Replaces the scene (and what `r` resets to) with `scene`, called `name`.
     pub fn set_scene(&mut self, scene: Scene, name: &str) {
+        self.history.checkpoint(&self.state);
         self.state.load_scene(scene, name);
+        self.history.checkpoint(&self.state);
         self.cmd_edit = None;
         self.world_drag = None;
+    }
+
+    /// Goes back to the scene before the last change (Ctrl+Z); says so on the status line.
+    pub fn undo(&mut self) {
+        self.status = if self.history.undo(&mut self.state) {
+            self.cmd_edit = None;
+            self.world_drag = None;
+            "Undone (Ctrl+Shift+Z or Ctrl+Y redoes)".into()
+        } else {
+            "Nothing to undo".into()
+        };
+    }
+
+    /// Goes forward again after [`App::undo`] (Ctrl+Shift+Z or Ctrl+Y).
+    pub fn redo(&mut self) {
+        self.status = if self.history.redo(&mut self.state) {
+            self.cmd_edit = None;
+            self.world_drag = None;
+            "Redone".into()
+        } else {
+            "Nothing to redo".into()
+        };
     }
 
     /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
@@ -191,11 +219,13 @@ impl App {
 
     /// Resets the scene to the one last opened (the default scene at first).
     pub fn reset(&mut self) {
+        self.history.checkpoint(&self.state);
         let home = self.state.home_scene.clone();
         self.state.scene = home;
         self.state.selected_light = 0;
+        self.history.checkpoint(&self.state);
         self.cmd_edit = None;
-        self.status = format!("Reset to {}", self.state.scene_name);
+        self.status = format!("Reset to {} (Ctrl+Z undoes)", self.state.scene_name);
     }
 
     fn shortcuts(&mut self, ctx: &egui::Context) {
@@ -203,11 +233,16 @@ impl App {
         let editing = ctx.text_edit_focused();
         let in_lesson = self.lesson.is_some();
         let presenting = self.presenting;
-        let (mut open, mut save) = (false, false);
+        let (mut open, mut save, mut undo, mut redo) = (false, false, false, false);
         let mut pressed = Vec::new();
         ctx.input_mut(|i| {
             open = i.consume_key(Modifiers::COMMAND, Key::O);
             save = i.consume_key(Modifiers::COMMAND, Key::S);
+            // A text field keeps its own undo. Shift+Z first: Ctrl+Z alone matches it too.
+            if !editing {
+                redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z) || i.consume_key(Modifiers::COMMAND, Key::Y);
+                undo = !redo && i.consume_key(Modifiers::COMMAND, Key::Z);
+            }
             if i.key_pressed(Key::F1) {
                 pressed.push(Key::F1);
             }
@@ -246,6 +281,12 @@ impl App {
         if save {
             let p = std::path::PathBuf::from(self.state.scene_path.trim());
             let _ = self.save_scene(&p);
+        }
+        if undo {
+            self.undo();
+        }
+        if redo {
+            self.redo();
         }
         for k in pressed {
             match k {
@@ -378,10 +419,13 @@ impl App {
                     let timing = if self.show_timings { format!(" · render {:.1} ms", self.viewport.last_render_ms) } else { String::new() };
                     ui.label(
                         RichText::new(format!(
-                            "{} · {} triangles · {} lights{timing}",
+                            "{} · {} triangles · {}{timing}",
                             self.viewport.backend_name(),
                             tris,
-                            self.state.scene.lights.len(),
+                            match self.state.scene.lights.len() {
+                                1 => "1 light".to_string(),
+                                n => format!("{n} lights"),
+                            },
                         ))
                         .small()
                         .color(ui.visuals().weak_text_color()),
@@ -550,6 +594,7 @@ impl eframe::App for App {
         if drawn.as_ref() != Some(&self.state.scene) {
             ctx.request_repaint();
         }
+        self.history.feed(ctx.input(|i| i.time), &self.state);
         self.bench_step(&ctx);
     }
 

@@ -145,7 +145,9 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     );
     drop(q);
     if let Some(s) = chosen {
+        app.history.checkpoint(&app.state);
         app.state.scene = apply_setting(&measured, &s);
+        app.history.checkpoint(&app.state);
         app.state.samples = s.samples;
     }
 }

@@ -310,7 +310,10 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
         let sight = Stroke::new(1.0, Color32::from_gray(120));
         painter.add(egui::Shape::dashed_line(&visible_part(occ, (cam.eye, e), (cam.target, t)), sight, 5.0, 4.0));
         painter.circle_filled(e, 4.0, seen(occ, cam.eye, e, Color32::WHITE));
-        painter.text(e + egui::vec2(8.0, -8.0), Align2::LEFT_BOTTOM, "eye", FontId::proportional(14.0), seen(occ, cam.eye, e, Color32::from_gray(220)));
+        // The label sits behind the eye, on the side away from the frustum.
+        let d = if (t - e).length() > 1.0 { (t - e).normalized() } else { egui::vec2(1.0, -1.0).normalized() };
+        let align = Align2([if d.x > 0.0 { egui::Align::Max } else { egui::Align::Min }, if d.y > 0.0 { egui::Align::Max } else { egui::Align::Min }]);
+        painter.text(e - d * 8.0, align, "eye", FontId::proportional(14.0), seen(occ, cam.eye, e, Color32::from_gray(220)));
     }
 }
 
