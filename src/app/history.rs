@@ -71,23 +71,13 @@ impl History {
 
     /// Goes back one step; false when there is none.
     pub fn undo(&mut self, state: &mut UiState) -> bool {
-        match self.undoer.undo(&Point::of(state)) {
-            Some(p) => {
-                p.clone().restore(state);
-                true
-            }
-            None => false,
-        }
+        let to = self.undoer.undo(&Point::of(state)).cloned();
+        to.map(|p| p.restore(state)).is_some()
     }
 
     /// Goes forward one step after an undo; false when there is none.
     pub fn redo(&mut self, state: &mut UiState) -> bool {
-        match self.undoer.redo(&Point::of(state)) {
-            Some(p) => {
-                p.clone().restore(state);
-                true
-            }
-            None => false,
-        }
+        let to = self.undoer.redo(&Point::of(state)).cloned();
+        to.map(|p| p.restore(state)).is_some()
     }
 }

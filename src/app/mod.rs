@@ -191,24 +191,22 @@ impl App {
 
     /// Goes back to the scene before the last change (Ctrl+Z); says so on the status line.
     pub fn undo(&mut self) {
-        self.status = if self.history.undo(&mut self.state) {
-            self.cmd_edit = None;
-            self.world_drag = None;
-            "Undone (Ctrl+Shift+Z or Ctrl+Y redoes)".into()
-        } else {
-            "Nothing to undo".into()
-        };
+        let done = self.history.undo(&mut self.state);
+        self.after_history(done, "Undone (Ctrl+Shift+Z or Ctrl+Y redoes)", "Nothing to undo");
     }
 
     /// Goes forward again after [`App::undo`] (Ctrl+Shift+Z or Ctrl+Y).
     pub fn redo(&mut self) {
-        self.status = if self.history.redo(&mut self.state) {
+        let done = self.history.redo(&mut self.state);
+        self.after_history(done, "Redone", "Nothing to redo");
+    }
+
+    fn after_history(&mut self, done: bool, yes: &str, no: &str) {
+        if done {
             self.cmd_edit = None;
             self.world_drag = None;
-            "Redone".into()
-        } else {
-            "Nothing to redo".into()
-        };
+        }
+        self.status = if done { yes } else { no }.to_string();
     }
 
     /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
