@@ -72,10 +72,10 @@ fn the_shipped_lesson_opens_from_the_top_bar_and_every_step_is_reached_with_the_
     h.run();
     assert_step(&h, &l, l.len() - 1);
     // The buttons step too.
-    h.get_by_label("< Previous").click();
+    h.get_by_label("← Previous").click();
     h.run();
     assert_step(&h, &l, l.len() - 2);
-    h.get_by_label("Next >").click();
+    h.get_by_label("Next →").click();
     h.run();
     assert_step(&h, &l, l.len() - 1);
     // Esc closes the lesson; the step's scene stays.
@@ -251,4 +251,15 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
     assert!(h.state().lesson.is_none());
     assert_eq!(h.state().state.scene.material.shininess, 77.0);
     assert!(h.state().status.contains("not reopened") && h.state().status.contains("/no/such/lesson"), "{}", h.state().status);
+}
+
+#[test]
+fn lesson_text_arrows_are_drawn_as_arrows() {
+    // The theme adds the monospace font as the proportional family's last fallback, so the
+    // arrows lessons use need no ASCII stand-in; a glyph no font has still gets one.
+    let mut h = harness();
+    h.run();
+    let text = "ns = 1 → broad; ← back; a ⇒ b; ↑ ↓";
+    assert_eq!(lightlab::app::lesson_view::printable(&h.ctx, text, &egui::FontFamily::Proportional), text);
+    assert_eq!(lightlab::app::lesson_view::printable(&h.ctx, "done ✓", &egui::FontFamily::Proportional), "done ?");
 }

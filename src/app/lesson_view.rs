@@ -240,10 +240,10 @@ impl App {
             ui.separator();
             ui.horizontal(|ui| {
                 let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
-                if ui.add_enabled(s.index > 0, b("< Previous")).on_hover_text("Previous step (← or PageUp)").clicked() {
+                if ui.add_enabled(s.index > 0, b("← Previous")).on_hover_text("Previous step (← or PageUp)").clicked() {
                     action = Some(StepMove::Previous);
                 }
-                if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next >")).on_hover_text("Next step (→ or PageDown)").clicked() {
+                if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next →")).on_hover_text("Next step (→ or PageDown)").clicked() {
                     action = Some(StepMove::Next);
                 }
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {

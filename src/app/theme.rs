@@ -5,8 +5,9 @@ use egui::{Color32, FontFamily, FontId, Stroke, TextStyle, Theme};
 /// Accent colour (selection, focus).
 pub const ACCENT: Color32 = Color32::from_rgb(255, 190, 70);
 
-/// Applies the theme to `ctx`.
+/// Applies the theme to `ctx`: colours, text sizes and fonts (see [`fonts`]).
 pub fn apply(ctx: &egui::Context) {
+    ctx.set_fonts(fonts());
     ctx.set_theme(Theme::Dark);
     ctx.style_mut_of(Theme::Dark, |style| {
         style.text_styles = [
@@ -34,4 +35,17 @@ pub fn apply(ctx: &egui::Context) {
         v.widgets.hovered.weak_bg_fill = Color32::from_rgb(66, 70, 84);
         v.widgets.active.weak_bg_fill = Color32::from_rgb(90, 80, 50);
     });
+}
+
+/// egui's built-in fonts, with the monospace font (Hack) added as the last fallback of the
+/// proportional family: Ubuntu Light has no arrows (→ ← ↑ ↓ ⇒), which lessons and hints use.
+pub fn fonts() -> egui::FontDefinitions {
+    let mut fonts = egui::FontDefinitions::default();
+    if fonts.font_data.contains_key("Hack")
+        && let Some(family) = fonts.families.get_mut(&FontFamily::Proportional)
+        && !family.iter().any(|f| f == "Hack")
+    {
+        family.push("Hack".to_owned());
+    }
+    fonts
 }
