@@ -77,7 +77,8 @@ struct RawLight {
     ambient: Option<S<[f64; 3]>>,
     diffuse: Option<S<[f64; 3]>>,
     specular: Option<S<[f64; 3]>>,
-    position: Option<S<[f64; 3]>>,
+    /// `[x, y, z]`, or OpenGL's `GL_POSITION` `[x, y, z, w]` (w = 0: a directional light).
+    position: Option<S<Vec<f64>>>,
     direction: Option<S<[f64; 3]>>,
     cutoff: Option<S<f64>>,
     exponent: Option<S<f64>>,
@@ -171,16 +172,37 @@ impl Cx<'_> {
     }
 
     fn vector(&mut self, v: &S<[f64; 3]>, key: &str, nonzero: bool) -> DVec3 {
-        let c = *v.get_ref();
+        self.coords(*v.get_ref(), v.span(), key, nonzero)
+    }
+
+    fn coords(&mut self, c: [f64; 3], span: Range<usize>, key: &str, nonzero: bool) -> DVec3 {
         if c.iter().any(|x| !x.is_finite() || x.abs() > COORD_MAX) {
-            self.push(v.span(), key, format!("{c:?} has a coordinate that is not finite or beyond ±{COORD_MAX:e}"));
+            self.push(span, key, format!("{c:?} has a coordinate that is not finite or beyond ±{COORD_MAX:e}"));
             return DVec3::ZERO;
         }
         let d = DVec3::from_array(c);
         if nonzero && d == DVec3::ZERO {
-            self.push(v.span(), key, "must not be the zero vector (it gives a direction)".into());
+            self.push(span, key, "must not be the zero vector (it gives a direction)".into());
         }
         d
+    }
+
+    /// A light's `position`: `[x, y, z]` (w = None) or OpenGL's `[x, y, z, w]`; None (with a
+    /// problem recorded) for any other length or a non-finite w.
+    fn homogeneous(&mut self, v: &S<Vec<f64>>, key: &str) -> Option<([f64; 3], Option<f64>)> {
+        match v.get_ref()[..] {
+            [x, y, z] => Some(([x, y, z], None)),
+            [x, y, z, w] if w.is_finite() => Some(([x, y, z], Some(w))),
+            [_, _, _, w] => {
+                self.push(v.span(), key, format!("w = {} is not a finite number", fmt_num(w)));
+                None
+            }
+            ref c => {
+                let n = c.len();
+                self.push(v.span(), key, format!("has {n} numbers; allowed: [x, y, z], or OpenGL's [x, y, z, w] where w = 0 makes a directional light"));
+                None
+            }
+        }
     }
 
     fn choice<T: Copy>(&mut self, v: &S<String>, key: &str, allowed: &[(&str, T)]) -> Option<T> {
@@ -363,10 +385,14 @@ impl Cx<'_> {
         let span = raw.span();
         let r = raw.get_ref();
         let k = |name: &str| format!("light[{i}].{name}");
-        let kind_name = match &r.kind {
-            Some(t) => self.choice(t, &k("type"), &[("directional", 0), ("point", 1), ("spot", 2)]),
-            None => {
-                self.missing(span.clone(), &k("type"), "`type` = \"directional\", \"point\" or \"spot\"");
+        let homogeneous = r.position.as_ref().map(|p| (self.homogeneous(p, &k("position")), p.span()));
+        let kind_name = match (&r.kind, &homogeneous) {
+            (Some(t), _) => self.choice(t, &k("type"), &[("directional", 0), ("point", 1), ("spot", 2)]),
+            // OpenGL's GL_POSITION alone says which: w = 0 directional, else point.
+            (None, Some((Some((_, Some(w))), _))) => Some(if *w == 0.0 { 0 } else { 1 }),
+            (None, Some((None, _))) => None, // the position's own problem is reported
+            (None, _) => {
+                self.missing(span.clone(), &k("type"), "`type` = \"directional\", \"point\" or \"spot\" (or OpenGL's `position` = [x, y, z, w])");
                 None
             }
         };
@@ -388,7 +414,6 @@ impl Cx<'_> {
         let sp = |o: &Option<S<[f64; 3]>>| o.as_ref().map(|v| v.span());
         let spf = |o: &Option<S<f64>>| o.as_ref().map(|v| v.span());
         if kind == 0 {
-            unused(self, sp(&r.position), "position", "point and spot");
             unused(self, sp(&r.attenuation), "attenuation", "point and spot");
         }
         if kind != 2 {
@@ -400,17 +425,39 @@ impl Cx<'_> {
         }
 
         let mut position = DVec3::ZERO;
-        if kind != 0 {
-            match &r.position {
-                Some(p) => position = self.vector(p, &k("position"), false),
-                None => self.missing(span.clone(), &k("position"), &format!("a {kind_word} light needs `position` = [x, y, z]")),
+        // A directional light given as OpenGL's [x, y, z, 0]: it shines from (x, y, z).
+        let mut from_gl = None;
+        match (kind, homogeneous) {
+            (_, Some((None, _))) => {} // already reported
+            (0, Some((Some((c, Some(w))), s))) if w == 0.0 => {
+                if r.direction.is_some() {
+                    self.push(s, &k("position"), "give `direction` or `position` = [x, y, z, 0], not both".into());
+                } else {
+                    from_gl = Some(-self.coords(c, s, &k("position"), true));
+                }
             }
+            (0, Some((Some(_), s))) => self.push(
+                s,
+                &k("position"),
+                "a directional light has no `position` (only point and spot lights do); OpenGL's [x, y, z, 0] names where it shines from".into(),
+            ),
+            (_, Some((Some((_, Some(w))), s))) if w == 0.0 => {
+                self.push(s, &k("position"), format!("w = 0 makes a directional light; a {kind_word} light needs w ≠ 0, or [x, y, z]"))
+            }
+            (_, Some((Some((c, w)), s))) => {
+                let w = w.unwrap_or(1.0);
+                position = self.coords(c.map(|x| x / w), s, &k("position"), false);
+            }
+            (0, None) => {}
+            (_, None) => self.missing(span.clone(), &k("position"), &format!("a {kind_word} light needs `position` = [x, y, z]")),
         }
         let mut direction = DVec3::NEG_Z;
         if kind != 1 {
-            match &r.direction {
-                Some(d) => direction = self.vector(d, &k("direction"), true),
-                None => self.missing(
+            match (&r.direction, from_gl) {
+                (_, Some(d)) => direction = d,
+                (Some(d), None) => direction = self.vector(d, &k("direction"), true),
+                (None, None) if kind == 0 && r.position.is_some() => {} // its position was reported
+                (None, None) => self.missing(
                     span.clone(),
                     &k("direction"),
                     &format!("a {kind_word} light needs `direction` = [x, y, z], where its light travels"),

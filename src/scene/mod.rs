@@ -3,6 +3,8 @@
 
 mod camera;
 mod error;
+#[cfg(test)]
+mod gl_position_tests;
 mod load;
 pub mod locate;
 pub mod presets;
