@@ -7,6 +7,8 @@
 //! * egui_kittest snapshots of each instrument (`tests/snapshots/ui/instruments/`), and a
 //!   click in the explorer's screen view pins a point.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -386,6 +388,18 @@ fn snapshot_compare_shading() {
 
 // ---- The hook in the explorer -------------------------------------------------------------
 
+/// Clicks the screen view at `fraction` of its width from the left, halfway down.
+fn click_screen_view(h: &mut Harness<'_, App>, fraction: f32) {
+    let rect = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    let at = egui::pos2(rect.left() + rect.width() * fraction, rect.center().y);
+    h.hover_at(at);
+    h.step();
+    h.drag_at(at);
+    h.step();
+    h.drop_at(at);
+    h.run();
+}
+
 #[test]
 fn clicking_the_screen_view_pins_a_point() {
     let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
@@ -396,14 +410,7 @@ fn clicking_the_screen_view_pins_a_point() {
         app.instruments.state.open = true;
     }
     h.run();
-    let rect = h.state().instruments.screen_rect.expect("the screen view was drawn");
-    let at = egui::pos2(rect.left() + rect.width() * 0.24, rect.center().y);
-    h.hover_at(at);
-    h.step();
-    h.drag_at(at);
-    h.step();
-    h.drop_at(at);
-    h.run();
+    click_screen_view(&mut h, 0.24);
     let pin = h.state().instruments.state.inspector.pin.expect("a point was pinned");
     assert!(pin.front);
     assert!((pin.position.length() - 1.0).abs() < 0.01, "on the unit sphere: {}", pin.position);
@@ -411,6 +418,56 @@ fn clicking_the_screen_view_pins_a_point() {
     // Idle again afterwards.
     let steps = h.run();
     assert!(steps <= 3, "kept repainting ({steps} steps)");
+}
+
+#[test]
+fn the_instruments_come_back_after_a_restart_as_they_were_left() {
+    use lightlab::app::instruments::compare::CompareMode;
+    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
+    h.state_mut().state.views.world = false;
+    h.state_mut().instruments.state.open = true;
+    h.run();
+    // Pin a point by clicking, as a user would, then set up the other instruments.
+    click_screen_view(&mut h, 0.3);
+    assert!(h.state().instruments.state.inspector.pin.is_some(), "a point was pinned");
+    {
+        let st = &mut h.state_mut().instruments.state;
+        st.tab = InstrumentTab::Compare;
+        st.compare.mode = CompareMode::Snapshot;
+        st.compare.split = 0.3;
+        st.compare.snapshot = Some(Scene { shading: Shading::Vertex, ..Scene::default() });
+        st.terms.solo = Some(0);
+        st.over_range.mark = false;
+    }
+    h.run();
+    let left = h.state().instruments.state.clone();
+    let mut mem = common::MemoryStorage::default();
+    eframe::App::save(h.state_mut(), &mut mem);
+    drop(h);
+
+    let restored: UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
+    let restored = restored.validated();
+    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(move |cc| App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), restored));
+    h.run();
+    assert_eq!(h.state().instruments.state, left, "the instruments as they were left");
+    {
+        use egui_kittest::kittest::Queryable;
+        assert!(h.query_all_by_label_contains("snapshot").next().is_some(), "the window is open on the comparison with the snapshot");
+    }
+
+    // What a file edited by hand (or an older version) could hold is checked on the way in.
+    let mut bad = UiState::default();
+    bad.instruments.inspector.pin = Some(Pin { pixel: [1, 1], position: glam::DVec3::NAN, normal: glam::DVec3::Y, front: true });
+    bad.instruments.compare.split = 7.0;
+    bad.instruments.compare.preset = "unobtainium".into();
+    let mut broken = Scene::default();
+    broken.material.shininess = f64::NAN;
+    bad.instruments.compare.snapshot = Some(broken);
+    let ok = bad.validated().instruments;
+    assert_eq!(ok.inspector.pin, None);
+    assert_eq!(ok.compare.split, 0.5);
+    assert_eq!(ok.compare.preset, "polished_gold");
+    assert_eq!(ok.compare.snapshot, None);
 }
 
 #[test]

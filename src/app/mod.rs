@@ -136,6 +136,7 @@ impl App {
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
             .map(|frames| Bench { frames, times: Vec::new(), last: None });
+        let instruments = state.instruments.clone();
         let mut app = Self {
             applied_scale: state.ui_scale,
             state,
@@ -159,7 +160,7 @@ impl App {
             presentation_panels: false,
             real_window: false,
             ctx: Some(ctx.clone()),
-            instruments: Default::default(),
+            instruments: instruments::Instruments::with_state(instruments),
             frames: 0,
             show_timings: true,
             persist: std::env::var_os("LIGHTLAB_FRESH").is_none(),
@@ -598,6 +599,7 @@ impl eframe::App for App {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         self.state.lesson = self.lesson_place();
+        self.state.instruments = self.instruments.state.clone();
         if self.persist {
             eframe::set_value(storage, STORAGE_KEY, &self.state);
         }

@@ -122,6 +122,9 @@ pub struct UiState {
     pub scene_name: String,
     /// The lesson open when the explorer last saved its state, and its step.
     pub lesson: Option<LessonPlace>,
+    /// The instruments as they were left: open or not, the tab, the pinned point, the term
+    /// views', over-range and comparison settings (its saved snapshot included).
+    pub instruments: super::instruments::InstrumentsState,
 }
 
 impl Default for UiState {
@@ -145,6 +148,7 @@ impl Default for UiState {
             export_size: [1024, 1024],
             scene_name: "default".into(),
             lesson: None,
+            instruments: Default::default(),
         }
     }
 }
@@ -179,14 +183,8 @@ impl UiState {
                 self.home_camera = self.scene.camera;
             }
         }
-        let home = crate::scene::to_toml(&self.home_scene, None);
-        match crate::scene::parse(&home, std::path::Path::new("<restored state>"), None) {
-            Ok(mut s) => {
-                s.material_preset = self.home_scene.material_preset.take();
-                self.home_scene = s;
-            }
-            Err(_) => self.home_scene = Scene::default(),
-        }
+        self.home_scene = round_trip(&self.home_scene).unwrap_or_default();
+        self.instruments = self.instruments.validated(round_trip);
         if !super::fields::camera_valid(&self.home_camera) {
             self.home_camera = self.scene.camera;
         }
@@ -202,4 +200,13 @@ impl UiState {
         self.export_size = self.export_size.map(|v| v.clamp(16, 8192));
         self
     }
+}
+
+/// `scene` written as a scene file and read back: None when the file would not load (a value
+/// out of range), so a restored state only ever holds scenes a file could.
+fn round_trip(scene: &Scene) -> Option<Scene> {
+    let text = crate::scene::to_toml(scene, None);
+    let mut s = crate::scene::parse(&text, std::path::Path::new("<restored state>"), None).ok()?;
+    s.material_preset = scene.material_preset.clone();
+    Some(s)
 }

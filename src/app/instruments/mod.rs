@@ -76,6 +76,27 @@ pub struct InstrumentsState {
     pub compare: compare::CompareState,
 }
 
+impl InstrumentsState {
+    /// Checks a restored state: a pinned point must be finite, the split inside the image,
+    /// the comparison preset one that exists, and the saved snapshot a scene that `check`
+    /// accepts (it gets dropped otherwise).
+    pub fn validated(mut self, check: impl Fn(&Scene) -> Option<Scene>) -> Self {
+        if let Some(p) = self.inspector.pin
+            && !(p.position.is_finite() && p.normal.is_finite())
+        {
+            self.inspector.pin = None;
+        }
+        if !(0.0..=1.0).contains(&self.compare.split) {
+            self.compare.split = 0.5;
+        }
+        if crate::scene::presets::find(&self.compare.preset).is_none() {
+            self.compare.preset = compare::CompareState::default().preset;
+        }
+        self.compare.snapshot = self.compare.snapshot.as_ref().and_then(check);
+        self
+    }
+}
+
 /// The instruments: their state and the images they cache.
 #[derive(Default)]
 pub struct Instruments {
@@ -100,6 +121,11 @@ pub struct Inputs<'a> {
 }
 
 impl Instruments {
+    /// The instruments resuming `state` (nothing cached yet).
+    pub fn with_state(state: InstrumentsState) -> Self {
+        Instruments { state, ..Default::default() }
+    }
+
     /// Shows the instruments window (when open). `term` is the screen view's term: the term
     /// views set it. Returns whether the window changed something outside itself (the caller
     /// repaints then).
