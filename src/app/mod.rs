@@ -38,6 +38,11 @@ use meshes::MeshCache;
 use viewport::Viewport;
 use views::command::Edit;
 
+/// The command view's narrowest width beside the graphics, points.
+const COMMAND_MIN_WIDTH: f32 = 320.0;
+/// The narrowest the screen and world views get when the command view is beside them, points.
+const GRAPHICS_MIN_WIDTH: f32 = 360.0;
+
 /// The key under which the state is stored between runs.
 pub const STORAGE_KEY: &str = "lightlab-state";
 
@@ -107,6 +112,8 @@ pub struct App {
     reopen_on_start: bool,
     /// Undo / redo of the scene (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y).
     pub history: history::History,
+    /// Whether the command view is switched on but left out this frame for lack of room.
+    pub command_hidden: bool,
 }
 
 impl App {
@@ -168,6 +175,7 @@ impl App {
             bench,
             reopen_on_start: false,
             history: Default::default(),
+            command_hidden: false,
         };
         if app.bench.is_some() {
             app.persist = false;
@@ -344,7 +352,8 @@ impl App {
     fn top_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::top("top-bar").show(ui, |ui| {
             ui.add_space(3.0);
-            ui.horizontal(|ui| {
+            // Wrapped: at a large UI scale the bar takes a second row rather than losing its end.
+            ui.horizontal_wrapped(|ui| {
                 ui.label(RichText::new("lightlab").size(21.0).strong().color(theme::ACCENT));
                 ui.separator();
                 let label = ui.label("Scene");
@@ -387,32 +396,57 @@ impl App {
                 if m != s.model {
                     panels::light_model::set_model(s, m);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    if ui.button("Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
-                        self.help_open = !self.help_open;
-                    }
-                    if ui.button("Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
-                        self.reset();
-                    }
-                    ui.add(
-                        egui::DragValue::new(&mut self.state.ui_scale)
-                            .range(0.5..=3.0)
-                            .speed(0.01)
-                            .custom_formatter(|v, _| format!("{:.0} %", v * 100.0))
-                            .custom_parser(|s| s.trim().trim_end_matches('%').trim().parse::<f64>().ok().map(|v| v / 100.0)),
-                    )
-                    .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
-                    ui.label("UI");
-                });
+                // Right-aligned where they fit on this row, else wrapped on after the rest.
+                if ui.max_rect().right() - ui.next_widget_position().x >= 210.0 {
+                    ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| self.top_bar_end(ui, true));
+                } else {
+                    self.top_bar_end(ui, false);
+                }
             });
             ui.add_space(2.0);
         });
     }
 
+    /// The top bar's last items: UI scale, Reset, Help (`reversed` for a right-to-left layout).
+    fn top_bar_end(&mut self, ui: &mut egui::Ui, reversed: bool) {
+        let mut items: [&dyn Fn(&mut Self, &mut egui::Ui); 4] = [
+            &|_, ui| {
+                ui.label("UI");
+            },
+            &|app, ui| {
+                ui.add(
+                    egui::DragValue::new(&mut app.state.ui_scale)
+                        .range(0.5..=3.0)
+                        .speed(0.01)
+                        .custom_formatter(|v, _| format!("{:.0} %", v * 100.0))
+                        .custom_parser(|s| s.trim().trim_end_matches('%').trim().parse::<f64>().ok().map(|v| v / 100.0)),
+                )
+                .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
+            },
+            &|app, ui| {
+                if ui.button("Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
+                    app.reset();
+                }
+            },
+            &|app, ui| {
+                if ui.button("Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
+                    app.help_open = !app.help_open;
+                }
+            },
+        ];
+        if reversed {
+            items.reverse();
+        }
+        for item in items {
+            item(self, ui);
+        }
+    }
+
     fn status_bar(&mut self, ui: &mut egui::Ui) {
         egui::Panel::bottom("status-bar").show(ui, |ui| {
+            // The figures on the right first; the status message gets what is left, cut short
+            // with … (its whole text on hover) when the window is narrow.
             ui.horizontal(|ui| {
-                ui.label(RichText::new(&self.status).small());
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                     let tris = self.meshes.full(&self.state.scene.object).map(|m| m.triangle_count()).unwrap_or(0);
                     let timing = if self.show_timings { format!(" · render {:.1} ms", self.viewport.last_render_ms) } else { String::new() };
@@ -429,6 +463,9 @@ impl App {
                         .small()
                         .color(ui.visuals().weak_text_color()),
                     );
+                    ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                        ui.add(egui::Label::new(RichText::new(&self.status).small()).truncate());
+                    });
                 });
             });
         });
@@ -457,14 +494,20 @@ impl App {
     fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
         let v = self.state.views;
         let graphics = v.screen || v.world;
-        // Beside a lesson on a narrow window the command view would squeeze the screen view
-        // to nothing: it then waits until the window is wider (or the lesson closes).
-        let room = self.lesson.is_none() || ui.available_rect_before_wrap().width() >= 880.0;
+        // On a narrow window (or a large UI scale, or beside a lesson) the command view would
+        // squeeze the screen view to nothing: it then waits until there is room, and the
+        // screen view says so. It may never take the graphics below GRAPHICS_MIN_WIDTH.
+        let avail = ui.available_rect_before_wrap().width();
+        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH && (self.lesson.is_none() || avail >= 880.0);
+        self.command_hidden = v.command && graphics && !room;
+        if self.command_hidden {
+            self.cell_rects.clear();
+        }
         if v.command && graphics && room {
             egui::Panel::right("command-panel")
                 .resizable(true)
                 .default_size(470.0)
-                .min_size(320.0)
+                .size_range(COMMAND_MIN_WIDTH..=avail - GRAPHICS_MIN_WIDTH)
                 .frame(egui::Frame::NONE)
                 .show(ui, |ui| {
                     let r = ui.max_rect();

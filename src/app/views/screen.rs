@@ -93,7 +93,14 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
         app.state.term.name(),
         if app.state.encoding == crate::output::Encoding::Srgb { "sRGB" } else { "linear" },
     );
-    painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "SCREEN", FontId::proportional(13.0), Color32::from_gray(150));
-    painter.text(rect.right_top() + egui::vec2(-8.0, 6.0), Align2::RIGHT_TOP, label, FontId::proportional(13.0), Color32::from_gray(150));
+    let caption = painter.text(rect.right_top() + egui::vec2(-8.0, 6.0), Align2::RIGHT_TOP, label, FontId::proportional(13.0), Color32::from_gray(150));
+    // The view's name only where the caption leaves room for it.
+    if caption.left() - rect.left() > 80.0 {
+        painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "SCREEN", FontId::proportional(13.0), Color32::from_gray(150));
+    }
+    if app.command_hidden {
+        let note = "command view hidden: no room (wider window, or Ctrl − for a smaller UI)";
+        painter.text(rect.left_bottom() + egui::vec2(8.0, -6.0), Align2::LEFT_BOTTOM, note, FontId::proportional(13.0), Color32::from_gray(170));
+    }
     crate::app::instruments::screen_hook(ui, &response, rect, &shown, size, app);
 }

@@ -1,0 +1,73 @@
+//! The explorer at the UI scales a projector needs, on a 1280×800 window (egui_kittest,
+//! wgpu): nothing in the top bar is cut off, the screen view keeps a usable share of the
+//! width (the command view steps aside, and says so, when there is no room for it), and the
+//! status message is shortened rather than run into the figures beside it.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use lightlab::app::{App, UiState};
+
+/// The window is 1280×800 pixels whatever the scale, as on a projector.
+fn at_scale(scale: f32) -> Harness<'static, App> {
+    let state = UiState { ui_scale: scale, ..UiState::default() };
+    let size = egui::vec2(1280.0, 800.0) / scale;
+    let mut h = Harness::builder().with_size(size).wgpu().build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
+    h.state_mut().show_timings = false;
+    h.run();
+    h
+}
+
+fn window(h: &Harness<'_, App>) -> egui::Rect {
+    h.ctx.content_rect()
+}
+
+#[test]
+fn every_top_bar_control_is_on_screen_at_every_scale() {
+    for scale in [1.0, 1.25, 1.5, 2.0] {
+        let h = at_scale(scale);
+        let win = window(&h);
+        for label in ["Help", "Reset", "Present", "Instruments"] {
+            let r = h.get_by_label(label).rect();
+            assert!(win.contains_rect(r), "{scale}: {label} at {r:?} is outside the window {win:?}");
+        }
+        let opengl = h.get_by_label("OpenGL").rect();
+        let ui_label = h.get_by_label("UI").rect();
+        assert!(!opengl.intersects(ui_label), "{scale}: OpenGL {opengl:?} and UI {ui_label:?} overlap");
+    }
+}
+
+#[test]
+fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
+    let h = at_scale(1.0);
+    assert!(!h.state().command_hidden, "at 100 % the command view fits beside the graphics");
+    assert!(!h.state().cell_rects.is_empty(), "the command view was drawn");
+
+    for scale in [1.25, 1.5, 2.0] {
+        let h = at_scale(scale);
+        let win = window(&h);
+        let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+        assert!(screen.width() >= 0.4 * win.width(), "{scale}: the screen view is {} of {} points wide", screen.width(), win.width());
+        assert!(h.state().command_hidden, "{scale}: the command view should step aside");
+        assert!(h.state().cell_rects.is_empty(), "{scale}: the command view was drawn anyway");
+    }
+
+    // A narrower window at 100 %: the command view is shown, but may not squeeze the
+    // graphics below their minimum (360 points), even at its default width of 470.
+    let state = UiState::default();
+    let mut h = Harness::builder().with_size(egui::vec2(1100.0, 800.0)).wgpu().build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
+    h.run();
+    assert!(!h.state().command_hidden);
+    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    assert!(screen.width() >= 359.0, "{screen:?}");
+}
+
+#[test]
+fn a_long_status_message_is_shortened_not_overlapped() {
+    let mut h = at_scale(2.0);
+    h.state_mut().status = "Ready. F1 or ? shows the keyboard shortcuts, and this message goes on for a good while longer".into();
+    h.run();
+    let figures = h.get_by_label_contains("triangles").rect();
+    let status = h.get_by_label_contains("Ready.").rect();
+    assert!(status.right() <= figures.left() + 1.0, "status {status:?} runs into {figures:?}");
+    assert!(window(&h).contains_rect(figures), "{figures:?}");
+}
