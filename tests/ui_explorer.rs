@@ -44,6 +44,8 @@ fn default_state_renders_on_the_gpu_and_settles() {
     h.run();
     assert!(h.state().viewport.is_gpu(), "{}", h.state().viewport.backend_name());
     assert!(h.state().viewport.error.is_none(), "{:?}", h.state().viewport.error);
+    // A first start picks the multisampling for the device: 1 sample on a software one.
+    assert_eq!(h.state().state.samples, h.state().viewport.default_samples());
     let px = pixels(&h);
     // The lit sphere is there: some pixels are bright, the corners are background.
     assert!(px.chunks(3).any(|p| p[0] > 150), "nothing bright in the viewport");

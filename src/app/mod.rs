@@ -122,8 +122,14 @@ impl App {
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
         let restored = if fresh { None } else { cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY)) };
+        let first_start = restored.is_none();
         let state = restored.map(UiState::validated).unwrap_or_default();
-        Self::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state)
+        let mut app = Self::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state);
+        if first_start {
+            // Later starts keep whatever the user chose.
+            app.state.samples = app.viewport.default_samples();
+        }
+        app
     }
 
     /// The app resuming a saved `state`: as [`App::with_state`], and on the first frame the

@@ -45,6 +45,8 @@ pub struct Viewport {
     /// Why the last render failed, if it did.
     pub error: Option<String>,
     adapter: String,
+    /// What kind of device draws the view (None with the CPU stand-in).
+    device_type: Option<wgpu::DeviceType>,
 }
 
 fn rgba_to_rgb(rgba: &[u8]) -> Vec<u8> {
@@ -58,11 +60,13 @@ impl Viewport {
     pub fn new(state: Option<&egui_wgpu::RenderState>) -> Self {
         let mut error = None;
         let mut adapter = "CPU (f64 reference)".to_string();
+        let mut device_type = None;
         let gpu = state.and_then(|s| match Renderer::new(&s.device, &s.queue) {
             Ok(renderer) => {
                 let info = s.adapter.get_info();
                 let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
                 adapter = format!("GPU {name} ({:?})", info.backend);
+                device_type = Some(info.device_type);
                 Some(Gpu { state: s.clone(), renderer, export: None, texture: None, generation: 0 })
             }
             Err(e) => {
@@ -70,7 +74,7 @@ impl Viewport {
                 None
             }
         });
-        Self { gpu, cpu_texture: None, last: None, last_render_ms: 0.0, renders: 0, error, adapter }
+        Self { gpu, cpu_texture: None, last: None, last_render_ms: 0.0, renders: 0, error, adapter, device_type }
     }
 
     /// Which renderer draws the view, for the status bar.
@@ -87,6 +91,11 @@ impl Viewport {
     /// stand-in).
     pub fn sample_counts(&self) -> Vec<u32> {
         self.gpu.as_ref().map_or_else(|| vec![1], |g| g.renderer.sample_counts().to_vec())
+    }
+
+    /// The multisampling a first start uses: see [`default_samples`].
+    pub fn default_samples(&self) -> u32 {
+        default_samples(self.device_type, &self.sample_counts())
     }
 
     /// `samples` if the GPU offers it, else 1 (a count saved on another machine).
@@ -205,5 +214,28 @@ impl Viewport {
                 Ok(crate::cpu::render(scene, mesh, &cpu).to_rgb8(scene.background, opts.encoding))
             }
         }
+    }
+}
+
+/// The explorer's multisampling on a first start: 4× MSAA on a hardware GPU that offers it
+/// (smooth silhouettes for next to nothing), 1 sample on a software rasteriser such as
+/// lavapipe (where 4× costs 1.7–2× the frame, see the README) or with no GPU at all.
+pub fn default_samples(device_type: Option<wgpu::DeviceType>, counts: &[u32]) -> u32 {
+    let software = matches!(device_type, None | Some(wgpu::DeviceType::Cpu));
+    if !software && counts.contains(&4) { 4 } else { 1 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::default_samples;
+    use wgpu::DeviceType;
+
+    #[test]
+    fn hardware_gpus_start_with_4x_msaa_software_with_1_sample() {
+        assert_eq!(default_samples(Some(DeviceType::DiscreteGpu), &[1, 2, 4, 8]), 4);
+        assert_eq!(default_samples(Some(DeviceType::IntegratedGpu), &[1, 4]), 4);
+        assert_eq!(default_samples(Some(DeviceType::Cpu), &[1, 4]), 1, "lavapipe, llvmpipe, WARP");
+        assert_eq!(default_samples(None, &[1]), 1, "the CPU stand-in");
+        assert_eq!(default_samples(Some(DeviceType::DiscreteGpu), &[1]), 1, "a GPU without 4 (never on WebGPU, but then 1)");
     }
 }
