@@ -71,3 +71,24 @@ fn a_long_status_message_is_shortened_not_overlapped() {
     assert!(status.right() <= figures.left() + 1.0, "status {status:?} runs into {figures:?}");
     assert!(window(&h).contains_rect(figures), "{figures:?}");
 }
+
+#[test]
+fn the_help_and_instruments_windows_fit_at_150_percent() {
+    use egui::accesskit::Role;
+    let mut h = at_scale(1.5);
+    let win = window(&h);
+    h.key_press(egui::Key::F1);
+    h.run();
+    let help: Vec<egui::Rect> = h.query_all_by_role(Role::Window).map(|n| n.rect()).collect();
+    assert_eq!(help.len(), 1, "{help:?}");
+    assert!(win.contains_rect(help[0]), "help {:?} outside {win:?}", help[0]);
+    h.key_press(egui::Key::Escape);
+    h.state_mut().instruments.state.open = true;
+    h.run();
+    let inst: Vec<egui::Rect> = h.query_all_by_role(Role::Window).map(|n| n.rect()).collect();
+    assert_eq!(inst.len(), 1, "{inst:?}");
+    assert!(win.contains_rect(inst[0]), "instruments {:?} outside {win:?}", inst[0]);
+    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    let free = screen.width() - inst[0].intersect(screen).width().max(0.0);
+    assert!(free >= 0.8 * screen.width() && !inst[0].contains(screen.center()), "the instruments {:?} cover the screen view {screen:?}", inst[0]);
+}

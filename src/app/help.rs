@@ -34,15 +34,21 @@ pub fn show(ctx: &egui::Context, open: &mut bool) {
         .resizable(false)
         .anchor(Align2::CENTER_CENTER, [0.0, 0.0])
         .show(ctx, |ui| {
-            egui::Grid::new("shortcuts").num_columns(2).spacing([24.0, 8.0]).striped(true).show(ui, |ui| {
-                for (k, v) in SHORTCUTS {
-                    ui.label(RichText::new(k).monospace().strong());
-                    ui.label(v);
-                    ui.end_row();
-                }
-            });
+            // Scrolls where a large UI scale makes it taller than the window.
+            egui::ScrollArea::vertical().max_height(ctx.content_rect().height() - 110.0).show(ui, |ui| shortcut_grid(ui));
             ui.add_space(8.0);
             ui.label(RichText::new("lightlab — the classic illumination model: ambient, Lambert diffuse, Phong specular, attenuation, spotlights.").small());
         });
     *open = still;
+}
+
+/// The shortcuts, a row each.
+fn shortcut_grid(ui: &mut egui::Ui) {
+    egui::Grid::new("shortcuts").num_columns(2).spacing([24.0, 8.0]).striped(true).show(ui, |ui| {
+        for (k, v) in SHORTCUTS {
+            ui.label(RichText::new(k).monospace().strong());
+            ui.label(v);
+            ui.end_row();
+        }
+    });
 }

@@ -58,6 +58,9 @@ impl InstrumentTab {
     }
 }
 
+/// The instruments window's narrowest width, points.
+const MIN_WIDTH: f32 = 380.0;
+
 /// Everything the instruments remember (plain data, serialisable).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -133,14 +136,21 @@ impl Instruments {
         if !self.state.open {
             return false;
         }
+        // At first 660 points wide at the top right. On a narrow window (a projector at a
+        // large UI scale) that would hide the screen view, so it starts narrower, over the
+        // controls panel on the left, leaving the screen view free to click in.
+        let content = ctx.content_rect();
+        let narrow = content.width() < 1100.0;
+        let width = if narrow { MIN_WIDTH.min(content.width() - 24.0) } else { 660.0 };
+        let pos = if narrow { content.left_top() + egui::vec2(8.0, 56.0) } else { content.right_top() + egui::vec2(-width - 12.0, 56.0) };
         let mut open = true;
         let before = (*term, self.state.terms.clone());
         egui::Window::new("Instruments")
             .id(egui::Id::unique("lightlab-instruments"))
             .open(&mut open)
-            .default_pos(ctx.content_rect().right_top() + egui::vec2(-672.0, 56.0))
-            .default_size([660.0, 640.0])
-            .min_width(520.0)
+            .default_pos(pos)
+            .default_size([width, (ctx.content_rect().height() - 70.0).clamp(300.0, 640.0)])
+            .min_width(MIN_WIDTH)
             .resizable(true)
             .show(ctx, |ui| self.ui(ui, inputs, term));
         if !open {
