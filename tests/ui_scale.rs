@@ -38,11 +38,19 @@ fn every_top_bar_control_is_on_screen_at_every_scale() {
 
 #[test]
 fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
-    let h = at_scale(1.0);
-    assert!(!h.state().command_hidden, "at 100 % the command view fits beside the graphics");
-    assert!(!h.state().cell_rects.is_empty(), "the command view was drawn");
-
-    for scale in [1.25, 1.5, 2.0] {
+    // 1280×800 at 100 % and 125 % (the latter is also a 1024×640 window at 100 %): the command
+    // view is beside the graphics, which keep at least 300 points even though the command
+    // view's default width (470) would leave them less.
+    for scale in [1.0, 1.25] {
+        let h = at_scale(scale);
+        assert!(!h.state().command_hidden, "{scale}: the command view fits beside the graphics");
+        assert!(!h.state().cell_rects.is_empty(), "{scale}: the command view was drawn");
+        let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+        assert!(screen.width() >= 299.0, "{scale}: {screen:?}");
+    }
+    // 150 % and 200 %: no room for both; the command view steps aside, the screen view keeps
+    // more than half of what the controls panel leaves.
+    for scale in [1.5, 2.0] {
         let h = at_scale(scale);
         let win = window(&h);
         let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
@@ -50,15 +58,6 @@ fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
         assert!(h.state().command_hidden, "{scale}: the command view should step aside");
         assert!(h.state().cell_rects.is_empty(), "{scale}: the command view was drawn anyway");
     }
-
-    // A narrower window at 100 %: the command view is shown, but may not squeeze the
-    // graphics below their minimum (360 points), even at its default width of 470.
-    let state = UiState::default();
-    let mut h = Harness::builder().with_size(egui::vec2(1100.0, 800.0)).wgpu().build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
-    h.run();
-    assert!(!h.state().command_hidden);
-    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
-    assert!(screen.width() >= 359.0, "{screen:?}");
 }
 
 #[test]

@@ -41,7 +41,7 @@ use views::command::Edit;
 /// The command view's narrowest width beside the graphics, points.
 const COMMAND_MIN_WIDTH: f32 = 320.0;
 /// The narrowest the screen and world views get when the command view is beside them, points.
-const GRAPHICS_MIN_WIDTH: f32 = 360.0;
+const GRAPHICS_MIN_WIDTH: f32 = 300.0;
 
 /// The key under which the state is stored between runs.
 pub const STORAGE_KEY: &str = "lightlab-state";
