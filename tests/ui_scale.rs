@@ -91,3 +91,19 @@ fn the_help_and_instruments_windows_fit_at_150_percent() {
     let free = screen.width() - inst[0].intersect(screen).width().max(0.0);
     assert!(free >= 0.8 * screen.width() && !inst[0].contains(screen.center()), "the instruments {:?} cover the screen view {screen:?}", inst[0]);
 }
+
+#[test]
+fn a_lesson_at_150_percent_leaves_the_graphics_room_and_its_buttons_apart() {
+    let mut h = at_scale(1.5);
+    h.state_mut().open_shipped_lesson().expect("the shipped lesson");
+    h.run();
+    let win = window(&h);
+    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    assert!(screen.width() >= 240.0, "the screen view beside the lesson is {screen:?}");
+    let next = h.get_by_label("Next →").rect();
+    let close = h.get_by_label("Close lesson").rect();
+    assert!(!next.intersects(close), "Next {next:?} and Close {close:?} overlap");
+    assert!(win.contains_rect(close) && win.contains_rect(next), "{next:?} {close:?} outside {win:?}");
+    let status = h.get_by_label_contains("triangles").rect();
+    assert!(!close.intersects(status), "Close {close:?} runs under the status bar {status:?}");
+}

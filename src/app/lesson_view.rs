@@ -206,11 +206,12 @@ impl App {
         let big = self.presenting;
         let scale = if big { 1.85 } else { 1.0 };
         let width = ui.ctx().content_rect().width();
-        let size = if big { (width * 0.45).clamp(420.0, 1000.0) } else { 430.0 };
-        let mut panel = egui::Panel::right("lesson-panel").resizable(!big).default_size(size).min_size(if big { size } else { 320.0 });
-        if big {
-            panel = panel.max_size(size);
-        }
+        // Beside the controls it leaves the graphics their minimum where it can (at a large UI
+        // scale it narrows to 240 points rather than hide them).
+        let room = (ui.available_rect_before_wrap().width() - super::GRAPHICS_MIN_WIDTH).max(240.0);
+        let size = if big { (width * 0.45).clamp(420.0, 1000.0) } else { 430.0f32.min(room) };
+        let panel = egui::Panel::right("lesson-panel").resizable(!big).default_size(size);
+        let panel = if big { panel.exact_size(size) } else { panel.size_range(320.0f32.min(room)..=room) };
         let mut action = None;
         let mut close = false;
         panel.show(ui, |ui| {
@@ -223,7 +224,9 @@ impl App {
             ui.add_space(2.0 * scale);
             ui.label(RichText::new(p(ui, &step.title)).size(22.0 * scale).strong());
             ui.separator();
-            let nav_h = 36.0 * scale;
+            // The buttons below take two rows on a narrow panel (see the wrap there).
+            let rows = if ui.available_width() < 300.0 * scale { 2.0 } else { 1.0 };
+            let nav_h = 36.0 * scale * rows;
             egui::ScrollArea::vertical()
                 .auto_shrink([false, false])
                 .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
@@ -238,7 +241,7 @@ impl App {
                     }
                 });
             ui.separator();
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
                 if ui.add_enabled(s.index > 0, b("← Previous")).on_hover_text("Previous step (← or PageUp)").clicked() {
                     action = Some(StepMove::Previous);
@@ -246,11 +249,13 @@ impl App {
                 if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next →")).on_hover_text("Next step (→ or PageDown)").clicked() {
                     action = Some(StepMove::Next);
                 }
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    if ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked() {
-                        close = true;
-                    }
-                });
+                // Right-aligned where it fits on the row, else wrapped onto the next.
+                let close_button = |ui: &mut Ui| ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked();
+                if ui.max_rect().right() - ui.next_widget_position().x >= 120.0 * scale {
+                    close = ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), close_button).inner;
+                } else {
+                    close = close_button(ui);
+                }
             });
         });
         if let Some(m) = action {
