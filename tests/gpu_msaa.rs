@@ -201,7 +201,7 @@ fn switching_the_sample_count_back_reproduces_the_single_sample_image() {
 }
 
 #[test]
-fn unavailable_sample_counts_and_unclamped_reads_are_refused() {
+fn unavailable_sample_counts_are_refused_with_or_without_the_unclamped_image() {
     let mut g = gpu();
     let s = scene::Scene::default();
     let m = mesh::build(&s.object).expect("default mesh");
@@ -217,13 +217,33 @@ fn unavailable_sample_counts_and_unclamped_reads_are_refused() {
             other => panic!("{bad} samples: expected a Samples error, got {other:?}"),
         }
     }
-    match g.render_image(&s, &m, 32, 32, &msaa(4), true) {
-        Err(GpuError::UnclampedWithMultisampling { samples: 4 }) => {}
-        other => panic!("expected UnclampedWithMultisampling, got {other:?}"),
+    match g.render_image(&s, &m, 32, 32, &msaa(3), true) {
+        Err(GpuError::Samples { asked: 3, .. }) => {}
+        other => panic!("3 samples with the unclamped image: expected a Samples error, got {other:?}"),
     }
     // A refused request leaves the renderer working.
     assert!(
         g.render_image(&s, &m, 32, 32, &DrawOptions::default(), true)
             .is_ok()
     );
+}
+
+#[test]
+fn with_multisampling_the_unclamped_image_is_the_single_sample_one() {
+    // The RGB8 image is the multisampled one; the unclamped values and the coverage are those
+    // of the pixel centres (a second, single-sample pass), identical to a 1-sample render.
+    let mut g = gpu();
+    let mut s = scene::Scene::default();
+    s.material.specular = glam::DVec3::splat(0.9);
+    s.lights[0].diffuse = glam::DVec3::splat(1.6); // over 1 where the highlight is
+    let m = mesh::build(&s.object).expect("default mesh");
+    let single = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), true).expect("1 sample");
+    let smooth_only = g.render_image(&s, &m, 96, 96, &msaa(4), false).expect("4 samples");
+    let both = g.render_image(&s, &m, 96, 96, &msaa(4), true).expect("4 samples with the unclamped image");
+    assert_eq!(both.rgb8, smooth_only.rgb8, "the RGB8 image is the multisampled one");
+    assert_ne!(both.rgb8, single.rgb8, "multisampling changed the edge pixels");
+    assert_eq!(both.unclamped, single.unclamped, "unclamped values at the pixel centres");
+    assert_eq!(both.covered, single.covered);
+    let over = both.unclamped.as_ref().expect("unclamped").iter().filter(|p| p.iter().any(|&c| c > 1.0)).count();
+    assert!(over > 0, "the scene has over-range pixels to find");
 }

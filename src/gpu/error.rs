@@ -61,12 +61,6 @@ pub enum GpuError {
         /// What the device allows, ascending (1 = no multisampling).
         supported: Vec<u32>,
     },
-    /// The unclamped image was asked for with multisampling, which does not draw it.
-    #[error("the unclamped image is drawn only without multisampling (samples = 1); {samples} were asked for")]
-    UnclampedWithMultisampling {
-        /// The sample count in use.
-        samples: u32,
-    },
     /// Reading the image back from the GPU failed.
     #[error("reading the image back from the GPU failed: {0}")]
     Readback(String),

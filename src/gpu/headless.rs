@@ -49,9 +49,18 @@ impl Headless {
 
     /// Renders `scene` at `width`×`height` and returns RGB8 and, when `unclamped` is true, the
     /// unclamped selected term and the coverage.
+    ///
+    /// With multisampling the RGB8 image is the multisampled one, while the unclamped values
+    /// and the coverage come from a second, single-sample pass (a float target cannot be
+    /// multisampled): they are those of the pixel centres, exactly as with `samples = 1`.
     pub fn render_image(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, unclamped: bool) -> Result<GpuImage, GpuError> {
         if unclamped && opts.samples > 1 {
-            return Err(GpuError::UnclampedWithMultisampling { samples: opts.samples });
+            if !self.renderer.sample_counts().contains(&opts.samples) {
+                return Err(GpuError::Samples { asked: opts.samples, supported: self.renderer.sample_counts().to_vec() });
+            }
+            let centres = self.render_image(scene, mesh, width, height, &DrawOptions { samples: 1, ..*opts }, true)?;
+            let smooth = self.render_image(scene, mesh, width, height, opts, false)?;
+            return Ok(GpuImage { rgb8: smooth.rgb8, ..centres });
         }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer.resize(device, width, height)?;

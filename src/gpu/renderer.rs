@@ -36,7 +36,8 @@ pub struct DrawOptions {
     /// Samples per pixel of multisample anti-aliasing (MSAA): 1 is off; otherwise one of
     /// [`Renderer::sample_counts`] (4 on every WebGPU device). Lighting is still computed once
     /// per pixel and fragment; only coverage and depth are sampled more often, so edges are
-    /// smoothed. With more than 1 sample the unclamped target is not drawn.
+    /// smoothed. With more than 1 sample the pass does not draw the unclamped target (see
+    /// [`crate::gpu::Headless::render_image`] for reading it anyway).
     pub samples: u32,
 }
 

@@ -17,7 +17,7 @@ pub use eval::{Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, Surf
 pub use light::{Attenuation, Light, LightKind};
 pub use material::Material;
 pub use term::Term;
-pub use maths::{angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe};
+pub use maths::{RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe};
 
 /// A linear RGB triple (red, green, blue), each channel ≥ 0; 1.0 is full display intensity.
 pub type Rgb = glam::DVec3;
