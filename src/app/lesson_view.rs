@@ -249,13 +249,7 @@ impl App {
                 if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next →")).on_hover_text("Next step (→ or PageDown)").clicked() {
                     action = Some(StepMove::Next);
                 }
-                // Right-aligned where it fits on the row, else wrapped onto the next.
-                let close_button = |ui: &mut Ui| ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked();
-                if ui.max_rect().right() - ui.next_widget_position().x >= 120.0 * scale {
-                    close = ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), close_button).inner;
-                } else {
-                    close = close_button(ui);
-                }
+                close = super::layout::row_end(ui, 120.0 * scale, |ui, _| ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked());
             });
         });
         if let Some(m) = action {

@@ -13,6 +13,7 @@ mod files;
 mod help;
 pub mod history;
 pub mod lesson_view;
+mod layout;
 pub mod instruments;
 mod meshes;
 pub mod panels;
@@ -142,14 +143,15 @@ impl App {
 
     /// The app with a given state; `render_state` is eframe's wgpu state (the CPU stand-in
     /// draws the screen view without one).
-    pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, state: UiState) -> Self {
+    pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, mut state: UiState) -> Self {
         theme::apply(ctx);
         ctx.set_zoom_factor(state.ui_scale);
         let bench = std::env::var("LIGHTLAB_BENCH_FRAMES")
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
             .map(|frames| Bench { frames, times: Vec::new(), last: None });
-        let instruments = state.instruments.clone();
+        // The instruments keep their state; it goes back into `state` when saved.
+        let instruments = std::mem::take(&mut state.instruments);
         let mut app = Self {
             applied_scale: state.ui_scale,
             state,
@@ -402,12 +404,7 @@ impl App {
                 if m != s.model {
                     panels::light_model::set_model(s, m);
                 }
-                // Right-aligned where they fit on this row, else wrapped on after the rest.
-                if ui.max_rect().right() - ui.next_widget_position().x >= 210.0 {
-                    ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| self.top_bar_end(ui, true));
-                } else {
-                    self.top_bar_end(ui, false);
-                }
+                layout::row_end(ui, 210.0, |ui, reversed| self.top_bar_end(ui, reversed));
             });
             ui.add_space(2.0);
         });

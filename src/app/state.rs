@@ -172,13 +172,9 @@ impl UiState {
     /// Checks a restored state: the scene must survive a round trip through the scene-file
     /// format (so every value is in range); otherwise the default scene is used.
     pub fn validated(mut self) -> Self {
-        let text = crate::scene::to_toml(&self.scene, None);
-        match crate::scene::parse(&text, std::path::Path::new("<restored state>"), None) {
-            Ok(mut s) => {
-                s.material_preset = self.scene.material_preset.take();
-                self.scene = s;
-            }
-            Err(_) => {
+        match round_trip(&self.scene) {
+            Some(s) => self.scene = s,
+            None => {
                 self.scene = Scene::default();
                 self.home_camera = self.scene.camera;
             }

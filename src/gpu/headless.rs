@@ -55,11 +55,9 @@ impl Headless {
     /// multisampled): they are those of the pixel centres, exactly as with `samples = 1`.
     pub fn render_image(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, unclamped: bool) -> Result<GpuImage, GpuError> {
         if unclamped && opts.samples > 1 {
-            if !self.renderer.sample_counts().contains(&opts.samples) {
-                return Err(GpuError::Samples { asked: opts.samples, supported: self.renderer.sample_counts().to_vec() });
-            }
-            let centres = self.render_image(scene, mesh, width, height, &DrawOptions { samples: 1, ..*opts }, true)?;
+            // The multisampled pass first: it refuses a count the device lacks.
             let smooth = self.render_image(scene, mesh, width, height, opts, false)?;
+            let centres = self.render_image(scene, mesh, width, height, &DrawOptions { samples: 1, ..*opts }, true)?;
             return Ok(GpuImage { rgb8: smooth.rgb8, ..centres });
         }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
