@@ -35,7 +35,9 @@ fn stats(mut v: Vec<Duration>) -> String {
 }
 
 fn load_average() -> String {
-    std::fs::read_to_string("/proc/loadavg").map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" ")).unwrap_or_else(|_| "n/a".into())
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "n/a".into())
 }
 
 fn frame_no_readback(h: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOptions) -> Duration {
@@ -50,7 +52,9 @@ fn frame_no_readback(h: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOp
 }
 
 fn main() {
-    let _cache_dir = if std::env::var_os("MESA_SHADER_CACHE_DIR").is_none() && std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none() {
+    let _cache_dir = if std::env::var_os("MESA_SHADER_CACHE_DIR").is_none()
+        && std::env::var_os("MESA_SHADER_CACHE_DISABLE").is_none()
+    {
         let dir = tempfile::tempdir().expect("temporary folder");
         // SAFETY: no other thread exists yet.
         unsafe { std::env::set_var("MESA_SHADER_CACHE_DIR", dir.path()) };
@@ -68,9 +72,18 @@ fn main() {
     };
     let startup = t.elapsed();
     println!("adapter: {}", h.adapter_description());
-    println!("device start-up (instance, adapter, device, shader module): {:.1} ms", ms(startup));
-    println!("load average at start: {} ({} CPUs)", load_average(), std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
-    println!("steady = median/min of {FRAMES} frames in ms; 'no rb' = prepare + paint + submit + wait, 'rb' = the same plus RGB8 readback");
+    println!(
+        "device start-up (instance, adapter, device, shader module): {:.1} ms",
+        ms(startup)
+    );
+    println!(
+        "load average at start: {} ({} CPUs)",
+        load_average(),
+        std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+    );
+    println!(
+        "steady = median/min of {FRAMES} frames in ms; 'no rb' = prepare + paint + submit + wait, 'rb' = the same plus RGB8 readback"
+    );
     println!();
     println!(
         "{:<24} {:<10} {:>6} {:>10} | {:>12} {:>12} | {:>13} {:>15}",
@@ -85,15 +98,23 @@ fn main() {
         .collect();
     paths.sort();
     for path in paths {
-        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let scene = lightlab::scene::load(&path).expect("scene");
         let mesh = lightlab::mesh::build(&scene.object).expect("mesh");
         for (specialised, samples) in [(true, 1), (false, 1), (true, 4)] {
-            let opts = DrawOptions { specialised, samples, ..DrawOptions::default() };
+            let opts = DrawOptions {
+                specialised,
+                samples,
+                ..DrawOptions::default()
+            };
             // A fresh renderer: nothing compiled, nothing uploaded.
             h.renderer = Renderer::new(&h.gpu.device, &h.gpu.queue).expect("renderer");
             let t = Instant::now();
-            h.render(&scene, &mesh, SIZES[0].0, SIZES[0].1, &opts, false).expect("first frame");
+            h.render(&scene, &mesh, SIZES[0].0, SIZES[0].1, &opts, false)
+                .expect("first frame");
             let first = t.elapsed();
             let mut cells = Vec::new();
             for (w, hgt) in SIZES {
@@ -105,7 +126,9 @@ fn main() {
                         t.elapsed()
                     })
                     .collect();
-                let no_rb: Vec<Duration> = (0..FRAMES).map(|_| frame_no_readback(&mut h, &scene, &mesh, &opts)).collect();
+                let no_rb: Vec<Duration> = (0..FRAMES)
+                    .map(|_| frame_no_readback(&mut h, &scene, &mesh, &opts))
+                    .collect();
                 cells.push((stats(rb), stats(no_rb)));
             }
             println!(

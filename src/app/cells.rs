@@ -24,12 +24,22 @@ pub struct Spec {
 impl Spec {
     /// A spec from its parts.
     pub const fn new(min: f64, max: f64, default: f64, step: f64, decimals: usize) -> Self {
-        Self { min, max, default, step, decimals }
+        Self {
+            min,
+            max,
+            default,
+            step,
+            decimals,
+        }
     }
 
     /// `v` clamped to the range (NaN becomes the default).
     pub fn clamp(&self, v: f64) -> f64 {
-        if v.is_nan() { self.default } else { v.clamp(self.min, self.max) }
+        if v.is_nan() {
+            self.default
+        } else {
+            v.clamp(self.min, self.max)
+        }
     }
 
     /// `v` formatted with this spec's decimals.
@@ -59,7 +69,10 @@ pub fn rows() -> &'static [Row] {
 
 /// The spec of `array[index]` in `file`, if the table has it.
 pub fn find(file: &str, array: &str, index: Option<usize>) -> Option<Spec> {
-    rows().iter().find(|r| r.file == file && r.array == array && r.index == index).map(|r| r.spec)
+    rows()
+        .iter()
+        .find(|r| r.file == file && r.array == array && r.index == index)
+        .map(|r| r.spec)
 }
 
 fn parse(text: &str) -> Vec<Row> {
@@ -73,14 +86,27 @@ fn parse(text: &str) -> Vec<Row> {
             continue;
         }
         let num = |i: usize| f[i].trim().parse::<f64>().ok();
-        let (Some(min), Some(max), Some(default), Some(step)) = (num(3), num(4), num(5), num(6)) else { continue };
-        let decimals = f[7].trim().trim_start_matches("%.").trim_end_matches('f').parse().unwrap_or(2);
+        let (Some(min), Some(max), Some(default), Some(step)) = (num(3), num(4), num(5), num(6)) else {
+            continue;
+        };
+        let decimals = f[7]
+            .trim()
+            .trim_start_matches("%.")
+            .trim_end_matches('f')
+            .parse()
+            .unwrap_or(2);
         let index = f[2].trim().parse().ok();
         out.push(Row {
             file: f[0].to_string(),
             array: f[1].to_string(),
             index,
-            spec: Spec { min, max, default, step, decimals },
+            spec: Spec {
+                min,
+                max,
+                default,
+                step,
+                decimals,
+            },
         });
     }
     out
@@ -96,6 +122,9 @@ mod tests {
         let s = find("lightmaterial.c", "spot_cutoff", None).expect("spot_cutoff row");
         assert_eq!((s.min, s.max, s.default, s.step, s.decimals), (0.0, 91.0, 91.0, 1.0, 0));
         let p = find("lightmaterial.c", "light_pos", Some(0)).expect("light_pos[0]");
-        assert_eq!((p.min, p.max, p.default, p.step, p.decimals), (-5.0, 5.0, -2.0, 0.01, 2));
+        assert_eq!(
+            (p.min, p.max, p.default, p.step, p.decimals),
+            (-5.0, 5.0, -2.0, 0.01, 2)
+        );
     }
 }

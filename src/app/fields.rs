@@ -90,7 +90,9 @@ impl Field {
 
     /// Range, default, step and decimals in `model` (Nate's table where it has the value).
     pub fn spec(&self, model: Model) -> Spec {
-        let t = |file: &str, array: &str, index: Option<usize>, fallback: Spec| cells::find(file, array, index).unwrap_or(fallback);
+        let t = |file: &str, array: &str, index: Option<usize>, fallback: Spec| {
+            cells::find(file, array, index).unwrap_or(fallback)
+        };
         let color = Spec::new(0.0, 1.0, 1.0, 0.01, 2);
         match *self {
             Field::LightPos(_, i) => t(LM, "light_pos", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.01, 2)),
@@ -160,7 +162,11 @@ impl Field {
                     LightKind::Spot { cutoff, .. } => cutoff,
                     _ => 180.0,
                 };
-                if scene.model == Model::OpenGl && c > 90.0 { 91.0 } else { c }
+                if scene.model == Model::OpenGl && c > 90.0 {
+                    91.0
+                } else {
+                    c
+                }
             }
             Field::Atten(l, k) => light(l)?.kind.attenuation()?.0.get(k).copied()?,
             Field::MatAmbient(i) => comp(scene.material.ambient, i),
@@ -199,11 +205,16 @@ impl Field {
         let rgb_max = ranges::COLOR_MAX;
         match *self {
             Field::LightPos(l, i) => {
-                let Some(light) = scene.lights.get_mut(l) else { return false };
+                let Some(light) = scene.lights.get_mut(l) else {
+                    return false;
+                };
                 match (&mut light.kind, i) {
                     (LightKind::Directional { direction }, 3) => {
                         if v >= 0.5 {
-                            light.kind = LightKind::Point { position: -*direction, attenuation: Attenuation::default() };
+                            light.kind = LightKind::Point {
+                                position: -*direction,
+                                attenuation: Attenuation::default(),
+                            };
                         }
                     }
                     (LightKind::Directional { direction }, i) => {
@@ -215,11 +226,17 @@ impl Field {
                     }
                     (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, 3) => {
                         if v < 0.5 {
-                            let d = if *position == DVec3::ZERO { DVec3::NEG_Z } else { -*position };
+                            let d = if *position == DVec3::ZERO {
+                                DVec3::NEG_Z
+                            } else {
+                                -*position
+                            };
                             light.kind = LightKind::Directional { direction: d };
                         }
                     }
-                    (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, i) => set_comp(position, i, v),
+                    (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, i) => {
+                        set_comp(position, i, v)
+                    }
                 }
             }
             Field::LightAmbient(l, i) => {
@@ -244,13 +261,27 @@ impl Field {
                 }
             }
             Field::SpotDir(l, _) | Field::SpotExponent(l) | Field::SpotCutoff(l) => {
-                let Some(light) = scene.lights.get_mut(l) else { return false };
+                let Some(light) = scene.lights.get_mut(l) else {
+                    return false;
+                };
                 // A point light is a spotlight with cutoff 180: make it one to edit the cone.
                 if let LightKind::Point { position, attenuation } = light.kind {
                     let axis = (-position).try_normalize().unwrap_or(DVec3::NEG_Z);
-                    light.kind = LightKind::Spot { position, direction: axis, cutoff: 180.0, exponent: 0.0, attenuation };
+                    light.kind = LightKind::Spot {
+                        position,
+                        direction: axis,
+                        cutoff: 180.0,
+                        exponent: 0.0,
+                        attenuation,
+                    };
                 }
-                if let LightKind::Spot { direction, exponent, cutoff, .. } = &mut light.kind {
+                if let LightKind::Spot {
+                    direction,
+                    exponent,
+                    cutoff,
+                    ..
+                } = &mut light.kind
+                {
                     match *self {
                         Field::SpotDir(_, i) => {
                             let mut d = *direction;
@@ -261,7 +292,11 @@ impl Field {
                         }
                         Field::SpotExponent(_) => *exponent = v.clamp(0.0, ranges::exponent_max(model)),
                         _ => {
-                            let c = if model == Model::OpenGl && v > 90.0 { 180.0 } else { v.clamp(0.0, 180.0) };
+                            let c = if model == Model::OpenGl && v > 90.0 {
+                                180.0
+                            } else {
+                                v.clamp(0.0, 180.0)
+                            };
                             *cutoff = c;
                         }
                     }
@@ -392,7 +427,10 @@ mod tests {
 
     #[test]
     fn opengl_cutoff_91_means_180() {
-        let mut s = Scene { model: Model::OpenGl, ..Scene::default() };
+        let mut s = Scene {
+            model: Model::OpenGl,
+            ..Scene::default()
+        };
         assert_eq!(Field::SpotCutoff(0).get(&s), Some(91.0));
         assert!(Field::SpotCutoff(0).set(&mut s, 30.0));
         assert!(matches!(s.lights[0].kind, LightKind::Spot { cutoff, .. } if cutoff == 30.0));

@@ -17,11 +17,23 @@ pub fn scenes_dir() -> PathBuf {
 
 /// The shipped scenes: name and TOML text (compiled in).
 pub const SHIPPED: [(&str, &str); 6] = [
-    ("lecture-point-light", include_str!("../../assets/scenes/lecture-point-light.toml")),
-    ("nate-lightmaterial", include_str!("../../assets/scenes/nate-lightmaterial.toml")),
+    (
+        "lecture-point-light",
+        include_str!("../../assets/scenes/lecture-point-light.toml"),
+    ),
+    (
+        "nate-lightmaterial",
+        include_str!("../../assets/scenes/nate-lightmaterial.toml"),
+    ),
     ("three-lights", include_str!("../../assets/scenes/three-lights.toml")),
-    ("spotlight-attenuation", include_str!("../../assets/scenes/spotlight-attenuation.toml")),
-    ("gouraud-coarse", include_str!("../../assets/scenes/gouraud-coarse.toml")),
+    (
+        "spotlight-attenuation",
+        include_str!("../../assets/scenes/spotlight-attenuation.toml"),
+    ),
+    (
+        "gouraud-coarse",
+        include_str!("../../assets/scenes/gouraud-coarse.toml"),
+    ),
     ("knot-model", include_str!("../../assets/scenes/knot-model.toml")),
 ];
 
@@ -34,7 +46,11 @@ pub fn shipped(name: &str) -> Result<Scene, SceneError> {
 
 /// The first line of a scene file's comment header, as a description.
 pub fn description(text: &str) -> String {
-    text.lines().take_while(|l| l.starts_with('#')).map(|l| l.trim_start_matches('#').trim()).collect::<Vec<_>>().join(" ")
+    text.lines()
+        .take_while(|l| l.starts_with('#'))
+        .map(|l| l.trim_start_matches('#').trim())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// Why a scene did not open, one `file:line:column: key: message` per problem.
@@ -48,7 +64,10 @@ impl App {
     pub fn open_scene(&mut self, path: &Path) -> Result<(), Vec<String>> {
         match scene::load(path) {
             Ok(s) => {
-                let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+                let name = path
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default();
                 self.set_scene(s, &name);
                 self.state.scene_path = path.display().to_string();
                 self.load_errors = None;
@@ -104,7 +123,9 @@ impl App {
                 return Err(format!("{width}x{height}: each side must be 1 to 8192 pixels"));
             }
             let mesh = self.meshes.full(&self.state.scene.object)?;
-            let rgb = self.viewport.render_offscreen(&self.state.scene, &mesh, &self.state.draw_options(), width, height)?;
+            let rgb =
+                self.viewport
+                    .render_offscreen(&self.state.scene, &mesh, &self.state.draw_options(), width, height)?;
             crate::output::write_png_rgb8(path, width, height, &rgb).map_err(|e| e.to_string())
         })();
         self.status = match &result {
@@ -133,48 +154,89 @@ fn dialog(current: &str, what: &str, ext: &str) -> rfd::FileDialog {
 /// Draws the files tab.
 pub fn show(ui: &mut Ui, app: &mut App) {
     heading(ui, "Scene file");
-    ui.add(egui::TextEdit::singleline(&mut app.state.scene_path).desired_width(f32::INFINITY).hint_text("path/to/scene.toml"))
-        .on_hover_text("The same TOML that `lightlab render` reads");
+    ui.add(
+        egui::TextEdit::singleline(&mut app.state.scene_path)
+            .desired_width(f32::INFINITY)
+            .hint_text("path/to/scene.toml"),
+    )
+    .on_hover_text("The same TOML that `lightlab render` reads");
     ui.horizontal(|ui| {
-        if ui.button("Open").on_hover_text("Open this scene file (Ctrl+O)").clicked() {
+        if ui
+            .button("Open")
+            .on_hover_text("Open this scene file (Ctrl+O)")
+            .clicked()
+        {
             let p = PathBuf::from(app.state.scene_path.trim());
             let _ = app.open_scene(&p);
         }
-        if ui.button("Save").on_hover_text("Save the scene to this file (Ctrl+S)").clicked() {
+        if ui
+            .button("Save")
+            .on_hover_text("Save the scene to this file (Ctrl+S)")
+            .clicked()
+        {
             let p = PathBuf::from(app.state.scene_path.trim());
             let _ = app.save_scene(&p);
         }
     });
     ui.horizontal(|ui| {
-        if ui.button("Browse…").on_hover_text("Choose a scene file with the system's file dialog").clicked() {
+        if ui
+            .button("Browse…")
+            .on_hover_text("Choose a scene file with the system's file dialog")
+            .clicked()
+        {
             if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").pick_file() {
                 app.state.scene_path = p.display().to_string();
                 let _ = app.open_scene(&p);
             }
         }
-        if ui.button("Save as…").on_hover_text("Choose where to save with the system's file dialog").clicked() {
+        if ui
+            .button("Save as…")
+            .on_hover_text("Choose where to save with the system's file dialog")
+            .clicked()
+        {
             if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").save_file() {
                 app.state.scene_path = p.display().to_string();
                 let _ = app.save_scene(&p);
             }
         }
     });
-    note(ui, "A file with errors opens nothing: the errors are listed and your work stays.");
+    note(
+        ui,
+        "A file with errors opens nothing: the errors are listed and your work stays.",
+    );
     ui.add_space(8.0);
     heading(ui, "Shipped scenes");
     for (name, text) in SHIPPED {
-        if ui.selectable_label(app.state.scene_name == name, name).on_hover_text(description(text)).clicked() {
+        if ui
+            .selectable_label(app.state.scene_name == name, name)
+            .on_hover_text(description(text))
+            .clicked()
+        {
             let _ = app.open_shipped(name);
         }
     }
     ui.add_space(8.0);
     heading(ui, "Export PNG");
-    ui.add(egui::TextEdit::singleline(&mut app.state.export_path).desired_width(f32::INFINITY).hint_text("image.png"));
+    ui.add(
+        egui::TextEdit::singleline(&mut app.state.export_path)
+            .desired_width(f32::INFINITY)
+            .hint_text("image.png"),
+    );
     ui.horizontal(|ui| {
         ui.label("Size");
-        ui.add(egui::DragValue::new(&mut app.state.export_size[0]).range(16..=8192).speed(4.0).suffix(" px"));
+        ui.add(
+            egui::DragValue::new(&mut app.state.export_size[0])
+                .range(16..=8192)
+                .speed(4.0)
+                .suffix(" px"),
+        );
         ui.label("×");
-        ui.add(egui::DragValue::new(&mut app.state.export_size[1]).range(16..=8192).speed(4.0).suffix(" px"));
+        ui.add(
+            egui::DragValue::new(&mut app.state.export_size[1])
+                .range(16..=8192)
+                .speed(4.0)
+                .suffix(" px"),
+        );
     });
     ui.horizontal(|ui| {
         for s in [512u32, 1024, 2048] {
@@ -183,13 +245,21 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             }
         }
     });
-    if ui.button("Export PNG").on_hover_text("Render the screen view at this size and save it").clicked() {
+    if ui
+        .button("Export PNG")
+        .on_hover_text("Render the screen view at this size and save it")
+        .clicked()
+    {
         let p = PathBuf::from(app.state.export_path.trim());
         let [w, h] = app.state.export_size;
         let _ = app.export_png(&p, w, h);
     }
     ui.horizontal(|ui| {
-        if ui.button("Export as…").on_hover_text("Choose the PNG file with the system's file dialog").clicked() {
+        if ui
+            .button("Export as…")
+            .on_hover_text("Choose the PNG file with the system's file dialog")
+            .clicked()
+        {
             if let Some(p) = dialog(&app.state.export_path, "PNG image", "png").save_file() {
                 app.state.export_path = p.display().to_string();
                 let [w, h] = app.state.export_size;

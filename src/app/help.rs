@@ -5,20 +5,44 @@ use egui::{Align2, RichText};
 /// Shortcut, meaning.
 pub const SHORTCUTS: [(&str, &str); 15] = [
     ("F1  or  ?", "show / hide this help"),
-    ("r", "reset the scene to the one last opened (the default scene at first)"),
+    (
+        "r",
+        "reset the scene to the one last opened (the default scene at first)",
+    ),
     ("1  2  3", "show / hide the screen, world and command views"),
     ("m", "switch the model: textbook or OpenGL 1.x"),
     ("v", "switch shading: per-pixel or per-vertex"),
     ("t", "show the next term: full, emission, ambient, diffuse, specular"),
-    ("Ctrl+Z / Ctrl+Shift+Z", "undo / redo a change to the scene (Ctrl+Y also redoes)"),
+    (
+        "Ctrl+Z / Ctrl+Shift+Z",
+        "undo / redo a change to the scene (Ctrl+Y also redoes)",
+    ),
     ("Ctrl+O / Ctrl+S", "open / save the scene file named in the Files tab"),
     ("Ctrl +  /  Ctrl −", "larger / smaller UI (also the UI scale box)"),
-    ("Screen view", "drag: orbit the camera · scroll: zoom · double-click: reset the camera"),
-    ("World view", "drag a light: move it · drag elsewhere: orbit · scroll: zoom"),
-    ("Command view", "press a number and drag up/down to change it · double-click: its default"),
-    ("Right/PageDown  Left/PageUp", "lesson: next / previous step (Home / End: first / last)"),
-    ("F5", "presentation mode: full screen, large type (Tab or h: show / hide the panels)"),
-    ("Esc", "close this help or the error list, else leave presentation, else close the lesson"),
+    (
+        "Screen view",
+        "drag: orbit the camera · scroll: zoom · double-click: reset the camera",
+    ),
+    (
+        "World view",
+        "drag a light: move it · drag elsewhere: orbit · scroll: zoom",
+    ),
+    (
+        "Command view",
+        "press a number and drag up/down to change it · double-click: its default",
+    ),
+    (
+        "Right/PageDown  Left/PageUp",
+        "lesson: next / previous step (Home / End: first / last)",
+    ),
+    (
+        "F5",
+        "presentation mode: full screen, large type (Tab or h: show / hide the panels)",
+    ),
+    (
+        "Esc",
+        "close this help or the error list, else leave presentation, else close the lesson",
+    ),
 ];
 
 /// Shows the overlay while `*open`.
@@ -44,11 +68,15 @@ pub fn show(ctx: &egui::Context, open: &mut bool) {
 
 /// The shortcuts, a row each.
 fn shortcut_grid(ui: &mut egui::Ui) {
-    egui::Grid::new("shortcuts").num_columns(2).spacing([24.0, 8.0]).striped(true).show(ui, |ui| {
-        for (k, v) in SHORTCUTS {
-            ui.label(RichText::new(k).monospace().strong());
-            ui.label(v);
-            ui.end_row();
-        }
-    });
+    egui::Grid::new("shortcuts")
+        .num_columns(2)
+        .spacing([24.0, 8.0])
+        .striped(true)
+        .show(ui, |ui| {
+            for (k, v) in SHORTCUTS {
+                ui.label(RichText::new(k).monospace().strong());
+                ui.label(v);
+                ui.end_row();
+            }
+        });
 }

@@ -24,7 +24,11 @@ struct Point {
 
 impl Point {
     fn of(state: &UiState) -> Self {
-        Point { scene: state.scene.clone(), home: state.home_scene.clone(), name: state.scene_name.clone() }
+        Point {
+            scene: state.scene.clone(),
+            home: state.home_scene.clone(),
+            name: state.scene_name.clone(),
+        }
     }
 
     fn restore(&self, state: &mut UiState) {
@@ -43,7 +47,13 @@ pub struct History {
 
 impl Default for History {
     fn default() -> Self {
-        History { undoer: Undoer::with_settings(Settings { max_undos: MAX_UNDOS, stable_time: STABLE_SECONDS, ..Default::default() }) }
+        History {
+            undoer: Undoer::with_settings(Settings {
+                max_undos: MAX_UNDOS,
+                stable_time: STABLE_SECONDS,
+                ..Default::default()
+            }),
+        }
     }
 }
 

@@ -8,7 +8,8 @@ use egui::{Align, Layout, Ui};
 /// widgets then go in reverse order).
 pub fn row_end<R>(ui: &mut Ui, width: f32, add: impl FnOnce(&mut Ui, bool) -> R) -> R {
     if ui.max_rect().right() - ui.next_widget_position().x >= width {
-        ui.with_layout(Layout::right_to_left(Align::Center), |ui| add(ui, true)).inner
+        ui.with_layout(Layout::right_to_left(Align::Center), |ui| add(ui, true))
+            .inner
     } else {
         add(ui, false)
     }

@@ -49,10 +49,19 @@ impl App {
         match lesson::load(path) {
             Ok(l) => {
                 let title = self.printable_status(&l.title);
-                self.lesson = Some(LessonSession { lesson: l, index: 0, path: std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()).display().to_string() });
+                self.lesson = Some(LessonSession {
+                    lesson: l,
+                    index: 0,
+                    path: std::path::absolute(path)
+                        .unwrap_or_else(|_| path.to_path_buf())
+                        .display()
+                        .to_string(),
+                });
                 self.load_errors = None;
                 self.show_lesson_step();
-                self.status = format!("Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)");
+                self.status = format!(
+                    "Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)"
+                );
                 Ok(())
             }
             Err(e) => {
@@ -66,7 +75,10 @@ impl App {
 
     /// Where the open lesson is (its path as opened and the step), for the saved state.
     pub fn lesson_place(&self) -> Option<super::state::LessonPlace> {
-        self.lesson.as_ref().map(|s| super::state::LessonPlace { path: s.path.clone(), step: s.index })
+        self.lesson.as_ref().map(|s| super::state::LessonPlace {
+            path: s.path.clone(),
+            step: s.index,
+        })
     }
 
     /// Reopens the lesson of the saved state at its step, keeping the scene as it was saved
@@ -78,8 +90,15 @@ impl App {
             Ok(l) => {
                 let index = place.step.min(l.len().saturating_sub(1));
                 let title = self.printable_status(&l.title);
-                self.lesson = Some(LessonSession { lesson: l, index, path: place.path });
-                self.status = format!("Reopened the lesson \"{title}\" at step {} (your scene is as you left it)", index + 1);
+                self.lesson = Some(LessonSession {
+                    lesson: l,
+                    index,
+                    path: place.path,
+                });
+                self.status = format!(
+                    "Reopened the lesson \"{title}\" at step {} (your scene is as you left it)",
+                    index + 1
+                );
             }
             Err(e) => {
                 let first = e.to_string().lines().next().unwrap_or_default().to_string();
@@ -95,7 +114,10 @@ impl App {
             Some(p) => self.open_lesson(&p.clone()),
             None => {
                 let dir = lesson::shipped_dir();
-                let lines = vec![format!("{}: no lesson found (the folder cannot be read)", dir.display())];
+                let lines = vec![format!(
+                    "{}: no lesson found (the folder cannot be read)",
+                    dir.display()
+                )];
                 self.load_errors = Some((dir.display().to_string(), lines.clone()));
                 Err(lines)
             }
@@ -140,7 +162,11 @@ impl App {
         let Some(s) = &self.lesson else { return };
         let Some(step) = s.step() else { return };
         let scene = step.scene.clone();
-        let name = step.scene_path.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = step
+            .scene_path
+            .file_stem()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let path = step.scene_path.display().to_string();
         let msg = format!("Step {} of {}: {}", s.index + 1, s.lesson.len(), step.title);
         let msg = self.printable_status(&msg);
@@ -164,7 +190,11 @@ impl App {
         if self.real_window {
             ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
         }
-        self.status = if on { "Presentation: F5 or Esc leaves, Tab or h shows the panels".into() } else { "Presentation ended".into() };
+        self.status = if on {
+            "Presentation: F5 or Esc leaves, Tab or h shows the panels".into()
+        } else {
+            "Presentation ended".into()
+        };
     }
 
     /// The presentation layout: the lesson in large type beside the screen view, filling the
@@ -209,9 +239,17 @@ impl App {
         // Beside the controls it leaves the graphics their minimum where it can (at a large UI
         // scale it narrows to 240 points rather than hide them).
         let room = (ui.available_rect_before_wrap().width() - super::GRAPHICS_MIN_WIDTH).max(240.0);
-        let size = if big { (width * 0.45).clamp(420.0, 1000.0) } else { 430.0f32.min(room) };
+        let size = if big {
+            (width * 0.45).clamp(420.0, 1000.0)
+        } else {
+            430.0f32.min(room)
+        };
         let panel = egui::Panel::right("lesson-panel").resizable(!big).default_size(size);
-        let panel = if big { panel.exact_size(size) } else { panel.size_range(320.0f32.min(room)..=room) };
+        let panel = if big {
+            panel.exact_size(size)
+        } else {
+            panel.size_range(320.0f32.min(room)..=room)
+        };
         let mut action = None;
         let mut close = false;
         panel.show(ui, |ui| {
@@ -219,8 +257,16 @@ impl App {
             let Some(step) = s.step() else { return };
             let p = |ui: &Ui, t: &str| printable(ui.ctx(), t, &FontFamily::Proportional);
             ui.add_space(8.0 * scale);
-            ui.label(RichText::new(p(ui, &s.lesson.title)).size(13.0 * scale).color(ui.visuals().weak_text_color()));
-            ui.label(RichText::new(format!("Step {} of {}", s.index + 1, s.lesson.len())).size(14.0 * scale).color(theme::ACCENT));
+            ui.label(
+                RichText::new(p(ui, &s.lesson.title))
+                    .size(13.0 * scale)
+                    .color(ui.visuals().weak_text_color()),
+            );
+            ui.label(
+                RichText::new(format!("Step {} of {}", s.index + 1, s.lesson.len()))
+                    .size(14.0 * scale)
+                    .color(theme::ACCENT),
+            );
             ui.add_space(2.0 * scale);
             ui.label(RichText::new(p(ui, &step.title)).size(22.0 * scale).strong());
             ui.separator();
@@ -234,7 +280,12 @@ impl App {
                     markdown(ui, &step.text, 15.0 * scale);
                     if !step.try_this.is_empty() {
                         ui.add_space(10.0 * scale);
-                        ui.label(RichText::new("Try this").size(17.0 * scale).strong().color(theme::ACCENT));
+                        ui.label(
+                            RichText::new("Try this")
+                                .size(17.0 * scale)
+                                .strong()
+                                .color(theme::ACCENT),
+                        );
                         for t in &step.try_this {
                             bullet(ui, inline_job(ui, t, 15.0 * scale), 15.0 * scale);
                         }
@@ -243,13 +294,25 @@ impl App {
             ui.separator();
             ui.horizontal_wrapped(|ui| {
                 let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
-                if ui.add_enabled(s.index > 0, b("← Previous")).on_hover_text("Previous step (← or PageUp)").clicked() {
+                if ui
+                    .add_enabled(s.index > 0, b("← Previous"))
+                    .on_hover_text("Previous step (← or PageUp)")
+                    .clicked()
+                {
                     action = Some(StepMove::Previous);
                 }
-                if ui.add_enabled(s.index + 1 < s.lesson.len(), b("Next →")).on_hover_text("Next step (→ or PageDown)").clicked() {
+                if ui
+                    .add_enabled(s.index + 1 < s.lesson.len(), b("Next →"))
+                    .on_hover_text("Next step (→ or PageDown)")
+                    .clicked()
+                {
                     action = Some(StepMove::Next);
                 }
-                close = super::layout::row_end(ui, 120.0 * scale, |ui, _| ui.add(b("Close lesson")).on_hover_text("Close the lesson (Esc)").clicked());
+                close = super::layout::row_end(ui, 120.0 * scale, |ui, _| {
+                    ui.add(b("Close lesson"))
+                        .on_hover_text("Close the lesson (Esc)")
+                        .clicked()
+                });
             });
         });
         if let Some(m) = action {
@@ -265,8 +328,15 @@ impl App {
     pub(super) fn lesson_menu(&mut self, ui: &mut Ui) {
         ui.menu_button("Lesson", |ui| {
             for p in lesson::shipped() {
-                let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                if ui.button(format!("Open {name}")).on_hover_text(p.display().to_string()).clicked() {
+                let name = p
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default();
+                if ui
+                    .button(format!("Open {name}"))
+                    .on_hover_text(p.display().to_string())
+                    .clicked()
+                {
                     let _ = self.open_lesson(&p);
                     ui.close();
                 }
@@ -274,7 +344,11 @@ impl App {
             ui.separator();
             ui.label("Lesson folder:");
             ui.horizontal(|ui| {
-                ui.add(egui::TextEdit::singleline(&mut self.lesson_path).desired_width(260.0).hint_text("path/to/lesson"));
+                ui.add(
+                    egui::TextEdit::singleline(&mut self.lesson_path)
+                        .desired_width(260.0)
+                        .hint_text("path/to/lesson"),
+                );
                 if ui.button("Open").clicked() {
                     let p = std::path::PathBuf::from(self.lesson_path.trim());
                     let _ = self.open_lesson(&p);
@@ -345,8 +419,15 @@ fn bullet(ui: &mut Ui, job: LayoutJob, size: f32) {
 
 /// `text` with `` `code` `` and `**bold**` spans, as one wrapping layout job.
 fn inline_job(ui: &Ui, text: &str, size: f32) -> LayoutJob {
-    let normal = TextFormat { font_id: FontId::new(size, FontFamily::Proportional), color: ui.visuals().text_color(), ..Default::default() };
-    let strong = TextFormat { color: ui.visuals().strong_text_color(), ..normal.clone() };
+    let normal = TextFormat {
+        font_id: FontId::new(size, FontFamily::Proportional),
+        color: ui.visuals().text_color(),
+        ..Default::default()
+    };
+    let strong = TextFormat {
+        color: ui.visuals().strong_text_color(),
+        ..normal.clone()
+    };
     let code = TextFormat {
         font_id: FontId::new(size * 0.95, FontFamily::Monospace),
         color: Color32::from_rgb(255, 214, 140),
@@ -373,7 +454,11 @@ fn inline_job(ui: &Ui, text: &str, size: f32) -> LayoutJob {
             &normal
         };
         if cut > 0 {
-            job.append(&printable(ui.ctx(), &rest[..cut], &fmt.font_id.family), 0.0, fmt.clone());
+            job.append(
+                &printable(ui.ctx(), &rest[..cut], &fmt.font_id.family),
+                0.0,
+                fmt.clone(),
+            );
         }
         match marker {
             1 => in_code = !in_code,
@@ -402,9 +487,18 @@ pub fn markdown(ui: &mut Ui, text: &str, size: f32) {
     let flush_code = |ui: &mut Ui, lines: &mut Vec<&str>| {
         if !lines.is_empty() {
             let t = printable(ui.ctx(), &lines.join("\n"), &FontFamily::Monospace);
-            egui::Frame::new().fill(ui.visuals().code_bg_color).inner_margin(size * 0.4).corner_radius(4.0).show(ui, |ui| {
-                ui.label(RichText::new(t).monospace().size(size * 0.9).color(Color32::from_rgb(255, 214, 140)));
-            });
+            egui::Frame::new()
+                .fill(ui.visuals().code_bg_color)
+                .inner_margin(size * 0.4)
+                .corner_radius(4.0)
+                .show(ui, |ui| {
+                    ui.label(
+                        RichText::new(t)
+                            .monospace()
+                            .size(size * 0.9)
+                            .color(Color32::from_rgb(255, 214, 140)),
+                    );
+                });
             ui.add_space(size * 0.5);
         }
         lines.clear();
@@ -437,9 +531,20 @@ pub fn markdown(ui: &mut Ui, text: &str, size: f32) {
             flush_para(ui, &mut para);
             let level = t.chars().take_while(|c| *c == '#').count();
             let h = t.trim_start_matches('#').trim();
-            let s = size * if level <= 1 { 1.45 } else if level == 2 { 1.25 } else { 1.1 };
+            let s = size
+                * if level <= 1 {
+                    1.45
+                } else if level == 2 {
+                    1.25
+                } else {
+                    1.1
+                };
             ui.add_space(size * 0.3);
-            ui.label(RichText::new(printable(ui.ctx(), h, &FontFamily::Proportional)).size(s).strong());
+            ui.label(
+                RichText::new(printable(ui.ctx(), h, &FontFamily::Proportional))
+                    .size(s)
+                    .strong(),
+            );
             ui.add_space(size * 0.2);
         } else if let Some(item) = t.strip_prefix("- ").or_else(|| t.strip_prefix("* ")) {
             flush_para(ui, &mut para);

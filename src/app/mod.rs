@@ -12,9 +12,9 @@ pub mod fields;
 mod files;
 mod help;
 pub mod history;
-pub mod lesson_view;
-mod layout;
 pub mod instruments;
+mod layout;
+pub mod lesson_view;
 mod meshes;
 pub mod panels;
 pub mod state;
@@ -29,8 +29,8 @@ use egui::{Key, Modifiers, Rect, RichText};
 
 pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
-pub use lesson_view::{LessonSession, StepMove};
 pub use files::{SHIPPED, scenes_dir, shipped};
+pub use lesson_view::{LessonSession, StepMove};
 pub use state::{LessonPlace, Tab, UiState, Views};
 
 use crate::scene::Scene;
@@ -122,7 +122,11 @@ impl App {
     /// `LIGHTLAB_FRESH` is set; benches and `LIGHTLAB_FRESH` runs store nothing either), and the GPU renderer on eframe's wgpu device.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
-        let restored = if fresh { None } else { cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY)) };
+        let restored = if fresh {
+            None
+        } else {
+            cc.storage.and_then(|s| eframe::get_value::<UiState>(s, STORAGE_KEY))
+        };
         let first_start = restored.is_none();
         let state = restored.map(UiState::validated).unwrap_or_default();
         let mut app = Self::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state);
@@ -149,7 +153,11 @@ impl App {
         let bench = std::env::var("LIGHTLAB_BENCH_FRAMES")
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
-            .map(|frames| Bench { frames, times: Vec::new(), last: None });
+            .map(|frames| Bench {
+                frames,
+                times: Vec::new(),
+                last: None,
+            });
         // The instruments keep their state; it goes back into `state` when saved.
         let instruments = std::mem::take(&mut state.instruments);
         let mut app = Self {
@@ -188,8 +196,13 @@ impl App {
         if app.bench.is_some() {
             app.persist = false;
         }
-        if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS").ok().and_then(|s| s.parse::<usize>().ok()) {
-            app.state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS)).map(panels::lights::new_light).collect();
+        if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS")
+            .ok()
+            .and_then(|s| s.parse::<usize>().ok())
+        {
+            app.state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS))
+                .map(panels::lights::new_light)
+                .collect();
         }
         if let Some(e) = &app.viewport.error {
             app.status = e.clone();
@@ -229,7 +242,8 @@ impl App {
     /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
     pub fn world_gizmo(&self, i: usize) -> Option<egui::Pos2> {
         let proj = views::world::Projector::new(&self.state.world_camera, self.world_rect?);
-        proj.project(views::world::handle(self.state.scene.lights.get(i)?)).map(|(p, _)| p)
+        proj.project(views::world::handle(self.state.scene.lights.get(i)?))
+            .map(|(p, _)| p)
     }
 
     /// Resets the scene to the one last opened (the default scene at first).
@@ -255,7 +269,8 @@ impl App {
             save = i.consume_key(Modifiers::COMMAND, Key::S);
             // A text field keeps its own undo. Shift+Z first: Ctrl+Z alone matches it too.
             if !editing {
-                redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z) || i.consume_key(Modifiers::COMMAND, Key::Y);
+                redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
+                    || i.consume_key(Modifiers::COMMAND, Key::Y);
                 undo = !redo && i.consume_key(Modifiers::COMMAND, Key::Z);
             }
             if i.key_pressed(Key::F1) {
@@ -265,7 +280,14 @@ impl App {
                 pressed.push(Key::F5);
             }
             if !editing && in_lesson && !i.modifiers.command && !i.modifiers.alt {
-                for k in [Key::ArrowRight, Key::PageDown, Key::ArrowLeft, Key::PageUp, Key::Home, Key::End] {
+                for k in [
+                    Key::ArrowRight,
+                    Key::PageDown,
+                    Key::ArrowLeft,
+                    Key::PageUp,
+                    Key::Home,
+                    Key::End,
+                ] {
                     if i.consume_key(Modifiers::NONE, k) {
                         pressed.push(k);
                     }
@@ -282,7 +304,16 @@ impl App {
                 pressed.push(Key::Escape);
             }
             if !typing && !i.modifiers.command && !i.modifiers.alt {
-                for k in [Key::Questionmark, Key::R, Key::Num1, Key::Num2, Key::Num3, Key::M, Key::V, Key::T] {
+                for k in [
+                    Key::Questionmark,
+                    Key::R,
+                    Key::Num1,
+                    Key::Num2,
+                    Key::Num3,
+                    Key::M,
+                    Key::V,
+                    Key::T,
+                ] {
                     if i.key_pressed(k) {
                         pressed.push(k);
                     }
@@ -327,13 +358,21 @@ impl App {
                 Key::Num2 => self.toggle_view(1),
                 Key::Num3 => self.toggle_view(2),
                 Key::M => {
-                    let m = if self.state.scene.model == Model::OpenGl { Model::Textbook } else { Model::OpenGl };
+                    let m = if self.state.scene.model == Model::OpenGl {
+                        Model::Textbook
+                    } else {
+                        Model::OpenGl
+                    };
                     panels::light_model::set_model(&mut self.state.scene, m);
                 }
                 Key::V => {
                     use crate::scene::Shading;
                     let s = &mut self.state.scene.shading;
-                    *s = if *s == Shading::Pixel { Shading::Vertex } else { Shading::Pixel };
+                    *s = if *s == Shading::Pixel {
+                        Shading::Vertex
+                    } else {
+                        Shading::Pixel
+                    };
                 }
                 Key::T => {
                     let i = Term::ALL.iter().position(|t| *t == self.state.term).unwrap_or(0);
@@ -366,24 +405,38 @@ impl App {
                 ui.separator();
                 let label = ui.label("Scene");
                 let current = self.state.scene_name.clone();
-                egui::ComboBox::from_id_salt("scene-combo").selected_text(current).width(160.0).show_ui(ui, |ui| {
-                    for (name, text) in SHIPPED {
-                        if ui.selectable_label(self.state.scene_name == name, name).on_hover_text(files::description(text)).clicked() {
-                            let _ = self.open_shipped(name);
+                egui::ComboBox::from_id_salt("scene-combo")
+                    .selected_text(current)
+                    .width(160.0)
+                    .show_ui(ui, |ui| {
+                        for (name, text) in SHIPPED {
+                            if ui
+                                .selectable_label(self.state.scene_name == name, name)
+                                .on_hover_text(files::description(text))
+                                .clicked()
+                            {
+                                let _ = self.open_shipped(name);
+                            }
                         }
-                    }
-                    if ui.selectable_label(false, "default").on_hover_text("The built-in default scene").clicked() {
-                        self.set_scene(Scene::default(), "default");
-                    }
-                })
-                .response
-                .labelled_by(label.id);
+                        if ui
+                            .selectable_label(false, "default")
+                            .on_hover_text("The built-in default scene")
+                            .clicked()
+                        {
+                            self.set_scene(Scene::default(), "default");
+                        }
+                    })
+                    .response
+                    .labelled_by(label.id);
                 ui.separator();
                 ui.label("Views");
                 let v = &mut self.state.views;
-                ui.toggle_value(&mut v.screen, "Screen").on_hover_text("The lit object (key 1)");
-                ui.toggle_value(&mut v.world, "World").on_hover_text("The scene from outside: camera, lights, axes (key 2)");
-                ui.toggle_value(&mut v.command, "Command").on_hover_text("The settings as code; drag the numbers (key 3)");
+                ui.toggle_value(&mut v.screen, "Screen")
+                    .on_hover_text("The lit object (key 1)");
+                ui.toggle_value(&mut v.world, "World")
+                    .on_hover_text("The scene from outside: camera, lights, axes (key 2)");
+                ui.toggle_value(&mut v.command, "Command")
+                    .on_hover_text("The settings as code; drag the numbers (key 3)");
                 ui.toggle_value(&mut self.instruments.state.open, "Instruments")
                     .on_hover_text("Pixel inspector, plots, term views, over-range view and comparison");
                 if !v.screen && !v.world && !v.command {
@@ -391,7 +444,9 @@ impl App {
                 }
                 ui.separator();
                 self.lesson_menu(ui);
-                let present = ui.selectable_label(self.presenting, "Present").on_hover_text("Presentation: full screen, large type (F5)");
+                let present = ui
+                    .selectable_label(self.presenting, "Present")
+                    .on_hover_text("Presentation: full screen, large type (F5)");
                 if present.clicked() {
                     let ctx = ui.ctx().clone();
                     self.set_presenting(&ctx, !self.presenting);
@@ -399,8 +454,10 @@ impl App {
                 ui.add_space(4.0);
                 let s = &mut self.state.scene;
                 let mut m = s.model;
-                ui.selectable_value(&mut m, Model::Textbook, "Textbook").on_hover_text("The lecture's model (key m)");
-                ui.selectable_value(&mut m, Model::OpenGl, "OpenGL").on_hover_text("OpenGL 1.x fixed-function lighting (key m)");
+                ui.selectable_value(&mut m, Model::Textbook, "Textbook")
+                    .on_hover_text("The lecture's model (key m)");
+                ui.selectable_value(&mut m, Model::OpenGl, "OpenGL")
+                    .on_hover_text("OpenGL 1.x fixed-function lighting (key m)");
                 if m != s.model {
                     panels::light_model::set_model(s, m);
                 }
@@ -422,17 +479,32 @@ impl App {
                         .range(0.5..=3.0)
                         .speed(0.01)
                         .custom_formatter(|v, _| format!("{:.0} %", v * 100.0))
-                        .custom_parser(|s| s.trim().trim_end_matches('%').trim().parse::<f64>().ok().map(|v| v / 100.0)),
+                        .custom_parser(|s| {
+                            s.trim()
+                                .trim_end_matches('%')
+                                .trim()
+                                .parse::<f64>()
+                                .ok()
+                                .map(|v| v / 100.0)
+                        }),
                 )
                 .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
             },
             &|app, ui| {
-                if ui.button("Reset").on_hover_text("Back to the scene last opened (key r)").clicked() {
+                if ui
+                    .button("Reset")
+                    .on_hover_text("Back to the scene last opened (key r)")
+                    .clicked()
+                {
                     app.reset();
                 }
             },
             &|app, ui| {
-                if ui.button("Help").on_hover_text("Keyboard shortcuts (F1 or ?)").clicked() {
+                if ui
+                    .button("Help")
+                    .on_hover_text("Keyboard shortcuts (F1 or ?)")
+                    .clicked()
+                {
                     app.help_open = !app.help_open;
                 }
             },
@@ -451,8 +523,16 @@ impl App {
             // with … (its whole text on hover) when the window is narrow.
             ui.horizontal(|ui| {
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    let tris = self.meshes.full(&self.state.scene.object).map(|m| m.triangle_count()).unwrap_or(0);
-                    let timing = if self.show_timings { format!(" · render {:.1} ms", self.viewport.last_render_ms) } else { String::new() };
+                    let tris = self
+                        .meshes
+                        .full(&self.state.scene.object)
+                        .map(|m| m.triangle_count())
+                        .unwrap_or(0);
+                    let timing = if self.show_timings {
+                        format!(" · render {:.1} ms", self.viewport.last_render_ms)
+                    } else {
+                        String::new()
+                    };
                     ui.label(
                         RichText::new(format!(
                             "{} · {} triangles · {}{timing}",
@@ -475,23 +555,29 @@ impl App {
     }
 
     fn left_panel(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::left("controls").resizable(true).default_size(360.0).min_size(300.0).show(ui, |ui| {
-            ui.add_space(4.0);
-            ui.horizontal_wrapped(|ui| {
-                ui.spacing_mut().item_spacing.x = 3.0;
-                for t in Tab::ALL {
-                    ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(15.0));
-                }
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(360.0)
+            .min_size(300.0)
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                ui.horizontal_wrapped(|ui| {
+                    ui.spacing_mut().item_spacing.x = 3.0;
+                    for t in Tab::ALL {
+                        ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(15.0));
+                    }
+                });
+                ui.separator();
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| match self.state.tab {
+                        Tab::Material => panels::material::show(ui, self),
+                        Tab::Lights => panels::lights::show(ui, self),
+                        Tab::LightModel => panels::light_model::show(ui, self),
+                        Tab::Object => panels::object::show(ui, self),
+                        Tab::Files => files::show(ui, self),
+                    });
             });
-            ui.separator();
-            egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match self.state.tab {
-                Tab::Material => panels::material::show(ui, self),
-                Tab::Lights => panels::lights::show(ui, self),
-                Tab::LightModel => panels::light_model::show(ui, self),
-                Tab::Object => panels::object::show(ui, self),
-                Tab::Files => files::show(ui, self),
-            });
-        });
     }
 
     fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
@@ -526,8 +612,16 @@ impl App {
             let gap = 4.0;
             if v.screen && v.world {
                 let mid = gfx.center().y;
-                views::screen::show(ui, self, Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)));
-                views::world::show(ui, self, Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max));
+                views::screen::show(
+                    ui,
+                    self,
+                    Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)),
+                );
+                views::world::show(
+                    ui,
+                    self,
+                    Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max),
+                );
             } else if v.screen {
                 views::screen::show(ui, self, gfx);
             } else if v.world {
@@ -543,7 +637,9 @@ impl App {
     }
 
     fn error_window(&mut self, ctx: &egui::Context) {
-        let Some((file, lines)) = self.load_errors.clone() else { return };
+        let Some((file, lines)) = self.load_errors.clone() else {
+            return;
+        };
         let mut open = true;
         egui::Window::new("Scene not opened")
             .id(egui::Id::unique("lightlab-errors"))
@@ -552,11 +648,20 @@ impl App {
             .anchor(egui::Align2::CENTER_TOP, [0.0, 80.0])
             .default_width(640.0)
             .show(ctx, |ui| {
-                ui.label(RichText::new(format!("{file} has errors, so nothing was opened; the current scene is unchanged.")).strong());
+                ui.label(
+                    RichText::new(format!(
+                        "{file} has errors, so nothing was opened; the current scene is unchanged."
+                    ))
+                    .strong(),
+                );
                 ui.add_space(4.0);
                 egui::ScrollArea::vertical().max_height(260.0).show(ui, |ui| {
                     for l in &lines {
-                        ui.label(RichText::new(l).monospace().color(egui::Color32::from_rgb(255, 140, 120)));
+                        ui.label(
+                            RichText::new(l)
+                                .monospace()
+                                .color(egui::Color32::from_rgb(255, 140, 120)),
+                        );
                     }
                 });
                 ui.add_space(4.0);
@@ -580,7 +685,11 @@ impl App {
             let mut t = b.times.clone();
             t.sort_by(f64::total_cmp);
             let mean = t.iter().sum::<f64>() / t.len().max(1) as f64;
-            let pick = |q: f64| t.get(((t.len() as f64 - 1.0) * q).round() as usize).copied().unwrap_or(0.0);
+            let pick = |q: f64| {
+                t.get(((t.len() as f64 - 1.0) * q).round() as usize)
+                    .copied()
+                    .unwrap_or(0.0)
+            };
             eprintln!(
                 "lightlab bench: {} frames, {} lights, {} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
                 t.len(),
@@ -607,7 +716,10 @@ impl eframe::App for App {
         if self.frames == 0
             && let Some(t0) = self.started
         {
-            eprintln!("lightlab: first frame {:.0} ms after start", t0.elapsed().as_secs_f64() * 1e3);
+            eprintln!(
+                "lightlab: first frame {:.0} ms after start",
+                t0.elapsed().as_secs_f64() * 1e3
+            );
         }
         if std::mem::take(&mut self.reopen_on_start) {
             self.reopen_lesson();

@@ -52,7 +52,11 @@ pub struct Views {
 
 impl Default for Views {
     fn default() -> Self {
-        Self { screen: true, world: true, command: true }
+        Self {
+            screen: true,
+            world: true,
+            command: true,
+        }
     }
 }
 
@@ -69,7 +73,11 @@ pub struct WorldCamera {
 
 impl Default for WorldCamera {
     fn default() -> Self {
-        Self { yaw: 0.75, pitch: 0.45, distance: 11.0 }
+        Self {
+            yaw: 0.75,
+            pitch: 0.45,
+            distance: 11.0,
+        }
     }
 }
 
@@ -157,7 +165,12 @@ impl UiState {
     /// How the screen view and exported PNGs are drawn: the chosen term, encoding and
     /// multisampling, with the pipeline specialised to the scene.
     pub fn draw_options(&self) -> crate::gpu::DrawOptions {
-        crate::gpu::DrawOptions { term: self.term, encoding: self.encoding, specialised: true, samples: self.samples }
+        crate::gpu::DrawOptions {
+            term: self.term,
+            encoding: self.encoding,
+            specialised: true,
+            samples: self.samples,
+        }
     }
 
     /// The state with `scene` loaded: its camera becomes the home camera.

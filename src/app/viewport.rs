@@ -67,14 +67,29 @@ impl Viewport {
                 let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
                 adapter = format!("GPU {name} ({:?})", info.backend);
                 device_type = Some(info.device_type);
-                Some(Gpu { state: s.clone(), renderer, export: None, texture: None, generation: 0 })
+                Some(Gpu {
+                    state: s.clone(),
+                    renderer,
+                    export: None,
+                    texture: None,
+                    generation: 0,
+                })
             }
             Err(e) => {
                 error = Some(format!("GPU renderer unavailable: {e}"));
                 None
             }
         });
-        Self { gpu, cpu_texture: None, last: None, last_render_ms: 0.0, renders: 0, error, adapter, device_type }
+        Self {
+            gpu,
+            cpu_texture: None,
+            last: None,
+            last_render_ms: 0.0,
+            renders: 0,
+            error,
+            adapter,
+            device_type,
+        }
     }
 
     /// Which renderer draws the view, for the status bar.
@@ -90,7 +105,9 @@ impl Viewport {
     /// The MSAA sample counts the view can use, ascending from 1 (just `[1]` with the CPU
     /// stand-in).
     pub fn sample_counts(&self) -> Vec<u32> {
-        self.gpu.as_ref().map_or_else(|| vec![1], |g| g.renderer.sample_counts().to_vec())
+        self.gpu
+            .as_ref()
+            .map_or_else(|| vec![1], |g| g.renderer.sample_counts().to_vec())
     }
 
     /// The multisampling a first start uses: see [`default_samples`].
@@ -115,22 +132,34 @@ impl Viewport {
         opts: DrawOptions,
         size: [u32; 2],
     ) -> Option<SizedTexture> {
-        let opts = DrawOptions { samples: self.usable_samples(opts.samples), ..opts };
+        let opts = DrawOptions {
+            samples: self.usable_samples(opts.samples),
+            ..opts
+        };
         let size = [size[0].clamp(1, 8192), size[1].clamp(1, 8192)];
         let rsize = if self.gpu.is_some() {
             size
         } else {
             let scale = (CPU_MAX_SIDE as f64 / size[0].max(size[1]) as f64).min(1.0);
-            [((size[0] as f64 * scale) as u32).max(1), ((size[1] as f64 * scale) as u32).max(1)]
+            [
+                ((size[0] as f64 * scale) as u32).max(1),
+                ((size[1] as f64 * scale) as u32).max(1),
+            ]
         };
-        let key = Key { scene: scene.clone(), opts, size: rsize };
+        let key = Key {
+            scene: scene.clone(),
+            opts,
+            size: rsize,
+        };
         let fresh = match &self.gpu {
             Some(g) => g.texture.is_none(),
             None => self.cpu_texture.is_none(),
         };
         if self.last.as_ref() != Some(&key) || fresh {
             let t0 = Instant::now();
-            let result = meshes.full(&scene.object).and_then(|mesh| self.render(ctx, scene, &mesh, &opts, rsize));
+            let result = meshes
+                .full(&scene.object)
+                .and_then(|mesh| self.render(ctx, scene, &mesh, &opts, rsize));
             self.error = result.err();
             self.last = Some(key);
             self.renders += 1;
@@ -143,13 +172,24 @@ impl Viewport {
         Some(SizedTexture::new(id, egui::vec2(size[0] as f32, size[1] as f32)))
     }
 
-    fn render(&mut self, ctx: &egui::Context, scene: &Scene, mesh: &std::sync::Arc<Mesh>, opts: &DrawOptions, size: [u32; 2]) -> Result<(), String> {
+    fn render(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+        mesh: &std::sync::Arc<Mesh>,
+        opts: &DrawOptions,
+        size: [u32; 2],
+    ) -> Result<(), String> {
         match &mut self.gpu {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 g.renderer.resize(device, size[0], size[1]).map_err(|e| e.to_string())?;
-                g.renderer.prepare_shared(device, queue, scene, mesh, opts).map_err(|e| e.to_string())?;
-                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab viewport") });
+                g.renderer
+                    .prepare_shared(device, queue, scene, mesh, opts)
+                    .map_err(|e| e.to_string())?;
+                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("lightlab viewport"),
+                });
                 g.renderer.paint(&mut encoder);
                 queue.submit([encoder.finish()]);
                 let view = g.renderer.color_view().ok_or("the renderer has no target")?;
@@ -167,12 +207,19 @@ impl Viewport {
                 Ok(())
             }
             None => {
-                let cpu = crate::cpu::RenderOptions { width: size[0], height: size[1], term: opts.term };
+                let cpu = crate::cpu::RenderOptions {
+                    width: size[0],
+                    height: size[1],
+                    term: opts.term,
+                };
                 let rgb = crate::cpu::render(scene, mesh, &cpu).to_rgb8(scene.background, opts.encoding);
                 let image = egui::ColorImage::from_rgb([size[0] as usize, size[1] as usize], &rgb);
                 match &mut self.cpu_texture {
                     Some(t) => t.set(image, egui::TextureOptions::LINEAR),
-                    None => self.cpu_texture = Some(ctx.load_texture("lightlab-viewport", image, egui::TextureOptions::LINEAR)),
+                    None => {
+                        self.cpu_texture =
+                            Some(ctx.load_texture("lightlab-viewport", image, egui::TextureOptions::LINEAR))
+                    }
                 }
                 Ok(())
             }
@@ -191,8 +238,18 @@ impl Viewport {
     /// Renders `scene` at `width`×`height` off screen with the same renderer (a second
     /// instance on the same device) and returns RGB8; `opts.samples` falls back to 1 where
     /// the GPU lacks it. Without a GPU, the CPU renderer (one sample).
-    pub fn render_offscreen(&mut self, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, width: u32, height: u32) -> Result<Vec<u8>, String> {
-        let opts = DrawOptions { samples: self.usable_samples(opts.samples), ..*opts };
+    pub fn render_offscreen(
+        &mut self,
+        scene: &Scene,
+        mesh: &Mesh,
+        opts: &DrawOptions,
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<u8>, String> {
+        let opts = DrawOptions {
+            samples: self.usable_samples(opts.samples),
+            ..*opts
+        };
         match &mut self.gpu {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
@@ -201,8 +258,11 @@ impl Viewport {
                 }
                 let r = g.export.as_mut().ok_or("no export renderer")?;
                 r.resize(device, width, height).map_err(|e| e.to_string())?;
-                r.prepare(device, queue, scene, mesh, &opts).map_err(|e| e.to_string())?;
-                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab export") });
+                r.prepare(device, queue, scene, mesh, &opts)
+                    .map_err(|e| e.to_string())?;
+                let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("lightlab export"),
+                });
                 r.paint(&mut encoder);
                 queue.submit([encoder.finish()]);
                 let tex = r.color_texture().ok_or("the renderer has no target")?;
@@ -210,7 +270,11 @@ impl Viewport {
                 Ok(rgba_to_rgb(&rgba))
             }
             None => {
-                let cpu = crate::cpu::RenderOptions { width, height, term: opts.term };
+                let cpu = crate::cpu::RenderOptions {
+                    width,
+                    height,
+                    term: opts.term,
+                };
                 Ok(crate::cpu::render(scene, mesh, &cpu).to_rgb8(scene.background, opts.encoding))
             }
         }
@@ -234,8 +298,16 @@ mod tests {
     fn hardware_gpus_start_with_4x_msaa_software_with_1_sample() {
         assert_eq!(default_samples(Some(DeviceType::DiscreteGpu), &[1, 2, 4, 8]), 4);
         assert_eq!(default_samples(Some(DeviceType::IntegratedGpu), &[1, 4]), 4);
-        assert_eq!(default_samples(Some(DeviceType::Cpu), &[1, 4]), 1, "lavapipe, llvmpipe, WARP");
+        assert_eq!(
+            default_samples(Some(DeviceType::Cpu), &[1, 4]),
+            1,
+            "lavapipe, llvmpipe, WARP"
+        );
         assert_eq!(default_samples(None, &[1]), 1, "the CPU stand-in");
-        assert_eq!(default_samples(Some(DeviceType::DiscreteGpu), &[1]), 1, "a GPU without 4 (never on WebGPU, but then 1)");
+        assert_eq!(
+            default_samples(Some(DeviceType::DiscreteGpu), &[1]),
+            1,
+            "a GPU without 4 (never on WebGPU, but then 1)"
+        );
     }
 }

@@ -13,7 +13,11 @@ pub struct LinearFit {
 pub fn fit_line(points: &[(f64, f64)]) -> LinearFit {
     let n = points.len() as f64;
     if points.len() < 2 {
-        return LinearFit { slope: 0.0, intercept: points.first().map(|p| p.1).unwrap_or(0.0), r2: 0.0 };
+        return LinearFit {
+            slope: 0.0,
+            intercept: points.first().map(|p| p.1).unwrap_or(0.0),
+            r2: 0.0,
+        };
     }
     let mx = points.iter().map(|p| p.0).sum::<f64>() / n;
     let my = points.iter().map(|p| p.1).sum::<f64>() / n;
@@ -21,8 +25,16 @@ pub fn fit_line(points: &[(f64, f64)]) -> LinearFit {
     let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
     let syy: f64 = points.iter().map(|p| (p.1 - my).powi(2)).sum();
     let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-    let r2 = if sxx > 0.0 && syy > 0.0 { (sxy * sxy) / (sxx * syy) } else { 0.0 };
-    LinearFit { slope, intercept: my - slope * mx, r2 }
+    let r2 = if sxx > 0.0 && syy > 0.0 {
+        (sxy * sxy) / (sxx * syy)
+    } else {
+        0.0
+    };
+    LinearFit {
+        slope,
+        intercept: my - slope * mx,
+        r2,
+    }
 }
 
 #[cfg(test)]

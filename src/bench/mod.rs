@@ -57,8 +57,20 @@ impl Setting {
             Backend::Cpu => "cpu-f64",
         };
         let d = self.detail.map(|d| format!(" d{d}")).unwrap_or_default();
-        let p = if self.backend == Backend::Gpu { if self.specialised { " specialised" } else { " all-features" } } else { "" };
-        let m = if self.samples > 1 { format!(" msaa{}", self.samples) } else { String::new() };
+        let p = if self.backend == Backend::Gpu {
+            if self.specialised {
+                " specialised"
+            } else {
+                " all-features"
+            }
+        } else {
+            ""
+        };
+        let m = if self.samples > 1 {
+            format!(" msaa{}", self.samples)
+        } else {
+            String::new()
+        };
         format!("{b} {}{d}{p}{m} x{}", self.shading.name(), self.scale)
     }
 }
@@ -116,39 +128,85 @@ pub struct Config {
 
 impl Default for Config {
     fn default() -> Self {
-        Self { width: 256, height: 256, frames: 15, warmup: 3, details: vec![8, 16, 32, 64, 128, 256, 512], scales: vec![0.5, 2.0], msaa: vec![2, 4, 8], cpu: true }
+        Self {
+            width: 256,
+            height: 256,
+            frames: 15,
+            warmup: 3,
+            details: vec![8, 16, 32, 64, 128, 256, 512],
+            scales: vec![0.5, 2.0],
+            msaa: vec![2, 4, 8],
+            cpu: true,
+        }
     }
 }
 
 /// The settings measured for `scene`: its own, then one knob at a time.
 pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
-    let base = Setting { backend: Backend::Gpu, shading: scene.shading, detail: None, specialised: true, scale: 1.0, samples: 1, knob: "scene" };
+    let base = Setting {
+        backend: Backend::Gpu,
+        shading: scene.shading,
+        detail: None,
+        specialised: true,
+        scale: 1.0,
+        samples: 1,
+        knob: "scene",
+    };
     let mut v = vec![base];
-    let other = if scene.shading == Shading::Pixel { Shading::Vertex } else { Shading::Pixel };
-    v.push(Setting { shading: other, knob: "shading", ..base });
+    let other = if scene.shading == Shading::Pixel {
+        Shading::Vertex
+    } else {
+        Shading::Pixel
+    };
+    v.push(Setting {
+        shading: other,
+        knob: "shading",
+        ..base
+    });
     if let Object::Shape { shape, .. } = scene.object {
         let (lo, hi) = shape.detail_range();
         for &d in &cfg.details {
             if d >= lo && d <= hi {
                 for sh in [Shading::Pixel, Shading::Vertex] {
-                    v.push(Setting { shading: sh, detail: Some(d), knob: "detail", ..base });
+                    v.push(Setting {
+                        shading: sh,
+                        detail: Some(d),
+                        knob: "detail",
+                        ..base
+                    });
                 }
             }
         }
     }
-    v.push(Setting { specialised: false, knob: "pipeline", ..base });
+    v.push(Setting {
+        specialised: false,
+        knob: "pipeline",
+        ..base
+    });
     for &s in &cfg.scales {
         if s != 1.0 {
-            v.push(Setting { scale: s, knob: "resolution", ..base });
+            v.push(Setting {
+                scale: s,
+                knob: "resolution",
+                ..base
+            });
         }
     }
     for &n in &cfg.msaa {
         if n > 1 {
-            v.push(Setting { samples: n, knob: "multisampling", ..base });
+            v.push(Setting {
+                samples: n,
+                knob: "multisampling",
+                ..base
+            });
         }
     }
     if cfg.cpu {
-        v.push(Setting { backend: Backend::Cpu, knob: "backend", ..base });
+        v.push(Setting {
+            backend: Backend::Cpu,
+            knob: "backend",
+            ..base
+        });
     }
     v
 }
@@ -159,7 +217,10 @@ pub fn apply_setting(scene: &Scene, setting: &Setting) -> Scene {
     let mut s = scene.clone();
     s.shading = setting.shading;
     if let (Some(d), Object::Shape { shape, .. }) = (setting.detail, &scene.object) {
-        s.object = Object::Shape { shape: *shape, detail: d };
+        s.object = Object::Shape {
+            shape: *shape,
+            detail: d,
+        };
     }
     s
 }
@@ -176,13 +237,34 @@ pub enum BenchError {
 }
 
 /// The reference image of `scene` at the configured size (see the module docs).
-pub fn reference_image(scene: &Scene, mesh_of_scene: &Mesh, width: u32, height: u32) -> Result<image::RgbImage, BenchError> {
+pub fn reference_image(
+    scene: &Scene,
+    mesh_of_scene: &Mesh,
+    width: u32,
+    height: u32,
+) -> Result<image::RgbImage, BenchError> {
     let fine = match scene.object {
-        Object::Shape { shape: s @ (Shape::Sphere | Shape::Torus | Shape::Cylinder), .. } => mesh::build_shape(s, 512),
+        Object::Shape {
+            shape: s @ (Shape::Sphere | Shape::Torus | Shape::Cylinder),
+            ..
+        } => mesh::build_shape(s, 512),
         _ => mesh_of_scene.clone(),
     };
-    let opts = RenderOptions { width, height, ..Default::default() };
-    let rgb = crate::cpu::render_reference(scene, &fine, &opts, &ReferenceOptions { analytic_normals: true, supersample: 4 }, Encoding::Linear);
+    let opts = RenderOptions {
+        width,
+        height,
+        ..Default::default()
+    };
+    let rgb = crate::cpu::render_reference(
+        scene,
+        &fine,
+        &opts,
+        &ReferenceOptions {
+            analytic_normals: true,
+            supersample: 4,
+        },
+        Encoding::Linear,
+    );
     Ok(image::RgbImage::from_raw(width, height, rgb).unwrap_or_else(|| image::RgbImage::new(width, height)))
 }
 
@@ -223,22 +305,54 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
 }
 
 /// Renders one frame of `setting`; returns RGB8 at the configured size.
-fn frame(gpu: Option<&mut Headless>, scene: &Scene, mesh: &Mesh, setting: &Setting, w: u32, h: u32) -> Result<Vec<u8>, BenchError> {
-    let (rw, rh) = (((w as f64 * setting.scale).round() as u32).max(1), ((h as f64 * setting.scale).round() as u32).max(1));
+fn frame(
+    gpu: Option<&mut Headless>,
+    scene: &Scene,
+    mesh: &Mesh,
+    setting: &Setting,
+    w: u32,
+    h: u32,
+) -> Result<Vec<u8>, BenchError> {
+    let (rw, rh) = (
+        ((w as f64 * setting.scale).round() as u32).max(1),
+        ((h as f64 * setting.scale).round() as u32).max(1),
+    );
     let rgb = match setting.backend {
         Backend::Gpu => {
-            let g = gpu.ok_or(crate::gpu::GpuError::NoAdapter { details: "no GPU context was given to the benchmark".into() })?;
-            let opts = DrawOptions { specialised: setting.specialised, samples: setting.samples, ..Default::default() };
+            let g = gpu.ok_or(crate::gpu::GpuError::NoAdapter {
+                details: "no GPU context was given to the benchmark".into(),
+            })?;
+            let opts = DrawOptions {
+                specialised: setting.specialised,
+                samples: setting.samples,
+                ..Default::default()
+            };
             g.render_image(scene, mesh, rw, rh, &opts, false)?.rgb8
         }
-        Backend::Cpu => crate::cpu::render(scene, mesh, &RenderOptions { width: rw, height: rh, ..Default::default() })
-            .to_rgb8(scene.background, Encoding::Linear),
+        Backend::Cpu => crate::cpu::render(
+            scene,
+            mesh,
+            &RenderOptions {
+                width: rw,
+                height: rh,
+                ..Default::default()
+            },
+        )
+        .to_rgb8(scene.background, Encoding::Linear),
     };
-    Ok(if (rw, rh) == (w, h) { rgb } else { resample(&rgb, rw, rh, w, h) })
+    Ok(if (rw, rh) == (w, h) {
+        rgb
+    } else {
+        resample(&rgb, rw, rh, w, h)
+    })
 }
 
 /// Measures every setting of [`settings_for`] on one scene. `progress` is called after each
@@ -254,7 +368,10 @@ pub fn measure_scene(
     let base_mesh = mesh::build(&scene.object)?;
     let reference = reference_image(scene, &base_mesh, cfg.width, cfg.height)?;
     let mut rows = Vec::new();
-    let sample_counts = gpu.as_deref().map(|g| g.renderer.sample_counts().to_vec()).unwrap_or_default();
+    let sample_counts = gpu
+        .as_deref()
+        .map(|g| g.renderer.sample_counts().to_vec())
+        .unwrap_or_default();
     for setting in settings_for(scene, cfg) {
         if setting.samples > 1 && !sample_counts.contains(&setting.samples) {
             progress(&format!("{} skipped: not on this GPU", setting.label()));
@@ -268,7 +385,11 @@ pub fn measure_scene(
         let t0 = Instant::now();
         let first = frame(gpu.as_deref_mut(), &s, &mesh, &setting, cfg.width, cfg.height)?;
         let first_ms = t0.elapsed().as_secs_f64() * 1e3;
-        let (warm, frames) = if setting.backend == Backend::Cpu { (1, cfg.frames.min(5)) } else { (cfg.warmup, cfg.frames) };
+        let (warm, frames) = if setting.backend == Backend::Cpu {
+            (1, cfg.frames.min(5))
+        } else {
+            (cfg.warmup, cfg.frames)
+        };
         for _ in 0..warm {
             frame(gpu.as_deref_mut(), &s, &mesh, &setting, cfg.width, cfg.height)?;
         }
@@ -278,14 +399,19 @@ pub fn measure_scene(
             frame(gpu.as_deref_mut(), &s, &mesh, &setting, cfg.width, cfg.height)?;
             times.push(t.elapsed().as_secs_f64() * 1e3);
         }
-        let img = image::RgbImage::from_raw(cfg.width, cfg.height, first).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
+        let img = image::RgbImage::from_raw(cfg.width, cfg.height, first)
+            .unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
         let c = compare(&reference, &img)?;
         let (f64_share_over_2, f64_max_diff) = if setting.samples > 1 {
             (None, None)
         } else if setting.backend == Backend::Gpu {
-            let cpu_setting = Setting { backend: Backend::Cpu, ..setting };
+            let cpu_setting = Setting {
+                backend: Backend::Cpu,
+                ..setting
+            };
             let cpu = frame(None, &s, &mesh, &cpu_setting, cfg.width, cfg.height)?;
-            let a = image::RgbImage::from_raw(cfg.width, cfg.height, cpu).unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
+            let a = image::RgbImage::from_raw(cfg.width, cfg.height, cpu)
+                .unwrap_or_else(|| image::RgbImage::new(cfg.width, cfg.height));
             let p = compare(&a, &img)?;
             (Some(p.share_over_2), Some(p.max_diff))
         } else {
@@ -320,7 +446,10 @@ pub fn mark_pareto(rows: &mut [Measurement]) {
     let pts: Vec<(f64, f64)> = rows.iter().map(|r| (r.median_ms, r.flip_mean)).collect();
     for (i, r) in rows.iter_mut().enumerate() {
         let (t, e) = pts[i];
-        r.pareto = !pts.iter().enumerate().any(|(j, &(t2, e2))| j != i && t2 <= t && e2 <= e && (t2 < t || e2 < e));
+        r.pareto = !pts
+            .iter()
+            .enumerate()
+            .any(|(j, &(t2, e2))| j != i && t2 <= t && e2 <= e && (t2 < t || e2 < e));
     }
 }
 
@@ -337,7 +466,11 @@ pub struct Scaling {
 
 /// Frame time (GPU, specialised, per-pixel) against pixels, triangles and number of lights,
 /// on a sphere lit by point lights.
-pub fn measure_scaling(gpu: &mut Headless, frames: usize, mut progress: impl FnMut(&str)) -> Result<Vec<Scaling>, BenchError> {
+pub fn measure_scaling(
+    gpu: &mut Headless,
+    frames: usize,
+    mut progress: impl FnMut(&str),
+) -> Result<Vec<Scaling>, BenchError> {
     let mut out = Vec::new();
     let time = |gpu: &mut Headless, scene: &Scene, mesh: &Mesh, w: u32, h: u32| -> Result<f64, BenchError> {
         let opts = DrawOptions::default();
@@ -359,14 +492,22 @@ pub fn measure_scaling(gpu: &mut Headless, frames: usize, mut progress: impl FnM
         pts.push(((side * side) as f64, time(gpu, &scene, &mesh, side, side)?));
         progress(&format!("pixels {side}x{side}"));
     }
-    out.push(Scaling { quantity: "pixels", fit: fit_line(&pts), points: pts });
+    out.push(Scaling {
+        quantity: "pixels",
+        fit: fit_line(&pts),
+        points: pts,
+    });
     let mut pts = Vec::new();
     for d in [16u32, 64, 128, 256, 512, 1024] {
         let m = mesh::build_shape(Shape::Sphere, d);
         pts.push((m.triangle_count() as f64, time(gpu, &scene, &m, 256, 256)?));
         progress(&format!("triangles {}", m.triangle_count()));
     }
-    out.push(Scaling { quantity: "triangles", fit: fit_line(&pts), points: pts });
+    out.push(Scaling {
+        quantity: "triangles",
+        fit: fit_line(&pts),
+        points: pts,
+    });
     let mut pts = Vec::new();
     for n in [1usize, 2, 4, 8, 16, 32, 64] {
         let mut s = scene.clone();
@@ -386,7 +527,11 @@ pub fn measure_scaling(gpu: &mut Headless, frames: usize, mut progress: impl FnM
         pts.push((n as f64, time(gpu, &s, &mesh, 512, 512)?));
         progress(&format!("lights {n}"));
     }
-    out.push(Scaling { quantity: "lights", fit: fit_line(&pts), points: pts });
+    out.push(Scaling {
+        quantity: "lights",
+        fit: fit_line(&pts),
+        points: pts,
+    });
     Ok(out)
 }
 
@@ -399,14 +544,25 @@ mod tests {
         // 2×2 → 1×1 averages; 1×1 → 2×2 repeats.
         let src = [0u8, 0, 0, 255, 255, 255, 255, 255, 255, 0, 0, 0];
         assert_eq!(resample(&src, 2, 2, 1, 1), vec![128, 128, 128]);
-        assert_eq!(resample(&[9, 8, 7], 1, 1, 2, 2), vec![9, 8, 7, 9, 8, 7, 9, 8, 7, 9, 8, 7]);
+        assert_eq!(
+            resample(&[9, 8, 7], 1, 1, 2, 2),
+            vec![9, 8, 7, 9, 8, 7, 9, 8, 7, 9, 8, 7]
+        );
     }
 
     #[test]
     fn pareto_front() {
         let mk = |t: f64, e: f64| Measurement {
             scene: String::new(),
-            setting: Setting { backend: Backend::Gpu, shading: Shading::Pixel, detail: None, specialised: true, scale: 1.0, samples: 1, knob: "" },
+            setting: Setting {
+                backend: Backend::Gpu,
+                shading: Shading::Pixel,
+                detail: None,
+                specialised: true,
+                scale: 1.0,
+                samples: 1,
+                knob: "",
+            },
             label: String::new(),
             triangles: 0,
             width: 1,
@@ -423,6 +579,9 @@ mod tests {
         };
         let mut rows = vec![mk(1.0, 0.5), mk(2.0, 0.1), mk(3.0, 0.2), mk(0.5, 0.9)];
         mark_pareto(&mut rows);
-        assert_eq!(rows.iter().map(|r| r.pareto).collect::<Vec<_>>(), vec![true, true, false, true]);
+        assert_eq!(
+            rows.iter().map(|r| r.pareto).collect::<Vec<_>>(),
+            vec![true, true, false, true]
+        );
     }
 }

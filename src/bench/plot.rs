@@ -57,14 +57,22 @@ pub fn draw_tradeoff_plot(path: &Path, title: &str, rows: &[Measurement]) -> Res
     let tmin = rows.iter().map(|r| r.median_ms).fold(f64::INFINITY, f64::min).max(1e-3);
     let tmax = rows.iter().map(|r| r.median_ms).fold(0.0, f64::max).max(tmin * 1.5);
     let emax = rows.iter().map(|r| r.flip_mean).fold(0.0, f64::max).max(1e-4) * 1.3;
-    let emin = rows.iter().map(|r| r.flip_mean).filter(|e| *e > 0.0).fold(f64::INFINITY, f64::min).min(emax / 10.0) / 1.3;
+    let emin = rows
+        .iter()
+        .map(|r| r.flip_mean)
+        .filter(|e| *e > 0.0)
+        .fold(f64::INFINITY, f64::min)
+        .min(emax / 10.0)
+        / 1.3;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 22))
         .margin(12)
         .x_label_area_size(44)
         .y_label_area_size(64)
         .build_cartesian_2d(
-            (tmin / 1.3..tmax * 1.3).log_scale().with_key_points(ticks_125(tmin / 1.3, tmax * 1.3)),
+            (tmin / 1.3..tmax * 1.3)
+                .log_scale()
+                .with_key_points(ticks_125(tmin / 1.3, tmax * 1.3)),
             (emin..emax).log_scale().with_key_points(ticks_125(emin, emax)),
         )
         .map_err(|e| e.to_string())?;
@@ -77,21 +85,39 @@ pub fn draw_tradeoff_plot(path: &Path, title: &str, rows: &[Measurement]) -> Res
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| e.to_string())?;
-    let mut front: Vec<(f64, f64)> = rows.iter().filter(|r| r.pareto).map(|r| (r.median_ms, r.flip_mean.max(emin))).collect();
+    let mut front: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.pareto)
+        .map(|r| (r.median_ms, r.flip_mean.max(emin)))
+        .collect();
     front.sort_by(|a, b| a.0.total_cmp(&b.0));
     chart
         .draw_series(LineSeries::new(front, RGBColor(0, 0, 0).stroke_width(2)))
         .map_err(|e| e.to_string())?
         .label("Pareto front")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK.stroke_width(2)));
-    for knob in ["scene", "shading", "detail", "pipeline", "resolution", "multisampling", "backend"] {
+    for knob in [
+        "scene",
+        "shading",
+        "detail",
+        "pipeline",
+        "resolution",
+        "multisampling",
+        "backend",
+    ] {
         let c = knob_color(knob);
         let pts: Vec<&Measurement> = rows.iter().filter(|r| r.setting.knob == knob).collect();
         if pts.is_empty() {
             continue;
         }
         chart
-            .draw_series(pts.iter().map(|r| Circle::new((r.median_ms, r.flip_mean.max(emin)), if r.pareto { 6 } else { 4 }, c.filled())))
+            .draw_series(pts.iter().map(|r| {
+                Circle::new(
+                    (r.median_ms, r.flip_mean.max(emin)),
+                    if r.pareto { 6 } else { 4 },
+                    c.filled(),
+                )
+            }))
             .map_err(|e| e.to_string())?
             .label(knob)
             .legend(move |(x, y)| Circle::new((x + 9, y), 5, c.filled()));
@@ -99,7 +125,11 @@ pub fn draw_tradeoff_plot(path: &Path, title: &str, rows: &[Measurement]) -> Res
     for r in rows.iter().filter(|r| r.pareto) {
         let text = r.label.replace("gpu-f32 ", "").replace(" specialised", "");
         chart
-            .draw_series(std::iter::once(Text::new(text, (r.median_ms, r.flip_mean.max(emin)), ("sans-serif", 12))))
+            .draw_series(std::iter::once(Text::new(
+                text,
+                (r.median_ms, r.flip_mean.max(emin)),
+                ("sans-serif", 12),
+            )))
             .map_err(|e| e.to_string())?;
     }
     chart
@@ -118,7 +148,10 @@ mod tests {
     #[test]
     fn ticks_and_labels() {
         assert_eq!(super::ticks_125(0.003, 0.06), vec![0.005, 0.01, 0.02, 0.05]);
-        let labels: Vec<String> = [0.002, 0.005, 0.01, 0.05, 0.1, 2.0, 5.0, 20.0, 1.5].into_iter().map(super::short).collect();
+        let labels: Vec<String> = [0.002, 0.005, 0.01, 0.05, 0.1, 2.0, 5.0, 20.0, 1.5]
+            .into_iter()
+            .map(super::short)
+            .collect();
         assert_eq!(labels, ["0.002", "0.005", "0.01", "0.05", "0.1", "2", "5", "20", "1.5"]);
     }
 }

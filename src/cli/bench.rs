@@ -40,7 +40,12 @@ pub struct BenchArgs {
 fn default_scenes() -> anyhow::Result<Vec<PathBuf>> {
     let dir = PathBuf::from("assets/scenes");
     let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .with_context(|| format!("{}: no scenes given and no shipped scenes here; pass scene files", dir.display()))?
+        .with_context(|| {
+            format!(
+                "{}: no scenes given and no shipped scenes here; pass scene files",
+                dir.display()
+            )
+        })?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
@@ -52,20 +57,45 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     if a.frames == 0 || a.frames > 10_000 {
         bail!("--frames {} is out of range; allowed 1 to 10000", a.frames);
     }
-    let paths = if a.scenes.is_empty() { default_scenes()? } else { a.scenes.clone() };
+    let paths = if a.scenes.is_empty() {
+        default_scenes()?
+    } else {
+        a.scenes.clone()
+    };
     let scenes: Vec<(String, lightlab::scene::Scene)> = paths
         .iter()
-        .map(|p| Ok((p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default(), lightlab::scene::load(p)?)))
+        .map(|p| {
+            Ok((
+                p.file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+                lightlab::scene::load(p)?,
+            ))
+        })
         .collect::<anyhow::Result<_>>()?;
     std::fs::create_dir_all(&a.out).with_context(|| format!("{}: cannot create the output folder", a.out.display()))?;
 
     let t0 = Instant::now();
     let mut gpu = Headless::new()?;
     let startup_ms = t0.elapsed().as_secs_f64() * 1e3;
-    let cfg = Config { width: a.size.width, height: a.size.height, frames: a.frames, cpu: !a.no_cpu, msaa: a.msaa.clone(), ..Config::default() };
-    let total: usize = scenes.iter().map(|(_, s)| bench::settings_for(s, &cfg).len()).sum::<usize>() + if a.no_scaling { 0 } else { 18 };
+    let cfg = Config {
+        width: a.size.width,
+        height: a.size.height,
+        frames: a.frames,
+        cpu: !a.no_cpu,
+        msaa: a.msaa.clone(),
+        ..Config::default()
+    };
+    let total: usize = scenes
+        .iter()
+        .map(|(_, s)| bench::settings_for(s, &cfg).len())
+        .sum::<usize>()
+        + if a.no_scaling { 0 } else { 18 };
     let bar = ProgressBar::new(total as u64);
-    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed_precise} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
     let mut rows: Vec<Measurement> = Vec::new();
     for (name, scene) in &scenes {
         let r = bench::measure_scene(name, scene, &cfg, Some(&mut gpu), |label| {
@@ -73,8 +103,12 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             bar.inc(1);
         })?;
         let plot = a.out.join(format!("{name}.png"));
-        bench::draw_tradeoff_plot(&plot, &format!("{name}: error vs frame time ({}x{})", cfg.width, cfg.height), &r)
-            .map_err(|e| anyhow::anyhow!("{}: cannot draw the plot: {e}", plot.display()))?;
+        bench::draw_tradeoff_plot(
+            &plot,
+            &format!("{name}: error vs frame time ({}x{})", cfg.width, cfg.height),
+            &r,
+        )
+        .map_err(|e| anyhow::anyhow!("{}: cannot draw the plot: {e}", plot.display()))?;
         rows.extend(r);
     }
     let scaling = if a.no_scaling {
@@ -88,15 +122,32 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     bar.finish_and_clear();
 
     println!("adapter: {}", gpu.adapter_description());
-    let missing: Vec<String> = cfg.msaa.iter().filter(|n| **n > 1 && !gpu.renderer.sample_counts().contains(n)).map(|n| n.to_string()).collect();
+    let missing: Vec<String> = cfg
+        .msaa
+        .iter()
+        .filter(|n| **n > 1 && !gpu.renderer.sample_counts().contains(n))
+        .map(|n| n.to_string())
+        .collect();
     println!(
         "multisampling: this GPU offers {:?} samples per pixel{}",
         gpu.renderer.sample_counts(),
-        if missing.is_empty() { String::new() } else { format!("; skipped {}", missing.join(", ")) }
+        if missing.is_empty() {
+            String::new()
+        } else {
+            format!("; skipped {}", missing.join(", "))
+        }
     );
-    println!("device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n", cfg.width, cfg.height, cfg.frames);
-    println!("error columns: max / rmse / FLIP against the f64 reference; f64>2: share of pixels more than 2 steps from the CPU f64 render of the same setting (precision alone)");
-    println!("{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>7} {:>6}", "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "f64>2", "pareto");
+    println!(
+        "device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n",
+        cfg.width, cfg.height, cfg.frames
+    );
+    println!(
+        "error columns: max / rmse / FLIP against the f64 reference; f64>2: share of pixels more than 2 steps from the CPU f64 render of the same setting (precision alone)"
+    );
+    println!(
+        "{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>7} {:>6}",
+        "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "f64>2", "pareto"
+    );
     for r in &rows {
         println!(
             "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>7} {:>6}",
@@ -108,7 +159,9 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             r.max_diff,
             r.rmse,
             r.flip_mean,
-            r.f64_share_over_2.map(|v| format!("{:.2}%", 100.0 * v)).unwrap_or_else(|| "-".into()),
+            r.f64_share_over_2
+                .map(|v| format!("{:.2}%", 100.0 * v))
+                .unwrap_or_else(|| "-".into()),
             if r.pareto { "*" } else { "" }
         );
     }
@@ -119,11 +172,36 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             s.fit.slope,
             s.fit.intercept,
             s.fit.r2,
-            s.points.iter().map(|(x, y)| (*x, (y * 1000.0).round() / 1000.0)).collect::<Vec<_>>()
+            s.points
+                .iter()
+                .map(|(x, y)| (*x, (y * 1000.0).round() / 1000.0))
+                .collect::<Vec<_>>()
         );
     }
     let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
-    w.write_record(["scene", "setting", "knob", "backend", "shading", "detail", "specialised", "samples", "scale", "triangles", "width", "height", "first_frame_ms", "median_ms", "max_diff", "rmse", "flip_mean", "share_over_4", "f64_share_over_2", "f64_max_diff", "pareto"])?;
+    w.write_record([
+        "scene",
+        "setting",
+        "knob",
+        "backend",
+        "shading",
+        "detail",
+        "specialised",
+        "samples",
+        "scale",
+        "triangles",
+        "width",
+        "height",
+        "first_frame_ms",
+        "median_ms",
+        "max_diff",
+        "rmse",
+        "flip_mean",
+        "share_over_4",
+        "f64_share_over_2",
+        "f64_max_diff",
+        "pareto",
+    ])?;
     for r in &rows {
         let s = &r.setting;
         w.write_record([
@@ -157,7 +235,11 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         "rows": rows,
         "scaling": scaling,
     });
-    std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?).context("cannot write bench.json")?;
-    println!("\nwrote {}/bench.csv, bench.json and one plot per scene", a.out.display());
+    std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?)
+        .context("cannot write bench.json")?;
+    println!(
+        "\nwrote {}/bench.csv, bench.json and one plot per scene",
+        a.out.display()
+    );
     Ok(ExitCode::SUCCESS)
 }

@@ -50,7 +50,8 @@ fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
 
 pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
     let (r, t) = (read(&a.reference)?, read(&a.test)?);
-    let c = compare(&r, &t).with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;
+    let c = compare(&r, &t)
+        .with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;
     let limits = Thresholds {
         max_diff: a.max_diff,
         rmse: a.max_rmse,
@@ -86,5 +87,9 @@ pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
             eprintln!("lightlab: FAIL: {f}");
         }
     }
-    Ok(if failures.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(2) })
+    Ok(if failures.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
 }

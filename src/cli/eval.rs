@@ -29,11 +29,17 @@ const MAX_POINTS_BYTES: u64 = 64 * 1024 * 1024;
 
 pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
     let scene = lightlab::scene::load(&a.scene)?;
-    let len = std::fs::metadata(&a.points).with_context(|| format!("{}: cannot read the points file", a.points.display()))?.len();
+    let len = std::fs::metadata(&a.points)
+        .with_context(|| format!("{}: cannot read the points file", a.points.display()))?
+        .len();
     if len > MAX_POINTS_BYTES {
-        bail!("{}: the file is {len} bytes; at most {MAX_POINTS_BYTES} are read", a.points.display());
+        bail!(
+            "{}: the file is {len} bytes; at most {MAX_POINTS_BYTES} are read",
+            a.points.display()
+        );
     }
-    let text = std::fs::read_to_string(&a.points).with_context(|| format!("{}: cannot read the points file", a.points.display()))?;
+    let text = std::fs::read_to_string(&a.points)
+        .with_context(|| format!("{}: cannot read the points file", a.points.display()))?;
     let points: Vec<PointIn> = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
             "{}:{}:{}: {e} (expected [{{\"position\":[x,y,z],\"normal\":[x,y,z]}}, ...])",
@@ -44,7 +50,10 @@ pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
     })?;
     for (i, p) in points.iter().enumerate() {
         if p.position.iter().chain(&p.normal).any(|x| !x.is_finite()) {
-            bail!("{}: point {i} has a coordinate that is not a finite number", a.points.display());
+            bail!(
+                "{}: point {i} has a coordinate that is not a finite number",
+                a.points.display()
+            );
         }
     }
     let samples: Vec<Value> = points.iter().map(|p| sample(&scene, p)).collect();
@@ -62,9 +71,26 @@ fn sample(scene: &Scene, p: &PointIn) -> Value {
     let position = DVec3::from_array(p.position);
     let normal = DVec3::from_array(p.normal);
     // Facing from the geometry: the side of the surface the eye is on.
-    let facing = if normal.dot(scene.camera.eye - position) >= 0.0 { Facing::Front } else { Facing::Back };
-    let e: Evaluation = evaluate(&scene.lighting(), &scene.material, &SurfacePoint { position, normal, facing }, &scene.viewer());
-    let spec_key = if scene.model == Model::OpenGl { "n_dot_h" } else { "v_dot_r" };
+    let facing = if normal.dot(scene.camera.eye - position) >= 0.0 {
+        Facing::Front
+    } else {
+        Facing::Back
+    };
+    let e: Evaluation = evaluate(
+        &scene.lighting(),
+        &scene.material,
+        &SurfacePoint {
+            position,
+            normal,
+            facing,
+        },
+        &scene.viewer(),
+    );
+    let spec_key = if scene.model == Model::OpenGl {
+        "n_dot_h"
+    } else {
+        "v_dot_r"
+    };
     let lights: Vec<Value> = e
         .lights
         .iter()

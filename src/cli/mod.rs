@@ -56,7 +56,10 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT (for example 512x512)"))?;
     let side = |v: &str, what: &str| -> Result<u32, String> {
-        let n: u64 = v.trim().parse().map_err(|_| format!("{what} `{v}` is not a whole number"))?;
+        let n: u64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("{what} `{v}` is not a whole number"))?;
         if n == 0 || n > MAX_SIDE as u64 {
             return Err(format!("{what} {n} is out of range; allowed 1 to {MAX_SIDE}"));
         }
@@ -64,7 +67,10 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
     };
     let (width, height) = (side(w, "width")?, side(h, "height")?);
     if width as u64 * height as u64 > MAX_PIXELS {
-        return Err(format!("{width}x{height} is {} pixels; at most {MAX_PIXELS} are allowed", width as u64 * height as u64));
+        return Err(format!(
+            "{width}x{height} is {} pixels; at most {MAX_PIXELS} are allowed",
+            width as u64 * height as u64
+        ));
     }
     Ok(Size { width, height })
 }

@@ -5,16 +5,18 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Args;
 use lightlab::cpu::{RenderOptions, render};
-use lightlab::output::{Encoding, write_png_rgb8};
 use lightlab::mesh::Mesh;
+use lightlab::output::{Encoding, write_png_rgb8};
 use lightlab::scene::Scene;
 use lightlab::shading::{Rgb, Term};
 
 use super::{Backend, Size, parse_size};
 
 #[derive(Args, Debug)]
-#[command(after_help = "One scene and -o FILE.png writes that image. Several scenes, a lesson (--lesson), or -o naming a folder \
-write numbered images (01-NAME.png, ...) and contact-sheet.png, a grid of every image with its caption, into that folder.")]
+#[command(
+    after_help = "One scene and -o FILE.png writes that image. Several scenes, a lesson (--lesson), or -o naming a folder \
+write numbered images (01-NAME.png, ...) and contact-sheet.png, a grid of every image with its caption, into that folder."
+)]
 pub struct RenderArgs {
     /// Scene files (TOML).
     #[arg(required_unless_present = "lesson", conflicts_with = "lesson", value_name = "SCENE")]
@@ -77,7 +79,9 @@ impl From<TermArg> for Term {
 pub fn parse_rgb(s: &str) -> Result<Rgb, String> {
     let v: Vec<&str> = s.split(',').collect();
     if v.len() != 3 {
-        return Err(format!("`{s}` is not R,G,B (three numbers from 0 to 1, for example 0.1,0.1,0.1)"));
+        return Err(format!(
+            "`{s}` is not R,G,B (three numbers from 0 to 1, for example 0.1,0.1,0.1)"
+        ));
     }
     let mut c = [0.0; 3];
     for (i, x) in v.iter().enumerate() {
@@ -92,7 +96,10 @@ pub fn parse_rgb(s: &str) -> Result<Rgb, String> {
 
 pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     if a.msaa > 1 && a.backend == Backend::Cpu {
-        anyhow::bail!("--msaa {} needs the GPU renderer; the CPU renderer takes one sample per pixel (drop --backend cpu, or --msaa)", a.msaa);
+        anyhow::bail!(
+            "--msaa {} needs the GPU renderer; the CPU renderer takes one sample per pixel (drop --backend cpu, or --msaa)",
+            a.msaa
+        );
     }
     let to_folder = a.lesson.is_some() || a.scenes.len() > 1 || names_a_folder(&a.output);
     if to_folder {
@@ -101,7 +108,9 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     if a.columns.is_some() {
         anyhow::bail!("--columns is for folder output only (several scenes or --lesson, -o FOLDER/)");
     }
-    let Some(scene_path) = a.scenes.first() else { anyhow::bail!("no scene file given") };
+    let Some(scene_path) = a.scenes.first() else {
+        anyhow::bail!("no scene file given")
+    };
     let t0 = Instant::now();
     let scene = lightlab::scene::load(scene_path)?;
     let mesh = lightlab::mesh::build(&scene.object)?;
@@ -109,7 +118,10 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     let t1 = Instant::now();
     let mut gpu = None;
     let rgb = render_rgb(&scene, &mesh, &a, &mut gpu)?;
-    let adapter = gpu.as_ref().map(|g| format!(" on {}", g.adapter_description())).unwrap_or_default();
+    let adapter = gpu
+        .as_ref()
+        .map(|g| format!(" on {}", g.adapter_description()))
+        .unwrap_or_default();
     let t_render = t1.elapsed();
     write_png_rgb8(&a.output, a.size.width, a.size.height, &rgb).with_context(|| "the image was not written")?;
     if a.verbose {
@@ -128,13 +140,25 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
 
 /// `-o` names a folder: an existing directory, or a path ending in a separator.
 fn names_a_folder(p: &Path) -> bool {
-    p.is_dir() || p.as_os_str().to_string_lossy().ends_with(['/', std::path::MAIN_SEPARATOR])
+    p.is_dir()
+        || p.as_os_str()
+            .to_string_lossy()
+            .ends_with(['/', std::path::MAIN_SEPARATOR])
 }
 
 /// Renders `scene` with the options of `a` (size, term, encoding, background, backend) to
 /// tightly packed RGB8. The GPU device is created on first use and kept in `gpu`.
-pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Option<lightlab::gpu::Headless>) -> anyhow::Result<Vec<u8>> {
-    let opts = RenderOptions { width: a.size.width, height: a.size.height, term: a.term.into() };
+pub fn render_rgb(
+    scene: &Scene,
+    mesh: &Mesh,
+    a: &RenderArgs,
+    gpu: &mut Option<lightlab::gpu::Headless>,
+) -> anyhow::Result<Vec<u8>> {
+    let opts = RenderOptions {
+        width: a.size.width,
+        height: a.size.height,
+        term: a.term.into(),
+    };
     let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
     let background = a.background.unwrap_or(scene.background);
     Ok(match a.backend {
@@ -146,7 +170,12 @@ pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Option<l
             };
             let mut scene = scene.clone();
             scene.background = background;
-            let draw = lightlab::gpu::DrawOptions { term: opts.term, encoding, specialised: true, samples: a.msaa };
+            let draw = lightlab::gpu::DrawOptions {
+                term: opts.term,
+                encoding,
+                specialised: true,
+                samples: a.msaa,
+            };
             g.render(&scene, mesh, opts.width, opts.height, &draw, false)?.0
         }
     })
@@ -168,7 +197,11 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
         let lesson = lightlab::lesson::load(dir)?;
         let jobs = (0..lesson.len())
             .filter_map(|i| lesson.step(i).map(|s| (i, s)))
-            .map(|(i, s)| Job { scene: s.scene.clone(), stem: lesson.file_stem(i), caption: format!("{}. {}", i + 1, s.title) })
+            .map(|(i, s)| Job {
+                scene: s.scene.clone(),
+                stem: lesson.file_stem(i),
+                caption: format!("{}. {}", i + 1, s.title),
+            })
             .collect();
         return Ok((jobs, Some(lesson.title.clone())));
     }
@@ -176,15 +209,29 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
     let mut errors = Vec::new();
     for (i, p) in a.scenes.iter().enumerate() {
         if p.join(lightlab::lesson::LESSON_FILE).is_file() {
-            errors.push(format!("{}: is a lesson folder; render it with --lesson {}", p.display(), p.display()));
+            errors.push(format!(
+                "{}: is a lesson folder; render it with --lesson {}",
+                p.display(),
+                p.display()
+            ));
             continue;
         }
         match lightlab::scene::load(p) {
             Ok(scene) => {
-                let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| p.display().to_string());
-                let stem = p.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let name = p
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| p.display().to_string());
+                let stem = p
+                    .file_stem()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default();
                 let stem = lightlab::lesson::numbered_stem(i, a.scenes.len(), &stem);
-                jobs.push(Job { scene, stem, caption: format!("{}. {name}", i + 1) });
+                jobs.push(Job {
+                    scene,
+                    stem,
+                    caption: format!("{}. {name}", i + 1),
+                });
             }
             Err(e) => errors.push(e.to_string()),
         }
@@ -202,7 +249,10 @@ fn output_folder(out: &Path) -> anyhow::Result<bool> {
         return Ok(false);
     }
     if out.exists() {
-        anyhow::bail!("{}: exists and is not a folder; with several scenes or a lesson, -o names a folder", out.display());
+        anyhow::bail!(
+            "{}: exists and is not a folder; with several scenes or a lesson, -o names a folder",
+            out.display()
+        );
     }
     std::fs::create_dir_all(out).with_context(|| format!("{}: cannot create the output folder", out.display()))?;
     Ok(true)
@@ -235,16 +285,30 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
         for job in &jobs {
             bar.set_message(job.stem.clone());
             let t0 = Instant::now();
-            let mesh = lightlab::mesh::build(&job.scene.object).with_context(|| format!("{}: the scene's object", job.caption))?;
+            let mesh = lightlab::mesh::build(&job.scene.object)
+                .with_context(|| format!("{}: the scene's object", job.caption))?;
             let rgb = render_rgb(&job.scene, &mesh, a, &mut gpu)?;
             let name = format!("{}.png", job.stem);
             write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
                 .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
             if a.verbose {
-                let line = format!("lightlab: {name}: {} triangles, {:.1} ms", mesh.triangle_count(), t0.elapsed().as_secs_f64() * 1e3);
-                if bar.is_hidden() { eprintln!("{line}") } else { bar.println(line) }
+                let line = format!(
+                    "lightlab: {name}: {} triangles, {:.1} ms",
+                    mesh.triangle_count(),
+                    t0.elapsed().as_secs_f64() * 1e3
+                );
+                if bar.is_hidden() {
+                    eprintln!("{line}")
+                } else {
+                    bar.println(line)
+                }
             }
-            let tile = Tile { width: a.size.width, height: a.size.height, rgb, caption: job.caption.clone() };
+            let tile = Tile {
+                width: a.size.width,
+                height: a.size.height,
+                rgb,
+                caption: job.caption.clone(),
+            };
             tiles.push(tile.scaled(layout.tile_w, layout.tile_h));
             names.push(name);
             bar.inc(1);
@@ -264,7 +328,12 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
     match result {
         Ok(names) => {
             if a.verbose {
-                eprintln!("lightlab: wrote {} images and {} into {}", names.len() - 1, names.last().map(String::as_str).unwrap_or(""), out.display());
+                eprintln!(
+                    "lightlab: wrote {} images and {} into {}",
+                    names.len() - 1,
+                    names.last().map(String::as_str).unwrap_or(""),
+                    out.display()
+                );
             }
             Ok(ExitCode::SUCCESS)
         }

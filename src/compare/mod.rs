@@ -151,7 +151,14 @@ mod tests {
         assert_eq!(c.share_over_1, 0.0);
         assert_eq!(c.flip_mean, 0.0);
         assert_eq!(c.flip_p99, 0.0);
-        assert!(c.failures(&Thresholds { max_diff: Some(0), flip_mean: Some(0.0), ..Default::default() }).is_empty());
+        assert!(
+            c.failures(&Thresholds {
+                max_diff: Some(0),
+                flip_mean: Some(0.0),
+                ..Default::default()
+            })
+            .is_empty()
+        );
     }
 
     #[test]
@@ -167,7 +174,10 @@ mod tests {
         assert!((c.share_over_1 - 0.001).abs() < 1e-12);
         assert!((c.share_over_4 - 0.001).abs() < 1e-12);
         assert!(c.flip_mean > 0.0 && c.flip_mean < 0.01, "{}", c.flip_mean);
-        let f = c.failures(&Thresholds { max_diff: Some(4), ..Default::default() });
+        let f = c.failures(&Thresholds {
+            max_diff: Some(4),
+            ..Default::default()
+        });
         assert_eq!(f.len(), 1, "{f:?}");
     }
 
@@ -196,6 +206,9 @@ mod tests {
 
     #[test]
     fn size_mismatch_is_an_error() {
-        assert!(matches!(compare(&grey(4, 4, 0), &grey(4, 5, 0)), Err(CompareError::SizeMismatch(4, 4, 4, 5))));
+        assert!(matches!(
+            compare(&grey(4, 4, 0), &grey(4, 5, 0)),
+            Err(CompareError::SizeMismatch(4, 4, 4, 5))
+        ));
     }
 }

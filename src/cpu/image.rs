@@ -17,7 +17,13 @@ pub struct Image {
 impl Image {
     pub fn new(width: u32, height: u32) -> Self {
         let n = width as usize * height as usize;
-        Self { width, height, color: vec![Rgb::ZERO; n], unclamped: vec![Rgb::ZERO; n], covered: vec![false; n] }
+        Self {
+            width,
+            height,
+            color: vec![Rgb::ZERO; n],
+            unclamped: vec![Rgb::ZERO; n],
+            covered: vec![false; n],
+        }
     }
 
     /// Tightly packed RGB8 with `background` where nothing is covered.

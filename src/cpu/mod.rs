@@ -27,12 +27,26 @@ pub struct RenderOptions {
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        Self { width: 512, height: 512, term: Term::Full }
+        Self {
+            width: 512,
+            height: 512,
+            term: Term::Full,
+        }
     }
 }
 
 fn shade_point(scene: &Scene, p: DVec3, n: DVec3, facing: Facing, term: Term) -> (Rgb, Rgb) {
-    let t = evaluate_with(&scene.lighting(), &scene.material, &SurfacePoint { position: p, normal: n, facing }, &scene.viewer(), |_| {});
+    let t = evaluate_with(
+        &scene.lighting(),
+        &scene.material,
+        &SurfacePoint {
+            position: p,
+            normal: n,
+            facing,
+        },
+        &scene.viewer(),
+        |_| {},
+    );
     let v = t.term(term);
     (v, v.clamp(Rgb::ZERO, Rgb::ONE))
 }
@@ -59,16 +73,29 @@ pub struct ReferenceOptions {
 
 impl Default for ReferenceOptions {
     fn default() -> Self {
-        Self { analytic_normals: true, supersample: 3 }
+        Self {
+            analytic_normals: true,
+            supersample: 3,
+        }
     }
 }
 
 /// The accuracy reference: per-pixel f64 shading with analytic normals where the shape has
 /// them, and `supersample²` samples per pixel averaged in linear light (edges antialiased,
 /// the background blended in). Returns encoded RGB8, like [`Image::to_rgb8`].
-pub fn render_reference(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, r: &ReferenceOptions, encoding: crate::output::Encoding) -> Vec<u8> {
+pub fn render_reference(
+    scene: &Scene,
+    mesh: &Mesh,
+    opts: &RenderOptions,
+    r: &ReferenceOptions,
+    encoding: crate::output::Encoding,
+) -> Vec<u8> {
     let k = r.supersample.clamp(1, 8);
-    let big = RenderOptions { width: opts.width * k, height: opts.height * k, term: opts.term };
+    let big = RenderOptions {
+        width: opts.width * k,
+        height: opts.height * k,
+        term: opts.term,
+    };
     let mut s = scene.clone();
     s.shading = Shading::Pixel;
     let img = render_with(&s, mesh, &big, r.analytic_normals);
@@ -81,7 +108,11 @@ pub fn render_reference(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, r: &Re
             for j in 0..k as usize {
                 for i in 0..k as usize {
                     let idx = (y * k as usize + j) * bw + x * k as usize + i;
-                    acc += if img.covered[idx] { img.color[idx] } else { scene.background };
+                    acc += if img.covered[idx] {
+                        img.color[idx]
+                    } else {
+                        scene.background
+                    };
                 }
             }
             let c = acc / (k * k) as f64;
@@ -110,7 +141,11 @@ fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool)
                 .collect()
         };
         let front = shade_all(Facing::Front);
-        let back = if scene.two_sided { shade_all(Facing::Back) } else { front.clone() };
+        let back = if scene.two_sided {
+            shade_all(Facing::Back)
+        } else {
+            front.clone()
+        };
         (front, back)
     });
 

@@ -42,7 +42,10 @@ struct ClipVertex {
 }
 
 fn lerp(a: ClipVertex, b: ClipVertex, t: f64) -> ClipVertex {
-    ClipVertex { clip: a.clip + (b.clip - a.clip) * t, weights: a.weights + (b.weights - a.weights) * t }
+    ClipVertex {
+        clip: a.clip + (b.clip - a.clip) * t,
+        weights: a.weights + (b.weights - a.weights) * t,
+    }
 }
 
 /// Sutherland–Hodgman against one plane `d(v) ≥ 0`.
@@ -77,14 +80,27 @@ pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverag
     let (w, h) = (width as usize, height as usize);
     let mut fragments: Vec<Option<Fragment>> = vec![None; w * h];
     let mut depth = vec![f64::INFINITY; w * h];
-    let clip: Vec<DVec4> = mesh.positions.iter().map(|p| frame.view_projection * p.extend(1.0)).collect();
+    let clip: Vec<DVec4> = mesh
+        .positions
+        .iter()
+        .map(|p| frame.view_projection * p.extend(1.0))
+        .collect();
     let (wf, hf) = (width as f64, height as f64);
 
     for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
         let poly = [
-            ClipVertex { clip: clip[tri[0] as usize], weights: DVec3::X },
-            ClipVertex { clip: clip[tri[1] as usize], weights: DVec3::Y },
-            ClipVertex { clip: clip[tri[2] as usize], weights: DVec3::Z },
+            ClipVertex {
+                clip: clip[tri[0] as usize],
+                weights: DVec3::X,
+            },
+            ClipVertex {
+                clip: clip[tri[1] as usize],
+                weights: DVec3::Y,
+            },
+            ClipVertex {
+                clip: clip[tri[2] as usize],
+                weights: DVec3::Z,
+            },
         ];
         let inside = |v: &ClipVertex| v.clip.z >= 0.0 && v.clip.z <= v.clip.w;
         let clipped: Vec<ClipVertex> = if poly.iter().all(inside) {
@@ -102,7 +118,11 @@ pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverag
             .map(|v| {
                 let inv_w = 1.0 / v.clip.w;
                 let ndc = v.clip.truncate() * inv_w;
-                (DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf), ndc.z, inv_w)
+                (
+                    DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf),
+                    ndc.z,
+                    inv_w,
+                )
             })
             .collect();
         for k in 1..clipped.len() - 1 {
@@ -149,12 +169,25 @@ pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverag
                     // original triangle.
                     let q = [l[0] * scr[ids[0]].2, l[1] * scr[ids[1]].2, l[2] * scr[ids[2]].2];
                     let s = q[0] + q[1] + q[2];
-                    let bary = (clipped[ids[0]].weights * q[0] + clipped[ids[1]].weights * q[1] + clipped[ids[2]].weights * q[2]) / s;
+                    let bary = (clipped[ids[0]].weights * q[0]
+                        + clipped[ids[1]].weights * q[1]
+                        + clipped[ids[2]].weights * q[2])
+                        / s;
                     depth[idx] = z;
-                    fragments[idx] = Some(Fragment { triangle: t as u32, bary, facing, depth: z });
+                    fragments[idx] = Some(Fragment {
+                        triangle: t as u32,
+                        bary,
+                        facing,
+                        depth: z,
+                    });
                 }
             }
         }
     }
-    Coverage { width, height, fragments, frame }
+    Coverage {
+        width,
+        height,
+        fragments,
+        frame,
+    }
 }

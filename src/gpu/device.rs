@@ -40,7 +40,9 @@ async fn create_headless_async() -> Result<GpuContext, GpuError> {
             instance
                 .request_adapter(&options)
                 .await
-                .map_err(|_| GpuError::NoAdapter { details: first.to_string() })?
+                .map_err(|_| GpuError::NoAdapter {
+                    details: first.to_string(),
+                })?
         }
     };
     let info = adapter.get_info();
@@ -56,6 +58,15 @@ async fn create_headless_async() -> Result<GpuContext, GpuError> {
     let (device, queue) = adapter
         .request_device(&desc)
         .await
-        .map_err(|e| GpuError::RequestDevice { adapter: info.name.clone(), message: e.to_string() })?;
-    Ok(GpuContext { instance, adapter, device, queue, info })
+        .map_err(|e| GpuError::RequestDevice {
+            adapter: info.name.clone(),
+            message: e.to_string(),
+        })?;
+    Ok(GpuContext {
+        instance,
+        adapter,
+        device,
+        queue,
+        info,
+    })
 }

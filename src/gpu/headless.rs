@@ -53,47 +53,84 @@ impl Headless {
     /// With multisampling the RGB8 image is the multisampled one, while the unclamped values
     /// and the coverage come from a second, single-sample pass (a float target cannot be
     /// multisampled): they are those of the pixel centres, exactly as with `samples = 1`.
-    pub fn render_image(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, unclamped: bool) -> Result<GpuImage, GpuError> {
+    pub fn render_image(
+        &mut self,
+        scene: &Scene,
+        mesh: &Mesh,
+        width: u32,
+        height: u32,
+        opts: &DrawOptions,
+        unclamped: bool,
+    ) -> Result<GpuImage, GpuError> {
         if unclamped && opts.samples > 1 {
             // The multisampled pass first: it refuses a count the device lacks.
             let smooth = self.render_image(scene, mesh, width, height, opts, false)?;
             let centres = self.render_image(scene, mesh, width, height, &DrawOptions { samples: 1, ..*opts }, true)?;
-            return Ok(GpuImage { rgb8: smooth.rgb8, ..centres });
+            return Ok(GpuImage {
+                rgb8: smooth.rgb8,
+                ..centres
+            });
         }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer.resize(device, width, height)?;
         self.renderer.prepare(device, queue, scene, mesh, opts)?;
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab headless") });
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("lightlab headless"),
+        });
         self.renderer.paint(&mut encoder);
         let color = self.renderer.color_texture().ok_or(GpuError::NoTarget)?;
         let mut targets = vec![ReadbackTarget::record(device, &mut encoder, color, 4)];
         let format = self.renderer.unclamped_format();
         if unclamped {
             let t = self.renderer.unclamped_texture().ok_or(GpuError::NoTarget)?;
-            let bpp = format.block_copy_size(None).ok_or_else(|| GpuError::Readback(format!("cannot copy {format:?}")))?;
+            let bpp = format
+                .block_copy_size(None)
+                .ok_or_else(|| GpuError::Readback(format!("cannot copy {format:?}")))?;
             targets.push(ReadbackTarget::record(device, &mut encoder, t, bpp));
         }
         queue.submit([encoder.finish()]);
         let mut data = ReadbackTarget::finish_all(device, targets)?.into_iter();
-        let rgba = data.next().ok_or_else(|| GpuError::Readback("no colour image".into()))?;
+        let rgba = data
+            .next()
+            .ok_or_else(|| GpuError::Readback("no colour image".into()))?;
         let rgb8: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
         let (mut un, mut covered) = (None, None);
         if let Some(raw) = data.next() {
             // The bytes need not be aligned in the Vec: decode each channel.
             let f: Vec<f32> = match format {
-                wgpu::TextureFormat::Rgba32Float => raw.chunks_exact(4).map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]])).collect(),
-                wgpu::TextureFormat::Rgba16Float => raw.chunks_exact(2).map(|b| f16_to_f32(u16::from_ne_bytes([b[0], b[1]]))).collect(),
+                wgpu::TextureFormat::Rgba32Float => raw
+                    .chunks_exact(4)
+                    .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+                    .collect(),
+                wgpu::TextureFormat::Rgba16Float => raw
+                    .chunks_exact(2)
+                    .map(|b| f16_to_f32(u16::from_ne_bytes([b[0], b[1]])))
+                    .collect(),
                 _ => raw.iter().map(|&b| b as f32 / 255.0).collect(),
             };
             un = Some(f.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect());
             covered = Some(f.chunks_exact(4).map(|p| p[3] > 0.5).collect());
         }
-        Ok(GpuImage { width, height, rgb8, unclamped: un, covered })
+        Ok(GpuImage {
+            width,
+            height,
+            rgb8,
+            unclamped: un,
+            covered,
+        })
     }
 
     /// Renders and returns tightly packed RGB8 and, when `want_unclamped`, the unclamped
     /// selected term per pixel (linear, zero on the background).
-    pub fn render(&mut self, scene: &Scene, mesh: &Mesh, width: u32, height: u32, opts: &DrawOptions, want_unclamped: bool) -> Result<Rgb8AndUnclamped, GpuError> {
+    pub fn render(
+        &mut self,
+        scene: &Scene,
+        mesh: &Mesh,
+        width: u32,
+        height: u32,
+        opts: &DrawOptions,
+        want_unclamped: bool,
+    ) -> Result<Rgb8AndUnclamped, GpuError> {
         let img = self.render_image(scene, mesh, width, height, opts, want_unclamped)?;
         Ok((img.rgb8, img.unclamped))
     }

@@ -119,8 +119,19 @@ pub struct PipelineKey {
 
 impl PipelineKey {
     /// The specialised key for `scene` showing `term`.
-    pub fn specialised(scene: &Scene, term: Term, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
-        PipelineKey { shading: scene.shading, format, unclamped_format, specialisation: Some(Specialisation::of(scene, term)), samples: 1 }
+    pub fn specialised(
+        scene: &Scene,
+        term: Term,
+        format: wgpu::TextureFormat,
+        unclamped_format: wgpu::TextureFormat,
+    ) -> Self {
+        PipelineKey {
+            shading: scene.shading,
+            format,
+            unclamped_format,
+            specialisation: Some(Specialisation::of(scene, term)),
+            samples: 1,
+        }
     }
 
     /// The same key with `samples` samples per pixel.
@@ -130,7 +141,13 @@ impl PipelineKey {
 
     /// The all-features key: one pipeline per shading mode and format for every scene.
     pub fn all_features(shading: Shading, format: wgpu::TextureFormat, unclamped_format: wgpu::TextureFormat) -> Self {
-        PipelineKey { shading, format, unclamped_format, specialisation: None, samples: 1 }
+        PipelineKey {
+            shading,
+            format,
+            unclamped_format,
+            specialisation: None,
+            samples: 1,
+        }
     }
 }
 
@@ -180,7 +197,13 @@ impl Pipelines {
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(GpuError::Pipeline(e.to_string()));
         }
-        Ok(Pipelines { module, bind_group_layout, layout, cache: HashMap::new(), built: 0 })
+        Ok(Pipelines {
+            module,
+            bind_group_layout,
+            layout,
+            cache: HashMap::new(),
+            built: 0,
+        })
     }
 
     /// The layout of bind group 0 (binding 0: `FrameUniforms`, 1: `LightsUniform`).
@@ -200,12 +223,17 @@ impl Pipelines {
             self.built += 1;
             self.cache.insert(*key, p);
         }
-        self.cache.get(key).ok_or_else(|| GpuError::Pipeline("pipeline cache lost an entry".into()))
+        self.cache
+            .get(key)
+            .ok_or_else(|| GpuError::Pipeline("pipeline cache lost an entry".into()))
     }
 
     fn build(&self, device: &wgpu::Device, key: &PipelineKey) -> Result<wgpu::RenderPipeline, GpuError> {
         let constants = key.specialisation.map(|s| s.constants()).unwrap_or_default();
-        let options = wgpu::PipelineCompilationOptions { constants: &constants, zero_initialize_workgroup_memory: false };
+        let options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            zero_initialize_workgroup_memory: false,
+        };
         let (vs, fs) = match key.shading {
             Shading::Pixel => ("vs_pixel", "fs_pixel"),
             Shading::Vertex => ("vs_vertex", "fs_vertex"),
@@ -216,11 +244,23 @@ impl Pipelines {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         };
-        let colour = Some(wgpu::ColorTargetState { format: key.format, blend: None, write_mask: wgpu::ColorWrites::ALL });
-        let unclamped = Some(wgpu::ColorTargetState { format: key.unclamped_format, blend: None, write_mask: wgpu::ColorWrites::ALL });
+        let colour = Some(wgpu::ColorTargetState {
+            format: key.format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        });
+        let unclamped = Some(wgpu::ColorTargetState {
+            format: key.unclamped_format,
+            blend: None,
+            write_mask: wgpu::ColorWrites::ALL,
+        });
         // Rgba32Float cannot be multisampled: with MSAA the shader's second output (the
         // unclamped term) has no target and is ignored.
-        let targets = if key.samples > 1 { vec![colour] } else { vec![colour, unclamped] };
+        let targets = if key.samples > 1 {
+            vec![colour]
+        } else {
+            vec![colour, unclamped]
+        };
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some(match (key.shading, key.specialisation.is_some()) {
@@ -254,7 +294,11 @@ impl Pipelines {
                 stencil: wgpu::StencilState::default(),
                 bias: wgpu::DepthBiasState::default(),
             }),
-            multisample: wgpu::MultisampleState { count: key.samples, mask: !0, alpha_to_coverage_enabled: false },
+            multisample: wgpu::MultisampleState {
+                count: key.samples,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
             fragment: Some(wgpu::FragmentState {
                 module: &self.module,
                 entry_point: Some(fs),

@@ -17,7 +17,12 @@ pub struct ReadbackTarget {
 impl ReadbackTarget {
     /// Records a copy of mip 0 of `texture` (`bytes_per_pixel` bytes per texel, a plain
     /// uncompressed colour format) into a new mappable buffer.
-    pub fn record(device: &wgpu::Device, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture, bytes_per_pixel: u32) -> Self {
+    pub fn record(
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+        bytes_per_pixel: u32,
+    ) -> Self {
         let (width, height) = (texture.width(), texture.height());
         let unpadded = width * bytes_per_pixel;
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -29,14 +34,32 @@ impl ReadbackTarget {
             mapped_at_creation: false,
         });
         encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
             wgpu::TexelCopyBufferInfo {
                 buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(padded), rows_per_image: Some(height) },
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(height),
+                },
             },
-            wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
         );
-        ReadbackTarget { buffer, padded_bytes_per_row: padded, unpadded_bytes_per_row: unpadded, height }
+        ReadbackTarget {
+            buffer,
+            padded_bytes_per_row: padded,
+            unpadded_bytes_per_row: unpadded,
+            height,
+        }
     }
 
     /// Maps the buffers of every target (after the copies were submitted), waits for the GPU,
@@ -51,7 +74,9 @@ impl ReadbackTarget {
             });
         }
         drop(tx);
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| GpuError::Readback(e.to_string()))?;
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
         for _ in 0..targets.len() {
             match rx.recv() {
                 Ok((_, Ok(()))) => {}
@@ -61,7 +86,10 @@ impl ReadbackTarget {
         }
         let mut out = Vec::with_capacity(targets.len());
         for t in &targets {
-            let view = t.buffer.get_mapped_range(..).map_err(|e| GpuError::Readback(e.to_string()))?;
+            let view = t
+                .buffer
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
             let mut rows = Vec::with_capacity(t.unpadded_bytes_per_row as usize * t.height as usize);
             for row in view.chunks_exact(t.padded_bytes_per_row as usize) {
                 rows.extend_from_slice(&row[..t.unpadded_bytes_per_row as usize]);
@@ -75,8 +103,15 @@ impl ReadbackTarget {
 }
 
 /// Reads mip 0 of `texture` back (a convenience for one texture: records, submits, waits).
-pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture, bytes_per_pixel: u32) -> Result<Vec<u8>, GpuError> {
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("lightlab readback") });
+pub fn read_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    bytes_per_pixel: u32,
+) -> Result<Vec<u8>, GpuError> {
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("lightlab readback"),
+    });
     let target = ReadbackTarget::record(device, &mut encoder, texture, bytes_per_pixel);
     queue.submit([encoder.finish()]);
     let mut v = ReadbackTarget::finish_all(device, vec![target])?;

@@ -3,9 +3,9 @@
 use bytemuck::Zeroable;
 use wgpu::util::DeviceExt;
 
+use super::GpuError;
 use super::pipeline::{PipelineKey, Pipelines};
 use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
-use super::GpuError;
 use crate::mesh::Mesh;
 use crate::output::{Encoding, encode_channel};
 use crate::scene::{MAX_LIGHTS, Scene};
@@ -19,8 +19,11 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// linear; alpha 1 where the object covers the pixel, 0 elsewhere (cleared to zero). The first
 /// one the device can render to is used (Rgba32Float on Vulkan; OpenGL ES devices may only
 /// render to Rgba16Float, or to neither, in which case the target holds the clamped value).
-pub const UNCLAMPED_FORMATS: [wgpu::TextureFormat; 3] =
-    [wgpu::TextureFormat::Rgba32Float, wgpu::TextureFormat::Rgba16Float, wgpu::TextureFormat::Rgba8Unorm];
+pub const UNCLAMPED_FORMATS: [wgpu::TextureFormat; 3] = [
+    wgpu::TextureFormat::Rgba32Float,
+    wgpu::TextureFormat::Rgba16Float,
+    wgpu::TextureFormat::Rgba8Unorm,
+];
 /// Depth format (cleared to 1, test "less").
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
@@ -44,7 +47,12 @@ pub struct DrawOptions {
 impl Default for DrawOptions {
     /// The full model, linear encoding, specialised pipeline.
     fn default() -> Self {
-        DrawOptions { term: Term::Full, encoding: Encoding::Linear, specialised: true, samples: 1 }
+        DrawOptions {
+            term: Term::Full,
+            encoding: Encoding::Linear,
+            specialised: true,
+            samples: 1,
+        }
     }
 }
 
@@ -115,12 +123,18 @@ fn renderable(device: &wgpu::Device, format: wgpu::TextureFormat) -> bool {
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let t = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("lightlab format probe"),
-        size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+        size: wgpu::Extent3d {
+            width: 1,
+            height: 1,
+            depth_or_array_layers: 1,
+        },
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
     let ok = pollster::block_on(scope.pop()).is_none();
@@ -137,7 +151,11 @@ fn multisampleable(device: &wgpu::Device, samples: u32) -> bool {
         .map(|format| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("lightlab sample-count probe"),
-                size: wgpu::Extent3d { width: 1, height: 1, depth_or_array_layers: 1 },
+                size: wgpu::Extent3d {
+                    width: 1,
+                    height: 1,
+                    depth_or_array_layers: 1,
+                },
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
@@ -159,7 +177,11 @@ fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) ->
     let make = |label, format| {
         device.create_texture(&wgpu::TextureDescriptor {
             label: Some(label),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
             mip_level_count: 1,
             sample_count: samples,
             dimension: wgpu::TextureDimension::D2,
@@ -172,7 +194,9 @@ fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) ->
     let depth = make("lightlab depth", DEPTH_FORMAT);
     let msaa = (samples > 1).then(|| make("lightlab multisampled colour", COLOR_FORMAT));
     if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(GpuError::Pipeline(format!("the {samples}-sample render targets could not be created: {e}")));
+        return Err(GpuError::Pipeline(format!(
+            "the {samples}-sample render targets could not be created: {e}"
+        )));
     }
     let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
     Ok(Sampled {
@@ -192,13 +216,25 @@ fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) ->
 fn mesh_fingerprint(mesh: &Mesh) -> u64 {
     const K: u64 = 0x517c_c1b7_2722_0a95;
     let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(K);
-    let mut lanes = [mesh.positions.len() as u64, mesh.normals.len() as u64, mesh.indices.len() as u64];
+    let mut lanes = [
+        mesh.positions.len() as u64,
+        mesh.normals.len() as u64,
+        mesh.indices.len() as u64,
+    ];
     for v in mesh.positions.iter().chain(&mesh.normals) {
-        lanes = [mix(lanes[0], v.x.to_bits()), mix(lanes[1], v.y.to_bits()), mix(lanes[2], v.z.to_bits())];
+        lanes = [
+            mix(lanes[0], v.x.to_bits()),
+            mix(lanes[1], v.y.to_bits()),
+            mix(lanes[2], v.z.to_bits()),
+        ];
     }
     let mut tris = mesh.indices.chunks_exact(3);
     for t in &mut tris {
-        lanes = [mix(lanes[0], t[0] as u64), mix(lanes[1], t[1] as u64), mix(lanes[2], t[2] as u64)];
+        lanes = [
+            mix(lanes[0], t[0] as u64),
+            mix(lanes[1], t[1] as u64),
+            mix(lanes[2], t[2] as u64),
+        ];
     }
     for (i, &x) in tris.remainder().iter().enumerate() {
         lanes[i] = mix(lanes[i], x as u64 | 1 << 40);
@@ -215,7 +251,9 @@ impl Renderer {
             .find(|f| renderable(device, *f))
             .ok_or_else(|| GpuError::Pipeline("the device cannot render to Rgba8Unorm".into()))?;
         let pipelines = Pipelines::new(device)?;
-        let sample_counts = std::iter::once(1).chain(MSAA_CANDIDATES.into_iter().filter(|&n| multisampleable(device, n))).collect();
+        let sample_counts = std::iter::once(1)
+            .chain(MSAA_CANDIDATES.into_iter().filter(|&n| multisampleable(device, n)))
+            .collect();
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("lightlab FrameUniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
@@ -234,8 +272,14 @@ impl Renderer {
             label: Some("lightlab uniforms"),
             layout: pipelines.bind_group_layout(),
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: frame_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: lights_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: frame_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: lights_buffer.as_entire_binding(),
+                },
             ],
         });
         Ok(Renderer {
@@ -271,7 +315,11 @@ impl Renderer {
             Some(t) => t.sampled.samples,
             None => 1,
         };
-        let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
         let make = |label, format, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -284,12 +332,16 @@ impl Renderer {
                 view_formats: &[],
             })
         };
-        let shown = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC;
+        let shown = wgpu::TextureUsages::RENDER_ATTACHMENT
+            | wgpu::TextureUsages::TEXTURE_BINDING
+            | wgpu::TextureUsages::COPY_SRC;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let color = make("lightlab colour", COLOR_FORMAT, shown);
         let unclamped = make("lightlab unclamped", self.unclamped_format, shown);
         if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Pipeline(format!("the render targets could not be created: {e}")));
+            return Err(GpuError::Pipeline(format!(
+                "the render targets could not be created: {e}"
+            )));
         }
         let sampled = make_sampled(device, width, height, samples)?;
         let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
@@ -312,7 +364,14 @@ impl Renderer {
     ///
     /// Finding out whether the mesh changed means hashing it (about 1 ms per 100,000
     /// triangles); [`Renderer::prepare_shared`] skips that for a mesh held in an `Arc`.
-    pub fn prepare(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, mesh: &Mesh, opts: &DrawOptions) -> Result<(), GpuError> {
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        mesh: &Mesh,
+        opts: &DrawOptions,
+    ) -> Result<(), GpuError> {
         self.shared_mesh = None;
         self.prepare_inner(device, queue, scene, mesh, opts, false)
     }
@@ -328,20 +387,35 @@ impl Renderer {
         mesh: &std::sync::Arc<Mesh>,
         opts: &DrawOptions,
     ) -> Result<(), GpuError> {
-        let same = self.shared_mesh.as_ref().is_some_and(|m| std::sync::Arc::ptr_eq(m, mesh)) && self.mesh_fingerprint.is_some();
+        let same = self
+            .shared_mesh
+            .as_ref()
+            .is_some_and(|m| std::sync::Arc::ptr_eq(m, mesh))
+            && self.mesh_fingerprint.is_some();
         self.shared_mesh = None;
         self.prepare_inner(device, queue, scene, mesh, opts, same)?;
         self.shared_mesh = Some(mesh.clone());
         Ok(())
     }
 
-    fn prepare_inner(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, known_unchanged: bool) -> Result<(), GpuError> {
+    fn prepare_inner(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        mesh: &Mesh,
+        opts: &DrawOptions,
+        known_unchanged: bool,
+    ) -> Result<(), GpuError> {
         let (width, height) = match &self.targets {
             Some(t) => (t.width, t.height),
             None => return Err(GpuError::NoTarget),
         };
         if !self.sample_counts.contains(&opts.samples) {
-            return Err(GpuError::Samples { asked: opts.samples, supported: self.sample_counts.clone() });
+            return Err(GpuError::Samples {
+                asked: opts.samples,
+                supported: self.sample_counts.clone(),
+            });
         }
         if let Some(t) = &mut self.targets
             && t.sampled.samples != opts.samples
@@ -350,11 +424,18 @@ impl Renderer {
         }
         let enabled = scene.lights.iter().filter(|l| l.enabled).count();
         if enabled > MAX_LIGHTS {
-            return Err(GpuError::TooManyLights { count: enabled, max: MAX_LIGHTS });
+            return Err(GpuError::TooManyLights {
+                count: enabled,
+                max: MAX_LIGHTS,
+            });
         }
 
         // Geometry.
-        let fingerprint = if known_unchanged { self.mesh_fingerprint } else { Some(mesh_fingerprint(mesh)) };
+        let fingerprint = if known_unchanged {
+            self.mesh_fingerprint
+        } else {
+            Some(mesh_fingerprint(mesh))
+        };
         if let Some(fingerprint) = fingerprint
             && self.mesh_fingerprint != Some(fingerprint)
         {
@@ -388,8 +469,16 @@ impl Renderer {
         queue.write_buffer(&self.lights_buffer, 0, bytemuck::bytes_of(&lights));
 
         // Background, encoded as the CPU path does, as an exact byte value.
-        let bg = scene.background.to_array().map(|c| encode_channel(c, opts.encoding) as f64 / 255.0);
-        self.clear = wgpu::Color { r: bg[0], g: bg[1], b: bg[2], a: 1.0 };
+        let bg = scene
+            .background
+            .to_array()
+            .map(|c| encode_channel(c, opts.encoding) as f64 / 255.0);
+        self.clear = wgpu::Color {
+            r: bg[0],
+            g: bg[1],
+            b: bg[2],
+            a: 1.0,
+        };
         Ok(())
     }
 
@@ -402,7 +491,10 @@ impl Renderer {
         let vbytes = (mesh.positions.len() * std::mem::size_of::<Vertex>()) as u64;
         let ibytes = index_count as u64 * 4;
         if vbytes.max(ibytes) > max {
-            return Err(GpuError::MeshTooLarge { bytes: vbytes.max(ibytes), max });
+            return Err(GpuError::MeshTooLarge {
+                bytes: vbytes.max(ibytes),
+                max,
+            });
         }
         let nv = mesh.positions.len() as u32;
         let vertices: Vec<Vertex> = mesh
@@ -411,12 +503,18 @@ impl Renderer {
             .enumerate()
             .map(|(i, p)| {
                 let n = mesh.normals.get(i).copied().unwrap_or_default();
-                Vertex { position: p.as_vec3().to_array(), normal: n.as_vec3().to_array() }
+                Vertex {
+                    position: p.as_vec3().to_array(),
+                    normal: n.as_vec3().to_array(),
+                }
             })
             .collect();
         // An index past the vertex list (never produced by mesh::build) would read out of
         // bounds: point it at vertex 0 instead.
-        let indices: Vec<u32> = mesh.indices[..index_count as usize].iter().map(|&i| if i < nv { i } else { 0 }).collect();
+        let indices: Vec<u32> = mesh.indices[..index_count as usize]
+            .iter()
+            .map(|&i| if i < nv { i } else { 0 })
+            .collect();
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lightlab vertices"),
             contents: bytemuck::cast_slice(&vertices),
@@ -427,7 +525,11 @@ impl Renderer {
             contents: bytemuck::cast_slice(&indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        Ok(Some(GpuMesh { vertices, indices, index_count }))
+        Ok(Some(GpuMesh {
+            vertices,
+            indices,
+            index_count,
+        }))
     }
 
     /// Records the render pass into the renderer's own targets: clear to the scene's
@@ -442,16 +544,25 @@ impl Renderer {
                 view,
                 depth_slice: None,
                 resolve_target: None,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(clear),
+                    store: wgpu::StoreOp::Store,
+                },
             })
         };
         let colors = match &t.sampled.msaa_color {
-            None => vec![attachment(&t.color_view, self.clear), attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT)],
+            None => vec![
+                attachment(&t.color_view, self.clear),
+                attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT),
+            ],
             Some((_, msaa_view)) => vec![Some(wgpu::RenderPassColorAttachment {
                 view: msaa_view,
                 depth_slice: None,
                 resolve_target: Some(&t.color_view),
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(self.clear), store: wgpu::StoreOp::Discard },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(self.clear),
+                    store: wgpu::StoreOp::Discard,
+                },
             })],
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -459,7 +570,10 @@ impl Renderer {
             color_attachments: &colors,
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: &t.sampled.depth_view,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
                 stencil_ops: None,
             }),
             timestamp_writes: None,
@@ -490,7 +604,10 @@ impl Renderer {
     /// [`Renderer::resize`] and while the renderer is set to multisample (the pass does not
     /// draw it then).
     pub fn unclamped_view(&self) -> Option<&wgpu::TextureView> {
-        self.targets.as_ref().filter(|t| t.sampled.samples == 1).map(|t| &t.unclamped_view)
+        self.targets
+            .as_ref()
+            .filter(|t| t.sampled.samples == 1)
+            .map(|t| &t.unclamped_view)
     }
 
     /// The format of the unclamped target (the first of [`UNCLAMPED_FORMATS`] the device can
@@ -501,7 +618,10 @@ impl Renderer {
 
     /// The unclamped target's texture (`None` as for [`Renderer::unclamped_view`]).
     pub fn unclamped_texture(&self) -> Option<&wgpu::Texture> {
-        self.targets.as_ref().filter(|t| t.sampled.samples == 1).map(|t| &t.unclamped)
+        self.targets
+            .as_ref()
+            .filter(|t| t.sampled.samples == 1)
+            .map(|t| &t.unclamped)
     }
 
     /// The sample counts [`DrawOptions::samples`] may take on this device, ascending; always
@@ -563,7 +683,13 @@ mod tests {
         d.indices.truncate(d.indices.len() - 3);
         let mut e = m.clone();
         e.positions.swap(1, 2);
-        for (name, x) in [("one bit of a position", a), ("a normal", b), ("winding", c), ("a triangle less", d), ("two vertices swapped", e)] {
+        for (name, x) in [
+            ("one bit of a position", a),
+            ("a normal", b),
+            ("winding", c),
+            ("a triangle less", d),
+            ("two vertices swapped", e),
+        ] {
             assert_ne!(mesh_fingerprint(&x), h, "{name}");
         }
     }

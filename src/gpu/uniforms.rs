@@ -1,6 +1,6 @@
 //! The uniform blocks shared with the WGSL, each declared once here (`#[repr(C)]`, `Pod`,
 //! explicit padding, every `vec3` widened to a `vec4`) and mirrored field for field in
-//! `shaders/lighting.wgsl`; `tests/shader_layout.rs` checks that the sizes agree.
+//! `shaders/lighting.wgsl`; `tests/gpu/shader_layout.rs` checks that the sizes agree.
 //!
 //! Everything the shader can take ready-made is computed here in f64 and then cast to f32:
 //! the products `ka·Ia`, `kd·Ld`, `ks·Ls`, `ka·La`, the unit `L` of a directional light, the
@@ -118,13 +118,29 @@ impl LightUniform {
             LightKind::Point { position, attenuation } => {
                 u.kind = KIND_POINT;
                 u.position = v4(position);
-                u.attenuation = [attenuation.0[0] as f32, attenuation.0[1] as f32, attenuation.0[2] as f32, 0.0];
+                u.attenuation = [
+                    attenuation.0[0] as f32,
+                    attenuation.0[1] as f32,
+                    attenuation.0[2] as f32,
+                    0.0,
+                ];
             }
-            LightKind::Spot { position, direction, cutoff, exponent, attenuation } => {
+            LightKind::Spot {
+                position,
+                direction,
+                cutoff,
+                exponent,
+                attenuation,
+            } => {
                 u.kind = KIND_SPOT;
                 u.position = v4(position);
                 u.direction = v4(safe_normalize(direction));
-                u.attenuation = [attenuation.0[0] as f32, attenuation.0[1] as f32, attenuation.0[2] as f32, 0.0];
+                u.attenuation = [
+                    attenuation.0[0] as f32,
+                    attenuation.0[1] as f32,
+                    attenuation.0[2] as f32,
+                    0.0,
+                ];
                 u.spot_exponent = exponent as f32;
                 // shading::spot_factor: OpenGL's 180 is "no spotlight"; the textbook's 180 still
                 // applies cos^al φ everywhere (cos θ = −1; stored as −2 so that a cosine rounded
@@ -133,7 +149,11 @@ impl LightUniform {
                     u.spot_cone = 0;
                 } else {
                     u.spot_cone = 1;
-                    u.spot_cos_cutoff = if cutoff >= 180.0 { -2.0 } else { cutoff.to_radians().cos() as f32 };
+                    u.spot_cos_cutoff = if cutoff >= 180.0 {
+                        -2.0
+                    } else {
+                        cutoff.to_radians().cos() as f32
+                    };
                 }
             }
         }

@@ -43,22 +43,43 @@ struct RawStep {
 /// Errors name the file, line, column and key; a broken step scene carries the scene's own
 /// located errors ([`LessonProblem::scene_error`]).
 pub fn load(path: &Path) -> Result<Lesson, LessonError> {
-    let file = if path.is_dir() { path.join(LESSON_FILE) } else { path.to_path_buf() };
-    let read_err = |reason| LessonError::Read { path: file.clone(), reason };
+    let file = if path.is_dir() {
+        path.join(LESSON_FILE)
+    } else {
+        path.to_path_buf()
+    };
+    let read_err = |reason| LessonError::Read {
+        path: file.clone(),
+        reason,
+    };
     let meta = std::fs::metadata(&file).map_err(read_err)?;
     let whole_file = |message: String| LessonError::Invalid {
         path: file.clone(),
-        problems: vec![LessonProblem { line: 1, column: 1, key: String::new(), message, scene_error: None }],
+        problems: vec![LessonProblem {
+            line: 1,
+            column: 1,
+            key: String::new(),
+            message,
+            scene_error: None,
+        }],
     };
     if !meta.is_file() {
-        return Err(whole_file("not a file (give a lesson folder or its lesson.toml)".into()));
+        return Err(whole_file(
+            "not a file (give a lesson folder or its lesson.toml)".into(),
+        ));
     }
     if meta.len() > MAX_FILE_BYTES {
-        return Err(whole_file(format!("the file is {} bytes; a lesson file may be at most {MAX_FILE_BYTES} bytes", meta.len())));
+        return Err(whole_file(format!(
+            "the file is {} bytes; a lesson file may be at most {MAX_FILE_BYTES} bytes",
+            meta.len()
+        )));
     }
     let bytes = std::fs::read(&file).map_err(read_err)?;
     let text = String::from_utf8(bytes).map_err(|e| {
-        whole_file(format!("the file is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+        whole_file(format!(
+            "the file is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ))
     })?;
     let dir = match file.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
@@ -70,7 +91,10 @@ pub fn load(path: &Path) -> Result<Lesson, LessonError> {
 /// Parses and validates lesson text. `path` is only used in messages; the step files are
 /// read from `dir`.
 pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError> {
-    let mut cx = Cx { src: text, problems: Vec::new() };
+    let mut cx = Cx {
+        src: text,
+        problems: Vec::new(),
+    };
     let lesson = match toml::from_str::<RawLesson>(text) {
         Ok(raw) => Some(cx.lesson(raw, path, dir)),
         Err(e) => {
@@ -83,7 +107,10 @@ pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError>
     };
     match lesson {
         Some(l) if cx.problems.is_empty() => Ok(l),
-        _ => Err(LessonError::Invalid { path: path.to_path_buf(), problems: cx.problems }),
+        _ => Err(LessonError::Invalid {
+            path: path.to_path_buf(),
+            problems: cx.problems,
+        }),
     }
 }
 
@@ -95,7 +122,13 @@ struct Cx<'a> {
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
         let (line, column) = scene::locate::line_col(self.src, span.start);
-        self.problems.push(LessonProblem { line, column, key: key.to_string(), message, scene_error });
+        self.problems.push(LessonProblem {
+            line,
+            column,
+            key: key.to_string(),
+            message,
+            scene_error,
+        });
     }
 
     /// A required, non-empty string.
@@ -116,7 +149,12 @@ impl Cx<'_> {
     fn lesson(&mut self, raw: RawLesson, path: &Path, dir: &Path) -> Lesson {
         let title = match &raw.title {
             None => {
-                self.push(0..0, "title", "missing: the lesson needs a title (title = \"...\")".into(), None);
+                self.push(
+                    0..0,
+                    "title",
+                    "missing: the lesson needs a title (title = \"...\")".into(),
+                    None,
+                );
                 String::new()
             }
             Some(t) if t.get_ref().trim().is_empty() => {
@@ -126,11 +164,21 @@ impl Cx<'_> {
             Some(t) => t.get_ref().trim().to_string(),
         };
         if raw.step.is_empty() {
-            self.push(0..0, "step", "the lesson has no steps; add one [[step]] table per step".into(), None);
+            self.push(
+                0..0,
+                "step",
+                "the lesson has no steps; add one [[step]] table per step".into(),
+                None,
+            );
         }
         if raw.step.len() > MAX_STEPS {
             let at = raw.step[MAX_STEPS].span();
-            self.push(at, "step", format!("{} steps; a lesson may have at most {MAX_STEPS}", raw.step.len()), None);
+            self.push(
+                at,
+                "step",
+                format!("{} steps; a lesson may have at most {MAX_STEPS}", raw.step.len()),
+                None,
+            );
         }
         let mut steps = Vec::new();
         for (i, s) in raw.step.iter().enumerate().take(MAX_STEPS) {
@@ -138,7 +186,12 @@ impl Cx<'_> {
                 steps.push(step);
             }
         }
-        Lesson { title, dir: dir.to_path_buf(), file: path.to_path_buf(), steps }
+        Lesson {
+            title,
+            dir: dir.to_path_buf(),
+            file: path.to_path_buf(),
+            steps,
+        }
     }
 
     fn step(&mut self, i: usize, raw: &S<RawStep>, dir: &Path) -> Option<Step> {
@@ -146,14 +199,29 @@ impl Cx<'_> {
         let r = raw.get_ref();
         let key = |k: &str| format!("step[{i}].{k}");
         let title = self.required(r.title.as_ref(), at.clone(), &key("title"), "a title (title = \"...\")");
-        let scene_name = self.required(r.scene.as_ref(), at.clone(), &key("scene"), "a scene file (scene = \"NAME.toml\")");
-        let text_name = self.required(r.text.as_ref(), at.clone(), &key("text"), "a text file (text = \"NAME.md\")");
+        let scene_name = self.required(
+            r.scene.as_ref(),
+            at.clone(),
+            &key("scene"),
+            "a scene file (scene = \"NAME.toml\")",
+        );
+        let text_name = self.required(
+            r.text.as_ref(),
+            at.clone(),
+            &key("text"),
+            "a text file (text = \"NAME.md\")",
+        );
 
         let mut try_this = Vec::new();
         if let Some(list) = &r.try_this {
             for (j, t) in list.get_ref().iter().enumerate() {
                 if t.get_ref().trim().is_empty() {
-                    self.push(t.span(), &format!("step[{i}].try[{j}]"), "must not be empty".into(), None);
+                    self.push(
+                        t.span(),
+                        &format!("step[{i}].try[{j}]"),
+                        "must not be empty".into(),
+                        None,
+                    );
                 } else {
                     try_this.push(t.get_ref().trim().to_string());
                 }
@@ -163,7 +231,15 @@ impl Cx<'_> {
         let scene = scene_name.zip(r.scene.as_ref()).and_then(|(name, v)| {
             let p = dir.join(&name);
             if !p.is_file() {
-                self.push(v.span(), &key("scene"), format!("scene file {name} does not exist or is not a file (looked for {})", p.display()), None);
+                self.push(
+                    v.span(),
+                    &key("scene"),
+                    format!(
+                        "scene file {name} does not exist or is not a file (looked for {})",
+                        p.display()
+                    ),
+                    None,
+                );
                 return None;
             }
             match scene::load(&p) {
@@ -174,7 +250,12 @@ impl Cx<'_> {
                         scene::SceneError::Invalid { problems, .. } => format!("{} errors", problems.len()),
                         _ => "an error".to_string(),
                     };
-                    self.push(v.span(), &key("scene"), format!("scene file {name} has {what}:"), Some(e));
+                    self.push(
+                        v.span(),
+                        &key("scene"),
+                        format!("scene file {name} has {what}:"),
+                        Some(e),
+                    );
                     None
                 }
             }
@@ -192,7 +273,14 @@ impl Cx<'_> {
         });
 
         let (title, (scene, scene_path), (text, text_path)) = (title?, scene?, text?);
-        Some(Step { title, scene, scene_path, text, text_path, try_this })
+        Some(Step {
+            title,
+            scene,
+            scene_path,
+            text,
+            text_path,
+            try_this,
+        })
     }
 }
 
@@ -204,9 +292,16 @@ fn read_text(p: &Path) -> Result<String, String> {
         Err(e) => return Err(format!("cannot be read: {e} (looked for {})", p.display())),
     };
     if meta.len() > MAX_FILE_BYTES {
-        return Err(format!("is {} bytes; a step text may be at most {MAX_FILE_BYTES} bytes", meta.len()));
+        return Err(format!(
+            "is {} bytes; a step text may be at most {MAX_FILE_BYTES} bytes",
+            meta.len()
+        ));
     }
     let bytes = std::fs::read(p).map_err(|e| format!("cannot be read: {e}"))?;
-    String::from_utf8(bytes).map_err(|e| format!("is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()))
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "is not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )
+    })
 }
-

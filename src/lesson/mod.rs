@@ -33,7 +33,7 @@ use std::path::{Path, PathBuf};
 use crate::scene::Scene;
 
 pub use error::{LessonError, LessonProblem};
-pub use load::{load, parse, LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS};
+pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
 /// A loaded, validated lesson.
 #[derive(Clone, Debug)]
@@ -106,7 +106,11 @@ impl Lesson {
 pub fn numbered_stem(index: usize, count: usize, name: &str) -> String {
     let width = count.max(1).to_string().len().max(2);
     let slug = slug(name);
-    if slug.is_empty() { format!("{:0width$}", index + 1) } else { format!("{:0width$}-{slug}", index + 1) }
+    if slug.is_empty() {
+        format!("{:0width$}", index + 1)
+    } else {
+        format!("{:0width$}-{slug}", index + 1)
+    }
 }
 
 /// A file-name-safe form of `s`: lower-case ASCII letters and digits, other runs replaced by
@@ -135,9 +139,14 @@ pub fn shipped_dir() -> PathBuf {
 /// The shipped lesson folders (each holding a `lesson.toml`), sorted by name. Empty when the
 /// folder cannot be read (for example when the binary runs away from its source tree).
 pub fn shipped() -> Vec<PathBuf> {
-    let Ok(entries) = std::fs::read_dir(shipped_dir()) else { return Vec::new() };
-    let mut v: Vec<PathBuf> =
-        entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.join(LESSON_FILE).is_file()).collect();
+    let Ok(entries) = std::fs::read_dir(shipped_dir()) else {
+        return Vec::new();
+    };
+    let mut v: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.join(LESSON_FILE).is_file())
+        .collect();
     v.sort();
     v
 }

@@ -45,7 +45,15 @@ fn a_good_lesson_loads() {
         assert_eq!(l.steps[0].scene_path, d.path().join("a.toml"));
         assert_eq!(l.steps[0].scene.lights.len(), 1);
         assert_eq!(l.dir, d.path());
-        assert_eq!((l.next_index(0), l.next_index(1), l.previous_index(0), l.previous_index(1)), (1, 1, 0, 0));
+        assert_eq!(
+            (
+                l.next_index(0),
+                l.next_index(1),
+                l.previous_index(0),
+                l.previous_index(1)
+            ),
+            (1, 1, 0, 0)
+        );
         assert_eq!(l.file_stem(1), "02-two");
     }
 }
@@ -70,21 +78,30 @@ fn malformed_toml() {
 #[test]
 fn unknown_top_level_key() {
     let (_, s) = one_problem(&format!("colour = 1\n{GOOD}"), &good_files());
-    assert!(s.contains(":1:1:") && s.contains("colour") && s.contains("unknown field"), "{s}");
+    assert!(
+        s.contains(":1:1:") && s.contains("colour") && s.contains("unknown field"),
+        "{s}"
+    );
 }
 
 #[test]
 fn unknown_step_key() {
     let text = GOOD.replace("text = \"a.md\"\ntry", "text = \"a.md\"\nhint = \"h\"\ntry");
     let (_, s) = one_problem(&text, &good_files());
-    assert!(s.contains(":7:") && s.contains("`step[0].hint`") && s.contains("unknown field"), "{s}");
+    assert!(
+        s.contains(":7:") && s.contains("`step[0].hint`") && s.contains("unknown field"),
+        "{s}"
+    );
 }
 
 #[test]
 fn wrong_type() {
     let text = GOOD.replace("try = [\"x\", \"y\"]", "try = \"x\"");
     let (_, s) = one_problem(&text, &good_files());
-    assert!(s.contains(":7:") && s.contains("`step[0].try`") && s.contains("expected"), "{s}");
+    assert!(
+        s.contains(":7:") && s.contains("`step[0].try`") && s.contains("expected"),
+        "{s}"
+    );
 }
 
 #[test]
@@ -118,16 +135,25 @@ fn step_without_scene_key() {
 fn missing_scene_file() {
     let text = GOOD.replacen("scene = \"a.toml\"", "scene = \"gone.toml\"", 1);
     let (_, s) = one_problem(&text, &good_files());
-    assert!(s.contains(":5:9: `step[0].scene`: scene file gone.toml does not exist"), "{s}");
+    assert!(
+        s.contains(":5:9: `step[0].scene`: scene file gone.toml does not exist"),
+        "{s}"
+    );
 }
 
 #[test]
 fn broken_scene_carries_its_own_located_errors() {
     let mut files = good_files();
     files.push(("bad.toml", "[material]\nshininess = -3.0\n"));
-    let text = GOOD.replace("title = \"Two: more\"\nscene = \"a.toml\"", "title = \"Two: more\"\nscene = \"bad.toml\"");
+    let text = GOOD.replace(
+        "title = \"Two: more\"\nscene = \"a.toml\"",
+        "title = \"Two: more\"\nscene = \"bad.toml\"",
+    );
     let (e, s) = one_problem(&text, &files);
-    assert!(s.contains(":11:9: `step[1].scene`: scene file bad.toml has an error:"), "{s}");
+    assert!(
+        s.contains(":11:9: `step[1].scene`: scene file bad.toml has an error:"),
+        "{s}"
+    );
     assert!(s.contains("bad.toml:2:13: `material.shininess`"), "{s}");
     let p = &e.problems()[0];
     assert!(p.scene_error.as_ref().is_some_and(|se| se.problems().len() == 1));
@@ -137,7 +163,10 @@ fn broken_scene_carries_its_own_located_errors() {
 fn missing_text_file() {
     let text = GOOD.replacen("text = \"a.md\"", "text = \"nope.md\"", 1);
     let (_, s) = one_problem(&text, &good_files());
-    assert!(s.contains(":6:8: `step[0].text`: text file nope.md cannot be read"), "{s}");
+    assert!(
+        s.contains(":6:8: `step[0].text`: text file nope.md cannot be read"),
+        "{s}"
+    );
 }
 
 #[test]
@@ -157,7 +186,10 @@ fn empty_try_entry() {
 
 #[test]
 fn every_mistake_is_reported() {
-    let text = GOOD.replacen("scene = \"a.toml\"", "scene = \"gone.toml\"", 1).replace("title = \"Two: more\"\nscene = \"a.toml\"\ntext = \"a.md\"", "title = \"Two: more\"\nscene = \"a.toml\"\ntext = \"x.md\"");
+    let text = GOOD.replacen("scene = \"a.toml\"", "scene = \"gone.toml\"", 1).replace(
+        "title = \"Two: more\"\nscene = \"a.toml\"\ntext = \"a.md\"",
+        "title = \"Two: more\"\nscene = \"a.toml\"\ntext = \"x.md\"",
+    );
     let (e, s) = one_problem(&text, &good_files());
     assert_eq!(e.problems().len(), 2, "{s}");
 }

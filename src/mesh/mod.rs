@@ -33,9 +33,12 @@ impl Mesh {
         if self.positions.is_empty() {
             return (DVec3::ZERO, 1.0);
         }
-        let (lo, hi) = self.positions.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| {
-            (lo.min(*p), hi.max(*p))
-        });
+        let (lo, hi) = self
+            .positions
+            .iter()
+            .fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| {
+                (lo.min(*p), hi.max(*p))
+            });
         let c = 0.5 * (lo + hi);
         let r = self.positions.iter().map(|p| (*p - c).length()).fold(0.0, f64::max);
         (c, r)

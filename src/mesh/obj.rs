@@ -19,11 +19,19 @@ pub enum MeshError {
     #[error("{path}: cannot read the OBJ file: {reason}")]
     Read { path: PathBuf, reason: std::io::Error },
     #[error("{path}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default())]
-    Invalid { path: PathBuf, line: Option<usize>, message: String },
+    Invalid {
+        path: PathBuf,
+        line: Option<usize>,
+        message: String,
+    },
 }
 
 fn invalid(path: &Path, line: Option<usize>, message: impl Into<String>) -> MeshError {
-    MeshError::Invalid { path: path.to_path_buf(), line, message: message.into() }
+    MeshError::Invalid {
+        path: path.to_path_buf(),
+        line,
+        message: message.into(),
+    }
 }
 
 /// What a quick pass over the text finds: counts, and the first line that is plainly wrong.
@@ -35,7 +43,12 @@ struct Scan {
 }
 
 fn scan(text: &str) -> Scan {
-    let mut s = Scan { vertices: 0, normals: 0, triangles: 0, first_bad: None };
+    let mut s = Scan {
+        vertices: 0,
+        normals: 0,
+        triangles: 0,
+        first_bad: None,
+    };
     // First pass: counts (OBJ indices may refer to any vertex of the file).
     for line in text.lines() {
         let mut it = line.split_whitespace();
@@ -57,15 +70,27 @@ fn scan(text: &str) -> Scan {
         match it.next() {
             Some(kind @ ("v" | "vn")) => {
                 let vals: Vec<&str> = it.collect();
-                let ok = vals.len() >= 3 && vals.iter().take(3).all(|v| v.parse::<f32>().map(f32::is_finite).unwrap_or(false));
+                let ok = vals.len() >= 3
+                    && vals
+                        .iter()
+                        .take(3)
+                        .all(|v| v.parse::<f32>().map(f32::is_finite).unwrap_or(false));
                 if !ok {
-                    bad(n, format!("`{kind}` needs three finite numbers, found `{}`", line.trim()), &mut s);
+                    bad(
+                        n,
+                        format!("`{kind}` needs three finite numbers, found `{}`", line.trim()),
+                        &mut s,
+                    );
                 }
             }
             Some("f") => {
                 let verts: Vec<&str> = it.collect();
                 if verts.len() < 3 {
-                    bad(n, format!("a face needs at least 3 vertices, found {}", verts.len()), &mut s);
+                    bad(
+                        n,
+                        format!("a face needs at least 3 vertices, found {}", verts.len()),
+                        &mut s,
+                    );
                 }
                 for v in verts {
                     let mut parts = v.split('/');
@@ -73,13 +98,31 @@ fn scan(text: &str) -> Scan {
                     match idx.parse::<i64>() {
                         Ok(k) if k > 0 && (k as usize) <= s.vertices => {}
                         Ok(k) if k < 0 && ((-k) as usize) <= s.vertices => {}
-                        Ok(k) => bad(n, format!("face vertex index {k} does not exist (the file has {} vertices)", s.vertices), &mut s),
-                        Err(_) => bad(n, format!("`{v}` is not a face vertex (expected v, v/vt, v//vn or v/vt/vn)"), &mut s),
+                        Ok(k) => bad(
+                            n,
+                            format!(
+                                "face vertex index {k} does not exist (the file has {} vertices)",
+                                s.vertices
+                            ),
+                            &mut s,
+                        ),
+                        Err(_) => bad(
+                            n,
+                            format!("`{v}` is not a face vertex (expected v, v/vt, v//vn or v/vt/vn)"),
+                            &mut s,
+                        ),
                     }
                     if let Some(nk) = parts.nth(1).filter(|x| !x.is_empty()) {
                         match nk.parse::<i64>() {
                             Ok(k) if k != 0 && (k.unsigned_abs() as usize) <= s.normals => {}
-                            _ => bad(n, format!("face normal index `{nk}` does not exist (the file has {} normals)", s.normals), &mut s),
+                            _ => bad(
+                                n,
+                                format!(
+                                    "face normal index `{nk}` does not exist (the file has {} normals)",
+                                    s.normals
+                                ),
+                                &mut s,
+                            ),
                         }
                     }
                 }
@@ -94,13 +137,20 @@ fn scan(text: &str) -> Scan {
 /// unit sphere. Polygons are triangulated; normals come from the file when every vertex has
 /// one, and are generated (area-weighted) otherwise.
 pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
-    let read_err = |reason| MeshError::Read { path: path.to_path_buf(), reason };
+    let read_err = |reason| MeshError::Read {
+        path: path.to_path_buf(),
+        reason,
+    };
     let meta = std::fs::metadata(path).map_err(read_err)?;
     if !meta.is_file() {
         return Err(invalid(path, None, "is not a file"));
     }
     if meta.len() > MAX_OBJ_BYTES {
-        return Err(invalid(path, None, format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", meta.len())));
+        return Err(invalid(
+            path,
+            None,
+            format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", meta.len()),
+        ));
     }
     let bytes = std::fs::read(path).map_err(read_err)?;
     parse_obj(&bytes, path)
@@ -109,7 +159,11 @@ pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
 /// Parses OBJ text already in memory (`path` names it in messages); see [`load_obj`].
 pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
     if bytes.len() as u64 > MAX_OBJ_BYTES {
-        return Err(invalid(path, None, format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", bytes.len())));
+        return Err(invalid(
+            path,
+            None,
+            format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", bytes.len()),
+        ));
     }
     let text = std::str::from_utf8(bytes).map_err(|e| {
         let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
@@ -117,12 +171,21 @@ pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
     })?;
     let s = scan(text);
     if s.triangles > MAX_TRIANGLES {
-        return Err(invalid(path, None, format!("{} triangles; at most {MAX_TRIANGLES} are allowed", s.triangles)));
+        return Err(invalid(
+            path,
+            None,
+            format!("{} triangles; at most {MAX_TRIANGLES} are allowed", s.triangles),
+        ));
     }
     if let Some((line, msg)) = s.first_bad {
         return Err(invalid(path, Some(line), msg));
     }
-    let opts = tobj::LoadOptions { triangulate: true, single_index: true, ignore_points: true, ignore_lines: true };
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ignore_points: true,
+        ignore_lines: true,
+    };
     let (models, _materials) = tobj::load_obj_buf(&mut Cursor::new(text.as_bytes()), &opts, |_| {
         // Materials are not used: lightlab's material comes from the scene.
         Err(tobj::LoadError::OpenFileFailed)
@@ -148,13 +211,21 @@ pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
         }
         for &i in &tm.indices {
             if i as usize >= count {
-                return Err(invalid(path, None, format!("face vertex index {} does not exist", i + 1)));
+                return Err(invalid(
+                    path,
+                    None,
+                    format!("face vertex index {} does not exist", i + 1),
+                ));
             }
             mesh.indices.push(base + i);
         }
     }
     if mesh.indices.is_empty() {
-        return Err(invalid(path, None, "the file has no faces (an empty mesh cannot be lit)"));
+        return Err(invalid(
+            path,
+            None,
+            "the file has no faces (an empty mesh cannot be lit)",
+        ));
     }
     if mesh.positions.iter().any(|p| !p.is_finite()) {
         return Err(invalid(path, None, "a vertex position is not finite"));
@@ -162,13 +233,21 @@ pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
     // Fit into the unit sphere.
     let (c, r) = mesh.bounds();
     if !(r > 0.0) || !r.is_finite() {
-        return Err(invalid(path, None, "every vertex is at the same point (the mesh has no extent)"));
+        return Err(invalid(
+            path,
+            None,
+            "every vertex is at the same point (the mesh has no extent)",
+        ));
     }
     for p in &mut mesh.positions {
         *p = (*p - c) / r;
     }
     if all_have_normals {
-        mesh.normals = mesh.normals.iter().map(|n| crate::shading::safe_normalize(*n)).collect();
+        mesh.normals = mesh
+            .normals
+            .iter()
+            .map(|n| crate::shading::safe_normalize(*n))
+            .collect();
     } else {
         mesh.generate_normals();
     }

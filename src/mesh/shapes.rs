@@ -85,7 +85,9 @@ fn torus(segments: u32, major: f64, minor: f64) -> Mesh {
 
 fn plane(n: u32) -> Mesh {
     let mut m = Mesh::default();
-    grid(&mut m, n, n, |u, v| (DVec3::new(2.0 * u - 1.0, 0.0, 2.0 * v - 1.0), DVec3::Y));
+    grid(&mut m, n, n, |u, v| {
+        (DVec3::new(2.0 * u - 1.0, 0.0, 2.0 * v - 1.0), DVec3::Y)
+    });
     flip(&mut m);
     m
 }
@@ -102,7 +104,9 @@ fn cube(n: u32, h: f64) -> Mesh {
         (DVec3::NEG_Z, DVec3::NEG_X, DVec3::Y),
     ];
     for (normal, a, b) in faces {
-        grid(&mut m, n, n, |u, v| (h * (normal + a * (2.0 * u - 1.0) + b * (2.0 * v - 1.0)), normal));
+        grid(&mut m, n, n, |u, v| {
+            (h * (normal + a * (2.0 * u - 1.0) + b * (2.0 * v - 1.0)), normal)
+        });
     }
     m
 }

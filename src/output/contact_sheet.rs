@@ -77,7 +77,9 @@ pub enum ContactSheetError {
         expected_h: u32,
     },
     /// Even with the smallest tiles the sheet is too large.
-    #[error("{count} images in {columns} columns do not fit a contact sheet of at most {MAX_SHEET_SIDE} pixels a side and {MAX_SHEET_PIXELS} pixels in all; use more or fewer columns")]
+    #[error(
+        "{count} images in {columns} columns do not fit a contact sheet of at most {MAX_SHEET_SIDE} pixels a side and {MAX_SHEET_PIXELS} pixels in all; use more or fewer columns"
+    )]
     TooLarge {
         /// Number of images.
         count: usize,
@@ -137,7 +139,13 @@ impl Layout {
     /// there are fewer images), with a title row when `title` is true. The tiles are the
     /// images scaled to at most [`MAX_TILE_SIDE`] on the long side, then shrunk further
     /// until the sheet fits [`MAX_SHEET_SIDE`] and [`MAX_SHEET_PIXELS`].
-    pub fn fit(count: usize, image_w: u32, image_h: u32, columns: u32, title: bool) -> Result<Layout, ContactSheetError> {
+    pub fn fit(
+        count: usize,
+        image_w: u32,
+        image_h: u32,
+        columns: u32,
+        title: bool,
+    ) -> Result<Layout, ContactSheetError> {
         if count == 0 || image_w == 0 || image_h == 0 {
             return Err(ContactSheetError::Empty);
         }
@@ -150,7 +158,10 @@ impl Layout {
             let tw = ((image_w as f64 * scale).round() as u32).max(1);
             let th = ((image_h as f64 * scale).round() as u32).max(1);
             let l = Layout::with_tile(count, tw, th, columns, title);
-            if l.width <= MAX_SHEET_SIDE && l.height <= MAX_SHEET_SIDE && l.width as u64 * l.height as u64 <= MAX_SHEET_PIXELS {
+            if l.width <= MAX_SHEET_SIDE
+                && l.height <= MAX_SHEET_SIDE
+                && l.width as u64 * l.height as u64 <= MAX_SHEET_PIXELS
+            {
                 return Ok(l);
             }
             if tw.max(th) <= 16 {
@@ -171,10 +182,25 @@ impl Layout {
         let gap = margin / 2;
         let sat = |x: u64| x.min(u32::MAX as u64) as u32;
         let width = sat(2 * margin as u64 + columns as u64 * tile_w as u64 + (columns as u64 - 1) * gap as u64);
-        let height = sat(
-            2 * margin as u64 + title_h as u64 + rows as u64 * (tile_h + caption_h) as u64 + (rows as u64).saturating_sub(1) * gap as u64,
-        );
-        Layout { count, columns, rows, tile_w, tile_h, caption_h, caption_px, title_h, title_px, margin, gap, width, height }
+        let height = sat(2 * margin as u64
+            + title_h as u64
+            + rows as u64 * (tile_h + caption_h) as u64
+            + (rows as u64).saturating_sub(1) * gap as u64);
+        Layout {
+            count,
+            columns,
+            rows,
+            tile_w,
+            tile_h,
+            caption_h,
+            caption_px,
+            title_h,
+            title_px,
+            margin,
+            gap,
+            width,
+            height,
+        }
     }
 
     /// Top-left corner of tile `index` (0-based, row by row).
@@ -199,7 +225,12 @@ impl Tile {
             Some(img) => image::imageops::resize(&img, width, height, image::imageops::FilterType::Triangle).into_raw(),
             None => vec![0; width as usize * height as usize * 3],
         };
-        Tile { width, height, rgb, caption: self.caption }
+        Tile {
+            width,
+            height,
+            rgb,
+            caption: self.caption,
+        }
     }
 }
 
@@ -208,7 +239,8 @@ impl Tile {
 pub fn make(tiles: &[Tile], columns: u32, title: Option<&str>) -> Result<Sheet, ContactSheetError> {
     let first = tiles.first().ok_or(ContactSheetError::Empty)?;
     for (index, t) in tiles.iter().enumerate() {
-        if t.width != first.width || t.height != first.height || t.rgb.len() != t.width as usize * t.height as usize * 3 {
+        if t.width != first.width || t.height != first.height || t.rgb.len() != t.width as usize * t.height as usize * 3
+        {
             return Err(ContactSheetError::TileSize {
                 index,
                 width: t.width,
@@ -255,7 +287,11 @@ pub fn make(tiles: &[Tile], columns: u32, title: Option<&str>) -> Result<Sheet, 
         }
     }
     draw_text(&mut rgb, &l, tiles, title).map_err(ContactSheetError::Draw)?;
-    Ok(Sheet { width: l.width, height: l.height, rgb })
+    Ok(Sheet {
+        width: l.width,
+        height: l.height,
+        rgb,
+    })
 }
 
 fn draw_text(rgb: &mut [u8], l: &Layout, tiles: &[Tile], title: Option<&str>) -> Result<(), String> {
@@ -263,23 +299,42 @@ fn draw_text(rgb: &mut [u8], l: &Layout, tiles: &[Tile], title: Option<&str>) ->
     let root = BitMapBackend::with_buffer(rgb, (l.width, l.height)).into_drawing_area();
     let ink = RGBColor(30, 30, 30);
     if let Some(t) = title {
-        let style = TextStyle::from(("sans-serif", l.title_px as f64).into_font()).color(&ink).pos(Pos::new(HPos::Left, VPos::Center));
+        let style = TextStyle::from(("sans-serif", l.title_px as f64).into_font())
+            .color(&ink)
+            .pos(Pos::new(HPos::Left, VPos::Center));
         let text = fit_text(&root, t, &style, l.width.saturating_sub(2 * l.margin))?;
-        root.draw(&Text::new(text, (l.margin as i32, (l.margin + l.title_h / 2) as i32), style)).map_err(|e| e.to_string())?;
+        root.draw(&Text::new(
+            text,
+            (l.margin as i32, (l.margin + l.title_h / 2) as i32),
+            style,
+        ))
+        .map_err(|e| e.to_string())?;
     }
-    let style = TextStyle::from(("sans-serif", l.caption_px as f64).into_font()).color(&ink).pos(Pos::new(HPos::Center, VPos::Center));
+    let style = TextStyle::from(("sans-serif", l.caption_px as f64).into_font())
+        .color(&ink)
+        .pos(Pos::new(HPos::Center, VPos::Center));
     for (i, t) in tiles.iter().enumerate() {
         let (x, y) = l.tile_origin(i);
         let text = fit_text(&root, &t.caption, &style, l.tile_w)?;
         let at = ((x + l.tile_w / 2) as i32, (y + l.tile_h + l.caption_h / 2 + 1) as i32);
-        root.draw(&Text::new(text, at, style.clone())).map_err(|e| e.to_string())?;
+        root.draw(&Text::new(text, at, style.clone()))
+            .map_err(|e| e.to_string())?;
     }
     root.present().map_err(|e| e.to_string())
 }
 
 /// `text`, cut at a character boundary and ended with "…" so that it is at most `max_w` wide.
-fn fit_text<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, text: &str, style: &TextStyle, max_w: u32) -> Result<String, String> {
-    let width = |s: &str| area.estimate_text_size(s, style).map(|(w, _)| w).map_err(|e| e.to_string());
+fn fit_text<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    text: &str,
+    style: &TextStyle,
+    max_w: u32,
+) -> Result<String, String> {
+    let width = |s: &str| {
+        area.estimate_text_size(s, style)
+            .map(|(w, _)| w)
+            .map_err(|e| e.to_string())
+    };
     if width(text)? <= max_w {
         return Ok(text.to_string());
     }
@@ -305,7 +360,12 @@ mod tests {
     use super::*;
 
     fn tile(w: u32, h: u32, v: u8, caption: &str) -> Tile {
-        Tile { width: w, height: h, rgb: vec![v; (w * h * 3) as usize], caption: caption.into() }
+        Tile {
+            width: w,
+            height: h,
+            rgb: vec![v; (w * h * 3) as usize],
+            caption: caption.into(),
+        }
     }
 
     #[test]
@@ -328,14 +388,23 @@ mod tests {
     fn huge_grids_shrink_or_are_refused() {
         let l = Layout::fit(64 * 64, 512, 512, 64, false).expect("shrinks");
         assert!(l.width <= MAX_SHEET_SIDE && l.height <= MAX_SHEET_SIDE && l.tile_w < 512);
-        assert!(matches!(Layout::fit(100_000, 512, 512, 1, false), Err(ContactSheetError::TooLarge { .. })));
-        assert!(matches!(Layout::fit(3, 8, 8, 0, false), Err(ContactSheetError::Columns(0))));
+        assert!(matches!(
+            Layout::fit(100_000, 512, 512, 1, false),
+            Err(ContactSheetError::TooLarge { .. })
+        ));
+        assert!(matches!(
+            Layout::fit(3, 8, 8, 0, false),
+            Err(ContactSheetError::Columns(0))
+        ));
         assert!(matches!(make(&[], 3, None), Err(ContactSheetError::Empty)));
     }
 
     #[test]
     fn tiles_and_captions_are_drawn() {
-        let tiles = vec![tile(100, 80, 0, "1. Black"), tile(100, 80, 200, "2. A very long caption that cannot possibly fit")];
+        let tiles = vec![
+            tile(100, 80, 0, "1. Black"),
+            tile(100, 80, 200, "2. A very long caption that cannot possibly fit"),
+        ];
         let s = make(&tiles, 2, Some("Title")).expect("draws");
         let l = Layout::fit(2, 100, 80, 2, true).expect("fits");
         assert_eq!((s.width, s.height), (l.width, l.height));
@@ -353,6 +422,9 @@ mod tests {
             assert!(dark > 10, "caption at {x},{y}: {dark} dark pixels");
         }
         let mismatched = vec![tile(100, 80, 0, "a"), tile(90, 80, 0, "b")];
-        assert!(matches!(make(&mismatched, 2, None), Err(ContactSheetError::TileSize { index: 1, .. })));
+        assert!(matches!(
+            make(&mismatched, 2, None),
+            Err(ContactSheetError::TileSize { index: 1, .. })
+        ));
     }
 }

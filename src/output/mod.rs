@@ -21,7 +21,11 @@ pub enum Encoding {
 
 /// The sRGB transfer function (IEC 61966-2-1) for linear `c` in `[0, 1]`.
 pub fn srgb_encode(c: f64) -> f64 {
-    if c <= 0.0031308 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
+    if c <= 0.0031308 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
 }
 
 /// One channel to 8 bits. NaN (which the renderers never produce) maps to 0.
@@ -44,14 +48,21 @@ pub enum WriteError {
 /// Writes tightly packed RGB8 pixels to `path` as PNG, atomically (temporary file in the same
 /// folder, then renamed), so a failure never leaves a half-written image.
 pub fn write_png_rgb8(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Result<(), WriteError> {
-    let err = |m: String| WriteError::Write { path: path.to_path_buf(), message: m };
+    let err = |m: String| WriteError::Write {
+        path: path.to_path_buf(),
+        message: m,
+    };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => std::path::PathBuf::from("."),
     };
-    let img = image::RgbImage::from_raw(width, height, rgb.to_vec()).ok_or_else(|| err("pixel buffer size mismatch".into()))?;
-    let mut tmp = new_file_builder(".png").tempfile_in(&dir).map_err(|e| err(e.to_string()))?;
-    img.write_to(&mut std::io::BufWriter::new(tmp.as_file_mut()), image::ImageFormat::Png).map_err(|e| err(e.to_string()))?;
+    let img = image::RgbImage::from_raw(width, height, rgb.to_vec())
+        .ok_or_else(|| err("pixel buffer size mismatch".into()))?;
+    let mut tmp = new_file_builder(".png")
+        .tempfile_in(&dir)
+        .map_err(|e| err(e.to_string()))?;
+    img.write_to(&mut std::io::BufWriter::new(tmp.as_file_mut()), image::ImageFormat::Png)
+        .map_err(|e| err(e.to_string()))?;
     tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
     tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
     Ok(())

@@ -20,7 +20,13 @@ pub struct Camera {
 
 impl Default for Camera {
     fn default() -> Self {
-        Self { eye: DVec3::new(0.0, 0.0, 3.5), target: DVec3::ZERO, up: DVec3::Y, fov_y: 40.0, local_viewer: true }
+        Self {
+            eye: DVec3::new(0.0, 0.0, 3.5),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fov_y: 40.0,
+            local_viewer: true,
+        }
     }
 }
 
@@ -59,6 +65,12 @@ impl Camera {
         let (near, far) = self.clip_planes(center, radius);
         let view = glam::dcamera::rh::view::look_at_mat4(self.eye, self.target, self.up);
         let projection = glam::dcamera::rh::proj::directx::perspective(self.fov_y.to_radians(), aspect, near, far);
-        Frame { view, projection, view_projection: projection * view, near, far }
+        Frame {
+            view,
+            projection,
+            view_projection: projection * view,
+            near,
+            far,
+        }
     }
 }

@@ -9,7 +9,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::ranges::{self, COLOR_MAX, COORD_MAX};
-use super::{Camera, Object, Problem, Scene, SceneError, Shading, Shape, MAX_LIGHTS, presets};
+use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
 use crate::shading::{Attenuation, Light, LightKind, Material, Model, Rgb};
 
 type S<T> = Spanned<T>;
@@ -87,7 +87,10 @@ struct RawLight {
 
 /// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let read_err = |reason| SceneError::Read { path: path.to_path_buf(), reason };
+    let read_err = |reason| SceneError::Read {
+        path: path.to_path_buf(),
+        reason,
+    };
     let meta = std::fs::metadata(path).map_err(read_err)?;
     if meta.len() > MAX_FILE_BYTES {
         return Err(SceneError::Invalid {
@@ -96,7 +99,10 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
                 line: 1,
                 column: 1,
                 key: String::new(),
-                message: format!("the file is {} bytes; a scene file may be at most {MAX_FILE_BYTES} bytes", meta.len()),
+                message: format!(
+                    "the file is {} bytes; a scene file may be at most {MAX_FILE_BYTES} bytes",
+                    meta.len()
+                ),
             }],
         });
     }
@@ -107,7 +113,10 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
             line: 1,
             column: 1,
             key: String::new(),
-            message: format!("the file is not UTF-8 text (invalid byte at offset {})", e.utf8_error().valid_up_to()),
+            message: format!(
+                "the file is not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
         }],
     })?;
     parse(&text, path, path.parent())
@@ -116,7 +125,10 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
 /// Parses and validates scene text. `path` is only used in messages; relative OBJ paths
 /// resolve against `base_dir` (the current directory when `None`).
 pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, SceneError> {
-    let mut cx = Cx { src: text, problems: Vec::new() };
+    let mut cx = Cx {
+        src: text,
+        problems: Vec::new(),
+    };
     let scene = match toml::from_str::<RawScene>(text) {
         Ok(raw) => Some(cx.scene(raw, base_dir)),
         Err(e) => {
@@ -129,7 +141,10 @@ pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, 
     };
     match scene {
         Some(s) if cx.problems.is_empty() => Ok(s),
-        _ => Err(SceneError::Invalid { path: path.to_path_buf(), problems: cx.problems }),
+        _ => Err(SceneError::Invalid {
+            path: path.to_path_buf(),
+            problems: cx.problems,
+        }),
     }
 }
 
@@ -139,21 +154,38 @@ struct Cx<'a> {
 }
 
 fn fmt_num(x: f64) -> String {
-    if x.abs() >= 1e6 && x.is_finite() { format!("{x:e}") } else { format!("{x}") }
+    if x.abs() >= 1e6 && x.is_finite() {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String) {
         let (line, column) = super::locate::line_col(self.src, span.start);
-        self.problems.push(Problem { line, column, key: key.to_string(), message });
+        self.problems.push(Problem {
+            line,
+            column,
+            key: key.to_string(),
+            message,
+        });
     }
 
     fn number(&mut self, v: &S<f64>, key: &str, min: f64, max: f64, range: &str) -> f64 {
         let x = *v.get_ref();
         if !x.is_finite() {
-            self.push(v.span(), key, format!("{} is not a finite number; allowed: {range}", fmt_num(x)));
+            self.push(
+                v.span(),
+                key,
+                format!("{} is not a finite number; allowed: {range}", fmt_num(x)),
+            );
         } else if x < min || x > max {
-            self.push(v.span(), key, format!("{} is out of range; allowed: {range}", fmt_num(x)));
+            self.push(
+                v.span(),
+                key,
+                format!("{} is out of range; allowed: {range}", fmt_num(x)),
+            );
         }
         if x.is_finite() { x.clamp(min, max) } else { min }
     }
@@ -163,8 +195,19 @@ impl Cx<'_> {
         for (i, x) in c.iter().enumerate() {
             if !x.is_finite() || *x < 0.0 || *x > COLOR_MAX {
                 let ch = ["red", "green", "blue"][i];
-                let what = if x.is_finite() { "is out of range" } else { "is not a finite number" };
-                self.push(v.span(), key, format!("{ch} channel {} {what}; allowed: 0 to {COLOR_MAX} (linear RGB)", fmt_num(*x)));
+                let what = if x.is_finite() {
+                    "is out of range"
+                } else {
+                    "is not a finite number"
+                };
+                self.push(
+                    v.span(),
+                    key,
+                    format!(
+                        "{ch} channel {} {what}; allowed: 0 to {COLOR_MAX} (linear RGB)",
+                        fmt_num(*x)
+                    ),
+                );
                 return Rgb::ZERO;
             }
         }
@@ -177,7 +220,11 @@ impl Cx<'_> {
 
     fn coords(&mut self, c: [f64; 3], span: Range<usize>, key: &str, nonzero: bool) -> DVec3 {
         if c.iter().any(|x| !x.is_finite() || x.abs() > COORD_MAX) {
-            self.push(span, key, format!("{c:?} has a coordinate that is not finite or beyond ±{COORD_MAX:e}"));
+            self.push(
+                span,
+                key,
+                format!("{c:?} has a coordinate that is not finite or beyond ±{COORD_MAX:e}"),
+            );
             return DVec3::ZERO;
         }
         let d = DVec3::from_array(c);
@@ -222,13 +269,15 @@ impl Cx<'_> {
     fn scene(&mut self, raw: RawScene, base_dir: Option<&Path>) -> Scene {
         let mut scene = Scene::default();
         if let Some(m) = &raw.model {
-            scene.model =
-                self.choice(m, "model", &[("textbook", Model::Textbook), ("opengl", Model::OpenGl)]).unwrap_or_default();
+            scene.model = self
+                .choice(m, "model", &[("textbook", Model::Textbook), ("opengl", Model::OpenGl)])
+                .unwrap_or_default();
         }
         let model = scene.model;
         if let Some(s) = &raw.shading {
-            scene.shading =
-                self.choice(s, "shading", &[("pixel", Shading::Pixel), ("vertex", Shading::Vertex)]).unwrap_or_default();
+            scene.shading = self
+                .choice(s, "shading", &[("pixel", Shading::Pixel), ("vertex", Shading::Vertex)])
+                .unwrap_or_default();
         }
         scene.two_sided = raw.two_sided.map(|b| b.into_inner()).unwrap_or(false);
         scene.background = match &raw.background {
@@ -252,14 +301,27 @@ impl Cx<'_> {
         scene.object = self.object(raw.object.as_ref(), base_dir);
         if raw.light.len() > MAX_LIGHTS {
             let span = raw.light[MAX_LIGHTS].span();
-            self.push(span, "light", format!("{} lights; at most {MAX_LIGHTS} are allowed", raw.light.len()));
+            self.push(
+                span,
+                "light",
+                format!("{} lights; at most {MAX_LIGHTS} are allowed", raw.light.len()),
+            );
         }
-        scene.lights = raw.light.iter().enumerate().take(MAX_LIGHTS).map(|(i, l)| self.light(l, i, model)).collect();
+        scene.lights = raw
+            .light
+            .iter()
+            .enumerate()
+            .take(MAX_LIGHTS)
+            .map(|(i, l)| self.light(l, i, model))
+            .collect();
         scene
     }
 
     fn camera(&mut self, raw: Option<&S<RawCamera>>, model: Model) -> Camera {
-        let mut cam = Camera { local_viewer: Scene::default_local_viewer(model), ..Camera::default() };
+        let mut cam = Camera {
+            local_viewer: Scene::default_local_viewer(model),
+            ..Camera::default()
+        };
         let Some(raw) = raw else { return cam };
         let span = raw.span();
         let r = raw.get_ref();
@@ -287,13 +349,21 @@ impl Cx<'_> {
         let dir = cam.target - cam.eye;
         if dir == DVec3::ZERO {
             let s = r.eye.as_ref().map(|e| e.span()).unwrap_or(span);
-            self.push(s, "camera.eye", "the eye must not be at the target (the view direction would be undefined)".into());
+            self.push(
+                s,
+                "camera.eye",
+                "the eye must not be at the target (the view direction would be undefined)".into(),
+            );
         } else if cam.up != DVec3::ZERO {
             let f = crate::shading::safe_normalize(dir);
             let u = crate::shading::safe_normalize(cam.up);
             if f.cross(u).length() < 1e-9 {
                 let s = r.up.as_ref().map(|e| e.span()).unwrap_or(span);
-                self.push(s, "camera.up", "must not be parallel to the view direction (target − eye)".into());
+                self.push(
+                    s,
+                    "camera.up",
+                    "must not be parallel to the view direction (target − eye)".into(),
+                );
             }
         }
         cam
@@ -313,7 +383,11 @@ impl Cx<'_> {
                 None => self.push(
                     p.span(),
                     "material.preset",
-                    format!("unknown preset \"{}\"; known presets: {}", p.get_ref(), presets::names()),
+                    format!(
+                        "unknown preset \"{}\"; known presets: {}",
+                        p.get_ref(),
+                        presets::names()
+                    ),
                 ),
             }
         }
@@ -341,10 +415,18 @@ impl Cx<'_> {
         let r = raw.get_ref();
         if let Some(p) = &r.obj {
             if let Some(s) = &r.shape {
-                self.push(s.span(), "object.shape", "give either `shape` or `obj`, not both".into());
+                self.push(
+                    s.span(),
+                    "object.shape",
+                    "give either `shape` or `obj`, not both".into(),
+                );
             }
             if let Some(d) = &r.detail {
-                self.push(d.span(), "object.detail", "`detail` applies to built-in shapes, not to `obj` files".into());
+                self.push(
+                    d.span(),
+                    "object.detail",
+                    "`detail` applies to built-in shapes, not to `obj` files".into(),
+                );
             }
             let rel = PathBuf::from(p.get_ref());
             let path = match base_dir {
@@ -352,7 +434,11 @@ impl Cx<'_> {
                 _ => rel,
             };
             if !path.is_file() {
-                self.push(p.span(), "object.obj", format!("OBJ file {} does not exist or is not a file", path.display()));
+                self.push(
+                    p.span(),
+                    "object.obj",
+                    format!("OBJ file {} does not exist or is not a file", path.display()),
+                );
             }
             return Object::Obj { path };
         }
@@ -385,22 +471,39 @@ impl Cx<'_> {
         let span = raw.span();
         let r = raw.get_ref();
         let k = |name: &str| format!("light[{i}].{name}");
-        let homogeneous = r.position.as_ref().map(|p| (self.homogeneous(p, &k("position")), p.span()));
+        let homogeneous = r
+            .position
+            .as_ref()
+            .map(|p| (self.homogeneous(p, &k("position")), p.span()));
         let kind_name = match (&r.kind, &homogeneous) {
             (Some(t), _) => self.choice(t, &k("type"), &[("directional", 0), ("point", 1), ("spot", 2)]),
             // OpenGL's GL_POSITION alone says which: w = 0 directional, else point.
             (None, Some((Some((_, Some(w))), _))) => Some(if *w == 0.0 { 0 } else { 1 }),
             (None, Some((None, _))) => None, // the position's own problem is reported
             (None, _) => {
-                self.missing(span.clone(), &k("type"), "`type` = \"directional\", \"point\" or \"spot\" (or OpenGL's `position` = [x, y, z, w])");
+                self.missing(
+                    span.clone(),
+                    &k("type"),
+                    "`type` = \"directional\", \"point\" or \"spot\" (or OpenGL's `position` = [x, y, z, w])",
+                );
                 None
             }
         };
         let color = r.color.as_ref().map(|c| self.rgb(c, &k("color"))).unwrap_or(Rgb::ONE);
-        let mut light = Light::white(LightKind::Directional { direction: DVec3::NEG_Z });
+        let mut light = Light::white(LightKind::Directional {
+            direction: DVec3::NEG_Z,
+        });
         light.diffuse = r.diffuse.as_ref().map(|c| self.rgb(c, &k("diffuse"))).unwrap_or(color);
-        light.specular = r.specular.as_ref().map(|c| self.rgb(c, &k("specular"))).unwrap_or(color);
-        light.ambient = r.ambient.as_ref().map(|c| self.rgb(c, &k("ambient"))).unwrap_or(Rgb::ZERO);
+        light.specular = r
+            .specular
+            .as_ref()
+            .map(|c| self.rgb(c, &k("specular")))
+            .unwrap_or(color);
+        light.ambient = r
+            .ambient
+            .as_ref()
+            .map(|c| self.rgb(c, &k("ambient")))
+            .unwrap_or(Rgb::ZERO);
         light.enabled = r.enabled.as_ref().map(|b| *b.get_ref()).unwrap_or(true);
         let Some(kind) = kind_name else { return light };
         let kind_word = ["directional", "point", "spot"][kind];
@@ -408,7 +511,11 @@ impl Cx<'_> {
         // Keys a kind does not use are errors, so that a typo'd `type` is noticed.
         let unused = |cx: &mut Self, present: Option<Range<usize>>, key: &str, users: &str| {
             if let Some(s) = present {
-                cx.push(s, &k(key), format!("a {kind_word} light has no `{key}` (only {users} lights do)"));
+                cx.push(
+                    s,
+                    &k(key),
+                    format!("a {kind_word} light has no `{key}` (only {users} lights do)"),
+                );
             }
         };
         let sp = |o: &Option<S<[f64; 3]>>| o.as_ref().map(|v| v.span());
@@ -467,7 +574,9 @@ impl Cx<'_> {
         let mut attenuation = Attenuation::default();
         if let Some(a) = &r.attenuation {
             let c = *a.get_ref();
-            if c.iter().any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX) {
+            if c.iter()
+                .any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX)
+            {
                 self.push(
                     a.span(),
                     &k("attenuation"),
@@ -504,15 +613,31 @@ impl Cx<'_> {
                         }
                     }
                     None => {
-                        self.missing(span.clone(), &k("cutoff"), "a spot light needs `cutoff`, its cone's half-angle in degrees");
+                        self.missing(
+                            span.clone(),
+                            &k("cutoff"),
+                            "a spot light needs `cutoff`, its cone's half-angle in degrees",
+                        );
                         45.0
                     }
                 };
                 let exponent = match &r.exponent {
-                    Some(e) => self.number(e, &k("exponent"), 0.0, ranges::exponent_max(model), &exponent_range_text(model)),
+                    Some(e) => self.number(
+                        e,
+                        &k("exponent"),
+                        0.0,
+                        ranges::exponent_max(model),
+                        &exponent_range_text(model),
+                    ),
                     None => 0.0,
                 };
-                LightKind::Spot { position, direction, cutoff, exponent, attenuation }
+                LightKind::Spot {
+                    position,
+                    direction,
+                    cutoff,
+                    exponent,
+                    attenuation,
+                }
             }
         };
         light

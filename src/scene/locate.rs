@@ -25,7 +25,9 @@ pub fn key_at(src: &str, offset: usize) -> String {
     let line_start = src[..offset].rfind('\n').map(|i| i + 1).unwrap_or(0);
     let line_end = src[offset..].find('\n').map(|i| offset + i).unwrap_or(src.len());
     let line = &src[line_start..line_end];
-    let Some((key, _)) = line.split_once('=') else { return String::new() };
+    let Some((key, _)) = line.split_once('=') else {
+        return String::new();
+    };
     let key = key.trim().trim_matches('"');
     if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
         return String::new();
@@ -35,7 +37,11 @@ pub fn key_at(src: &str, offset: usize) -> String {
     let mut counts: Vec<(String, usize)> = Vec::new();
     for l in src[..line_start].lines() {
         let t = l.trim();
-        if let Some(name) = t.strip_prefix("[[").and_then(|r| r.split_once("]]")).map(|(n, _)| n.trim()) {
+        if let Some(name) = t
+            .strip_prefix("[[")
+            .and_then(|r| r.split_once("]]"))
+            .map(|(n, _)| n.trim())
+        {
             let i = match counts.iter_mut().find(|(n, _)| n == name) {
                 Some((_, c)) => {
                     *c += 1;
@@ -47,11 +53,19 @@ pub fn key_at(src: &str, offset: usize) -> String {
                 }
             };
             table = format!("{name}[{i}]");
-        } else if let Some(name) = t.strip_prefix('[').and_then(|r| r.split_once(']')).map(|(n, _)| n.trim()) {
+        } else if let Some(name) = t
+            .strip_prefix('[')
+            .and_then(|r| r.split_once(']'))
+            .map(|(n, _)| n.trim())
+        {
             table = name.to_string();
         }
     }
-    if table.is_empty() { key.to_string() } else { format!("{table}.{key}") }
+    if table.is_empty() {
+        key.to_string()
+    } else {
+        format!("{table}.{key}")
+    }
 }
 
 #[cfg(test)]

@@ -94,15 +94,23 @@ impl Shape {
 /// What is lit.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Object {
-    Shape { shape: Shape, detail: u32 },
+    Shape {
+        shape: Shape,
+        detail: u32,
+    },
     /// A Wavefront OBJ file, scaled to fit the unit sphere; normals are generated where the
     /// file has none. The path is resolved (relative paths against the scene file's folder).
-    Obj { path: PathBuf },
+    Obj {
+        path: PathBuf,
+    },
 }
 
 impl Default for Object {
     fn default() -> Self {
-        Object::Shape { shape: Shape::Sphere, detail: Shape::Sphere.default_detail() }
+        Object::Shape {
+            shape: Shape::Sphere,
+            detail: Shape::Sphere.default_detail(),
+        }
     }
 }
 
@@ -138,7 +146,11 @@ impl Default for Scene {
             background: Rgb::ZERO,
             camera: Camera::default(),
             ambient: Rgb::splat(0.2),
-            material: Material { specular: Rgb::splat(0.5), shininess: 32.0, ..Material::default() },
+            material: Material {
+                specular: Rgb::splat(0.5),
+                shininess: 32.0,
+                ..Material::default()
+            },
             material_preset: None,
             object: Object::default(),
             lights: vec![Light::white(crate::shading::LightKind::Point {
@@ -152,12 +164,21 @@ impl Default for Scene {
 impl Scene {
     /// The light-model part of the scene, as the shading core wants it.
     pub fn lighting(&self) -> Lighting<'_> {
-        Lighting { model: self.model, ambient: self.ambient, two_sided: self.two_sided, lights: &self.lights }
+        Lighting {
+            model: self.model,
+            ambient: self.ambient,
+            two_sided: self.two_sided,
+            lights: &self.lights,
+        }
     }
 
     /// The viewer as the shading core wants it.
     pub fn viewer(&self) -> Viewer {
-        Viewer { eye: self.camera.eye, direction: self.camera.view_direction(), local: self.camera.local_viewer }
+        Viewer {
+            eye: self.camera.eye,
+            direction: self.camera.view_direction(),
+            local: self.camera.local_viewer,
+        }
     }
 
     /// The default for `local_viewer` in each model: the lecture's V runs to the eye (local),

@@ -85,6 +85,9 @@ mod tests {
         assert_eq!(all.len(), 29, "{}", names());
         assert!(find("cyan_rubber").is_some());
         assert!(find("polished-gold").is_some());
-        assert!(all.iter().all(|p| p.material.shininess >= 0.0 && p.material.shininess <= 128.0));
+        assert!(
+            all.iter()
+                .all(|p| p.material.shininess >= 0.0 && p.material.shininess <= 128.0)
+        );
     }
 }

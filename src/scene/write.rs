@@ -12,7 +12,11 @@ use crate::shading::LightKind;
 /// A float as TOML: Rust's shortest round-trip form, which TOML reads back to the same bits.
 fn f(x: f64) -> String {
     let s = format!("{x:?}");
-    if s.contains(['.', 'e', 'n', 'i']) { s } else { format!("{s}.0") }
+    if s.contains(['.', 'e', 'n', 'i']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
 }
 
 fn v3(v: DVec3) -> String {
@@ -57,7 +61,13 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
         // The numbers below override every value of the preset; it is kept as a label.
         let _ = writeln!(o, "preset = {}", quote(p));
     }
-    let _ = writeln!(o, "ambient = {}\ndiffuse = {}\nspecular = {}", v3(m.ambient), v3(m.diffuse), v3(m.specular));
+    let _ = writeln!(
+        o,
+        "ambient = {}\ndiffuse = {}\nspecular = {}",
+        v3(m.ambient),
+        v3(m.diffuse),
+        v3(m.specular)
+    );
     let _ = writeln!(o, "emission = {}\nshininess = {}", v3(m.emission), f(m.shininess));
     let _ = writeln!(o, "\n[object]");
     match &scene.object {
@@ -91,7 +101,13 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
                 let a = attenuation.0;
                 let _ = writeln!(o, "attenuation = [{}, {}, {}]", f(a[0]), f(a[1]), f(a[2]));
             }
-            LightKind::Spot { position, direction, cutoff, exponent, attenuation } => {
+            LightKind::Spot {
+                position,
+                direction,
+                cutoff,
+                exponent,
+                attenuation,
+            } => {
                 let _ = writeln!(o, "position = {}\ndirection = {}", v3(position), v3(direction));
                 let _ = writeln!(o, "cutoff = {}\nexponent = {}", f(cutoff), f(exponent));
                 let a = attenuation.0;
@@ -123,13 +139,18 @@ fn relative_to(path: &Path, dir: Option<&Path>) -> PathBuf {
 /// Writes `scene` to `path` atomically: the TOML goes to a temporary file in the same folder,
 /// is flushed to disk, and then renamed over `path`. On any failure `path` is untouched.
 pub fn save_atomic(scene: &Scene, path: &Path) -> Result<(), SceneError> {
-    let err = |reason| SceneError::Write { path: path.to_path_buf(), reason };
+    let err = |reason| SceneError::Write {
+        path: path.to_path_buf(),
+        reason,
+    };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
     let text = to_toml(scene, Some(&dir));
-    let mut tmp = crate::output::new_file_builder(".toml").tempfile_in(&dir).map_err(err)?;
+    let mut tmp = crate::output::new_file_builder(".toml")
+        .tempfile_in(&dir)
+        .map_err(err)?;
     tmp.write_all(text.as_bytes()).map_err(err)?;
     tmp.as_file().sync_all().map_err(err)?;
     tmp.persist(path).map_err(|e| err(e.error))?;

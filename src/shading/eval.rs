@@ -186,7 +186,11 @@ pub fn evaluate_with(
     if lighting.two_sided && point.facing == Facing::Back {
         n = -n;
     }
-    let v = if viewer.local { safe_normalize(viewer.eye - point.position) } else { safe_normalize(viewer.direction) };
+    let v = if viewer.local {
+        safe_normalize(viewer.eye - point.position)
+    } else {
+        safe_normalize(viewer.direction)
+    };
 
     let emission = material.emission;
     let mut ambient = material.ambient * lighting.ambient;
@@ -197,7 +201,12 @@ pub fn evaluate_with(
         if !light.enabled {
             continue;
         }
-        let mut t = LightTerms { index, f_rad: 1.0, f_ang: 1.0, ..Default::default() };
+        let mut t = LightTerms {
+            index,
+            f_rad: 1.0,
+            f_ang: 1.0,
+            ..Default::default()
+        };
         match light.kind {
             LightKind::Directional { direction } => {
                 t.l = safe_normalize(-direction);
@@ -209,7 +218,13 @@ pub fn evaluate_with(
                 t.distance = Some(d);
                 t.f_rad = radial_attenuation(attenuation.0, d);
             }
-            LightKind::Spot { position, direction, cutoff, exponent, attenuation } => {
+            LightKind::Spot {
+                position,
+                direction,
+                cutoff,
+                exponent,
+                attenuation,
+            } => {
                 let to_light = position - point.position;
                 let d = safe_length(to_light);
                 t.l = safe_normalize(to_light);
@@ -277,6 +292,10 @@ pub fn spot_factor(model: Model, cos_phi: f64, cutoff_deg: f64, exponent: f64) -
     if model == Model::OpenGl && cutoff_deg >= 180.0 {
         return 1.0;
     }
-    let cos_cutoff = if cutoff_deg >= 180.0 { -1.0 } else { cutoff_deg.to_radians().cos() };
+    let cos_cutoff = if cutoff_deg >= 180.0 {
+        -1.0
+    } else {
+        cutoff_deg.to_radians().cos()
+    };
     angular_attenuation(cos_phi, cos_cutoff, exponent)
 }

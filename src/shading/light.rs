@@ -37,7 +37,13 @@ pub enum LightKind {
     /// `cutoff` is the half-angle `θl` in degrees (a point is lit where `φ ≤ θl`, `φ` the
     /// angle between the axis and the ray from the light to the point; 180 = no cone);
     /// `exponent` is `al` of `f_ang = cos^al φ`.
-    Spot { position: DVec3, direction: DVec3, cutoff: f64, exponent: f64, attenuation: Attenuation },
+    Spot {
+        position: DVec3,
+        direction: DVec3,
+        cutoff: f64,
+        exponent: f64,
+        attenuation: Attenuation,
+    },
 }
 
 impl LightKind {
@@ -88,6 +94,12 @@ pub struct Light {
 impl Light {
     /// A white light of the given kind with no ambient part.
     pub fn white(kind: LightKind) -> Self {
-        Self { kind, ambient: Rgb::ZERO, diffuse: Rgb::ONE, specular: Rgb::ONE, enabled: true }
+        Self {
+            kind,
+            ambient: Rgb::ZERO,
+            diffuse: Rgb::ONE,
+            specular: Rgb::ONE,
+            enabled: true,
+        }
     }
 }

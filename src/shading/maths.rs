@@ -54,7 +54,11 @@ pub fn angular_attenuation(cos_phi: f64, cos_cutoff: f64, exponent: f64) -> f64 
     // A dot product of unit vectors can exceed 1 by an ulp; with exponents up to 1e30 that
     // ulp would become infinity. A cosine is at most 1.
     let cos_phi = cos_phi.min(1.0);
-    if cos_phi >= cos_cutoff { guarded_pow(cos_phi, exponent) } else { 0.0 }
+    if cos_phi >= cos_cutoff {
+        guarded_pow(cos_phi, exponent)
+    } else {
+        0.0
+    }
 }
 
 /// The specular lobe `cos^ns φ` of the lecture's graph, for `φ` in radians: `0` for

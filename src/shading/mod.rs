@@ -13,11 +13,16 @@ mod material;
 mod maths;
 mod term;
 
-pub use eval::{Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with, spot_factor};
+pub use eval::{
+    Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
+    spot_factor,
+};
 pub use light::{Attenuation, Light, LightKind};
 pub use material::Material;
+pub use maths::{
+    RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe,
+};
 pub use term::Term;
-pub use maths::{RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe};
 
 /// A linear RGB triple (red, green, blue), each channel ≥ 0; 1.0 is full display intensity.
 pub type Rgb = glam::DVec3;

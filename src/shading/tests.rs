@@ -12,24 +12,46 @@ fn close(a: Rgb, b: Rgb) -> bool {
 }
 
 fn mat(ka: f64, kd: f64, ks: f64, ke: f64, ns: f64) -> Material {
-    Material { ambient: Rgb::splat(ka), diffuse: Rgb::splat(kd), specular: Rgb::splat(ks), emission: Rgb::splat(ke), shininess: ns }
+    Material {
+        ambient: Rgb::splat(ka),
+        diffuse: Rgb::splat(kd),
+        specular: Rgb::splat(ks),
+        emission: Rgb::splat(ke),
+        shininess: ns,
+    }
 }
 
 fn front(p: DVec3, n: DVec3) -> SurfacePoint {
-    SurfacePoint { position: p, normal: n, facing: Facing::Front }
+    SurfacePoint {
+        position: p,
+        normal: n,
+        facing: Facing::Front,
+    }
 }
 
 fn eye_z(local: bool) -> Viewer {
-    Viewer { eye: DVec3::new(0.0, 0.0, 5.0), direction: DVec3::Z, local }
+    Viewer {
+        eye: DVec3::new(0.0, 0.0, 5.0),
+        direction: DVec3::Z,
+        local,
+    }
 }
 
 fn eval1(model: Model, ia: f64, lights: &[Light], m: &Material, p: SurfacePoint, v: Viewer) -> Evaluation {
-    let lighting = Lighting { model, ambient: Rgb::splat(ia), two_sided: false, lights };
+    let lighting = Lighting {
+        model,
+        ambient: Rgb::splat(ia),
+        two_sided: false,
+        lights,
+    };
     evaluate(&lighting, m, &p, &v)
 }
 
 fn point_light(pos: DVec3, att: [f64; 3]) -> Light {
-    Light::white(LightKind::Point { position: pos, attenuation: Attenuation(att) })
+    Light::white(LightKind::Point {
+        position: pos,
+        attenuation: Attenuation(att),
+    })
 }
 
 fn dir_light(d: DVec3) -> Light {
@@ -111,7 +133,11 @@ fn textbook_specular_off_when_v_dot_r_negative() {
         &[dir_light(DVec3::new(0.0, -1.0, -1.0))],
         &mat(0.0, 1.0, 1.0, 0.0, 1.0),
         front(DVec3::ZERO, DVec3::Z),
-        Viewer { eye: DVec3::Y, direction: DVec3::Y, local: false },
+        Viewer {
+            eye: DVec3::Y,
+            direction: DVec3::Y,
+            local: false,
+        },
     );
     let t = &e.lights[0];
     assert!(t.spec_cos < 0.0);
@@ -122,7 +148,14 @@ fn textbook_specular_off_when_v_dot_r_negative() {
 #[test]
 fn textbook_shininess_zero_is_one_inside_the_lobe() {
     // ns = 0: (V·R)^0 = 1 where V·R > 0 and N·L > 0, so specular = ks·Il = 0.25.
-    let e = eval1(Model::Textbook, 0.0, &[dir_light(-DVec3::Z)], &mat(0.0, 0.0, 0.25, 0.0, 0.0), front(DVec3::ZERO, DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[dir_light(-DVec3::Z)],
+        &mat(0.0, 0.0, 0.25, 0.0, 0.0),
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(true),
+    );
     assert!(close(e.lights[0].specular, Rgb::splat(0.25)));
 }
 
@@ -141,14 +174,28 @@ fn spotlight_inside_outside_and_on_the_edge() {
         })
     };
     let m = mat(0.0, 1.0, 0.0, 0.0, 1.0);
-    let e = eval1(Model::Textbook, 0.0, &[spot(30.0)], &m, front(DVec3::new(0.5, 0.0, 0.0), DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[spot(30.0)],
+        &m,
+        front(DVec3::new(0.5, 0.0, 0.0), DVec3::Z),
+        eye_z(true),
+    );
     let t = &e.lights[0];
     let r = 4.25f64.sqrt();
     assert!((t.spot_cos.unwrap() - 2.0 / r).abs() < TOL);
     assert!((t.f_ang - 4.0 / 4.25).abs() < TOL);
     assert!(close(t.diffuse, Rgb::splat(4.0 / 4.25 * 2.0 / r)));
     // P = (2,0,0): φ = 45° > 30°: nothing.
-    let e = eval1(Model::Textbook, 0.0, &[spot(30.0)], &m, front(DVec3::new(2.0, 0.0, 0.0), DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[spot(30.0)],
+        &m,
+        front(DVec3::new(2.0, 0.0, 0.0), DVec3::Z),
+        eye_z(true),
+    );
     assert_eq!(e.lights[0].f_ang, 0.0);
     assert_eq!(e.point.color, Rgb::ZERO);
     // On the edge: with cutoff = φ exactly (computed the same way) the point is lit.
@@ -163,8 +210,18 @@ fn rgb_channels_are_independent() {
     // kd = (1, 0.5, 0), Il = (0.5, 1, 1), N·L = 1 → diffuse = (0.5, 0.5, 0).
     let mut l = dir_light(-DVec3::Z);
     l.diffuse = Rgb::new(0.5, 1.0, 1.0);
-    let m = Material { diffuse: Rgb::new(1.0, 0.5, 0.0), ..mat(0.0, 0.0, 0.0, 0.0, 1.0) };
-    let e = eval1(Model::Textbook, 0.0, &[l], &m, front(DVec3::ZERO, DVec3::Z), eye_z(true));
+    let m = Material {
+        diffuse: Rgb::new(1.0, 0.5, 0.0),
+        ..mat(0.0, 0.0, 0.0, 0.0, 1.0)
+    };
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[l],
+        &m,
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(true),
+    );
     assert!(close(e.point.color, Rgb::new(0.5, 0.5, 0.0)));
 }
 
@@ -174,7 +231,14 @@ fn several_lights_sum_and_disabled_lights_do_not_count() {
     let mut off = dir_light(-DVec3::Z);
     off.enabled = false;
     let lights = [dir_light(-DVec3::Z), dir_light(-DVec3::Z), off];
-    let e = eval1(Model::Textbook, 0.0, &lights, &mat(0.0, 0.3, 0.0, 0.0, 1.0), front(DVec3::ZERO, DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &lights,
+        &mat(0.0, 0.3, 0.0, 0.0, 1.0),
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(true),
+    );
     assert_eq!(e.lights.len(), 2);
     assert!(close(e.point.color, Rgb::splat(0.6)));
 }
@@ -188,20 +252,37 @@ fn opengl_blinn_half_vector_and_light_ambient() {
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let mut l = dir_light(DVec3::new(0.0, -1.0, -1.0));
     l.ambient = Rgb::splat(0.1);
-    let e = eval1(Model::OpenGl, 0.2, &[l], &mat(0.2, 0.4, 0.5, 0.0, 2.0), front(DVec3::ZERO, DVec3::Z), eye_z(false));
+    let e = eval1(
+        Model::OpenGl,
+        0.2,
+        &[l],
+        &mat(0.2, 0.4, 0.5, 0.0, 2.0),
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(false),
+    );
     let t = &e.lights[0];
     let c225 = (22.5f64).to_radians().cos();
     assert!((t.spec_cos - c225).abs() < TOL);
     assert!(close(t.ambient, Rgb::splat(0.02)));
     assert!(close(t.specular, Rgb::splat(0.5 * (1.0 + s) / 2.0)));
-    assert!(close(e.point.color, Rgb::splat(0.04 + 0.02 + 0.4 * s + 0.5 * (1.0 + s) / 2.0)));
+    assert!(close(
+        e.point.color,
+        Rgb::splat(0.04 + 0.02 + 0.4 * s + 0.5 * (1.0 + s) / 2.0)
+    ));
 }
 
 #[test]
 fn opengl_local_viewer_changes_h() {
     // Local viewer: V = normalize(eye − P). With eye (0,0,5), P = (5,0,0): V = (−1,0,1)/√2.
     // Light head-on (L = z): H = normalize(V + L) = normalize(−1/√2, 0, 1 + 1/√2).
-    let e = eval1(Model::OpenGl, 0.0, &[dir_light(-DVec3::Z)], &mat(0.0, 0.0, 1.0, 0.0, 1.0), front(DVec3::new(5.0, 0.0, 0.0), DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::OpenGl,
+        0.0,
+        &[dir_light(-DVec3::Z)],
+        &mat(0.0, 0.0, 1.0, 0.0, 1.0),
+        front(DVec3::new(5.0, 0.0, 0.0), DVec3::Z),
+        eye_z(true),
+    );
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let h = DVec3::new(-s, 0.0, 1.0 + s).normalize();
     assert!((e.lights[0].r_or_h - h).length() < TOL);
@@ -219,7 +300,14 @@ fn opengl_outside_the_cone_contributes_nothing_not_even_ambient() {
     });
     l.ambient = Rgb::splat(0.5);
     let m = mat(1.0, 1.0, 1.0, 0.0, 1.0);
-    let e = eval1(Model::OpenGl, 0.0, &[l], &m, front(DVec3::new(3.0, 0.0, 0.0), DVec3::Z), eye_z(false));
+    let e = eval1(
+        Model::OpenGl,
+        0.0,
+        &[l],
+        &m,
+        front(DVec3::new(3.0, 0.0, 0.0), DVec3::Z),
+        eye_z(false),
+    );
     assert_eq!(e.lights[0].f_ang, 0.0);
     assert_eq!(e.point.unclamped, Rgb::ZERO);
     // Inside (on the axis) with exponent 0 the factor is 1 and the light's ambient shows.
@@ -242,15 +330,32 @@ fn opengl_defaults() {
     assert_eq!(Attenuation::default().0, [1.0, 0.0, 0.0]);
     // Default light 0 (directional along −z, i.e. position (0,0,1,0)) head-on: 0.04 + 0.8 = 0.84;
     // specular with shininess 0 would be Ks·1 = 0 since Ks = 0.
-    let e = eval1(Model::OpenGl, 0.2, &[dir_light(-DVec3::Z)], &m, front(DVec3::ZERO, DVec3::Z), eye_z(false));
+    let e = eval1(
+        Model::OpenGl,
+        0.2,
+        &[dir_light(-DVec3::Z)],
+        &m,
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(false),
+    );
     assert!(close(e.point.color, Rgb::splat(0.84)));
 }
 
 #[test]
 fn opengl_shininess_zero_and_clamp() {
     // s = 0 and N·H > 0: (N·H)^0 = 1, so specular = Ks·Ls = 1; total 0.04+0.8+1 clamps to 1.
-    let m = Material { specular: Rgb::ONE, ..Material::default() };
-    let e = eval1(Model::OpenGl, 0.2, &[dir_light(DVec3::new(0.0, -1.0, -1.0))], &m, front(DVec3::ZERO, DVec3::Z), eye_z(false));
+    let m = Material {
+        specular: Rgb::ONE,
+        ..Material::default()
+    };
+    let e = eval1(
+        Model::OpenGl,
+        0.2,
+        &[dir_light(DVec3::new(0.0, -1.0, -1.0))],
+        &m,
+        front(DVec3::ZERO, DVec3::Z),
+        eye_z(false),
+    );
     assert!(close(e.lights[0].specular, Rgb::ONE));
     assert!(e.point.unclamped.x > 1.0);
     assert_eq!(e.point.color, Rgb::ONE);
@@ -261,9 +366,18 @@ fn two_sided_flips_the_normal_of_back_faces() {
     // Light at +z, back face with N = −z: one-sided N·L = −1 (dark); two-sided uses N = +z.
     let lights = [dir_light(-DVec3::Z)];
     let m = mat(0.0, 0.5, 0.0, 0.0, 1.0);
-    let p = SurfacePoint { position: DVec3::ZERO, normal: -DVec3::Z, facing: Facing::Back };
+    let p = SurfacePoint {
+        position: DVec3::ZERO,
+        normal: -DVec3::Z,
+        facing: Facing::Back,
+    };
     for (two_sided, expect) in [(false, 0.0), (true, 0.5)] {
-        let lighting = Lighting { model: Model::OpenGl, ambient: Rgb::ZERO, two_sided, lights: &lights };
+        let lighting = Lighting {
+            model: Model::OpenGl,
+            ambient: Rgb::ZERO,
+            two_sided,
+            lights: &lights,
+        };
         let e = evaluate(&lighting, &m, &p, &eye_z(false));
         assert!(close(e.point.color, Rgb::splat(expect)), "two_sided {two_sided}");
     }
@@ -273,11 +387,25 @@ fn two_sided_flips_the_normal_of_back_faces() {
 fn degenerate_input_has_finite_documented_answers() {
     let m = mat(0.1, 0.8, 1.0, 0.05, 0.0);
     // Zero normal: N = 0, so only ke + ka·Ia = 0.05 + 0.1·1.
-    let e = eval1(Model::Textbook, 1.0, &[dir_light(-DVec3::Z)], &m, front(DVec3::ZERO, DVec3::ZERO), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        1.0,
+        &[dir_light(-DVec3::Z)],
+        &m,
+        front(DVec3::ZERO, DVec3::ZERO),
+        eye_z(true),
+    );
     assert!(close(e.point.color, Rgb::splat(0.15)));
     // Light exactly at the point with all-zero attenuation: L = 0, N·L = 0, f_rad floored.
     for model in [Model::Textbook, Model::OpenGl] {
-        let e = eval1(model, 1.0, &[point_light(DVec3::ZERO, [0.0, 0.0, 0.0])], &m, front(DVec3::ZERO, DVec3::Z), eye_z(true));
+        let e = eval1(
+            model,
+            1.0,
+            &[point_light(DVec3::ZERO, [0.0, 0.0, 0.0])],
+            &m,
+            front(DVec3::ZERO, DVec3::Z),
+            eye_z(true),
+        );
         let t = &e.lights[0];
         assert_eq!(t.l, DVec3::ZERO);
         assert_eq!(t.f_rad, 1e12);
@@ -285,7 +413,14 @@ fn degenerate_input_has_finite_documented_answers() {
         assert!(close(e.point.color, Rgb::splat(0.15)));
     }
     // Eye at the point with a local viewer: V = 0, no specular, still finite.
-    let e = eval1(Model::Textbook, 0.0, &[dir_light(-DVec3::Z)], &m, front(DVec3::new(0.0, 0.0, 5.0), DVec3::Z), eye_z(true));
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[dir_light(-DVec3::Z)],
+        &m,
+        front(DVec3::new(0.0, 0.0, 5.0), DVec3::Z),
+        eye_z(true),
+    );
     assert!(e.point.unclamped.is_finite());
 }
 
@@ -296,9 +431,24 @@ fn huge_exponent_stays_accurate() {
     let l = DVec3::new(phi.sin(), 0.0, phi.cos()); // R = (−sin φ, 0, cos φ) with N = z
     let light = dir_light(-l);
     let m = mat(0.0, 0.0, 1.0, 0.0, 1e8);
-    let e = eval1(Model::Textbook, 0.0, &[light], &m, front(DVec3::ZERO, DVec3::Z), Viewer { eye: DVec3::Z, direction: DVec3::Z, local: false });
+    let e = eval1(
+        Model::Textbook,
+        0.0,
+        &[light],
+        &m,
+        front(DVec3::ZERO, DVec3::Z),
+        Viewer {
+            eye: DVec3::Z,
+            direction: DVec3::Z,
+            local: false,
+        },
+    );
     // Reference without cancellation: cos φ − 1 = −2 sin²(φ/2).
     let exact = (1e8 * (-2.0 * (phi / 2.0).sin().powi(2)).ln_1p()).exp();
-    assert!((e.lights[0].specular.x - exact).abs() < 1e-9, "{} vs {exact}", e.lights[0].specular.x);
+    assert!(
+        (e.lights[0].specular.x - exact).abs() < 1e-9,
+        "{} vs {exact}",
+        e.lights[0].specular.x
+    );
     assert!((exact - (-0.5f64).exp()).abs() < 1e-6);
 }

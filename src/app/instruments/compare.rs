@@ -32,7 +32,12 @@ pub enum CompareMode {
 
 impl CompareMode {
     /// Every mode in display order.
-    pub const ALL: [CompareMode; 4] = [CompareMode::Model, CompareMode::Shading, CompareMode::Material, CompareMode::Snapshot];
+    pub const ALL: [CompareMode; 4] = [
+        CompareMode::Model,
+        CompareMode::Shading,
+        CompareMode::Material,
+        CompareMode::Snapshot,
+    ];
 
     /// The mode's button text.
     pub fn title(self) -> &'static str {
@@ -63,7 +68,13 @@ pub struct CompareState {
 
 impl Default for CompareState {
     fn default() -> Self {
-        Self { mode: CompareMode::Model, preset: "polished_gold".into(), snapshot: None, show_diff: true, split: 0.5 }
+        Self {
+            mode: CompareMode::Model,
+            preset: "polished_gold".into(),
+            snapshot: None,
+            show_diff: true,
+            split: 0.5,
+        }
     }
 }
 
@@ -101,8 +112,19 @@ pub fn sides(scene: &Scene, state: &CompareState) -> ((String, Scene), (String, 
 }
 
 /// Both sides rendered by the CPU renderer as RGB8 images.
-pub fn render_sides(a: &Scene, b: &Scene, mesh_a: &Mesh, mesh_b: &Mesh, size: u32, encoding: Encoding) -> (RgbImage, RgbImage) {
-    let opts = RenderOptions { width: size, height: size, term: Term::Full };
+pub fn render_sides(
+    a: &Scene,
+    b: &Scene,
+    mesh_a: &Mesh,
+    mesh_b: &Mesh,
+    size: u32,
+    encoding: Encoding,
+) -> (RgbImage, RgbImage) {
+    let opts = RenderOptions {
+        width: size,
+        height: size,
+        term: Term::Full,
+    };
     let img = |s: &Scene, m: &Mesh| {
         let rgb = render(s, m, &opts).to_rgb8(s.background, encoding);
         RgbImage::from_raw(size, size, rgb).unwrap_or_else(|| RgbImage::new(size, size))
@@ -136,16 +158,23 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
         CompareMode::Material => {
             ui.horizontal(|ui| {
                 ui.label("Preset");
-                egui::ComboBox::from_id_salt("compare-preset").selected_text(state.preset.clone()).width(200.0).show_ui(ui, |ui| {
-                    for p in presets::all() {
-                        ui.selectable_value(&mut state.preset, p.name.clone(), &p.name);
-                    }
-                });
+                egui::ComboBox::from_id_salt("compare-preset")
+                    .selected_text(state.preset.clone())
+                    .width(200.0)
+                    .show_ui(ui, |ui| {
+                        for p in presets::all() {
+                            ui.selectable_value(&mut state.preset, p.name.clone(), &p.name);
+                        }
+                    });
             });
         }
         CompareMode::Snapshot => {
             ui.horizontal(|ui| {
-                if ui.button("Save snapshot").on_hover_text("Remember the scene as it is now; edit, then compare").clicked() {
+                if ui
+                    .button("Save snapshot")
+                    .on_hover_text("Remember the scene as it is now; edit, then compare")
+                    .clicked()
+                {
                     state.snapshot = Some(scene.clone());
                 }
                 if state.snapshot.is_none() {
@@ -157,7 +186,8 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
     }
     ui.horizontal(|ui| {
         ui.label("Split at");
-        ui.add(egui::Slider::new(&mut state.split, 0.0..=1.0).show_value(false)).on_hover_text("Slide the split line across the object");
+        ui.add(egui::Slider::new(&mut state.split, 0.0..=1.0).show_value(false))
+            .on_hover_text("Slide the split line across the object");
         ui.checkbox(&mut state.show_diff, "Difference image (FLIP: black = equal)");
     });
     let ((la, a), (lb, b)) = sides(scene, state);
@@ -168,14 +198,28 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
     let key = (a.clone(), b.clone(), inputs.encoding);
     if cache.key.as_ref() != Some(&key) || cache.left.is_none() || cache.right.is_none() {
         // The snapshot may hold another object.
-        let other = if b.object != scene.object { crate::mesh::build(&b.object).ok() } else { None };
+        let other = if b.object != scene.object {
+            crate::mesh::build(&b.object).ok()
+        } else {
+            None
+        };
         let mesh_b = other.as_ref().unwrap_or(mesh);
         let (ia, ib) = render_sides(&a, &b, mesh, mesh_b, SIZE, inputs.encoding);
         set_texture(ui.ctx(), &mut cache.left, "lightlab-compare-left", to_color_image(&ia));
-        set_texture(ui.ctx(), &mut cache.right, "lightlab-compare-right", to_color_image(&ib));
+        set_texture(
+            ui.ctx(),
+            &mut cache.right,
+            "lightlab-compare-right",
+            to_color_image(&ib),
+        );
         let cmp = crate::compare::compare(&ia, &ib).map_err(|e| e.to_string());
         if let Ok(c) = &cmp {
-            set_texture(ui.ctx(), &mut cache.diff, "lightlab-compare-diff", to_color_image(&c.diff_image()));
+            set_texture(
+                ui.ctx(),
+                &mut cache.diff,
+                "lightlab-compare-diff",
+                to_color_image(&c.diff_image()),
+            );
         }
         cache.figures = Some(cmp);
         cache.key = Some(key);
@@ -188,11 +232,27 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
             let f = state.split.clamp(0.0, 1.0);
             let x = rect.left() + rect.width() * f;
             let uv = |u0: f32, u1: f32| egui::Rect::from_min_max(egui::pos2(u0, 0.0), egui::pos2(u1, 1.0));
-            p.image(l.id(), egui::Rect::from_min_max(rect.min, egui::pos2(x, rect.bottom())), uv(0.0, f), Color32::WHITE);
-            p.image(r.id(), egui::Rect::from_min_max(egui::pos2(x, rect.top()), rect.max), uv(f, 1.0), Color32::WHITE);
-            p.line_segment([egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())], Stroke::new(2.0, super::super::theme::ACCENT));
+            p.image(
+                l.id(),
+                egui::Rect::from_min_max(rect.min, egui::pos2(x, rect.bottom())),
+                uv(0.0, f),
+                Color32::WHITE,
+            );
+            p.image(
+                r.id(),
+                egui::Rect::from_min_max(egui::pos2(x, rect.top()), rect.max),
+                uv(f, 1.0),
+                Color32::WHITE,
+            );
+            p.line_segment(
+                [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
+                Stroke::new(2.0, super::super::theme::ACCENT),
+            );
             let font = FontId::proportional(16.0);
-            for (pos, align, text) in [(rect.left_top() + Vec2::new(6.0, 4.0), Align2::LEFT_TOP, &la), (rect.right_top() + Vec2::new(-6.0, 4.0), Align2::RIGHT_TOP, &lb)] {
+            for (pos, align, text) in [
+                (rect.left_top() + Vec2::new(6.0, 4.0), Align2::LEFT_TOP, &la),
+                (rect.right_top() + Vec2::new(-6.0, 4.0), Align2::RIGHT_TOP, &lb),
+            ] {
                 let r = p.text(pos, align, text, font.clone(), Color32::WHITE);
                 p.rect_filled(r.expand(3.0), 3.0, Color32::from_black_alpha(160));
                 p.text(pos, align, text, font.clone(), Color32::WHITE);
@@ -202,8 +262,19 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
             && let Some(t) = &cache.diff
         {
             let (rect, _) = ui.allocate_exact_size(Vec2::splat(side), egui::Sense::hover());
-            ui.painter().image(t.id(), rect, egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
-            ui.painter().text(rect.left_top() + Vec2::new(6.0, 4.0), Align2::LEFT_TOP, "FLIP difference", FontId::proportional(16.0), Color32::WHITE);
+            ui.painter().image(
+                t.id(),
+                rect,
+                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                Color32::WHITE,
+            );
+            ui.painter().text(
+                rect.left_top() + Vec2::new(6.0, 4.0),
+                Align2::LEFT_TOP,
+                "FLIP difference",
+                FontId::proportional(16.0),
+                Color32::WHITE,
+            );
         }
     });
     match &cache.figures {
@@ -224,5 +295,8 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
         }
         None => {}
     }
-    note(ui, "Both halves are the same view rendered by the f64 reference renderer; the figures compare the two whole images.");
+    note(
+        ui,
+        "Both halves are the same view rendered by the f64 reference renderer; the figures compare the two whole images.",
+    );
 }

@@ -32,7 +32,11 @@ pub struct Pin {
 impl Pin {
     /// The pin as the shading core's surface point.
     pub fn surface_point(&self) -> SurfacePoint {
-        SurfacePoint { position: self.position, normal: self.normal, facing: if self.front { Facing::Front } else { Facing::Back } }
+        SurfacePoint {
+            position: self.position,
+            normal: self.normal,
+            facing: if self.front { Facing::Front } else { Facing::Back },
+        }
     }
 }
 
@@ -49,7 +53,11 @@ pub struct InspectorState {
 /// Formats a number as the inspector shows it: [`DECIMALS`] places, no negative zero.
 pub fn fmt_num(x: f64) -> String {
     let s = format!("{x:.DECIMALS$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') { s[1..].to_string() } else { s }
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
 }
 
 /// A vector as `(x, y, z)`, each with [`fmt_num`].
@@ -59,7 +67,11 @@ pub fn fmt_vec(v: DVec3) -> String {
 
 /// An exponent: whole numbers without decimals.
 fn fmt_exp(e: f64) -> String {
-    if e.fract() == 0.0 && e.abs() < 1e15 { format!("{e:.0}") } else { fmt_num(e) }
+    if e.fract() == 0.0 && e.abs() < 1e15 {
+        format!("{e:.0}")
+    } else {
+        fmt_num(e)
+    }
 }
 
 /// The surface point under pixel (`px`, `py`) of a `width`×`height` image of `scene`: the
@@ -86,7 +98,9 @@ pub fn pick(scene: &Scene, mesh: &Mesh, width: u32, height: u32, px: u32, py: u3
     let mut best: Option<(f64, usize, DVec3)> = None;
     for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
         let get = |i: u32| mesh.positions.get(i as usize).copied();
-        let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else { continue };
+        let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else {
+            continue;
+        };
         // Möller–Trumbore, with the segment near → far as the ray (s in [0, 1]).
         let (e1, e2) = (b - a, c - a);
         let p = dir.cross(e2);
@@ -120,7 +134,12 @@ pub fn pick(scene: &Scene, mesh: &Mesh, width: u32, height: u32, px: u32, py: u3
     // Counter-clockwise on screen (the front) is the side the geometric normal points to.
     let geometric = (mesh.positions[i1] - mesh.positions[i0]).cross(mesh.positions[i2] - mesh.positions[i0]);
     let front = geometric.dot(scene.camera.eye - position) > 0.0;
-    Some(Pin { pixel: [px, py], position, normal, front })
+    Some(Pin {
+        pixel: [px, py],
+        position,
+        normal,
+        front,
+    })
 }
 
 /// One number the inspector shows, with where `lightlab eval` prints the same number.
@@ -153,10 +172,21 @@ const CHANNELS: [&str; 3] = ["R", "G", "B"];
 /// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
 /// exactly as `lightlab eval` does.
 pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
-    let e = evaluate(&scene.lighting(), &scene.material, &pin.surface_point(), &scene.viewer());
+    let e = evaluate(
+        &scene.lighting(),
+        &scene.material,
+        &pin.surface_point(),
+        &scene.viewer(),
+    );
     let gl = scene.model == Model::OpenGl;
     let mut rows = Vec::new();
-    let mut push = |pointer: String, label: String, x: f64| rows.push(Row { pointer, label, value: fmt_num(x) });
+    let mut push = |pointer: String, label: String, x: f64| {
+        rows.push(Row {
+            pointer,
+            label,
+            value: fmt_num(x),
+        })
+    };
     let pt = &e.point;
     for (k, axis) in ["x", "y", "z"].iter().enumerate() {
         push(format!("/terms/N/{k}"), format!("N.{axis}"), pt.normal[k]);
@@ -167,10 +197,18 @@ pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
         let name = format!("light {}", t.index);
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             push(format!("{p}/L/{k}"), format!("{name} L.{axis}"), t.l[k]);
-            push(format!("{p}/{}/{k}", if gl { "H" } else { "R" }), format!("{name} {}.{axis}", if gl { "H" } else { "R" }), t.r_or_h[k]);
+            push(
+                format!("{p}/{}/{k}", if gl { "H" } else { "R" }),
+                format!("{name} {}.{axis}", if gl { "H" } else { "R" }),
+                t.r_or_h[k],
+            );
         }
         push(format!("{p}/n_dot_l"), format!("{name} N·L"), t.n_dot_l);
-        push(format!("{p}/{}", if gl { "n_dot_h" } else { "v_dot_r" }), format!("{name} {}", if gl { "N·H" } else { "V·R" }), t.spec_cos);
+        push(
+            format!("{p}/{}", if gl { "n_dot_h" } else { "v_dot_r" }),
+            format!("{name} {}", if gl { "N·H" } else { "V·R" }),
+            t.spec_cos,
+        );
         if let Some(d) = t.distance {
             push(format!("{p}/distance"), format!("{name} d"), d);
         }
@@ -182,7 +220,11 @@ pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
         for (k, ch) in CHANNELS.iter().enumerate() {
             push(format!("{p}/ambient/{k}"), format!("{name} ambient {ch}"), t.ambient[k]);
             push(format!("{p}/diffuse/{k}"), format!("{name} diffuse {ch}"), t.diffuse[k]);
-            push(format!("{p}/specular/{k}"), format!("{name} specular {ch}"), t.specular[k]);
+            push(
+                format!("{p}/specular/{k}"),
+                format!("{name} specular {ch}"),
+                t.specular[k],
+            );
         }
     }
     for (k, ch) in CHANNELS.iter().enumerate() {
@@ -199,7 +241,12 @@ pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
         "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )".to_string()
     };
     let equations = [0, 1, 2].map(|c| equation(scene, &e, c));
-    Readout { evaluation: e, rows, equations, symbolic }
+    Readout {
+        evaluation: e,
+        rows,
+        equations,
+        symbolic,
+    }
 }
 
 /// The equation of channel `c` with the numbers put in.
@@ -207,31 +254,61 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
     let m = &scene.material;
     let gl = scene.model == Model::OpenGl;
     let f = fmt_num;
-    let mut s = format!("I_{} = {} + {}·{}", CHANNELS[c], f(m.emission[c]), f(m.ambient[c]), f(scene.ambient[c]));
+    let mut s = format!(
+        "I_{} = {} + {}·{}",
+        CHANNELS[c],
+        f(m.emission[c]),
+        f(m.ambient[c]),
+        f(scene.ambient[c])
+    );
     for t in &e.lights {
-        let Some(light) = scene.lights.get(t.index) else { continue };
+        let Some(light) = scene.lights.get(t.index) else {
+            continue;
+        };
         let lit = t.n_dot_l > 0.0 && t.f_rad * t.f_ang > 0.0;
         let spec_on = lit && t.spec_cos > 0.0;
-        let diffuse = if lit { format!("{}·{}·{}", f(m.diffuse[c]), f(light.diffuse[c]), f(t.n_dot_l)) } else { "0".into() };
-        let specular = if spec_on {
-            format!("{}·{}·{}^{}", f(m.specular[c]), f(light.specular[c]), f(t.spec_cos), fmt_exp(m.shininess))
+        let diffuse = if lit {
+            format!("{}·{}·{}", f(m.diffuse[c]), f(light.diffuse[c]), f(t.n_dot_l))
         } else {
             "0".into()
         };
-        let ambient = if gl { format!("{}·{} + ", f(m.ambient[c]), f(light.ambient[c])) } else { String::new() };
+        let specular = if spec_on {
+            format!(
+                "{}·{}·{}^{}",
+                f(m.specular[c]),
+                f(light.specular[c]),
+                f(t.spec_cos),
+                fmt_exp(m.shininess)
+            )
+        } else {
+            "0".into()
+        };
+        let ambient = if gl {
+            format!("{}·{} + ", f(m.ambient[c]), f(light.ambient[c]))
+        } else {
+            String::new()
+        };
         let why = if t.f_rad * t.f_ang <= 0.0 {
             ": outside the cone"
         } else if t.n_dot_l <= 0.0 {
             ": N·L ≤ 0, the surface faces away"
         } else if t.spec_cos <= 0.0 {
-            if gl { ": N·H ≤ 0, no highlight" } else { ": V·R ≤ 0, no highlight" }
+            if gl {
+                ": N·H ≤ 0, no highlight"
+            } else {
+                ": V·R ≤ 0, no highlight"
+            }
         } else {
             ""
         };
         let head = format!("    + {}·{}·(", f(t.f_rad), f(t.f_ang));
         let one_line = format!("{head}{ambient}{diffuse} + {specular})");
         let many = e.lights.len() > 1;
-        let tag = if many || !why.is_empty() { format!("   [light {}{why}]", t.index) } else { String::new() };
+        let tag = if many || !why.is_empty() {
+            format!("   [light {}{why}]", t.index)
+        } else {
+            String::new()
+        };
         if !many && one_line.chars().count() + tag.chars().count() <= 72 {
             s += &format!("\n{one_line}{tag}");
         } else {
@@ -254,13 +331,20 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
     let Some(pin) = state.pin else {
         ui.add_space(8.0);
         ui.label(RichText::new("Click a point of the object in the screen view to pin it.").size(17.0));
-        note(ui, "The inspector then shows N, L, V and R (H in the OpenGL model) at that point and the model's equation with every number put in. It follows every edit of the lights and the material.");
+        note(
+            ui,
+            "The inspector then shows N, L, V and R (H in the OpenGL model) at that point and the model's equation with every number put in. It follows every edit of the lights and the material.",
+        );
         return;
     };
     let r = readout(scene, &pin);
     let e = &r.evaluation;
     ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new(format!("Pixel ({}, {})", pin.pixel[0], pin.pixel[1])).strong().size(16.0));
+        ui.label(
+            RichText::new(format!("Pixel ({}, {})", pin.pixel[0], pin.pixel[1]))
+                .strong()
+                .size(16.0),
+        );
         ui.label(format!("P = {}", fmt_vec(pin.position)));
         ui.label(if pin.front { "front face" } else { "back face" });
         if ui.button("Unpin").clicked() {
@@ -291,7 +375,12 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
         });
     });
     ui.add_space(6.0);
-    ui.label(RichText::new(&r.symbolic).monospace().size(15.0).color(super::super::theme::ACCENT));
+    ui.label(
+        RichText::new(&r.symbolic)
+            .monospace()
+            .size(15.0)
+            .color(super::super::theme::ACCENT),
+    );
     for (label, eq, col) in shown_equations(&r) {
         ui.label(RichText::new(format!("{label}{eq}")).monospace().size(14.5).color(col));
     }
@@ -301,67 +390,104 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
 
 fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
     let gl = scene.model == Model::OpenGl;
-    egui::Grid::new("inspector-factors").striped(true).spacing([14.0, 4.0]).show(ui, |ui| {
-        for h in ["", "N·L", if gl { "N·H" } else { "V·R" }, "d", "f_rad", "f_ang"] {
-            ui.label(RichText::new(h).strong());
-        }
-        ui.end_row();
-        for t in &e.lights {
-            ui.label(RichText::new(format!("light {}", t.index)).strong().color(light_color(scene, t.index)));
-            ui.monospace(fmt_num(t.n_dot_l));
-            ui.monospace(fmt_num(t.spec_cos));
-            ui.monospace(t.distance.map(fmt_num).unwrap_or_else(|| "∞".into()));
-            ui.monospace(fmt_num(t.f_rad));
-            ui.monospace(fmt_num(t.f_ang));
+    egui::Grid::new("inspector-factors")
+        .striped(true)
+        .spacing([14.0, 4.0])
+        .show(ui, |ui| {
+            for h in ["", "N·L", if gl { "N·H" } else { "V·R" }, "d", "f_rad", "f_ang"] {
+                ui.label(RichText::new(h).strong());
+            }
             ui.end_row();
-        }
-    });
+            for t in &e.lights {
+                ui.label(
+                    RichText::new(format!("light {}", t.index))
+                        .strong()
+                        .color(light_color(scene, t.index)),
+                );
+                ui.monospace(fmt_num(t.n_dot_l));
+                ui.monospace(fmt_num(t.spec_cos));
+                ui.monospace(t.distance.map(fmt_num).unwrap_or_else(|| "∞".into()));
+                ui.monospace(fmt_num(t.f_rad));
+                ui.monospace(fmt_num(t.f_ang));
+                ui.end_row();
+            }
+        });
 }
 
 fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool) {
-    egui::Grid::new("inspector-totals").striped(true).spacing([18.0, 3.0]).show(ui, |ui| {
-        for h in ["term", "R", "G", "B"] {
-            ui.label(RichText::new(h).strong());
-        }
-        ui.end_row();
-        let row = |ui: &mut Ui, name: String, v: crate::shading::Rgb, strong: bool| {
-            ui.label(if strong { RichText::new(name).strong() } else { RichText::new(name) });
-            for c in 0..3 {
-                ui.monospace(fmt_num(v[c]));
+    egui::Grid::new("inspector-totals")
+        .striped(true)
+        .spacing([18.0, 3.0])
+        .show(ui, |ui| {
+            for h in ["term", "R", "G", "B"] {
+                ui.label(RichText::new(h).strong());
             }
             ui.end_row();
-        };
-        for t in &e.lights {
-            if gl {
-                row(ui, format!("light {} ambient", t.index), t.ambient, false);
+            let row = |ui: &mut Ui, name: String, v: crate::shading::Rgb, strong: bool| {
+                ui.label(if strong {
+                    RichText::new(name).strong()
+                } else {
+                    RichText::new(name)
+                });
+                for c in 0..3 {
+                    ui.monospace(fmt_num(v[c]));
+                }
+                ui.end_row();
+            };
+            for t in &e.lights {
+                if gl {
+                    row(ui, format!("light {} ambient", t.index), t.ambient, false);
+                }
+                row(ui, format!("light {} diffuse", t.index), t.diffuse, false);
+                row(ui, format!("light {} specular", t.index), t.specular, false);
             }
-            row(ui, format!("light {} diffuse", t.index), t.diffuse, false);
-            row(ui, format!("light {} specular", t.index), t.specular, false);
-        }
-        let p = &e.point;
-        for (name, v) in [("emission", p.emission), ("ambient (all)", p.ambient), ("diffuse (all)", p.diffuse), ("specular (all)", p.specular)] {
-            row(ui, name.to_string(), v, false);
-        }
-        row(ui, "total I (unclamped)".into(), p.unclamped, true);
-        row(ui, "shown (clamped to 1)".into(), p.color, true);
-    });
+            let p = &e.point;
+            for (name, v) in [
+                ("emission", p.emission),
+                ("ambient (all)", p.ambient),
+                ("diffuse (all)", p.diffuse),
+                ("specular (all)", p.specular),
+            ] {
+                row(ui, name.to_string(), v, false);
+            }
+            row(ui, "total I (unclamped)".into(), p.unclamped, true);
+            row(ui, "shown (clamped to 1)".into(), p.color, true);
+        });
 }
 
 /// The equations to show: one for all three channels when they read the same, else one per
 /// channel; each with its label and colour.
 fn shown_equations(r: &Readout) -> Vec<(String, String, Color32)> {
-    let body = |eq: &str| eq.split_once(" = ").map(|(_, b)| b.to_string()).unwrap_or_else(|| eq.to_string());
+    let body = |eq: &str| {
+        eq.split_once(" = ")
+            .map(|(_, b)| b.to_string())
+            .unwrap_or_else(|| eq.to_string())
+    };
     let bodies: Vec<String> = r.equations.iter().map(|e| body(e)).collect();
     if bodies[0] == bodies[1] && bodies[1] == bodies[2] {
-        return vec![("I = ".into(), format!("{}\n    (R = G = B: one equation for all three channels)", bodies[0]), Color32::from_gray(235))];
+        return vec![(
+            "I = ".into(),
+            format!("{}\n    (R = G = B: one equation for all three channels)", bodies[0]),
+            Color32::from_gray(235),
+        )];
     }
-    let cols = [Color32::from_rgb(255, 130, 120), Color32::from_rgb(130, 230, 130), Color32::from_rgb(140, 170, 255)];
-    (0..3).map(|c| (format!("I_{} = ", CHANNELS[c]), bodies[c].clone(), cols[c])).collect()
+    let cols = [
+        Color32::from_rgb(255, 130, 120),
+        Color32::from_rgb(130, 230, 130),
+        Color32::from_rgb(140, 170, 255),
+    ];
+    (0..3)
+        .map(|c| (format!("I_{} = ", CHANNELS[c]), bodies[c].clone(), cols[c]))
+        .collect()
 }
 
 /// Arrow colours: N, L, V, R/H.
-pub const ARROW_COLORS: [Color32; 4] =
-    [Color32::from_rgb(235, 235, 235), Color32::from_rgb(255, 200, 60), Color32::from_rgb(110, 220, 120), Color32::from_rgb(90, 200, 255)];
+pub const ARROW_COLORS: [Color32; 4] = [
+    Color32::from_rgb(235, 235, 235),
+    Color32::from_rgb(255, 200, 60),
+    Color32::from_rgb(110, 220, 120),
+    Color32::from_rgb(90, 200, 255),
+];
 
 fn arrow(p: &Painter, from: Pos2, to: Pos2, color: Color32, label: &str, width: f32) {
     arrow_label_offset(p, from, to, color, label, width, Vec2::ZERO);
@@ -380,7 +506,13 @@ fn arrow_label_offset(p: &Painter, from: Pos2, to: Pos2, color: Color32, label: 
     let head = 9.0;
     p.line_segment([to, to - dir * head + side * head * 0.5], stroke);
     p.line_segment([to, to - dir * head - side * head * 0.5], stroke);
-    p.text(to + dir * 10.0 + offset, Align2::CENTER_CENTER, label, FontId::proportional(17.0), color);
+    p.text(
+        to + dir * 10.0 + offset,
+        Align2::CENTER_CENTER,
+        label,
+        FontId::proportional(17.0),
+        color,
+    );
 }
 
 /// The arrow diagram: the tangent plane seen edge-on with N up and L in the drawing plane
@@ -401,14 +533,23 @@ fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluation, light: 
     let depth = right.cross(up);
     let origin = rect.center_bottom() + Vec2::new(0.0, -44.0);
     let s = 110.0;
-    let proj = |v: DVec3| origin + Vec2::new((v.dot(right) + 0.35 * v.dot(depth)) as f32, -(v.dot(up) + 0.25 * v.dot(depth)) as f32) * s;
+    let proj = |v: DVec3| {
+        origin
+            + Vec2::new(
+                (v.dot(right) + 0.35 * v.dot(depth)) as f32,
+                -(v.dot(up) + 0.25 * v.dot(depth)) as f32,
+            ) * s
+    };
     // The surface, edge-on, hatched underneath.
     let half = rect.width() * 0.45;
     let surf = Stroke::new(2.0, Color32::from_gray(150));
     p.line_segment([origin - Vec2::new(half, 0.0), origin + Vec2::new(half, 0.0)], surf);
     let mut x = -half;
     while x < half {
-        p.line_segment([origin + Vec2::new(x, 0.0), origin + Vec2::new(x - 8.0, 8.0)], Stroke::new(1.0, Color32::from_gray(90)));
+        p.line_segment(
+            [origin + Vec2::new(x, 0.0), origin + Vec2::new(x - 8.0, 8.0)],
+            Stroke::new(1.0, Color32::from_gray(90)),
+        );
         x += 12.0;
     }
     arrow(p, origin, proj(n), ARROW_COLORS[0], "N", 2.5);
@@ -423,13 +564,28 @@ fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluation, light: 
         arrow_label_offset(p, origin, proj(t.r_or_h), ARROW_COLORS[3], label, 2.5, offset);
     }
     p.circle_filled(origin, 4.0, Color32::WHITE);
-    p.text(rect.left_bottom() + Vec2::new(8.0, -8.0), Align2::LEFT_BOTTOM, format!("at the pin, light {light}"), FontId::proportional(13.0), Color32::from_gray(150));
+    p.text(
+        rect.left_bottom() + Vec2::new(8.0, -8.0),
+        Align2::LEFT_BOTTOM,
+        format!("at the pin, light {light}"),
+        FontId::proportional(13.0),
+        Color32::from_gray(150),
+    );
 }
 
 /// Marks the pinned point in the screen view and draws its N, L, V and R (H) arrows there.
 /// `shown` and `size` are the scene and the pixel size the view was rendered with.
 #[allow(clippy::too_many_arguments)]
-pub fn paint_screen_marker(p: &Painter, rect: Rect, ppp: f32, shown: &Scene, mesh: &Mesh, size: [u32; 2], pin: &Pin, state: &InspectorState) {
+pub fn paint_screen_marker(
+    p: &Painter,
+    rect: Rect,
+    ppp: f32,
+    shown: &Scene,
+    mesh: &Mesh,
+    size: [u32; 2],
+    pin: &Pin,
+    state: &InspectorState,
+) {
     let frame = crate::cpu::scene_frame(shown, mesh, size[0], size[1]);
     let to_screen = |w: DVec3| -> Option<Pos2> {
         let c = frame.view_projection * w.extend(1.0);
@@ -441,7 +597,12 @@ pub fn paint_screen_marker(p: &Painter, rect: Rect, ppp: f32, shown: &Scene, mes
         Some(rect.min + Vec2::new(x as f32, y as f32) / ppp)
     };
     let Some(at) = to_screen(pin.position) else { return };
-    let e = evaluate(&shown.lighting(), &shown.material, &pin.surface_point(), &shown.viewer());
+    let e = evaluate(
+        &shown.lighting(),
+        &shown.material,
+        &pin.surface_point(),
+        &shown.viewer(),
+    );
     let len = 0.6 * mesh.bounds().1.max(1e-6);
     let draw = |v: DVec3, color: Color32, label: &str| {
         if let Some(tip) = to_screen(pin.position + v * len) {
@@ -453,7 +614,11 @@ pub fn paint_screen_marker(p: &Painter, rect: Rect, ppp: f32, shown: &Scene, mes
     draw(e.point.normal, ARROW_COLORS[0], "N");
     if let Some(t) = e.lights.iter().find(|t| t.index == state.light).or(e.lights.first()) {
         draw(t.l, ARROW_COLORS[1], "L");
-        draw(t.r_or_h, ARROW_COLORS[3], if shown.model == Model::OpenGl { "H" } else { "R" });
+        draw(
+            t.r_or_h,
+            ARROW_COLORS[3],
+            if shown.model == Model::OpenGl { "H" } else { "R" },
+        );
     }
     // V points at the eye, so it is drawn foreshortened; a ring marks the point.
     draw(e.point.view, ARROW_COLORS[2], "V");
@@ -463,9 +628,22 @@ pub fn paint_screen_marker(p: &Painter, rect: Rect, ppp: f32, shown: &Scene, mes
 
 /// Marks the pinned point in the world view: its N, L, V and R (H) arrows, and a dashed ray
 /// to the selected light labelled with its distance d.
-pub fn paint_world_marker(p: &Painter, proj: &crate::app::views::world::Projector, scene: &Scene, pin: &Pin, state: &InspectorState) {
-    let Some((at, _)) = proj.project(pin.position) else { return };
-    let e = evaluate(&scene.lighting(), &scene.material, &pin.surface_point(), &scene.viewer());
+pub fn paint_world_marker(
+    p: &Painter,
+    proj: &crate::app::views::world::Projector,
+    scene: &Scene,
+    pin: &Pin,
+    state: &InspectorState,
+) {
+    let Some((at, _)) = proj.project(pin.position) else {
+        return;
+    };
+    let e = evaluate(
+        &scene.lighting(),
+        &scene.material,
+        &pin.surface_point(),
+        &scene.viewer(),
+    );
     let len = 0.8;
     let draw = |v: DVec3, color: Color32, label: &str| {
         if let Some((tip, _)) = proj.project(pin.position + v * len) {
@@ -478,15 +656,30 @@ pub fn paint_world_marker(p: &Painter, proj: &crate::app::views::world::Projecto
         && let Some(lp) = scene.lights.get(t.index).and_then(|l| l.kind.position())
         && let Some((ls, _)) = proj.project(lp)
     {
-        p.add(egui::Shape::dashed_line(&[at, ls], Stroke::new(1.5, ARROW_COLORS[1].gamma_multiply(0.7)), 6.0, 5.0));
+        p.add(egui::Shape::dashed_line(
+            &[at, ls],
+            Stroke::new(1.5, ARROW_COLORS[1].gamma_multiply(0.7)),
+            6.0,
+            5.0,
+        ));
         if let Some(d) = t.distance {
-            p.text(at + (ls - at) * 0.5 + Vec2::new(6.0, -6.0), Align2::LEFT_BOTTOM, format!("d = {}", fmt_num(d)), FontId::proportional(15.0), ARROW_COLORS[1]);
+            p.text(
+                at + (ls - at) * 0.5 + Vec2::new(6.0, -6.0),
+                Align2::LEFT_BOTTOM,
+                format!("d = {}", fmt_num(d)),
+                FontId::proportional(15.0),
+                ARROW_COLORS[1],
+            );
         }
     }
     draw(e.point.normal, ARROW_COLORS[0], "N");
     if let Some(t) = light {
         draw(t.l, ARROW_COLORS[1], "L");
-        draw(t.r_or_h, ARROW_COLORS[3], if scene.model == Model::OpenGl { "H" } else { "R" });
+        draw(
+            t.r_or_h,
+            ARROW_COLORS[3],
+            if scene.model == Model::OpenGl { "H" } else { "R" },
+        );
     }
     draw(e.point.view, ARROW_COLORS[2], "V");
     p.circle_filled(at, 4.5, Color32::from_rgb(255, 80, 200));

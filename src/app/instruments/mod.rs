@@ -43,8 +43,13 @@ pub enum InstrumentTab {
 
 impl InstrumentTab {
     /// Every tab, in display order.
-    pub const ALL: [InstrumentTab; 5] =
-        [InstrumentTab::Inspector, InstrumentTab::Plots, InstrumentTab::Terms, InstrumentTab::OverRange, InstrumentTab::Compare];
+    pub const ALL: [InstrumentTab; 5] = [
+        InstrumentTab::Inspector,
+        InstrumentTab::Plots,
+        InstrumentTab::Terms,
+        InstrumentTab::OverRange,
+        InstrumentTab::Compare,
+    ];
 
     /// The tab's title.
     pub fn title(self) -> &'static str {
@@ -126,7 +131,10 @@ pub struct Inputs<'a> {
 impl Instruments {
     /// The instruments resuming `state` (nothing cached yet).
     pub fn with_state(state: InstrumentsState) -> Self {
-        Instruments { state, ..Default::default() }
+        Instruments {
+            state,
+            ..Default::default()
+        }
     }
 
     /// Shows the instruments window (when open). `term` is the screen view's term: the term
@@ -141,8 +149,16 @@ impl Instruments {
         // controls panel on the left, leaving the screen view free to click in.
         let content = ctx.content_rect();
         let narrow = content.width() < 1100.0;
-        let width = if narrow { MIN_WIDTH.min(content.width() - 24.0) } else { 660.0 };
-        let pos = if narrow { content.left_top() + egui::vec2(8.0, 56.0) } else { content.right_top() + egui::vec2(-width - 12.0, 56.0) };
+        let width = if narrow {
+            MIN_WIDTH.min(content.width() - 24.0)
+        } else {
+            660.0
+        };
+        let pos = if narrow {
+            content.left_top() + egui::vec2(8.0, 56.0)
+        } else {
+            content.right_top() + egui::vec2(-width - 12.0, 56.0)
+        };
         let mut open = true;
         let before = (*term, self.state.terms.clone());
         egui::Window::new("Instruments")
@@ -167,13 +183,17 @@ impl Instruments {
             }
         });
         ui.separator();
-        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| match self.state.tab {
-            InstrumentTab::Inspector => inspector::show(ui, inputs, &mut self.state.inspector),
-            InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
-            InstrumentTab::Terms => terms::show(ui, inputs, &mut self.state.terms, &mut self.terms_cache, term),
-            InstrumentTab::OverRange => over_range::show(ui, inputs, &mut self.state.over_range, &mut self.over_cache),
-            InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &mut self.compare_cache),
-        });
+        egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .show(ui, |ui| match self.state.tab {
+                InstrumentTab::Inspector => inspector::show(ui, inputs, &mut self.state.inspector),
+                InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
+                InstrumentTab::Terms => terms::show(ui, inputs, &mut self.state.terms, &mut self.terms_cache, term),
+                InstrumentTab::OverRange => {
+                    over_range::show(ui, inputs, &mut self.state.over_range, &mut self.over_cache)
+                }
+                InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &mut self.compare_cache),
+            });
     }
 }
 
@@ -186,10 +206,20 @@ pub fn hook(ctx: &egui::Context, app: &mut super::App) {
     {
         let proj = super::views::world::Projector::new(&app.state.world_camera, rect);
         let painter = ctx.layer_painter(egui::LayerId::background()).with_clip_rect(rect);
-        inspector::paint_world_marker(&painter, &proj, &app.state.scene, &pin, &app.instruments.state.inspector);
+        inspector::paint_world_marker(
+            &painter,
+            &proj,
+            &app.state.scene,
+            &pin,
+            &app.instruments.state.inspector,
+        );
     }
     let mesh = app.meshes.full(&app.state.scene.object).ok();
-    let inputs = Inputs { scene: &app.state.scene, mesh: mesh.as_deref(), encoding: app.state.encoding };
+    let inputs = Inputs {
+        scene: &app.state.scene,
+        mesh: mesh.as_deref(),
+        encoding: app.state.encoding,
+    };
     if app.instruments.window(ctx, inputs, &mut app.state.term) {
         ctx.request_repaint();
     }
@@ -198,13 +228,22 @@ pub fn hook(ctx: &egui::Context, app: &mut super::App) {
 /// The screen view's hook: a click on the object pins the point under the pointer (while the
 /// instruments are open), and the pinned point is marked with its N, L, V and R (or H) arrows.
 /// `shown` is the scene exactly as the view rendered it, `size` the image size in pixels.
-pub fn screen_hook(ui: &egui::Ui, response: &egui::Response, rect: Rect, shown: &Scene, size: [u32; 2], app: &mut super::App) {
+pub fn screen_hook(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    rect: Rect,
+    shown: &Scene,
+    size: [u32; 2],
+    app: &mut super::App,
+) {
     let inst = &mut app.instruments;
     inst.screen_rect = Some(rect);
     if !inst.state.open {
         return;
     }
-    let Ok(mesh) = app.meshes.full(&shown.object) else { return };
+    let Ok(mesh) = app.meshes.full(&shown.object) else {
+        return;
+    };
     if response.clicked()
         && let Some(pos) = response.interact_pointer_pos()
     {
@@ -228,11 +267,26 @@ pub fn screen_hook(ui: &egui::Ui, response: &egui::Response, rect: Rect, shown: 
         && i < shown.lights.len()
     {
         let text = format!("light {i} only (instruments · terms)");
-        ui.painter_at(rect).text(rect.left_bottom() + egui::vec2(8.0, -8.0), egui::Align2::LEFT_BOTTOM, text, egui::FontId::proportional(15.0), super::theme::ACCENT);
+        ui.painter_at(rect).text(
+            rect.left_bottom() + egui::vec2(8.0, -8.0),
+            egui::Align2::LEFT_BOTTOM,
+            text,
+            egui::FontId::proportional(15.0),
+            super::theme::ACCENT,
+        );
     }
     if let Some(pin) = inst.state.inspector.pin {
         let painter = ui.painter_at(rect);
-        inspector::paint_screen_marker(&painter, rect, ui.ctx().pixels_per_point(), shown, &mesh, size, &pin, &inst.state.inspector);
+        inspector::paint_screen_marker(
+            &painter,
+            rect,
+            ui.ctx().pixels_per_point(),
+            shown,
+            &mesh,
+            size,
+            &pin,
+            &inst.state.inspector,
+        );
     }
 }
 
@@ -240,7 +294,11 @@ pub fn screen_hook(ui: &egui::Ui, response: &egui::Response, rect: Rect, shown: 
 /// views' "one light" choice applies to the screen view and the instruments are open.
 pub fn screen_scene(inst: &Instruments, shown: Scene) -> Scene {
     let t = &inst.state.terms;
-    if inst.state.open && t.solo.is_some() && t.solo_in_screen { solo(&shown, t.solo) } else { shown }
+    if inst.state.open && t.solo.is_some() && t.solo_in_screen {
+        solo(&shown, t.solo)
+    } else {
+        shown
+    }
 }
 
 /// The explorer's theme, for tests that show one instrument on its own.
@@ -294,5 +352,9 @@ fn note(ui: &mut egui::Ui, text: &str) {
 
 /// The colour of light `i` in the instruments (the world view's gizmo colour).
 fn light_color(scene: &Scene, i: usize) -> Color32 {
-    scene.lights.get(i).map(super::views::world::light_color).unwrap_or(Color32::LIGHT_GRAY)
+    scene
+        .lights
+        .get(i)
+        .map(super::views::world::light_color)
+        .unwrap_or(Color32::LIGHT_GRAY)
 }

@@ -74,7 +74,11 @@ pub fn marked_image(img: &Image, background: Rgb, encoding: Encoding) -> egui::C
     for (i, px) in out.pixels.iter_mut().enumerate() {
         if is_over(img, i) {
             let (x, y) = (i % w, i / w);
-            *px = if (x + y) % 8 < 4 { Color32::from_rgb(255, 0, 220) } else { Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding)) };
+            *px = if (x + y) % 8 < 4 {
+                Color32::from_rgb(255, 0, 220)
+            } else {
+                Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding))
+            };
         }
     }
     out
@@ -98,9 +102,21 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut OverRangeState, cache: 
     };
     let key = (scene.clone(), state.mark, inputs.encoding);
     if cache.key.as_ref() != Some(&key) || cache.texture.is_none() {
-        let img = render(scene, mesh, &RenderOptions { width: SIZE, height: SIZE, term: Term::Full });
+        let img = render(
+            scene,
+            mesh,
+            &RenderOptions {
+                width: SIZE,
+                height: SIZE,
+                term: Term::Full,
+            },
+        );
         cache.stats = stats(&img);
-        let image = if state.mark { marked_image(&img, scene.background, inputs.encoding) } else { color_image(&img, scene.background, inputs.encoding) };
+        let image = if state.mark {
+            marked_image(&img, scene.background, inputs.encoding)
+        } else {
+            color_image(&img, scene.background, inputs.encoding)
+        };
         set_texture(ui.ctx(), &mut cache.texture, "lightlab-over-range", image);
         cache.key = Some(key);
     }

@@ -28,7 +28,10 @@ pub struct TermsState {
 
 impl Default for TermsState {
     fn default() -> Self {
-        Self { solo: None, solo_in_screen: true }
+        Self {
+            solo: None,
+            solo_in_screen: true,
+        }
     }
 }
 
@@ -70,7 +73,8 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Screen view shows").strong());
         for t in Term::ALL {
-            ui.selectable_value(term, t, t.name()).on_hover_text(format!("Show the {} term in the screen view (key t cycles)", t.name()));
+            ui.selectable_value(term, t, t.name())
+                .on_hover_text(format!("Show the {} term in the screen view (key t cycles)", t.name()));
         }
     });
     ui.horizontal_wrapped(|ui| {
@@ -93,9 +97,20 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
         let images = render_terms(&shown, mesh, THUMB, THUMB);
         for (k, t) in STRIP.iter().enumerate() {
             let img = &images[t.index() as usize];
-            let max = img.unclamped.iter().zip(&img.covered).filter(|(_, c)| **c).map(|(v, _)| v.max_element()).fold(0.0, f64::max);
+            let max = img
+                .unclamped
+                .iter()
+                .zip(&img.covered)
+                .filter(|(_, c)| **c)
+                .map(|(v, _)| v.max_element())
+                .fold(0.0, f64::max);
             cache.max[k] = max;
-            set_texture(ui.ctx(), &mut cache.textures[k], &format!("lightlab-term-{}", t.name()), color_image(img, shown.background, inputs.encoding));
+            set_texture(
+                ui.ctx(),
+                &mut cache.textures[k],
+                &format!("lightlab-term-{}", t.name()),
+                color_image(img, shown.background, inputs.encoding),
+            );
         }
         cache.key = Some(key);
     }
@@ -110,11 +125,23 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
                 caption(ui, title(*t));
                 let Some(tex) = &cache.textures[k] else { return };
                 let (rect, resp) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
-                ui.painter().image(tex.id(), rect, egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
+                ui.painter().image(
+                    tex.id(),
+                    rect,
+                    egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                    Color32::WHITE,
+                );
                 let selected = *term == *t;
-                let stroke = if selected { Stroke::new(3.0, super::super::theme::ACCENT) } else { Stroke::new(1.0, Color32::from_gray(70)) };
+                let stroke = if selected {
+                    Stroke::new(3.0, super::super::theme::ACCENT)
+                } else {
+                    Stroke::new(1.0, Color32::from_gray(70))
+                };
                 ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
-                if resp.on_hover_text(format!("Show the {} term in the screen view", t.name())).clicked() {
+                if resp
+                    .on_hover_text(format!("Show the {} term in the screen view", t.name()))
+                    .clicked()
+                {
                     *term = *t;
                 }
                 ui.label(RichText::new(format!("max {}", super::inspector::fmt_num(cache.max[k]))).small());
@@ -123,7 +150,9 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
                 ui.vertical(|ui| {
                     ui.set_width(gap);
                     ui.add_space(side * 0.5 + 10.0);
-                    ui.vertical_centered(|ui| ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong()));
+                    ui.vertical_centered(|ui| {
+                        ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
+                    });
                 });
             }
         }

@@ -44,10 +44,19 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         ui.selectable_value(&mut scene.shading, Shading::Pixel, "Per-pixel")
             .on_hover_text("Phong shading: the normal is interpolated and the model evaluated at every pixel");
         ui.selectable_value(&mut scene.shading, Shading::Vertex, "Per-vertex")
-            .on_hover_text("Gouraud shading: the model is evaluated at the vertices and the colours interpolated (as GL 1.x)");
+            .on_hover_text(
+                "Gouraud shading: the model is evaluated at the vertices and the colours interpolated (as GL 1.x)",
+            );
     });
     ui.add_space(4.0);
-    rgb_row(ui, "ia", "Ia", "Scene ambient intensity (GL_LIGHT_MODEL_AMBIENT)", &mut scene.ambient, 10.0);
+    rgb_row(
+        ui,
+        "ia",
+        "Ia",
+        "Scene ambient intensity (GL_LIGHT_MODEL_AMBIENT)",
+        &mut scene.ambient,
+        10.0,
+    );
     ui.checkbox(&mut scene.camera.local_viewer, "Local viewer")
         .on_hover_text("On: V runs from each point to the eye. Off: V is the same everywhere (eye infinitely far), OpenGL's default");
     ui.checkbox(&mut scene.two_sided, "Two-sided lighting")
@@ -57,13 +66,14 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Term");
         for t in Term::ALL {
-            ui.selectable_value(&mut app.state.term, t, t.name()).on_hover_text(match t {
-                Term::Full => "Everything: emission + ambient + diffuse + specular",
-                Term::Emission => "ke only",
-                Term::Ambient => "ka·Ia (+ the lights' ambient in OpenGL)",
-                Term::Diffuse => "Σ diffuse terms kd·Il·(N·L)",
-                Term::Specular => "Σ specular terms",
-            });
+            ui.selectable_value(&mut app.state.term, t, t.name())
+                .on_hover_text(match t {
+                    Term::Full => "Everything: emission + ambient + diffuse + specular",
+                    Term::Emission => "ke only",
+                    Term::Ambient => "ka·Ia (+ the lights' ambient in OpenGL)",
+                    Term::Diffuse => "Σ diffuse terms kd·Il·(N·L)",
+                    Term::Specular => "Σ specular terms",
+                });
         }
     });
     ui.horizontal(|ui| {
@@ -76,8 +86,9 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.horizontal(|ui| {
         ui.label("Resolution");
         for (v, name) in [(1.0f32, "100 %"), (0.75, "75 %"), (0.5, "50 %")] {
-            ui.selectable_value(&mut app.state.render_scale, v, name)
-                .on_hover_text("Pixels rendered per screen pixel in the screen view; lower is faster on a software GPU");
+            ui.selectable_value(&mut app.state.render_scale, v, name).on_hover_text(
+                "Pixels rendered per screen pixel in the screen view; lower is faster on a software GPU",
+            );
         }
     });
     let counts = app.viewport.sample_counts();

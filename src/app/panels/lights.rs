@@ -41,8 +41,14 @@ pub fn set_kind(light: &mut Light, kind: Kind) {
     }
     let towards_origin = |p: DVec3| (-p).try_normalize().unwrap_or(DVec3::NEG_Z);
     let (position, attenuation) = match light.kind {
-        LightKind::Directional { direction } => (-direction.try_normalize().unwrap_or(DVec3::NEG_Z) * 3.0, Attenuation::default()),
-        LightKind::Point { position, attenuation } | LightKind::Spot { position, attenuation, .. } => (position, attenuation),
+        LightKind::Directional { direction } => (
+            -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * 3.0,
+            Attenuation::default(),
+        ),
+        LightKind::Point { position, attenuation }
+        | LightKind::Spot {
+            position, attenuation, ..
+        } => (position, attenuation),
     };
     light.kind = match kind {
         Kind::Directional => LightKind::Directional {
@@ -68,7 +74,10 @@ pub fn set_kind(light: &mut Light, kind: Kind) {
 /// A new light for slot `i`: white point lights around the object, in turn.
 pub fn new_light(i: usize) -> Light {
     let a = i as f64 * 2.3 + 0.6;
-    Light::white(LightKind::Point { position: DVec3::new(3.0 * a.cos(), 2.0, 3.0 * a.sin().abs() + 0.5), attenuation: Attenuation::default() })
+    Light::white(LightKind::Point {
+        position: DVec3::new(3.0 * a.cos(), 2.0, 3.0 * a.sin().abs() + 0.5),
+        attenuation: Attenuation::default(),
+    })
 }
 
 /// Draws the tab.
@@ -77,11 +86,18 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     heading(ui, &format!("Lights ({n})"));
     ui.horizontal(|ui| {
         let can_add = n < MAX_UI_LIGHTS;
-        if ui.add_enabled(can_add, egui::Button::new("Add light")).on_hover_text("Add a white point light (up to 8)").clicked() {
+        if ui
+            .add_enabled(can_add, egui::Button::new("Add light"))
+            .on_hover_text("Add a white point light (up to 8)")
+            .clicked()
+        {
             app.state.scene.lights.push(new_light(n));
             app.state.selected_light = n;
         }
-        if ui.add_enabled(n > 0, egui::Button::new("Remove")).on_hover_text("Remove the selected light").clicked()
+        if ui
+            .add_enabled(n > 0, egui::Button::new("Remove"))
+            .on_hover_text("Remove the selected light")
+            .clicked()
             && app.state.selected_light < n
         {
             app.state.scene.lights.remove(app.state.selected_light);
@@ -95,7 +111,15 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             ui.push_id(("light-row", i), |ui| {
                 ui.checkbox(&mut l.enabled, "").on_hover_text("On / off");
                 let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
-                ui.painter().circle_filled(rect.center(), 6.0, if l.enabled { light_color(l) } else { Color32::from_gray(80) });
+                ui.painter().circle_filled(
+                    rect.center(),
+                    6.0,
+                    if l.enabled {
+                        light_color(l)
+                    } else {
+                        Color32::from_gray(80)
+                    },
+                );
                 let text = format!("L{i}  {}", l.kind.name());
                 if ui.selectable_label(app.state.selected_light == i, text).clicked() {
                     app.state.selected_light = i;
@@ -122,27 +146,75 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.label(RichText::new(format!("Light L{sel}")).strong().size(17.0));
     ui.horizontal(|ui| {
         let mut k = kind_of(light);
-        ui.selectable_value(&mut k, Kind::Directional, "Directional").on_hover_text("Infinitely far away: one direction L everywhere, no attenuation (w = 0)");
-        ui.selectable_value(&mut k, Kind::Point, "Point").on_hover_text("At a position, shining in every direction, with radial attenuation (w = 1)");
-        ui.selectable_value(&mut k, Kind::Spot, "Spot").on_hover_text("At a position, shining into a cone around its axis");
+        ui.selectable_value(&mut k, Kind::Directional, "Directional")
+            .on_hover_text("Infinitely far away: one direction L everywhere, no attenuation (w = 0)");
+        ui.selectable_value(&mut k, Kind::Point, "Point")
+            .on_hover_text("At a position, shining in every direction, with radial attenuation (w = 1)");
+        ui.selectable_value(&mut k, Kind::Spot, "Spot")
+            .on_hover_text("At a position, shining into a cone around its axis");
         set_kind(light, k);
     });
     match &mut light.kind {
         LightKind::Directional { direction } => {
-            vec3_row(ui, "dir", "Direction", "Where its light travels: L = −normalize(direction)", direction, 100.0, 0.01, true);
+            vec3_row(
+                ui,
+                "dir",
+                "Direction",
+                "Where its light travels: L = −normalize(direction)",
+                direction,
+                100.0,
+                0.01,
+                true,
+            );
         }
         LightKind::Point { position, .. } => {
-            vec3_row(ui, "pos", "Position", "Where the light is, world units", position, 100.0, 0.02, false);
+            vec3_row(
+                ui,
+                "pos",
+                "Position",
+                "Where the light is, world units",
+                position,
+                100.0,
+                0.02,
+                false,
+            );
         }
-        LightKind::Spot { position, direction, .. } => {
-            vec3_row(ui, "pos", "Position", "Where the light is, world units", position, 100.0, 0.02, false);
-            vec3_row(ui, "axis", "Axis", "The cone's axis: where the spotlight points", direction, 100.0, 0.01, true);
+        LightKind::Spot {
+            position, direction, ..
+        } => {
+            vec3_row(
+                ui,
+                "pos",
+                "Position",
+                "Where the light is, world units",
+                position,
+                100.0,
+                0.02,
+                false,
+            );
+            vec3_row(
+                ui,
+                "axis",
+                "Axis",
+                "The cone's axis: where the spotlight points",
+                direction,
+                100.0,
+                0.01,
+                true,
+            );
         }
     }
     ui.add_space(4.0);
     if model == Model::Textbook && light.diffuse == light.specular {
         let mut c = light.diffuse;
-        if rgb_row(ui, "il", "Il", "Il: the light's intensity (diffuse and specular terms)", &mut c, 10.0) {
+        if rgb_row(
+            ui,
+            "il",
+            "Il",
+            "Il: the light's intensity (diffuse and specular terms)",
+            &mut c,
+            10.0,
+        ) {
             light.diffuse = c;
             light.specular = c;
         }
@@ -150,11 +222,32 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             light.specular = (light.specular * 0.999).max(Rgb::ZERO);
         }
     } else {
-        rgb_row(ui, "ld", "Ld", "GL_DIFFUSE: Il of the diffuse term", &mut light.diffuse, 10.0);
-        rgb_row(ui, "ls", "Ls", "GL_SPECULAR: Il of the specular term", &mut light.specular, 10.0);
+        rgb_row(
+            ui,
+            "ld",
+            "Ld",
+            "GL_DIFFUSE: Il of the diffuse term",
+            &mut light.diffuse,
+            10.0,
+        );
+        rgb_row(
+            ui,
+            "ls",
+            "Ls",
+            "GL_SPECULAR: Il of the specular term",
+            &mut light.specular,
+            10.0,
+        );
     }
     if model == Model::OpenGl {
-        rgb_row(ui, "la", "La", "GL_AMBIENT: ambient light this light adds wherever it reaches", &mut light.ambient, 10.0);
+        rgb_row(
+            ui,
+            "la",
+            "La",
+            "GL_AMBIENT: ambient light this light adds wherever it reaches",
+            &mut light.ambient,
+            10.0,
+        );
     }
     if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind {
         ui.add_space(4.0);
@@ -162,8 +255,14 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("f_rad").strong()))
                 .on_hover_text("Radial attenuation 1/(a0 + a1·d + a2·d²)");
             for (k, name) in ["a0", "a1", "a2"].iter().enumerate() {
-                ui.add(DragValue::new(&mut attenuation.0[k]).range(0.0..=100.0).speed(0.01).fixed_decimals(2).prefix(format!("{name} ")))
-                    .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
+                ui.add(
+                    DragValue::new(&mut attenuation.0[k])
+                        .range(0.0..=100.0)
+                        .speed(0.01)
+                        .fixed_decimals(2)
+                        .prefix(format!("{name} ")),
+                )
+                .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
             }
         });
         if attenuation.0.iter().all(|a| *a < 1e-9) {
@@ -178,11 +277,22 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             let max = if model == Model::OpenGl { 90.0 } else { 180.0 };
             let mut c = if *cutoff > max { max } else { *cutoff };
             let no_cone = *cutoff == 180.0;
-            if ui.add_enabled(!no_cone, egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0)).labelled_by(label.id).changed() {
+            if ui
+                .add_enabled(
+                    !no_cone,
+                    egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0),
+                )
+                .labelled_by(label.id)
+                .changed()
+            {
                 *cutoff = c;
             }
             let mut nc = no_cone;
-            if ui.checkbox(&mut nc, "180 (none)").on_hover_text("Cutoff 180: not a spotlight").changed() {
+            if ui
+                .checkbox(&mut nc, "180 (none)")
+                .on_hover_text("Cutoff 180: not a spotlight")
+                .changed()
+            {
                 *cutoff = if nc { 180.0 } else { 45.0f64.min(max) };
             }
         });
@@ -191,7 +301,8 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                 .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
                 .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
             let max = super::material::exponent_ui_max(model);
-            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1)).labelled_by(label.id);
+            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1))
+                .labelled_by(label.id);
         });
     }
     ui.add_space(6.0);

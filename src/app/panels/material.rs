@@ -26,26 +26,46 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.horizontal(|ui| {
         let label = ui.label("Preset");
         let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
-        egui::ComboBox::from_id_salt("material-preset").selected_text(current.replace('_', " ")).height(500.0).show_ui(ui, |ui| {
-            for p in presets::all() {
-                let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
-                if ui.selectable_label(selected, p.name.replace('_', " ")).on_hover_text(format!("from {}", p.source)).clicked() {
-                    scene.material = p.material;
-                    scene.material_preset = Some(p.name.clone());
+        egui::ComboBox::from_id_salt("material-preset")
+            .selected_text(current.replace('_', " "))
+            .height(500.0)
+            .show_ui(ui, |ui| {
+                for p in presets::all() {
+                    let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
+                    if ui
+                        .selectable_label(selected, p.name.replace('_', " "))
+                        .on_hover_text(format!("from {}", p.source))
+                        .clicked()
+                    {
+                        scene.material = p.material;
+                        scene.material_preset = Some(p.name.clone());
+                    }
                 }
-            }
-        })
-        .response
-        .labelled_by(label.id);
+            })
+            .response
+            .labelled_by(label.id);
     });
-    note(ui, "The classic OpenGL materials (Nate Robins' tutors and the Red Book).");
+    note(
+        ui,
+        "The classic OpenGL materials (Nate Robins' tutors and the Red Book).",
+    );
     ui.add_space(6.0);
     let m = &mut scene.material;
     let mut changed = false;
     let (a, d, s, e) = if gl {
-        ("GL_AMBIENT: fraction of ambient light reflected (ka)", "GL_DIFFUSE: fraction scattered equally in all directions (kd)", "GL_SPECULAR: fraction reflected as the highlight (ks)", "GL_EMISSION: light the surface gives off itself (ke)")
+        (
+            "GL_AMBIENT: fraction of ambient light reflected (ka)",
+            "GL_DIFFUSE: fraction scattered equally in all directions (kd)",
+            "GL_SPECULAR: fraction reflected as the highlight (ks)",
+            "GL_EMISSION: light the surface gives off itself (ke)",
+        )
     } else {
-        ("ka: ambient reflectance", "kd: diffuse (Lambert) reflectance", "ks: specular (Phong) reflectance", "ke: emission, added unlit")
+        (
+            "ka: ambient reflectance",
+            "kd: diffuse (Lambert) reflectance",
+            "ks: specular (Phong) reflectance",
+            "ke: emission, added unlit",
+        )
     };
     changed |= rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0);
     changed |= rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0);
@@ -55,10 +75,22 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         let label = ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
         let max = exponent_ui_max(if gl { Model::OpenGl } else { Model::Textbook });
         let r = ui
-            .add(DragValue::new(&mut m.shininess).range(0.0..=max).speed(0.5).max_decimals(2).prefix("ns "))
-            .on_hover_text(if gl { "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight" } else { "ns: the Phong exponent of (V·R)^ns" });
+            .add(
+                DragValue::new(&mut m.shininess)
+                    .range(0.0..=max)
+                    .speed(0.5)
+                    .max_decimals(2)
+                    .prefix("ns "),
+            )
+            .on_hover_text(if gl {
+                "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
+            } else {
+                "ns: the Phong exponent of (V·R)^ns"
+            });
         changed |= r.changed();
-        let r = ui.add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false)).labelled_by(label.id);
+        let r = ui
+            .add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false))
+            .labelled_by(label.id);
         changed |= r.changed();
     });
     if changed {

@@ -16,7 +16,8 @@ use crate::shading::Rgb;
 pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max: f64) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
-        ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new(label).strong())).on_hover_text(tip);
+        ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new(label).strong()))
+            .on_hover_text(tip);
         let to8 = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
         let mut bytes = [to8(rgb.x), to8(rgb.y), to8(rgb.z)];
         let before = bytes;
@@ -27,7 +28,13 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
             }
             for (i, ch) in ["R", "G", "B"].iter().enumerate() {
                 let mut v = rgb.to_array()[i];
-                let r = ui.add(DragValue::new(&mut v).range(0.0..=max).speed(0.005).fixed_decimals(2).prefix(format!("{ch} ")));
+                let r = ui.add(
+                    DragValue::new(&mut v)
+                        .range(0.0..=max)
+                        .speed(0.005)
+                        .fixed_decimals(2)
+                        .prefix(format!("{ch} ")),
+                );
                 let r = r.on_hover_text(format!("{tip} ({ch})"));
                 if r.changed() {
                     let mut a = rgb.to_array();
@@ -44,15 +51,31 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
 /// Three drag values for a vector; a zero result is refused when `nonzero`. Returns whether
 /// it changed.
 #[allow(clippy::too_many_arguments)]
-pub fn vec3_row(ui: &mut Ui, id: &str, label: &str, tip: &str, v: &mut DVec3, limit: f64, speed: f64, nonzero: bool) -> bool {
+pub fn vec3_row(
+    ui: &mut Ui,
+    id: &str,
+    label: &str,
+    tip: &str,
+    v: &mut DVec3,
+    limit: f64,
+    speed: f64,
+    nonzero: bool,
+) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
-        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong())).on_hover_text(tip);
+        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong()))
+            .on_hover_text(tip);
         ui.push_id(id, |ui| {
             let mut a = v.to_array();
             for (i, ch) in ["x", "y", "z"].iter().enumerate() {
                 if ui
-                    .add(DragValue::new(&mut a[i]).range(-limit..=limit).speed(speed).fixed_decimals(2).prefix(format!("{ch} ")))
+                    .add(
+                        DragValue::new(&mut a[i])
+                            .range(-limit..=limit)
+                            .speed(speed)
+                            .fixed_decimals(2)
+                            .prefix(format!("{ch} ")),
+                    )
                     .on_hover_text(tip)
                     .changed()
                 {

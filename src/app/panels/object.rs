@@ -16,7 +16,11 @@ pub fn models_dir() -> PathBuf {
 /// The shipped OBJ models, sorted by name.
 pub fn shipped_models() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(models_dir())
-        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("obj"))).collect())
+        .map(|d| {
+            d.filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("obj")))
+                .collect()
+        })
         .unwrap_or_default();
     v.sort();
     v
@@ -30,7 +34,10 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         for s in Shape::ALL {
             let selected = matches!(scene.object, Object::Shape { shape, .. } if shape == s);
             if ui.selectable_label(selected, s.name()).clicked() && !selected {
-                scene.object = Object::Shape { shape: s, detail: s.default_detail() };
+                scene.object = Object::Shape {
+                    shape: s,
+                    detail: s.default_detail(),
+                };
             }
         }
     });
@@ -40,13 +47,17 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             let label = ui.label(RichText::new("Detail").strong());
             ui.add(DragValue::new(detail).range(lo..=hi).speed(0.3).prefix("detail "))
                 .on_hover_text("Segments or subdivisions: coarse meshes show what per-vertex shading loses");
-            ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false)).labelled_by(label.id);
+            ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false))
+                .labelled_by(label.id);
         });
     }
     ui.add_space(6.0);
     ui.label(RichText::new("Models").strong());
     for p in shipped_models() {
-        let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = p
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
         let selected = matches!(&scene.object, Object::Obj { path } if *path == p);
         if ui.selectable_label(selected, format!("{name}.obj")).clicked() {
             scene.object = Object::Obj { path: p.clone() };
@@ -55,7 +66,11 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.add_space(6.0);
     ui.label(RichText::new("OBJ file").strong());
     ui.horizontal(|ui| {
-        ui.add(egui::TextEdit::singleline(&mut app.obj_path).desired_width(200.0).hint_text("path/to/model.obj"));
+        ui.add(
+            egui::TextEdit::singleline(&mut app.obj_path)
+                .desired_width(200.0)
+                .hint_text("path/to/model.obj"),
+        );
         if ui.button("Open OBJ").clicked() {
             let path = PathBuf::from(app.obj_path.trim());
             match crate::mesh::build(&Object::Obj { path: path.clone() }) {
@@ -70,5 +85,8 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     if let Object::Obj { path } = &scene.object {
         note(ui, &format!("Showing {}", path.display()));
     }
-    note(ui, "OBJ models are scaled to fit the unit sphere; missing normals are generated.");
+    note(
+        ui,
+        "OBJ models are scaled to fit the unit sphere; missing normals are generated.",
+    );
 }

@@ -28,13 +28,25 @@ fn config(scene: &Scene) -> Config {
     let details = match scene.object {
         Object::Shape { shape, detail } => {
             let (lo, hi) = shape.detail_range();
-            let mut v: Vec<u32> = [detail / 2, detail * 2, detail * 4].into_iter().filter(|d| *d >= lo && *d <= hi).collect();
+            let mut v: Vec<u32> = [detail / 2, detail * 2, detail * 4]
+                .into_iter()
+                .filter(|d| *d >= lo && *d <= hi)
+                .collect();
             v.dedup();
             v
         }
         Object::Obj { .. } => Vec::new(),
     };
-    Config { width: 160, height: 160, frames: 3, warmup: 1, details, scales: Vec::new(), msaa: vec![4], cpu: false }
+    Config {
+        width: 160,
+        height: 160,
+        frames: 3,
+        warmup: 1,
+        details,
+        scales: Vec::new(),
+        msaa: vec![4],
+        cpu: false,
+    }
 }
 
 /// Runs the quick measurement the control shows (its own headless device; blocking).
@@ -78,7 +90,13 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     );
     let Ok(q) = shared.lock() else { return };
     let running = q.running;
-    if ui.add_enabled(!running, egui::Button::new(if running { "Measuring…" } else { "Measure" })).clicked() {
+    if ui
+        .add_enabled(
+            !running,
+            egui::Button::new(if running { "Measuring…" } else { "Measure" }),
+        )
+        .clicked()
+    {
         drop(q);
         start(&shared, app.state.scene.clone(), ui.ctx().clone());
         return;
@@ -96,7 +114,12 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         return;
     }
     // The row whose setting is the one now shown (the scene as measured, changed by that row).
-    let is_current = |s: &Setting| s.specialised && s.scale == 1.0 && app.state.samples == s.samples && apply_setting(&measured, s) == app.state.scene;
+    let is_current = |s: &Setting| {
+        s.specialised
+            && s.scale == 1.0
+            && app.state.samples == s.samples
+            && apply_setting(&measured, s) == app.state.scene
+    };
     // Use is offered only while the figures are for the scene as it is (else it would undo edits).
     let fresh = q.rows.iter().any(|r| is_current(&r.setting));
     if !fresh {

@@ -30,7 +30,11 @@ const HIGHLIGHT: Color32 = Color32::from_rgb(255, 200, 90);
 type Channel = fn(usize) -> Field;
 
 fn t(ui: &mut Ui, s: &str, c: Color32) {
-    ui.add(Label::new(RichText::new(s).monospace().color(c)).selectable(false).wrap_mode(egui::TextWrapMode::Extend));
+    ui.add(
+        Label::new(RichText::new(s).monospace().color(c))
+            .selectable(false)
+            .wrap_mode(egui::TextWrapMode::Extend),
+    );
 }
 
 /// One draggable number.
@@ -46,9 +50,10 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
     }
     let resp = ui
         // A stable id: the cell keeps its drag when rows appear above it (w or cutoff edits).
-        .scope_builder(egui::UiBuilder::new().scope_id(egui::Id::unique(("lightlab-cell", field))), |ui| {
-            ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag()))
-        })
+        .scope_builder(
+            egui::UiBuilder::new().scope_id(egui::Id::unique(("lightlab-cell", field))),
+            |ui| ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag())),
+        )
         .inner
         .on_hover_cursor(CursorIcon::ResizeVertical);
     app.cell_rects.insert(field, resp.rect);
@@ -59,8 +64,15 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
     if resp.drag_started()
         && let Some(v) = field.get(&app.state.scene)
     {
-        let origin = ui.input(|i| i.pointer.press_origin().or(i.pointer.interact_pos())).map(|p| p.y).unwrap_or(resp.rect.center().y);
-        app.cmd_edit = Some(Edit { field, start: v, origin_y: origin });
+        let origin = ui
+            .input(|i| i.pointer.press_origin().or(i.pointer.interact_pos()))
+            .map(|p| p.y)
+            .unwrap_or(resp.rect.center().y);
+        app.cmd_edit = Some(Edit {
+            field,
+            start: v,
+            origin_y: origin,
+        });
     }
     let pointer_y = ui.input(|i| i.pointer.interact_pos()).map(|p| p.y);
     if resp.dragged()
@@ -126,8 +138,11 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::Fov);
         t(ui, ", aspect, zNear, zFar);", CODE);
     });
-    let look: [(&str, Channel, &str); 3] =
-        [("gluLookAt(", Field::Eye, ",   /* eye */"), ("          ", Field::Target, ",   /* center */"), ("          ", Field::Up, ");  /* up */")];
+    let look: [(&str, Channel, &str); 3] = [
+        ("gluLookAt(", Field::Eye, ",   /* eye */"),
+        ("          ", Field::Target, ",   /* center */"),
+        ("          ", Field::Up, ");  /* up */"),
+    ];
     for (lead, f, tail) in look {
         row(ui, |ui| {
             t(ui, lead, KEYWORD);
@@ -142,10 +157,14 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
     }
     ui.add_space(6.0);
     for l in 0..vlen {
-        let Some(light) = app.state.scene.lights.get(l).copied() else { break };
+        let Some(light) = app.state.scene.lights.get(l).copied() else {
+            break;
+        };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
         let gl = format!("GL_LIGHT{l}");
-        row(ui, |ui| t(ui, &format!("/* light {l}: {} */", light.kind.name()), COMMENT));
+        row(ui, |ui| {
+            t(ui, &format!("/* light {l}: {} */", light.kind.name()), COMMENT)
+        });
         row(ui, |ui| {
             t(ui, &format!("GLfloat light{l}_pos[] = "), dim);
             vec4(ui, app, |i| Field::LightPos(l, i), Some(Field::LightPos(l, 3)));
@@ -162,7 +181,12 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
             t(ui, &format!("GLfloat light{l}_Ks[]  = "), dim);
             vec4(ui, app, |i| Field::LightSpecular(l, i), None);
         });
-        for (what, arr) in [("GL_POSITION", "pos"), ("GL_AMBIENT", "Ka"), ("GL_DIFFUSE", "Kd"), ("GL_SPECULAR", "Ks")] {
+        for (what, arr) in [
+            ("GL_POSITION", "pos"),
+            ("GL_AMBIENT", "Ka"),
+            ("GL_DIFFUSE", "Kd"),
+            ("GL_SPECULAR", "Ks"),
+        ] {
             row(ui, |ui| {
                 t(ui, "glLightfv", KEYWORD);
                 t(ui, &format!("({gl}, {what}, light{l}_{arr});"), dim);
@@ -198,7 +222,14 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
                 num(ui, app, Field::SpotCutoff(l));
                 t(ui, ");", dim);
             });
-            for (k, name) in ["GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"].iter().enumerate() {
+            for (k, name) in [
+                "GL_CONSTANT_ATTENUATION",
+                "GL_LINEAR_ATTENUATION",
+                "GL_QUADRATIC_ATTENUATION",
+            ]
+            .iter()
+            .enumerate()
+            {
                 row(ui, |ui| {
                     t(ui, "glLightf", KEYWORD);
                     t(ui, &format!("({gl}, {name}, "), dim);
@@ -207,7 +238,13 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
                 });
             }
         }
-        row(ui, |ui| t(ui, &format!("{}({gl});", if light.enabled { "glEnable" } else { "glDisable" }), KEYWORD));
+        row(ui, |ui| {
+            t(
+                ui,
+                &format!("{}({gl});", if light.enabled { "glEnable" } else { "glDisable" }),
+                KEYWORD,
+            )
+        });
         ui.add_space(6.0);
     }
     row(ui, |ui| t(ui, "/* material */", COMMENT));
@@ -228,7 +265,11 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::Shininess);
         t(ui, ";", CODE);
     });
-    let face = if app.state.scene.two_sided { "GL_FRONT_AND_BACK" } else { "GL_FRONT" };
+    let face = if app.state.scene.two_sided {
+        "GL_FRONT_AND_BACK"
+    } else {
+        "GL_FRONT"
+    };
     for (arr, what, _) in mats {
         row(ui, |ui| {
             t(ui, "glMaterialfv", KEYWORD);
@@ -271,7 +312,9 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
 
 fn textbook(ui: &mut Ui, app: &mut App) {
     row(ui, |ui| t(ui, "I = ke + ka·Ia", KEYWORD));
-    row(ui, |ui| t(ui, "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD));
+    row(ui, |ui| {
+        t(ui, "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD)
+    });
     row(ui, |ui| t(ui, "R = 2(N·L)N − L       f_ang = cos^al φ", COMMENT));
     row(ui, |ui| t(ui, "f_rad = 1/(a0 + a1·d + a2·d²)", COMMENT));
     ui.add_space(6.0);
@@ -300,12 +343,20 @@ fn textbook(ui: &mut Ui, app: &mut App) {
     });
     ui.add_space(6.0);
     for l in 0..app.state.scene.lights.len() {
-        let Some(light) = app.state.scene.lights.get(l).copied() else { break };
+        let Some(light) = app.state.scene.lights.get(l).copied() else {
+            break;
+        };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
         let state = if light.enabled { "" } else { "  (off)" };
-        row(ui, |ui| t(ui, &format!("light {l}: {}{state}", light.kind.name()), KEYWORD));
         row(ui, |ui| {
-            let what = if light.kind.position().is_some() { "  position = " } else { "  shines from " };
+            t(ui, &format!("light {l}: {}{state}", light.kind.name()), KEYWORD)
+        });
+        row(ui, |ui| {
+            let what = if light.kind.position().is_some() {
+                "  position = "
+            } else {
+                "  shines from "
+            };
             t(ui, what, dim);
             vec3(ui, app, |i| Field::LightPos(l, i));
             t(ui, "   w = ", COMMENT);
@@ -363,7 +414,15 @@ fn textbook(ui: &mut Ui, app: &mut App) {
     row(ui, |ui| {
         t(ui, "local viewer = ", CODE);
         num(ui, app, Field::LocalViewer);
-        t(ui, if app.state.scene.camera.local_viewer { "   V = normalize(eye − P)" } else { "   V = normalize(eye − target) everywhere" }, COMMENT);
+        t(
+            ui,
+            if app.state.scene.camera.local_viewer {
+                "   V = normalize(eye − P)"
+            } else {
+                "   V = normalize(eye − target) everywhere"
+            },
+            COMMENT,
+        );
     });
     row(ui, |ui| {
         t(ui, "two-sided    = ", CODE);
@@ -389,17 +448,27 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: egui::Rect) {
     ui.painter().rect_filled(rect, 0.0, Color32::from_rgb(22, 24, 30));
     app.cmd_hover_prev = app.cmd_hover.take();
     let explain_h = 46.0;
-    let code_rect = egui::Rect::from_min_max(rect.min + egui::vec2(8.0, 4.0), egui::pos2(rect.max.x - 4.0, rect.max.y - explain_h));
-    let mut code_ui = ui.new_child(egui::UiBuilder::new().max_rect(code_rect).layout(egui::Layout::top_down(egui::Align::Min)));
+    let code_rect = egui::Rect::from_min_max(
+        rect.min + egui::vec2(8.0, 4.0),
+        egui::pos2(rect.max.x - 4.0, rect.max.y - explain_h),
+    );
+    let mut code_ui = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(code_rect)
+            .layout(egui::Layout::top_down(egui::Align::Min)),
+    );
     code_ui.set_clip_rect(code_rect);
     code_ui.spacing_mut().item_spacing.y = 1.0;
-    egui::ScrollArea::both().id_salt("command-scroll").auto_shrink([false, false]).show(&mut code_ui, |ui| {
-        ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
-        match app.state.scene.model {
-            Model::OpenGl => gl_code(ui, app),
-            Model::Textbook => textbook(ui, app),
-        }
-    });
+    egui::ScrollArea::both()
+        .id_salt("command-scroll")
+        .auto_shrink([false, false])
+        .show(&mut code_ui, |ui| {
+            ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
+            match app.state.scene.model {
+                Model::OpenGl => gl_code(ui, app),
+                Model::Textbook => textbook(ui, app),
+            }
+        });
     let shown = app.cmd_edit.map(|e| e.field).or(app.cmd_hover).or(app.cmd_last);
     let text = match shown {
         Some(f) => f.explain(app.state.scene.model),

@@ -33,14 +33,27 @@ impl Occlusion {
     pub fn new(camera: &Camera, mesh: Arc<Mesh>, rect: Rect) -> Self {
         let w = rect.width().clamp(1.0, MAX_SIDE);
         let h = (w * rect.height() / rect.width().max(1.0)).clamp(1.0, MAX_SIDE * 4.0);
-        let scene = Scene { camera: *camera, ..Scene::default() };
+        let scene = Scene {
+            camera: *camera,
+            ..Scene::default()
+        };
         let coverage = rasterize(&scene, &mesh, w.round() as u32, h.round() as u32);
         let key = Self::key_of(camera, &mesh, rect);
-        Occlusion { coverage, mesh, eye: camera.eye, rect, key }
+        Occlusion {
+            coverage,
+            mesh,
+            eye: camera.eye,
+            rect,
+            key,
+        }
     }
 
     fn key_of(camera: &Camera, mesh: &Arc<Mesh>, rect: Rect) -> ([u64; 3], [u32; 2], usize) {
-        (camera.eye.to_array().map(f64::to_bits), [rect.width().to_bits(), rect.height().to_bits()], Arc::as_ptr(mesh) as usize)
+        (
+            camera.eye.to_array().map(f64::to_bits),
+            [rect.width().to_bits(), rect.height().to_bits()],
+            Arc::as_ptr(mesh) as usize,
+        )
     }
 
     /// Whether this image is still the one for `camera`, `mesh` and `rect`.
@@ -65,13 +78,26 @@ impl Occlusion {
         if !(0.0..w).contains(&x) || !(0.0..h).contains(&y) {
             return false;
         }
-        let Some(Some(f)) = self.coverage.fragments.get(y as usize * self.coverage.width as usize + x as usize) else { return false };
-        let i = f.triangle as usize * 3;
-        let (Some(&a), Some(&b), Some(&c)) = (self.mesh.indices.get(i), self.mesh.indices.get(i + 1), self.mesh.indices.get(i + 2)) else {
+        let Some(Some(f)) = self
+            .coverage
+            .fragments
+            .get(y as usize * self.coverage.width as usize + x as usize)
+        else {
             return false;
         };
-        let (Some(pa), Some(pb), Some(pc)) = (self.mesh.positions.get(a as usize), self.mesh.positions.get(b as usize), self.mesh.positions.get(c as usize))
-        else {
+        let i = f.triangle as usize * 3;
+        let (Some(&a), Some(&b), Some(&c)) = (
+            self.mesh.indices.get(i),
+            self.mesh.indices.get(i + 1),
+            self.mesh.indices.get(i + 2),
+        ) else {
+            return false;
+        };
+        let (Some(pa), Some(pb), Some(pc)) = (
+            self.mesh.positions.get(a as usize),
+            self.mesh.positions.get(b as usize),
+            self.mesh.positions.get(c as usize),
+        ) else {
             return false;
         };
         let surface = *pa * f.bary.x + *pb * f.bary.y + *pc * f.bary.z;
@@ -83,7 +109,14 @@ impl Occlusion {
 
 /// Draws world segment `a`–`b` (each with its screen position) in pieces: as `stroke` where it
 /// is seen, and where `occ` says the object hides it as `hidden` (`None`: not at all).
-pub fn segment(painter: &egui::Painter, occ: Option<&Occlusion>, a: (DVec3, Pos2), b: (DVec3, Pos2), stroke: Stroke, hidden: Option<Stroke>) {
+pub fn segment(
+    painter: &egui::Painter,
+    occ: Option<&Occlusion>,
+    a: (DVec3, Pos2),
+    b: (DVec3, Pos2),
+    stroke: Stroke,
+    hidden: Option<Stroke>,
+) {
     let Some(occ) = occ else {
         painter.line_segment([a.1, b.1], stroke);
         return;
@@ -128,14 +161,23 @@ mod tests {
 
     #[test]
     fn the_sphere_hides_what_is_behind_it_and_nothing_else() {
-        let camera = Camera { eye: DVec3::new(0.0, 0.0, 8.0), target: DVec3::ZERO, up: DVec3::Y, fov_y: 40.0, local_viewer: false };
+        let camera = Camera {
+            eye: DVec3::new(0.0, 0.0, 8.0),
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fov_y: 40.0,
+            local_viewer: false,
+        };
         let rect = Rect::from_min_size(egui::pos2(100.0, 50.0), egui::vec2(400.0, 300.0));
         let mesh = Arc::new(crate::mesh::build_shape(Shape::Sphere, 32));
         let occ = Occlusion::new(&camera, mesh.clone(), rect);
         let frame = camera.frame(400.0 / 300.0, DVec3::ZERO, 8.0);
         let screen = |p: DVec3| {
             let c = frame.view_projection * p.extend(1.0);
-            egui::pos2(rect.left() + ((c.x / c.w + 1.0) * 0.5) as f32 * 400.0, rect.top() + ((1.0 - c.y / c.w) * 0.5) as f32 * 300.0)
+            egui::pos2(
+                rect.left() + ((c.x / c.w + 1.0) * 0.5) as f32 * 400.0,
+                rect.top() + ((1.0 - c.y / c.w) * 0.5) as f32 * 300.0,
+            )
         };
         let cases = [
             (DVec3::new(0.0, 0.0, -1.5), true, "behind the sphere"),
@@ -150,6 +192,13 @@ mod tests {
             assert_eq!(occ.hidden(p, screen(p)), hidden, "{what}: {p}");
         }
         assert!(occ.is_for(&camera, &mesh, rect));
-        assert!(!occ.is_for(&Camera { eye: DVec3::new(0.0, 1.0, 8.0), ..camera }, &mesh, rect));
+        assert!(!occ.is_for(
+            &Camera {
+                eye: DVec3::new(0.0, 1.0, 8.0),
+                ..camera
+            },
+            &mesh,
+            rect
+        ));
     }
 }

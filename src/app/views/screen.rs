@@ -20,10 +20,17 @@ pub fn orbit(cam: &mut Camera, d: Vec2) {
         return;
     }
     let yawed = DQuat::from_axis_angle(up, -d.x as f64 * ORBIT_PER_POINT) * offset;
-    let Some(right) = up.cross(yawed).try_normalize() else { return };
+    let Some(right) = up.cross(yawed).try_normalize() else {
+        return;
+    };
     let pitched = DQuat::from_axis_angle(right, -d.y as f64 * ORBIT_PER_POINT) * yawed;
     let polar = (pitched / dist).dot(up).clamp(-1.0, 1.0).acos();
-    cam.eye = cam.target + if (0.02..std::f64::consts::PI - 0.02).contains(&polar) { pitched } else { yawed };
+    cam.eye = cam.target
+        + if (0.02..std::f64::consts::PI - 0.02).contains(&polar) {
+            pitched
+        } else {
+            yawed
+        };
 }
 
 /// Moves the eye towards (`scroll` > 0) or away from the target.
@@ -43,7 +50,9 @@ pub fn fit_fov(scene: &crate::scene::Scene, aspect: f32) -> crate::scene::Scene 
     let mut s = scene.clone();
     if aspect < 1.0 && aspect > 0.0 {
         let half = (s.camera.fov_y.to_radians() * 0.5).tan() / aspect as f64;
-        s.camera.fov_y = (2.0 * half.atan()).to_degrees().clamp(crate::scene::ranges::FOV_MIN, crate::scene::ranges::FOV_MAX);
+        s.camera.fov_y = (2.0 * half.atan())
+            .to_degrees()
+            .clamp(crate::scene::ranges::FOV_MIN, crate::scene::ranges::FOV_MAX);
     }
     s
 }
@@ -66,41 +75,90 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     }
     if response.double_clicked() {
         let local = cam.local_viewer;
-        *cam = Camera { local_viewer: local, ..app.state.home_camera };
+        *cam = Camera {
+            local_viewer: local,
+            ..app.state.home_camera
+        };
     }
     app.screen_aspect = (rect.width() / rect.height().max(1.0)) as f64;
 
     let ppp = ui.ctx().pixels_per_point() * app.state.render_scale.clamp(0.25, 1.0);
-    let size = [(rect.width() * ppp).round().max(1.0) as u32, (rect.height() * ppp).round().max(1.0) as u32];
+    let size = [
+        (rect.width() * ppp).round().max(1.0) as u32,
+        (rect.height() * ppp).round().max(1.0) as u32,
+    ];
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::BLACK);
     let shown = fit_fov(&app.state.scene, rect.width() / rect.height().max(1.0));
     let shown = crate::app::instruments::screen_scene(&app.instruments, shown);
-    let texture = app.viewport.update(ui.ctx(), &mut app.meshes, &shown, app.state.draw_options(), size);
+    let texture = app
+        .viewport
+        .update(ui.ctx(), &mut app.meshes, &shown, app.state.draw_options(), size);
     if let Some(t) = texture {
-        painter.image(t.id, rect, Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)), Color32::WHITE);
+        painter.image(
+            t.id,
+            rect,
+            Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+            Color32::WHITE,
+        );
     }
     if let Some(e) = &app.viewport.error {
-        painter.text(rect.center(), Align2::CENTER_CENTER, e, FontId::proportional(15.0), Color32::from_rgb(255, 120, 100));
+        painter.text(
+            rect.center(),
+            Align2::CENTER_CENTER,
+            e,
+            FontId::proportional(15.0),
+            Color32::from_rgb(255, 120, 100),
+        );
     }
     let s = &app.state.scene;
     let samples = app.state.samples;
-    let msaa = if samples > 1 && app.viewport.sample_counts().contains(&samples) { format!(" · {samples}× MSAA") } else { String::new() };
+    let msaa = if samples > 1 && app.viewport.sample_counts().contains(&samples) {
+        format!(" · {samples}× MSAA")
+    } else {
+        String::new()
+    };
     let label = format!(
         "{} model · per-{} · {} · {}{msaa}",
-        if s.model == crate::shading::Model::OpenGl { "OpenGL" } else { "textbook" },
+        if s.model == crate::shading::Model::OpenGl {
+            "OpenGL"
+        } else {
+            "textbook"
+        },
         s.shading.name(),
         app.state.term.name(),
-        if app.state.encoding == crate::output::Encoding::Srgb { "sRGB" } else { "linear" },
+        if app.state.encoding == crate::output::Encoding::Srgb {
+            "sRGB"
+        } else {
+            "linear"
+        },
     );
-    let caption = painter.text(rect.right_top() + egui::vec2(-8.0, 6.0), Align2::RIGHT_TOP, label, FontId::proportional(13.0), Color32::from_gray(150));
+    let caption = painter.text(
+        rect.right_top() + egui::vec2(-8.0, 6.0),
+        Align2::RIGHT_TOP,
+        label,
+        FontId::proportional(13.0),
+        Color32::from_gray(150),
+    );
     // The view's name only where the caption leaves room for it.
     if caption.left() - rect.left() > 80.0 {
-        painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "SCREEN", FontId::proportional(13.0), Color32::from_gray(150));
+        painter.text(
+            rect.left_top() + egui::vec2(8.0, 6.0),
+            Align2::LEFT_TOP,
+            "SCREEN",
+            FontId::proportional(13.0),
+            Color32::from_gray(150),
+        );
     }
     if app.command_hidden {
         let note = "command view hidden: no room (wider window, or Ctrl − for a smaller UI)";
-        painter.text(rect.left_bottom() + egui::vec2(8.0, -6.0), Align2::LEFT_BOTTOM, note, FontId::proportional(13.0), Color32::from_gray(170));
+        painter.text(
+            rect.left_bottom() + egui::vec2(8.0, -6.0),
+            Align2::LEFT_BOTTOM,
+            note,
+            FontId::proportional(13.0),
+            Color32::from_gray(170),
+        );
     }
     crate::app::instruments::screen_hook(ui, &response, rect, &shown, size, app);
 }

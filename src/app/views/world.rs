@@ -33,12 +33,29 @@ pub struct Projector {
 impl Projector {
     /// The projector of `wc` drawing into `rect`.
     pub fn new(wc: &WorldCamera, rect: Rect) -> Self {
-        let eye = DVec3::new(wc.pitch.cos() * wc.yaw.sin(), wc.pitch.sin(), wc.pitch.cos() * wc.yaw.cos()) * wc.distance;
-        let cam = Camera { eye, target: DVec3::ZERO, up: DVec3::Y, fov_y: 40.0, local_viewer: false };
+        let eye = DVec3::new(
+            wc.pitch.cos() * wc.yaw.sin(),
+            wc.pitch.sin(),
+            wc.pitch.cos() * wc.yaw.cos(),
+        ) * wc.distance;
+        let cam = Camera {
+            eye,
+            target: DVec3::ZERO,
+            up: DVec3::Y,
+            fov_y: 40.0,
+            local_viewer: false,
+        };
         let frame = cam.frame((rect.width() / rect.height().max(1.0)) as f64, DVec3::ZERO, wc.distance);
         let right = frame.view.row(0).truncate();
         let up = frame.view.row(1).truncate();
-        Self { camera: cam, view_projection: frame.view_projection, right, up, rect, tan_half: (20.0f64).to_radians().tan() }
+        Self {
+            camera: cam,
+            view_projection: frame.view_projection,
+            right,
+            up,
+            rect,
+            tan_half: (20.0f64).to_radians().tan(),
+        }
     }
 
     /// Screen position and view depth of `p`, `None` behind the camera.
@@ -90,7 +107,11 @@ pub fn move_light(light: &mut Light, delta: DVec3) {
 
 /// A light's display colour (its diffuse intensity, brightened to be visible).
 pub fn light_color(light: &Light) -> Color32 {
-    let c = if light.diffuse.max_element() > 1e-6 { light.diffuse } else { light.specular };
+    let c = if light.diffuse.max_element() > 1e-6 {
+        light.diffuse
+    } else {
+        light.specular
+    };
     let m = c.max_element();
     if m < 0.05 {
         return Color32::from_gray(170);
@@ -167,7 +188,13 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     let mut occ: Option<std::sync::Arc<Occlusion>> = None;
     if let Some(mesh) = app.meshes.coarse(&scene.object) {
         // Closed objects hide their back faces; the plane is seen from both sides.
-        let cull = !matches!(scene.object, crate::scene::Object::Shape { shape: crate::scene::Shape::Plane, .. });
+        let cull = !matches!(
+            scene.object,
+            crate::scene::Object::Shape {
+                shape: crate::scene::Shape::Plane,
+                ..
+            }
+        );
         painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding, cull));
         // The occlusion image is remade only when the outside camera, the view or the mesh changes.
         let occ_id = id.with("occlusion");
@@ -187,9 +214,22 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     draw_axes(&painter, &proj, occ);
     draw_camera(&painter, &proj, occ, scene, app.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
-        draw_light(&painter, &proj, occ, i, l, app.world_drag == Some(i) || app.state.selected_light == i);
+        draw_light(
+            &painter,
+            &proj,
+            occ,
+            i,
+            l,
+            app.world_drag == Some(i) || app.state.selected_light == i,
+        );
     }
-    painter.text(rect.left_top() + egui::vec2(8.0, 6.0), Align2::LEFT_TOP, "WORLD", FontId::proportional(13.0), Color32::from_gray(150));
+    painter.text(
+        rect.left_top() + egui::vec2(8.0, 6.0),
+        Align2::LEFT_TOP,
+        "WORLD",
+        FontId::proportional(13.0),
+        Color32::from_gray(150),
+    );
     painter.text(
         rect.left_bottom() + egui::vec2(8.0, -6.0),
         Align2::LEFT_BOTTOM,
@@ -202,13 +242,24 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
 /// A world line, faint where the object hides it.
 fn line(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, a: DVec3, b: DVec3, stroke: Stroke) {
     if let (Some((pa, _)), Some((pb, _))) = (proj.project(a), proj.project(b)) {
-        occlusion::segment(painter, occ, (a, pa), (b, pb), stroke, Some(Stroke::new(stroke.width, faint(stroke.color))));
+        occlusion::segment(
+            painter,
+            occ,
+            (a, pa),
+            (b, pb),
+            stroke,
+            Some(Stroke::new(stroke.width, faint(stroke.color))),
+        );
     }
 }
 
 /// `color`, faint when the object hides `p` (drawn at `at`).
 fn seen(occ: Option<&Occlusion>, p: DVec3, at: Pos2, color: Color32) -> Color32 {
-    if occ.is_some_and(|o| o.hidden(p, at)) { faint(color) } else { color }
+    if occ.is_some_and(|o| o.hidden(p, at)) {
+        faint(color)
+    } else {
+        color
+    }
 }
 
 /// The screen segment from `a` towards `b` up to where the object first hides it.
@@ -226,7 +277,10 @@ fn draw_grid(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>)
     for k in -4..=4 {
         let t = k as f64;
         // The floor is not shown through the object.
-        for (a, b) in [(DVec3::new(t, 0.0, -4.0), DVec3::new(t, 0.0, 4.0)), (DVec3::new(-4.0, 0.0, t), DVec3::new(4.0, 0.0, t))] {
+        for (a, b) in [
+            (DVec3::new(t, 0.0, -4.0), DVec3::new(t, 0.0, 4.0)),
+            (DVec3::new(-4.0, 0.0, t), DVec3::new(4.0, 0.0, t)),
+        ] {
             if let (Some((pa, _)), Some((pb, _))) = (proj.project(a), proj.project(b)) {
                 occlusion::segment(painter, occ, (a, pa), (b, pb), stroke, None);
             }
@@ -243,29 +297,54 @@ fn draw_axes(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>)
     for (dir, color, name) in axes {
         line(painter, proj, occ, DVec3::ZERO, dir * 2.0, Stroke::new(2.0, color));
         if let Some((p, _)) = proj.project(dir * 2.2) {
-            painter.text(p, Align2::CENTER_CENTER, name, FontId::proportional(15.0), seen(occ, dir * 2.2, p, color));
+            painter.text(
+                p,
+                Align2::CENTER_CENTER,
+                name,
+                FontId::proportional(15.0),
+                seen(occ, dir * 2.2, p, color),
+            );
         }
     }
 }
 
 /// The object as an egui mesh, shaded at its vertices with the scene's lighting, triangles
 /// sorted back to front (the painter has no depth buffer).
-fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, encoding: crate::output::Encoding, cull: bool) -> egui::Shape {
+fn shaded_object(
+    scene: &Scene,
+    mesh: &crate::mesh::Mesh,
+    proj: &Projector,
+    encoding: crate::output::Encoding,
+    cull: bool,
+) -> egui::Shape {
     let lighting = scene.lighting();
     let viewer = scene.viewer();
     let shade = |i: usize, facing: Facing| -> Color32 {
-        let p = SurfacePoint { position: mesh.positions[i], normal: mesh.normals[i], facing };
+        let p = SurfacePoint {
+            position: mesh.positions[i],
+            normal: mesh.normals[i],
+            facing,
+        };
         let c: Rgb = evaluate_with(&lighting, &scene.material, &p, &viewer, |_| {}).color;
-        Color32::from_rgb(encode_channel(c.x, encoding), encode_channel(c.y, encoding), encode_channel(c.z, encoding))
+        Color32::from_rgb(
+            encode_channel(c.x, encoding),
+            encode_channel(c.y, encoding),
+            encode_channel(c.z, encoding),
+        )
     };
     let front: Vec<Color32> = (0..mesh.positions.len()).map(|i| shade(i, Facing::Front)).collect();
-    let back: Vec<Color32> =
-        if scene.two_sided { (0..mesh.positions.len()).map(|i| shade(i, Facing::Back)).collect() } else { front.clone() };
+    let back: Vec<Color32> = if scene.two_sided {
+        (0..mesh.positions.len()).map(|i| shade(i, Facing::Back)).collect()
+    } else {
+        front.clone()
+    };
     let projected: Vec<Option<(Pos2, f64)>> = mesh.positions.iter().map(|p| proj.project(*p)).collect();
     let mut tris: Vec<(f64, [usize; 3], bool)> = Vec::with_capacity(mesh.triangle_count());
     for t in mesh.indices.chunks_exact(3) {
         let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
-        let (Some(a), Some(b), Some(c)) = (projected[idx[0]], projected[idx[1]], projected[idx[2]]) else { continue };
+        let (Some(a), Some(b), Some(c)) = (projected[idx[0]], projected[idx[1]], projected[idx[2]]) else {
+            continue;
+        };
         // Screen y runs down: counter-clockwise in the world shows as negative area here.
         let area = (b.0.x - a.0.x) * (c.0.y - a.0.y) - (b.0.y - a.0.y) * (c.0.x - a.0.x);
         if cull && area >= 0.0 {
@@ -290,14 +369,23 @@ fn shaded_object(scene: &Scene, mesh: &crate::mesh::Mesh, proj: &Projector, enco
 fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, scene: &Scene, aspect: f64) {
     let shown = super::screen::fit_fov(scene, aspect as f32);
     let cam = &shown.camera;
-    let Some(fwd) = (cam.target - cam.eye).try_normalize() else { return };
-    let Some(right) = fwd.cross(cam.up).try_normalize() else { return };
+    let Some(fwd) = (cam.target - cam.eye).try_normalize() else {
+        return;
+    };
+    let Some(right) = fwd.cross(cam.up).try_normalize() else {
+        return;
+    };
     let up = right.cross(fwd);
     let d = 0.7;
     let hh = d * (cam.fov_y.to_radians() * 0.5).tan();
     let hw = hh * aspect.clamp(0.2, 5.0);
     let c = cam.eye + fwd * d;
-    let corners = [c - right * hw - up * hh, c + right * hw - up * hh, c + right * hw + up * hh, c - right * hw + up * hh];
+    let corners = [
+        c - right * hw - up * hh,
+        c + right * hw - up * hh,
+        c + right * hw + up * hh,
+        c - right * hw + up * hh,
+    ];
     let stroke = Stroke::new(1.5, Color32::from_rgb(220, 220, 230));
     for k in 0..4 {
         line(painter, proj, occ, cam.eye, corners[k], stroke);
@@ -308,17 +396,46 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
     if let (Some((e, _)), Some((t, _))) = (proj.project(cam.eye), proj.project(cam.target)) {
         // The line of sight ends inside the object: only its visible part is dashed.
         let sight = Stroke::new(1.0, Color32::from_gray(120));
-        painter.add(egui::Shape::dashed_line(&visible_part(occ, (cam.eye, e), (cam.target, t)), sight, 5.0, 4.0));
+        painter.add(egui::Shape::dashed_line(
+            &visible_part(occ, (cam.eye, e), (cam.target, t)),
+            sight,
+            5.0,
+            4.0,
+        ));
         painter.circle_filled(e, 4.0, seen(occ, cam.eye, e, Color32::WHITE));
         // The label sits behind the eye, on the side away from the frustum.
-        let d = if (t - e).length() > 1.0 { (t - e).normalized() } else { egui::vec2(1.0, -1.0).normalized() };
-        let align = Align2([if d.x > 0.0 { egui::Align::Max } else { egui::Align::Min }, if d.y > 0.0 { egui::Align::Max } else { egui::Align::Min }]);
-        painter.text(e - d * 8.0, align, "eye", FontId::proportional(14.0), seen(occ, cam.eye, e, Color32::from_gray(220)));
+        let d = if (t - e).length() > 1.0 {
+            (t - e).normalized()
+        } else {
+            egui::vec2(1.0, -1.0).normalized()
+        };
+        let align = Align2([
+            if d.x > 0.0 { egui::Align::Max } else { egui::Align::Min },
+            if d.y > 0.0 { egui::Align::Max } else { egui::Align::Min },
+        ]);
+        painter.text(
+            e - d * 8.0,
+            align,
+            "eye",
+            FontId::proportional(14.0),
+            seen(occ, cam.eye, e, Color32::from_gray(220)),
+        );
     }
 }
 
-fn draw_light(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>, i: usize, light: &Light, selected: bool) {
-    let color = if light.enabled { light_color(light) } else { Color32::from_gray(90) };
+fn draw_light(
+    painter: &egui::Painter,
+    proj: &Projector,
+    occ: Option<&Occlusion>,
+    i: usize,
+    light: &Light,
+    selected: bool,
+) {
+    let color = if light.enabled {
+        light_color(light)
+    } else {
+        Color32::from_gray(90)
+    };
     let thin = Stroke::new(1.0, color.gamma_multiply(0.6));
     let thick = Stroke::new(2.0, color);
     let h = handle(light);
@@ -345,7 +462,12 @@ fn draw_light(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>
             arrow(tip);
             line(tip, DVec3::ZERO, thin);
         }
-        LightKind::Spot { position, direction, cutoff, .. } => {
+        LightKind::Spot {
+            position,
+            direction,
+            cutoff,
+            ..
+        } => {
             let axis = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
             let len = 1.0;
             if cutoff < 89.0 {
@@ -378,5 +500,11 @@ fn draw_light(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>
     if selected {
         painter.circle_stroke(hp, 11.0, Stroke::new(1.5, seen(occ, h, hp, Color32::WHITE)));
     }
-    painter.text(hp + egui::vec2(12.0, -10.0), Align2::LEFT_BOTTOM, format!("L{i}"), FontId::proportional(14.0), color);
+    painter.text(
+        hp + egui::vec2(12.0, -10.0),
+        Align2::LEFT_BOTTOM,
+        format!("L{i}"),
+        FontId::proportional(14.0),
+        color,
+    );
 }

@@ -18,7 +18,10 @@ fn click_use(h: &mut Harness<'_, App>, i: usize) {
 
 #[test]
 fn measure_lists_the_settings_and_their_cost() {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     h.state_mut().show_timings = false;
     h.run();
     h.state_mut().open_shipped("gouraud-coarse").expect("scene");
@@ -37,34 +40,66 @@ fn measure_lists_the_settings_and_their_cost() {
     }
     h.run();
     // The current setting (vertex, the scene's 12 segments) and the alternatives are listed.
-    assert!(h.query_all_by_label_contains("vertex").count() >= 3, "vertex rows missing");
-    assert!(h.query_all_by_label_contains("pixel").count() >= 3, "pixel rows missing");
-    assert_eq!(h.query_all_by_label_contains("48 seg").count(), 2, "the ×4 detail rows (vertex and pixel) are missing");
-    assert_eq!(h.query_all_by_label_contains("4× MSAA").count(), 2, "the multisampled row (and the Edges control) are missing");
+    assert!(
+        h.query_all_by_label_contains("vertex").count() >= 3,
+        "vertex rows missing"
+    );
+    assert!(
+        h.query_all_by_label_contains("pixel").count() >= 3,
+        "pixel rows missing"
+    );
+    assert_eq!(
+        h.query_all_by_label_contains("48 seg").count(),
+        2,
+        "the ×4 detail rows (vertex and pixel) are missing"
+    );
+    assert_eq!(
+        h.query_all_by_label_contains("4× MSAA").count(),
+        2,
+        "the multisampled row (and the Edges control) are missing"
+    );
 
     // Use switches the explorer to a row's setting. The rows run: the scene's own (current,
     // no button), per-pixel, six detail rows, the all-features pipeline (same image, no
     // button), 4× MSAA: the last button is MSAA's, the one before it 48 segments per-vertex.
     let before = h.state().viewport.read_rgb8().expect("the screen view's pixels");
     let uses: Vec<_> = h.query_all_by_label("Use").collect();
-    assert_eq!(uses.len(), 8, "one Use per row but the current one and the all-features pipeline");
+    assert_eq!(
+        uses.len(),
+        8,
+        "one Use per row but the current one and the all-features pipeline"
+    );
     click_use(&mut h, 7);
     assert_eq!(h.state().state.samples, 4);
-    assert_eq!(h.state().state.scene.shading, Shading::Vertex, "MSAA changes no scene setting");
+    assert_eq!(
+        h.state().state.scene.shading,
+        Shading::Vertex,
+        "MSAA changes no scene setting"
+    );
     let after = h.state().viewport.read_rgb8().expect("the screen view's pixels");
     assert_ne!(before.2, after.2, "4× MSAA changed the screen view's silhouette");
     assert_eq!(h.query_all_by_label("current").count(), 1);
     // Now the scene's own row has a button and MSAA's has none: 48 segments per-vertex is last.
     assert_eq!(h.query_all_by_label("Use").count(), 8);
     click_use(&mut h, 7);
-    assert_eq!(h.state().state.samples, 1, "the 48-segment row is measured with 1 sample");
-    assert!(matches!(h.state().state.scene.object, lightlab::scene::Object::Shape { detail: 48, .. }));
+    assert_eq!(
+        h.state().state.samples,
+        1,
+        "the 48-segment row is measured with 1 sample"
+    );
+    assert!(matches!(
+        h.state().state.scene.object,
+        lightlab::scene::Object::Shape { detail: 48, .. }
+    ));
     assert_eq!(h.state().state.scene.shading, Shading::Vertex);
 }
 
 #[test]
 fn the_edges_control_turns_multisampling_on_and_off() {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     h.state_mut().show_timings = false;
     h.state_mut().state.tab = Tab::LightModel;
     h.run();
@@ -79,7 +114,11 @@ fn the_edges_control_turns_multisampling_on_and_off() {
     h.get_by_label("1 sample").click();
     h.run();
     assert_eq!(h.state().state.samples, 1);
-    assert_eq!(h.state().viewport.read_rgb8().expect("pixels").2, one.2, "off again: the same pixels as before");
+    assert_eq!(
+        h.state().viewport.read_rgb8().expect("pixels").2,
+        one.2,
+        "off again: the same pixels as before"
+    );
 }
 
 #[test]
@@ -87,12 +126,26 @@ fn the_figures_show_what_per_pixel_shading_buys() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenes/gouraud-coarse.toml");
     let scene = lightlab::scene::load(path.as_ref()).expect("scene");
     let rows = quick_measure(&scene).unwrap_or_else(|e| panic!("needs a GPU adapter: {e}"));
-    let own = rows.iter().find(|r| r.setting.knob == "scene").expect("current setting");
+    let own = rows
+        .iter()
+        .find(|r| r.setting.knob == "scene")
+        .expect("current setting");
     assert_eq!(own.setting.shading, Shading::Vertex);
-    let pixel = rows.iter().find(|r| r.setting.knob == "shading").expect("per-pixel row");
+    let pixel = rows
+        .iter()
+        .find(|r| r.setting.knob == "shading")
+        .expect("per-pixel row");
     assert_eq!(pixel.setting.shading, Shading::Pixel);
-    assert!(pixel.flip_mean < 0.8 * own.flip_mean, "pixel {} vs vertex {}", pixel.flip_mean, own.flip_mean);
+    assert!(
+        pixel.flip_mean < 0.8 * own.flip_mean,
+        "pixel {} vs vertex {}",
+        pixel.flip_mean,
+        own.flip_mean
+    );
     // Finer meshes cost triangles: the ×4 row has 16× the triangles.
-    let fine = rows.iter().find(|r| r.setting.detail == Some(48) && r.setting.shading == Shading::Vertex).expect("48 segments");
+    let fine = rows
+        .iter()
+        .find(|r| r.setting.detail == Some(48) && r.setting.shading == Shading::Vertex)
+        .expect("48 segments");
     assert_eq!(fine.triangles, 16 * own.triangles);
 }

@@ -7,22 +7,24 @@
 //! * egui_kittest snapshots of each instrument (`tests/snapshots/ui/instruments/`), and a
 //!   click in the explorer's screen view pins a point.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Command;
 
 use egui_kittest::Harness;
-use lightlab::app::instruments::{self, InstrumentTab, Inputs, Instruments, Pin, inspector, plots, terms};
+use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments, Pin, inspector, plots, terms};
 use lightlab::app::{App, UiState};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
 use lightlab::scene::{Scene, Shading};
-use lightlab::shading::{Model, Term, radial_attenuation, spot_factor, specular_lobe};
+use lightlab::shading::{Model, Term, radial_attenuation, specular_lobe, spot_factor};
 use serde_json::Value;
 
 fn scene(name: &str) -> Scene {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes").join(format!("{name}.toml"));
+    let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenes")
+        .join(format!("{name}.toml"));
     lightlab::scene::load(&p).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
@@ -48,11 +50,23 @@ fn cli_eval(s: &Scene, pins: &[Pin]) -> Vec<Value> {
     let dir = tempfile::tempdir().expect("tempdir");
     let scene_path = dir.path().join("scene.toml");
     std::fs::write(&scene_path, lightlab::scene::to_toml(s, Some(dir.path()))).expect("write scene");
-    let points: Vec<Value> = pins.iter().map(|p| serde_json::json!({"position": p.position.to_array(), "normal": p.normal.to_array()})).collect();
+    let points: Vec<Value> = pins
+        .iter()
+        .map(|p| serde_json::json!({"position": p.position.to_array(), "normal": p.normal.to_array()}))
+        .collect();
     let points_path = dir.path().join("points.json");
     std::fs::write(&points_path, serde_json::to_string(&points).expect("json")).expect("write points");
-    let out = Command::new(env!("CARGO_BIN_EXE_lightlab")).arg("eval").arg(&scene_path).arg(&points_path).output().expect("run lightlab eval");
-    assert!(out.status.success(), "lightlab eval failed: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .arg("eval")
+        .arg(&scene_path)
+        .arg(&points_path)
+        .output()
+        .expect("run lightlab eval");
+    assert!(
+        out.status.success(),
+        "lightlab eval failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Value = serde_json::from_slice(&out.stdout).expect("eval prints JSON");
     v["samples"].as_array().expect("samples").clone()
 }
@@ -60,7 +74,12 @@ fn cli_eval(s: &Scene, pins: &[Pin]) -> Vec<Value> {
 #[test]
 fn inspector_numbers_equal_lightlab_eval() {
     let mut checked = 0;
-    for name in ["lecture-point-light", "spotlight-attenuation", "three-lights", "nate-lightmaterial"] {
+    for name in [
+        "lecture-point-light",
+        "spotlight-attenuation",
+        "three-lights",
+        "nate-lightmaterial",
+    ] {
         let s = scene(name);
         let m = mesh_of(&s);
         let pins = pins(&s, &m, 240, 6);
@@ -76,15 +95,28 @@ fn inspector_numbers_equal_lightlab_eval() {
             let r = inspector::readout(&s, pin);
             assert!(r.rows.len() > 20, "{name}: {} rows", r.rows.len());
             for row in &r.rows {
-                let v = sample.pointer(&row.pointer).and_then(Value::as_f64).unwrap_or_else(|| panic!("{name}: eval has no {} ({})", row.pointer, row.label));
-                assert_eq!(row.value, inspector::fmt_num(v), "{name} pixel {:?}: {} ({})", pin.pixel, row.label, row.pointer);
+                let v = sample
+                    .pointer(&row.pointer)
+                    .and_then(Value::as_f64)
+                    .unwrap_or_else(|| panic!("{name}: eval has no {} ({})", row.pointer, row.label));
+                assert_eq!(
+                    row.value,
+                    inspector::fmt_num(v),
+                    "{name} pixel {:?}: {} ({})",
+                    pin.pixel,
+                    row.label,
+                    row.pointer
+                );
                 checked += 1;
             }
             // The equation ends with the total the CLI prints.
             for (c, eq) in r.equations.iter().enumerate() {
                 let total = sample["unclamped"][c].as_f64().expect("unclamped");
                 let last = eq.lines().last().expect("equation");
-                assert!(last.contains(&format!("= {}", inspector::fmt_num(total))), "{name}: {eq}");
+                assert!(
+                    last.contains(&format!("= {}", inspector::fmt_num(total))),
+                    "{name}: {eq}"
+                );
             }
         }
     }
@@ -93,7 +125,11 @@ fn inspector_numbers_equal_lightlab_eval() {
 
 #[test]
 fn pick_equals_the_rasterizer() {
-    for (name, size) in [("lecture-point-light", 64u32), ("spotlight-attenuation", 48), ("knot-model", 48)] {
+    for (name, size) in [
+        ("lecture-point-light", 64u32),
+        ("spotlight-attenuation", 48),
+        ("knot-model", 48),
+    ] {
         let s = scene(name);
         let m = mesh_of(&s);
         let cov = lightlab::cpu::rasterize(&s, &m, size, size);
@@ -108,12 +144,20 @@ fn pick_equals_the_rasterizer() {
                         let [a, b, c] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
                         let pos = m.positions[a] * f.bary.x + m.positions[b] * f.bary.y + m.positions[c] * f.bary.z;
                         let nor = m.normals[a] * f.bary.x + m.normals[b] * f.bary.y + m.normals[c] * f.bary.z;
-                        assert!((pos - p.position).length() < 1e-9, "{name} ({x},{y}): {pos} vs {}", p.position);
+                        assert!(
+                            (pos - p.position).length() < 1e-9,
+                            "{name} ({x},{y}): {pos} vs {}",
+                            p.position
+                        );
                         // Adjacent triangles share smooth normals; the knot's may crease at an edge.
                         if (nor - p.normal).length() > 1e-9 {
                             disagree += 1;
                         }
-                        assert_eq!(p.front, f.facing == lightlab::shading::Facing::Front, "{name} ({x},{y})");
+                        assert_eq!(
+                            p.front,
+                            f.facing == lightlab::shading::Facing::Front,
+                            "{name} ({x},{y})"
+                        );
                         both += 1;
                     }
                     (None, None) => {}
@@ -127,10 +171,16 @@ fn pick_equals_the_rasterizer() {
 }
 
 fn sum_check_scenes() -> Vec<(String, Scene)> {
-    let mut v: Vec<(String, Scene)> = ["lecture-point-light", "spotlight-attenuation", "three-lights", "nate-lightmaterial", "gouraud-coarse"]
-        .iter()
-        .map(|n| (n.to_string(), scene(n)))
-        .collect();
+    let mut v: Vec<(String, Scene)> = [
+        "lecture-point-light",
+        "spotlight-attenuation",
+        "three-lights",
+        "nate-lightmaterial",
+        "gouraud-coarse",
+    ]
+    .iter()
+    .map(|n| (n.to_string(), scene(n)))
+    .collect();
     // Emission, per-vertex shading and OpenGL per-light ambient in one scene.
     let mut s = scene("three-lights");
     s.material.emission = lightlab::shading::Rgb::new(0.1, 0.05, 0.0);
@@ -154,7 +204,10 @@ fn term_images_sum_to_the_full_image_cpu() {
         let mut over = 0;
         for i in 0..full.unclamped.len() {
             assert_eq!(full.covered[i], imgs[idx(Term::Diffuse)].covered[i]);
-            let sum = imgs[idx(Term::Emission)].unclamped[i] + imgs[idx(Term::Ambient)].unclamped[i] + imgs[idx(Term::Diffuse)].unclamped[i] + imgs[idx(Term::Specular)].unclamped[i];
+            let sum = imgs[idx(Term::Emission)].unclamped[i]
+                + imgs[idx(Term::Ambient)].unclamped[i]
+                + imgs[idx(Term::Diffuse)].unclamped[i]
+                + imgs[idx(Term::Specular)].unclamped[i];
             let f = full.unclamped[i];
             let tol = 1e-12 * f.max_element().max(1.0);
             assert!((sum - f).abs().max_element() <= tol, "{name} pixel {i}: {sum} vs {f}");
@@ -181,8 +234,13 @@ fn term_images_sum_to_the_full_image_gpu() {
         let m = mesh_of(&s);
         let mut images = Vec::new();
         for t in Term::ALL {
-            let opts = lightlab::gpu::DrawOptions { term: t, ..Default::default() };
-            let img = gpu.render_image(&s, &m, 96, 96, &opts, true).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let opts = lightlab::gpu::DrawOptions {
+                term: t,
+                ..Default::default()
+            };
+            let img = gpu
+                .render_image(&s, &m, 96, 96, &opts, true)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
             images.push(img.unclamped.expect("unclamped"));
         }
         let [full, em, am, di, sp] = [0, 1, 2, 3, 4].map(|k| &images[k]);
@@ -190,7 +248,11 @@ fn term_images_sum_to_the_full_image_gpu() {
             for c in 0..3 {
                 let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
                 let tol = rel * full[i][c].abs().max(1.0);
-                assert!((sum - full[i][c]).abs() <= tol, "{name} pixel {i} channel {c}: {sum} vs {}", full[i][c]);
+                assert!(
+                    (sum - full[i][c]).abs() <= tol,
+                    "{name} pixel {i} channel {c}: {sum} vs {}",
+                    full[i][c]
+                );
             }
         }
     }
@@ -213,7 +275,11 @@ fn plot_curves_are_the_core_functions() {
             assert!(c.len() >= plots::SAMPLES);
             assert!(c.windows(2).all(|w| w[0][0] <= w[1][0]));
             for [phi, y] in &c {
-                assert_eq!(*y, spot_factor(model, phi.to_radians().cos(), cutoff, e), "{model:?} θ = {cutoff} e = {e} φ = {phi}");
+                assert_eq!(
+                    *y,
+                    spot_factor(model, phi.to_radians().cos(), cutoff, e),
+                    "{model:?} θ = {cutoff} e = {e} φ = {phi}"
+                );
             }
             if cutoff < 110.0 {
                 // The cutoff itself is sampled, and the curve drops to 0 just past it.
@@ -236,12 +302,31 @@ fn plot_curves_are_the_core_functions() {
 fn over_range_finds_the_saturated_highlight() {
     let s = scene("three-lights");
     let m = mesh_of(&s);
-    let img = lightlab::cpu::render(&s, &m, &lightlab::cpu::RenderOptions { width: 64, height: 64, term: Term::Full });
+    let img = lightlab::cpu::render(
+        &s,
+        &m,
+        &lightlab::cpu::RenderOptions {
+            width: 64,
+            height: 64,
+            term: Term::Full,
+        },
+    );
     let st = instruments::over_range::stats(&img);
-    let manual = img.unclamped.iter().zip(&img.covered).filter(|(v, c)| **c && v.max_element() > 1.0).count();
+    let manual = img
+        .unclamped
+        .iter()
+        .zip(&img.covered)
+        .filter(|(v, c)| **c && v.max_element() > 1.0)
+        .count();
     assert_eq!(st.over, manual);
     assert!(st.over > 10, "the three highlights exceed 1: {}", st.over);
-    let max = img.unclamped.iter().zip(&img.covered).filter(|(_, c)| **c).map(|(v, _)| v.max_element()).fold(0.0, f64::max);
+    let max = img
+        .unclamped
+        .iter()
+        .zip(&img.covered)
+        .filter(|(_, c)| **c)
+        .map(|(v, _)| v.max_element())
+        .fold(0.0, f64::max);
     assert_eq!(st.max.max_element(), max);
 }
 
@@ -259,26 +344,39 @@ fn bench(scene: Scene, tab: InstrumentTab) -> Bench {
     let mut inst = Instruments::default();
     inst.state.open = true;
     inst.state.tab = tab;
-    Bench { inst, scene, mesh, term: Term::Full }
+    Bench {
+        inst,
+        scene,
+        mesh,
+        term: Term::Full,
+    }
 }
 
 fn snapshot(name: &str, b: Bench, size: egui::Vec2) {
-    let mut h = Harness::builder().with_size(size).wgpu().with_context_setup(instruments::apply_theme).build_ui_state(
-        |ui, b: &mut Bench| {
-            egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-                ui.set_min_size(ui.available_size());
-                let inputs = Inputs { scene: &b.scene, mesh: Some(&b.mesh), encoding: Encoding::Linear };
-                b.inst.ui(ui, inputs, &mut b.term);
-            });
-        },
-        {
-            let mut b = b;
-            // Pin the centre-left of the object as the explorer would.
-            let p = pick_some(&b.scene, &b.mesh);
-            b.inst.state.inspector.pin = p;
-            b
-        },
-    );
+    let mut h = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .with_context_setup(instruments::apply_theme)
+        .build_ui_state(
+            |ui, b: &mut Bench| {
+                egui::Frame::central_panel(ui.style()).show(ui, |ui| {
+                    ui.set_min_size(ui.available_size());
+                    let inputs = Inputs {
+                        scene: &b.scene,
+                        mesh: Some(&b.mesh),
+                        encoding: Encoding::Linear,
+                    };
+                    b.inst.ui(ui, inputs, &mut b.term);
+                });
+            },
+            {
+                let mut b = b;
+                // Pin the centre-left of the object as the explorer would.
+                let p = pick_some(&b.scene, &b.mesh);
+                b.inst.state.inspector.pin = p;
+                b
+            },
+        );
     h.run();
     h.snapshot(format!("ui/instruments/{name}"));
     let steps = h.run();
@@ -294,7 +392,12 @@ fn pick_some(s: &Scene, m: &Mesh) -> Option<Pin> {
         .max_by(|a, b| {
             let score = |p: &Pin| {
                 let r = inspector::readout(s, p);
-                r.evaluation.lights.iter().filter(|t| t.n_dot_l > 0.0 && t.f_ang > 0.0 && t.spec_cos > 0.5).count() as f64 + r.evaluation.point.specular.max_element().min(0.3)
+                r.evaluation
+                    .lights
+                    .iter()
+                    .filter(|t| t.n_dot_l > 0.0 && t.f_ang > 0.0 && t.spec_cos > 0.5)
+                    .count() as f64
+                    + r.evaluation.point.specular.max_element().min(0.3)
             };
             score(a).total_cmp(&score(b))
         })
@@ -303,22 +406,38 @@ fn pick_some(s: &Scene, m: &Mesh) -> Option<Pin> {
 
 #[test]
 fn snapshot_inspector() {
-    snapshot("inspector", bench(scene("lecture-point-light"), InstrumentTab::Inspector), egui::vec2(760.0, 720.0));
+    snapshot(
+        "inspector",
+        bench(scene("lecture-point-light"), InstrumentTab::Inspector),
+        egui::vec2(760.0, 720.0),
+    );
 }
 
 #[test]
 fn snapshot_inspector_spot() {
-    snapshot("inspector-spot", bench(scene("spotlight-attenuation"), InstrumentTab::Inspector), egui::vec2(760.0, 720.0));
+    snapshot(
+        "inspector-spot",
+        bench(scene("spotlight-attenuation"), InstrumentTab::Inspector),
+        egui::vec2(760.0, 720.0),
+    );
 }
 
 #[test]
 fn snapshot_inspector_opengl() {
-    snapshot("inspector-opengl", bench(scene("nate-lightmaterial"), InstrumentTab::Inspector), egui::vec2(760.0, 760.0));
+    snapshot(
+        "inspector-opengl",
+        bench(scene("nate-lightmaterial"), InstrumentTab::Inspector),
+        egui::vec2(760.0, 760.0),
+    );
 }
 
 #[test]
 fn snapshot_inspector_three_lights() {
-    snapshot("inspector-three-lights", bench(scene("three-lights"), InstrumentTab::Inspector), egui::vec2(760.0, 900.0));
+    snapshot(
+        "inspector-three-lights",
+        bench(scene("three-lights"), InstrumentTab::Inspector),
+        egui::vec2(760.0, 900.0),
+    );
 }
 
 #[test]
@@ -328,13 +447,20 @@ fn inspector_follows_edits_live() {
     let mut b = bench(s.clone(), InstrumentTab::Inspector);
     let pin = pick_some(&b.scene, &b.mesh).expect("a pin");
     b.inst.state.inspector.pin = Some(pin);
-    let mut h = Harness::builder().with_size(egui::vec2(760.0, 720.0)).wgpu().build_ui_state(
-        |ui, b: &mut Bench| {
-            let inputs = Inputs { scene: &b.scene, mesh: Some(&b.mesh), encoding: Encoding::Linear };
-            b.inst.ui(ui, inputs, &mut b.term);
-        },
-        b,
-    );
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(760.0, 720.0))
+        .wgpu()
+        .build_ui_state(
+            |ui, b: &mut Bench| {
+                let inputs = Inputs {
+                    scene: &b.scene,
+                    mesh: Some(&b.mesh),
+                    encoding: Encoding::Linear,
+                };
+                b.inst.ui(ui, inputs, &mut b.term);
+            },
+            b,
+        );
     h.run();
     let n_dot_l = |s: &Scene| inspector::fmt_num(inspector::readout(s, &pin).evaluation.lights[0].n_dot_l);
     let before = n_dot_l(&h.state().scene);
@@ -347,17 +473,28 @@ fn inspector_follows_edits_live() {
     let after = n_dot_l(&h.state().scene);
     assert_ne!(before, after);
     h.get_by_label(&after);
-    assert!(h.query_by_label(&before).is_none(), "the old N·L {before} is still shown");
+    assert!(
+        h.query_by_label(&before).is_none(),
+        "the old N·L {before} is still shown"
+    );
 }
 
 #[test]
 fn snapshot_plots() {
-    snapshot("plots", bench(scene("spotlight-attenuation"), InstrumentTab::Plots), egui::vec2(760.0, 820.0));
+    snapshot(
+        "plots",
+        bench(scene("spotlight-attenuation"), InstrumentTab::Plots),
+        egui::vec2(760.0, 820.0),
+    );
 }
 
 #[test]
 fn snapshot_terms() {
-    snapshot("terms", bench(scene("three-lights"), InstrumentTab::Terms), egui::vec2(900.0, 420.0));
+    snapshot(
+        "terms",
+        bench(scene("three-lights"), InstrumentTab::Terms),
+        egui::vec2(900.0, 420.0),
+    );
 }
 
 #[test]
@@ -369,7 +506,11 @@ fn snapshot_terms_one_light() {
 
 #[test]
 fn snapshot_over_range() {
-    snapshot("over-range", bench(scene("three-lights"), InstrumentTab::OverRange), egui::vec2(760.0, 440.0));
+    snapshot(
+        "over-range",
+        bench(scene("three-lights"), InstrumentTab::OverRange),
+        egui::vec2(760.0, 440.0),
+    );
 }
 
 #[test]
@@ -402,7 +543,10 @@ fn click_screen_view(h: &mut Harness<'_, App>, fraction: f32) {
 
 #[test]
 fn clicking_the_screen_view_pins_a_point() {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
     {
         let app = h.state_mut();
         app.state.views.command = false;
@@ -413,7 +557,11 @@ fn clicking_the_screen_view_pins_a_point() {
     click_screen_view(&mut h, 0.24);
     let pin = h.state().instruments.state.inspector.pin.expect("a point was pinned");
     assert!(pin.front);
-    assert!((pin.position.length() - 1.0).abs() < 0.01, "on the unit sphere: {}", pin.position);
+    assert!(
+        (pin.position.length() - 1.0).abs() < 0.01,
+        "on the unit sphere: {}",
+        pin.position
+    );
     assert!(pin.position.x < -0.3, "left half of the sphere: {}", pin.position);
     // Idle again afterwards.
     let steps = h.run();
@@ -423,19 +571,28 @@ fn clicking_the_screen_view_pins_a_point() {
 #[test]
 fn the_instruments_come_back_after_a_restart_as_they_were_left() {
     use lightlab::app::instruments::compare::CompareMode;
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
     h.state_mut().state.views.world = false;
     h.state_mut().instruments.state.open = true;
     h.run();
     // Pin a point by clicking, as a user would, then set up the other instruments.
     click_screen_view(&mut h, 0.3);
-    assert!(h.state().instruments.state.inspector.pin.is_some(), "a point was pinned");
+    assert!(
+        h.state().instruments.state.inspector.pin.is_some(),
+        "a point was pinned"
+    );
     {
         let st = &mut h.state_mut().instruments.state;
         st.tab = InstrumentTab::Compare;
         st.compare.mode = CompareMode::Snapshot;
         st.compare.split = 0.3;
-        st.compare.snapshot = Some(Scene { shading: Shading::Vertex, ..Scene::default() });
+        st.compare.snapshot = Some(Scene {
+            shading: Shading::Vertex,
+            ..Scene::default()
+        });
         st.terms.solo = Some(0);
         st.over_range.mark = false;
     }
@@ -447,17 +604,28 @@ fn the_instruments_come_back_after_a_restart_as_they_were_left() {
 
     let restored: UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
     let restored = restored.validated();
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(move |cc| App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), restored));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(move |cc| App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), restored));
     h.run();
     assert_eq!(h.state().instruments.state, left, "the instruments as they were left");
     {
         use egui_kittest::kittest::Queryable;
-        assert!(h.query_all_by_label_contains("snapshot").next().is_some(), "the window is open on the comparison with the snapshot");
+        assert!(
+            h.query_all_by_label_contains("snapshot").next().is_some(),
+            "the window is open on the comparison with the snapshot"
+        );
     }
 
     // What a file edited by hand (or an older version) could hold is checked on the way in.
     let mut bad = UiState::default();
-    bad.instruments.inspector.pin = Some(Pin { pixel: [1, 1], position: glam::DVec3::NAN, normal: glam::DVec3::Y, front: true });
+    bad.instruments.inspector.pin = Some(Pin {
+        pixel: [1, 1],
+        position: glam::DVec3::NAN,
+        normal: glam::DVec3::Y,
+        front: true,
+    });
     bad.instruments.compare.split = 7.0;
     bad.instruments.compare.preset = "unobtainium".into();
     let mut broken = Scene::default();
@@ -472,7 +640,10 @@ fn the_instruments_come_back_after_a_restart_as_they_were_left() {
 
 #[test]
 fn one_light_term_view_applies_to_the_screen_view() {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
     h.state_mut().open_shipped("three-lights").expect("three-lights ships");
     h.run();
     let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;

@@ -36,7 +36,16 @@ fn every_shipped_scene_renders_on_the_cpu() {
     let dir = tempfile::tempdir().unwrap();
     for scene in shipped_scenes() {
         let out = dir.path().join("out.png");
-        let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu", "--size", "160x120"]);
+        let o = run(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--backend",
+            "cpu",
+            "--size",
+            "160x120",
+        ]);
         assert!(o.status.success(), "{}: {}", scene.display(), stderr(&o));
         let img = image::open(&out).unwrap().to_rgb8();
         assert_eq!(img.dimensions(), (160, 120));
@@ -55,11 +64,24 @@ fn cpu_render_is_deterministic_and_encodes_linear_by_default() {
     let b = dir.path().join("b.png");
     let s = dir.path().join("s.png");
     for (p, extra) in [(&a, None), (&b, None), (&s, Some("--srgb"))] {
-        let mut args = vec!["render", scene.to_str().unwrap(), "-o", p.to_str().unwrap(), "--backend", "cpu", "--size", "96x96"];
+        let mut args = vec![
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            p.to_str().unwrap(),
+            "--backend",
+            "cpu",
+            "--size",
+            "96x96",
+        ];
         args.extend(extra);
         assert!(run(&args).status.success());
     }
-    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap(), "two renders differ");
+    assert_eq!(
+        std::fs::read(&a).unwrap(),
+        std::fs::read(&b).unwrap(),
+        "two renders differ"
+    );
     // sRGB encoding brightens every mid-tone pixel.
     let (la, ls) = (image::open(&a).unwrap().to_rgb8(), image::open(&s).unwrap().to_rgb8());
     let centre = (48, 48);
@@ -75,7 +97,18 @@ fn term_images_add_up_to_the_full_image() {
     let mut imgs = Vec::new();
     for term in ["full", "emission", "ambient", "diffuse", "specular"] {
         let p = dir.path().join(format!("{term}.png"));
-        let o = run(&["render", scene.to_str().unwrap(), "-o", p.to_str().unwrap(), "--backend", "cpu", "--size", "64x64", "--term", term]);
+        let o = run(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            p.to_str().unwrap(),
+            "--backend",
+            "cpu",
+            "--size",
+            "64x64",
+            "--term",
+            term,
+        ]);
         assert!(o.status.success(), "{}", stderr(&o));
         imgs.push(image::open(&p).unwrap().to_rgb8());
     }
@@ -142,11 +175,23 @@ fn broken_scene_files_name_file_line_key_and_range() {
     for (name, text, expect) in cases {
         let scene = write_scene(dir.path(), &format!("{name}.toml"), &text);
         let out = dir.path().join(format!("{name}.png"));
-        let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu", "--size", "32x32"]);
+        let o = run(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--backend",
+            "cpu",
+            "--size",
+            "32x32",
+        ]);
         let err = stderr(&o);
         assert!(!o.status.success(), "{name}: accepted");
         assert_eq!(o.status.code(), Some(1), "{name}: {err}");
-        assert!(err.contains(&format!("{name}.toml:")), "{name}: message lacks the file: {err}");
+        assert!(
+            err.contains(&format!("{name}.toml:")),
+            "{name}: message lacks the file: {err}"
+        );
         for e in expect {
             assert!(err.contains(e), "{name}: message lacks `{e}`: {err}");
         }
@@ -160,16 +205,50 @@ fn bad_arguments_are_refused_before_work_starts() {
     let dir = tempfile::tempdir().unwrap();
     let scene = root().join("assets/scenes/lecture-point-light.toml");
     let out = dir.path().join("x.png");
-    let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--size", "100000x100000"]);
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--size",
+        "100000x100000",
+    ]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("1 to 8192"), "{}", stderr(&o));
-    let o = run(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--size", "8192x8192"]);
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--size",
+        "8192x8192",
+    ]);
     assert!(stderr(&o).contains("at most 40000000"), "{}", stderr(&o));
-    let o = run(&["render", scene.to_str().unwrap(), "-o", "/nonexistent-dir/x.png", "--backend", "cpu", "--size", "8x8"]);
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        "/nonexistent-dir/x.png",
+        "--backend",
+        "cpu",
+        "--size",
+        "8x8",
+    ]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("/nonexistent-dir/x.png"), "{}", stderr(&o));
-    let o = run(&["render", "/no/such/scene.toml", "-o", out.to_str().unwrap(), "--backend", "cpu"]);
-    assert!(stderr(&o).contains("/no/such/scene.toml: cannot read"), "{}", stderr(&o));
+    let o = run(&[
+        "render",
+        "/no/such/scene.toml",
+        "-o",
+        out.to_str().unwrap(),
+        "--backend",
+        "cpu",
+    ]);
+    assert!(
+        stderr(&o).contains("/no/such/scene.toml: cannot read"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!out.exists());
 }
 
@@ -179,7 +258,14 @@ fn a_failed_render_keeps_the_previous_image() {
     let out = dir.path().join("keep.png");
     std::fs::write(&out, b"previous").unwrap();
     let bad = write_scene(dir.path(), "bad.toml", "model = \"nope\"\n");
-    let o = run(&["render", bad.to_str().unwrap(), "-o", out.to_str().unwrap(), "--backend", "cpu"]);
+    let o = run(&[
+        "render",
+        bad.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--backend",
+        "cpu",
+    ]);
     assert!(!o.status.success());
     assert_eq!(std::fs::read(&out).unwrap(), b"previous");
 }
@@ -197,7 +283,11 @@ fn eval_prints_the_lectures_terms() {
          position = [0.0, 0.0, 2.0]\nattenuation = [1.0, 0.5, 0.25]\n",
     );
     let pts = dir.path().join("p.json");
-    std::fs::write(&pts, r#"[{"position":[0,0,0],"normal":[0,0,1]}, {"position":[0,0,0],"normal":[0,0,-1]}]"#).unwrap();
+    std::fs::write(
+        &pts,
+        r#"[{"position":[0,0,0],"normal":[0,0,1]}, {"position":[0,0,0],"normal":[0,0,-1]}]"#,
+    )
+    .unwrap();
     let o = run(&["eval", scene.to_str().unwrap(), pts.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -223,14 +313,25 @@ fn compare_reports_and_fails_past_thresholds() {
     let dir = tempfile::tempdir().unwrap();
     let a = dir.path().join("a.png");
     let b = dir.path().join("b.png");
-    image::RgbImage::from_pixel(32, 32, image::Rgb([100, 100, 100])).save(&a).unwrap();
+    image::RgbImage::from_pixel(32, 32, image::Rgb([100, 100, 100]))
+        .save(&a)
+        .unwrap();
     let mut img = image::RgbImage::from_pixel(32, 32, image::Rgb([100, 100, 100]));
     img.put_pixel(3, 3, image::Rgb([110, 100, 100]));
     img.save(&b).unwrap();
     let o = run(&["compare", a.to_str().unwrap(), a.to_str().unwrap(), "--max-diff", "0"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let diff = dir.path().join("d.png");
-    let o = run(&["compare", a.to_str().unwrap(), b.to_str().unwrap(), "--max-diff", "4", "--json", "--diff", diff.to_str().unwrap()]);
+    let o = run(&[
+        "compare",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--max-diff",
+        "4",
+        "--json",
+        "--diff",
+        diff.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["max_diff"], 10);
@@ -250,10 +351,18 @@ fn msaa_renders_smoother_edges_and_bad_counts_are_refused() {
         let o = run(&["render", scene, "-o", out, "--size", "64x64", "--msaa", n]);
         assert!(o.status.success(), "--msaa {n}: {}", stderr(&o));
     }
-    assert_ne!(std::fs::read(&one).unwrap(), std::fs::read(&four).unwrap(), "4 samples change the silhouette");
+    assert_ne!(
+        std::fs::read(&one).unwrap(),
+        std::fs::read(&four).unwrap(),
+        "4 samples change the silhouette"
+    );
     let o = run(&["render", scene, "-o", &bad, "--size", "64x64", "--msaa", "3"]);
     assert!(!o.status.success());
-    assert!(stderr(&o).contains("3 samples per pixel is not available") && stderr(&o).contains("allowed: 1, "), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("3 samples per pixel is not available") && stderr(&o).contains("allowed: 1, "),
+        "{}",
+        stderr(&o)
+    );
     let o = run(&["render", scene, "-o", &bad, "--msaa", "4", "--backend", "cpu"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("--msaa 4 needs the GPU renderer"), "{}", stderr(&o));
@@ -269,7 +378,20 @@ fn bench_writes_its_table_csv_json_and_plot() {
     let dir = tempfile::tempdir().unwrap();
     let scene = root().join("assets/scenes/gouraud-coarse.toml");
     let out = dir.path().join("bench");
-    let o = run(&["bench", scene.to_str().unwrap(), "--size", "48x48", "--frames", "1", "--no-scaling", "--no-cpu", "--msaa", "3,4", "--out", out.to_str().unwrap()]);
+    let o = run(&[
+        "bench",
+        scene.to_str().unwrap(),
+        "--size",
+        "48x48",
+        "--frames",
+        "1",
+        "--no-scaling",
+        "--no-cpu",
+        "--msaa",
+        "3,4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("skipped 3"), "{stdout}");
@@ -278,8 +400,12 @@ fn bench_writes_its_table_csv_json_and_plot() {
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let col = header.iter().position(|h| *h == "samples").expect("a samples column");
     let samples: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(col).unwrap()).collect();
-    assert!(samples.contains(&"4") && samples.contains(&"1") && !samples.contains(&"3"), "{samples:?}");
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
+    assert!(
+        samples.contains(&"4") && samples.contains(&"1") && !samples.contains(&"3"),
+        "{samples:?}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("bench.json")).unwrap()).unwrap();
     assert_eq!(json["rows"].as_array().unwrap().len(), csv.lines().count() - 1);
     let plot = image::open(out.join("gouraud-coarse.png")).unwrap();
     assert_eq!((plot.width(), plot.height()), (900, 560));

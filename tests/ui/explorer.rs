@@ -2,7 +2,7 @@
 //! edits change the scene and the rendered pixels, shipped scenes load, a broken file shows
 //! its errors and keeps the scene, and whole-window snapshots of every panel and view.
 
-mod common;
+use crate::common;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -11,7 +11,10 @@ use lightlab::app::{App, Field, SHIPPED, Tab, UiState};
 use lightlab::shading::{LightKind, Model};
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     // The render time in the status bar varies from run to run: keep it out of the snapshots.
     h.state_mut().show_timings = false;
     h
@@ -26,7 +29,11 @@ fn out_dir() -> std::path::PathBuf {
 
 /// The screen view's pixels as rendered by the GPU renderer.
 fn pixels(h: &Harness<'_, App>) -> Vec<u8> {
-    let (w, ht, rgb) = h.state().viewport.read_rgb8().expect("the viewport was rendered on the GPU");
+    let (w, ht, rgb) = h
+        .state()
+        .viewport
+        .read_rgb8()
+        .expect("the viewport was rendered on the GPU");
     assert!(w > 100 && ht > 100, "{w}x{ht}");
     rgb
 }
@@ -67,7 +74,11 @@ fn material_drag_value_changes_scene_and_pixels() {
     h.run();
     assert_eq!(h.state().state.scene.material.shininess, 4.0);
     let after = pixels(&h);
-    assert!(differing(&before, &after) > 500, "the highlight did not change ({} pixels)", differing(&before, &after));
+    assert!(
+        differing(&before, &after) > 500,
+        "the highlight did not change ({} pixels)",
+        differing(&before, &after)
+    );
 }
 
 #[test]
@@ -79,7 +90,10 @@ fn light_kind_switch_changes_scene_and_pixels() {
     let before = pixels(&h);
     h.get_by_label("Directional").click();
     h.run();
-    assert!(matches!(h.state().state.scene.lights[0].kind, LightKind::Directional { .. }));
+    assert!(matches!(
+        h.state().state.scene.lights[0].kind,
+        LightKind::Directional { .. }
+    ));
     let after = pixels(&h);
     assert!(differing(&before, &after) > 500, "{}", differing(&before, &after));
     h.get_by_label("Spot").click();
@@ -93,7 +107,11 @@ fn command_view_drag_changes_scene_and_pixels() {
     let mut h = harness();
     h.run();
     let before = pixels(&h);
-    let rect = *h.state().cell_rects.get(&Field::Shininess).expect("ns is in the command view");
+    let rect = *h
+        .state()
+        .cell_rects
+        .get(&Field::Shininess)
+        .expect("ns is in the command view");
     let start = rect.center();
     let ns0 = h.state().state.scene.material.shininess;
     h.hover_at(start);
@@ -120,7 +138,11 @@ fn command_view_opengl_cutoff_makes_a_spotlight() {
     h.state_mut().state.scene.model = Model::OpenGl;
     h.run();
     assert_eq!(h.state().state.scene.lights[0].kind.name(), "point");
-    let rect = *h.state().cell_rects.get(&Field::SpotCutoff(0)).expect("GL_SPOT_CUTOFF cell");
+    let rect = *h
+        .state()
+        .cell_rects
+        .get(&Field::SpotCutoff(0))
+        .expect("GL_SPOT_CUTOFF cell");
     let start = rect.center();
     h.hover_at(start);
     h.step();
@@ -146,12 +168,17 @@ fn every_shipped_scene_loads_and_renders() {
     h.run();
     for (name, _) in SHIPPED {
         let expected = lightlab::app::shipped(name).unwrap_or_else(|e| panic!("{name}: {e}"));
-        h.state_mut().open_shipped(name).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        h.state_mut()
+            .open_shipped(name)
+            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         h.run();
         let app = h.state();
         assert_eq!(app.state.scene, expected, "{name}");
         assert!(app.viewport.error.is_none(), "{name}: {:?}", app.viewport.error);
-        assert!(pixels(&h).chunks(3).any(|p| p.iter().any(|c| *c > 40)), "{name}: black image");
+        assert!(
+            pixels(&h).chunks(3).any(|p| p.iter().any(|c| *c > 40)),
+            "{name}: black image"
+        );
     }
     h.state_mut().open_shipped("three-lights").expect("three-lights");
     h.run();
@@ -162,15 +189,26 @@ fn every_shipped_scene_loads_and_renders() {
 fn broken_file_shows_the_errors_and_keeps_the_scene() {
     // A fixed relative path: it is shown in the snapshot.
     let path = out_dir().join("broken.toml");
-    std::fs::write(&path, "model = \"opengl\"\n[material]\nshininess = 500.0\n[[light]]\ntype = \"laser\"\n").expect("write");
+    std::fs::write(
+        &path,
+        "model = \"opengl\"\n[material]\nshininess = 500.0\n[[light]]\ntype = \"laser\"\n",
+    )
+    .expect("write");
     let mut h = harness();
     h.run();
     h.state_mut().state.scene.material.shininess = 77.0;
     h.run();
     let before = h.state().state.scene.clone();
     let err = h.state_mut().open_scene(&path).expect_err("the file is broken");
-    assert!(err.iter().any(|l| l.contains("broken.toml:3:") && l.contains("material.shininess")), "{err:?}");
-    assert!(err.iter().any(|l| l.contains("broken.toml:5:") && l.contains("laser")), "{err:?}");
+    assert!(
+        err.iter()
+            .any(|l| l.contains("broken.toml:3:") && l.contains("material.shininess")),
+        "{err:?}"
+    );
+    assert!(
+        err.iter().any(|l| l.contains("broken.toml:5:") && l.contains("laser")),
+        "{err:?}"
+    );
     h.run();
     assert_eq!(h.state().state.scene, before, "the scene changed");
     h.get_by_label_contains("nothing was opened");
@@ -213,7 +251,11 @@ fn save_then_open_round_trips_through_the_files_tab() {
 fn panel_and_view_snapshots() {
     let mut h = harness();
     h.run();
-    for (tab, name) in [(Tab::Material, "material-panel"), (Tab::LightModel, "light-model-panel"), (Tab::Object, "object-panel")] {
+    for (tab, name) in [
+        (Tab::Material, "material-panel"),
+        (Tab::LightModel, "light-model-panel"),
+        (Tab::Object, "object-panel"),
+    ] {
         h.state_mut().state.tab = tab;
         h.run();
         h.snapshot(format!("ui/{name}"));
@@ -236,7 +278,11 @@ fn panel_and_view_snapshots() {
 #[test]
 fn world_view_drag_moves_the_light() {
     let mut h = harness();
-    h.state_mut().state.views = lightlab::app::Views { screen: false, world: true, command: false };
+    h.state_mut().state.views = lightlab::app::Views {
+        screen: false,
+        world: true,
+        command: false,
+    };
     h.run();
     let p0 = h.state().state.scene.lights[0].kind.position().expect("point light");
     // Find the light's gizmo: the label "L0" is painted next to it, so project it ourselves.

@@ -23,17 +23,39 @@ fn every_shipped_lesson_loads_and_every_step_renders() {
         assert!(!l.title.is_empty());
         for (i, step) in l.steps.iter().enumerate() {
             let what = format!("{} step {}", dir.display(), i + 1);
-            assert!(step.text.split_whitespace().count() >= 30, "{what}: the text is too short");
-            assert!((2..=4).contains(&step.try_this.len()), "{what}: {} things to try", step.try_this.len());
+            assert!(
+                step.text.split_whitespace().count() >= 30,
+                "{what}: the text is too short"
+            );
+            assert!(
+                (2..=4).contains(&step.try_this.len()),
+                "{what}: {} things to try",
+                step.try_this.len()
+            );
             let mesh = lightlab::mesh::build(&step.scene.object).unwrap_or_else(|e| panic!("{what}: {e}"));
-            let img = render(&step.scene, &mesh, &RenderOptions { width: 96, height: 96, term: Term::Full });
-            assert!(img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()), "{what}: NaN or inf");
+            let img = render(
+                &step.scene,
+                &mesh,
+                &RenderOptions {
+                    width: 96,
+                    height: 96,
+                    term: Term::Full,
+                },
+            );
+            assert!(
+                img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()),
+                "{what}: NaN or inf"
+            );
             let rgb = img.to_rgb8(step.scene.background, Encoding::Linear);
             let lit = rgb.chunks_exact(3).filter(|p| p.iter().any(|&c| c > 40)).count();
             assert!(lit > 96 * 96 / 8, "{what}: only {lit} lit pixels");
         }
         // Every scene and text file in the folder belongs to a step (no forgotten files).
-        let used: BTreeSet<PathBuf> = l.steps.iter().flat_map(|s| [s.scene_path.clone(), s.text_path.clone()]).collect();
+        let used: BTreeSet<PathBuf> = l
+            .steps
+            .iter()
+            .flat_map(|s| [s.scene_path.clone(), s.text_path.clone()])
+            .collect();
         for entry in std::fs::read_dir(&dir).expect("read lesson folder") {
             let p = entry.expect("entry").path();
             if p.file_name().is_some_and(|n| n == LESSON_FILE) {
@@ -58,7 +80,10 @@ fn the_illumination_lesson_walks_the_lecture() {
     assert_eq!(enabled(1), 0);
     assert!(s(1).ambient.min_element() > 0.0 && s(1).material.ambient.min_element() > 0.0);
     // 3. Diffuse only: no ambient, no specular.
-    assert_eq!((s(2).ambient.max_element(), s(2).material.specular.max_element()), (0.0, 0.0));
+    assert_eq!(
+        (s(2).ambient.max_element(), s(2).material.specular.max_element()),
+        (0.0, 0.0)
+    );
     // 4, 5. The same specular sphere with a low and a high ns.
     assert!(s(3).material.shininess < 20.0 && s(4).material.shininess > 100.0);
     assert_eq!(s(3).material.specular, s(4).material.specular);
@@ -68,9 +93,17 @@ fn the_illumination_lesson_walks_the_lecture() {
     // 7. Several lights.
     assert!(enabled(6) >= 2);
     // 8. Radial attenuation, no spot.
-    assert!(s(7).lights.iter().any(|l| matches!(l.kind, LightKind::Point { attenuation, .. } if attenuation.0[2] > 0.0)));
+    assert!(
+        s(7).lights
+            .iter()
+            .any(|l| matches!(l.kind, LightKind::Point { attenuation, .. } if attenuation.0[2] > 0.0))
+    );
     // 9. A spotlight with angular attenuation.
-    assert!(s(8).lights.iter().any(|l| matches!(l.kind, LightKind::Spot { exponent, cutoff, .. } if exponent > 0.0 && cutoff < 90.0)));
+    assert!(
+        s(8).lights
+            .iter()
+            .any(|l| matches!(l.kind, LightKind::Spot { exponent, cutoff, .. } if exponent > 0.0 && cutoff < 90.0))
+    );
     // 10. Colour: a light or the material is not grey.
     let grey = |c: lightlab::shading::Rgb| c.max_element() - c.min_element() < 1e-9;
     assert!(!grey(s(9).material.diffuse) || s(9).lights.iter().any(|l| !grey(l.diffuse)));
@@ -86,10 +119,22 @@ fn the_step_images_differ_where_the_lesson_says_they_should() {
     let levels = |i: usize| {
         let s = &l.steps[i].scene;
         let mesh = lightlab::mesh::build(&s.object).expect("mesh");
-        let img = render(s, &mesh, &RenderOptions { width: 64, height: 64, term: Term::Full });
+        let img = render(
+            s,
+            &mesh,
+            &RenderOptions {
+                width: 64,
+                height: 64,
+                term: Term::Full,
+            },
+        );
         let rgb = img.to_rgb8(s.background, Encoding::Linear);
-        let covered: BTreeSet<[u8; 3]> =
-            rgb.chunks_exact(3).zip(&img.covered).filter(|(_, c)| **c).map(|(p, _)| [p[0], p[1], p[2]]).collect();
+        let covered: BTreeSet<[u8; 3]> = rgb
+            .chunks_exact(3)
+            .zip(&img.covered)
+            .filter(|(_, c)| **c)
+            .map(|(p, _)| [p[0], p[1], p[2]])
+            .collect();
         covered.len()
     };
     assert_eq!(levels(0), 1, "the unlit sphere is not flat");
@@ -107,13 +152,37 @@ fn broken_lesson_files_give_located_errors() {
     let good = "title = \"T\"\n[[step]]\ntitle = \"S\"\nscene = \"s.toml\"\ntext = \"s.md\"\ntry = [\"a\"]\n";
     let cases: Vec<(&str, String, Vec<&str>)> = vec![
         ("syntax", "title = \"T\n".into(), vec!["lesson.toml:1:"]),
-        ("unknown key", good.replace("try", "tyr"), vec!["lesson.toml:6:1:", "`step[0].tyr`", "unknown field"]),
-        ("wrong type", good.replace("title = \"S\"", "title = 5"), vec!["lesson.toml:3:9:", "`step[0].title`", "expected"]),
-        ("missing scene", good.replace("s.toml", "nope.toml"), vec!["lesson.toml:4:9:", "`step[0].scene`", "nope.toml does not exist"]),
-        ("missing text", good.replace("s.md", "nope.md"), vec!["lesson.toml:5:8:", "`step[0].text`", "nope.md"]),
-        ("broken scene", good.replace("s.toml", "bad.toml"), vec!["lesson.toml:4:9:", "bad.toml:2:1:", "`camera.zoom`"]),
+        (
+            "unknown key",
+            good.replace("try", "tyr"),
+            vec!["lesson.toml:6:1:", "`step[0].tyr`", "unknown field"],
+        ),
+        (
+            "wrong type",
+            good.replace("title = \"S\"", "title = 5"),
+            vec!["lesson.toml:3:9:", "`step[0].title`", "expected"],
+        ),
+        (
+            "missing scene",
+            good.replace("s.toml", "nope.toml"),
+            vec!["lesson.toml:4:9:", "`step[0].scene`", "nope.toml does not exist"],
+        ),
+        (
+            "missing text",
+            good.replace("s.md", "nope.md"),
+            vec!["lesson.toml:5:8:", "`step[0].text`", "nope.md"],
+        ),
+        (
+            "broken scene",
+            good.replace("s.toml", "bad.toml"),
+            vec!["lesson.toml:4:9:", "bad.toml:2:1:", "`camera.zoom`"],
+        ),
         ("no steps", "title = \"T\"\n".into(), vec!["`step`", "no steps"]),
-        ("no title", good.replace("title = \"T\"\n", ""), vec!["lesson.toml:1:1:", "`title`: missing"]),
+        (
+            "no title",
+            good.replace("title = \"T\"\n", ""),
+            vec!["lesson.toml:1:1:", "`title`: missing"],
+        ),
     ];
     for (name, text, expect) in cases {
         let d = tempfile::tempdir().expect("tempdir");
@@ -121,7 +190,9 @@ fn broken_lesson_files_give_located_errors() {
         write(d.path(), "s.md", "Text.\n");
         write(d.path(), "bad.toml", "[camera]\nzoom = 2.0\n");
         write(d.path(), LESSON_FILE, &text);
-        let e = lesson::load(d.path()).err().unwrap_or_else(|| panic!("{name}: accepted"));
+        let e = lesson::load(d.path())
+            .err()
+            .unwrap_or_else(|| panic!("{name}: accepted"));
         assert!(matches!(e, LessonError::Invalid { .. }), "{name}: {e}");
         let msg = e.to_string();
         for x in expect {

@@ -8,13 +8,37 @@ use lightlab::scene::{self, Object, Scene, Shape};
 use lightlab::shading::*;
 
 fn head_on(model: Model, material: Material, lights: &[Light], p: DVec3, n: DVec3) -> Evaluation {
-    let lighting = Lighting { model, ambient: Rgb::splat(0.1), two_sided: false, lights };
-    let viewer = Viewer { eye: DVec3::new(0.0, 0.0, 5.0), direction: DVec3::Z, local: false };
-    evaluate(&lighting, &material, &SurfacePoint { position: p, normal: n, facing: Facing::Front }, &viewer)
+    let lighting = Lighting {
+        model,
+        ambient: Rgb::splat(0.1),
+        two_sided: false,
+        lights,
+    };
+    let viewer = Viewer {
+        eye: DVec3::new(0.0, 0.0, 5.0),
+        direction: DVec3::Z,
+        local: false,
+    };
+    evaluate(
+        &lighting,
+        &material,
+        &SurfacePoint {
+            position: p,
+            normal: n,
+            facing: Facing::Front,
+        },
+        &viewer,
+    )
 }
 
 fn shiny(ns: f64) -> Material {
-    Material { ambient: Rgb::ZERO, diffuse: Rgb::ZERO, specular: Rgb::ONE, emission: Rgb::ZERO, shininess: ns }
+    Material {
+        ambient: Rgb::ZERO,
+        diffuse: Rgb::ZERO,
+        specular: Rgb::ONE,
+        emission: Rgb::ZERO,
+        shininess: ns,
+    }
 }
 
 fn dir(d: DVec3) -> Light {
@@ -23,8 +47,12 @@ fn dir(d: DVec3) -> Light {
 
 fn all_finite(e: &Evaluation) -> bool {
     let p = &e.point;
-    [p.emission, p.ambient, p.diffuse, p.specular, p.unclamped, p.color].iter().all(|v| v.is_finite() && v.min_element() >= 0.0)
-        && e.lights.iter().all(|t| t.f_rad.is_finite() && t.f_ang.is_finite() && t.total().is_finite())
+    [p.emission, p.ambient, p.diffuse, p.specular, p.unclamped, p.color]
+        .iter()
+        .all(|v| v.is_finite() && v.min_element() >= 0.0)
+        && e.lights
+            .iter()
+            .all(|t| t.f_rad.is_finite() && t.f_ang.is_finite() && t.total().is_finite())
 }
 
 #[test]
@@ -33,7 +61,9 @@ fn shininess_from_zero_to_1e30() {
     let off = |ns: f64, model: Model| {
         let a: f64 = 0.02; // L tilted by a; R is then 2a away from L about N, V is z: V·R = cos(a).
         let l = DVec3::new(a.sin(), 0.0, a.cos());
-        head_on(model, shiny(ns), &[dir(-l)], DVec3::ZERO, DVec3::Z).lights[0].specular.x
+        head_on(model, shiny(ns), &[dir(-l)], DVec3::ZERO, DVec3::Z).lights[0]
+            .specular
+            .x
     };
     for model in [Model::Textbook, Model::OpenGl] {
         assert_eq!(off(0.0, model), 1.0, "0^0 rule / ns = 0 lobe is 1");
@@ -63,7 +93,13 @@ fn spot_exponent_extremes_and_cutoffs() {
             attenuation: Attenuation::default(),
         })
     };
-    let m = Material { ambient: Rgb::ZERO, diffuse: Rgb::ONE, specular: Rgb::ZERO, emission: Rgb::ZERO, shininess: 0.0 };
+    let m = Material {
+        ambient: Rgb::ZERO,
+        diffuse: Rgb::ONE,
+        specular: Rgb::ZERO,
+        emission: Rgb::ZERO,
+        shininess: 0.0,
+    };
     let at = |x: f64, cutoff: f64, exponent: f64, model: Model| {
         head_on(model, m, &[spot(cutoff, exponent)], DVec3::new(x, 0.0, 0.0), DVec3::Z).lights[0].f_ang
     };
@@ -94,8 +130,19 @@ fn spot_exponent_extremes_and_cutoffs() {
 
 #[test]
 fn attenuation_extremes() {
-    let point = |pos: DVec3, a: [f64; 3]| Light::white(LightKind::Point { position: pos, attenuation: Attenuation(a) });
-    let m = Material { ambient: Rgb::ZERO, diffuse: Rgb::splat(0.5), specular: Rgb::ZERO, emission: Rgb::ZERO, shininess: 0.0 };
+    let point = |pos: DVec3, a: [f64; 3]| {
+        Light::white(LightKind::Point {
+            position: pos,
+            attenuation: Attenuation(a),
+        })
+    };
+    let m = Material {
+        ambient: Rgb::ZERO,
+        diffuse: Rgb::splat(0.5),
+        specular: Rgb::ZERO,
+        emission: Rgb::ZERO,
+        shininess: 0.0,
+    };
     let z2 = DVec3::new(0.0, 0.0, 2.0);
     // All zero: f_rad = 1/max(0, 1e-12) = 1e12; the sum is far above 1 and clamps to 1.
     let e = head_on(Model::Textbook, m, &[point(z2, [0.0; 3])], DVec3::ZERO, DVec3::Z);
@@ -103,21 +150,45 @@ fn attenuation_extremes() {
     assert_eq!(e.point.color, Rgb::ONE);
     assert!(e.point.unclamped.x > 1e11 && all_finite(&e));
     // a0 tiny and d = 0 (light on the surface): L = 0, so no diffuse; f_rad floored.
-    let e = head_on(Model::Textbook, m, &[point(DVec3::ZERO, [1e-30, 0.0, 0.0])], DVec3::ZERO, DVec3::Z);
+    let e = head_on(
+        Model::Textbook,
+        m,
+        &[point(DVec3::ZERO, [1e-30, 0.0, 0.0])],
+        DVec3::ZERO,
+        DVec3::Z,
+    );
     assert_eq!(e.lights[0].f_rad, 1e12);
     assert_eq!(e.lights[0].diffuse, Rgb::ZERO);
     // Huge coefficients: practically black, still finite.
-    let e = head_on(Model::OpenGl, m, &[point(z2, [1e30, 1e30, 1e30])], DVec3::ZERO, DVec3::Z);
+    let e = head_on(
+        Model::OpenGl,
+        m,
+        &[point(z2, [1e30, 1e30, 1e30])],
+        DVec3::ZERO,
+        DVec3::Z,
+    );
     assert!(e.lights[0].f_rad > 0.0 && e.lights[0].f_rad < 1e-29 && all_finite(&e));
     // d huge (1e30): d² = 1e60 is fine in f64; f_rad = 1/(1 + 1e60) ≈ 1e-60.
-    let e = head_on(Model::Textbook, m, &[point(DVec3::new(0.0, 0.0, 1e30), [1.0, 0.0, 1.0])], DVec3::ZERO, DVec3::Z);
+    let e = head_on(
+        Model::Textbook,
+        m,
+        &[point(DVec3::new(0.0, 0.0, 1e30), [1.0, 0.0, 1.0])],
+        DVec3::ZERO,
+        DVec3::Z,
+    );
     assert!((e.lights[0].f_rad - 1e-60).abs() < 1e-72);
     assert!((e.lights[0].n_dot_l - 1.0).abs() < 1e-15);
 }
 
 #[test]
 fn geometry_extremes() {
-    let m = Material { ambient: Rgb::splat(0.2), diffuse: Rgb::ONE, specular: Rgb::ONE, emission: Rgb::ZERO, shininess: 10.0 };
+    let m = Material {
+        ambient: Rgb::splat(0.2),
+        diffuse: Rgb::ONE,
+        specular: Rgb::ONE,
+        emission: Rgb::ZERO,
+        shininess: 10.0,
+    };
     // Grazing light, N·L = ±ε: diffuse is ε·kd or nothing, continuously.
     for eps in [1e-12, -1e-12] {
         let l = DVec3::new((1.0f64 - eps * eps).sqrt(), 0.0, eps);
@@ -126,28 +197,55 @@ fn geometry_extremes() {
     }
     // Zero and non-unit normals.
     let e = head_on(Model::OpenGl, m, &[dir(-DVec3::Z)], DVec3::ZERO, DVec3::ZERO);
-    assert!((e.point.unclamped - Rgb::splat(0.2 * 0.1)).abs().max_element() < 1e-15, "only ka·Ia");
+    assert!(
+        (e.point.unclamped - Rgb::splat(0.2 * 0.1)).abs().max_element() < 1e-15,
+        "only ka·Ia"
+    );
     let a = head_on(Model::OpenGl, m, &[dir(-DVec3::Z)], DVec3::ZERO, DVec3::Z * 1e-20);
     let b = head_on(Model::OpenGl, m, &[dir(-DVec3::Z)], DVec3::ZERO, DVec3::Z * 1e20);
     assert_eq!(a.point.unclamped, b.point.unclamped);
     // Coordinates of 1e20 and 1e-20: directions stay exact.
-    let far = Light::white(LightKind::Point { position: DVec3::new(0.0, 0.0, 1e20), attenuation: Attenuation::default() });
+    let far = Light::white(LightKind::Point {
+        position: DVec3::new(0.0, 0.0, 1e20),
+        attenuation: Attenuation::default(),
+    });
     let e = head_on(Model::Textbook, m, &[far], DVec3::new(1e-20, 0.0, 0.0), DVec3::Z);
     assert!((e.lights[0].n_dot_l - 1.0).abs() < 1e-15 && all_finite(&e));
     // Colours above 1 and zero everywhere.
-    let bright = Light { diffuse: Rgb::splat(1000.0), specular: Rgb::splat(1000.0), ..dir(-DVec3::Z) };
+    let bright = Light {
+        diffuse: Rgb::splat(1000.0),
+        specular: Rgb::splat(1000.0),
+        ..dir(-DVec3::Z)
+    };
     let e = head_on(Model::Textbook, m, &[bright], DVec3::ZERO, DVec3::Z);
     assert_eq!(e.point.color, Rgb::ONE);
     assert!(e.point.unclamped.x > 1000.0);
-    let black = Material { ambient: Rgb::ZERO, diffuse: Rgb::ZERO, specular: Rgb::ZERO, emission: Rgb::ZERO, shininess: 0.0 };
+    let black = Material {
+        ambient: Rgb::ZERO,
+        diffuse: Rgb::ZERO,
+        specular: Rgb::ZERO,
+        emission: Rgb::ZERO,
+        shininess: 0.0,
+    };
     let e = head_on(Model::OpenGl, black, &[], DVec3::ZERO, DVec3::Z);
     assert_eq!(e.point.color, Rgb::ZERO);
 }
 
 fn render_ok(s: &Scene) -> lightlab::cpu::Image {
     let m = mesh::build(&s.object).unwrap();
-    let img = render(s, &m, &RenderOptions { width: 64, height: 64, ..Default::default() });
-    assert!(img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()), "NaN or Inf in a pixel");
+    let img = render(
+        s,
+        &m,
+        &RenderOptions {
+            width: 64,
+            height: 64,
+            ..Default::default()
+        },
+    );
+    assert!(
+        img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()),
+        "NaN or Inf in a pixel"
+    );
     img
 }
 
@@ -165,14 +263,26 @@ fn camera_extremes_render_finite_images() {
     assert!(img.covered.iter().filter(|&&c| c).count() <= 1);
     // A degenerate (zero-area) triangle and a cube seen edge-on.
     s.camera.eye = DVec3::new(0.0, 0.0, 3.0);
-    s.object = Object::Shape { shape: Shape::Cube, detail: 1 };
+    s.object = Object::Shape {
+        shape: Shape::Cube,
+        detail: 1,
+    };
     let img = render_ok(&s);
     assert!(img.covered.iter().any(|&c| c));
     // eye = target is refused by the scene file.
-    let e = scene::parse("[camera]\neye = [1.0, 2.0, 3.0]\ntarget = [1.0, 2.0, 3.0]\n", "x.toml".as_ref(), None).unwrap_err();
+    let e = scene::parse(
+        "[camera]\neye = [1.0, 2.0, 3.0]\ntarget = [1.0, 2.0, 3.0]\n",
+        "x.toml".as_ref(),
+        None,
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("camera.eye"));
     // NaN and Inf are refused wherever a number goes.
-    for text in ["[material]\nshininess = inf\n", "[material]\ndiffuse = [nan, 0.0, 0.0]\n", "[camera]\nfov_y = -inf\n"] {
+    for text in [
+        "[material]\nshininess = inf\n",
+        "[material]\ndiffuse = [nan, 0.0, 0.0]\n",
+        "[camera]\nfov_y = -inf\n",
+    ] {
         assert!(scene::parse(text, "x.toml".as_ref(), None).is_err(), "{text}");
     }
 }
@@ -185,9 +295,21 @@ fn degenerate_triangles_are_skipped() {
         indices: vec![0, 1, 2, 3, 4, 5],
     };
     let s = Scene::default();
-    let img = render(&s, &m, &RenderOptions { width: 32, height: 32, ..Default::default() });
+    let img = render(
+        &s,
+        &m,
+        &RenderOptions {
+            width: 32,
+            height: 32,
+            ..Default::default()
+        },
+    );
     assert!(img.color.iter().all(|c| c.is_finite()));
     let mut m2 = m.clone();
     m2.generate_normals();
-    assert_eq!(m2.normals[1], DVec3::ZERO, "a vertex only on a zero-area triangle gets no normal");
+    assert_eq!(
+        m2.normals[1],
+        DVec3::ZERO,
+        "a vertex only on a zero-area triangle gets no normal"
+    );
 }

@@ -1,7 +1,7 @@
 //! Frame time of the explorer at 1280×800 with the default scene and with 8 lights, measured
 //! headless with egui_kittest on wgpu (lavapipe here): each frame orbits the camera, so the
 //! GPU renderer draws the scene anew, and the whole window is rendered and read back.
-//! `cargo test --release --test ui_bench -- --ignored --nocapture`
+//! `cargo test --release --test ui bench -- --ignored --nocapture`
 
 use std::time::Instant;
 
@@ -9,8 +9,10 @@ use egui_kittest::Harness;
 use lightlab::app::App;
 
 fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_scale: f32) -> (f64, f64, f64) {
-    let mut h: Harness<'static, App> =
-        Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h: Harness<'static, App> = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     if lights > 1 {
         h.state_mut().state.scene.lights = (0..lights).map(lightlab::app::panels::lights::new_light).collect();
     }
@@ -29,7 +31,11 @@ fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_sca
         times.push(t0.elapsed().as_secs_f64() * 1e3);
     }
     times.sort_by(f64::total_cmp);
-    (times.iter().sum::<f64>() / frames as f64, times[frames / 2], step_ms / frames as f64)
+    (
+        times.iter().sum::<f64>() / frames as f64,
+        times[frames / 2],
+        step_ms / frames as f64,
+    )
 }
 
 #[test]
@@ -37,7 +43,11 @@ fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_sca
 fn frame_time_1280x800() {
     use lightlab::app::Views;
     let all = Views::default();
-    let screen_only = Views { screen: true, world: false, command: false };
+    let screen_only = Views {
+        screen: true,
+        world: false,
+        command: false,
+    };
     for (lights, views, scale, name) in [
         (1, all, 1.0, "all views"),
         (8, all, 1.0, "all views"),

@@ -30,31 +30,43 @@ fn light_kind(m: Model) -> impl Strategy<Value = LightKind> {
     prop_oneof![
         dir().prop_map(|direction| LightKind::Directional { direction }),
         (vec3(10.0), att.clone()).prop_map(|(position, attenuation)| LightKind::Point { position, attenuation }),
-        (vec3(10.0), dir(), cutoff, 0.0..128.0, att).prop_map(|(position, direction, cutoff, exponent, attenuation)| {
-            LightKind::Spot { position, direction, cutoff, exponent, attenuation }
-        }),
+        (vec3(10.0), dir(), cutoff, 0.0..128.0, att).prop_map(
+            |(position, direction, cutoff, exponent, attenuation)| {
+                LightKind::Spot {
+                    position,
+                    direction,
+                    cutoff,
+                    exponent,
+                    attenuation,
+                }
+            }
+        ),
     ]
 }
 
 fn light(m: Model) -> impl Strategy<Value = Light> {
-    (light_kind(m), rgb(2.0), rgb(2.0), rgb(2.0), any::<bool>()).prop_map(|(kind, ambient, diffuse, specular, on)| Light {
-        kind,
-        ambient,
-        diffuse,
-        specular,
-        enabled: on,
+    (light_kind(m), rgb(2.0), rgb(2.0), rgb(2.0), any::<bool>()).prop_map(|(kind, ambient, diffuse, specular, on)| {
+        Light {
+            kind,
+            ambient,
+            diffuse,
+            specular,
+            enabled: on,
+        }
     })
 }
 
 fn material(m: Model) -> impl Strategy<Value = Material> {
     let max_ns = if m == Model::OpenGl { 128.0 } else { 1e6 };
-    (rgb(1.0), rgb(1.0), rgb(1.0), rgb(0.5), 0.0..max_ns).prop_map(|(ambient, diffuse, specular, emission, shininess)| Material {
-        ambient,
-        diffuse,
-        specular,
-        emission,
-        shininess,
-    })
+    (rgb(1.0), rgb(1.0), rgb(1.0), rgb(0.5), 0.0..max_ns).prop_map(
+        |(ambient, diffuse, specular, emission, shininess)| Material {
+            ambient,
+            diffuse,
+            specular,
+            emission,
+            shininess,
+        },
+    )
 }
 
 #[derive(Debug, Clone)]
@@ -85,18 +97,20 @@ fn case() -> impl Strategy<Value = Case> {
             vec3(10.0),
             any::<bool>(),
         )
-            .prop_map(|(model, ia, two_sided, lights, material, p, n, back, eye, local)| Case {
-                model,
-                ia,
-                two_sided,
-                lights,
-                material,
-                p,
-                n,
-                back,
-                eye,
-                local,
-            })
+            .prop_map(
+                |(model, ia, two_sided, lights, material, p, n, back, eye, local)| Case {
+                    model,
+                    ia,
+                    two_sided,
+                    lights,
+                    material,
+                    p,
+                    n,
+                    back,
+                    eye,
+                    local,
+                },
+            )
     })
 }
 
@@ -107,10 +121,28 @@ fn view_dir(c: &Case) -> DVec3 {
 }
 
 fn run(c: &Case) -> Evaluation {
-    let lighting = Lighting { model: c.model, ambient: c.ia, two_sided: c.two_sided, lights: &c.lights };
-    let viewer = Viewer { eye: c.eye, direction: view_dir(c), local: c.local };
+    let lighting = Lighting {
+        model: c.model,
+        ambient: c.ia,
+        two_sided: c.two_sided,
+        lights: &c.lights,
+    };
+    let viewer = Viewer {
+        eye: c.eye,
+        direction: view_dir(c),
+        local: c.local,
+    };
     let facing = if c.back { Facing::Back } else { Facing::Front };
-    evaluate(&lighting, &c.material, &SurfacePoint { position: c.p, normal: c.n, facing }, &viewer)
+    evaluate(
+        &lighting,
+        &c.material,
+        &SurfacePoint {
+            position: c.p,
+            normal: c.n,
+            facing,
+        },
+        &viewer,
+    )
 }
 
 fn nonneg_finite(v: Rgb) -> bool {
@@ -124,17 +156,34 @@ fn naive(c: &Case) -> Rgb {
     if c.two_sided && c.back {
         n = -n;
     }
-    let v = if c.local { (c.eye - c.p).normalize() } else { view_dir(c) };
+    let v = if c.local {
+        (c.eye - c.p).normalize()
+    } else {
+        view_dir(c)
+    };
     let m = &c.material;
     let mut i = m.emission + m.ambient * c.ia;
     for l in c.lights.iter().filter(|l| l.enabled) {
         let (lv, frad, fang) = match l.kind {
             LightKind::Directional { direction } => (-direction.normalize(), 1.0, 1.0),
-            LightKind::Point { position, attenuation: Attenuation(a) } => {
+            LightKind::Point {
+                position,
+                attenuation: Attenuation(a),
+            } => {
                 let d = (position - c.p).length();
-                ((position - c.p) / d, 1.0 / (a[0] + a[1] * d + a[2] * d * d).max(1e-12), 1.0)
+                (
+                    (position - c.p) / d,
+                    1.0 / (a[0] + a[1] * d + a[2] * d * d).max(1e-12),
+                    1.0,
+                )
             }
-            LightKind::Spot { position, direction, cutoff, exponent, attenuation: Attenuation(a) } => {
+            LightKind::Spot {
+                position,
+                direction,
+                cutoff,
+                exponent,
+                attenuation: Attenuation(a),
+            } => {
                 let d = (position - c.p).length();
                 let lv = (position - c.p) / d;
                 let cos_phi = (-lv).dot(direction.normalize());
@@ -142,7 +191,13 @@ fn naive(c: &Case) -> Rgb {
                 let f = if c.model == Model::OpenGl && cutoff >= 180.0 {
                     1.0
                 } else if inside {
-                    if cos_phi > 0.0 { cos_phi.powf(exponent) } else if exponent == 0.0 { 1.0 } else { 0.0 }
+                    if cos_phi > 0.0 {
+                        cos_phi.powf(exponent)
+                    } else if exponent == 0.0 {
+                        1.0
+                    } else {
+                        0.0
+                    }
                 } else {
                     0.0
                 };

@@ -71,10 +71,7 @@ fn the_device_offers_webgpus_guaranteed_four_samples() {
         counts.contains(&4),
         "WebGPU guarantees 4 samples for Rgba8Unorm and Depth32Float: {counts:?}"
     );
-    assert!(
-        counts.windows(2).all(|w| w[0] < w[1]),
-        "ascending: {counts:?}"
-    );
+    assert!(counts.windows(2).all(|w| w[0] < w[1]), "ascending: {counts:?}");
 }
 
 #[test]
@@ -167,9 +164,7 @@ fn switching_the_sample_count_back_reproduces_the_single_sample_image() {
         .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
         .expect("1 sample");
     let built = g.renderer.pipelines_built();
-    let ms = g
-        .render_image(&s, &m, SIZE, SIZE, &msaa(4), false)
-        .expect("4 samples");
+    let ms = g.render_image(&s, &m, SIZE, SIZE, &msaa(4), false).expect("4 samples");
     assert_eq!(
         g.renderer.pipelines_built(),
         built + 1,
@@ -222,10 +217,7 @@ fn unavailable_sample_counts_are_refused_with_or_without_the_unclamped_image() {
         other => panic!("3 samples with the unclamped image: expected a Samples error, got {other:?}"),
     }
     // A refused request leaves the renderer working.
-    assert!(
-        g.render_image(&s, &m, 32, 32, &DrawOptions::default(), true)
-            .is_ok()
-    );
+    assert!(g.render_image(&s, &m, 32, 32, &DrawOptions::default(), true).is_ok());
 }
 
 #[test]
@@ -237,13 +229,26 @@ fn with_multisampling_the_unclamped_image_is_the_single_sample_one() {
     s.material.specular = glam::DVec3::splat(0.9);
     s.lights[0].diffuse = glam::DVec3::splat(1.6); // over 1 where the highlight is
     let m = mesh::build(&s.object).expect("default mesh");
-    let single = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), true).expect("1 sample");
+    let single = g
+        .render_image(&s, &m, 96, 96, &DrawOptions::default(), true)
+        .expect("1 sample");
     let smooth_only = g.render_image(&s, &m, 96, 96, &msaa(4), false).expect("4 samples");
-    let both = g.render_image(&s, &m, 96, 96, &msaa(4), true).expect("4 samples with the unclamped image");
+    let both = g
+        .render_image(&s, &m, 96, 96, &msaa(4), true)
+        .expect("4 samples with the unclamped image");
     assert_eq!(both.rgb8, smooth_only.rgb8, "the RGB8 image is the multisampled one");
     assert_ne!(both.rgb8, single.rgb8, "multisampling changed the edge pixels");
-    assert_eq!(both.unclamped, single.unclamped, "unclamped values at the pixel centres");
+    assert_eq!(
+        both.unclamped, single.unclamped,
+        "unclamped values at the pixel centres"
+    );
     assert_eq!(both.covered, single.covered);
-    let over = both.unclamped.as_ref().expect("unclamped").iter().filter(|p| p.iter().any(|&c| c > 1.0)).count();
+    let over = both
+        .unclamped
+        .as_ref()
+        .expect("unclamped")
+        .iter()
+        .filter(|p| p.iter().any(|&c| c > 1.0))
+        .count();
     assert!(over > 0, "the scene has over-range pixels to find");
 }

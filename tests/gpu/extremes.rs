@@ -1,4 +1,4 @@
-//! The extremes of `tests/extremes.rs`, rendered on the GPU: no NaN or Inf reaches a pixel,
+//! The extremes of `tests/core/extremes.rs`, rendered on the GPU: no NaN or Inf reaches a pixel,
 //! and the image agrees with the f64 CPU renderer (edge pixels aside).
 //! Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
 
@@ -12,10 +12,24 @@ const SIZE: u32 = 96;
 fn case(name: &str, text: &str, g: &mut Headless) -> (usize, u8) {
     let s = scene::parse(text, format!("{name}.toml").as_ref(), None).unwrap_or_else(|e| panic!("{name}: {e}"));
     let m = mesh::build(&s.object).unwrap();
-    let gi = g.render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let gi = g
+        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
     let un = gi.unclamped.as_ref().expect("unclamped image requested");
-    assert!(un.iter().all(|p| p.iter().all(|c| c.is_finite())), "{name}: NaN or Inf in the GPU's unclamped image");
-    let cpu = render(&s, &m, &RenderOptions { width: SIZE, height: SIZE, ..Default::default() }).to_rgb8(s.background, Encoding::Linear);
+    assert!(
+        un.iter().all(|p| p.iter().all(|c| c.is_finite())),
+        "{name}: NaN or Inf in the GPU's unclamped image"
+    );
+    let cpu = render(
+        &s,
+        &m,
+        &RenderOptions {
+            width: SIZE,
+            height: SIZE,
+            ..Default::default()
+        },
+    )
+    .to_rgb8(s.background, Encoding::Linear);
     let mut over = 0;
     let mut worst = 0u8;
     for (a, b) in cpu.chunks_exact(3).zip(gi.rgb8.chunks_exact(3)) {
@@ -23,7 +37,10 @@ fn case(name: &str, text: &str, g: &mut Headless) -> (usize, u8) {
         worst = worst.max(d);
         over += (d > 2) as usize;
     }
-    eprintln!("{name:<28} pixels > 2 steps from f64: {over:>4} of {}, max {worst}", SIZE * SIZE);
+    eprintln!(
+        "{name:<28} pixels > 2 steps from f64: {over:>4} of {}, max {worst}",
+        SIZE * SIZE
+    );
     (over, worst)
 }
 
@@ -38,7 +55,9 @@ fn light(extra: &str) -> String {
 }
 
 fn spot(cutoff: &str, exponent: &str) -> String {
-    format!("[[light]]\ntype = \"spot\"\nposition = [0.0, 0.0, 2.5]\ndirection = [0.0, 0.0, -1.0]\ncutoff = {cutoff}\nexponent = {exponent}\n")
+    format!(
+        "[[light]]\ntype = \"spot\"\nposition = [0.0, 0.0, 2.5]\ndirection = [0.0, 0.0, -1.0]\ncutoff = {cutoff}\nexponent = {exponent}\n"
+    )
 }
 
 #[test]

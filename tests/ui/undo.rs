@@ -10,7 +10,10 @@ use lightlab::app::App;
 use lightlab::shading::LightKind;
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder().with_size(egui::vec2(1280.0, 800.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     h.state_mut().show_timings = false;
     h.run();
     h
@@ -29,7 +32,11 @@ fn press(h: &mut Harness<'_, App>, modifiers: Modifiers, key: Key) {
 }
 
 fn pixels(h: &Harness<'_, App>) -> Vec<u8> {
-    h.state().viewport.read_rgb8().expect("the viewport was rendered on the GPU").2
+    h.state()
+        .viewport
+        .read_rgb8()
+        .expect("the viewport was rendered on the GPU")
+        .2
 }
 
 fn is_point(h: &Harness<'_, App>) -> bool {
@@ -54,7 +61,11 @@ fn undo_and_redo_walk_through_the_edits_and_the_view_follows() {
 
     press(&mut h, Modifiers::COMMAND, Key::Z);
     assert!(is_point(&h), "the light kind came back");
-    assert_eq!(h.state().state.scene.material.shininess, 4.0, "only the last edit was undone");
+    assert_eq!(
+        h.state().state.scene.material.shininess,
+        4.0,
+        "only the last edit was undone"
+    );
     assert_eq!(pixels(&h), px1, "the screen view shows the undone scene");
     assert!(h.state().status.starts_with("Undone"), "{}", h.state().status);
 
@@ -80,7 +91,10 @@ fn undo_and_redo_walk_through_the_edits_and_the_view_follows() {
     settle(&mut h);
     assert!(!h.state().history.can_redo(&h.state().state));
     press(&mut h, Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
-    assert!(matches!(h.state().state.scene.lights[0].kind, LightKind::Spot { .. }), "the undone directional step is gone");
+    assert!(
+        matches!(h.state().state.scene.lights[0].kind, LightKind::Spot { .. }),
+        "the undone directional step is gone"
+    );
 }
 
 #[test]
@@ -94,7 +108,11 @@ fn reset_and_opening_a_scene_are_steps_that_can_be_undone() {
     assert_ne!(h.state().state.scene.material.shininess, 7.0, "r resets");
     assert!(h.state().status.contains("Ctrl+Z undoes"), "{}", h.state().status);
     press(&mut h, Modifiers::COMMAND, Key::Z);
-    assert_eq!(h.state().state.scene.material.shininess, 7.0, "the edit lost to the reset is back");
+    assert_eq!(
+        h.state().state.scene.material.shininess,
+        7.0,
+        "the edit lost to the reset is back"
+    );
 
     let edited = h.state().state.scene.clone();
     h.state_mut().open_shipped("three-lights").expect("three-lights");
@@ -102,12 +120,24 @@ fn reset_and_opening_a_scene_are_steps_that_can_be_undone() {
     settle(&mut h);
     assert_eq!(h.state().state.scene.lights.len(), 3);
     press(&mut h, Modifiers::COMMAND, Key::Z);
-    assert_eq!(h.state().state.scene, edited, "the scene before opening, edits included");
+    assert_eq!(
+        h.state().state.scene,
+        edited,
+        "the scene before opening, edits included"
+    );
     assert_eq!(h.state().state.scene_name, "default");
-    assert_eq!(h.state().state.selected_light, 0, "the selection is clamped to the lights there are");
+    assert_eq!(
+        h.state().state.selected_light,
+        0,
+        "the selection is clamped to the lights there are"
+    );
     press(&mut h, Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
     assert_eq!(h.state().state.scene_name, "three-lights");
-    assert_eq!(h.state().state.home_scene.lights.len(), 3, "r resets to the reopened scene");
+    assert_eq!(
+        h.state().state.home_scene.lights.len(),
+        3,
+        "r resets to the reopened scene"
+    );
 }
 
 #[test]
@@ -117,10 +147,17 @@ fn ctrl_z_in_a_text_field_leaves_the_scene_alone() {
     settle(&mut h);
     h.get_by_label("Files").click();
     h.run();
-    let field = h.get_all_by_role(Role::TextInput).next().expect("a text field in the Files tab");
+    let field = h
+        .get_all_by_role(Role::TextInput)
+        .next()
+        .expect("a text field in the Files tab");
     field.focus();
     h.run();
     assert!(h.state().history.can_undo(&h.state().state));
     press(&mut h, Modifiers::COMMAND, Key::Z);
-    assert_eq!(h.state().state.scene.material.shininess, 9.0, "Ctrl+Z went to the text field");
+    assert_eq!(
+        h.state().state.scene.material.shininess,
+        9.0,
+        "Ctrl+Z went to the text field"
+    );
 }

@@ -7,18 +7,51 @@ use lightlab::{mesh, scene};
 use proptest::prelude::*;
 
 const SHIPPED: &[&str] = &[
-    include_str!("../assets/scenes/lecture-point-light.toml"),
-    include_str!("../assets/scenes/nate-lightmaterial.toml"),
-    include_str!("../assets/scenes/spotlight-attenuation.toml"),
-    include_str!("../assets/scenes/three-lights.toml"),
-    include_str!("../assets/scenes/gouraud-coarse.toml"),
+    include_str!("../../assets/scenes/lecture-point-light.toml"),
+    include_str!("../../assets/scenes/nate-lightmaterial.toml"),
+    include_str!("../../assets/scenes/spotlight-attenuation.toml"),
+    include_str!("../../assets/scenes/three-lights.toml"),
+    include_str!("../../assets/scenes/gouraud-coarse.toml"),
 ];
 
 /// Replacement tokens that hit the validation paths.
 const TOKENS: &[&str] = &[
-    "nan", "inf", "-inf", "1e308", "-1e308", "0", "-0.0", "1e-320", "180", "90.0001", "-1", "129", "[]", "[1, 2]",
-    "[0.0, 0.0, 0.0]", "\"spot\"", "\"point\"", "\"directional\"", "\"opengl\"", "\"vertex\"", "true", "\"\"", "{}",
-    "[[light]]", "[material]", "=", "\n", "\"", "'", "#", "[", "]", ",", "1e30", "4294967296", "-9223372036854775808",
+    "nan",
+    "inf",
+    "-inf",
+    "1e308",
+    "-1e308",
+    "0",
+    "-0.0",
+    "1e-320",
+    "180",
+    "90.0001",
+    "-1",
+    "129",
+    "[]",
+    "[1, 2]",
+    "[0.0, 0.0, 0.0]",
+    "\"spot\"",
+    "\"point\"",
+    "\"directional\"",
+    "\"opengl\"",
+    "\"vertex\"",
+    "true",
+    "\"\"",
+    "{}",
+    "[[light]]",
+    "[material]",
+    "=",
+    "\n",
+    "\"",
+    "'",
+    "#",
+    "[",
+    "]",
+    ",",
+    "1e30",
+    "4294967296",
+    "-9223372036854775808",
 ];
 
 fn mutate(text: &str, ops: &[(usize, usize, u8)]) -> String {
@@ -37,7 +70,9 @@ fn mutate(text: &str, ops: &[(usize, usize, u8)]) -> String {
             2 => {
                 let t = TOKENS[byte as usize % TOKENS.len()].as_bytes();
                 // Replace the number or word at p with the token.
-                let end = (p..s.len()).find(|&i| matches!(s[i], b' ' | b'\n' | b',' | b']')).unwrap_or(s.len());
+                let end = (p..s.len())
+                    .find(|&i| matches!(s[i], b' ' | b'\n' | b',' | b']'))
+                    .unwrap_or(s.len());
                 s.splice(p..end, t.iter().copied());
             }
             _ => s.insert(p, byte),
@@ -51,8 +86,19 @@ fn check_scene_text(text: &str) {
         Ok(s) => {
             // Accepted scenes are valid: they render with finite pixels (tiny image).
             if let Ok(m) = mesh::build(&s.object) {
-                let img = render(&s, &m, &RenderOptions { width: 12, height: 9, ..Default::default() });
-                assert!(img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()), "NaN pixel for:\n{text}");
+                let img = render(
+                    &s,
+                    &m,
+                    &RenderOptions {
+                        width: 12,
+                        height: 9,
+                        ..Default::default()
+                    },
+                );
+                assert!(
+                    img.color.iter().chain(&img.unclamped).all(|c| c.is_finite()),
+                    "NaN pixel for:\n{text}"
+                );
             }
         }
         Err(e) => {

@@ -11,7 +11,8 @@ fn log1p_f32(x: f32) -> f32 {
     if x.abs() < 0.25 {
         let s = x / (2.0 + x);
         let s2 = s * s;
-        let series = 1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0)))));
+        let series =
+            1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0)))));
         return 2.0 * s * series;
     }
     (1.0 + x).ln()
@@ -60,7 +61,10 @@ fn specular_lobe_precision_in_f32() {
         println!("{ns:<9e} {e_naive:<21.6} {e_robust:.6}");
         worst_robust = worst_robust.max(e_robust);
         if ns >= 1e6 {
-            assert!(e_naive > 0.01, "the naive form was expected to be visibly off at ns = {ns}");
+            assert!(
+                e_naive > 0.01,
+                "the naive form was expected to be visibly off at ns = {ns}"
+            );
         }
     }
     assert!(worst_robust < 1e-3, "robust f32 lobe off by {worst_robust}");

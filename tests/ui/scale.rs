@@ -9,9 +9,15 @@ use lightlab::app::{App, UiState};
 
 /// The window is 1280×800 pixels whatever the scale, as on a projector.
 fn at_scale(scale: f32) -> Harness<'static, App> {
-    let state = UiState { ui_scale: scale, ..UiState::default() };
+    let state = UiState {
+        ui_scale: scale,
+        ..UiState::default()
+    };
     let size = egui::vec2(1280.0, 800.0) / scale;
-    let mut h = Harness::builder().with_size(size).wgpu().build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
+    let mut h = Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
     h.state_mut().show_timings = false;
     h.run();
     h
@@ -28,11 +34,17 @@ fn every_top_bar_control_is_on_screen_at_every_scale() {
         let win = window(&h);
         for label in ["Help", "Reset", "Present", "Instruments"] {
             let r = h.get_by_label(label).rect();
-            assert!(win.contains_rect(r), "{scale}: {label} at {r:?} is outside the window {win:?}");
+            assert!(
+                win.contains_rect(r),
+                "{scale}: {label} at {r:?} is outside the window {win:?}"
+            );
         }
         let opengl = h.get_by_label("OpenGL").rect();
         let ui_label = h.get_by_label("UI").rect();
-        assert!(!opengl.intersects(ui_label), "{scale}: OpenGL {opengl:?} and UI {ui_label:?} overlap");
+        assert!(
+            !opengl.intersects(ui_label),
+            "{scale}: OpenGL {opengl:?} and UI {ui_label:?} overlap"
+        );
     }
 }
 
@@ -43,7 +55,10 @@ fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
     // view's default width (470) would leave them less.
     for scale in [1.0, 1.25] {
         let h = at_scale(scale);
-        assert!(!h.state().command_hidden, "{scale}: the command view fits beside the graphics");
+        assert!(
+            !h.state().command_hidden,
+            "{scale}: the command view fits beside the graphics"
+        );
         assert!(!h.state().cell_rects.is_empty(), "{scale}: the command view was drawn");
         let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
         assert!(screen.width() >= 299.0, "{scale}: {screen:?}");
@@ -54,20 +69,32 @@ fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
         let h = at_scale(scale);
         let win = window(&h);
         let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
-        assert!(screen.width() >= 0.4 * win.width(), "{scale}: the screen view is {} of {} points wide", screen.width(), win.width());
+        assert!(
+            screen.width() >= 0.4 * win.width(),
+            "{scale}: the screen view is {} of {} points wide",
+            screen.width(),
+            win.width()
+        );
         assert!(h.state().command_hidden, "{scale}: the command view should step aside");
-        assert!(h.state().cell_rects.is_empty(), "{scale}: the command view was drawn anyway");
+        assert!(
+            h.state().cell_rects.is_empty(),
+            "{scale}: the command view was drawn anyway"
+        );
     }
 }
 
 #[test]
 fn a_long_status_message_is_shortened_not_overlapped() {
     let mut h = at_scale(2.0);
-    h.state_mut().status = "Ready. F1 or ? shows the keyboard shortcuts, and this message goes on for a good while longer".into();
+    h.state_mut().status =
+        "Ready. F1 or ? shows the keyboard shortcuts, and this message goes on for a good while longer".into();
     h.run();
     let figures = h.get_by_label_contains("triangles").rect();
     let status = h.get_by_label_contains("Ready.").rect();
-    assert!(status.right() <= figures.left() + 1.0, "status {status:?} runs into {figures:?}");
+    assert!(
+        status.right() <= figures.left() + 1.0,
+        "status {status:?} runs into {figures:?}"
+    );
     assert!(window(&h).contains_rect(figures), "{figures:?}");
 }
 
@@ -89,7 +116,11 @@ fn the_help_and_instruments_windows_fit_at_150_percent() {
     assert!(win.contains_rect(inst[0]), "instruments {:?} outside {win:?}", inst[0]);
     let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
     let free = screen.width() - inst[0].intersect(screen).width().max(0.0);
-    assert!(free >= 0.8 * screen.width() && !inst[0].contains(screen.center()), "the instruments {:?} cover the screen view {screen:?}", inst[0]);
+    assert!(
+        free >= 0.8 * screen.width() && !inst[0].contains(screen.center()),
+        "the instruments {:?} cover the screen view {screen:?}",
+        inst[0]
+    );
 }
 
 #[test]
@@ -99,11 +130,20 @@ fn a_lesson_at_150_percent_leaves_the_graphics_room_and_its_buttons_apart() {
     h.run();
     let win = window(&h);
     let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
-    assert!(screen.width() >= 240.0, "the screen view beside the lesson is {screen:?}");
+    assert!(
+        screen.width() >= 240.0,
+        "the screen view beside the lesson is {screen:?}"
+    );
     let next = h.get_by_label("Next →").rect();
     let close = h.get_by_label("Close lesson").rect();
     assert!(!next.intersects(close), "Next {next:?} and Close {close:?} overlap");
-    assert!(win.contains_rect(close) && win.contains_rect(next), "{next:?} {close:?} outside {win:?}");
+    assert!(
+        win.contains_rect(close) && win.contains_rect(next),
+        "{next:?} {close:?} outside {win:?}"
+    );
     let status = h.get_by_label_contains("triangles").rect();
-    assert!(!close.intersects(status), "Close {close:?} runs under the status bar {status:?}");
+    assert!(
+        !close.intersects(status),
+        "Close {close:?} runs under the status bar {status:?}"
+    );
 }

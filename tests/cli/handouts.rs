@@ -8,7 +8,10 @@ use std::process::{Command, Output};
 use lightlab::output::contact_sheet::{self, Layout};
 
 fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_lightlab")).args(args).output().expect("the lightlab binary runs")
+    Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .args(args)
+        .output()
+        .expect("the lightlab binary runs")
 }
 
 fn root() -> PathBuf {
@@ -24,19 +27,32 @@ fn s(p: &Path) -> &str {
 }
 
 fn dims(p: &Path) -> (u32, u32) {
-    image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())).to_rgb8().dimensions()
+    image::open(p)
+        .unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+        .to_rgb8()
+        .dimensions()
 }
 
 /// The folder's file names, sorted; fails if a staging folder or temporary file was left.
 fn listing(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> =
-        std::fs::read_dir(dir).expect("read output").map(|e| e.expect("entry").file_name().to_string_lossy().into_owned()).collect();
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .expect("read output")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
     v.sort();
-    assert!(v.iter().all(|n| !n.starts_with('.')), "temporary files left in {}: {v:?}", dir.display());
+    assert!(
+        v.iter().all(|n| !n.starts_with('.')),
+        "temporary files left in {}: {v:?}",
+        dir.display()
+    );
     v
 }
 
-const SCENES: [&str; 3] = ["lecture-point-light.toml", "three-lights.toml", "spotlight-attenuation.toml"];
+const SCENES: [&str; 3] = [
+    "lecture-point-light.toml",
+    "three-lights.toml",
+    "spotlight-attenuation.toml",
+];
 
 fn scene_paths() -> Vec<PathBuf> {
     SCENES.iter().map(|n| root().join("assets/scenes").join(n)).collect()
@@ -54,9 +70,18 @@ fn several_scenes_give_numbered_images_and_a_contact_sheet() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         listing(&out),
-        ["01-lecture-point-light.png", "02-three-lights.png", "03-spotlight-attenuation.png", "contact-sheet.png"]
+        [
+            "01-lecture-point-light.png",
+            "02-three-lights.png",
+            "03-spotlight-attenuation.png",
+            "contact-sheet.png"
+        ]
     );
-    for n in ["01-lecture-point-light.png", "02-three-lights.png", "03-spotlight-attenuation.png"] {
+    for n in [
+        "01-lecture-point-light.png",
+        "02-three-lights.png",
+        "03-spotlight-attenuation.png",
+    ] {
         assert_eq!(dims(&out.join(n)), (120, 90), "{n}");
     }
     // Default columns: ceil(√3) = 2; no title row for plain scenes.
@@ -66,7 +91,9 @@ fn several_scenes_give_numbered_images_and_a_contact_sheet() {
     assert_eq!(l.width, 2 * l.margin + 2 * 120 + l.gap);
     // The image on the sheet is the rendered image (same size, so copied exactly).
     let sheet = image::open(out.join("contact-sheet.png")).expect("sheet").to_rgb8();
-    let first = image::open(out.join("01-lecture-point-light.png")).expect("image").to_rgb8();
+    let first = image::open(out.join("01-lecture-point-light.png"))
+        .expect("image")
+        .to_rgb8();
     let (x0, y0) = l.tile_origin(0);
     assert_eq!(sheet.get_pixel(x0 + 60, y0 + 45), first.get_pixel(60, 45));
 
@@ -86,9 +113,21 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
     let lesson = lightlab::lesson::load(&lesson_dir).unwrap_or_else(|e| panic!("{e}"));
     let d = tempfile::tempdir().expect("tempdir");
     let out = d.path().join("lesson-out");
-    let o = run(&["render", "--lesson", s(&lesson_dir), "-o", s(&out), "--backend", "cpu", "--size", "96x96"]);
+    let o = run(&[
+        "render",
+        "--lesson",
+        s(&lesson_dir),
+        "-o",
+        s(&out),
+        "--backend",
+        "cpu",
+        "--size",
+        "96x96",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let mut expected: Vec<String> = (0..lesson.len()).map(|i| format!("{}.png", lesson.file_stem(i))).collect();
+    let mut expected: Vec<String> = (0..lesson.len())
+        .map(|i| format!("{}.png", lesson.file_stem(i)))
+        .collect();
     expected.push("contact-sheet.png".into());
     expected.sort();
     assert_eq!(listing(&out), expected);
@@ -100,7 +139,17 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
     assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
     // The lesson file itself may be given instead of its folder.
     let out2 = d.path().join("by-file");
-    let o = run(&["render", "--lesson", s(&lesson_dir.join("lesson.toml")), "-o", s(&out2), "--backend", "cpu", "--size", "32x32"]);
+    let o = run(&[
+        "render",
+        "--lesson",
+        s(&lesson_dir.join("lesson.toml")),
+        "-o",
+        s(&out2),
+        "--backend",
+        "cpu",
+        "--size",
+        "32x32",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(listing(&out2).len(), lesson.len() + 1);
 }
@@ -112,9 +161,21 @@ fn one_scene_into_a_folder_is_a_handout_and_one_scene_to_a_file_is_unchanged() {
     let folder = format!("{}/", s(&d.path().join("one")));
     let o = run(&["render", s(scene), "-o", &folder, "--backend", "cpu", "--size", "40x30"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(listing(Path::new(&folder)), ["01-lecture-point-light.png", "contact-sheet.png"]);
+    assert_eq!(
+        listing(Path::new(&folder)),
+        ["01-lecture-point-light.png", "contact-sheet.png"]
+    );
     let file = d.path().join("one.png");
-    let o = run(&["render", s(scene), "-o", s(&file), "--backend", "cpu", "--size", "40x30"]);
+    let o = run(&[
+        "render",
+        s(scene),
+        "-o",
+        s(&file),
+        "--backend",
+        "cpu",
+        "--size",
+        "40x30",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(dims(&file), (40, 30));
     let o = run(&["render", s(scene), "-o", s(&file), "--backend", "cpu", "--columns", "2"]);
@@ -129,21 +190,51 @@ fn a_broken_scene_or_lesson_writes_nothing() {
     std::fs::write(&bad, "[material]\nshininess = \"high\"\n").expect("write");
     let out = d.path().join("out");
     let good = &scene_paths()[0];
-    let o = run(&["render", s(good), s(&bad), "-o", s(&out), "--backend", "cpu", "--size", "16x16"]);
+    let o = run(&[
+        "render",
+        s(good),
+        s(&bad),
+        "-o",
+        s(&out),
+        "--backend",
+        "cpu",
+        "--size",
+        "16x16",
+    ]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("bad.toml:2:13: `material.shininess`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("bad.toml:2:13: `material.shininess`"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!out.exists(), "the output folder was created");
 
     // A lesson whose step scene is broken: the lesson's location and the scene's.
     let lesson = d.path().join("lesson");
     std::fs::create_dir(&lesson).expect("mkdir");
-    std::fs::write(lesson.join("lesson.toml"), "title = \"L\"\n[[step]]\ntitle = \"A\"\nscene = \"../bad.toml\"\ntext = \"a.md\"\n")
-        .expect("write");
+    std::fs::write(
+        lesson.join("lesson.toml"),
+        "title = \"L\"\n[[step]]\ntitle = \"A\"\nscene = \"../bad.toml\"\ntext = \"a.md\"\n",
+    )
+    .expect("write");
     std::fs::write(lesson.join("a.md"), "A.\n").expect("write");
-    let o = run(&["render", "--lesson", s(&lesson), "-o", s(&out), "--backend", "cpu", "--size", "16x16"]);
+    let o = run(&[
+        "render",
+        "--lesson",
+        s(&lesson),
+        "-o",
+        s(&out),
+        "--backend",
+        "cpu",
+        "--size",
+        "16x16",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
-    assert!(e.contains("lesson.toml:4:9: `step[0].scene`") && e.contains("bad.toml:2:13:"), "{e}");
+    assert!(
+        e.contains("lesson.toml:4:9: `step[0].scene`") && e.contains("bad.toml:2:13:"),
+        "{e}"
+    );
     assert!(!out.exists());
 
     // A lesson folder given as a scene.
@@ -159,14 +250,38 @@ fn an_unusable_output_folder_is_a_clear_error() {
     // -o is an existing file.
     let file = d.path().join("file.png");
     std::fs::write(&file, b"keep").expect("write");
-    let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", s(&file), "--backend", "cpu", "--size", "16x16"]);
+    let o = run(&[
+        "render",
+        s(&paths[0]),
+        s(&paths[1]),
+        "-o",
+        s(&file),
+        "--backend",
+        "cpu",
+        "--size",
+        "16x16",
+    ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("is not a folder"), "{}", stderr(&o));
     assert_eq!(std::fs::read(&file).expect("read"), b"keep");
     // -o cannot be created.
-    let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", "/proc/lightlab-handout", "--backend", "cpu", "--size", "16x16"]);
+    let o = run(&[
+        "render",
+        s(&paths[0]),
+        s(&paths[1]),
+        "-o",
+        "/proc/lightlab-handout",
+        "--backend",
+        "cpu",
+        "--size",
+        "16x16",
+    ]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(stderr(&o).contains("/proc/lightlab-handout: cannot create the output folder"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("/proc/lightlab-handout: cannot create the output folder"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!stderr(&o).contains("panicked"));
     // A read-only folder (skipped as root, who may write anywhere).
     let ro = d.path().join("ro");
@@ -175,9 +290,23 @@ fn an_unusable_output_folder_is_a_clear_error() {
     perm.set_readonly(true);
     std::fs::set_permissions(&ro, perm).expect("chmod");
     if std::fs::write(ro.join("probe"), b"x").is_err() {
-        let o = run(&["render", s(&paths[0]), s(&paths[1]), "-o", s(&ro), "--backend", "cpu", "--size", "16x16"]);
+        let o = run(&[
+            "render",
+            s(&paths[0]),
+            s(&paths[1]),
+            "-o",
+            s(&ro),
+            "--backend",
+            "cpu",
+            "--size",
+            "16x16",
+        ]);
         assert_eq!(o.status.code(), Some(1));
-        assert!(stderr(&o).contains("cannot write into the output folder"), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("cannot write into the output folder"),
+            "{}",
+            stderr(&o)
+        );
         assert!(listing(&ro).is_empty());
     }
 }
@@ -199,9 +328,17 @@ fn gpu_handout_matches_the_cpu_one() {
     }
     assert_eq!(listing(&outs[0]), listing(&outs[1]));
     for name in listing(&outs[0]) {
-        let (g, c) = (image::open(outs[0].join(&name)).expect("gpu").to_rgb8(), image::open(outs[1].join(&name)).expect("cpu").to_rgb8());
+        let (g, c) = (
+            image::open(outs[0].join(&name)).expect("gpu").to_rgb8(),
+            image::open(outs[1].join(&name)).expect("cpu").to_rgb8(),
+        );
         assert_eq!(g.dimensions(), c.dimensions(), "{name}");
-        let diff: u64 = g.as_raw().iter().zip(c.as_raw()).map(|(a, b)| a.abs_diff(*b) as u64).sum();
+        let diff: u64 = g
+            .as_raw()
+            .iter()
+            .zip(c.as_raw())
+            .map(|(a, b)| a.abs_diff(*b) as u64)
+            .sum();
         let mean = diff as f64 / g.as_raw().len() as f64;
         assert!(mean < 2.0, "{name}: GPU and CPU differ by {mean:.2} steps on average");
     }

@@ -8,7 +8,7 @@
 //!
 //! On failure the actual image and the FLIP heat map are written to
 //! `target/snapshot-failures/<scene>.actual.png` and `<scene>.diff.png`.
-//! `LIGHTLAB_UPDATE_SNAPSHOTS=1 cargo test --test snapshots` writes the references instead.
+//! `LIGHTLAB_UPDATE_SNAPSHOTS=1 cargo test --test gpu snapshots` writes the references instead.
 //!
 //! Needs a wgpu adapter (Mesa's lavapipe is enough); without one the test FAILS.
 
@@ -46,13 +46,16 @@ fn scene_paths() -> Vec<PathBuf> {
 }
 
 fn stem(p: &Path) -> String {
-    p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 #[test]
 fn shipped_scenes_match_snapshots() {
     let update = std::env::var("LIGHTLAB_UPDATE_SNAPSHOTS").is_ok_and(|v| v == "1");
-    let mut gpu = Headless::new().unwrap_or_else(|e| panic!("the snapshot test needs a GPU adapter and none could be created: {e}"));
+    let mut gpu = Headless::new()
+        .unwrap_or_else(|e| panic!("the snapshot test needs a GPU adapter and none could be created: {e}"));
     eprintln!("GPU adapter: {}", gpu.adapter_description());
     let snap_dir = root().join("tests/snapshots");
     let fail_dir = root().join("target/snapshot-failures");
@@ -63,12 +66,16 @@ fn shipped_scenes_match_snapshots() {
         let name = stem(&path);
         let scene = lightlab::scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
         let mesh = lightlab::mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
-        let (rgb, _) = gpu.render(&scene, &mesh, SIZE, SIZE, &DrawOptions::default(), false).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (rgb, _) = gpu
+            .render(&scene, &mesh, SIZE, SIZE, &DrawOptions::default(), false)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         let actual = image::RgbImage::from_raw(SIZE, SIZE, rgb).expect("buffer size");
         let reference_path = snap_dir.join(format!("{name}.png"));
         if update {
             std::fs::create_dir_all(&snap_dir).expect("create tests/snapshots");
-            actual.save(&reference_path).unwrap_or_else(|e| panic!("{}: {e}", reference_path.display()));
+            actual
+                .save(&reference_path)
+                .unwrap_or_else(|e| panic!("{}: {e}", reference_path.display()));
             println!("{name:<24} reference written: {}", reference_path.display());
             continue;
         }
@@ -94,7 +101,12 @@ fn shipped_scenes_match_snapshots() {
             let d = fail_dir.join(format!("{name}.diff.png"));
             let _ = actual.save(&a);
             let _ = c.diff_image().save(&d);
-            failures.push(format!("{name}: {} (actual: {}, FLIP map: {})", problems.join("; "), a.display(), d.display()));
+            failures.push(format!(
+                "{name}: {} (actual: {}, FLIP map: {})",
+                problems.join("; "),
+                a.display(),
+                d.display()
+            ));
         }
     }
     assert!(failures.is_empty(), "snapshot mismatches:\n{}", failures.join("\n"));

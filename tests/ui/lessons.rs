@@ -3,7 +3,7 @@
 //! keys a keyboard or a presentation remote sends, a broken lesson shows its located errors and
 //! keeps the scene, and 1920×1080 snapshots of a step in normal and presentation mode.
 
-mod common;
+use crate::common;
 
 use egui::Key;
 use egui_kittest::Harness;
@@ -12,7 +12,10 @@ use lightlab::app::App;
 use lightlab::lesson;
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder().with_size(egui::vec2(1920.0, 1080.0)).wgpu().build_eframe(|cc| App::new(cc));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1920.0, 1080.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
     // The render time in the status bar varies from run to run: keep it out of the snapshots.
     h.state_mut().show_timings = false;
     h
@@ -28,10 +31,20 @@ fn assert_step(h: &Harness<'_, App>, l: &lesson::Lesson, index: usize) {
     let s = h.state().lesson.as_ref().expect("a lesson is open");
     assert_eq!(s.index, index);
     let step = &l.steps[index];
-    assert_eq!(h.state().state.scene, step.scene, "step {}: its scene is not the one loaded", index + 1);
+    assert_eq!(
+        h.state().state.scene,
+        step.scene,
+        "step {}: its scene is not the one loaded",
+        index + 1
+    );
     h.get_by_label(&format!("Step {} of {}", index + 1, l.len()));
     let title = lightlab::app::lesson_view::printable(&h.ctx, &step.title, &egui::FontFamily::Proportional);
-    assert!(h.query_all_by_label(&title).next().is_some(), "step {}: the title {:?} is not shown", index + 1, title);
+    assert!(
+        h.query_all_by_label(&title).next().is_some(),
+        "step {}: the title {:?} is not shown",
+        index + 1,
+        title
+    );
 }
 
 #[test]
@@ -126,7 +139,10 @@ fn a_broken_lesson_shows_its_errors_and_keeps_the_scene() {
 
     // A step whose scene file is missing.
     let missing = tempfile::tempdir().expect("temp dir");
-    write_lesson(missing.path(), "title = \"Broken\"\n\n[[step]]\ntitle = \"One\"\nscene = \"nowhere.toml\"\ntext = \"a.md\"\n");
+    write_lesson(
+        missing.path(),
+        "title = \"Broken\"\n\n[[step]]\ntitle = \"One\"\nscene = \"nowhere.toml\"\ntext = \"a.md\"\n",
+    );
     h.state_mut().lesson_path = missing.path().display().to_string();
     h.get_by_label("Lesson").click();
     h.run();
@@ -135,7 +151,12 @@ fn a_broken_lesson_shows_its_errors_and_keeps_the_scene() {
     assert!(h.state().lesson.is_none());
     assert_eq!(h.state().state.scene, before, "the scene changed");
     let (_, lines) = h.state().load_errors.clone().expect("the errors are shown");
-    assert!(lines.iter().any(|l| l.contains("lesson.toml:5:") && l.contains("nowhere.toml")), "{lines:?}");
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("lesson.toml:5:") && l.contains("nowhere.toml")),
+        "{lines:?}"
+    );
     h.get_by_label_contains("nothing was opened");
     h.get_by_label_contains("nowhere.toml");
     h.get_by_label("Close").click();
@@ -206,9 +227,10 @@ fn lesson_snapshots_in_normal_and_presentation_mode() {
 
 /// A harness whose app starts from `state`, as `App::new` does with a restored state.
 fn restored_harness(state: lightlab::app::UiState) -> Harness<'static, App> {
-    let mut h = Harness::builder().with_size(egui::vec2(1920.0, 1080.0)).wgpu().build_eframe(move |cc| {
-        App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.validated())
-    });
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1920.0, 1080.0))
+        .wgpu()
+        .build_eframe(move |cc| App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.validated()));
     h.state_mut().show_timings = false;
     h
 }
@@ -235,7 +257,11 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
     h.run();
     let s = h.state().lesson.as_ref().expect("the lesson is open again");
     assert_eq!((s.index, s.lesson.title.as_str()), (2, l.title.as_str()));
-    assert_eq!(h.state().state.scene.material.shininess, 77.0, "the edited scene, not the step's file");
+    assert_eq!(
+        h.state().state.scene.material.shininess,
+        77.0,
+        "the edited scene, not the step's file"
+    );
     assert!(h.state().status.contains("Reopened the lesson"), "{}", h.state().status);
     h.get_by_label(&format!("Step 3 of {}", l.len()));
     // Stepping on works as before.
@@ -245,12 +271,19 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
 
     // A lesson that has gone away since: nothing is reopened, the scene stays, the status says why.
     let mut gone = saved;
-    gone.lesson = Some(lightlab::app::LessonPlace { path: "/no/such/lesson".into(), step: 4 });
+    gone.lesson = Some(lightlab::app::LessonPlace {
+        path: "/no/such/lesson".into(),
+        step: 4,
+    });
     let mut h = restored_harness(gone);
     h.run();
     assert!(h.state().lesson.is_none());
     assert_eq!(h.state().state.scene.material.shininess, 77.0);
-    assert!(h.state().status.contains("not reopened") && h.state().status.contains("/no/such/lesson"), "{}", h.state().status);
+    assert!(
+        h.state().status.contains("not reopened") && h.state().status.contains("/no/such/lesson"),
+        "{}",
+        h.state().status
+    );
 }
 
 #[test]
@@ -260,6 +293,12 @@ fn lesson_text_arrows_are_drawn_as_arrows() {
     let mut h = harness();
     h.run();
     let text = "ns = 1 → broad; ← back; a ⇒ b; ↑ ↓";
-    assert_eq!(lightlab::app::lesson_view::printable(&h.ctx, text, &egui::FontFamily::Proportional), text);
-    assert_eq!(lightlab::app::lesson_view::printable(&h.ctx, "done ✓", &egui::FontFamily::Proportional), "done ?");
+    assert_eq!(
+        lightlab::app::lesson_view::printable(&h.ctx, text, &egui::FontFamily::Proportional),
+        text
+    );
+    assert_eq!(
+        lightlab::app::lesson_view::printable(&h.ctx, "done ✓", &egui::FontFamily::Proportional),
+        "done ?"
+    );
 }

@@ -10,7 +10,8 @@ use lightlab::gpu::uniforms::{FrameUniforms, LightUniform, LightsUniform, Vertex
 use lightlab::gpu::{LIGHTING_WGSL, SCENE_WGSL, shader_source};
 
 fn validate(label: &str, source: &str) -> naga::Module {
-    let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{label}: {}", e.emit_to_string(source)));
+    let module =
+        naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{label}: {}", e.emit_to_string(source)));
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
         .validate(&module)
         .unwrap_or_else(|e| panic!("{label}: {}", e.emit_to_string(source)));
@@ -26,15 +27,32 @@ fn every_shader_file_parses_and_validates() {
         .filter(|p| p.extension().is_some_and(|x| x == "wgsl"))
         .collect();
     files.sort();
-    assert!(files.len() >= 2, "expected lighting.wgsl and scene.wgsl in {}", dir.display());
+    assert!(
+        files.len() >= 2,
+        "expected lighting.wgsl and scene.wgsl in {}",
+        dir.display()
+    );
     let lighting = std::fs::read_to_string(dir.join("lighting.wgsl")).expect("lighting.wgsl");
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
-        let name = f.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = f
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         // lighting.wgsl stands alone; every other file is appended to it (WGSL has no #include).
-        let source = if name == "lighting.wgsl" { text } else { format!("{lighting}\n{text}") };
+        let source = if name == "lighting.wgsl" {
+            text
+        } else {
+            format!("{lighting}\n{text}")
+        };
         let module = validate(&name, &source);
-        println!("{name}: {} types, {} functions, {} entry points, {} overrides", module.types.len(), module.functions.len(), module.entry_points.len(), module.overrides.len());
+        println!(
+            "{name}: {} types, {} functions, {} entry points, {} overrides",
+            module.types.len(),
+            module.functions.len(),
+            module.entry_points.len(),
+            module.overrides.len()
+        );
     }
     // What the renderer compiles is exactly the files on disk.
     assert_eq!(shader_source(), format!("{LIGHTING_WGSL}\n{SCENE_WGSL}"));
@@ -49,9 +67,16 @@ fn every_shader_file_parses_and_validates() {
 fn wgsl_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
     let mut layouter = naga::proc::Layouter::default();
     layouter.update(module.to_ctx()).expect("layout");
-    let (handle, ty) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap_or_else(|| panic!("no WGSL struct {name}"));
+    let (handle, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no WGSL struct {name}"));
     let members = match &ty.inner {
-        naga::TypeInner::Struct { members, .. } => members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect(),
+        naga::TypeInner::Struct { members, .. } => members
+            .iter()
+            .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+            .collect(),
         other => panic!("{name} is not a struct: {other:?}"),
     };
     (layouter[handle].size, members)
@@ -60,8 +85,17 @@ fn wgsl_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
 fn check(module: &naga::Module, name: &str, rust_size: usize, rust_offsets: &[(&str, usize)]) {
     let (size, members) = wgsl_layout(module, name);
     println!("{name}: WGSL {size} bytes, Rust {rust_size} bytes");
-    assert_eq!(size as usize, rust_size, "{name}: WGSL size {size} != Rust size {rust_size}");
-    assert_eq!(members.len(), rust_offsets.len(), "{name}: WGSL has {} members, Rust {}", members.len(), rust_offsets.len());
+    assert_eq!(
+        size as usize, rust_size,
+        "{name}: WGSL size {size} != Rust size {rust_size}"
+    );
+    assert_eq!(
+        members.len(),
+        rust_offsets.len(),
+        "{name}: WGSL has {} members, Rust {}",
+        members.len(),
+        rust_offsets.len()
+    );
     for ((wn, wo), (rn, ro)) in members.iter().zip(rust_offsets) {
         assert_eq!(wn, rn, "{name}: member order differs");
         assert_eq!(*wo as usize, *ro, "{name}.{wn}: WGSL offset {wo} != Rust offset {ro}");
@@ -86,8 +120,23 @@ fn uniform_structs_match_rust() {
         size_of::<LightUniform>(),
         offsets!(LightUniform: position, direction, ambient, diffuse, specular, attenuation, spot_cos_cutoff, spot_exponent, kind, spot_cone),
     );
-    check(&module, "LightsUniform", size_of::<LightsUniform>(), offsets!(LightsUniform: items));
-    assert_eq!(size_of::<LightsUniform>(), lightlab::scene::MAX_LIGHTS * size_of::<LightUniform>());
+    check(
+        &module,
+        "LightsUniform",
+        size_of::<LightsUniform>(),
+        offsets!(LightsUniform: items),
+    );
+    assert_eq!(
+        size_of::<LightsUniform>(),
+        lightlab::scene::MAX_LIGHTS * size_of::<LightUniform>()
+    );
     // Vertex attributes: two vec3<f32> at 0 and 12, stride 24.
-    assert_eq!((offset_of!(Vertex, position), offset_of!(Vertex, normal), size_of::<Vertex>()), (0, 12, 24));
+    assert_eq!(
+        (
+            offset_of!(Vertex, position),
+            offset_of!(Vertex, normal),
+            size_of::<Vertex>()
+        ),
+        (0, 12, 24)
+    );
 }

@@ -60,7 +60,10 @@ fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
     paths
         .into_iter()
         .map(|p| {
-            let name = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            let name = p
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
             let scene = scene::load(&p).unwrap_or_else(|e| panic!("{e}"));
             let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
             (name, scene, mesh)
@@ -109,9 +112,15 @@ impl Stats {
     }
 
     fn check(&self, label: &str) {
-        assert_eq!(self.mismatch_off_boundary, 0, "{label}: coverage differs away from a silhouette");
+        assert_eq!(
+            self.mismatch_off_boundary, 0,
+            "{label}: coverage differs away from a silhouette"
+        );
         assert_eq!(self.background_diff, 0, "{label}: background pixels differ");
-        assert_eq!(self.non_finite, 0, "{label}: non-finite values reached the unclamped target");
+        assert_eq!(
+            self.non_finite, 0,
+            "{label}: non-finite values reached the unclamped target"
+        );
         assert!(self.interior > 0, "{label}: no interior pixels to compare");
         assert!(
             self.interior_max <= INTERIOR_MAX,
@@ -155,7 +164,10 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
             if gpu_un[i].iter().any(|v| !v.is_finite()) {
                 s.non_finite += 1;
             }
-            let d = (0..3).map(|c| cpu_rgb[3 * i + c].abs_diff(gpu.rgb8[3 * i + c])).max().unwrap_or(0);
+            let d = (0..3)
+                .map(|c| cpu_rgb[3 * i + c].abs_diff(gpu.rgb8[3 * i + c]))
+                .max()
+                .unwrap_or(0);
             if !cc && !gc {
                 s.background_diff += (d != 0) as usize;
                 continue;
@@ -163,7 +175,9 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
             let neighbours = (-1..=1).flat_map(|dy| (-1..=1).map(move |dx| (x + dx, y + dy)));
             if cc != gc {
                 s.coverage_mismatch += 1;
-                let on_boundary = neighbours.clone().any(|(nx, ny)| at(nx, ny).is_none_or(|j| cpu_img.covered[j] != cc));
+                let on_boundary = neighbours
+                    .clone()
+                    .any(|(nx, ny)| at(nx, ny).is_none_or(|j| cpu_img.covered[j] != cc));
                 s.mismatch_off_boundary += (!on_boundary) as usize;
                 continue;
             }
@@ -198,11 +212,34 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
     s
 }
 
-fn run_case(gpu: &mut Headless, label: &str, scene: &Scene, mesh: &Mesh, term: Term, enc: Encoding, specialised: bool) -> Stats {
-    let cpu_img = cpu::render(scene, mesh, &RenderOptions { width: SIZE, height: SIZE, term });
+fn run_case(
+    gpu: &mut Headless,
+    label: &str,
+    scene: &Scene,
+    mesh: &Mesh,
+    term: Term,
+    enc: Encoding,
+    specialised: bool,
+) -> Stats {
+    let cpu_img = cpu::render(
+        scene,
+        mesh,
+        &RenderOptions {
+            width: SIZE,
+            height: SIZE,
+            term,
+        },
+    );
     let cov = cpu::rasterize(scene, mesh, SIZE, SIZE);
-    let opts = DrawOptions { term, encoding: enc, specialised, samples: 1 };
-    let g = gpu.render_image(scene, mesh, SIZE, SIZE, &opts, true).unwrap_or_else(|e| panic!("{label}: {e}"));
+    let opts = DrawOptions {
+        term,
+        encoding: enc,
+        specialised,
+        samples: 1,
+    };
+    let g = gpu
+        .render_image(scene, mesh, SIZE, SIZE, &opts, true)
+        .unwrap_or_else(|e| panic!("{label}: {e}"));
     let s = compare(&cpu_img, &cov, mesh, scene.background, enc, &g);
     println!("{}", s.line(label));
     s
@@ -263,12 +300,21 @@ fn two_sided_lighting_and_facing() {
             shininess: 30.0,
         },
         material_preset: None,
-        object: Object::Shape { shape: Shape::Plane, detail: 12 },
-        lights: vec![Light::white(LightKind::Point { position: DVec3::new(-0.5, -1.5, 0.8), attenuation: Attenuation::default() })],
+        object: Object::Shape {
+            shape: Shape::Plane,
+            detail: 12,
+        },
+        lights: vec![Light::white(LightKind::Point {
+            position: DVec3::new(-0.5, -1.5, 0.8),
+            attenuation: Attenuation::default(),
+        })],
         ..Scene::default()
     };
     let mesh = mesh::build(&base.object).expect("plane");
-    for (view, eye) in [("from below", DVec3::new(0.4, -2.5, 1.2)), ("from above", DVec3::new(0.3, 2.5, 1.4))] {
+    for (view, eye) in [
+        ("from below", DVec3::new(0.4, -2.5, 1.2)),
+        ("from above", DVec3::new(0.3, 2.5, 1.4)),
+    ] {
         for two_sided in [true, false] {
             for shading in [Shading::Pixel, Shading::Vertex] {
                 let mut scene = base.clone();
@@ -284,10 +330,31 @@ fn two_sided_lighting_and_facing() {
     // images): its diffuse term is far above the ambient floor.
     let mut scene = base.clone();
     scene.shading = Shading::Pixel;
-    let g = gpu.render_image(&scene, &mesh, SIZE, SIZE, &DrawOptions { term: Term::Diffuse, ..DrawOptions::default() }, true).expect("render");
-    let lit = g.unclamped.as_ref().expect("unclamped").iter().filter(|c| c[0] > 0.2).count();
+    let g = gpu
+        .render_image(
+            &scene,
+            &mesh,
+            SIZE,
+            SIZE,
+            &DrawOptions {
+                term: Term::Diffuse,
+                ..DrawOptions::default()
+            },
+            true,
+        )
+        .expect("render");
+    let lit = g
+        .unclamped
+        .as_ref()
+        .expect("unclamped")
+        .iter()
+        .filter(|c| c[0] > 0.2)
+        .count();
     println!("two-sided underside: {lit} pixels with diffuse red > 0.2");
-    assert!(lit > 1000, "the underside seen from below is not lit two-sided ({lit} pixels)");
+    assert!(
+        lit > 1000,
+        "the underside seen from below is not lit two-sided ({lit} pixels)"
+    );
 }
 
 #[test]
@@ -312,7 +379,10 @@ fn term_isolation_matches() {
 #[test]
 fn degenerate_parameters_stay_finite_and_agree() {
     let mut gpu = gpu();
-    let sphere = Object::Shape { shape: Shape::Sphere, detail: 48 };
+    let sphere = Object::Shape {
+        shape: Shape::Sphere,
+        detail: 48,
+    };
     let mesh = mesh::build(&sphere).expect("sphere");
     // Lights are placed off the sphere grid's symmetry lines: with shininess 0 (OpenGL) the
     // specular term jumps from ks·Ls to 0 at N·L = 0, and with a 1e12 gain so does the clamped
@@ -327,25 +397,43 @@ fn degenerate_parameters_stay_finite_and_agree() {
             attenuation: Attenuation::default(),
         })
     };
-    let mut off = Light::white(LightKind::Directional { direction: DVec3::new(0.0, 0.0, -1.0) });
+    let mut off = Light::white(LightKind::Directional {
+        direction: DVec3::new(0.0, 0.0, -1.0),
+    });
     off.enabled = false;
     let cases: Vec<(&str, Model, f64, Vec<Light>)> = vec![
-        ("ns 0, spot al 0 cutoff 180", Model::Textbook, 0.0, vec![spot(180.0, 0.0)]),
+        (
+            "ns 0, spot al 0 cutoff 180",
+            Model::Textbook,
+            0.0,
+            vec![spot(180.0, 0.0)],
+        ),
         ("ns 1e30", Model::Textbook, 1e30, vec![spot(180.0, 2.0)]),
         ("ns 1e4, spot al 1e4", Model::Textbook, 1e4, vec![spot(30.0, 1e4)]),
-        ("opengl spot 180, disabled light", Model::OpenGl, 128.0, vec![spot(180.0, 5.0), off]),
+        (
+            "opengl spot 180, disabled light",
+            Model::OpenGl,
+            128.0,
+            vec![spot(180.0, 5.0), off],
+        ),
         ("opengl ns 0, spot al 0", Model::OpenGl, 0.0, vec![spot(45.0, 0.0)]),
         (
             "zero attenuation (floor 1e-12)",
             Model::Textbook,
             20.0,
-            vec![Light::white(LightKind::Point { position: DVec3::new(0.11, 0.07, 2.03), attenuation: Attenuation([0.0, 0.0, 0.0]) })],
+            vec![Light::white(LightKind::Point {
+                position: DVec3::new(0.11, 0.07, 2.03),
+                attenuation: Attenuation([0.0, 0.0, 0.0]),
+            })],
         ),
         (
             "light inside the sphere",
             Model::OpenGl,
             10.0,
-            vec![Light::white(LightKind::Point { position: DVec3::ZERO, attenuation: Attenuation([0.0, 1.0, 0.0]) })],
+            vec![Light::white(LightKind::Point {
+                position: DVec3::ZERO,
+                attenuation: Attenuation([0.0, 1.0, 0.0]),
+            })],
         ),
     ];
     for (label, model, ns, lights) in cases {
@@ -354,15 +442,34 @@ fn degenerate_parameters_stay_finite_and_agree() {
                 let scene = Scene {
                     model,
                     shading,
-                    material: Material { specular: Rgb::splat(0.5), shininess: ns, ..Material::default() },
+                    material: Material {
+                        specular: Rgb::splat(0.5),
+                        shininess: ns,
+                        ..Material::default()
+                    },
                     object: sphere.clone(),
                     lights: lights.clone(),
-                    camera: lightlab::scene::Camera { local_viewer: model == Model::Textbook, ..Default::default() },
+                    camera: lightlab::scene::Camera {
+                        local_viewer: model == Model::Textbook,
+                        ..Default::default()
+                    },
                     ..Scene::default()
                 };
-                let label = format!("{label} / {} / {}", shading.name(), if specialised { "spec" } else { "all" });
+                let label = format!(
+                    "{label} / {} / {}",
+                    shading.name(),
+                    if specialised { "spec" } else { "all" }
+                );
                 for term in [Term::Full, Term::Specular] {
-                    let s = run_case(&mut gpu, &format!("{label} / {}", term.name()), &scene, &mesh, term, Encoding::Linear, specialised);
+                    let s = run_case(
+                        &mut gpu,
+                        &format!("{label} / {}", term.name()),
+                        &scene,
+                        &mesh,
+                        term,
+                        Encoding::Linear,
+                        specialised,
+                    );
                     s.check(&label);
                 }
             }
@@ -378,15 +485,27 @@ fn specialised_and_all_features_agree() {
             let mut scene = scene.clone();
             scene.shading = shading;
             let render = |gpu: &mut Headless, specialised| {
-                let o = DrawOptions { specialised, ..DrawOptions::default() };
-                gpu.render_image(&scene, &mesh, SIZE, SIZE, &o, false).unwrap_or_else(|e| panic!("{name}: {e}")).rgb8
+                let o = DrawOptions {
+                    specialised,
+                    ..DrawOptions::default()
+                };
+                gpu.render_image(&scene, &mesh, SIZE, SIZE, &o, false)
+                    .unwrap_or_else(|e| panic!("{name}: {e}"))
+                    .rgb8
             };
             let a = render(&mut gpu, true);
             let b = render(&mut gpu, false);
             let max = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
             let n = a.chunks_exact(3).zip(b.chunks_exact(3)).filter(|(p, q)| p != q).count();
-            println!("{name:<24} {:<6} specialised vs all-features: max {max} steps, {n} pixels differ", shading.name());
-            assert!(max <= 1, "{name} / {}: specialised and all-features pipelines differ by {max} steps", shading.name());
+            println!(
+                "{name:<24} {:<6} specialised vs all-features: max {max} steps, {n} pixels differ",
+                shading.name()
+            );
+            assert!(
+                max <= 1,
+                "{name} / {}: specialised and all-features pipelines differ by {max} steps",
+                shading.name()
+            );
         }
     }
 }
@@ -394,35 +513,66 @@ fn specialised_and_all_features_agree() {
 #[test]
 fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     let mut gpu = gpu();
-    let (_, scene, mesh) = shipped_scenes().into_iter().find(|(n, ..)| n.starts_with("three")).expect("three-lights scene");
+    let (_, scene, mesh) = shipped_scenes()
+        .into_iter()
+        .find(|(n, ..)| n.starts_with("three"))
+        .expect("three-lights scene");
     let opts = DrawOptions::default();
-    gpu.render_image(&scene, &mesh, 64, 64, &opts, false).expect("first render");
+    gpu.render_image(&scene, &mesh, 64, 64, &opts, false)
+        .expect("first render");
     let (built, uploads) = (gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
     assert_eq!((built, uploads), (1, 1));
 
     // Edits that keep the key: colours, positions, material numbers, camera, background.
     let mut edited = scene.clone();
     edited.lights[0].diffuse = Rgb::new(0.3, 0.9, 0.1);
-    edited.lights[1].kind = LightKind::Point { position: DVec3::new(1.0, 2.0, 3.0), attenuation: Attenuation::default() };
+    edited.lights[1].kind = LightKind::Point {
+        position: DVec3::new(1.0, 2.0, 3.0),
+        attenuation: Attenuation::default(),
+    };
     edited.material.shininess = 7.0;
     edited.camera.eye = DVec3::new(0.5, 0.5, 4.0);
     edited.background = Rgb::splat(0.5);
-    let before = gpu.render_image(&scene, &mesh, 64, 64, &opts, false).expect("render").rgb8;
-    let after = gpu.render_image(&edited, &mesh, 64, 64, &opts, false).expect("render").rgb8;
+    let before = gpu
+        .render_image(&scene, &mesh, 64, 64, &opts, false)
+        .expect("render")
+        .rgb8;
+    let after = gpu
+        .render_image(&edited, &mesh, 64, 64, &opts, false)
+        .expect("render")
+        .rgb8;
     assert_ne!(before, after, "the edit changed nothing visible");
-    assert_eq!(gpu.renderer.pipelines_built(), built, "an edit that keeps the key built a pipeline");
-    assert_eq!(gpu.renderer.mesh_uploads(), uploads, "an unchanged mesh was uploaded again");
+    assert_eq!(
+        gpu.renderer.pipelines_built(),
+        built,
+        "an edit that keeps the key built a pipeline"
+    );
+    assert_eq!(
+        gpu.renderer.mesh_uploads(),
+        uploads,
+        "an unchanged mesh was uploaded again"
+    );
 
     // A new key builds exactly one pipeline, and going back reuses the cached one.
-    let sel = DrawOptions { term: Term::Specular, ..opts };
+    let sel = DrawOptions {
+        term: Term::Specular,
+        ..opts
+    };
     gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
     assert_eq!(gpu.renderer.pipelines_built(), built + 1);
     gpu.render_image(&edited, &mesh, 64, 64, &opts, false).expect("render");
     gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
-    assert_eq!(gpu.renderer.pipelines_built(), built + 1, "a cached key was built again");
+    assert_eq!(
+        gpu.renderer.pipelines_built(),
+        built + 1,
+        "a cached key was built again"
+    );
 
     // The all-features pipeline covers any scene: a different light count needs no new one.
-    let all = DrawOptions { specialised: false, ..opts };
+    let all = DrawOptions {
+        specialised: false,
+        ..opts
+    };
     gpu.render_image(&edited, &mesh, 64, 64, &all, false).expect("render");
     let n = gpu.renderer.pipelines_built();
     let mut fewer = edited.clone();
@@ -431,10 +581,18 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     assert_eq!(gpu.renderer.pipelines_built(), n);
 
     // A different mesh is uploaded.
-    let other = mesh::build(&Object::Shape { shape: Shape::Torus, detail: 16 }).expect("torus");
+    let other = mesh::build(&Object::Shape {
+        shape: Shape::Torus,
+        detail: 16,
+    })
+    .expect("torus");
     gpu.render_image(&edited, &other, 64, 64, &opts, false).expect("render");
     assert_eq!(gpu.renderer.mesh_uploads(), uploads + 1);
-    println!("pipelines built: {}, mesh uploads: {}", gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
+    println!(
+        "pipelines built: {}, mesh uploads: {}",
+        gpu.renderer.pipelines_built(),
+        gpu.renderer.mesh_uploads()
+    );
 }
 
 /// `prepare_shared` skips hashing a mesh it already holds, yet a changed mesh (a new `Arc`, or
@@ -448,11 +606,19 @@ fn shared_meshes_are_uploaded_only_when_their_content_changes() {
     let opts = DrawOptions::default();
     let draw = |g: &mut Headless, m: &Arc<Mesh>| -> Vec<u8> {
         g.renderer.resize(&g.gpu.device, 48, 48).expect("resize");
-        g.renderer.prepare_shared(&g.gpu.device, &g.gpu.queue, &scene, m, &opts).expect("prepare");
+        g.renderer
+            .prepare_shared(&g.gpu.device, &g.gpu.queue, &scene, m, &opts)
+            .expect("prepare");
         let mut enc = g.gpu.device.create_command_encoder(&Default::default());
         g.renderer.paint(&mut enc);
         g.gpu.queue.submit([enc.finish()]);
-        lightlab::gpu::read_texture(&g.gpu.device, &g.gpu.queue, g.renderer.color_texture().expect("target"), 4).expect("readback")
+        lightlab::gpu::read_texture(
+            &g.gpu.device,
+            &g.gpu.queue,
+            g.renderer.color_texture().expect("target"),
+            4,
+        )
+        .expect("readback")
     };
     let a = Arc::new(mesh::build_shape(Shape::Sphere, 32));
     let first = draw(&mut g, &a);
@@ -461,7 +627,11 @@ fn shared_meshes_are_uploaded_only_when_their_content_changes() {
     assert_eq!(g.renderer.mesh_uploads(), 1, "the same Arc again");
     let same_content = Arc::new((*a).clone());
     assert_eq!(draw(&mut g, &same_content), first);
-    assert_eq!(g.renderer.mesh_uploads(), 1, "equal content in a new Arc is not uploaded");
+    assert_eq!(
+        g.renderer.mesh_uploads(),
+        1,
+        "equal content in a new Arc is not uploaded"
+    );
     let mut moved = (*a).clone();
     for p in &mut moved.positions {
         p.x += 0.3;
@@ -489,23 +659,46 @@ fn lightlab_cmd() -> std::process::Command {
 fn cli_backends_agree() {
     let dir = tempfile::tempdir().expect("temp dir");
     let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/lecture-point-light.toml");
-    for extra in [&["--srgb"][..], &["--term", "diffuse"][..], &["--background", "0.2,0.3,0.4", "--srgb"][..]] {
+    for extra in [
+        &["--srgb"][..],
+        &["--term", "diffuse"][..],
+        &["--background", "0.2,0.3,0.4", "--srgb"][..],
+    ] {
         let mut images = Vec::new();
         for backend in [None, Some("cpu")] {
             let out = dir.path().join(format!("{}.png", backend.unwrap_or("default")));
             let mut cmd = lightlab_cmd();
-            cmd.arg("render").arg(&scene).arg("-o").arg(&out).args(["--size", "128x128"]).args(extra);
+            cmd.arg("render")
+                .arg(&scene)
+                .arg("-o")
+                .arg(&out)
+                .args(["--size", "128x128"])
+                .args(extra);
             if let Some(b) = backend {
                 cmd.args(["--backend", b]);
             }
             let o = cmd.output().expect("run lightlab");
-            assert!(o.status.success(), "lightlab render {extra:?} {backend:?} failed: {}", String::from_utf8_lossy(&o.stderr));
+            assert!(
+                o.status.success(),
+                "lightlab render {extra:?} {backend:?} failed: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
             images.push(image::open(&out).expect("png").to_rgb8());
         }
         let (g, c) = (&images[0], &images[1]);
-        let over = g.pixels().zip(c.pixels()).filter(|(p, q)| (0..3).any(|i| p[i].abs_diff(q[i]) > 2)).count();
-        println!("CLI {extra:?}: {over} of {} pixels differ by more than 2 steps", 128 * 128);
-        assert!(over * 500 <= 128 * 128, "CLI {extra:?}: {over} pixels differ between the GPU and CPU backends");
+        let over = g
+            .pixels()
+            .zip(c.pixels())
+            .filter(|(p, q)| (0..3).any(|i| p[i].abs_diff(q[i]) > 2))
+            .count();
+        println!(
+            "CLI {extra:?}: {over} of {} pixels differ by more than 2 steps",
+            128 * 128
+        );
+        assert!(
+            over * 500 <= 128 * 128,
+            "CLI {extra:?}: {over} pixels differ between the GPU and CPU backends"
+        );
     }
 }
 
@@ -530,7 +723,13 @@ fn cli_without_adapter_fails_cleanly() {
     let err = String::from_utf8_lossy(&o.stderr);
     println!("stderr: {err}");
     assert!(!o.status.success(), "expected failure without an adapter");
-    assert!(err.contains("no GPU adapter"), "message does not say what is missing: {err}");
-    assert!(err.contains("mesa-vulkan-drivers") && err.contains("--backend cpu"), "message does not say how to fix it: {err}");
+    assert!(
+        err.contains("no GPU adapter"),
+        "message does not say what is missing: {err}"
+    );
+    assert!(
+        err.contains("mesa-vulkan-drivers") && err.contains("--backend cpu"),
+        "message does not say how to fix it: {err}"
+    );
     assert!(!err.contains("panicked"), "lightlab panicked: {err}");
 }

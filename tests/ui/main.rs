@@ -1,0 +1,10 @@
+//! Explorer tests: egui_kittest drives the app on wgpu (widgets, views, instruments, lessons, undo, UI scale).
+
+mod bench;
+mod common;
+mod explorer;
+mod instruments;
+mod lessons;
+mod quality;
+mod scale;
+mod undo;
