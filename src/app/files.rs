@@ -183,21 +183,19 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             .button("Browse…")
             .on_hover_text("Choose a scene file with the system's file dialog")
             .clicked()
+            && let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").pick_file()
         {
-            if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").pick_file() {
-                app.state.scene_path = p.display().to_string();
-                let _ = app.open_scene(&p);
-            }
+            app.state.scene_path = p.display().to_string();
+            let _ = app.open_scene(&p);
         }
         if ui
             .button("Save as…")
             .on_hover_text("Choose where to save with the system's file dialog")
             .clicked()
+            && let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").save_file()
         {
-            if let Some(p) = dialog(&app.state.scene_path, "lightlab scene", "toml").save_file() {
-                app.state.scene_path = p.display().to_string();
-                let _ = app.save_scene(&p);
-            }
+            app.state.scene_path = p.display().to_string();
+            let _ = app.save_scene(&p);
         }
     });
     note(
@@ -259,12 +257,11 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             .button("Export as…")
             .on_hover_text("Choose the PNG file with the system's file dialog")
             .clicked()
+            && let Some(p) = dialog(&app.state.export_path, "PNG image", "png").save_file()
         {
-            if let Some(p) = dialog(&app.state.export_path, "PNG image", "png").save_file() {
-                app.state.export_path = p.display().to_string();
-                let [w, h] = app.state.export_size;
-                let _ = app.export_png(&p, w, h);
-            }
+            app.state.export_path = p.display().to_string();
+            let [w, h] = app.state.export_size;
+            let _ = app.export_png(&p, w, h);
         }
     });
     ui.add_space(6.0);

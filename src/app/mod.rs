@@ -54,6 +54,9 @@ struct Bench {
     last: Option<Instant>,
 }
 
+/// One item of the top bar, drawn in whichever order the layout needs.
+type TopBarItem = dyn Fn(&mut App, &mut egui::Ui);
+
 /// The explorer.
 pub struct App {
     /// Everything persistent: the scene and the UI settings.
@@ -469,7 +472,7 @@ impl App {
 
     /// The top bar's last items: UI scale, Reset, Help (`reversed` for a right-to-left layout).
     fn top_bar_end(&mut self, ui: &mut egui::Ui, reversed: bool) {
-        let mut items: [&dyn Fn(&mut Self, &mut egui::Ui); 4] = [
+        let mut items: [&TopBarItem; 4] = [
             &|_, ui| {
                 ui.label("UI");
             },

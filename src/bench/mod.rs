@@ -272,7 +272,7 @@ pub fn reference_image(
 /// neighbour otherwise.
 fn resample(src: &[u8], sw: u32, sh: u32, w: u32, h: u32) -> Vec<u8> {
     let mut out = Vec::with_capacity((w * h * 3) as usize);
-    if sw >= w && sw % w == 0 && sh % h == 0 && sw / w == sh / h {
+    if sw >= w && sw.is_multiple_of(w) && sh.is_multiple_of(h) && sw / w == sh / h {
         let k = (sw / w) as usize;
         for y in 0..h as usize {
             for x in 0..w as usize {

@@ -53,10 +53,10 @@ impl Comparison {
     pub fn failures(&self, limits: &Thresholds) -> Vec<String> {
         let mut out = Vec::new();
         let mut check = |name: &str, value: f64, limit: Option<f64>| {
-            if let Some(l) = limit {
-                if value > l {
-                    out.push(format!("{name} = {value:.6} exceeds {l}"));
-                }
+            if let Some(l) = limit
+                && value > l
+            {
+                out.push(format!("{name} = {value:.6} exceeds {l}"));
             }
         };
         check("max_diff", self.max_diff as f64, limits.max_diff.map(f64::from));

@@ -15,6 +15,9 @@ use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
 use crate::shading::{Facing, Rgb, SurfacePoint, Term, evaluate_with};
 
+/// Per-vertex (front, back) colours of a Gouraud-shaded mesh.
+type VertexColours = Vec<(Rgb, Rgb)>;
+
 /// What to render: size and which term.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderOptions {
@@ -133,7 +136,7 @@ fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool)
     let term = opts.term;
 
     // Per-vertex colours for Gouraud shading, front and (if two-sided) back variants.
-    let vertex_colors: Option<(Vec<(Rgb, Rgb)>, Vec<(Rgb, Rgb)>)> = (scene.shading == Shading::Vertex).then(|| {
+    let vertex_colors: Option<(VertexColours, VertexColours)> = (scene.shading == Shading::Vertex).then(|| {
         let shade_all = |facing: Facing| -> Vec<(Rgb, Rgb)> {
             (0..mesh.positions.len())
                 .into_par_iter()

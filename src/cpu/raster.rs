@@ -128,7 +128,7 @@ pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverag
         for k in 1..clipped.len() - 1 {
             let mut ids = [0, k, k + 1];
             let area = edge(scr[0].0, scr[k].0, scr[k + 1].0);
-            if !(area.abs() > 0.0) || !area.is_finite() {
+            if !area.is_finite() || area == 0.0 {
                 continue;
             }
             // On-screen counter-clockwise (y down) has negative area: front face.
@@ -162,7 +162,7 @@ pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverag
                     let l = [e[0] / area, e[1] / area, e[2] / area];
                     let z = l[0] * scr[ids[0]].1 + l[1] * scr[ids[1]].1 + l[2] * scr[ids[2]].1;
                     let idx = py * w + px;
-                    if !(z < depth[idx]) || !(0.0..=1.0).contains(&z) {
+                    if !(0.0..=1.0).contains(&z) || z >= depth[idx] {
                         continue;
                     }
                     // Perspective-correct weights over the clipped vertices, then over the

@@ -232,7 +232,7 @@ pub fn parse_obj(bytes: &[u8], path: &Path) -> Result<Mesh, MeshError> {
     }
     // Fit into the unit sphere.
     let (c, r) = mesh.bounds();
-    if !(r > 0.0) || !r.is_finite() {
+    if !r.is_finite() || r <= 0.0 {
         return Err(invalid(
             path,
             None,

@@ -536,7 +536,7 @@ impl Cx<'_> {
         let mut from_gl = None;
         match (kind, homogeneous) {
             (_, Some((None, _))) => {} // already reported
-            (0, Some((Some((c, Some(w))), s))) if w == 0.0 => {
+            (0, Some((Some((c, Some(0.0))), s))) => {
                 if r.direction.is_some() {
                     self.push(s, &k("position"), "give `direction` or `position` = [x, y, z, 0], not both".into());
                 } else {
@@ -548,7 +548,7 @@ impl Cx<'_> {
                 &k("position"),
                 "a directional light has no `position` (only point and spot lights do); OpenGL's [x, y, z, 0] names where it shines from".into(),
             ),
-            (_, Some((Some((_, Some(w))), s))) if w == 0.0 => {
+            (_, Some((Some((_, Some(0.0))), s))) => {
                 self.push(s, &k("position"), format!("w = 0 makes a directional light; a {kind_word} light needs w ≠ 0, or [x, y, z]"))
             }
             (_, Some((Some((c, w)), s))) => {

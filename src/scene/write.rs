@@ -126,10 +126,10 @@ fn relative_to(path: &Path, dir: Option<&Path>) -> PathBuf {
             return rel.to_path_buf();
         }
         // One level up is common (assets/scenes → assets/models).
-        if let Some(parent) = d.parent() {
-            if let Ok(rel) = p.strip_prefix(parent) {
-                return Path::new("..").join(rel);
-            }
+        if let Some(parent) = d.parent()
+            && let Ok(rel) = p.strip_prefix(parent)
+        {
+            return Path::new("..").join(rel);
         }
         return p;
     }

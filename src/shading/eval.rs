@@ -162,7 +162,7 @@ fn cos_power(a: DVec3, b: DVec3, e: f64) -> f64 {
 /// Distance `|v|` without overflow for huge coordinates.
 fn safe_length(v: DVec3) -> f64 {
     let m = v.abs().max_element();
-    if !(m > 0.0) || !m.is_finite() {
+    if !m.is_finite() || m <= 0.0 {
         return if m.is_infinite() { f64::MAX } else { 0.0 };
     }
     m * (v / m).length()

@@ -297,14 +297,16 @@ proptest! {
 
     #[test]
     fn scene_files_round_trip(c in case(), shading in any::<bool>(), bg in rgb(1.0)) {
-        let mut s = Scene::default();
-        s.model = c.model;
-        s.shading = if shading { scene::Shading::Vertex } else { scene::Shading::Pixel };
-        s.two_sided = c.two_sided;
-        s.background = bg;
-        s.ambient = c.ia;
-        s.material = c.material;
-        s.lights = c.lights.clone();
+        let mut s = Scene {
+            model: c.model,
+            shading: if shading { scene::Shading::Vertex } else { scene::Shading::Pixel },
+            two_sided: c.two_sided,
+            background: bg,
+            ambient: c.ia,
+            material: c.material,
+            lights: c.lights.clone(),
+            ..Scene::default()
+        };
         s.camera.eye = c.eye + DVec3::new(0.0, 0.0, 11.0);
         s.camera.local_viewer = c.local;
         let text = scene::to_toml(&s, None);

@@ -83,16 +83,18 @@ fn scene() -> impl Strategy<Value = Scene> {
         )
             .prop_map(
                 |(model, lights, material, shape, vertex, two_sided, local, ia, eye_dir)| {
-                    let mut s = Scene::default();
-                    s.model = model;
-                    s.lights = lights;
-                    s.material = material;
-                    s.object = Object::Shape {
-                        shape,
-                        detail: shape.default_detail().min(32),
+                    let mut s = Scene {
+                        model,
+                        lights,
+                        material,
+                        object: Object::Shape {
+                            shape,
+                            detail: shape.default_detail().min(32),
+                        },
+                        shading: if vertex { Shading::Vertex } else { Shading::Pixel },
+                        two_sided,
+                        ..Scene::default()
                     };
-                    s.shading = if vertex { Shading::Vertex } else { Shading::Pixel };
-                    s.two_sided = two_sided;
                     s.camera.local_viewer = local;
                     s.camera.eye = eye_dir.normalize() * 3.5;
                     if s.camera.eye.normalize().cross(DVec3::Y).length() < 0.05 {
