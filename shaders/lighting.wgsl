@@ -8,8 +8,8 @@
 // src/gpu/uniforms.rs; tests/shader_layout.rs checks that the sizes agree.
 //
 // Colours are linear RGB. Values the shader needs are precomputed on the CPU in f64 and cast:
-// ka·Ia, kd·Ld, ks·Ls, ka·La, the unit L of directional lights, the unit spot axis, cos of the
-// spot cutoff, and the infinite viewer's unit V.
+// ka·Ia, kd·Ld, ks·Ls, ka·La, the unit L of directional lights, the unit spot axis, 1 − cos of
+// the spot cutoff, and the infinite viewer's unit V.
 
 const KIND_DIRECTIONAL: u32 = 0u;
 const KIND_POINT: u32 = 1u;
@@ -31,6 +31,8 @@ const ENCODING_SRGB: u32 = 1u;
 const MAX_LIGHTS: u32 = 64u;
 // Same as shading::RADIAL_DENOMINATOR_MIN.
 const RADIAL_DENOMINATOR_MIN: f32 = 1e-12;
+// Same as shading::HALF_VECTOR_MIN: no half vector (and no specular) where |L + V| is below.
+const HALF_VECTOR_MIN: f32 = 1e-6;
 const F32_MAX: f32 = 3.40282347e38;
 
 // Mirrors gpu::uniforms::FrameUniforms (160 bytes).
@@ -76,8 +78,9 @@ struct LightUniform {
     specular: vec4<f32>,
     // xyz: radial attenuation coefficients a0, a1, a2.
     attenuation: vec4<f32>,
-    // cos θ of the cutoff (−2 for the textbook's 180°: every direction is inside).
-    spot_cos_cutoff: f32,
+    // 1 − cos θ of the cutoff (shading::spot_cone; 2 for the textbook's 180°: every direction
+    // is inside).
+    spot_cutoff_versin: f32,
     // al.
     spot_exponent: f32,
     // KIND_*.
@@ -219,41 +222,36 @@ fn log1p_f32(x: f32) -> f32 {
     return log(1.0 + x);
 }
 
-// shading::guarded_pow for a cosine x ≤ 1: x ≤ 0 gives 1 when e = 0 (0^0 = 1) and 0 otherwise;
-// x > 0 gives x^e = exp(e·ln x), with ln x through log1p_f32(x − 1) near 1 (x − 1 is exact for
-// x in [0.5, 1]) so that huge exponents stay accurate. x is clamped to ≤ 1 first (a rounded
-// cosine of 1 + 1 ulp must not blow up to infinity with e = 1e30). WGSL's pow is not used: it
-// is undefined for x < 0 and for x = 0 with e ≤ 0.
-fn guarded_pow(x: f32, e: f32) -> f32 {
-    if (!(x > 0.0)) {
-        return select(0.0, 1.0, e == 0.0);
+// shading::versine: 1 − cos φ of unit vectors a and b, in [0, 2]. |a − b|²/2 where the angle
+// is small (a·b > 0.5), which keeps full relative precision where the f32 dot product rounds
+// to 1; elsewhere 1 − a·b with a·b clamped to [−1, 1] (exact where a ⊥ b is). A zero vector
+// gives 1 (cos φ = 0).
+fn versine(a: vec3<f32>, b: vec3<f32>) -> f32 {
+    let c = clamp(dot(a, b), -1.0, 1.0);
+    if (c > 0.5) {
+        let d = a - b;
+        return 0.5 * dot(d, d);
     }
+    return 1.0 - c;
+}
+
+// (1 − x)^e = exp(e·ln_1p(−x)) for a versine 0 ≤ x < 1 (so cos^e φ), through log1p_f32 so that
+// exponents up to 1e30 stay accurate; e = 0 gives exactly 1 (0^0 = 1). WGSL's pow is not used:
+// it is undefined for x = 0 with e ≤ 0.
+fn cos_pow_of_versine(x: f32, e: f32) -> f32 {
     if (e == 0.0) {
         return 1.0;
     }
-    let xc = min(x, 1.0);
-    var l: f32;
-    if (xc > 0.5) {
-        l = log1p_f32(xc - 1.0);
-    } else {
-        l = log(xc);
-    }
-    return exp(e * l);
+    return exp(e * log1p_f32(-x));
 }
 
 // eval.rs's cos_power: cos^e of the angle between unit vectors a and b, 0 where a·b ≤ 0.
-// 1 − a·b = |a − b|²/2 keeps full relative precision for tiny angles, and
-// x^e = exp(e·ln(1 − |a−b|²/2)) through log1p_f32, so exponents up to 1e30 stay accurate.
 fn cos_power(a: vec3<f32>, b: vec3<f32>, e: f32) -> f32 {
-    let d = a - b;
-    let half_d2 = 0.5 * dot(d, d);
-    if (!(half_d2 < 1.0)) {
+    let x = versine(a, b);
+    if (!(x < 1.0)) {
         return 0.0;
     }
-    if (e == 0.0) {
-        return 1.0;
-    }
-    return exp(e * log1p_f32(-half_d2));
+    return cos_pow_of_versine(x, e);
 }
 
 // shading::radial_attenuation: 1 / max(a0 + d·(a1 + a2·d), 1e-12), Horner form so that a zero
@@ -266,16 +264,21 @@ fn radial_attenuation(a: vec3<f32>, d: f32) -> f32 {
     return 1.0 / max(denom, RADIAL_DENOMINATOR_MIN);
 }
 
-// shading::spot_factor with the cutoff precomputed: no cone → 1 (OpenGL's 180); inside the
-// cone (cos φ ≥ cos θ, the edge is inside) → guarded_pow(cos φ, al); outside → 0.
-fn spot_factor(light: LightUniform, cos_phi: f32) -> f32 {
+// shading::spot_factor with the cone precomputed (shading::spot_cone): no cone → 1 (OpenGL's
+// 180); `to_point` (−L, unit) inside the cone (1 − cos φ ≤ 1 − cos θ, the edge is inside) →
+// cos^al φ, with cos φ ≤ 0 giving 1 for al = 0 and 0 otherwise; outside → 0.
+fn spot_factor(light: LightUniform, to_point: vec3<f32>) -> f32 {
     if (light.spot_cone == 0u) {
         return 1.0;
     }
-    if (cos_phi >= light.spot_cos_cutoff) {
-        return guarded_pow(cos_phi, light.spot_exponent);
+    let x = versine(to_point, light.direction.xyz);
+    if (!(x <= light.spot_cutoff_versin)) {
+        return 0.0;
     }
-    return 0.0;
+    if (x >= 1.0) {
+        return select(0.0, 1.0, light.spot_exponent == 0.0);
+    }
+    return cos_pow_of_versine(x, light.spot_exponent);
 }
 
 // The terms of the model at one point (PointTerms without the per-light detail). Unclamped,
@@ -332,8 +335,7 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
             }
             if (HAS_SPOT) {
                 if (!HAS_POINT || light.kind == KIND_SPOT) {
-                    let cos_phi = dot(-l, light.direction.xyz);
-                    scale = scale * spot_factor(light, cos_phi);
+                    scale = scale * spot_factor(light, -l);
                 }
             }
         }
@@ -343,22 +345,27 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
             if (n_dot_l > 0.0 && scale > 0.0) {
                 t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
                 let r = 2.0 * n_dot_l * n - l;
-                let c = cos_power(v, r, shininess);
-                if (c > 0.0) {
-                    t.specular = t.specular + scale * c * light.specular.rgb;
+                // No view vector (the eye at the point): no specular term.
+                if (any(v != vec3<f32>(0.0))) {
+                    let c = cos_power(v, r, shininess);
+                    if (c > 0.0) {
+                        t.specular = t.specular + scale * c * light.specular.rgb;
+                    }
                 }
             }
         } else {
             // OpenGL: Blinn's H = normalize(L + V), per-light ambient, specular only where
-            // N·L > 0.
+            // N·L > 0 and |L + V| ≥ HALF_VECTOR_MIN (L ≈ −V leaves H undefined).
             if (scale > 0.0) {
                 t.ambient = t.ambient + scale * light.ambient.rgb;
                 if (n_dot_l > 0.0) {
                     t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
-                    let h = safe_normalize(l + v);
-                    let c = cos_power(n, h, shininess);
-                    if (c > 0.0) {
-                        t.specular = t.specular + scale * c * light.specular.rgb;
+                    let l_plus_v = l + v;
+                    if (safe_length(l_plus_v) >= HALF_VECTOR_MIN) {
+                        let c = cos_power(n, safe_normalize(l_plus_v), shininess);
+                        if (c > 0.0) {
+                            t.specular = t.specular + scale * c * light.specular.rgb;
+                        }
                     }
                 }
             }

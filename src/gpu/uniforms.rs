@@ -4,14 +4,14 @@
 //!
 //! Everything the shader can take ready-made is computed here in f64 and then cast to f32:
 //! the products `ka·Ia`, `kd·Ld`, `ks·Ls`, `ka·La`, the unit `L` of a directional light, the
-//! unit spot axis, `cos θ` of the cutoff and the infinite viewer's unit `V`.
+//! unit spot axis, `1 − cos θ` of the cutoff and the infinite viewer's unit `V`.
 
 use bytemuck::{Pod, Zeroable};
 use glam::{DMat4, DVec3};
 
 use crate::output::Encoding;
 use crate::scene::{MAX_LIGHTS, Scene};
-use crate::shading::{LightKind, Material, Model, Rgb, Term, safe_normalize};
+use crate::shading::{LightKind, Material, Model, Rgb, Term, safe_normalize, spot_cone};
 
 /// `LightUniform::kind` of a directional light.
 pub const KIND_DIRECTIONAL: u32 = 0;
@@ -73,8 +73,9 @@ pub struct LightUniform {
     pub specular: [f32; 4],
     /// xyz: radial attenuation `a0, a1, a2` (`1, 0, 0` for directional lights).
     pub attenuation: [f32; 4],
-    /// `cos θ` of the spot cutoff; `−2` when every direction is inside the cone (textbook 180°).
-    pub spot_cos_cutoff: f32,
+    /// `1 − cos θ` of the spot cutoff ([`spot_cone`]), 0 to 2; 2 (textbook 180°): every direction
+    /// is inside the cone.
+    pub spot_cutoff_versin: f32,
     /// Spot exponent `al`.
     pub spot_exponent: f32,
     /// [`KIND_DIRECTIONAL`], [`KIND_POINT`] or [`KIND_SPOT`].
@@ -105,7 +106,7 @@ impl LightUniform {
             diffuse: v4(material.diffuse * light.diffuse),
             specular: v4(material.specular * light.specular),
             attenuation: [1.0, 0.0, 0.0, 0.0],
-            spot_cos_cutoff: -2.0,
+            spot_cutoff_versin: 2.0,
             spot_exponent: 0.0,
             kind: KIND_POINT,
             spot_cone: 0,
@@ -142,18 +143,10 @@ impl LightUniform {
                     0.0,
                 ];
                 u.spot_exponent = exponent as f32;
-                // shading::spot_factor: OpenGL's 180 is "no spotlight"; the textbook's 180 still
-                // applies cos^al φ everywhere (cos θ = −1; stored as −2 so that a cosine rounded
-                // to just below −1 stays inside).
-                if model == Model::OpenGl && cutoff >= 180.0 {
-                    u.spot_cone = 0;
-                } else {
+                // The cone of shading::spot_factor: none for OpenGL's 180, else 1 − cos θ.
+                if let Some(versin) = spot_cone(model, cutoff) {
                     u.spot_cone = 1;
-                    u.spot_cos_cutoff = if cutoff >= 180.0 {
-                        -2.0
-                    } else {
-                        cutoff.to_radians().cos() as f32
-                    };
+                    u.spot_cutoff_versin = versin as f32;
                 }
             }
         }
@@ -241,7 +234,7 @@ mod tests {
         let gl = LightUniform::new(Model::OpenGl, &m, &spot);
         assert_eq!((gl.spot_cone, gl.kind), (0, KIND_SPOT));
         let tb = LightUniform::new(Model::Textbook, &m, &spot);
-        assert_eq!((tb.spot_cone, tb.spot_cos_cutoff), (1, -2.0));
+        assert_eq!((tb.spot_cone, tb.spot_cutoff_versin), (1, 2.0));
         assert_eq!(tb.direction, [0.0, -1.0, 0.0, 0.0]);
     }
 }

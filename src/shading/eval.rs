@@ -3,7 +3,9 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::maths::{angular_attenuation, radial_attenuation, safe_normalize};
+use super::maths::{
+    HALF_VECTOR_MIN, angular_attenuation, lobe_of_versine, radial_attenuation, safe_normalize, versine, versine_deg,
+};
 use super::{Light, LightKind, Material, Rgb};
 
 /// Which illumination model to evaluate.
@@ -144,19 +146,11 @@ pub fn evaluate(lighting: &Lighting, material: &Material, point: &SurfacePoint, 
     Evaluation { point: totals, lights }
 }
 
-/// `cos^e` of the angle between unit vectors `a` and `b`, or 0 where `a·b ≤ 0`.
-///
-/// Uses `1 − a·b = |a − b|²/2`, which keeps full relative precision when the angle is tiny, and
-/// `x^e = exp(e·ln(1 − |a−b|²/2))` through `ln_1p`, so exponents up to `1e30` stay accurate.
+/// `cos^e` of the angle between unit vectors `a` and `b`, or 0 where `a·b ≤ 0`: the lobe of
+/// the [`versine`] `1 − cos φ`, which keeps full relative precision when the angle is tiny, as
+/// `exp(e·ln_1p(−(1 − cos φ)))`, so exponents up to `1e30` stay accurate.
 fn cos_power(a: DVec3, b: DVec3, e: f64) -> f64 {
-    let half_d2 = 0.5 * (a - b).length_squared();
-    if half_d2 >= 1.0 {
-        return 0.0;
-    }
-    if e == 0.0 {
-        return 1.0;
-    }
-    (e * (-half_d2).ln_1p()).exp()
+    lobe_of_versine(versine(a, b), e)
 }
 
 /// Distance `|v|` without overflow for huge coordinates.
@@ -230,9 +224,9 @@ pub fn evaluate_with(
                 t.l = safe_normalize(to_light);
                 t.distance = Some(d);
                 t.f_rad = radial_attenuation(attenuation.0, d);
-                let cos_phi = (-t.l).dot(safe_normalize(direction));
-                t.spot_cos = Some(cos_phi);
-                t.f_ang = spot_factor(lighting.model, cos_phi, cutoff, exponent);
+                let (to_point, axis) = (-t.l, safe_normalize(direction));
+                t.spot_cos = Some(to_point.dot(axis).clamp(-1.0, 1.0));
+                t.f_ang = spot_factor(lighting.model, versine(to_point, axis), cutoff, exponent);
             }
         }
         t.n_dot_l = n.dot(t.l);
@@ -243,20 +237,37 @@ pub fn evaluate_with(
                 t.spec_cos = v.dot(t.r_or_h);
                 if t.n_dot_l > 0.0 && scale > 0.0 {
                     t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
-                    let p = cos_power(v, t.r_or_h, material.shininess);
+                    // No view vector (the eye at the point): no specular term.
+                    let p = if v == DVec3::ZERO {
+                        0.0
+                    } else {
+                        cos_power(v, t.r_or_h, material.shininess)
+                    };
                     if p > 0.0 {
                         t.specular = scale * p * material.specular * light.specular;
                     }
                 }
             }
             Model::OpenGl => {
-                t.r_or_h = safe_normalize(t.l + v);
+                // L ≈ −V: L + V is zero or rounding noise and gives no half vector, so no
+                // specular term (H = 0, N·H = 0 reported).
+                let l_plus_v = t.l + v;
+                let h_defined = safe_length(l_plus_v) >= HALF_VECTOR_MIN;
+                t.r_or_h = if h_defined {
+                    safe_normalize(l_plus_v)
+                } else {
+                    DVec3::ZERO
+                };
                 t.spec_cos = n.dot(t.r_or_h);
                 if scale > 0.0 {
                     t.ambient = scale * material.ambient * light.ambient;
                     if t.n_dot_l > 0.0 {
                         t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
-                        let p = cos_power(n, t.r_or_h, material.shininess);
+                        let p = if h_defined {
+                            cos_power(n, t.r_or_h, material.shininess)
+                        } else {
+                            0.0
+                        };
                         if p > 0.0 {
                             t.specular = scale * p * material.specular * light.specular;
                         }
@@ -283,19 +294,31 @@ pub fn evaluate_with(
     }
 }
 
-/// The spotlight factor for `cos φ`, cutoff `θ` in degrees and exponent `e`.
-///
-/// OpenGL: `180` means no spotlight (factor 1); otherwise `max(cos φ, 0)^e` where
-/// `cos φ ≥ cos θ`, else 0. Textbook: `cos^al φ` where `φ ≤ θ`, else 0 (a cutoff of 180 still
-/// gives `cos^al φ`, 0 behind the light for `al > 0`).
-pub fn spot_factor(model: Model, cos_phi: f64, cutoff_deg: f64, exponent: f64) -> f64 {
-    if model == Model::OpenGl && cutoff_deg >= 180.0 {
-        return 1.0;
+/// The cone of a spotlight with cutoff `θ` (degrees, 0 to 180) in `model`, as both renderers
+/// use it: `None` when there is no cone (OpenGL's 180: factor 1 everywhere), else
+/// `Some(1 − cos θ)`, the [`versine_deg`] a point's `1 − cos φ` is compared with (`≤` is
+/// inside). The textbook's 180 is `Some(2)`: every direction is inside.
+pub fn spot_cone(model: Model, cutoff_deg: f64) -> Option<f64> {
+    if cutoff_deg >= 180.0 {
+        return match model {
+            Model::OpenGl => None,
+            Model::Textbook => Some(2.0),
+        };
     }
-    let cos_cutoff = if cutoff_deg >= 180.0 {
-        -1.0
-    } else {
-        cutoff_deg.to_radians().cos()
-    };
-    angular_attenuation(cos_phi, cos_cutoff, exponent)
+    Some(versine_deg(cutoff_deg))
+}
+
+/// The spotlight factor for `versin_phi = 1 − cos φ` (the [`versine`] of the ray from the light
+/// to the point and the spot axis), cutoff `θ` in degrees and exponent `e`.
+///
+/// OpenGL: `180` means no spotlight (factor 1); otherwise `max(cos φ, 0)^e` where `φ ≤ θ`
+/// (the edge is inside), else 0. Textbook: `cos^al φ` where `φ ≤ θ`, else 0 (a cutoff of 180
+/// still gives `cos^al φ`, 0 behind the light for `al > 0`). The power is
+/// `exp(e·ln_1p(−versin_phi))` and the cone test `versin_phi ≤ 1 − cos θ`, both exact for tiny
+/// angles, so exponents up to `1e30` and cutoffs down to `1e-6°` keep their shape.
+pub fn spot_factor(model: Model, versin_phi: f64, cutoff_deg: f64, exponent: f64) -> f64 {
+    match spot_cone(model, cutoff_deg) {
+        None => 1.0,
+        Some(versin_cutoff) => angular_attenuation(versin_phi, versin_cutoff, exponent),
+    }
 }

@@ -15,17 +15,20 @@ mod term;
 
 pub use eval::{
     Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
-    spot_factor,
+    spot_cone, spot_factor,
 };
 pub use light::{Attenuation, Light, LightKind};
 pub use material::Material;
 pub use maths::{
-    RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, radial_attenuation, safe_normalize, specular_lobe,
+    HALF_VECTOR_MIN, RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, lobe_of_versine, radial_attenuation,
+    safe_normalize, specular_lobe, versine, versine_deg,
 };
 pub use term::Term;
 
 /// A linear RGB triple (red, green, blue), each channel ≥ 0; 1.0 is full display intensity.
 pub type Rgb = glam::DVec3;
 
+#[cfg(test)]
+mod edge_tests;
 #[cfg(test)]
 mod tests;

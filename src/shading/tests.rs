@@ -200,9 +200,10 @@ fn spotlight_inside_outside_and_on_the_edge() {
     assert_eq!(e.point.color, Rgb::ZERO);
     // On the edge: with cutoff = φ exactly (computed the same way) the point is lit.
     let phi = (2.0 / r).acos().to_degrees();
-    let f = spot_factor(Model::Textbook, 2.0 / r, phi + 1e-9, 2.0);
+    let v = 1.0 - 2.0 / r;
+    let f = spot_factor(Model::Textbook, v, phi + 1e-9, 2.0);
     assert!((f - 4.0 / 4.25).abs() < 1e-9);
-    assert_eq!(spot_factor(Model::Textbook, 2.0 / r, phi - 1e-6, 2.0), 0.0);
+    assert_eq!(spot_factor(Model::Textbook, v, phi - 1e-6, 2.0), 0.0);
 }
 
 #[test]
@@ -315,7 +316,7 @@ fn opengl_outside_the_cone_contributes_nothing_not_even_ambient() {
     assert_eq!(e.lights[0].f_ang, 1.0);
     assert!(close(e.lights[0].ambient, Rgb::splat(0.5)));
     // Cutoff 180 means no spotlight: factor 1 whatever the angle.
-    assert_eq!(spot_factor(Model::OpenGl, -1.0, 180.0, 128.0), 1.0);
+    assert_eq!(spot_factor(Model::OpenGl, 2.0, 180.0, 128.0), 1.0);
 }
 
 #[test]

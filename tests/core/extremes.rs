@@ -116,16 +116,21 @@ fn spot_exponent_extremes_and_cutoffs() {
         let e = at(2.0, 90.0, 128.0, model);
         assert!((e - 0.5f64.powi(64)).abs() < 1e-30, "cos^128 45° = 2^-64: {e}");
     }
-    // Exactly on the cone edge (cos φ = cos θ computed the same way): inside.
-    let edge = 60f64.to_radians().cos();
+    // Exactly on the cone edge (1 − cos φ = 1 − cos θ computed the same way): inside,
+    // cos 60° = 1/2 to an ulp.
+    let edge = versine_deg(60.0);
     for model in [Model::Textbook, Model::OpenGl] {
-        assert_eq!(spot_factor(model, edge, 60.0, 1.0), edge, "on the edge is inside");
-        assert_eq!(spot_factor(model, edge - 1e-15, 60.0, 1.0), 0.0, "just outside");
+        assert!(
+            (spot_factor(model, edge, 60.0, 1.0) - 0.5).abs() < 1e-15,
+            "on the edge is inside"
+        );
+        assert_eq!(spot_factor(model, edge + 1e-15, 60.0, 1.0), 0.0, "just outside");
     }
-    // 180: OpenGL's "no spotlight" (1 everywhere); textbook cos^al φ, 0 behind for al > 0.
-    assert_eq!(spot_factor(Model::OpenGl, -0.5, 180.0, 128.0), 1.0);
-    assert_eq!(spot_factor(Model::Textbook, -0.5, 180.0, 2.0), 0.0);
-    assert_eq!(spot_factor(Model::Textbook, -0.5, 180.0, 0.0), 1.0);
+    // 180: OpenGL's "no spotlight" (1 everywhere); textbook cos^al φ, 0 behind for al > 0
+    // (1 − cos φ = 1.5: cos φ = −0.5).
+    assert_eq!(spot_factor(Model::OpenGl, 1.5, 180.0, 128.0), 1.0);
+    assert_eq!(spot_factor(Model::Textbook, 1.5, 180.0, 2.0), 0.0);
+    assert_eq!(spot_factor(Model::Textbook, 1.5, 180.0, 0.0), 1.0);
 }
 
 #[test]

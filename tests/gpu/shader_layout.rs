@@ -118,7 +118,7 @@ fn uniform_structs_match_rust() {
         &module,
         "LightUniform",
         size_of::<LightUniform>(),
-        offsets!(LightUniform: position, direction, ambient, diffuse, specular, attenuation, spot_cos_cutoff, spot_exponent, kind, spot_cone),
+        offsets!(LightUniform: position, direction, ambient, diffuse, specular, attenuation, spot_cutoff_versin, spot_exponent, kind, spot_cone),
     );
     check(
         &module,

@@ -18,7 +18,7 @@ use lightlab::app::{App, UiState};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
 use lightlab::scene::{Scene, Shading};
-use lightlab::shading::{Model, Term, radial_attenuation, specular_lobe, spot_factor};
+use lightlab::shading::{Model, Term, radial_attenuation, specular_lobe, spot_factor, versine_deg};
 use serde_json::Value;
 
 fn scene(name: &str) -> Scene {
@@ -277,7 +277,7 @@ fn plot_curves_are_the_core_functions() {
             for [phi, y] in &c {
                 assert_eq!(
                     *y,
-                    spot_factor(model, phi.to_radians().cos(), cutoff, e),
+                    spot_factor(model, versine_deg(*phi), cutoff, e),
                     "{model:?} θ = {cutoff} e = {e} φ = {phi}"
                 );
             }

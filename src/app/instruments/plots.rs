@@ -10,7 +10,9 @@ use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Points, VLine};
 use super::inspector::InspectorState;
 use super::{caption, light_color, note};
 use crate::scene::Scene;
-use crate::shading::{Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor};
+use crate::shading::{
+    Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor, versine_deg,
+};
 
 /// Samples per curve.
 pub const SAMPLES: usize = 241;
@@ -40,7 +42,7 @@ pub fn angular_curve(model: Model, cutoff_deg: f64, exponent: f64, phi_max_deg: 
     }
     xs.sort_by(f64::total_cmp);
     xs.into_iter()
-        .map(|x| [x, spot_factor(model, x.to_radians().cos(), cutoff_deg, exponent)])
+        .map(|x| [x, spot_factor(model, versine_deg(x), cutoff_deg, exponent)])
         .collect()
 }
 
