@@ -110,11 +110,11 @@ pub fn lobe_of_versine(x: f64, e: f64) -> f64 {
     }
 }
 
-/// The specular lobe `cos^ns φ` of the lecture's graph, for `φ` in radians: `0` for
-/// `|φ| ≥ 90°` (where `V·R ≤ 0` switches the term off).
-pub fn specular_lobe(phi: f64, ns: f64) -> f64 {
-    let c = phi.cos();
-    if c > 0.0 { c.powf(ns) } else { 0.0 }
+/// The specular lobe of the lecture's graph at `φ` degrees off the mirror direction: the
+/// model's own function ([`lobe_of_versine`] of [`versine_deg`]), so `0` from `|φ| = 90°` on
+/// (also for `ns = 0`) and the same shape as the renderers for every `ns` up to `1e30`.
+pub fn specular_lobe(phi_deg: f64, ns: f64) -> f64 {
+    lobe_of_versine(versine_deg(phi_deg), ns)
 }
 
 #[cfg(test)]
@@ -184,5 +184,20 @@ mod tests {
         let a = 1e-9f64;
         let v = versine(DVec3::Z, DVec3::new(a.sin(), 0.0, a.cos()));
         assert!((v / (0.5 * a * a) - 1.0).abs() < 1e-6, "{v}");
+    }
+
+    #[test]
+    fn lobe_is_the_model_function() {
+        // 0 at and beyond 90° for every ns, ns = 0 included (V·R ≤ 0 switches the term off).
+        for ns in [0.0, 1.0, 128.0] {
+            assert_eq!(specular_lobe(90.0, ns), 0.0, "ns {ns}");
+            assert_eq!(specular_lobe(135.0, ns), 0.0, "ns {ns}");
+        }
+        assert_eq!(specular_lobe(89.0, 0.0), 1.0);
+        assert_eq!(specular_lobe(0.0, 1e30), 1.0);
+        // cos^1e6(0.05°): exp(1e6·ln cos(8.7266e-4 rad)) = exp(−0.380773…) = 0.683330…
+        let want = (1e6 * (0.05f64.to_radians()).cos().ln()).exp();
+        assert!((specular_lobe(0.05, 1e6) - want).abs() < 1e-9);
+        assert!((specular_lobe(60.0, 2.0) - 0.25).abs() < 1e-15);
     }
 }

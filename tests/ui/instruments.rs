@@ -293,7 +293,7 @@ fn plot_curves_are_the_core_functions() {
         assert_eq!(c[0][0], -90.0);
         assert_eq!(c[c.len() - 1][0], 90.0);
         for [phi, y] in c {
-            assert_eq!(y, specular_lobe(phi.to_radians(), ns), "ns = {ns}, φ = {phi}");
+            assert_eq!(y, specular_lobe(phi, ns), "ns = {ns}, φ = {phi}");
         }
     }
 }

@@ -52,7 +52,7 @@ pub fn lobe_curve(ns: f64, n: usize) -> Vec<[f64; 2]> {
     (0..n)
         .map(|i| {
             let x = -90.0 + 180.0 * i as f64 / (n - 1) as f64;
-            [x, specular_lobe(x.to_radians(), ns)]
+            [x, specular_lobe(x, ns)]
         })
         .collect()
 }
@@ -278,7 +278,7 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
                     let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
                     let name = format!("light {}: pinned φ = {}°", t.index, super::inspector::fmt_num(phi));
                     pu.points(
-                        Points::new(name, vec![[phi, specular_lobe(phi.to_radians(), ns)]])
+                        Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
                             .color(light_color(scene, t.index))
                             .radius(5.0),
                     );
