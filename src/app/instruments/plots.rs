@@ -10,7 +10,9 @@ use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Points, VLine};
 use super::inspector::InspectorState;
 use super::{caption, light_color, note};
 use crate::scene::Scene;
-use crate::shading::{Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor};
+use crate::shading::{
+    Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor, versine_deg,
+};
 
 /// Samples per curve.
 pub const SAMPLES: usize = 241;
@@ -40,7 +42,7 @@ pub fn angular_curve(model: Model, cutoff_deg: f64, exponent: f64, phi_max_deg: 
     }
     xs.sort_by(f64::total_cmp);
     xs.into_iter()
-        .map(|x| [x, spot_factor(model, x.to_radians().cos(), cutoff_deg, exponent)])
+        .map(|x| [x, spot_factor(model, versine_deg(x), cutoff_deg, exponent)])
         .collect()
 }
 
@@ -50,7 +52,7 @@ pub fn lobe_curve(ns: f64, n: usize) -> Vec<[f64; 2]> {
     (0..n)
         .map(|i| {
             let x = -90.0 + 180.0 * i as f64 / (n - 1) as f64;
-            [x, specular_lobe(x.to_radians(), ns)]
+            [x, specular_lobe(x, ns)]
         })
         .collect()
 }
@@ -276,7 +278,7 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
                     let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
                     let name = format!("light {}: pinned φ = {}°", t.index, super::inspector::fmt_num(phi));
                     pu.points(
-                        Points::new(name, vec![[phi, specular_lobe(phi.to_radians(), ns)]])
+                        Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
                             .color(light_color(scene, t.index))
                             .radius(5.0),
                     );
