@@ -27,9 +27,11 @@
 mod device;
 mod error;
 mod headless;
+mod mesh_upload;
 mod pipeline;
 mod readback;
 mod renderer;
+mod targets;
 pub mod uniforms;
 
 pub use device::{GpuContext, create_headless};
@@ -37,4 +39,5 @@ pub use error::GpuError;
 pub use headless::{GpuImage, Headless, Rgb8AndUnclamped};
 pub use pipeline::{LIGHTING_WGSL, PipelineKey, Pipelines, SCENE_WGSL, Specialisation, shader_source};
 pub use readback::{ReadbackTarget, read_texture};
-pub use renderer::{COLOR_FORMAT, DEPTH_FORMAT, DrawOptions, Renderer, UNCLAMPED_FORMATS};
+pub use renderer::{DrawOptions, Renderer};
+pub use targets::{COLOR_FORMAT, DEPTH_FORMAT, UNCLAMPED_FORMATS};

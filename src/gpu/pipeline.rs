@@ -10,6 +10,7 @@
 use std::collections::HashMap;
 
 use super::GpuError;
+use super::targets::validated;
 use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
 use crate::scene::{Scene, Shading};
 use crate::shading::{LightKind, Model, Term};
@@ -177,24 +178,26 @@ fn uniform_entry(binding: u32, size: usize) -> wgpu::BindGroupLayoutEntry {
 impl Pipelines {
     /// Compiles the shader module (validated by wgpu's naga) and creates the layouts.
     pub fn new(device: &wgpu::Device) -> Result<Self, GpuError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("lightlab scene.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+        let ((module, bind_group_layout, layout), error) = validated(device, || {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some("lightlab scene.wgsl"),
+                source: wgpu::ShaderSource::Wgsl(shader_source().into()),
+            });
+            let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("lightlab uniforms"),
+                entries: &[
+                    uniform_entry(0, std::mem::size_of::<FrameUniforms>()),
+                    uniform_entry(1, std::mem::size_of::<LightsUniform>()),
+                ],
+            });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("lightlab pipeline layout"),
+                bind_group_layouts: &[Some(&bind_group_layout)],
+                immediate_size: 0,
+            });
+            (module, bind_group_layout, layout)
         });
-        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("lightlab uniforms"),
-            entries: &[
-                uniform_entry(0, std::mem::size_of::<FrameUniforms>()),
-                uniform_entry(1, std::mem::size_of::<LightsUniform>()),
-            ],
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("lightlab pipeline layout"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
-        if let Some(e) = pollster::block_on(scope.pop()) {
+        if let Some(e) = error {
             return Err(GpuError::Pipeline(e.to_string()));
         }
         Ok(Pipelines {
@@ -261,54 +264,55 @@ impl Pipelines {
         } else {
             vec![colour, unclamped]
         };
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(match (key.shading, key.specialisation.is_some()) {
-                (Shading::Pixel, true) => "lightlab per-pixel (specialised)",
-                (Shading::Pixel, false) => "lightlab per-pixel (all features)",
-                (Shading::Vertex, true) => "lightlab per-vertex (specialised)",
-                (Shading::Vertex, false) => "lightlab per-vertex (all features)",
-            }),
-            layout: Some(&self.layout),
-            vertex: wgpu::VertexState {
-                module: &self.module,
-                entry_point: Some(vs),
-                compilation_options: options.clone(),
-                buffers: &[Some(vertex_layout)],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                strip_index_format: None,
-                // Counter-clockwise on screen is the front, as in cpu::rasterize; nothing is
-                // culled (back faces are drawn, lit two-sided or not).
-                front_face: wgpu::FrontFace::Ccw,
-                cull_mode: None,
-                unclipped_depth: false,
-                polygon_mode: wgpu::PolygonMode::Fill,
-                conservative: false,
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: super::DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: wgpu::StencilState::default(),
-                bias: wgpu::DepthBiasState::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: key.samples,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &self.module,
-                entry_point: Some(fs),
-                compilation_options: options,
-                targets: &targets,
-            }),
-            multiview_mask: None,
-            cache: None,
+        let (pipeline, error) = validated(device, || {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(match (key.shading, key.specialisation.is_some()) {
+                    (Shading::Pixel, true) => "lightlab per-pixel (specialised)",
+                    (Shading::Pixel, false) => "lightlab per-pixel (all features)",
+                    (Shading::Vertex, true) => "lightlab per-vertex (specialised)",
+                    (Shading::Vertex, false) => "lightlab per-vertex (all features)",
+                }),
+                layout: Some(&self.layout),
+                vertex: wgpu::VertexState {
+                    module: &self.module,
+                    entry_point: Some(vs),
+                    compilation_options: options.clone(),
+                    buffers: &[Some(vertex_layout)],
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    strip_index_format: None,
+                    // Counter-clockwise on screen is the front, as in cpu::rasterize; nothing is
+                    // culled (back faces are drawn, lit two-sided or not).
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: None,
+                    unclipped_depth: false,
+                    polygon_mode: wgpu::PolygonMode::Fill,
+                    conservative: false,
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: super::DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: key.samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &self.module,
+                    entry_point: Some(fs),
+                    compilation_options: options,
+                    targets: &targets,
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
         });
-        if let Some(e) = pollster::block_on(scope.pop()) {
+        if let Some(e) = error {
             return Err(GpuError::Pipeline(e.to_string()));
         }
         Ok(pipeline)

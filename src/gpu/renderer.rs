@@ -1,31 +1,18 @@
-//! The one GPU renderer, shared by the headless path and the explorer.
+//! The one GPU renderer, shared by the headless path and the explorer: [`Renderer::new`],
+//! [`Renderer::resize`], [`Renderer::prepare`], [`Renderer::paint`], in the order they are
+//! called. The targets live in `targets.rs`, the mesh buffers in `mesh_upload.rs`.
 
 use bytemuck::Zeroable;
-use wgpu::util::DeviceExt;
 
 use super::GpuError;
+use super::mesh_upload::{GpuMesh, mesh_fingerprint};
 use super::pipeline::{PipelineKey, Pipelines};
-use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
+use super::targets::{COLOR_FORMAT, Capabilities, Sampled, Targets};
+use super::uniforms::{FrameUniforms, LightsUniform};
 use crate::mesh::Mesh;
 use crate::output::{Encoding, encode_channel};
 use crate::scene::{MAX_LIGHTS, Scene};
 use crate::shading::Term;
-
-/// Format of the displayed colour target: bytes exactly as the CPU path writes them
-/// (`round(255·enc(clamp(I)))`, linear or sRGB-encoded values stored in a *non*-sRGB format,
-/// alpha 255).
-pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
-/// Preferred formats of the unclamped target, best first: the selected term before clamping,
-/// linear; alpha 1 where the object covers the pixel, 0 elsewhere (cleared to zero). The first
-/// one the device can render to is used (Rgba32Float on Vulkan; OpenGL ES devices may only
-/// render to Rgba16Float, or to neither, in which case the target holds the clamped value).
-pub const UNCLAMPED_FORMATS: [wgpu::TextureFormat; 3] = [
-    wgpu::TextureFormat::Rgba32Float,
-    wgpu::TextureFormat::Rgba16Float,
-    wgpu::TextureFormat::Rgba8Unorm,
-];
-/// Depth format (cleared to 1, test "less").
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// What to draw besides the scene itself.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,39 +43,6 @@ impl Default for DrawOptions {
     }
 }
 
-/// Sample counts above 1 that are tried when a renderer is created.
-const MSAA_CANDIDATES: [u32; 4] = [2, 4, 8, 16];
-
-#[derive(Debug)]
-struct Targets {
-    width: u32,
-    height: u32,
-    color: wgpu::Texture,
-    color_view: wgpu::TextureView,
-    unclamped: wgpu::Texture,
-    unclamped_view: wgpu::TextureView,
-    /// The sample-count-dependent attachments.
-    sampled: Sampled,
-}
-
-/// Depth, and with MSAA the multisampled colour attachment that resolves into the colour
-/// target; rebuilt when the sample count changes.
-#[derive(Debug)]
-struct Sampled {
-    samples: u32,
-    _depth: wgpu::Texture,
-    depth_view: wgpu::TextureView,
-    /// `Some` when `samples > 1`.
-    msaa_color: Option<(wgpu::Texture, wgpu::TextureView)>,
-}
-
-#[derive(Debug)]
-struct GpuMesh {
-    vertices: wgpu::Buffer,
-    indices: wgpu::Buffer,
-    index_count: u32,
-}
-
 /// Draws a [`Scene`] into its own colour, unclamped and depth targets.
 ///
 /// Use: [`Renderer::new`] once per device, [`Renderer::resize`] whenever the image size
@@ -117,143 +71,15 @@ pub struct Renderer {
     sample_counts: Vec<u32>,
 }
 
-/// Whether `device` accepts a render-attachment texture of `format` (tried in an error scope,
-/// so that a refusal is an answer, not a panic).
-fn renderable(device: &wgpu::Device, format: wgpu::TextureFormat) -> bool {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let t = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("lightlab format probe"),
-        size: wgpu::Extent3d {
-            width: 1,
-            height: 1,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let ok = pollster::block_on(scope.pop()).is_none();
-    t.destroy();
-    ok
-}
-
-/// Whether `device` accepts `samples`-sample render attachments of both [`COLOR_FORMAT`] and
-/// [`DEPTH_FORMAT`] (tried in an error scope).
-fn multisampleable(device: &wgpu::Device, samples: u32) -> bool {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let textures: Vec<wgpu::Texture> = [COLOR_FORMAT, DEPTH_FORMAT]
-        .into_iter()
-        .map(|format| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("lightlab sample-count probe"),
-                size: wgpu::Extent3d {
-                    width: 1,
-                    height: 1,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            })
-        })
-        .collect();
-    let ok = pollster::block_on(scope.pop()).is_none();
-    for t in textures {
-        t.destroy();
-    }
-    ok
-}
-
-/// Creates the depth (and, above one sample, the multisampled colour) attachments.
-fn make_sampled(device: &wgpu::Device, width: u32, height: u32, samples: u32) -> Result<Sampled, GpuError> {
-    let make = |label, format| {
-        device.create_texture(&wgpu::TextureDescriptor {
-            label: Some(label),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-            mip_level_count: 1,
-            sample_count: samples,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        })
-    };
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let depth = make("lightlab depth", DEPTH_FORMAT);
-    let msaa = (samples > 1).then(|| make("lightlab multisampled colour", COLOR_FORMAT));
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(GpuError::Pipeline(format!(
-            "the {samples}-sample render targets could not be created: {e}"
-        )));
-    }
-    let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
-    Ok(Sampled {
-        samples,
-        depth_view: view(&depth),
-        _depth: depth,
-        msaa_color: msaa.map(|t| {
-            let v = view(&t);
-            (t, v)
-        }),
-    })
-}
-
-/// A cheap content hash of a mesh (every bit of every position, normal and index), used to
-/// skip re-uploading unchanged geometry. Three independent lanes (one per coordinate, or per
-/// index of a triangle) keep the multiplications from waiting on each other.
-fn mesh_fingerprint(mesh: &Mesh) -> u64 {
-    const K: u64 = 0x517c_c1b7_2722_0a95;
-    let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(K);
-    let mut lanes = [
-        mesh.positions.len() as u64,
-        mesh.normals.len() as u64,
-        mesh.indices.len() as u64,
-    ];
-    for v in mesh.positions.iter().chain(&mesh.normals) {
-        lanes = [
-            mix(lanes[0], v.x.to_bits()),
-            mix(lanes[1], v.y.to_bits()),
-            mix(lanes[2], v.z.to_bits()),
-        ];
-    }
-    let mut tris = mesh.indices.chunks_exact(3);
-    for t in &mut tris {
-        lanes = [
-            mix(lanes[0], t[0] as u64),
-            mix(lanes[1], t[1] as u64),
-            mix(lanes[2], t[2] as u64),
-        ];
-    }
-    for (i, &x) in tris.remainder().iter().enumerate() {
-        lanes[i] = mix(lanes[i], x as u64 | 1 << 40);
-    }
-    mix(mix(lanes[0], lanes[1]), lanes[2])
-}
-
 impl Renderer {
     /// Creates the shader module, layouts and uniform buffers on `device` (headless or
     /// eframe's). No targets yet: call [`Renderer::resize`].
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, GpuError> {
-        let unclamped_format = UNCLAMPED_FORMATS
-            .into_iter()
-            .find(|f| renderable(device, *f))
-            .ok_or_else(|| GpuError::Pipeline("the device cannot render to Rgba8Unorm".into()))?;
+        let Capabilities {
+            unclamped_format,
+            sample_counts,
+        } = Capabilities::probe(device)?;
         let pipelines = Pipelines::new(device)?;
-        let sample_counts = std::iter::once(1)
-            .chain(MSAA_CANDIDATES.into_iter().filter(|&n| multisampleable(device, n)))
-            .collect();
         let frame_buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("lightlab FrameUniforms"),
             size: std::mem::size_of::<FrameUniforms>() as u64,
@@ -315,45 +141,7 @@ impl Renderer {
             Some(t) => t.sampled.samples,
             None => 1,
         };
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
-        let make = |label, format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let shown = wgpu::TextureUsages::RENDER_ATTACHMENT
-            | wgpu::TextureUsages::TEXTURE_BINDING
-            | wgpu::TextureUsages::COPY_SRC;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let color = make("lightlab colour", COLOR_FORMAT, shown);
-        let unclamped = make("lightlab unclamped", self.unclamped_format, shown);
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(GpuError::Pipeline(format!(
-                "the render targets could not be created: {e}"
-            )));
-        }
-        let sampled = make_sampled(device, width, height, samples)?;
-        let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
-        self.targets = Some(Targets {
-            width,
-            height,
-            color_view: view(&color),
-            unclamped_view: view(&unclamped),
-            color,
-            unclamped,
-            sampled,
-        });
+        self.targets = Some(Targets::new(device, width, height, samples, self.unclamped_format)?);
         self.targets_generation += 1;
         Ok(())
     }
@@ -420,7 +208,7 @@ impl Renderer {
         if let Some(t) = &mut self.targets
             && t.sampled.samples != opts.samples
         {
-            t.sampled = make_sampled(device, width, height, opts.samples)?;
+            t.sampled = Sampled::new(device, width, height, opts.samples)?;
         }
         let enabled = scene.lights.iter().filter(|l| l.enabled).count();
         if enabled > MAX_LIGHTS {
@@ -441,7 +229,7 @@ impl Renderer {
         {
             self.mesh = None;
             self.mesh_fingerprint = None;
-            self.mesh = self.upload_mesh(device, mesh)?;
+            self.mesh = GpuMesh::upload(device, mesh)?;
             self.mesh_bounds = mesh.bounds();
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
@@ -480,56 +268,6 @@ impl Renderer {
             a: 1.0,
         };
         Ok(())
-    }
-
-    fn upload_mesh(&self, device: &wgpu::Device, mesh: &Mesh) -> Result<Option<GpuMesh>, GpuError> {
-        let index_count = (mesh.indices.len() / 3 * 3) as u32;
-        if index_count == 0 || mesh.positions.is_empty() {
-            return Ok(None);
-        }
-        let max = device.limits().max_buffer_size;
-        let vbytes = (mesh.positions.len() * std::mem::size_of::<Vertex>()) as u64;
-        let ibytes = index_count as u64 * 4;
-        if vbytes.max(ibytes) > max {
-            return Err(GpuError::MeshTooLarge {
-                bytes: vbytes.max(ibytes),
-                max,
-            });
-        }
-        let nv = mesh.positions.len() as u32;
-        let vertices: Vec<Vertex> = mesh
-            .positions
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let n = mesh.normals.get(i).copied().unwrap_or_default();
-                Vertex {
-                    position: p.as_vec3().to_array(),
-                    normal: n.as_vec3().to_array(),
-                }
-            })
-            .collect();
-        // An index past the vertex list (never produced by mesh::build) would read out of
-        // bounds: point it at vertex 0 instead.
-        let indices: Vec<u32> = mesh.indices[..index_count as usize]
-            .iter()
-            .map(|&i| if i < nv { i } else { 0 })
-            .collect();
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("lightlab vertices"),
-            contents: bytemuck::cast_slice(&vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("lightlab indices"),
-            contents: bytemuck::cast_slice(&indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
-        Ok(Some(GpuMesh {
-            vertices,
-            indices,
-            index_count,
-        }))
     }
 
     /// Records the render pass into the renderer's own targets: clear to the scene's
@@ -659,38 +397,5 @@ impl Renderer {
     /// The key of the pipeline the last `prepare` selected.
     pub fn current_key(&self) -> Option<&PipelineKey> {
         self.key.as_ref()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::mesh_fingerprint;
-    use crate::mesh::build_shape;
-    use crate::scene::Shape;
-
-    #[test]
-    fn the_fingerprint_sees_every_kind_of_change() {
-        let m = build_shape(Shape::Torus, 16);
-        let h = mesh_fingerprint(&m);
-        assert_eq!(mesh_fingerprint(&m.clone()), h, "equal content, equal fingerprint");
-        let mut a = m.clone();
-        a.positions[7].y = f64::from_bits(a.positions[7].y.to_bits() ^ 1);
-        let mut b = m.clone();
-        b.normals[3].z = -b.normals[3].z;
-        let mut c = m.clone();
-        c.indices.swap(0, 1);
-        let mut d = m.clone();
-        d.indices.truncate(d.indices.len() - 3);
-        let mut e = m.clone();
-        e.positions.swap(1, 2);
-        for (name, x) in [
-            ("one bit of a position", a),
-            ("a normal", b),
-            ("winding", c),
-            ("a triangle less", d),
-            ("two vertices swapped", e),
-        ] {
-            assert_ne!(mesh_fingerprint(&x), h, "{name}");
-        }
     }
 }

@@ -1,0 +1,134 @@
+//! The mesh on the GPU: vertex and index buffers, and the content hash that tells whether a
+//! mesh has to be uploaded again.
+
+use wgpu::util::DeviceExt;
+
+use super::GpuError;
+use super::uniforms::Vertex;
+use crate::mesh::Mesh;
+
+/// A mesh's vertex and index buffers.
+#[derive(Debug)]
+pub(super) struct GpuMesh {
+    pub vertices: wgpu::Buffer,
+    pub indices: wgpu::Buffer,
+    pub index_count: u32,
+}
+
+impl GpuMesh {
+    /// Uploads `mesh`; `None` when it has no whole triangle or no vertex (nothing to draw).
+    pub fn upload(device: &wgpu::Device, mesh: &Mesh) -> Result<Option<GpuMesh>, GpuError> {
+        let index_count = (mesh.indices.len() / 3 * 3) as u32;
+        if index_count == 0 || mesh.positions.is_empty() {
+            return Ok(None);
+        }
+        let max = device.limits().max_buffer_size;
+        let vbytes = (mesh.positions.len() * std::mem::size_of::<Vertex>()) as u64;
+        let ibytes = index_count as u64 * 4;
+        if vbytes.max(ibytes) > max {
+            return Err(GpuError::MeshTooLarge {
+                bytes: vbytes.max(ibytes),
+                max,
+            });
+        }
+        let nv = mesh.positions.len() as u32;
+        let vertices: Vec<Vertex> = mesh
+            .positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let n = mesh.normals.get(i).copied().unwrap_or_default();
+                Vertex {
+                    position: p.as_vec3().to_array(),
+                    normal: n.as_vec3().to_array(),
+                }
+            })
+            .collect();
+        // An index past the vertex list (never produced by mesh::build) would read out of
+        // bounds: point it at vertex 0 instead.
+        let indices: Vec<u32> = mesh.indices[..index_count as usize]
+            .iter()
+            .map(|&i| if i < nv { i } else { 0 })
+            .collect();
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lightlab vertices"),
+            contents: bytemuck::cast_slice(&vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lightlab indices"),
+            contents: bytemuck::cast_slice(&indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        Ok(Some(GpuMesh {
+            vertices,
+            indices,
+            index_count,
+        }))
+    }
+}
+
+/// A cheap content hash of a mesh (every bit of every position, normal and index), used to
+/// skip re-uploading unchanged geometry. Three independent lanes (one per coordinate, or per
+/// index of a triangle) keep the multiplications from waiting on each other.
+pub(super) fn mesh_fingerprint(mesh: &Mesh) -> u64 {
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+    let mix = |h: u64, x: u64| (h.rotate_left(5) ^ x).wrapping_mul(K);
+    let mut lanes = [
+        mesh.positions.len() as u64,
+        mesh.normals.len() as u64,
+        mesh.indices.len() as u64,
+    ];
+    for v in mesh.positions.iter().chain(&mesh.normals) {
+        lanes = [
+            mix(lanes[0], v.x.to_bits()),
+            mix(lanes[1], v.y.to_bits()),
+            mix(lanes[2], v.z.to_bits()),
+        ];
+    }
+    let mut tris = mesh.indices.chunks_exact(3);
+    for t in &mut tris {
+        lanes = [
+            mix(lanes[0], t[0] as u64),
+            mix(lanes[1], t[1] as u64),
+            mix(lanes[2], t[2] as u64),
+        ];
+    }
+    for (i, &x) in tris.remainder().iter().enumerate() {
+        lanes[i] = mix(lanes[i], x as u64 | 1 << 40);
+    }
+    mix(mix(lanes[0], lanes[1]), lanes[2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::mesh_fingerprint;
+    use crate::mesh::build_shape;
+    use crate::scene::Shape;
+
+    #[test]
+    fn the_fingerprint_sees_every_kind_of_change() {
+        let m = build_shape(Shape::Torus, 16);
+        let h = mesh_fingerprint(&m);
+        assert_eq!(mesh_fingerprint(&m.clone()), h, "equal content, equal fingerprint");
+        let mut a = m.clone();
+        a.positions[7].y = f64::from_bits(a.positions[7].y.to_bits() ^ 1);
+        let mut b = m.clone();
+        b.normals[3].z = -b.normals[3].z;
+        let mut c = m.clone();
+        c.indices.swap(0, 1);
+        let mut d = m.clone();
+        d.indices.truncate(d.indices.len() - 3);
+        let mut e = m.clone();
+        e.positions.swap(1, 2);
+        for (name, x) in [
+            ("one bit of a position", a),
+            ("a normal", b),
+            ("winding", c),
+            ("a triangle less", d),
+            ("two vertices swapped", e),
+        ] {
+            assert_ne!(mesh_fingerprint(&x), h, "{name}");
+        }
+    }
+}
