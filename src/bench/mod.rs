@@ -6,6 +6,7 @@
 //! Error is measured on the final 8-bit images with [`crate::compare`].
 
 mod fit;
+mod own;
 mod plot;
 
 use std::time::Instant;
@@ -13,6 +14,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 pub use fit::{LinearFit, fit_line};
+pub use own::{OWN_SETTING_WARMUP, OwnTiming, time_own_setting};
 pub use plot::draw_tradeoff_plot;
 
 use crate::compare::compare;
@@ -50,6 +52,20 @@ pub struct Setting {
 }
 
 impl Setting {
+    /// The scene's own setting: the GPU, its shading and mesh, the specialised pipeline, full
+    /// size, one sample per pixel.
+    pub fn own(scene: &Scene) -> Setting {
+        Setting {
+            backend: Backend::Gpu,
+            shading: scene.shading,
+            detail: None,
+            specialised: true,
+            scale: 1.0,
+            samples: 1,
+            knob: "scene",
+        }
+    }
+
     /// A short human-readable label, e.g. `gpu pixel d64 spec x1`.
     pub fn label(&self) -> String {
         let b = match self.backend {
@@ -143,15 +159,7 @@ impl Default for Config {
 
 /// The settings measured for `scene`: its own, then one knob at a time.
 pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
-    let base = Setting {
-        backend: Backend::Gpu,
-        shading: scene.shading,
-        detail: None,
-        specialised: true,
-        scale: 1.0,
-        samples: 1,
-        knob: "scene",
-    };
+    let base = Setting::own(scene);
     let mut v = vec![base];
     let other = if scene.shading == Shading::Pixel {
         Shading::Vertex

@@ -35,6 +35,15 @@ pub struct BenchArgs {
     /// Skip the scaling measurements (pixels, triangles, lights).
     #[arg(long)]
     pub no_scaling: bool,
+    /// Time only each scene's own setting (its shading and mesh, specialised pipeline, 1 sample,
+    /// a frame including the readback of the RGB8 image): no reference, no other settings, no
+    /// files written.
+    #[arg(long)]
+    pub own_setting: bool,
+    /// With --own-setting: print the timings to stdout as one JSON object,
+    /// {"scenes":[{"scene","triangles","size","median_ms","min_ms","first_ms","device_ms"}]}.
+    #[arg(long, requires = "own_setting")]
+    pub json: bool,
 }
 
 fn default_scenes() -> anyhow::Result<Vec<PathBuf>> {
@@ -62,6 +71,9 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     } else {
         a.scenes.clone()
     };
+    if a.own_setting {
+        return run_own_setting(&a, &paths);
+    }
     let scenes: Vec<(String, lightlab::scene::Scene)> = paths
         .iter()
         .map(|p| {
@@ -241,5 +253,77 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         "\nwrote {}/bench.csv, bench.json and one plot per scene",
         a.out.display()
     );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// What `--own-setting --json` prints.
+#[derive(serde::Serialize)]
+struct OwnReport {
+    scenes: Vec<OwnRow>,
+}
+
+/// One scene's row of `--own-setting --json`, fields in the documented order.
+#[derive(serde::Serialize)]
+struct OwnRow {
+    /// The scene's file name.
+    scene: String,
+    triangles: usize,
+    /// `WxH`.
+    size: String,
+    median_ms: f64,
+    min_ms: f64,
+    /// The first frame (pipeline build and mesh upload included).
+    first_ms: f64,
+    /// Creating the device and the renderer, once per run (the same in every row).
+    device_ms: f64,
+}
+
+/// `--own-setting`: every scene is loaded (all problems reported) before the device starts;
+/// then each scene's own setting is timed.
+fn run_own_setting(a: &BenchArgs, paths: &[PathBuf]) -> anyhow::Result<ExitCode> {
+    let scenes: Vec<(String, lightlab::scene::Scene)> = paths
+        .iter()
+        .map(|p| {
+            let name = p
+                .file_name()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            Ok((name, lightlab::scene::load(p)?))
+        })
+        .collect::<anyhow::Result<_>>()?;
+    let t0 = Instant::now();
+    let mut gpu = Headless::new()?;
+    let device_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let (w, h) = (a.size.width, a.size.height);
+    let mut rows = Vec::with_capacity(scenes.len());
+    for (name, scene) in &scenes {
+        let t = bench::time_own_setting(&mut gpu, scene, w, h, a.frames)
+            .with_context(|| format!("{name}: the benchmark failed"))?;
+        rows.push(OwnRow {
+            scene: name.clone(),
+            triangles: t.triangles,
+            size: format!("{w}x{h}"),
+            median_ms: t.median_ms,
+            min_ms: t.min_ms,
+            first_ms: t.first_ms,
+            device_ms,
+        });
+        if !a.json {
+            println!(
+                "{name}: {} triangles, {w}x{h}: median {:.3} ms, min {:.3} ms, first {:.2} ms",
+                t.triangles, t.median_ms, t.min_ms, t.first_ms
+            );
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string(&OwnReport { scenes: rows })?);
+    } else {
+        println!(
+            "adapter: {}; device start-up {device_ms:.1} ms; {} timed frames after {} untimed",
+            gpu.adapter_description(),
+            a.frames,
+            bench::OWN_SETTING_WARMUP + 1
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,4 +1,5 @@
 //! Command-line tests: the `lightlab` binary's subcommands, errors and exit codes, and the lesson handouts.
 
+mod bench_own;
 mod commands;
 mod handouts;
