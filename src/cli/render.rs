@@ -4,7 +4,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use clap::Args;
-use lightlab::cpu::{RenderOptions, render};
+use lightlab::cpu::{RenderOptions, render_rgb8};
 use lightlab::mesh::Mesh;
 use lightlab::output::{Encoding, write_png_rgb8};
 use lightlab::scene::Scene;
@@ -162,7 +162,7 @@ pub fn render_rgb(
     let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
     let background = a.background.unwrap_or(scene.background);
     Ok(match a.backend {
-        Backend::Cpu => render(scene, mesh, &opts).to_rgb8(background, encoding),
+        Backend::Cpu => render_rgb8(scene, mesh, &opts, background, encoding),
         Backend::Gpu => {
             let g = match gpu {
                 Some(g) => g,

@@ -1,3 +1,5 @@
+use rayon::prelude::*;
+
 use crate::output::{Encoding, encode_channel};
 use crate::shading::Rgb;
 
@@ -17,22 +19,30 @@ pub struct Image {
 impl Image {
     pub fn new(width: u32, height: u32) -> Self {
         let n = width as usize * height as usize;
+        // Filled in parallel: at 2048² the two colour planes are 200 MB of fresh pages.
+        let zeros = || {
+            let mut v = Vec::with_capacity(n);
+            v.par_extend(rayon::iter::repeat_n(Rgb::ZERO, n));
+            v
+        };
         Self {
             width,
             height,
-            color: vec![Rgb::ZERO; n],
-            unclamped: vec![Rgb::ZERO; n],
+            color: zeros(),
+            unclamped: zeros(),
             covered: vec![false; n],
         }
     }
 
     /// Tightly packed RGB8 with `background` where nothing is covered.
     pub fn to_rgb8(&self, background: Rgb, encoding: Encoding) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.color.len() * 3);
-        for (c, &cov) in self.color.iter().zip(&self.covered) {
-            let c = if cov { *c } else { background };
-            out.extend([c.x, c.y, c.z].map(|v| encode_channel(v, encoding)));
-        }
+        let mut out = vec![0; self.color.len() * 3];
+        out.par_chunks_mut(3)
+            .zip(self.color.par_iter().zip(&self.covered))
+            .for_each(|(px, (c, &cov))| {
+                let c = if cov { *c } else { background };
+                px.copy_from_slice(&[c.x, c.y, c.z].map(|v| encode_channel(v, encoding)));
+            });
         out
     }
 }

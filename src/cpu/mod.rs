@@ -13,7 +13,7 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Facing, Rgb, SurfacePoint, Term, evaluate_with};
+use crate::shading::{Facing, Lighting, Material, Rgb, SurfacePoint, Term, Viewer, evaluate_with};
 
 /// Per-vertex (front, back) colours of a Gouraud-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -38,19 +38,22 @@ impl Default for RenderOptions {
     }
 }
 
-fn shade_point(scene: &Scene, p: DVec3, n: DVec3, facing: Facing, term: Term) -> (Rgb, Rgb) {
-    let t = evaluate_with(
-        &scene.lighting(),
-        &scene.material,
-        &SurfacePoint {
-            position: p,
-            normal: n,
-            facing,
-        },
-        &scene.viewer(),
-        |_| {},
-    );
-    let v = t.term(term);
+/// The model at one point: (unclamped, clamped) colour of `term`.
+fn shade_point(
+    lighting: &Lighting,
+    viewer: &Viewer,
+    material: &Material,
+    p: DVec3,
+    n: DVec3,
+    facing: Facing,
+    term: Term,
+) -> (Rgb, Rgb) {
+    let point = SurfacePoint {
+        position: p,
+        normal: n,
+        facing,
+    };
+    let v = evaluate_with(lighting, material, &point, viewer, |_| {}).term(term);
     (v, v.clamp(Rgb::ZERO, Rgb::ONE))
 }
 
@@ -125,65 +128,148 @@ pub fn render_reference(
     out
 }
 
-fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {
-    let analytic_shape = match (&scene.object, analytic) {
-        (crate::scene::Object::Shape { shape, .. }, true) => Some(*shape),
-        _ => None,
-    };
-    let coverage = rasterize(scene, mesh, opts.width, opts.height);
-    let n = coverage.fragments.len();
-    let mut img = Image::new(opts.width, opts.height);
-    let term = opts.term;
+/// What shading a fragment needs: the scene, its mesh, the term, the analytic shape (for the
+/// reference) and, for Gouraud shading, the lit vertices.
+struct FragmentShader<'a> {
+    lighting: Lighting<'a>,
+    viewer: Viewer,
+    material: &'a Material,
+    mesh: &'a Mesh,
+    term: Term,
+    analytic_shape: Option<crate::scene::Shape>,
+    /// Per-vertex colours for Gouraud shading, front and (if two-sided) back variants.
+    vertex_colors: Option<(VertexColours, VertexColours)>,
+}
 
-    // Per-vertex colours for Gouraud shading, front and (if two-sided) back variants.
-    let vertex_colors: Option<(VertexColours, VertexColours)> = (scene.shading == Shading::Vertex).then(|| {
-        let shade_all = |facing: Facing| -> Vec<(Rgb, Rgb)> {
-            (0..mesh.positions.len())
-                .into_par_iter()
-                .map(|i| shade_point(scene, mesh.positions[i], mesh.normals[i], facing, term))
-                .collect()
+impl<'a> FragmentShader<'a> {
+    fn new(scene: &'a Scene, mesh: &'a Mesh, term: Term, analytic: bool) -> Self {
+        let analytic_shape = match (&scene.object, analytic) {
+            (crate::scene::Object::Shape { shape, .. }, true) => Some(*shape),
+            _ => None,
         };
-        let front = shade_all(Facing::Front);
-        let back = if scene.two_sided {
-            shade_all(Facing::Back)
-        } else {
-            front.clone()
-        };
-        (front, back)
-    });
-
-    let results: Vec<Option<(Rgb, Rgb)>> = (0..n)
-        .into_par_iter()
-        .map(|i| {
-            let f = coverage.fragments[i]?;
-            let tri = &mesh.indices[3 * f.triangle as usize..3 * f.triangle as usize + 3];
-            let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
-            let b = f.bary;
-            match &vertex_colors {
-                None => {
-                    let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
-                    let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
-                    if let Some(exact) = analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
-                        nn = exact;
-                    }
-                    let (un, cl) = shade_point(scene, p, nn, f.facing, term);
-                    Some((cl, un))
-                }
-                Some((front, back)) => {
-                    let vc = if f.facing == Facing::Front { front } else { back };
-                    let cl = vc[i0].1 * b.x + vc[i1].1 * b.y + vc[i2].1 * b.z;
-                    let un = vc[i0].0 * b.x + vc[i1].0 * b.y + vc[i2].0 * b.z;
-                    Some((cl, un))
-                }
-            }
-        })
-        .collect();
-    for (i, r) in results.into_iter().enumerate() {
-        if let Some((cl, un)) = r {
-            img.covered[i] = true;
-            img.color[i] = cl;
-            img.unclamped[i] = un;
+        let (lighting, viewer, material) = (scene.lighting(), scene.viewer(), &scene.material);
+        let vertex_colors = (scene.shading == Shading::Vertex).then(|| {
+            let shade_all = |facing: Facing| -> Vec<(Rgb, Rgb)> {
+                (0..mesh.positions.len())
+                    .into_par_iter()
+                    .map(|i| {
+                        shade_point(
+                            &lighting,
+                            &viewer,
+                            material,
+                            mesh.positions[i],
+                            mesh.normals[i],
+                            facing,
+                            term,
+                        )
+                    })
+                    .collect()
+            };
+            let front = shade_all(Facing::Front);
+            let back = if scene.two_sided {
+                shade_all(Facing::Back)
+            } else {
+                front.clone()
+            };
+            (front, back)
+        });
+        Self {
+            lighting,
+            viewer,
+            material,
+            mesh,
+            term,
+            analytic_shape,
+            vertex_colors,
         }
     }
+
+    /// The (clamped, unclamped) colour of a fragment.
+    fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
+        let mesh = self.mesh;
+        let tri = &mesh.indices[3 * f.triangle as usize..3 * f.triangle as usize + 3];
+        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+        let b = f.bary;
+        match &self.vertex_colors {
+            None => {
+                let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
+                let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
+                if let Some(exact) = self.analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
+                    nn = exact;
+                }
+                let (un, cl) = shade_point(&self.lighting, &self.viewer, self.material, p, nn, f.facing, self.term);
+                (cl, un)
+            }
+            Some((front, back)) => {
+                let vc = if f.facing == Facing::Front { front } else { back };
+                let cl = vc[i0].1 * b.x + vc[i1].1 * b.y + vc[i2].1 * b.z;
+                let un = vc[i0].0 * b.x + vc[i1].0 * b.y + vc[i2].0 * b.z;
+                (cl, un)
+            }
+        }
+    }
+}
+
+/// Renders `scene` straight to tightly packed RGB8 with `background` where nothing is covered:
+/// byte for byte what `render(..).to_rgb8(background, encoding)` gives, without the f64
+/// colour planes (at 2048² those are 200 MB that the command line never reads).
+pub fn render_rgb8(
+    scene: &Scene,
+    mesh: &Mesh,
+    opts: &RenderOptions,
+    background: Rgb,
+    encoding: crate::output::Encoding,
+) -> Vec<u8> {
+    let enc = |c: Rgb| [c.x, c.y, c.z].map(|v| crate::output::encode_channel(v, encoding));
+    let shader = FragmentShader::new(scene, mesh, opts.term, false);
+    let w = opts.width as usize;
+    let mut out = vec![0u8; w * opts.height as usize * 3];
+    let bg = enc(background);
+    let mut rows: Vec<&mut [u8]> = out.chunks_mut(w * raster::BAND_ROWS * 3).collect();
+    raster::for_each_band(scene, mesh, opts.width, opts.height, &mut rows, |_, fragments, rgb| {
+        for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
+            px.copy_from_slice(&match f {
+                Some(f) => enc(shader.shade(f).0),
+                None => bg,
+            });
+        }
+    });
+    drop(rows);
+    out
+}
+
+fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {
+    let w = opts.width as usize;
+    let h = opts.height as usize;
+    let mut img = Image::new(opts.width, opts.height);
+    let shader = FragmentShader::new(scene, mesh, opts.term, analytic);
+    // Each band of rows is scanned and shaded on one thread, straight into its rows of the
+    // image: the arithmetic per pixel is the same as a serial pass, so the image is too.
+    let band = w * raster::BAND_ROWS;
+    let mut rows: Vec<(&mut [Rgb], &mut [Rgb], &mut [bool])> = img
+        .color
+        .chunks_mut(band)
+        .zip(img.unclamped.chunks_mut(band))
+        .zip(img.covered.chunks_mut(band))
+        .map(|((c, u), v)| (c, u, v))
+        .collect();
+    debug_assert_eq!(rows.len(), h.div_ceil(raster::BAND_ROWS));
+    raster::for_each_band(
+        scene,
+        mesh,
+        opts.width,
+        opts.height,
+        &mut rows,
+        |_, fragments, (color, unclamped, covered)| {
+            for (i, f) in fragments.iter().enumerate() {
+                let Some(f) = f else { continue };
+                let (cl, un) = shader.shade(f);
+                covered[i] = true;
+                color[i] = cl;
+                unclamped[i] = un;
+            }
+        },
+    );
+    drop(rows);
     img
 }

@@ -6,6 +6,7 @@
 //! and front faces counter-clockwise on screen.
 
 use glam::{DVec2, DVec3, DVec4};
+use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Frame, Scene};
@@ -74,120 +75,235 @@ pub fn scene_frame(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Frame
     scene.camera.frame(width as f64 / height as f64, c, r)
 }
 
-/// Finds the visible triangle at every pixel centre.
-pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverage {
+/// Rows per band: the image is scanned in bands of this many rows, in parallel, each band
+/// against the triangles that reach it, in mesh order.
+pub(crate) const BAND_ROWS: usize = 16;
+
+/// One screen-space triangle of a (clipped) mesh triangle, ready to scan: the vertices in
+/// positive-area order with their depth, 1/w and weights of the original triangle's vertices.
+struct Setup {
+    triangle: u32,
+    facing: Facing,
+    area: f64,
+    pts: [DVec2; 3],
+    z: [f64; 3],
+    inv_w: [f64; 3],
+    weights: [DVec3; 3],
+    top_left: [bool; 3],
+    /// Inclusive pixel bounds, already inside the image.
+    x0: usize,
+    x1: usize,
+    y0: usize,
+    y1: usize,
+}
+
+/// Clips triangle `t` to the near and far planes and sets up its screen triangles.
+fn setup_triangle(t: usize, tri: &[u32], clip: &[DVec4], wf: f64, hf: f64, out: &mut Vec<Setup>) {
+    let poly = [
+        ClipVertex {
+            clip: clip[tri[0] as usize],
+            weights: DVec3::X,
+        },
+        ClipVertex {
+            clip: clip[tri[1] as usize],
+            weights: DVec3::Y,
+        },
+        ClipVertex {
+            clip: clip[tri[2] as usize],
+            weights: DVec3::Z,
+        },
+    ];
+    let inside = |v: &ClipVertex| v.clip.z >= 0.0 && v.clip.z <= v.clip.w;
+    let clipped: Vec<ClipVertex> = if poly.iter().all(inside) {
+        poly.to_vec()
+    } else {
+        let p = clip_plane(&poly, |c| c.z);
+        clip_plane(&p, |c| c.w - c.z)
+    };
+    if clipped.len() < 3 {
+        return;
+    }
+    // Screen positions, depth and 1/w of the clipped polygon.
+    let scr: Vec<(DVec2, f64, f64)> = clipped
+        .iter()
+        .map(|v| {
+            let inv_w = 1.0 / v.clip.w;
+            let ndc = v.clip.truncate() * inv_w;
+            (
+                DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf),
+                ndc.z,
+                inv_w,
+            )
+        })
+        .collect();
+    for k in 1..clipped.len() - 1 {
+        let mut ids = [0, k, k + 1];
+        let area = edge(scr[0].0, scr[k].0, scr[k + 1].0);
+        if !area.is_finite() || area == 0.0 {
+            continue;
+        }
+        // On-screen counter-clockwise (y down) has negative area: front face.
+        let facing = if area < 0.0 { Facing::Front } else { Facing::Back };
+        if area < 0.0 {
+            ids.swap(1, 2);
+        }
+        let area = area.abs();
+        let [a, b, c] = ids.map(|i| scr[i].0);
+        let lo = a.min(b).min(c);
+        let hi = a.max(b).max(c);
+        let x0 = (lo.x - 0.5).ceil().max(0.0) as usize;
+        let y0 = (lo.y - 0.5).ceil().max(0.0) as usize;
+        let x1 = ((hi.x - 0.5).floor().min(wf - 1.0)).max(-1.0);
+        let y1 = ((hi.y - 0.5).floor().min(hf - 1.0)).max(-1.0);
+        if x1 < 0.0 || y1 < 0.0 {
+            continue;
+        }
+        let (x1, y1) = (x1 as usize, y1 as usize);
+        if x0 > x1 || y0 > y1 {
+            continue;
+        }
+        // Top-left rule for this (positive-area, y-down) orientation: a top edge is
+        // horizontal going right, a left edge goes up.
+        let top_left = |p: DVec2, q: DVec2| (q.y == p.y && q.x > p.x) || q.y < p.y;
+        out.push(Setup {
+            triangle: t as u32,
+            facing,
+            area,
+            pts: [a, b, c],
+            z: ids.map(|i| scr[i].1),
+            inv_w: ids.map(|i| scr[i].2),
+            weights: ids.map(|i| clipped[i].weights),
+            top_left: [top_left(b, c), top_left(c, a), top_left(a, b)],
+            x0,
+            x1,
+            y0,
+            y1,
+        });
+    }
+}
+
+/// The scene's screen triangles in mesh order, and for each band of [`BAND_ROWS`] rows the
+/// indices of those that reach it (in the same order).
+struct Binned {
+    frame: Frame,
+    setups: Vec<Setup>,
+    bands: Vec<Vec<u32>>,
+}
+
+fn bin(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Binned {
     let frame = scene_frame(scene, mesh, width, height);
-    let (w, h) = (width as usize, height as usize);
-    let mut fragments: Vec<Option<Fragment>> = vec![None; w * h];
-    let mut depth = vec![f64::INFINITY; w * h];
     let clip: Vec<DVec4> = mesh
         .positions
-        .iter()
+        .par_iter()
         .map(|p| frame.view_projection * p.extend(1.0))
         .collect();
     let (wf, hf) = (width as f64, height as f64);
-
-    for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
-        let poly = [
-            ClipVertex {
-                clip: clip[tri[0] as usize],
-                weights: DVec3::X,
-            },
-            ClipVertex {
-                clip: clip[tri[1] as usize],
-                weights: DVec3::Y,
-            },
-            ClipVertex {
-                clip: clip[tri[2] as usize],
-                weights: DVec3::Z,
-            },
-        ];
-        let inside = |v: &ClipVertex| v.clip.z >= 0.0 && v.clip.z <= v.clip.w;
-        let clipped: Vec<ClipVertex> = if poly.iter().all(inside) {
-            poly.to_vec()
-        } else {
-            let p = clip_plane(&poly, |c| c.z);
-            clip_plane(&p, |c| c.w - c.z)
-        };
-        if clipped.len() < 3 {
-            continue;
+    let per_triangle: Vec<Vec<Setup>> = mesh
+        .indices
+        .par_chunks_exact(3)
+        .enumerate()
+        .map(|(t, tri)| {
+            let mut out = Vec::new();
+            setup_triangle(t, tri, &clip, wf, hf, &mut out);
+            out
+        })
+        .collect();
+    let setups: Vec<Setup> = per_triangle.into_iter().flatten().collect();
+    let mut bands = vec![Vec::new(); (height as usize).div_ceil(BAND_ROWS)];
+    for (i, s) in setups.iter().enumerate() {
+        for band in &mut bands[s.y0 / BAND_ROWS..=s.y1 / BAND_ROWS] {
+            band.push(i as u32);
         }
-        // Screen positions, depth and 1/w of the clipped polygon.
-        let scr: Vec<(DVec2, f64, f64)> = clipped
-            .iter()
-            .map(|v| {
-                let inv_w = 1.0 / v.clip.w;
-                let ndc = v.clip.truncate() * inv_w;
-                (
-                    DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf),
-                    ndc.z,
-                    inv_w,
-                )
-            })
-            .collect();
-        for k in 1..clipped.len() - 1 {
-            let mut ids = [0, k, k + 1];
-            let area = edge(scr[0].0, scr[k].0, scr[k + 1].0);
-            if !area.is_finite() || area == 0.0 {
-                continue;
-            }
-            // On-screen counter-clockwise (y down) has negative area: front face.
-            let facing = if area < 0.0 { Facing::Front } else { Facing::Back };
-            if area < 0.0 {
-                ids.swap(1, 2);
-            }
-            let area = area.abs();
-            let [a, b, c] = ids.map(|i| scr[i].0);
-            let lo = a.min(b).min(c);
-            let hi = a.max(b).max(c);
-            let x0 = (lo.x - 0.5).ceil().max(0.0) as usize;
-            let y0 = (lo.y - 0.5).ceil().max(0.0) as usize;
-            let x1 = ((hi.x - 0.5).floor().min(wf - 1.0)).max(-1.0);
-            let y1 = ((hi.y - 0.5).floor().min(hf - 1.0)).max(-1.0);
-            if x1 < 0.0 || y1 < 0.0 {
-                continue;
-            }
-            let (x1, y1) = (x1 as usize, y1 as usize);
-            // Top-left rule for this (positive-area, y-down) orientation: a top edge is
-            // horizontal going right, a left edge goes up.
-            let top_left = |p: DVec2, q: DVec2| (q.y == p.y && q.x > p.x) || q.y < p.y;
-            let tl = [top_left(b, c), top_left(c, a), top_left(a, b)];
-            for py in y0..=y1 {
-                for px in x0..=x1 {
-                    let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
-                    let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
-                    if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && tl[i])) {
-                        continue;
-                    }
-                    let l = [e[0] / area, e[1] / area, e[2] / area];
-                    let z = l[0] * scr[ids[0]].1 + l[1] * scr[ids[1]].1 + l[2] * scr[ids[2]].1;
-                    let idx = py * w + px;
-                    if !(0.0..=1.0).contains(&z) || z >= depth[idx] {
-                        continue;
-                    }
-                    // Perspective-correct weights over the clipped vertices, then over the
-                    // original triangle.
-                    let q = [l[0] * scr[ids[0]].2, l[1] * scr[ids[1]].2, l[2] * scr[ids[2]].2];
-                    let s = q[0] + q[1] + q[2];
-                    let bary = (clipped[ids[0]].weights * q[0]
-                        + clipped[ids[1]].weights * q[1]
-                        + clipped[ids[2]].weights * q[2])
-                        / s;
-                    depth[idx] = z;
-                    fragments[idx] = Some(Fragment {
-                        triangle: t as u32,
-                        bary,
-                        facing,
-                        depth: z,
-                    });
+    }
+    Binned { frame, setups, bands }
+}
+
+/// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
+/// with `depth` as scratch of the same length.
+fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], depth: &mut [f64]) {
+    let rows = fragments.len() / w;
+    let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
+    fragments.fill(None);
+    depth.fill(f64::INFINITY);
+    for &i in &binned.bands[band] {
+        let s = &binned.setups[i as usize];
+        let [a, b, c] = s.pts;
+        for py in s.y0.max(ys)..=s.y1.min(ye) {
+            for px in s.x0..=s.x1 {
+                let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
+                let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
+                if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {
+                    continue;
                 }
+                let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
+                let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
+                let idx = (py - ys) * w + px;
+                if !(0.0..=1.0).contains(&z) || z >= depth[idx] {
+                    continue;
+                }
+                // Perspective-correct weights over the clipped vertices, then over the
+                // original triangle.
+                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+                let sum = q[0] + q[1] + q[2];
+                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
+                depth[idx] = z;
+                fragments[idx] = Some(Fragment {
+                    triangle: s.triangle,
+                    bary,
+                    facing: s.facing,
+                    depth: z,
+                });
             }
         }
     }
+}
+
+/// Finds the visible triangle at every pixel centre.
+///
+/// Bands of rows are scanned in parallel, each against its triangles in mesh order, so every
+/// pixel sees the triangles in the same order as a serial scan: the result does not depend on
+/// scheduling.
+pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverage {
+    let (w, h) = (width as usize, height as usize);
+    let binned = bin(scene, mesh, width, height);
+    let mut fragments: Vec<Option<Fragment>> = vec![None; w * h];
+    fragments
+        .par_chunks_mut(w * BAND_ROWS)
+        .enumerate()
+        .for_each_init(Vec::new, |depth, (band, frags)| {
+            depth.resize(frags.len(), f64::INFINITY);
+            scan_band(&binned, band, w, frags, depth);
+        });
     Coverage {
         width,
         height,
         fragments,
-        frame,
+        frame: binned.frame,
     }
+}
+
+/// Scans the image band by band in parallel and hands each band's fragments to `f` with the
+/// band's index and that band's output (`outputs` has one per band, top band first); `f` runs
+/// on the thread that scanned the band, whose buffers are reused from band to band.
+pub(crate) fn for_each_band<T: Send>(
+    scene: &Scene,
+    mesh: &Mesh,
+    width: u32,
+    height: u32,
+    outputs: &mut [T],
+    f: impl Fn(usize, &[Option<Fragment>], &mut T) + Sync,
+) -> Frame {
+    let (w, h) = (width as usize, height as usize);
+    let binned = bin(scene, mesh, width, height);
+    outputs.par_iter_mut().enumerate().for_each_init(
+        || (Vec::new(), Vec::new()),
+        |(frags, depth), (band, out)| {
+            let rows = BAND_ROWS.min(h - band * BAND_ROWS);
+            frags.resize(rows * w, None);
+            depth.resize(rows * w, f64::INFINITY);
+            scan_band(&binned, band, w, frags, depth);
+            f(band, frags, out);
+        },
+    );
+    binned.frame
 }

@@ -1,0 +1,98 @@
+//! The f64 reference renderer is exact and deterministic: its images equal, byte for byte, the
+//! ones the serial renderer made before the band-parallel one replaced it
+//! (`tests/snapshots/cpu/<scene>.png`, 161×123 so that the last band of 16 rows is partial);
+//! the straight-to-RGB8 path equals `render(..).to_rgb8(..)`; and the thread count changes
+//! nothing. The threshold is zero: any changed byte fails.
+//!
+//! A change to the model that moves these images on purpose regenerates the references with
+//! `LIGHTLAB_UPDATE_CPU_SNAPSHOTS=1 cargo test --test core cpu_render`, and its commit says why.
+
+use std::path::{Path, PathBuf};
+
+use lightlab::cpu::{RenderOptions, render, render_rgb8};
+use lightlab::output::Encoding;
+use lightlab::{mesh, scene};
+
+const SIZE: (u32, u32) = (161, 123);
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn shipped() -> Vec<(String, scene::Scene, mesh::Mesh)> {
+    let mut out = Vec::new();
+    let mut paths: Vec<_> = std::fs::read_dir(root().join("assets/scenes"))
+        .expect("assets/scenes")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    for p in paths {
+        let s = scene::load(&p).expect("shipped scene loads");
+        let m = mesh::build(&s.object).expect("shipped mesh builds");
+        out.push((p.file_stem().unwrap().to_string_lossy().into_owned(), s, m));
+    }
+    assert!(out.len() >= 6, "the shipped scenes are found");
+    out
+}
+
+fn opts(w: u32, h: u32) -> RenderOptions {
+    RenderOptions {
+        width: w,
+        height: h,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn images_equal_the_serial_renderers_byte_for_byte() {
+    let update = std::env::var_os("LIGHTLAB_UPDATE_CPU_SNAPSHOTS").is_some();
+    for (name, s, m) in shipped() {
+        let rgb = render(&s, &m, &opts(SIZE.0, SIZE.1)).to_rgb8(s.background, Encoding::Linear);
+        let path = root().join(format!("tests/snapshots/cpu/{name}.png"));
+        if update {
+            lightlab::output::write_png_rgb8(&path, SIZE.0, SIZE.1, &rgb).expect("write reference");
+            continue;
+        }
+        let want = image::open(Path::new(&path)).expect("reference image").to_rgb8();
+        assert_eq!(want.dimensions(), SIZE, "{name}");
+        let differing = want.as_raw().iter().zip(&rgb).filter(|(a, b)| a != b).count();
+        assert_eq!(differing, 0, "{name}: {differing} bytes differ from {}", path.display());
+    }
+}
+
+#[test]
+fn straight_to_rgb8_equals_render_then_encode() {
+    for (name, s, m) in shipped() {
+        for (w, h) in [SIZE, (64, 64), (1, 1), (7, 300)] {
+            let img = render(&s, &m, &opts(w, h));
+            for (enc, bg) in [
+                (Encoding::Linear, s.background),
+                (Encoding::Srgb, glam::DVec3::new(0.2, 0.5, 0.9)),
+            ] {
+                assert!(
+                    render_rgb8(&s, &m, &opts(w, h), bg, enc) == img.to_rgb8(bg, enc),
+                    "{name} {w}x{h} {enc:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn thread_count_changes_nothing() {
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("pool");
+    let many = rayon::ThreadPoolBuilder::new().num_threads(5).build().expect("pool");
+    for (name, s, m) in shipped() {
+        let o = opts(203, 157);
+        let a = one.install(|| render(&s, &m, &o));
+        let b = many.install(|| render(&s, &m, &o));
+        assert!(a == b, "{name}: 1 thread and 5 threads differ");
+        let ca = one.install(|| lightlab::cpu::rasterize(&s, &m, 203, 157));
+        let cb = many.install(|| lightlab::cpu::rasterize(&s, &m, 203, 157));
+        assert!(
+            ca.fragments == cb.fragments,
+            "{name}: coverage differs with the thread count"
+        );
+    }
+}
