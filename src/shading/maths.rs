@@ -91,7 +91,9 @@ fn cos_pow_of_versine(x: f64, e: f64) -> f64 {
 /// `cos φ ≤ 0` (possible with cutoffs above 90°) follows [`guarded_pow`]: `1` for `al = 0`,
 /// else `0`.
 pub fn angular_attenuation(versin_phi: f64, versin_cutoff: f64, exponent: f64) -> f64 {
-    if !(versin_phi <= versin_cutoff) {
+    // False for NaN: a point whose angle is undefined is outside the cone.
+    let inside = versin_phi <= versin_cutoff;
+    if !inside {
         0.0
     } else if versin_phi >= 1.0 {
         if exponent == 0.0 { 1.0 } else { 0.0 }
@@ -103,7 +105,9 @@ pub fn angular_attenuation(versin_phi: f64, versin_cutoff: f64, exponent: f64) -
 /// `cos^e φ` of the specular lobe from the versine `x = 1 − cos φ` ([`versine`]): `0` where
 /// `cos φ ≤ 0` (`x ≥ 1`, where `V·R ≤ 0` or `N·H ≤ 0` switches the term off), for every `e`.
 pub fn lobe_of_versine(x: f64, e: f64) -> f64 {
-    if !(x < 1.0) {
+    // False for NaN: an undefined angle gives no highlight.
+    let on_lobe = x < 1.0;
+    if !on_lobe {
         0.0
     } else {
         cos_pow_of_versine(x.max(0.0), e)
