@@ -11,27 +11,26 @@
 // ka·Ia, kd·Ld, ks·Ls, ka·La, the unit L of directional lights, the unit spot axis, 1 − cos of
 // the spot cutoff, and the infinite viewer's unit V.
 
+// Codes and limits shared with Rust: each equals the Rust constant named beside it, which
+// tests/gpu/shader_constants.rs checks by reading this file with naga.
+// gpu::uniforms::KIND_DIRECTIONAL, KIND_SPOT (LightUniform::kind; a point light is neither).
 const KIND_DIRECTIONAL: u32 = 0u;
-const KIND_POINT: u32 = 1u;
 const KIND_SPOT: u32 = 2u;
-
+// gpu::uniforms::MODEL_TEXTBOOK (FrameUniforms::model and the MODEL override).
 const MODEL_TEXTBOOK: u32 = 0u;
-const MODEL_OPENGL: u32 = 1u;
-
-const TERM_FULL: u32 = 0u;
-const TERM_EMISSION: u32 = 1u;
-const TERM_AMBIENT: u32 = 2u;
-const TERM_DIFFUSE: u32 = 3u;
-const TERM_SPECULAR: u32 = 4u;
-
-const ENCODING_LINEAR: u32 = 0u;
+// gpu::uniforms::ENCODING_SRGB (FrameUniforms::encoding).
 const ENCODING_SRGB: u32 = 1u;
-
-// Same as scene::MAX_LIGHTS.
+// gpu::pipeline::FROM_UNIFORM: MODEL, TWO_SIDED, LOCAL_VIEWER read the uniform.
+const FROM_UNIFORM: u32 = 2u;
+// gpu::pipeline::TERM_FROM_UNIFORM: TERM reads frame.term.
+const TERM_FROM_UNIFORM: u32 = 5u;
+// gpu::pipeline::LIGHT_COUNT_FROM_UNIFORM: LIGHT_COUNT reads frame.light_count.
+const LIGHT_COUNT_FROM_UNIFORM: i32 = -1;
+// scene::MAX_LIGHTS.
 const MAX_LIGHTS: u32 = 64u;
-// Same as shading::RADIAL_DENOMINATOR_MIN.
+// shading::RADIAL_DENOMINATOR_MIN.
 const RADIAL_DENOMINATOR_MIN: f32 = 1e-12;
-// Same as shading::HALF_VECTOR_MIN: no half vector (and no specular) where |L + V| is below.
+// shading::HALF_VECTOR_MIN: no half vector (and no specular) where |L + V| is below.
 const HALF_VECTOR_MIN: f32 = 1e-6;
 const F32_MAX: f32 = 3.40282347e38;
 
@@ -99,15 +98,16 @@ struct LightsUniform {
 
 // Specialisation (gpu::pipeline::PipelineKey). The defaults are the "all features" pipeline:
 // everything is read from the uniforms and every code path is compiled in.
-// MODEL: 0 textbook, 1 OpenGL, 2 read frame.model.
-override MODEL: u32 = 2u;
-// TERM: 0..4 as Term::index, 5 read frame.term.
-override TERM: u32 = 5u;
-// LIGHT_COUNT: ≥ 0 a fixed count, −1 read frame.light_count.
-override LIGHT_COUNT: i32 = -1;
-// TWO_SIDED, LOCAL_VIEWER: 0 off, 1 on, 2 read the uniform.
-override TWO_SIDED: u32 = 2u;
-override LOCAL_VIEWER: u32 = 2u;
+// The names are those of gpu::pipeline::Specialisation::constants.
+// MODEL: 0 textbook, 1 OpenGL, FROM_UNIFORM read frame.model.
+override MODEL: u32 = FROM_UNIFORM;
+// TERM: 0..4 as Term::index, TERM_FROM_UNIFORM read frame.term.
+override TERM: u32 = TERM_FROM_UNIFORM;
+// LIGHT_COUNT: ≥ 0 a fixed count, negative (LIGHT_COUNT_FROM_UNIFORM) read frame.light_count.
+override LIGHT_COUNT: i32 = LIGHT_COUNT_FROM_UNIFORM;
+// TWO_SIDED, LOCAL_VIEWER: 0 off, 1 on, FROM_UNIFORM read the uniform.
+override TWO_SIDED: u32 = FROM_UNIFORM;
+override LOCAL_VIEWER: u32 = FROM_UNIFORM;
 // Which code paths exist. False removes the path (the scene has no such light / feature).
 override HAS_DIRECTIONAL: bool = true;
 override HAS_POINT: bool = true;
@@ -116,14 +116,14 @@ override HAS_ATTENUATION: bool = true;
 override HAS_EMISSION: bool = true;
 
 fn model() -> u32 {
-    if (MODEL == 2u) {
+    if (MODEL == FROM_UNIFORM) {
         return frame.model;
     }
     return MODEL;
 }
 
 fn term() -> u32 {
-    if (TERM == 5u) {
+    if (TERM == TERM_FROM_UNIFORM) {
         return frame.term;
     }
     return TERM;
@@ -137,14 +137,14 @@ fn light_count() -> u32 {
 }
 
 fn two_sided() -> bool {
-    if (TWO_SIDED == 2u) {
+    if (TWO_SIDED == FROM_UNIFORM) {
         return frame.two_sided != 0u;
     }
     return TWO_SIDED == 1u;
 }
 
 fn local_viewer() -> bool {
-    if (LOCAL_VIEWER == 2u) {
+    if (LOCAL_VIEWER == FROM_UNIFORM) {
         return frame.local_viewer != 0u;
     }
     return LOCAL_VIEWER == 1u;

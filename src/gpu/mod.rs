@@ -35,6 +35,9 @@ pub mod uniforms;
 pub use device::{GpuContext, create_headless};
 pub use error::GpuError;
 pub use headless::{GpuImage, Headless, Rgb8AndUnclamped};
-pub use pipeline::{LIGHTING_WGSL, PipelineKey, Pipelines, SCENE_WGSL, Specialisation, shader_source};
+pub use pipeline::{
+    FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, LIGHTING_WGSL, PipelineKey, Pipelines, SCENE_WGSL, Specialisation,
+    TERM_FROM_UNIFORM, shader_source,
+};
 pub use readback::{ReadbackTarget, read_texture};
 pub use renderer::{COLOR_FORMAT, DEPTH_FORMAT, DrawOptions, Renderer, UNCLAMPED_FORMATS};

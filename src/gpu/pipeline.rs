@@ -10,7 +10,7 @@
 use std::collections::HashMap;
 
 use super::GpuError;
-use super::uniforms::{FrameUniforms, LightsUniform, Vertex};
+use super::uniforms::{FrameUniforms, LightsUniform, Vertex, model_code};
 use crate::scene::{Scene, Shading};
 use crate::shading::{LightKind, Model, Term};
 
@@ -23,6 +23,16 @@ pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
 pub fn shader_source() -> String {
     format!("{LIGHTING_WGSL}\n{SCENE_WGSL}")
 }
+
+/// The value of the `MODEL`, `TWO_SIDED` and `LOCAL_VIEWER` overrides that makes the shader read
+/// the uniform instead (their default: the all-features pipeline). WGSL `FROM_UNIFORM`.
+pub const FROM_UNIFORM: u32 = 2;
+/// The `TERM` override's value that reads `FrameUniforms::term` (one past the last
+/// [`Term::index`]). WGSL `TERM_FROM_UNIFORM`.
+pub const TERM_FROM_UNIFORM: u32 = Term::ALL.len() as u32;
+/// The `LIGHT_COUNT` override's value that reads `FrameUniforms::light_count`. WGSL
+/// `LIGHT_COUNT_FROM_UNIFORM`.
+pub const LIGHT_COUNT_FROM_UNIFORM: i32 = -1;
 
 /// What a scene needs from the shader, fixed at pipeline creation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -78,17 +88,12 @@ impl Specialisation {
         s
     }
 
-    /// The WGSL override constants (names as in `lighting.wgsl`).
-    fn constants(&self) -> Vec<(&'static str, f64)> {
+    /// The WGSL override constants, by their names in `lighting.wgsl` (every override there is
+    /// named here; `tests/gpu/shader_constants.rs` checks both ways).
+    pub fn constants(&self) -> Vec<(&'static str, f64)> {
         let b = |x: bool| if x { 1.0 } else { 0.0 };
         vec![
-            (
-                "MODEL",
-                match self.model {
-                    Model::Textbook => 0.0,
-                    Model::OpenGl => 1.0,
-                },
-            ),
+            ("MODEL", model_code(self.model) as f64),
             ("TERM", self.term.index() as f64),
             ("LIGHT_COUNT", self.light_count as f64),
             ("TWO_SIDED", b(self.two_sided)),

@@ -13,12 +13,48 @@ use crate::output::Encoding;
 use crate::scene::{MAX_LIGHTS, Scene};
 use crate::shading::{LightKind, Material, Model, Rgb, Term, safe_normalize, spot_cone};
 
-/// `LightUniform::kind` of a directional light.
+// The codes below are the WGSL constants of the same names in `shaders/lighting.wgsl`
+// (`tests/gpu/shader_constants.rs` reads them there with naga and compares).
+
+/// `LightUniform::kind` of a [`LightKind::Directional`] light.
 pub const KIND_DIRECTIONAL: u32 = 0;
-/// `LightUniform::kind` of a point light.
+/// `LightUniform::kind` of a [`LightKind::Point`] light.
 pub const KIND_POINT: u32 = 1;
-/// `LightUniform::kind` of a spotlight.
+/// `LightUniform::kind` of a [`LightKind::Spot`] light.
 pub const KIND_SPOT: u32 = 2;
+/// `FrameUniforms::model` (and the `MODEL` override) of [`Model::Textbook`].
+pub const MODEL_TEXTBOOK: u32 = 0;
+/// `FrameUniforms::model` (and the `MODEL` override) of [`Model::OpenGl`].
+pub const MODEL_OPENGL: u32 = 1;
+/// `FrameUniforms::encoding` of [`Encoding::Linear`].
+pub const ENCODING_LINEAR: u32 = 0;
+/// `FrameUniforms::encoding` of [`Encoding::Srgb`].
+pub const ENCODING_SRGB: u32 = 1;
+
+/// The shader's code for a light's kind: [`KIND_DIRECTIONAL`], [`KIND_POINT`] or [`KIND_SPOT`].
+pub fn kind_code(kind: &LightKind) -> u32 {
+    match kind {
+        LightKind::Directional { .. } => KIND_DIRECTIONAL,
+        LightKind::Point { .. } => KIND_POINT,
+        LightKind::Spot { .. } => KIND_SPOT,
+    }
+}
+
+/// The shader's code for a model: [`MODEL_TEXTBOOK`] or [`MODEL_OPENGL`].
+pub fn model_code(model: Model) -> u32 {
+    match model {
+        Model::Textbook => MODEL_TEXTBOOK,
+        Model::OpenGl => MODEL_OPENGL,
+    }
+}
+
+/// The shader's code for an output encoding: [`ENCODING_LINEAR`] or [`ENCODING_SRGB`].
+pub fn encoding_code(encoding: Encoding) -> u32 {
+    match encoding {
+        Encoding::Linear => ENCODING_LINEAR,
+        Encoding::Srgb => ENCODING_SRGB,
+    }
+}
 
 fn v4(v: DVec3) -> [f32; 4] {
     [v.x as f32, v.y as f32, v.z as f32, 0.0]
@@ -45,9 +81,9 @@ pub struct FrameUniforms {
     pub light_count: u32,
     /// [`Term::index`].
     pub term: u32,
-    /// 0 linear, 1 sRGB.
+    /// [`encoding_code`]: 0 linear, 1 sRGB.
     pub encoding: u32,
-    /// 0 textbook, 1 OpenGL.
+    /// [`model_code`]: 0 textbook, 1 OpenGL.
     pub model: u32,
     /// 1 when back faces are lit with `−N`.
     pub two_sided: u32,
@@ -108,16 +144,14 @@ impl LightUniform {
             attenuation: [1.0, 0.0, 0.0, 0.0],
             spot_cutoff_versin: 2.0,
             spot_exponent: 0.0,
-            kind: KIND_POINT,
+            kind: kind_code(&light.kind),
             spot_cone: 0,
         };
         match light.kind {
             LightKind::Directional { direction } => {
-                u.kind = KIND_DIRECTIONAL;
                 u.direction = v4(safe_normalize(-direction));
             }
             LightKind::Point { position, attenuation } => {
-                u.kind = KIND_POINT;
                 u.position = v4(position);
                 u.attenuation = [
                     attenuation.0[0] as f32,
@@ -133,7 +167,6 @@ impl LightUniform {
                 exponent,
                 attenuation,
             } => {
-                u.kind = KIND_SPOT;
                 u.position = v4(position);
                 u.direction = v4(safe_normalize(direction));
                 u.attenuation = [
@@ -184,14 +217,8 @@ impl FrameUniforms {
             shininess: scene.material.shininess as f32,
             light_count,
             term: term.index(),
-            encoding: match encoding {
-                Encoding::Linear => 0,
-                Encoding::Srgb => 1,
-            },
-            model: match scene.model {
-                Model::Textbook => 0,
-                Model::OpenGl => 1,
-            },
+            encoding: encoding_code(encoding),
+            model: model_code(scene.model),
             two_sided: scene.two_sided as u32,
             local_viewer: viewer.local as u32,
             _pad0: 0,

@@ -5,6 +5,7 @@ mod degenerate;
 mod extremes;
 mod msaa;
 mod random_scenes;
+mod shader_constants;
 mod shader_layout;
 mod snapshots;
 mod vs_cpu;
