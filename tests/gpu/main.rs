@@ -6,6 +6,7 @@ mod extremes;
 mod msaa;
 mod random_scenes;
 mod shader_constants;
+mod shader_functions;
 mod shader_layout;
 mod snapshots;
 mod vs_cpu;
