@@ -116,6 +116,23 @@ fn spot_exponent_extremes_and_cutoffs() {
         let e = at(2.0, 90.0, 128.0, model);
         assert!((e - 0.5f64.powi(64)).abs() < 1e-30, "cos^128 45° = 2^-64: {e}");
     }
+    // Textbook exponents up to 1e30 keep their shape: 1 on the axis; at φ = 1/√al (x = tan φ
+    // with the light 2 above) cos^al φ = e^{-1/2}; 0 far out.
+    for al in [1e6, 1e12, 1e20, 1e30] {
+        assert_eq!(at(0.0, 10.0, al, Model::Textbook), 1.0);
+        let x = 2.0 * (1.0 / f64::sqrt(al)).tan();
+        let f = at(x, 10.0, al, Model::Textbook);
+        assert!((f - (-0.5f64).exp()).abs() < 1e-6, "al {al}: {f}");
+        assert_eq!(at(0.2, 10.0, al, Model::Textbook), 0.0);
+    }
+    // Cutoffs down to 1e-6°: lit inside the cone's own angle, dark just outside it.
+    for cutoff in [1e-6f64, 1e-3] {
+        let t = 2.0 * cutoff.to_radians().tan();
+        for model in [Model::Textbook, Model::OpenGl] {
+            assert_eq!(at(0.9 * t, cutoff, 0.0, model), 1.0, "{model:?} {cutoff}° inside");
+            assert_eq!(at(1.1 * t, cutoff, 0.0, model), 0.0, "{model:?} {cutoff}° outside");
+        }
+    }
     // Exactly on the cone edge (1 − cos φ = 1 − cos θ computed the same way): inside,
     // cos 60° = 1/2 to an ulp.
     let edge = versine_deg(60.0);
