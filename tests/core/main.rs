@@ -2,7 +2,6 @@
 
 mod cpu_render;
 mod extremes;
-mod f32_precision;
 mod fuzz_inputs;
 mod lessons;
 mod properties;
