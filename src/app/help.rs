@@ -59,7 +59,7 @@ pub fn show(ctx: &egui::Context, open: &mut bool) {
         .anchor(Align2::CENTER_CENTER, [0.0, 0.0])
         .show(ctx, |ui| {
             // Scrolls where a large UI scale makes it taller than the window.
-            egui::ScrollArea::vertical().max_height(ctx.content_rect().height() - 110.0).show(ui, |ui| shortcut_grid(ui));
+            egui::ScrollArea::vertical().max_height(ctx.content_rect().height() - 110.0).show(ui, shortcut_grid);
             ui.add_space(8.0);
             ui.label(RichText::new("lightlab — the classic illumination model: ambient, Lambert diffuse, Phong specular, attenuation, spotlights.").small());
         });

@@ -1,13 +1,15 @@
-//! Lesson mode and presentation mode: a lesson's steps shown beside the screen view, stepped
-//! with the arrow keys or a presentation remote (PageUp / PageDown), and a full-screen
-//! presentation layout in large type (F5).
+//! Lesson mode: a lesson's steps shown beside the screen view, stepped with the arrow keys
+//! or a presentation remote (PageUp / PageDown), and the flags of presentation mode (F5: full
+//! screen, large type; the shell lays it out).
 
 use std::path::Path;
 
 use egui::text::{LayoutJob, TextFormat};
 use egui::{Color32, FontFamily, FontId, RichText, Ui};
 
-use super::{App, theme};
+use super::action::{Action, Loaded, Outcome, StepMove};
+use super::state::LessonPlace;
+use super::theme;
 use crate::lesson::{self, Lesson};
 
 /// A lesson open in the explorer and the step shown.
@@ -28,28 +30,29 @@ impl LessonSession {
     }
 }
 
-/// Where a lesson step moves.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum StepMove {
-    /// The next step (→, PageDown).
-    Next,
-    /// The previous step (←, PageUp).
-    Previous,
-    /// The first step (Home).
-    First,
-    /// The last step (End).
-    Last,
+/// The lesson part's state: the lesson open, the folder typed in the Lesson menu, and
+/// whether presentation mode is on.
+#[derive(Default)]
+pub struct LessonView {
+    /// The lesson open (lesson mode), if any.
+    pub session: Option<LessonSession>,
+    /// The lesson folder typed in the Lesson menu.
+    pub path: String,
+    /// Whether presentation mode is on (F5): full screen, large type, panels hidden.
+    pub presenting: bool,
+    /// In presentation mode, whether the side panels are shown (Tab or h).
+    pub panels_shown: bool,
 }
 
-impl App {
-    /// Opens the lesson folder (or `lesson.toml`) at `path` and shows its first step. On
-    /// failure nothing changes (the current scene and lesson stay) and the located problems
-    /// are shown in the error window.
-    pub fn open_lesson(&mut self, path: &Path) -> Result<(), Vec<String>> {
+impl LessonView {
+    /// Opens the lesson folder (or `lesson.toml`) at `path` and answers with its first step's
+    /// scene. On failure nothing changes (the current lesson stays) and the answer lists the
+    /// located problems. `ctx` tells which characters the fonts can draw.
+    pub fn open(&mut self, path: &Path, ctx: Option<&egui::Context>) -> Outcome {
         match lesson::load(path) {
             Ok(l) => {
-                let title = self.printable_status(&l.title);
-                self.lesson = Some(LessonSession {
+                let title = printable_status(ctx, &l.title);
+                self.session = Some(LessonSession {
                     lesson: l,
                     index: 0,
                     path: std::path::absolute(path)
@@ -57,86 +60,87 @@ impl App {
                         .display()
                         .to_string(),
                 });
-                self.load_errors = None;
-                self.show_lesson_step();
-                self.status = format!(
+                let status = format!(
                     "Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)"
                 );
-                Ok(())
+                match self.step_scene(ctx) {
+                    Some(step) => Outcome::Opened(Loaded {
+                        status: Some(status),
+                        ..step
+                    }),
+                    None => Outcome::Done(status),
+                }
             }
-            Err(e) => {
-                let lines: Vec<String> = e.to_string().lines().map(str::to_string).collect();
-                self.load_errors = Some((path.display().to_string(), lines.clone()));
-                self.status = format!("The lesson {} was not opened: it has errors", path.display());
-                Err(lines)
+            Err(e) => Outcome::Problems {
+                file: path.display().to_string(),
+                lines: e.to_string().lines().map(str::to_string).collect(),
+                status: Some(format!("The lesson {} was not opened: it has errors", path.display())),
+            },
+        }
+    }
+
+    /// Opens the first shipped lesson (`assets/lessons/illumination`).
+    pub fn open_shipped(&mut self, ctx: Option<&egui::Context>) -> Outcome {
+        match lesson::shipped().first() {
+            Some(p) => self.open(&p.clone(), ctx),
+            None => {
+                let dir = lesson::shipped_dir();
+                Outcome::Problems {
+                    file: dir.display().to_string(),
+                    lines: vec![format!(
+                        "{}: no lesson found (the folder cannot be read)",
+                        dir.display()
+                    )],
+                    status: None,
+                }
             }
         }
     }
 
     /// Where the open lesson is (its path as opened and the step), for the saved state.
-    pub fn lesson_place(&self) -> Option<super::state::LessonPlace> {
-        self.lesson.as_ref().map(|s| super::state::LessonPlace {
+    pub fn place(&self) -> Option<LessonPlace> {
+        self.session.as_ref().map(|s| LessonPlace {
             path: s.path.clone(),
             step: s.index,
         })
     }
 
-    /// Reopens the lesson of the saved state at its step, keeping the scene as it was saved
-    /// (the user's edits to a step survive a restart). A lesson that can no longer be opened
-    /// is reported in the status bar; the scene stays.
-    pub fn reopen_lesson(&mut self) {
-        let Some(place) = self.state.lesson.clone() else { return };
+    /// Reopens the lesson of the saved `place` at its step, leaving the scene alone (the
+    /// user's edits to a step survive a restart). Answers with the status line: `Err` when the
+    /// lesson can no longer be opened (the saved place should then be forgotten).
+    pub fn reopen(&mut self, place: LessonPlace, ctx: Option<&egui::Context>) -> Result<String, String> {
         match lesson::load(Path::new(&place.path)) {
             Ok(l) => {
                 let index = place.step.min(l.len().saturating_sub(1));
-                let title = self.printable_status(&l.title);
-                self.lesson = Some(LessonSession {
+                let title = printable_status(ctx, &l.title);
+                self.session = Some(LessonSession {
                     lesson: l,
                     index,
                     path: place.path,
                 });
-                self.status = format!(
+                Ok(format!(
                     "Reopened the lesson \"{title}\" at step {} (your scene is as you left it)",
                     index + 1
-                );
+                ))
             }
             Err(e) => {
                 let first = e.to_string().lines().next().unwrap_or_default().to_string();
-                self.state.lesson = None;
-                self.status = self.printable_status(&format!("The lesson open last time was not reopened: {first}"));
+                Err(printable_status(
+                    ctx,
+                    &format!("The lesson open last time was not reopened: {first}"),
+                ))
             }
         }
     }
 
-    /// Opens the first shipped lesson (`assets/lessons/illumination`).
-    pub fn open_shipped_lesson(&mut self) -> Result<(), Vec<String>> {
-        match lesson::shipped().first() {
-            Some(p) => self.open_lesson(&p.clone()),
-            None => {
-                let dir = lesson::shipped_dir();
-                let lines = vec![format!(
-                    "{}: no lesson found (the folder cannot be read)",
-                    dir.display()
-                )];
-                self.load_errors = Some((dir.display().to_string(), lines.clone()));
-                Err(lines)
-            }
-        }
+    /// Closes the lesson; true when one was open.
+    pub fn close(&mut self) -> bool {
+        self.session.take().is_some()
     }
 
-    /// Closes the lesson (the scene of the step shown stays) and leaves presentation mode.
-    pub fn close_lesson(&mut self, ctx: &egui::Context) {
-        if self.lesson.take().is_some() {
-            self.status = "Lesson closed".into();
-        }
-        if self.presenting {
-            self.set_presenting(ctx, false);
-        }
-    }
-
-    /// Moves to another step of the open lesson and loads its scene.
-    pub fn lesson_move(&mut self, m: StepMove) {
-        let Some(s) = &mut self.lesson else { return };
+    /// Moves to another step of the open lesson: its scene, or `None` when the step stays.
+    pub fn step_move(&mut self, m: StepMove, ctx: Option<&egui::Context>) -> Option<Outcome> {
+        let s = self.session.as_mut()?;
         let last = s.lesson.len().saturating_sub(1);
         let i = match m {
             StepMove::Next => s.lesson.next_index(s.index),
@@ -144,101 +148,49 @@ impl App {
             StepMove::First => 0,
             StepMove::Last => last,
         };
-        if i != s.index {
-            s.index = i;
-            self.show_lesson_step();
+        if i == s.index {
+            return None;
         }
+        s.index = i;
+        self.step_scene(ctx).map(Outcome::Stepped)
     }
 
-    /// Goes to step `index` (0-based, clamped) of the open lesson.
-    pub fn lesson_go(&mut self, index: usize) {
-        let Some(s) = &mut self.lesson else { return };
+    /// Goes to step `index` (0-based, clamped) of the open lesson: its scene.
+    pub fn go(&mut self, index: usize, ctx: Option<&egui::Context>) -> Option<Outcome> {
+        let s = self.session.as_mut()?;
         s.index = index.min(s.lesson.len().saturating_sub(1));
-        self.show_lesson_step();
+        self.step_scene(ctx).map(Outcome::Stepped)
     }
 
-    /// Loads the scene of the step shown into the viewport (it also becomes what `r` resets to).
-    fn show_lesson_step(&mut self) {
-        let Some(s) = &self.lesson else { return };
-        let Some(step) = s.step() else { return };
-        let scene = step.scene.clone();
-        let name = step
-            .scene_path
-            .file_stem()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let path = step.scene_path.display().to_string();
+    /// The scene of the step shown (it also becomes what `r` resets to), its file, and the
+    /// status line naming the step.
+    fn step_scene(&self, ctx: Option<&egui::Context>) -> Option<Loaded> {
+        let s = self.session.as_ref()?;
+        let step = s.step()?;
         let msg = format!("Step {} of {}: {}", s.index + 1, s.lesson.len(), step.title);
-        let msg = self.printable_status(&msg);
-        self.set_scene(scene, &name);
-        self.state.scene_path = path;
-        self.status = msg;
+        Some(Loaded {
+            scene: step.scene.clone(),
+            name: step
+                .scene_path
+                .file_stem()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            path: Some(step.scene_path.display().to_string()),
+            status: Some(printable_status(ctx, &msg)),
+        })
     }
 
-    /// `msg` made drawable by the status bar's font (see [`printable`]), when the context is known.
-    fn printable_status(&self, msg: &str) -> String {
-        match &self.ctx {
-            Some(ctx) => printable(ctx, msg, &FontFamily::Proportional),
-            None => msg.chars().map(|c| if c.is_ascii() { c } else { '?' }).collect(),
-        }
-    }
-
-    /// Enters or leaves presentation mode (full screen in a real window).
-    pub fn set_presenting(&mut self, ctx: &egui::Context, on: bool) {
-        self.presenting = on;
-        self.presentation_panels = false;
-        if self.real_window {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
-        }
-        self.status = if on {
-            "Presentation: F5 or Esc leaves, Tab or h shows the panels".into()
-        } else {
-            "Presentation ended".into()
-        };
-    }
-
-    /// The presentation layout: the lesson in large type beside the screen view, filling the
-    /// window; with the panels shown (Tab or h) the top bar, status bar and controls come back.
-    pub(super) fn presentation(&mut self, ui: &mut Ui) -> Option<crate::scene::Scene> {
-        if self.presentation_panels {
-            self.top_bar(ui);
-            self.status_bar(ui);
-            self.left_panel(ui);
-            self.lesson_panel(ui);
-            return self.central(ui);
-        }
-        self.lesson_panel(ui);
-        let mut drawn = None;
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            let r = ui.available_rect_before_wrap();
-            ui.painter().rect_filled(r, 0.0, Color32::BLACK);
-            super::views::screen::show(ui, self, r);
-            drawn = Some(self.state.scene.clone());
-            if self.lesson.is_none() {
-                let hint = "Presentation — F5 or Esc leaves · Tab shows the panels";
-                ui.painter().text(
-                    r.left_bottom() + egui::vec2(16.0, -16.0),
-                    egui::Align2::LEFT_BOTTOM,
-                    hint,
-                    FontId::proportional(18.0),
-                    ui.visuals().weak_text_color(),
-                );
-            }
-        });
-        drawn
-    }
-
-    /// The lesson panel: step number and title, the text and the "Try this" list.
-    pub(super) fn lesson_panel(&mut self, ui: &mut Ui) {
-        if self.lesson.is_none() {
-            return;
-        }
+    /// The lesson panel: step number and title, the text and the "Try this" list, and the
+    /// step buttons; in presentation mode in large type. `graphics_min_width` is what it
+    /// leaves the graphics where it can. Returns the button pressed.
+    pub fn panel(&self, ui: &mut Ui, graphics_min_width: f32) -> Option<Action> {
+        let s = self.session.as_ref()?;
         let big = self.presenting;
         let scale = if big { 1.85 } else { 1.0 };
         let width = ui.ctx().content_rect().width();
         // Beside the controls it leaves the graphics their minimum where it can (at a large UI
         // scale it narrows to 240 points rather than hide them).
-        let room = (ui.available_rect_before_wrap().width() - super::GRAPHICS_MIN_WIDTH).max(240.0);
+        let room = (ui.available_rect_before_wrap().width() - graphics_min_width).max(240.0);
         let size = if big {
             (width * 0.45).clamp(420.0, 1000.0)
         } else {
@@ -251,9 +203,7 @@ impl App {
             panel.size_range(320.0f32.min(room)..=room)
         };
         let mut action = None;
-        let mut close = false;
         panel.show(ui, |ui| {
-            let Some(s) = &self.lesson else { return };
             let Some(step) = s.step() else { return };
             let p = |ui: &Ui, t: &str| printable(ui.ctx(), t, &FontFamily::Proportional);
             ui.add_space(8.0 * scale);
@@ -299,33 +249,31 @@ impl App {
                     .on_hover_text("Previous step (← or PageUp)")
                     .clicked()
                 {
-                    action = Some(StepMove::Previous);
+                    action = Some(Action::Step(StepMove::Previous));
                 }
                 if ui
                     .add_enabled(s.index + 1 < s.lesson.len(), b("Next →"))
                     .on_hover_text("Next step (→ or PageDown)")
                     .clicked()
                 {
-                    action = Some(StepMove::Next);
+                    action = Some(Action::Step(StepMove::Next));
                 }
-                close = super::layout::row_end(ui, 120.0 * scale, |ui, _| {
+                if super::layout::row_end(ui, 120.0 * scale, |ui, _| {
                     ui.add(b("Close lesson"))
                         .on_hover_text("Close the lesson (Esc)")
                         .clicked()
-                });
+                }) {
+                    action = Some(Action::CloseLesson);
+                }
             });
         });
-        if let Some(m) = action {
-            self.lesson_move(m);
-        }
-        if close {
-            let ctx = ui.ctx().clone();
-            self.close_lesson(&ctx);
-        }
+        action
     }
 
-    /// The "Lesson" menu of the top bar: the shipped lessons, a folder by path, close.
-    pub(super) fn lesson_menu(&mut self, ui: &mut Ui) {
+    /// The "Lesson" menu of the top bar: the shipped lessons, a folder by path, close. Returns
+    /// the choice.
+    pub fn menu(&mut self, ui: &mut Ui) -> Option<Action> {
+        let mut action = None;
         ui.menu_button("Lesson", |ui| {
             for p in lesson::shipped() {
                 let name = p
@@ -337,7 +285,7 @@ impl App {
                     .on_hover_text(p.display().to_string())
                     .clicked()
                 {
-                    let _ = self.open_lesson(&p);
+                    action = Some(Action::OpenLesson(p.clone()));
                     ui.close();
                 }
             }
@@ -345,27 +293,35 @@ impl App {
             ui.label("Lesson folder:");
             ui.horizontal(|ui| {
                 ui.add(
-                    egui::TextEdit::singleline(&mut self.lesson_path)
+                    egui::TextEdit::singleline(&mut self.path)
                         .desired_width(260.0)
                         .hint_text("path/to/lesson"),
                 );
                 if ui.button("Open").clicked() {
-                    let p = std::path::PathBuf::from(self.lesson_path.trim());
-                    let _ = self.open_lesson(&p);
+                    let p = std::path::PathBuf::from(self.path.trim());
+                    action = Some(Action::OpenLesson(p.clone()));
                     ui.close();
                 }
             });
-            if self.lesson.is_some() {
+            if self.session.is_some() {
                 ui.separator();
                 if ui.button("Close lesson").clicked() {
-                    let ctx = ui.ctx().clone();
-                    self.close_lesson(&ctx);
+                    action = Some(Action::CloseLesson);
                     ui.close();
                 }
             }
         })
         .response
         .on_hover_text("Open a lesson: a guided walk through the model, one scene per step");
+        action
+    }
+}
+
+/// `msg` made drawable by the status bar's font (see [`printable`]), when the context is known.
+fn printable_status(ctx: Option<&egui::Context>, msg: &str) -> String {
+    match ctx {
+        Some(ctx) => printable(ctx, msg, &FontFamily::Proportional),
+        None => msg.chars().map(|c| if c.is_ascii() { c } else { '?' }).collect(),
     }
 }
 

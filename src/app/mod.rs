@@ -3,41 +3,48 @@
 //! scene from outside, a command view whose numbers can be dragged, and panels for the
 //! material, the lights, the light model and the object.
 //!
-//! The screen view is drawn by [`crate::gpu::Renderer`] on eframe's wgpu device into the
-//! renderer's own colour + depth texture, shown as an egui texture. Nothing repaints unless
-//! something changed (no continuous repaint).
+//! The explorer is a shell ([`App`]) over parts, each with its own state, drawing from what
+//! it is given and returning what it wants changed as an [`Action`] that the shell applies
+//! (see `docs/architecture.md`). The screen view is drawn by [`crate::gpu::Renderer`] on
+//! eframe's wgpu device into the renderer's own colour + depth texture, shown as an egui
+//! texture. Nothing repaints unless something changed (no continuous repaint).
 
+pub mod action;
+mod apply;
+mod bars;
 mod cells;
 pub mod fields;
 mod files;
+mod frame_bench;
 mod help;
 pub mod history;
 pub mod instruments;
+mod keys;
 mod layout;
 pub mod lesson_view;
 mod meshes;
+pub mod overlays;
 pub mod panels;
 pub mod state;
 mod theme;
 pub mod viewport;
 pub mod views;
+pub mod world_camera;
 
-use std::collections::HashMap;
 use std::time::Instant;
 
-use egui::{Key, Modifiers, Rect, RichText};
+use egui::Rect;
 
+pub use action::{Action, StepMove};
 pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
 pub use files::{SHIPPED, scenes_dir, shipped};
-pub use lesson_view::{LessonSession, StepMove};
+pub use lesson_view::{LessonSession, LessonView};
 pub use state::{LessonPlace, Tab, UiState, Views};
 
 use crate::scene::Scene;
-use crate::shading::{Model, Term};
 use meshes::MeshCache;
 use viewport::Viewport;
-use views::command::Edit;
 
 /// The command view's narrowest width beside the graphics, points.
 const COMMAND_MIN_WIDTH: f32 = 320.0;
@@ -47,79 +54,60 @@ const GRAPHICS_MIN_WIDTH: f32 = 300.0;
 /// The key under which the state is stored between runs.
 pub const STORAGE_KEY: &str = "lightlab-state";
 
-/// Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`run`]).
-struct Bench {
-    frames: usize,
-    times: Vec<f64>,
-    last: Option<Instant>,
-}
-
-/// The explorer.
+/// The explorer: the persistent state, the shared renderer, meshes and undo history, and each
+/// part's own state.
 pub struct App {
     /// Everything persistent: the scene and the UI settings.
     pub state: UiState,
-    /// The screen view's renderer.
+    /// The screen view's renderer (also used for PNG export).
     pub viewport: Viewport,
     /// Meshes of the object, built once per object.
-    pub meshes: MeshCache,
-    /// Width / height of the screen view (for the world view's camera frustum).
-    pub screen_aspect: f64,
-    /// The light being dragged in the world view.
-    pub world_drag: Option<usize>,
-    /// Where the world view was drawn last frame.
-    pub world_rect: Option<Rect>,
-    /// The command-view number being dragged.
-    pub cmd_edit: Option<Edit>,
-    /// The command-view number under the pointer this frame.
-    pub cmd_hover: Option<Field>,
-    /// The command-view number under the pointer last frame (drawn highlighted).
-    pub cmd_hover_prev: Option<Field>,
-    /// The command-view number edited last (its explanation stays on the bottom line).
-    pub cmd_last: Option<Field>,
-    /// Where each command-view number was drawn this frame (tests press and drag them).
-    pub cell_rects: HashMap<Field, Rect>,
+    meshes: MeshCache,
+    /// Undo / redo of the scene (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y).
+    pub history: history::History,
     /// The status line.
     pub status: String,
-    /// The OBJ path typed in the object tab.
-    pub obj_path: String,
-    /// A scene that did not open: its name and its problems, one per line.
-    pub load_errors: Option<(String, Vec<String>)>,
-    /// Whether the help overlay is shown.
-    pub help_open: bool,
-    /// The lesson open (lesson mode), if any.
-    pub lesson: Option<LessonSession>,
-    /// The lesson folder typed in the Lesson menu.
-    pub lesson_path: String,
-    /// Whether presentation mode is on (F5): full screen, large type, panels hidden.
-    pub presenting: bool,
-    /// In presentation mode, whether the side panels are shown (Tab or h).
-    pub presentation_panels: bool,
-    /// The egui context (kept to check which characters the fonts can draw).
-    ctx: Option<egui::Context>,
-    /// Whether the app runs in a real window (presentation then goes full screen).
-    pub real_window: bool,
     /// The teaching instruments (inspector, plots, term views, over-range, compare).
     pub instruments: instruments::Instruments,
+    /// The screen view.
+    pub screen: views::screen::ScreenView,
+    /// The world view.
+    pub world: views::world::WorldView,
+    /// The command view.
+    pub command: views::command::CommandView,
+    /// The left panel's tabs.
+    pub panels: panels::Panels,
+    /// The lesson open, and presentation mode.
+    pub lesson: LessonView,
+    /// The help and error windows.
+    pub overlays: overlays::Overlays,
+    /// The status bar.
+    pub status_bar: bars::StatusBar,
+    /// How this run goes: frames drawn, the UI scale applied, what is stored.
+    pub run: Run,
+}
+
+/// How this run of the explorer goes.
+pub struct Run {
     /// Frames drawn so far.
     pub frames: u64,
-    /// Whether the status bar shows the render time (off in snapshot tests: it varies).
-    pub show_timings: bool,
+    /// Whether the app runs in a real window (presentation then goes full screen).
+    pub real_window: bool,
+    /// The egui context (kept to check which characters the fonts can draw).
+    ctx: Option<egui::Context>,
     applied_scale: f32,
     /// Whether [`eframe::App::save`] stores the state (off with `LIGHTLAB_FRESH` and benches).
     persist: bool,
     started: Option<Instant>,
-    bench: Option<Bench>,
+    bench: Option<frame_bench::FrameBench>,
     /// Reopen the saved lesson on the first frame (fonts are needed for its title).
     reopen_on_start: bool,
-    /// Undo / redo of the scene (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y).
-    pub history: history::History,
-    /// Whether the command view is switched on but left out this frame for lack of room.
-    pub command_hidden: bool,
 }
 
 impl App {
     /// The app as eframe creates it: the theme, the state restored from `cc.storage` (unless
-    /// `LIGHTLAB_FRESH` is set; benches and `LIGHTLAB_FRESH` runs store nothing either), and the GPU renderer on eframe's wgpu device.
+    /// `LIGHTLAB_FRESH` is set; benches and `LIGHTLAB_FRESH` runs store nothing either), and
+    /// the GPU renderer on eframe's wgpu device.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
         let restored = if fresh {
@@ -138,10 +126,10 @@ impl App {
     }
 
     /// The app resuming a saved `state`: as [`App::with_state`], and on the first frame the
-    /// lesson that was open is reopened at its step (see [`App::reopen_lesson`]).
+    /// lesson that was open is reopened at its step.
     pub fn restored(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, state: UiState) -> Self {
         let mut app = Self::with_state(ctx, render_state, state);
-        app.reopen_on_start = true;
+        app.run.reopen_on_start = true;
         app
     }
 
@@ -150,436 +138,91 @@ impl App {
     pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, mut state: UiState) -> Self {
         theme::apply(ctx);
         ctx.set_zoom_factor(state.ui_scale);
-        let bench = std::env::var("LIGHTLAB_BENCH_FRAMES")
-            .ok()
-            .and_then(|s| s.parse::<usize>().ok())
-            .map(|frames| Bench {
-                frames,
-                times: Vec::new(),
-                last: None,
-            });
-        // The instruments keep their state; it goes back into `state` when saved.
-        let instruments = std::mem::take(&mut state.instruments);
-        let mut app = Self {
-            applied_scale: state.ui_scale,
-            state,
-            viewport: Viewport::new(render_state),
-            meshes: MeshCache::default(),
-            screen_aspect: 1.3,
-            world_drag: None,
-            world_rect: None,
-            cmd_edit: None,
-            cmd_hover: None,
-            cmd_hover_prev: None,
-            cmd_last: None,
-            cell_rects: HashMap::new(),
-            status: "Ready. F1 or ? shows the keyboard shortcuts.".into(),
-            obj_path: String::new(),
-            load_errors: None,
-            help_open: false,
-            lesson: None,
-            lesson_path: String::new(),
-            presenting: false,
-            presentation_panels: false,
-            real_window: false,
-            ctx: Some(ctx.clone()),
-            instruments: instruments::Instruments::with_state(instruments),
-            frames: 0,
-            show_timings: true,
-            persist: std::env::var_os("LIGHTLAB_FRESH").is_none(),
-            started: None,
-            bench,
-            reopen_on_start: false,
-            history: Default::default(),
-            command_hidden: false,
-        };
-        if app.bench.is_some() {
-            app.persist = false;
-        }
+        let bench = frame_bench::FrameBench::from_env();
         if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS")
             .ok()
             .and_then(|s| s.parse::<usize>().ok())
         {
-            app.state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS))
+            state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS))
                 .map(panels::lights::new_light)
                 .collect();
         }
-        if let Some(e) = &app.viewport.error {
-            app.status = e.clone();
+        let viewport = Viewport::new(render_state);
+        let status = match &viewport.error {
+            Some(e) => e.clone(),
+            None => "Ready. F1 or ? shows the keyboard shortcuts.".into(),
+        };
+        Self {
+            // The instruments keep their state; it goes back into `state` when saved.
+            instruments: instruments::Instruments::with_state(std::mem::take(&mut state.instruments)),
+            run: Run {
+                frames: 0,
+                real_window: false,
+                ctx: Some(ctx.clone()),
+                applied_scale: state.ui_scale,
+                persist: std::env::var_os("LIGHTLAB_FRESH").is_none() && bench.is_none(),
+                started: None,
+                bench,
+                reopen_on_start: false,
+            },
+            state,
+            viewport,
+            meshes: MeshCache::default(),
+            history: Default::default(),
+            status,
+            screen: Default::default(),
+            world: Default::default(),
+            command: Default::default(),
+            panels: Default::default(),
+            lesson: Default::default(),
+            overlays: Default::default(),
+            status_bar: Default::default(),
         }
-        app
-    }
-
-    /// Replaces the scene (and what `r` resets to) with `scene`, called `name`.
-    pub fn set_scene(&mut self, scene: Scene, name: &str) {
-        self.history.checkpoint(&self.state);
-        self.state.load_scene(scene, name);
-        self.history.checkpoint(&self.state);
-        self.cmd_edit = None;
-        self.world_drag = None;
-    }
-
-    /// Goes back to the scene before the last change (Ctrl+Z); says so on the status line.
-    pub fn undo(&mut self) {
-        let done = self.history.undo(&mut self.state);
-        self.after_history(done, "Undone (Ctrl+Shift+Z or Ctrl+Y redoes)", "Nothing to undo");
-    }
-
-    /// Goes forward again after [`App::undo`] (Ctrl+Shift+Z or Ctrl+Y).
-    pub fn redo(&mut self) {
-        let done = self.history.redo(&mut self.state);
-        self.after_history(done, "Redone", "Nothing to redo");
-    }
-
-    fn after_history(&mut self, done: bool, yes: &str, no: &str) {
-        if done {
-            self.cmd_edit = None;
-            self.world_drag = None;
-        }
-        self.status = if done { yes } else { no }.to_string();
     }
 
     /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
     pub fn world_gizmo(&self, i: usize) -> Option<egui::Pos2> {
-        let proj = views::world::Projector::new(&self.state.world_camera, self.world_rect?);
-        proj.project(views::world::handle(self.state.scene.lights.get(i)?))
-            .map(|(p, _)| p)
+        self.world
+            .gizmo(&self.state.world_camera, self.state.scene.lights.get(i)?)
     }
 
-    /// Resets the scene to the one last opened (the default scene at first).
-    pub fn reset(&mut self) {
-        self.history.checkpoint(&self.state);
-        let home = self.state.home_scene.clone();
-        self.state.scene = home;
-        self.state.selected_light = 0;
-        self.history.checkpoint(&self.state);
-        self.cmd_edit = None;
-        self.status = format!("Reset to {} (Ctrl+Z undoes)", self.state.scene_name);
-    }
-
-    fn shortcuts(&mut self, ctx: &egui::Context) {
-        let typing = ctx.egui_wants_keyboard_input();
-        let editing = ctx.text_edit_focused();
-        let in_lesson = self.lesson.is_some();
-        let presenting = self.presenting;
-        let (mut open, mut save, mut undo, mut redo) = (false, false, false, false);
-        let mut pressed = Vec::new();
-        ctx.input_mut(|i| {
-            open = i.consume_key(Modifiers::COMMAND, Key::O);
-            save = i.consume_key(Modifiers::COMMAND, Key::S);
-            // A text field keeps its own undo. Shift+Z first: Ctrl+Z alone matches it too.
-            if !editing {
-                redo = i.consume_key(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z)
-                    || i.consume_key(Modifiers::COMMAND, Key::Y);
-                undo = !redo && i.consume_key(Modifiers::COMMAND, Key::Z);
-            }
-            if i.key_pressed(Key::F1) {
-                pressed.push(Key::F1);
-            }
-            if !editing && i.consume_key(Modifiers::NONE, Key::F5) {
-                pressed.push(Key::F5);
-            }
-            if !editing && in_lesson && !i.modifiers.command && !i.modifiers.alt {
-                for k in [
-                    Key::ArrowRight,
-                    Key::PageDown,
-                    Key::ArrowLeft,
-                    Key::PageUp,
-                    Key::Home,
-                    Key::End,
-                ] {
-                    if i.consume_key(Modifiers::NONE, k) {
-                        pressed.push(k);
-                    }
-                }
-            }
-            if !editing && presenting {
-                for k in [Key::Tab, Key::H] {
-                    if i.consume_key(Modifiers::NONE, k) {
-                        pressed.push(k);
-                    }
-                }
-            }
-            if i.key_pressed(Key::Escape) {
-                pressed.push(Key::Escape);
-            }
-            if !typing && !i.modifiers.command && !i.modifiers.alt {
-                for k in [
-                    Key::Questionmark,
-                    Key::R,
-                    Key::Num1,
-                    Key::Num2,
-                    Key::Num3,
-                    Key::M,
-                    Key::V,
-                    Key::T,
-                ] {
-                    if i.key_pressed(k) {
-                        pressed.push(k);
-                    }
-                }
-            }
-        });
-        if open {
-            let p = std::path::PathBuf::from(self.state.scene_path.trim());
-            let _ = self.open_scene(&p);
-        }
-        if save {
-            let p = std::path::PathBuf::from(self.state.scene_path.trim());
-            let _ = self.save_scene(&p);
-        }
-        if undo {
-            self.undo();
-        }
-        if redo {
-            self.redo();
-        }
-        for k in pressed {
-            match k {
-                Key::F1 | Key::Questionmark => self.help_open = !self.help_open,
-                Key::Escape => {
-                    if self.help_open || self.load_errors.is_some() {
-                        self.help_open = false;
-                        self.load_errors = None;
-                    } else if self.presenting {
-                        self.set_presenting(ctx, false);
-                    } else if self.lesson.is_some() {
-                        self.close_lesson(ctx);
-                    }
-                }
-                Key::F5 => self.set_presenting(ctx, !self.presenting),
-                Key::ArrowRight | Key::PageDown => self.lesson_move(StepMove::Next),
-                Key::ArrowLeft | Key::PageUp => self.lesson_move(StepMove::Previous),
-                Key::Home => self.lesson_move(StepMove::First),
-                Key::End => self.lesson_move(StepMove::Last),
-                Key::Tab | Key::H => self.presentation_panels = !self.presentation_panels,
-                Key::R => self.reset(),
-                Key::Num1 => self.toggle_view(0),
-                Key::Num2 => self.toggle_view(1),
-                Key::Num3 => self.toggle_view(2),
-                Key::M => {
-                    let m = if self.state.scene.model == Model::OpenGl {
-                        Model::Textbook
-                    } else {
-                        Model::OpenGl
-                    };
-                    panels::light_model::set_model(&mut self.state.scene, m);
-                }
-                Key::V => {
-                    use crate::scene::Shading;
-                    let s = &mut self.state.scene.shading;
-                    *s = if *s == Shading::Pixel {
-                        Shading::Vertex
-                    } else {
-                        Shading::Pixel
-                    };
-                }
-                Key::T => {
-                    let i = Term::ALL.iter().position(|t| *t == self.state.term).unwrap_or(0);
-                    self.state.term = Term::ALL[(i + 1) % Term::ALL.len()];
-                }
-                _ => {}
-            }
+    /// Applies each of `actions` in turn.
+    fn apply_all(&mut self, actions: impl IntoIterator<Item = Action>) {
+        for a in actions {
+            let _ = self.apply(a);
         }
     }
 
-    fn toggle_view(&mut self, which: usize) {
-        let v = &mut self.state.views;
-        let flag = match which {
-            0 => &mut v.screen,
-            1 => &mut v.world,
-            _ => &mut v.command,
+    /// The top bar, the status bar, the controls and the lesson panel, then the central views;
+    /// returns the scene as the views drew it.
+    fn panels_and_views(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
+        let actions = bars::top_bar(ui, &mut self.state, &mut self.instruments.state.open, &mut self.lesson);
+        self.apply_all(actions);
+        let figures = bars::Figures {
+            backend: self.viewport.backend_name(),
+            triangles: self
+                .meshes
+                .full(&self.state.scene.object)
+                .map(|m| m.triangle_count())
+                .unwrap_or(0),
+            lights: self.state.scene.lights.len(),
+            render_ms: self.viewport.last_render_ms,
         };
-        *flag = !*flag;
-        if !v.screen && !v.world && !v.command {
-            v.screen = true;
-        }
+        self.status_bar.show(ui, &self.status, figures);
+        let counts = self.viewport.sample_counts();
+        let action = self.panels.show(ui, &mut self.state, &counts, &self.status);
+        self.apply_all(action);
+        self.lesson_panel(ui);
+        self.central(ui)
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::top("top-bar").show(ui, |ui| {
-            ui.add_space(3.0);
-            // Wrapped: at a large UI scale the bar takes a second row rather than losing its end.
-            ui.horizontal_wrapped(|ui| {
-                ui.label(RichText::new("lightlab").size(21.0).strong().color(theme::ACCENT));
-                ui.separator();
-                let label = ui.label("Scene");
-                let current = self.state.scene_name.clone();
-                egui::ComboBox::from_id_salt("scene-combo")
-                    .selected_text(current)
-                    .width(160.0)
-                    .show_ui(ui, |ui| {
-                        for (name, text) in SHIPPED {
-                            if ui
-                                .selectable_label(self.state.scene_name == name, name)
-                                .on_hover_text(files::description(text))
-                                .clicked()
-                            {
-                                let _ = self.open_shipped(name);
-                            }
-                        }
-                        if ui
-                            .selectable_label(false, "default")
-                            .on_hover_text("The built-in default scene")
-                            .clicked()
-                        {
-                            self.set_scene(Scene::default(), "default");
-                        }
-                    })
-                    .response
-                    .labelled_by(label.id);
-                ui.separator();
-                ui.label("Views");
-                let v = &mut self.state.views;
-                ui.toggle_value(&mut v.screen, "Screen")
-                    .on_hover_text("The lit object (key 1)");
-                ui.toggle_value(&mut v.world, "World")
-                    .on_hover_text("The scene from outside: camera, lights, axes (key 2)");
-                ui.toggle_value(&mut v.command, "Command")
-                    .on_hover_text("The settings as code; drag the numbers (key 3)");
-                ui.toggle_value(&mut self.instruments.state.open, "Instruments")
-                    .on_hover_text("Pixel inspector, plots, term views, over-range view and comparison");
-                if !v.screen && !v.world && !v.command {
-                    v.screen = true;
-                }
-                ui.separator();
-                self.lesson_menu(ui);
-                let present = ui
-                    .selectable_label(self.presenting, "Present")
-                    .on_hover_text("Presentation: full screen, large type (F5)");
-                if present.clicked() {
-                    let ctx = ui.ctx().clone();
-                    self.set_presenting(&ctx, !self.presenting);
-                }
-                ui.add_space(4.0);
-                let s = &mut self.state.scene;
-                let mut m = s.model;
-                ui.selectable_value(&mut m, Model::Textbook, "Textbook")
-                    .on_hover_text("The lecture's model (key m)");
-                ui.selectable_value(&mut m, Model::OpenGl, "OpenGL")
-                    .on_hover_text("OpenGL 1.x fixed-function lighting (key m)");
-                if m != s.model {
-                    panels::light_model::set_model(s, m);
-                }
-                layout::row_end(ui, 210.0, |ui, reversed| self.top_bar_end(ui, reversed));
-            });
-            ui.add_space(2.0);
-        });
+    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
+        let action = self.lesson.panel(ui, GRAPHICS_MIN_WIDTH);
+        self.apply_all(action);
     }
 
-    /// The top bar's last items: UI scale, Reset, Help (`reversed` for a right-to-left layout).
-    fn top_bar_end(&mut self, ui: &mut egui::Ui, reversed: bool) {
-        let mut items: [&dyn Fn(&mut Self, &mut egui::Ui); 4] = [
-            &|_, ui| {
-                ui.label("UI");
-            },
-            &|app, ui| {
-                ui.add(
-                    egui::DragValue::new(&mut app.state.ui_scale)
-                        .range(0.5..=3.0)
-                        .speed(0.01)
-                        .custom_formatter(|v, _| format!("{:.0} %", v * 100.0))
-                        .custom_parser(|s| {
-                            s.trim()
-                                .trim_end_matches('%')
-                                .trim()
-                                .parse::<f64>()
-                                .ok()
-                                .map(|v| v / 100.0)
-                        }),
-                )
-                .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
-            },
-            &|app, ui| {
-                if ui
-                    .button("Reset")
-                    .on_hover_text("Back to the scene last opened (key r)")
-                    .clicked()
-                {
-                    app.reset();
-                }
-            },
-            &|app, ui| {
-                if ui
-                    .button("Help")
-                    .on_hover_text("Keyboard shortcuts (F1 or ?)")
-                    .clicked()
-                {
-                    app.help_open = !app.help_open;
-                }
-            },
-        ];
-        if reversed {
-            items.reverse();
-        }
-        for item in items {
-            item(self, ui);
-        }
-    }
-
-    fn status_bar(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::bottom("status-bar").show(ui, |ui| {
-            // The figures on the right first; the status message gets what is left, cut short
-            // with … (its whole text on hover) when the window is narrow.
-            ui.horizontal(|ui| {
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    let tris = self
-                        .meshes
-                        .full(&self.state.scene.object)
-                        .map(|m| m.triangle_count())
-                        .unwrap_or(0);
-                    let timing = if self.show_timings {
-                        format!(" · render {:.1} ms", self.viewport.last_render_ms)
-                    } else {
-                        String::new()
-                    };
-                    ui.label(
-                        RichText::new(format!(
-                            "{} · {} triangles · {}{timing}",
-                            self.viewport.backend_name(),
-                            tris,
-                            match self.state.scene.lights.len() {
-                                1 => "1 light".to_string(),
-                                n => format!("{n} lights"),
-                            },
-                        ))
-                        .small()
-                        .color(ui.visuals().weak_text_color()),
-                    );
-                    ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
-                        ui.add(egui::Label::new(RichText::new(&self.status).small()).truncate());
-                    });
-                });
-            });
-        });
-    }
-
-    fn left_panel(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(360.0)
-            .min_size(300.0)
-            .show(ui, |ui| {
-                ui.add_space(4.0);
-                ui.horizontal_wrapped(|ui| {
-                    ui.spacing_mut().item_spacing.x = 3.0;
-                    for t in Tab::ALL {
-                        ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(15.0));
-                    }
-                });
-                ui.separator();
-                egui::ScrollArea::vertical()
-                    .auto_shrink([false, false])
-                    .show(ui, |ui| match self.state.tab {
-                        Tab::Material => panels::material::show(ui, self),
-                        Tab::Lights => panels::lights::show(ui, self),
-                        Tab::LightModel => panels::light_model::show(ui, self),
-                        Tab::Object => panels::object::show(ui, self),
-                        Tab::Files => files::show(ui, self),
-                    });
-            });
-    }
-
+    /// The central area: the screen and world views (one above the other when both are on)
+    /// and the command view beside them, or alone. Returns the scene as the views drew it.
     fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
         let v = self.state.views;
         let graphics = v.screen || v.world;
@@ -587,10 +230,10 @@ impl App {
         // squeeze the screen view to nothing: it then waits until there is room, and the
         // screen view says so. It may never take the graphics below GRAPHICS_MIN_WIDTH.
         let avail = ui.available_rect_before_wrap().width();
-        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH && (self.lesson.is_none() || avail >= 880.0);
-        self.command_hidden = v.command && graphics && !room;
-        if self.command_hidden {
-            self.cell_rects.clear();
+        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH && (self.lesson.session.is_none() || avail >= 880.0);
+        self.command.hidden = v.command && graphics && !room;
+        if self.command.hidden {
+            self.command.cell_rects.clear();
         }
         if v.command && graphics && room {
             egui::Panel::right("command-panel")
@@ -600,8 +243,7 @@ impl App {
                 .frame(egui::Frame::NONE)
                 .show(ui, |ui| {
                     let r = ui.max_rect();
-                    self.cell_rects.clear();
-                    views::command::show(ui, self, r);
+                    self.command.show(ui, r, &mut self.state.scene);
                     ui.allocate_rect(r, egui::Sense::hover());
                 });
         }
@@ -610,141 +252,118 @@ impl App {
             let gfx = ui.available_rect_before_wrap();
             ui.painter().rect_filled(gfx, 0.0, ui.visuals().panel_fill);
             let gap = 4.0;
-            if v.screen && v.world {
-                let mid = gfx.center().y;
-                views::screen::show(
-                    ui,
-                    self,
-                    Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)),
-                );
-                views::world::show(
-                    ui,
-                    self,
-                    Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max),
-                );
-            } else if v.screen {
-                views::screen::show(ui, self, gfx);
-            } else if v.world {
-                views::world::show(ui, self, gfx);
+            let mid = gfx.center().y;
+            let (top, bottom) = (
+                Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)),
+                Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max),
+            );
+            if v.screen {
+                self.screen_view(ui, if v.world { top } else { gfx });
+            }
+            if v.world {
+                self.world_view(ui, if v.screen { bottom } else { gfx });
             }
             drawn = Some(self.state.scene.clone());
             if v.command && !graphics {
-                self.cell_rects.clear();
-                views::command::show(ui, self, gfx);
+                self.command.show(ui, gfx, &mut self.state.scene);
             }
         });
         drawn
     }
 
-    fn error_window(&mut self, ctx: &egui::Context) {
-        let Some((file, lines)) = self.load_errors.clone() else {
-            return;
+    fn screen_view(&mut self, ui: &mut egui::Ui, rect: Rect) {
+        let look = views::screen::Look {
+            home_camera: self.state.home_camera,
+            render_scale: self.state.render_scale,
+            options: self.state.draw_options(),
+            command_hidden: self.command.hidden,
         };
-        let mut open = true;
-        egui::Window::new("Scene not opened")
-            .id(egui::Id::unique("lightlab-errors"))
-            .open(&mut open)
-            .collapsible(false)
-            .anchor(egui::Align2::CENTER_TOP, [0.0, 80.0])
-            .default_width(640.0)
-            .show(ctx, |ui| {
-                ui.label(
-                    RichText::new(format!(
-                        "{file} has errors, so nothing was opened; the current scene is unchanged."
-                    ))
-                    .strong(),
+        let tools = views::screen::Tools {
+            viewport: &mut self.viewport,
+            meshes: &mut self.meshes,
+            instruments: &mut self.instruments,
+        };
+        let action = self.screen.show(ui, rect, &mut self.state.scene, &look, tools);
+        self.apply_all(action);
+    }
+
+    fn world_view(&mut self, ui: &mut egui::Ui, rect: Rect) {
+        let edits = views::world::Edits {
+            camera: &mut self.state.world_camera,
+            selected_light: &mut self.state.selected_light,
+        };
+        let reads = views::world::Reads {
+            encoding: self.state.encoding,
+            screen_aspect: self.screen.aspect,
+            instruments: &self.instruments,
+        };
+        self.world
+            .show(ui, rect, &mut self.state.scene, edits, reads, &mut self.meshes);
+    }
+
+    /// Presentation mode without the panels: the lesson in large type beside the screen view,
+    /// filling the window. Returns the scene as the view drew it.
+    fn presentation(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
+        self.lesson_panel(ui);
+        let mut drawn = None;
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            let r = ui.available_rect_before_wrap();
+            ui.painter().rect_filled(r, 0.0, egui::Color32::BLACK);
+            self.screen_view(ui, r);
+            drawn = Some(self.state.scene.clone());
+            if self.lesson.session.is_none() {
+                let hint = "Presentation — F5 or Esc leaves · Tab shows the panels";
+                ui.painter().text(
+                    r.left_bottom() + egui::vec2(16.0, -16.0),
+                    egui::Align2::LEFT_BOTTOM,
+                    hint,
+                    egui::FontId::proportional(18.0),
+                    ui.visuals().weak_text_color(),
                 );
-                ui.add_space(4.0);
-                egui::ScrollArea::vertical().max_height(260.0).show(ui, |ui| {
-                    for l in &lines {
-                        ui.label(
-                            RichText::new(l)
-                                .monospace()
-                                .color(egui::Color32::from_rgb(255, 140, 120)),
-                        );
-                    }
-                });
-                ui.add_space(4.0);
-                if ui.button("Close").clicked() {
-                    self.load_errors = None;
-                }
-            });
-        if !open {
-            self.load_errors = None;
+            }
+        });
+        drawn
+    }
+
+    /// The instruments window (when open); the term views set the screen view's term.
+    fn instruments_window(&mut self, ctx: &egui::Context) {
+        let mesh = self.meshes.full(&self.state.scene.object).ok();
+        let inputs = instruments::Inputs {
+            scene: &self.state.scene,
+            mesh: mesh.as_deref(),
+            encoding: self.state.encoding,
+        };
+        if self.instruments.window(ctx, inputs, &mut self.state.term) {
+            ctx.request_repaint();
         }
     }
 
-    fn bench_step(&mut self, ctx: &egui::Context) {
-        let Some(b) = &mut self.bench else { return };
-        let now = Instant::now();
-        if let Some(last) = b.last {
-            b.times.push((now - last).as_secs_f64() * 1e3);
-        }
-        b.last = Some(now);
-        if b.times.len() >= b.frames {
-            let mut t = b.times.clone();
-            t.sort_by(f64::total_cmp);
-            let mean = t.iter().sum::<f64>() / t.len().max(1) as f64;
-            let pick = |q: f64| {
-                t.get(((t.len() as f64 - 1.0) * q).round() as usize)
-                    .copied()
-                    .unwrap_or(0.0)
-            };
-            eprintln!(
-                "lightlab bench: {} frames, {} lights, {} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
-                t.len(),
-                self.state.scene.lights.len(),
-                self.viewport.backend_name(),
-                mean,
-                pick(0.5),
-                pick(0.95),
-                self.viewport.last_render_ms
-            );
-            self.bench = None;
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            return;
-        }
-        // Orbit a little so that every frame renders the scene anew.
-        views::screen::orbit(&mut self.state.scene.camera, egui::vec2(2.0, 0.0));
-        ctx.request_repaint();
-    }
-}
-
-impl eframe::App for App {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        let ctx = ui.ctx().clone();
-        if self.frames == 0
-            && let Some(t0) = self.started
+    /// The first frame's chores and the UI scale: a zoom made with Ctrl + / − is kept.
+    fn frame_start(&mut self, ctx: &egui::Context) {
+        if self.run.frames == 0
+            && let Some(t0) = self.run.started
         {
             eprintln!(
                 "lightlab: first frame {:.0} ms after start",
                 t0.elapsed().as_secs_f64() * 1e3
             );
         }
-        if std::mem::take(&mut self.reopen_on_start) {
+        if std::mem::take(&mut self.run.reopen_on_start) {
             self.reopen_lesson();
         }
-        self.frames += 1;
+        self.run.frames += 1;
         let z = ctx.zoom_factor();
-        if (z - self.applied_scale).abs() > 1e-4 {
+        if (z - self.run.applied_scale).abs() > 1e-4 {
             self.state.ui_scale = z;
-            self.applied_scale = z;
+            self.run.applied_scale = z;
         }
-        self.shortcuts(&ctx);
-        let drawn = if self.presenting {
-            self.presentation(ui)
-        } else {
-            self.top_bar(ui);
-            self.status_bar(ui);
-            self.left_panel(ui);
-            self.lesson_panel(ui);
-            self.central(ui)
-        };
-        help::show(&ctx, &mut self.help_open);
-        instruments::hook(&ctx, self);
-        self.error_window(&ctx);
-        if (self.state.ui_scale - self.applied_scale).abs() > 1e-4 {
-            self.applied_scale = self.state.ui_scale;
+    }
+
+    /// The frame's end: a UI scale set in the top bar, a repaint when the scene changed after
+    /// the views drew it, the undo history, and the frame bench.
+    fn frame_end(&mut self, ctx: &egui::Context, drawn: Option<Scene>) {
+        if (self.state.ui_scale - self.run.applied_scale).abs() > 1e-4 {
+            self.run.applied_scale = self.state.ui_scale;
             ctx.set_zoom_factor(self.state.ui_scale);
         }
         // An edit made after the views were drawn (command view, windows) shows next frame.
@@ -752,13 +371,46 @@ impl eframe::App for App {
             ctx.request_repaint();
         }
         self.history.feed(ctx.input(|i| i.time), &self.state);
-        self.bench_step(&ctx);
+        if let Some(b) = &mut self.run.bench {
+            let about = frame_bench::About {
+                lights: self.state.scene.lights.len(),
+                backend: self.viewport.backend_name(),
+                render_ms: self.viewport.last_render_ms,
+            };
+            if b.step(ctx, &mut self.state.scene.camera, about) {
+                self.run.bench = None;
+            }
+        }
+    }
+}
+
+impl eframe::App for App {
+    /// One frame, in the order things are drawn.
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        self.frame_start(&ctx);
+        let modes = keys::Modes {
+            in_lesson: self.lesson.session.is_some(),
+            presenting: self.lesson.presenting,
+            scene_path: &self.state.scene_path,
+        };
+        let shortcuts = keys::read(&ctx, modes);
+        self.apply_all(shortcuts);
+        let drawn = if self.lesson.presenting && !self.lesson.panels_shown {
+            self.presentation(ui)
+        } else {
+            self.panels_and_views(ui)
+        };
+        self.overlays.help(&ctx);
+        self.instruments_window(&ctx);
+        self.overlays.errors(&ctx);
+        self.frame_end(&ctx, drawn);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        self.state.lesson = self.lesson_place();
+        self.state.lesson = self.lesson.place();
         self.state.instruments = self.instruments.state.clone();
-        if self.persist {
+        if self.run.persist {
             eframe::set_value(storage, STORAGE_KEY, &self.state);
         }
     }
@@ -784,8 +436,8 @@ pub fn run() -> eframe::Result {
         options,
         Box::new(move |cc| {
             let mut app = App::new(cc);
-            app.started = Some(started);
-            app.real_window = true;
+            app.run.started = Some(started);
+            app.run.real_window = true;
             Ok(Box::new(app))
         }),
     )

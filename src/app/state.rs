@@ -7,6 +7,9 @@ use crate::output::Encoding;
 use crate::scene::{Camera, Scene};
 use crate::shading::Term;
 
+use super::action::View;
+pub use super::world_camera::WorldCamera;
+
 /// The left panel's tabs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Tab {
@@ -50,33 +53,27 @@ pub struct Views {
     pub command: bool,
 }
 
+impl Views {
+    /// Shows or hides `view`; one view always stays (the screen view when all would go).
+    pub fn toggle(&mut self, view: View) {
+        let flag = match view {
+            View::Screen => &mut self.screen,
+            View::World => &mut self.world,
+            View::Command => &mut self.command,
+        };
+        *flag = !*flag;
+        if !self.screen && !self.world && !self.command {
+            self.screen = true;
+        }
+    }
+}
+
 impl Default for Views {
     fn default() -> Self {
         Self {
             screen: true,
             world: true,
             command: true,
-        }
-    }
-}
-
-/// The outside camera of the world-space view (orbiting the origin).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct WorldCamera {
-    /// Angle around the y axis, radians.
-    pub yaw: f64,
-    /// Elevation above the xz plane, radians.
-    pub pitch: f64,
-    /// Distance from the origin, world units.
-    pub distance: f64,
-}
-
-impl Default for WorldCamera {
-    fn default() -> Self {
-        Self {
-            yaw: 0.75,
-            pitch: 0.45,
-            distance: 11.0,
         }
     }
 }
@@ -171,6 +168,12 @@ impl UiState {
             specialised: true,
             samples: self.samples,
         }
+    }
+
+    /// Shows the next term of the model in the screen view (key t), after the last the first.
+    pub fn next_term(&mut self) {
+        let i = Term::ALL.iter().position(|t| *t == self.term).unwrap_or(0);
+        self.term = Term::ALL[(i + 1) % Term::ALL.len()];
     }
 
     /// The state with `scene` loaded: its camera becomes the home camera.

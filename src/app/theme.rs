@@ -1,6 +1,9 @@
-//! A dark theme with large text and strong contrast, for projectors.
+//! A dark theme with large text and strong contrast, for projectors, and the colour each
+//! light is shown in.
 
 use egui::{Color32, FontFamily, FontId, Stroke, TextStyle, Theme};
+
+use crate::shading::Light;
 
 /// Accent colour (selection, focus).
 pub const ACCENT: Color32 = Color32::from_rgb(255, 190, 70);
@@ -48,4 +51,24 @@ pub fn fonts() -> egui::FontDefinitions {
         family.push("Hack".to_owned());
     }
     fonts
+}
+
+/// A light's display colour (its diffuse intensity, brightened to be visible).
+pub fn light_color(light: &Light) -> Color32 {
+    let c = if light.diffuse.max_element() > 1e-6 {
+        light.diffuse
+    } else {
+        light.specular
+    };
+    let m = c.max_element();
+    if m < 0.05 {
+        return Color32::from_gray(170);
+    }
+    let c = c / m.max(1.0);
+    let c = c * (0.35 / c.max_element()).max(1.0);
+    Color32::from_rgb(to_u8(c.x), to_u8(c.y), to_u8(c.z))
+}
+
+fn to_u8(v: f64) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }

@@ -181,6 +181,24 @@ impl Scene {
         }
     }
 
+    /// Switches the scene to `model`, bringing the values the new model does not allow into
+    /// its range ([`ranges::exponent_max`] for shininess and spot exponents, a cutoff beyond
+    /// [`ranges::cutoff_max`] down to it unless it is [`ranges::CUTOFF_NONE`]); everything
+    /// else stays.
+    pub fn set_model(&mut self, model: Model) {
+        self.model = model;
+        let exponent_max = ranges::exponent_max(model);
+        self.material.shininess = self.material.shininess.min(exponent_max);
+        for l in &mut self.lights {
+            if let crate::shading::LightKind::Spot { cutoff, exponent, .. } = &mut l.kind {
+                *exponent = exponent.min(exponent_max);
+                if !ranges::cutoff_allowed(model, *cutoff) {
+                    *cutoff = cutoff.clamp(0.0, ranges::cutoff_max(model));
+                }
+            }
+        }
+    }
+
     /// The default for `local_viewer` in each model: the lecture's V runs to the eye (local),
     /// OpenGL's default is the infinite viewer.
     pub fn default_local_viewer(model: Model) -> bool {

@@ -14,6 +14,12 @@ pub const ATTENUATION_MAX: f64 = 1e30;
 pub const EXPONENT_MAX_TEXTBOOK: f64 = 1e30;
 /// OpenGL's limit for `GL_SHININESS` and `GL_SPOT_EXPONENT`.
 pub const EXPONENT_MAX_OPENGL: f64 = 128.0;
+/// Largest spot cutoff (cone half-angle, degrees) in the textbook model.
+pub const CUTOFF_MAX_TEXTBOOK: f64 = 180.0;
+/// OpenGL's largest `GL_SPOT_CUTOFF` that makes a cone, degrees.
+pub const CUTOFF_MAX_OPENGL: f64 = 90.0;
+/// The cutoff that means "not a spotlight" (no cone), degrees; allowed in both models.
+pub const CUTOFF_NONE: f64 = 180.0;
 /// Field of view limits, degrees.
 pub const FOV_MIN: f64 = 1.0;
 pub const FOV_MAX: f64 = 179.0;
@@ -26,12 +32,20 @@ pub fn exponent_max(model: Model) -> f64 {
     }
 }
 
+/// Largest spot cutoff that makes a cone in `model`, degrees (see [`cutoff_allowed`]).
+pub fn cutoff_max(model: Model) -> f64 {
+    match model {
+        Model::Textbook => CUTOFF_MAX_TEXTBOOK,
+        Model::OpenGl => CUTOFF_MAX_OPENGL,
+    }
+}
+
 /// Whether a spot cutoff (degrees) is allowed in `model`: textbook `[0, 180]`, OpenGL
 /// `[0, 90]` or exactly `180` (no spotlight).
 pub fn cutoff_allowed(model: Model, cutoff: f64) -> bool {
     match model {
-        Model::Textbook => (0.0..=180.0).contains(&cutoff),
-        Model::OpenGl => (0.0..=90.0).contains(&cutoff) || cutoff == 180.0,
+        Model::Textbook => (0.0..=CUTOFF_MAX_TEXTBOOK).contains(&cutoff),
+        Model::OpenGl => (0.0..=CUTOFF_MAX_OPENGL).contains(&cutoff) || cutoff == CUTOFF_NONE,
     }
 }
 

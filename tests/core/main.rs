@@ -5,3 +5,4 @@ mod f32_precision;
 mod fuzz_inputs;
 mod lessons;
 mod properties;
+mod set_model;

@@ -16,7 +16,7 @@ fn harness() -> Harness<'static, App> {
         .wgpu()
         .build_eframe(|cc| App::new(cc));
     // The render time in the status bar varies from run to run: keep it out of the snapshots.
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h
 }
 
@@ -109,6 +109,7 @@ fn command_view_drag_changes_scene_and_pixels() {
     let before = pixels(&h);
     let rect = *h
         .state()
+        .command
         .cell_rects
         .get(&Field::Shininess)
         .expect("ns is in the command view");
@@ -140,6 +141,7 @@ fn command_view_opengl_cutoff_makes_a_spotlight() {
     assert_eq!(h.state().state.scene.lights[0].kind.name(), "point");
     let rect = *h
         .state()
+        .command
         .cell_rects
         .get(&Field::SpotCutoff(0))
         .expect("GL_SPOT_CUTOFF cell");
@@ -216,7 +218,7 @@ fn broken_file_shows_the_errors_and_keeps_the_scene() {
     h.snapshot("ui/broken-file");
     h.get_by_label("Close").click();
     h.run();
-    assert!(h.state().load_errors.is_none());
+    assert!(h.state().overlays.load_errors.is_none());
 }
 
 #[test]
@@ -270,7 +272,7 @@ fn panel_and_view_snapshots() {
     h.snapshot("ui/world-view");
     h.key_press(egui::Key::F1);
     h.run();
-    assert!(h.state().help_open);
+    assert!(h.state().overlays.help_open);
     h.get_by_label_contains("reset the scene");
     h.snapshot("ui/help");
 }
@@ -299,7 +301,7 @@ fn world_view_drag_moves_the_light() {
     h.run();
     let p1 = h.state().state.scene.lights[0].kind.position().expect("point light");
     assert!((p1 - p0).length() > 0.2, "{p0} → {p1}");
-    assert_eq!(h.state().world_drag, None);
+    assert_eq!(h.state().world.drag, None);
 }
 
 #[test]

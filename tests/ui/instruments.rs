@@ -185,7 +185,7 @@ fn sum_check_scenes() -> Vec<(String, Scene)> {
     let mut s = scene("three-lights");
     s.material.emission = lightlab::shading::Rgb::new(0.1, 0.05, 0.0);
     s.shading = Shading::Vertex;
-    lightlab::app::panels::light_model::set_model(&mut s, Model::OpenGl);
+    s.set_model(Model::OpenGl);
     for l in &mut s.lights {
         l.ambient = lightlab::shading::Rgb::splat(0.1);
     }
@@ -531,7 +531,7 @@ fn snapshot_compare_shading() {
 
 /// Clicks the screen view at `fraction` of its width from the left, halfway down.
 fn click_screen_view(h: &mut Harness<'_, App>, fraction: f32) {
-    let rect = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    let rect = h.state().screen.rect.expect("the screen view was drawn");
     let at = egui::pos2(rect.left() + rect.width() * fraction, rect.center().y);
     h.hover_at(at);
     h.step();

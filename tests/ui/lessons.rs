@@ -17,7 +17,7 @@ fn harness() -> Harness<'static, App> {
         .wgpu()
         .build_eframe(|cc| App::new(cc));
     // The render time in the status bar varies from run to run: keep it out of the snapshots.
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h
 }
 
@@ -28,7 +28,7 @@ fn shipped_lesson() -> lesson::Lesson {
 
 /// The step shown is `index`: its scene is the one loaded and its number and title are on screen.
 fn assert_step(h: &Harness<'_, App>, l: &lesson::Lesson, index: usize) {
-    let s = h.state().lesson.as_ref().expect("a lesson is open");
+    let s = h.state().lesson.session.as_ref().expect("a lesson is open");
     assert_eq!(s.index, index);
     let step = &l.steps[index];
     assert_eq!(
@@ -94,7 +94,7 @@ fn the_shipped_lesson_opens_from_the_top_bar_and_every_step_is_reached_with_the_
     // Esc closes the lesson; the step's scene stays.
     h.key_press(Key::Escape);
     h.run();
-    assert!(h.state().lesson.is_none());
+    assert!(h.state().lesson.session.is_none());
     assert_eq!(h.state().state.scene, l.steps[l.len() - 1].scene);
     // With no lesson the arrows do nothing.
     h.key_press(Key::ArrowLeft);
@@ -119,8 +119,8 @@ fn lesson_keys_do_not_fire_while_a_text_field_has_focus() {
     h.key_press(Key::PageDown);
     h.key_press(Key::F5);
     h.run();
-    assert_eq!(h.state().lesson.as_ref().map(|s| s.index), Some(0));
-    assert!(!h.state().presenting);
+    assert_eq!(h.state().lesson.session.as_ref().map(|s| s.index), Some(0));
+    assert!(!h.state().lesson.presenting);
     assert_eq!(h.state().state.scene, l.steps[0].scene);
 }
 
@@ -143,14 +143,14 @@ fn a_broken_lesson_shows_its_errors_and_keeps_the_scene() {
         missing.path(),
         "title = \"Broken\"\n\n[[step]]\ntitle = \"One\"\nscene = \"nowhere.toml\"\ntext = \"a.md\"\n",
     );
-    h.state_mut().lesson_path = missing.path().display().to_string();
+    h.state_mut().lesson.path = missing.path().display().to_string();
     h.get_by_label("Lesson").click();
     h.run();
     h.get_by_label("Open").click();
     h.run();
-    assert!(h.state().lesson.is_none());
+    assert!(h.state().lesson.session.is_none());
     assert_eq!(h.state().state.scene, before, "the scene changed");
-    let (_, lines) = h.state().load_errors.clone().expect("the errors are shown");
+    let (_, lines) = h.state().overlays.load_errors.clone().expect("the errors are shown");
     assert!(
         lines
             .iter()
@@ -161,7 +161,7 @@ fn a_broken_lesson_shows_its_errors_and_keeps_the_scene() {
     h.get_by_label_contains("nowhere.toml");
     h.get_by_label("Close").click();
     h.run();
-    assert!(h.state().load_errors.is_none());
+    assert!(h.state().overlays.load_errors.is_none());
 
     // Bad TOML, with a lesson open: the error shows, the lesson and its scene stay.
     h.state_mut().open_shipped_lesson().expect("opens");
@@ -174,15 +174,15 @@ fn a_broken_lesson_shows_its_errors_and_keeps_the_scene() {
     h.run();
     h.get_by_label_contains("nothing was opened");
     assert_eq!(h.state().state.scene, shown);
-    assert_eq!(h.state().lesson.as_ref().map(|s| s.index), Some(0));
+    assert_eq!(h.state().lesson.session.as_ref().map(|s| s.index), Some(0));
     // Esc closes the error list first, then the lesson.
     h.key_press(Key::Escape);
     h.run();
-    assert!(h.state().load_errors.is_none());
-    assert!(h.state().lesson.is_some());
+    assert!(h.state().overlays.load_errors.is_none());
+    assert!(h.state().lesson.session.is_some());
     h.key_press(Key::Escape);
     h.run();
-    assert!(h.state().lesson.is_none());
+    assert!(h.state().lesson.session.is_none());
 }
 
 #[test]
@@ -202,7 +202,7 @@ fn lesson_snapshots_in_normal_and_presentation_mode() {
     // F5: presentation — the top bar, status bar and controls are gone.
     h.key_press(Key::F5);
     h.run();
-    assert!(h.state().presenting);
+    assert!(h.state().lesson.presenting);
     assert!(h.query_by_label("Reset").is_none(), "the top bar is still shown");
     assert_step(&h, &l, 2);
     h.snapshot("ui/lesson-presentation");
@@ -220,7 +220,7 @@ fn lesson_snapshots_in_normal_and_presentation_mode() {
     // F5 leaves presentation; the lesson stays.
     h.key_press(Key::F5);
     h.run();
-    assert!(!h.state().presenting);
+    assert!(!h.state().lesson.presenting);
     assert!(h.query_by_label("Reset").is_some());
     assert_step(&h, &l, 3);
 }
@@ -231,7 +231,7 @@ fn restored_harness(state: lightlab::app::UiState) -> Harness<'static, App> {
         .with_size(egui::vec2(1920.0, 1080.0))
         .wgpu()
         .build_eframe(move |cc| App::restored(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.validated()));
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h
 }
 
@@ -255,7 +255,7 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
 
     let mut h = restored_harness(saved.clone());
     h.run();
-    let s = h.state().lesson.as_ref().expect("the lesson is open again");
+    let s = h.state().lesson.session.as_ref().expect("the lesson is open again");
     assert_eq!((s.index, s.lesson.title.as_str()), (2, l.title.as_str()));
     assert_eq!(
         h.state().state.scene.material.shininess,
@@ -277,7 +277,7 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
     });
     let mut h = restored_harness(gone);
     h.run();
-    assert!(h.state().lesson.is_none());
+    assert!(h.state().lesson.session.is_none());
     assert_eq!(h.state().state.scene.material.shininess, 77.0);
     assert!(
         h.state().status.contains("not reopened") && h.state().status.contains("/no/such/lesson"),

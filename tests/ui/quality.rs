@@ -22,7 +22,7 @@ fn measure_lists_the_settings_and_their_cost() {
         .with_size(egui::vec2(1280.0, 800.0))
         .wgpu()
         .build_eframe(|cc| App::new(cc));
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h.run();
     h.state_mut().open_shipped("gouraud-coarse").expect("scene");
     h.state_mut().state.tab = Tab::LightModel;
@@ -100,7 +100,7 @@ fn the_edges_control_turns_multisampling_on_and_off() {
         .with_size(egui::vec2(1280.0, 800.0))
         .wgpu()
         .build_eframe(|cc| App::new(cc));
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h.state_mut().state.tab = Tab::LightModel;
     h.run();
     let counts = h.state().viewport.sample_counts();

@@ -18,7 +18,7 @@ fn at_scale(scale: f32) -> Harness<'static, App> {
         .with_size(size)
         .wgpu()
         .build_eframe(move |cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), state.clone()));
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h.run();
     h
 }
@@ -56,11 +56,14 @@ fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
     for scale in [1.0, 1.25] {
         let h = at_scale(scale);
         assert!(
-            !h.state().command_hidden,
+            !h.state().command.hidden,
             "{scale}: the command view fits beside the graphics"
         );
-        assert!(!h.state().cell_rects.is_empty(), "{scale}: the command view was drawn");
-        let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+        assert!(
+            !h.state().command.cell_rects.is_empty(),
+            "{scale}: the command view was drawn"
+        );
+        let screen = h.state().screen.rect.expect("the screen view was drawn");
         assert!(screen.width() >= 299.0, "{scale}: {screen:?}");
     }
     // 150 % and 200 %: no room for both; the command view steps aside, the screen view keeps
@@ -68,16 +71,16 @@ fn the_screen_view_keeps_its_room_and_the_command_view_steps_aside() {
     for scale in [1.5, 2.0] {
         let h = at_scale(scale);
         let win = window(&h);
-        let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+        let screen = h.state().screen.rect.expect("the screen view was drawn");
         assert!(
             screen.width() >= 0.4 * win.width(),
             "{scale}: the screen view is {} of {} points wide",
             screen.width(),
             win.width()
         );
-        assert!(h.state().command_hidden, "{scale}: the command view should step aside");
+        assert!(h.state().command.hidden, "{scale}: the command view should step aside");
         assert!(
-            h.state().cell_rects.is_empty(),
+            h.state().command.cell_rects.is_empty(),
             "{scale}: the command view was drawn anyway"
         );
     }
@@ -114,7 +117,7 @@ fn the_help_and_instruments_windows_fit_at_150_percent() {
     let inst: Vec<egui::Rect> = h.query_all_by_role(Role::Window).map(|n| n.rect()).collect();
     assert_eq!(inst.len(), 1, "{inst:?}");
     assert!(win.contains_rect(inst[0]), "instruments {:?} outside {win:?}", inst[0]);
-    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    let screen = h.state().screen.rect.expect("the screen view was drawn");
     let free = screen.width() - inst[0].intersect(screen).width().max(0.0);
     assert!(
         free >= 0.8 * screen.width() && !inst[0].contains(screen.center()),
@@ -129,7 +132,7 @@ fn a_lesson_at_150_percent_leaves_the_graphics_room_and_its_buttons_apart() {
     h.state_mut().open_shipped_lesson().expect("the shipped lesson");
     h.run();
     let win = window(&h);
-    let screen = h.state().instruments.screen_rect.expect("the screen view was drawn");
+    let screen = h.state().screen.rect.expect("the screen view was drawn");
     assert!(
         screen.width() >= 240.0,
         "the screen view beside the lesson is {screen:?}"

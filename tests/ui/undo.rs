@@ -14,7 +14,7 @@ fn harness() -> Harness<'static, App> {
         .with_size(egui::vec2(1280.0, 800.0))
         .wgpu()
         .build_eframe(|cc| App::new(cc));
-    h.state_mut().show_timings = false;
+    h.state_mut().status_bar.show_timings = false;
     h.run();
     h
 }

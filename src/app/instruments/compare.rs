@@ -84,8 +84,8 @@ pub fn sides(scene: &Scene, state: &CompareState) -> ((String, Scene), (String, 
     let mut b = scene.clone();
     match state.mode {
         CompareMode::Model => {
-            crate::app::panels::light_model::set_model(&mut a, Model::Textbook);
-            crate::app::panels::light_model::set_model(&mut b, Model::OpenGl);
+            a.set_model(Model::Textbook);
+            b.set_model(Model::OpenGl);
             (("textbook".into(), a), ("OpenGL".into(), b))
         }
         CompareMode::Shading => {

@@ -630,7 +630,7 @@ pub fn paint_screen_marker(
 /// to the selected light labelled with its distance d.
 pub fn paint_world_marker(
     p: &Painter,
-    proj: &crate::app::views::world::Projector,
+    proj: &crate::app::world_camera::Projector,
     scene: &Scene,
     pin: &Pin,
     state: &InspectorState,

@@ -3,9 +3,11 @@
 //! term-by-term views, an over-range view and a split-screen comparison.
 //!
 //! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
-//! serde state of its own ([`InstrumentsState`]); the explorer shows them in one window
-//! ([`Instruments::window`]) and hooks the pixel inspector into the screen view
-//! ([`screen_hook`]). Images are made by the f64 CPU reference renderer at thumbnail size and
+//! serde state of its own ([`InstrumentsState`]); nothing here knows the explorer. The
+//! explorer shows them in one window ([`Instruments::window`]); the screen view asks which
+//! scene to draw ([`Instruments::screen_scene`]) and lets the pixel inspector pin and mark
+//! points over it ([`Instruments::screen_overlay`]); the world view lets it mark the pinned
+//! point ([`Instruments::paint_world_marker`]). Images are made by the f64 CPU reference renderer at thumbnail size and
 //! cached: nothing is recomputed, and nothing repaints, while the scene stays the same.
 
 pub mod compare;
@@ -22,6 +24,8 @@ use crate::mesh::Mesh;
 use crate::output::{Encoding, encode_channel};
 use crate::scene::Scene;
 use crate::shading::{Rgb, Term};
+
+use super::world_camera::Projector;
 
 pub use inspector::{Pin, pick};
 
@@ -110,8 +114,6 @@ impl InstrumentsState {
 pub struct Instruments {
     /// Persistent settings.
     pub state: InstrumentsState,
-    /// Where the screen view was drawn last frame (tests click into it).
-    pub screen_rect: Option<Rect>,
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
@@ -197,107 +199,89 @@ impl Instruments {
     }
 }
 
-/// The explorer's hook, called after the central views: marks the pinned point with its
-/// arrows in the world view (when shown) and shows the instruments window.
-pub fn hook(ctx: &egui::Context, app: &mut super::App) {
-    if app.instruments.state.open
-        && app.state.views.world
-        && let (Some(rect), Some(pin)) = (app.world_rect, app.instruments.state.inspector.pin)
-    {
-        let proj = super::views::world::Projector::new(&app.state.world_camera, rect);
-        let painter = ctx.layer_painter(egui::LayerId::background()).with_clip_rect(rect);
-        inspector::paint_world_marker(
-            &painter,
-            &proj,
-            &app.state.scene,
-            &pin,
-            &app.instruments.state.inspector,
-        );
-    }
-    let mesh = app.meshes.full(&app.state.scene.object).ok();
-    let inputs = Inputs {
-        scene: &app.state.scene,
-        mesh: mesh.as_deref(),
-        encoding: app.state.encoding,
-    };
-    if app.instruments.window(ctx, inputs, &mut app.state.term) {
-        ctx.request_repaint();
-    }
-}
-
-/// The screen view's hook: a click on the object pins the point under the pointer (while the
-/// instruments are open), and the pinned point is marked with its N, L, V and R (or H) arrows.
-/// `shown` is the scene exactly as the view rendered it, `size` the image size in pixels.
-pub fn screen_hook(
-    ui: &egui::Ui,
-    response: &egui::Response,
-    rect: Rect,
-    shown: &Scene,
-    size: [u32; 2],
-    app: &mut super::App,
-) {
-    let inst = &mut app.instruments;
-    inst.screen_rect = Some(rect);
-    if !inst.state.open {
-        return;
-    }
-    let Ok(mesh) = app.meshes.full(&shown.object) else {
-        return;
-    };
-    if response.clicked()
-        && let Some(pos) = response.interact_pointer_pos()
-    {
-        let ppp = ui.ctx().pixels_per_point();
-        let local = (pos - rect.min) * ppp;
-        if local.x >= 0.0 && local.y >= 0.0 {
-            let (px, py) = (local.x.floor() as u32, local.y.floor() as u32);
-            let pin = pick(shown, &mesh, size[0], size[1], px, py);
-            app.status = match &pin {
-                Some(p) => format!("Pinned pixel ({px}, {py}): P = {}", inspector::fmt_vec(p.position)),
-                None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
-            };
-            inst.state.inspector.pin = pin;
-            if pin.is_some() && !matches!(inst.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots) {
-                inst.state.tab = InstrumentTab::Inspector;
-            }
+impl Instruments {
+    /// Marks the pinned point with its arrows in the world view (drawn by `painter`, projected
+    /// by `proj`), while the instruments are open.
+    pub fn paint_world_marker(&self, painter: &egui::Painter, proj: &Projector, scene: &Scene) {
+        if let (true, Some(pin)) = (self.state.open, self.state.inspector.pin) {
+            inspector::paint_world_marker(painter, proj, scene, &pin, &self.state.inspector);
         }
     }
-    let t = &inst.state.terms;
-    if let (Some(i), true) = (t.solo, t.solo_in_screen)
-        && i < shown.lights.len()
-    {
-        let text = format!("light {i} only (instruments · terms)");
-        ui.painter_at(rect).text(
-            rect.left_bottom() + egui::vec2(8.0, -8.0),
-            egui::Align2::LEFT_BOTTOM,
-            text,
-            egui::FontId::proportional(15.0),
-            super::theme::ACCENT,
-        );
-    }
-    if let Some(pin) = inst.state.inspector.pin {
-        let painter = ui.painter_at(rect);
-        inspector::paint_screen_marker(
-            &painter,
-            rect,
-            ui.ctx().pixels_per_point(),
-            shown,
-            &mesh,
-            size,
-            &pin,
-            &inst.state.inspector,
-        );
-    }
-}
 
-/// The scene the screen view shows: `shown` itself, or with one light alone while the term
-/// views' "one light" choice applies to the screen view and the instruments are open.
-pub fn screen_scene(inst: &Instruments, shown: Scene) -> Scene {
-    let t = &inst.state.terms;
-    if inst.state.open && t.solo.is_some() && t.solo_in_screen {
-        solo(&shown, t.solo)
-    } else {
-        shown
+    /// The scene the screen view shows: `shown` itself, or with one light alone while the
+    /// term views' "one light" choice applies to the screen view and the instruments are open.
+    pub fn screen_scene(&self, shown: Scene) -> Scene {
+        let t = &self.state.terms;
+        if self.state.open && t.solo.is_some() && t.solo_in_screen {
+            solo(&shown, t.solo)
+        } else {
+            shown
+        }
+    }
+
+    /// The screen view's part, drawn over it: while the instruments are open a click on the
+    /// object pins the point under the pointer, and the pinned point is marked with its N, L,
+    /// V and R (or H) arrows. `shown` is the scene exactly as the view rendered it into `rect`,
+    /// `mesh` its object's mesh and `size` the image size in pixels. Returns what the status
+    /// line should say after a click.
+    pub fn screen_overlay(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: Rect,
+        shown: &Scene,
+        mesh: &Mesh,
+        size: [u32; 2],
+    ) -> Option<String> {
+        if !self.state.open {
+            return None;
+        }
+        let mut status = None;
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            let ppp = ui.ctx().pixels_per_point();
+            let local = (pos - rect.min) * ppp;
+            if local.x >= 0.0 && local.y >= 0.0 {
+                let (px, py) = (local.x.floor() as u32, local.y.floor() as u32);
+                let pin = pick(shown, mesh, size[0], size[1], px, py);
+                status = Some(match &pin {
+                    Some(p) => format!("Pinned pixel ({px}, {py}): P = {}", inspector::fmt_vec(p.position)),
+                    None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
+                });
+                self.state.inspector.pin = pin;
+                if pin.is_some() && !matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots) {
+                    self.state.tab = InstrumentTab::Inspector;
+                }
+            }
+        }
+        let t = &self.state.terms;
+        if let (Some(i), true) = (t.solo, t.solo_in_screen)
+            && i < shown.lights.len()
+        {
+            let text = format!("light {i} only (instruments · terms)");
+            ui.painter_at(rect).text(
+                rect.left_bottom() + egui::vec2(8.0, -8.0),
+                egui::Align2::LEFT_BOTTOM,
+                text,
+                egui::FontId::proportional(15.0),
+                super::theme::ACCENT,
+            );
+        }
+        if let Some(pin) = self.state.inspector.pin {
+            let painter = ui.painter_at(rect);
+            inspector::paint_screen_marker(
+                &painter,
+                rect,
+                ui.ctx().pixels_per_point(),
+                shown,
+                mesh,
+                size,
+                &pin,
+                &self.state.inspector,
+            );
+        }
+        status
     }
 }
 
@@ -355,6 +339,6 @@ fn light_color(scene: &Scene, i: usize) -> Color32 {
     scene
         .lights
         .get(i)
-        .map(super::views::world::light_color)
+        .map(super::theme::light_color)
         .unwrap_or(Color32::LIGHT_GRAY)
 }

@@ -4,32 +4,26 @@
 use egui::Ui;
 
 use super::{heading, note, rgb_row};
-use crate::app::App;
 use crate::output::Encoding;
 use crate::scene::{Scene, Shading};
-use crate::shading::{LightKind, Model, Term};
+use crate::shading::{Model, Term};
 
-/// Switches the scene's model, bringing values the new model does not allow into its range
-/// (OpenGL: shininess and spot exponent at most 128, cutoff 0 to 90 or 180).
-pub fn set_model(scene: &mut Scene, model: Model) {
-    scene.model = model;
-    if model == Model::OpenGl {
-        scene.material.shininess = scene.material.shininess.min(128.0);
-        for l in &mut scene.lights {
-            if let LightKind::Spot { cutoff, exponent, .. } = &mut l.kind {
-                *exponent = exponent.min(128.0);
-                if *cutoff > 90.0 && *cutoff != 180.0 {
-                    *cutoff = 90.0;
-                }
-            }
-        }
-    }
+/// How the screen view draws, as the tab edits it.
+pub struct Display<'a> {
+    /// The term shown.
+    pub term: &'a mut Term,
+    /// How intensities become pixels.
+    pub encoding: &'a mut Encoding,
+    /// Rendered pixels per screen pixel (1, 0.75 or 0.5).
+    pub render_scale: &'a mut f32,
+    /// Samples per pixel: one of `sample_counts`.
+    pub samples: &'a mut u32,
 }
 
-/// Draws the tab.
-pub fn show(ui: &mut Ui, app: &mut App) {
+/// Draws the tab (the speed-and-accuracy control goes below it, see
+/// [`super::quality::QualityPanel`]). `sample_counts` are the multisample counts offered.
+pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts: &[u32]) {
     heading(ui, "Light model");
-    let scene = &mut app.state.scene;
     ui.horizontal(|ui| {
         let mut m = scene.model;
         ui.selectable_value(&mut m, Model::Textbook, "Textbook")
@@ -37,7 +31,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         ui.selectable_value(&mut m, Model::OpenGl, "OpenGL 1.x")
             .on_hover_text("Fixed-function OpenGL: Blinn half vector H, per-light ambient, limits of 128 and 90°");
         if m != scene.model {
-            set_model(scene, m);
+            scene.set_model(m);
         }
     });
     ui.horizontal(|ui| {
@@ -66,41 +60,39 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Term");
         for t in Term::ALL {
-            ui.selectable_value(&mut app.state.term, t, t.name())
-                .on_hover_text(match t {
-                    Term::Full => "Everything: emission + ambient + diffuse + specular",
-                    Term::Emission => "ke only",
-                    Term::Ambient => "ka·Ia (+ the lights' ambient in OpenGL)",
-                    Term::Diffuse => "Σ diffuse terms kd·Il·(N·L)",
-                    Term::Specular => "Σ specular terms",
-                });
+            ui.selectable_value(display.term, t, t.name()).on_hover_text(match t {
+                Term::Full => "Everything: emission + ambient + diffuse + specular",
+                Term::Emission => "ke only",
+                Term::Ambient => "ka·Ia (+ the lights' ambient in OpenGL)",
+                Term::Diffuse => "Σ diffuse terms kd·Il·(N·L)",
+                Term::Specular => "Σ specular terms",
+            });
         }
     });
     ui.horizontal(|ui| {
         ui.label("Pixels");
-        ui.selectable_value(&mut app.state.encoding, Encoding::Linear, "linear")
+        ui.selectable_value(display.encoding, Encoding::Linear, "linear")
             .on_hover_text("pixel = round(255·I): the formula's value is the pixel's value, as GL 1.x wrote it");
-        ui.selectable_value(&mut app.state.encoding, Encoding::Srgb, "sRGB")
+        ui.selectable_value(display.encoding, Encoding::Srgb, "sRGB")
             .on_hover_text("The sRGB transfer function applied to I (physically based display)");
     });
     ui.horizontal(|ui| {
         ui.label("Resolution");
         for (v, name) in [(1.0f32, "100 %"), (0.75, "75 %"), (0.5, "50 %")] {
-            ui.selectable_value(&mut app.state.render_scale, v, name).on_hover_text(
+            ui.selectable_value(display.render_scale, v, name).on_hover_text(
                 "Pixels rendered per screen pixel in the screen view; lower is faster on a software GPU",
             );
         }
     });
-    let counts = app.viewport.sample_counts();
-    if !counts.contains(&app.state.samples) {
+    if !sample_counts.contains(display.samples) {
         // Saved on a GPU with other sample counts: the view draws with 1, so show that.
-        app.state.samples = 1;
+        *display.samples = 1;
     }
     ui.horizontal(|ui| {
         ui.label("Edges");
-        for n in counts {
+        for &n in sample_counts {
             let name = if n == 1 { "1 sample".to_string() } else { format!("{n}× MSAA") };
-            ui.selectable_value(&mut app.state.samples, n, name).on_hover_text(
+            ui.selectable_value(display.samples, n, name).on_hover_text(
                 "Multisample anti-aliasing: coverage is tested this many times per pixel, so the silhouette is smoothed; \
                  lighting is still computed once per pixel. Also used for exported PNGs.",
             );
@@ -112,5 +104,4 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     }
     ui.add_space(6.0);
     note(ui, "Keys 1 2 3 toggle the screen, world and command views.");
-    super::quality::show(ui, app);
 }

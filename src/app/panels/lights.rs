@@ -5,42 +5,20 @@ use egui::{Color32, DragValue, RichText, Ui};
 use glam::DVec3;
 
 use super::{heading, note, rgb_row, vec3_row};
-use crate::app::App;
-use crate::app::views::world::light_color;
+use crate::app::theme::light_color;
+use crate::scene::{Scene, ranges};
 use crate::shading::{Attenuation, Light, LightKind, Model, Rgb};
 
 /// Most lights the tab lets one add (OpenGL 1.x guarantees eight); scene files may hold more.
 pub const MAX_UI_LIGHTS: usize = 8;
 
-/// The three kinds, by name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// Infinitely far, one direction everywhere.
-    Directional,
-    /// At a point, in every direction.
-    Point,
-    /// At a point, into a cone.
-    Spot,
-}
-
-/// The kind of a light.
-pub fn kind_of(l: &Light) -> Kind {
-    match l.kind {
-        LightKind::Directional { .. } => Kind::Directional,
-        LightKind::Point { .. } => Kind::Point,
-        LightKind::Spot { .. } => Kind::Spot,
-    }
-}
-
-/// Switches `light` to `kind`, carrying over what makes sense: a positional light becomes a
-/// directional one shining from where it was towards the origin (and back), a new spotlight
-/// aims at the origin with a 30° cone.
-pub fn set_kind(light: &mut Light, kind: Kind) {
-    if kind_of(light) == kind {
-        return;
-    }
+/// `kind` turned into each of the three kinds, in the order directional, point, spot (itself
+/// where it is that kind already), carrying over what makes sense: a positional light becomes
+/// a directional one shining from where it was towards the origin (and back), a new
+/// spotlight aims at the origin with a 30° cone.
+pub fn kind_choices(kind: &LightKind) -> [LightKind; 3] {
     let towards_origin = |p: DVec3| (-p).try_normalize().unwrap_or(DVec3::NEG_Z);
-    let (position, attenuation) = match light.kind {
+    let (position, attenuation) = match *kind {
         LightKind::Directional { direction } => (
             -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * 3.0,
             Attenuation::default(),
@@ -50,17 +28,22 @@ pub fn set_kind(light: &mut Light, kind: Kind) {
             position, attenuation, ..
         } => (position, attenuation),
     };
-    light.kind = match kind {
-        Kind::Directional => LightKind::Directional {
-            direction: match light.kind {
-                LightKind::Spot { direction, .. } => direction,
-                _ => towards_origin(position),
-            },
+    let directional = match *kind {
+        LightKind::Directional { .. } => *kind,
+        LightKind::Spot { direction, .. } => LightKind::Directional { direction },
+        LightKind::Point { .. } => LightKind::Directional {
+            direction: towards_origin(position),
         },
-        Kind::Point => LightKind::Point { position, attenuation },
-        Kind::Spot => LightKind::Spot {
+    };
+    let point = match *kind {
+        LightKind::Point { .. } => *kind,
+        _ => LightKind::Point { position, attenuation },
+    };
+    let spot = match *kind {
+        LightKind::Spot { .. } => *kind,
+        _ => LightKind::Spot {
             position,
-            direction: match light.kind {
+            direction: match *kind {
                 LightKind::Directional { direction } => direction,
                 _ => towards_origin(position),
             },
@@ -69,6 +52,7 @@ pub fn set_kind(light: &mut Light, kind: Kind) {
             attenuation,
         },
     };
+    [directional, point, spot]
 }
 
 /// A new light for slot `i`: white point lights around the object, in turn.
@@ -80,9 +64,9 @@ pub fn new_light(i: usize) -> Light {
     })
 }
 
-/// Draws the tab.
-pub fn show(ui: &mut Ui, app: &mut App) {
-    let n = app.state.scene.lights.len();
+/// Draws the tab: the light list of `scene` and the light `selected` (an index into it).
+pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
+    let n = scene.lights.len();
     heading(ui, &format!("Lights ({n})"));
     ui.horizontal(|ui| {
         let can_add = n < MAX_UI_LIGHTS;
@@ -91,22 +75,22 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             .on_hover_text("Add a white point light (up to 8)")
             .clicked()
         {
-            app.state.scene.lights.push(new_light(n));
-            app.state.selected_light = n;
+            scene.lights.push(new_light(n));
+            *selected = n;
         }
         if ui
             .add_enabled(n > 0, egui::Button::new("Remove"))
             .on_hover_text("Remove the selected light")
             .clicked()
-            && app.state.selected_light < n
+            && *selected < n
         {
-            app.state.scene.lights.remove(app.state.selected_light);
-            app.state.selected_light = app.state.selected_light.saturating_sub(1);
+            scene.lights.remove(*selected);
+            *selected = selected.saturating_sub(1);
         }
     });
     ui.add_space(4.0);
     let mut remove = None;
-    for (i, l) in app.state.scene.lights.iter_mut().enumerate() {
+    for (i, l) in scene.lights.iter_mut().enumerate() {
         ui.horizontal(|ui| {
             ui.push_id(("light-row", i), |ui| {
                 ui.checkbox(&mut l.enabled, "").on_hover_text("On / off");
@@ -121,8 +105,8 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                     },
                 );
                 let text = format!("L{i}  {}", l.kind.name());
-                if ui.selectable_label(app.state.selected_light == i, text).clicked() {
-                    app.state.selected_light = i;
+                if ui.selectable_label(*selected == i, text).clicked() {
+                    *selected = i;
                 }
                 if ui.small_button("×").on_hover_text("Remove this light").clicked() {
                     remove = Some(i);
@@ -131,28 +115,37 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         });
     }
     if let Some(i) = remove {
-        app.state.scene.lights.remove(i);
-        if app.state.selected_light >= app.state.scene.lights.len() {
-            app.state.selected_light = app.state.scene.lights.len().saturating_sub(1);
+        scene.lights.remove(i);
+        if *selected >= scene.lights.len() {
+            *selected = scene.lights.len().saturating_sub(1);
         }
     }
-    let model = app.state.scene.model;
-    let sel = app.state.selected_light;
-    let Some(light) = app.state.scene.lights.get_mut(sel) else {
+    let model = scene.model;
+    let sel = *selected;
+    let Some(light) = scene.lights.get_mut(sel) else {
         note(ui, "No lights: only ambient and emission remain.");
         return;
     };
     ui.separator();
     ui.label(RichText::new(format!("Light L{sel}")).strong().size(17.0));
     ui.horizontal(|ui| {
-        let mut k = kind_of(light);
-        ui.selectable_value(&mut k, Kind::Directional, "Directional")
-            .on_hover_text("Infinitely far away: one direction L everywhere, no attenuation (w = 0)");
-        ui.selectable_value(&mut k, Kind::Point, "Point")
-            .on_hover_text("At a position, shining in every direction, with radial attenuation (w = 1)");
-        ui.selectable_value(&mut k, Kind::Spot, "Spot")
-            .on_hover_text("At a position, shining into a cone around its axis");
-        set_kind(light, k);
+        let tips = [
+            (
+                "Directional",
+                "Infinitely far away: one direction L everywhere, no attenuation (w = 0)",
+            ),
+            (
+                "Point",
+                "At a position, shining in every direction, with radial attenuation (w = 1)",
+            ),
+            ("Spot", "At a position, shining into a cone around its axis"),
+        ];
+        for (choice, (name, tip)) in kind_choices(&light.kind).into_iter().zip(tips) {
+            let current = std::mem::discriminant(&choice) == std::mem::discriminant(&light.kind);
+            if ui.selectable_label(current, name).on_hover_text(tip).clicked() {
+                light.kind = choice;
+            }
+        }
     });
     match &mut light.kind {
         LightKind::Directional { direction } => {
@@ -274,9 +267,9 @@ pub fn show(ui: &mut Ui, app: &mut App) {
             let label = ui
                 .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
                 .on_hover_text("θl: the cone's half-angle in degrees; 180 = no cone");
-            let max = if model == Model::OpenGl { 90.0 } else { 180.0 };
+            let max = ranges::cutoff_max(model);
             let mut c = if *cutoff > max { max } else { *cutoff };
-            let no_cone = *cutoff == 180.0;
+            let no_cone = *cutoff == ranges::CUTOFF_NONE;
             if ui
                 .add_enabled(
                     !no_cone,
@@ -293,7 +286,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
                 .on_hover_text("Cutoff 180: not a spotlight")
                 .changed()
             {
-                *cutoff = if nc { 180.0 } else { 45.0f64.min(max) };
+                *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
             }
         });
         ui.horizontal(|ui| {

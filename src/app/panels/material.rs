@@ -3,8 +3,7 @@
 use egui::{DragValue, RichText, Ui};
 
 use super::{heading, note, rgb_row};
-use crate::app::App;
-use crate::scene::{presets, ranges};
+use crate::scene::{Scene, presets, ranges};
 use crate::shading::Model;
 
 /// Largest shininess the widgets offer in the textbook model (the model allows more).
@@ -19,9 +18,8 @@ pub fn exponent_ui_max(model: Model) -> f64 {
 }
 
 /// Draws the tab.
-pub fn show(ui: &mut Ui, app: &mut App) {
+pub fn show(ui: &mut Ui, scene: &mut Scene) {
     heading(ui, "Material");
-    let scene = &mut app.state.scene;
     let gl = scene.model == Model::OpenGl;
     ui.horizontal(|ui| {
         let label = ui.label("Preset");

@@ -1,5 +1,8 @@
-//! The left panel's tabs and the small widgets they share.
+//! The left panel (the controls) with its tabs, and the small widgets they share. Each tab
+//! draws from what it edits (the scene, mostly); the few that need the shell return an
+//! [`Action`].
 
+pub mod files;
 pub mod light_model;
 pub mod lights;
 pub mod material;
@@ -9,7 +12,76 @@ pub mod quality;
 use egui::{DragValue, RichText, Ui};
 use glam::DVec3;
 
+use super::action::Action;
+use super::state::{Tab, UiState};
 use crate::shading::Rgb;
+
+/// The tabs' own state: the OBJ path typed in the object tab and the quality measurement.
+#[derive(Default)]
+pub struct Panels {
+    /// The object tab.
+    pub object: object::ObjectPanel,
+    /// The light-model tab's speed-and-accuracy control.
+    pub quality: quality::QualityPanel,
+}
+
+impl Panels {
+    /// Draws the left panel: the tab bar and the open tab (`state.tab`). `sample_counts` are
+    /// the multisample counts the screen view's renderer offers, `status` the status line.
+    pub fn show(&mut self, ui: &mut Ui, state: &mut UiState, sample_counts: &[u32], status: &str) -> Option<Action> {
+        let mut action = None;
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(360.0)
+            .min_size(300.0)
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                ui.horizontal_wrapped(|ui| {
+                    ui.spacing_mut().item_spacing.x = 3.0;
+                    for t in Tab::ALL {
+                        ui.selectable_value(&mut state.tab, t, RichText::new(t.title()).size(15.0));
+                    }
+                });
+                ui.separator();
+                egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+                    action = self.tab(ui, state, sample_counts, status);
+                });
+            });
+        action
+    }
+
+    fn tab(&mut self, ui: &mut Ui, state: &mut UiState, sample_counts: &[u32], status: &str) -> Option<Action> {
+        match state.tab {
+            Tab::Material => {
+                material::show(ui, &mut state.scene);
+                None
+            }
+            Tab::Lights => {
+                lights::show(ui, &mut state.scene, &mut state.selected_light);
+                None
+            }
+            Tab::LightModel => {
+                let display = light_model::Display {
+                    term: &mut state.term,
+                    encoding: &mut state.encoding,
+                    render_scale: &mut state.render_scale,
+                    samples: &mut state.samples,
+                };
+                light_model::show(ui, &mut state.scene, display, sample_counts);
+                self.quality.show(ui, &state.scene, state.samples)
+            }
+            Tab::Object => self.object.show(ui, &mut state.scene),
+            Tab::Files => {
+                let paths = files::Paths {
+                    scene: &mut state.scene_path,
+                    export: &mut state.export_path,
+                    export_size: &mut state.export_size,
+                };
+                files::show(ui, paths, &state.scene_name, status)
+            }
+        }
+    }
+}
 
 /// A colour swatch (the byte shown is `255·value`, as the linear encoding stores it) and one
 /// drag value per channel in `[0, max]`. Returns whether the colour changed.

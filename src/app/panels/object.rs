@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 use egui::{DragValue, RichText, Ui};
 
 use super::{heading, note};
-use crate::app::App;
-use crate::scene::{Object, Shape};
+use crate::app::action::Action;
+use crate::scene::{Object, Scene, Shape};
 
 /// The folder of the shipped OBJ models.
 pub fn models_dir() -> PathBuf {
@@ -26,10 +26,23 @@ pub fn shipped_models() -> Vec<PathBuf> {
     v
 }
 
-/// Draws the tab.
-pub fn show(ui: &mut Ui, app: &mut App) {
+/// The object tab's own state.
+#[derive(Default)]
+pub struct ObjectPanel {
+    /// The OBJ path typed.
+    pub obj_path: String,
+}
+
+impl ObjectPanel {
+    /// Draws the tab; returns what the status line should say after Open OBJ.
+    pub fn show(&mut self, ui: &mut Ui, scene: &mut Scene) -> Option<Action> {
+        show(ui, scene, &mut self.obj_path)
+    }
+}
+
+fn show(ui: &mut Ui, scene: &mut Scene, obj_path: &mut String) -> Option<Action> {
+    let mut status = None;
     heading(ui, "Object");
-    let scene = &mut app.state.scene;
     ui.horizontal_wrapped(|ui| {
         for s in Shape::ALL {
             let selected = matches!(scene.object, Object::Shape { shape, .. } if shape == s);
@@ -67,18 +80,18 @@ pub fn show(ui: &mut Ui, app: &mut App) {
     ui.label(RichText::new("OBJ file").strong());
     ui.horizontal(|ui| {
         ui.add(
-            egui::TextEdit::singleline(&mut app.obj_path)
+            egui::TextEdit::singleline(obj_path)
                 .desired_width(200.0)
                 .hint_text("path/to/model.obj"),
         );
         if ui.button("Open OBJ").clicked() {
-            let path = PathBuf::from(app.obj_path.trim());
+            let path = PathBuf::from(obj_path.trim());
             match crate::mesh::build(&Object::Obj { path: path.clone() }) {
                 Ok(_) => {
                     scene.object = Object::Obj { path };
-                    app.status = format!("Opened {}", app.obj_path.trim());
+                    status = Some(format!("Opened {}", obj_path.trim()));
                 }
-                Err(e) => app.status = format!("OBJ not opened: {e}"),
+                Err(e) => status = Some(format!("OBJ not opened: {e}")),
             }
         }
     });
@@ -89,4 +102,5 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         ui,
         "OBJ models are scaled to fit the unit sphere; missing normals are generated.",
     );
+    status.map(Action::Status)
 }

@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex};
 use egui::{RichText, Ui};
 
 use super::{heading, note};
-use crate::app::App;
+use crate::app::action::Action;
 use crate::bench::{Config, Measurement, Setting, apply_setting, measure_scene};
 use crate::scene::{Object, Scene};
 
@@ -77,10 +77,21 @@ fn start(shared: &Shared, scene: Scene, ctx: egui::Context) {
     });
 }
 
-/// Draws the control: a Measure button and the table of settings.
-pub fn show(ui: &mut Ui, app: &mut App) {
-    let id = ui.make_persistent_id("lightlab-quality");
-    let shared: Shared = ui.data_mut(|d| d.get_temp_mut_or_default::<Shared>(id).clone());
+/// The control's state: the measurement, run on a thread of its own.
+#[derive(Default)]
+pub struct QualityPanel {
+    shared: Shared,
+}
+
+impl QualityPanel {
+    /// Draws the control for `scene` drawn with `samples` per pixel: a Measure button and the
+    /// table of settings. Returns the setting chosen with Use.
+    pub fn show(&mut self, ui: &mut Ui, scene: &Scene, samples: u32) -> Option<Action> {
+        show(ui, &self.shared, scene, samples)
+    }
+}
+
+fn show(ui: &mut Ui, shared: &Shared, scene: &Scene, samples: u32) -> Option<Action> {
     ui.add_space(8.0);
     heading(ui, "Speed and accuracy");
     note(
@@ -88,7 +99,7 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         "Measures this scene on this machine: frame time (GPU, 160×160, readback included) and error against the \
          f64 reference (per-pixel, finest mesh, analytic normals, 4×4 supersampled).",
     );
-    let Ok(q) = shared.lock() else { return };
+    let Ok(q) = shared.lock() else { return None };
     let running = q.running;
     if ui
         .add_enabled(
@@ -98,28 +109,24 @@ pub fn show(ui: &mut Ui, app: &mut App) {
         .clicked()
     {
         drop(q);
-        start(&shared, app.state.scene.clone(), ui.ctx().clone());
-        return;
+        start(shared, scene.clone(), ui.ctx().clone());
+        return None;
     }
     if running {
         ui.spinner();
         ui.ctx().request_repaint_after(std::time::Duration::from_millis(250));
-        return;
+        return None;
     }
     if let Some(e) = &q.error {
         ui.colored_label(ui.visuals().error_fg_color, e);
     }
-    let Some(measured) = q.measured.clone() else { return };
+    let measured = q.measured.clone()?;
     if q.rows.is_empty() {
-        return;
+        return None;
     }
     // The row whose setting is the one now shown (the scene as measured, changed by that row).
-    let is_current = |s: &Setting| {
-        s.specialised
-            && s.scale == 1.0
-            && app.state.samples == s.samples
-            && apply_setting(&measured, s) == app.state.scene
-    };
+    let is_current =
+        |s: &Setting| s.specialised && s.scale == 1.0 && samples == s.samples && apply_setting(&measured, s) == *scene;
     // Use is offered only while the figures are for the scene as it is (else it would undo edits).
     let fresh = q.rows.iter().any(|r| is_current(&r.setting));
     if !fresh {
@@ -167,10 +174,8 @@ pub fn show(ui: &mut Ui, app: &mut App) {
          max: largest difference in 8-bit steps.",
     );
     drop(q);
-    if let Some(s) = chosen {
-        app.history.checkpoint(&app.state);
-        app.state.scene = apply_setting(&measured, &s);
-        app.history.checkpoint(&app.state);
-        app.state.samples = s.samples;
-    }
+    chosen.map(|s| Action::UseSetting {
+        scene: Box::new(apply_setting(&measured, &s)),
+        samples: s.samples,
+    })
 }

@@ -5,8 +5,10 @@
 
 use egui::{Color32, CursorIcon, Label, RichText, Sense, Ui};
 
-use crate::app::App;
+use std::collections::HashMap;
+
 use crate::app::fields::Field;
+use crate::scene::Scene;
 use crate::shading::{LightKind, Model};
 
 /// A drag in progress on one number.
@@ -18,6 +20,30 @@ pub struct Edit {
     pub start: f64,
     /// Height of the pointer when the button went down (the drag is measured from it).
     pub origin_y: f32,
+}
+
+/// The command view's own state: the drag in progress, the number under the pointer and the
+/// one edited last, and where each number was drawn.
+#[derive(Default)]
+pub struct CommandView {
+    /// The number being dragged.
+    pub edit: Option<Edit>,
+    /// The number under the pointer this frame.
+    pub hover: Option<Field>,
+    /// The number under the pointer last frame (drawn highlighted).
+    pub hover_prev: Option<Field>,
+    /// The number edited last (its explanation stays on the bottom line).
+    pub last: Option<Field>,
+    /// Where each number was drawn this frame (tests press and drag them).
+    pub cell_rects: HashMap<Field, egui::Rect>,
+    /// Whether the view is switched on but left out this frame for lack of room.
+    pub hidden: bool,
+}
+
+/// The view and the scene it edits, while it draws.
+struct Cx<'a> {
+    view: &'a mut CommandView,
+    scene: &'a mut Scene,
 }
 
 const CODE: Color32 = Color32::from_rgb(170, 178, 190);
@@ -38,14 +64,14 @@ fn t(ui: &mut Ui, s: &str, c: Color32) {
 }
 
 /// One draggable number.
-fn num(ui: &mut Ui, app: &mut App, field: Field) {
-    let scene = &app.state.scene;
+fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
+    let scene = &*app.scene;
     let text = field.display(scene);
-    let active = app.cmd_edit.map(|e| e.field) == Some(field);
+    let active = app.view.edit.map(|e| e.field) == Some(field);
     let mut rt = RichText::new(text).monospace().color(NUMBER);
     if active {
         rt = rt.color(Color32::BLACK).background_color(HIGHLIGHT);
-    } else if app.cmd_hover_prev == Some(field) {
+    } else if app.view.hover_prev == Some(field) {
         rt = rt.background_color(Color32::from_rgb(70, 60, 30));
     }
     let resp = ui
@@ -56,19 +82,19 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
         )
         .inner
         .on_hover_cursor(CursorIcon::ResizeVertical);
-    app.cell_rects.insert(field, resp.rect);
+    app.view.cell_rects.insert(field, resp.rect);
     if resp.hovered() || resp.dragged() {
-        app.cmd_hover = Some(field);
+        app.view.hover = Some(field);
     }
-    let model = app.state.scene.model;
+    let model = app.scene.model;
     if resp.drag_started()
-        && let Some(v) = field.get(&app.state.scene)
+        && let Some(v) = field.get(app.scene)
     {
         let origin = ui
             .input(|i| i.pointer.press_origin().or(i.pointer.interact_pos()))
             .map(|p| p.y)
             .unwrap_or(resp.rect.center().y);
-        app.cmd_edit = Some(Edit {
+        app.view.edit = Some(Edit {
             field,
             start: v,
             origin_y: origin,
@@ -76,7 +102,7 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
     }
     let pointer_y = ui.input(|i| i.pointer.interact_pos()).map(|p| p.y);
     if resp.dragged()
-        && let Some(edit) = app.cmd_edit.filter(|e| e.field == field)
+        && let Some(edit) = app.view.edit.filter(|e| e.field == field)
         && let Some(y) = pointer_y
     {
         // value = start + points dragged upwards × step, as in Nate Robins' tutors.
@@ -84,22 +110,22 @@ fn num(ui: &mut Ui, app: &mut App, field: Field) {
         let v = spec.clamp(edit.start + ((edit.origin_y - y).round() as f64) * spec.step);
         // Snap to the shown decimals so that 0.1 + 0.2 shows and saves as 0.3.
         let p = 10f64.powi(spec.decimals as i32 + 2);
-        field.set(&mut app.state.scene, (v * p).round() / p);
-        app.cmd_last = Some(field);
+        field.set(app.scene, (v * p).round() / p);
+        app.view.last = Some(field);
     }
     if resp.drag_stopped() {
-        app.cmd_edit = None;
-        app.cmd_last = Some(field);
+        app.view.edit = None;
+        app.view.last = Some(field);
     }
     if resp.double_clicked() {
         let spec = field.spec(model);
-        field.set(&mut app.state.scene, spec.default);
-        app.cmd_last = Some(field);
+        field.set(app.scene, spec.default);
+        app.view.last = Some(field);
     }
 }
 
 /// `{ a, b, c, d }` with editable channels and a fixed alpha of 1.
-fn vec4(ui: &mut Ui, app: &mut App, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
+fn vec4(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
     t(ui, "{ ", CODE);
     for i in 0..3 {
         num(ui, app, f(i));
@@ -112,7 +138,7 @@ fn vec4(ui: &mut Ui, app: &mut App, f: impl Fn(usize) -> Field, alpha: Option<Fi
     t(ui, " };", CODE);
 }
 
-fn vec3(ui: &mut Ui, app: &mut App, f: impl Fn(usize) -> Field) {
+fn vec3(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field) {
     t(ui, "( ", CODE);
     for i in 0..3 {
         num(ui, app, f(i));
@@ -130,8 +156,8 @@ fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
     });
 }
 
-fn gl_code(ui: &mut Ui, app: &mut App) {
-    let vlen = app.state.scene.lights.len();
+fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
+    let vlen = app.scene.lights.len();
     row(ui, |ui| t(ui, "/* camera */", COMMENT));
     row(ui, |ui| {
         t(ui, "gluPerspective(", KEYWORD);
@@ -157,7 +183,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
     }
     ui.add_space(6.0);
     for l in 0..vlen {
-        let Some(light) = app.state.scene.lights.get(l).copied() else {
+        let Some(light) = app.scene.lights.get(l).copied() else {
             break;
         };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
@@ -265,7 +291,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::Shininess);
         t(ui, ";", CODE);
     });
-    let face = if app.state.scene.two_sided {
+    let face = if app.scene.two_sided {
         "GL_FRONT_AND_BACK"
     } else {
         "GL_FRONT"
@@ -302,7 +328,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::TwoSided);
         t(ui, ");", CODE);
     });
-    let shade = match app.state.scene.shading {
+    let shade = match app.scene.shading {
         crate::scene::Shading::Vertex => "glShadeModel(GL_SMOOTH);   /* per-vertex (Gouraud) */",
         crate::scene::Shading::Pixel => "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
     };
@@ -310,7 +336,7 @@ fn gl_code(ui: &mut Ui, app: &mut App) {
     row(ui, |ui| t(ui, "glEnable(GL_LIGHTING);", KEYWORD));
 }
 
-fn textbook(ui: &mut Ui, app: &mut App) {
+fn textbook(ui: &mut Ui, app: &mut Cx<'_>) {
     row(ui, |ui| t(ui, "I = ke + ka·Ia", KEYWORD));
     row(ui, |ui| {
         t(ui, "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", KEYWORD)
@@ -342,8 +368,8 @@ fn textbook(ui: &mut Ui, app: &mut App) {
         t(ui, "   ambient intensity", COMMENT);
     });
     ui.add_space(6.0);
-    for l in 0..app.state.scene.lights.len() {
-        let Some(light) = app.state.scene.lights.get(l).copied() else {
+    for l in 0..app.scene.lights.len() {
+        let Some(light) = app.scene.lights.get(l).copied() else {
             break;
         };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
@@ -416,7 +442,7 @@ fn textbook(ui: &mut Ui, app: &mut App) {
         num(ui, app, Field::LocalViewer);
         t(
             ui,
-            if app.state.scene.camera.local_viewer {
+            if app.scene.camera.local_viewer {
                 "   V = normalize(eye − P)"
             } else {
                 "   V = normalize(eye − target) everywhere"
@@ -443,10 +469,17 @@ fn textbook(ui: &mut Ui, app: &mut App) {
     });
 }
 
-/// Draws the view into `rect`.
-pub fn show(ui: &mut Ui, app: &mut App, rect: egui::Rect) {
+impl CommandView {
+    /// Draws the view of `scene` into `rect`: its numbers can be dragged to change it.
+    pub fn show(&mut self, ui: &mut Ui, rect: egui::Rect, scene: &mut Scene) {
+        self.cell_rects.clear();
+        show(ui, &mut Cx { view: self, scene }, rect);
+    }
+}
+
+fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
     ui.painter().rect_filled(rect, 0.0, Color32::from_rgb(22, 24, 30));
-    app.cmd_hover_prev = app.cmd_hover.take();
+    app.view.hover_prev = app.view.hover.take();
     let explain_h = 46.0;
     let code_rect = egui::Rect::from_min_max(
         rect.min + egui::vec2(8.0, 4.0),
@@ -464,14 +497,14 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: egui::Rect) {
         .auto_shrink([false, false])
         .show(&mut code_ui, |ui| {
             ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
-            match app.state.scene.model {
+            match app.scene.model {
                 Model::OpenGl => gl_code(ui, app),
                 Model::Textbook => textbook(ui, app),
             }
         });
-    let shown = app.cmd_edit.map(|e| e.field).or(app.cmd_hover).or(app.cmd_last);
+    let shown = app.view.edit.map(|e| e.field).or(app.view.hover).or(app.view.last);
     let text = match shown {
-        Some(f) => f.explain(app.state.scene.model),
+        Some(f) => f.explain(app.scene.model),
         None => "Press a number and drag up or down to change it; double-click it for its default.".into(),
     };
     let bar = egui::Rect::from_min_max(egui::pos2(rect.min.x, rect.max.y - explain_h), rect.max);

@@ -4,8 +4,12 @@
 use egui::{Align2, Color32, FontId, Rect, Sense, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
-use crate::app::App;
-use crate::scene::Camera;
+use crate::app::action::Action;
+use crate::app::instruments::Instruments;
+use crate::app::meshes::MeshCache;
+use crate::app::viewport::Viewport;
+use crate::gpu::DrawOptions;
+use crate::scene::{Camera, Scene};
 
 /// Radians of orbit per point dragged.
 const ORBIT_PER_POINT: f64 = 0.01;
@@ -57,13 +61,76 @@ pub fn fit_fov(scene: &crate::scene::Scene, aspect: f32) -> crate::scene::Scene 
     s
 }
 
-/// Draws the view into `rect`.
-pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
+/// The screen view's own state: where it was drawn and its shape.
+pub struct ScreenView {
+    /// Where the view was drawn last (tests click into it).
+    pub rect: Option<Rect>,
+    /// Width / height of the view (for the world view's camera frustum).
+    pub aspect: f64,
+}
+
+impl Default for ScreenView {
+    fn default() -> Self {
+        Self {
+            rect: None,
+            aspect: 1.3,
+        }
+    }
+}
+
+/// How the screen view draws, from the explorer's settings.
+pub struct Look {
+    /// The camera a double-click returns to (the loaded scene's).
+    pub home_camera: Camera,
+    /// Rendered pixels per screen pixel, 0.25 to 1.
+    pub render_scale: f32,
+    /// Term, encoding and multisampling.
+    pub options: DrawOptions,
+    /// Whether the command view is switched on but left out for lack of room (the view
+    /// says so).
+    pub command_hidden: bool,
+}
+
+/// What the screen view draws with: the renderer, the meshes and the instruments, which
+/// choose the lights shown and draw the pinned point over the image.
+pub struct Tools<'a> {
+    /// The renderer.
+    pub viewport: &'a mut Viewport,
+    /// The object's meshes.
+    pub meshes: &'a mut MeshCache,
+    /// The teaching instruments.
+    pub instruments: &'a mut Instruments,
+}
+
+impl ScreenView {
+    /// Draws the view of `scene` into `rect` and handles its input (orbit, zoom, reset the
+    /// camera; pin a point while the instruments are open). Returns what the status line
+    /// should say after a pin.
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        rect: Rect,
+        scene: &mut Scene,
+        look: &Look,
+        tools: Tools<'_>,
+    ) -> Option<Action> {
+        self.aspect = (rect.width() / rect.height().max(1.0)) as f64;
+        self.rect = Some(rect);
+        show(ui, rect, scene, look, tools)
+    }
+}
+
+fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_>) -> Option<Action> {
+    let Tools {
+        viewport,
+        meshes,
+        instruments,
+    } = tools;
     let id = ui.scope_id().with("screen-view");
     let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
         "The lit object as the scene camera sees it.\nDrag: orbit the camera · Scroll: zoom · Double-click: reset the camera",
     );
-    let cam = &mut app.state.scene.camera;
+    let cam = &mut scene.camera;
     if response.dragged() {
         orbit(cam, response.drag_delta());
     }
@@ -77,23 +144,20 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
         let local = cam.local_viewer;
         *cam = Camera {
             local_viewer: local,
-            ..app.state.home_camera
+            ..look.home_camera
         };
     }
-    app.screen_aspect = (rect.width() / rect.height().max(1.0)) as f64;
 
-    let ppp = ui.ctx().pixels_per_point() * app.state.render_scale.clamp(0.25, 1.0);
+    let ppp = ui.ctx().pixels_per_point() * look.render_scale.clamp(0.25, 1.0);
     let size = [
         (rect.width() * ppp).round().max(1.0) as u32,
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::BLACK);
-    let shown = fit_fov(&app.state.scene, rect.width() / rect.height().max(1.0));
-    let shown = crate::app::instruments::screen_scene(&app.instruments, shown);
-    let texture = app
-        .viewport
-        .update(ui.ctx(), &mut app.meshes, &shown, app.state.draw_options(), size);
+    let shown = fit_fov(scene, rect.width() / rect.height().max(1.0));
+    let shown = instruments.screen_scene(shown);
+    let texture = viewport.update(ui.ctx(), meshes, &shown, look.options, size);
     if let Some(t) = texture {
         painter.image(
             t.id,
@@ -102,7 +166,7 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
             Color32::WHITE,
         );
     }
-    if let Some(e) = &app.viewport.error {
+    if let Some(e) = &viewport.error {
         painter.text(
             rect.center(),
             Align2::CENTER_CENTER,
@@ -111,9 +175,9 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
             Color32::from_rgb(255, 120, 100),
         );
     }
-    let s = &app.state.scene;
-    let samples = app.state.samples;
-    let msaa = if samples > 1 && app.viewport.sample_counts().contains(&samples) {
+    let s = &*scene;
+    let samples = look.options.samples;
+    let msaa = if samples > 1 && viewport.sample_counts().contains(&samples) {
         format!(" · {samples}× MSAA")
     } else {
         String::new()
@@ -126,8 +190,8 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
             "textbook"
         },
         s.shading.name(),
-        app.state.term.name(),
-        if app.state.encoding == crate::output::Encoding::Srgb {
+        look.options.term.name(),
+        if look.options.encoding == crate::output::Encoding::Srgb {
             "sRGB"
         } else {
             "linear"
@@ -150,7 +214,7 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
             Color32::from_gray(150),
         );
     }
-    if app.command_hidden {
+    if look.command_hidden {
         let note = "command view hidden: no room (wider window, or Ctrl − for a smaller UI)";
         painter.text(
             rect.left_bottom() + egui::vec2(8.0, -6.0),
@@ -160,5 +224,8 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
             Color32::from_gray(170),
         );
     }
-    crate::app::instruments::screen_hook(ui, &response, rect, &shown, size, app);
+    let mesh = meshes.full(&shown.object).ok()?;
+    instruments
+        .screen_overlay(ui, &response, rect, &shown, &mesh, size)
+        .map(Action::Status)
 }

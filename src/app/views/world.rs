@@ -4,81 +4,22 @@
 //! plane; dragging elsewhere orbits this outside camera; scrolling zooms. What the object
 //! hides (see [`super::occlusion`]) is drawn faintly.
 
-use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui, Vec2};
-use glam::{DMat4, DVec3, DVec4};
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
+use glam::DVec3;
 
 use super::occlusion::{self, Occlusion, faint};
-use crate::app::App;
-use crate::app::state::WorldCamera;
-use crate::output::encode_channel;
-use crate::scene::{Camera, Scene};
+use crate::app::instruments::Instruments;
+use crate::app::meshes::MeshCache;
+use crate::app::theme::light_color;
+use crate::app::world_camera::{Projector, WorldCamera};
+use crate::output::{Encoding, encode_channel};
+use crate::scene::Scene;
 use crate::shading::{Facing, Light, LightKind, Rgb, SurfacePoint, evaluate_with};
 
 /// Distance from the origin at which a directional light's gizmo is drawn.
 pub const DIRECTIONAL_HANDLE: f64 = 3.0;
 /// How close (points) the pointer must be to grab a light.
 const GRAB_RADIUS: f32 = 16.0;
-
-/// World → view-rectangle projection of the outside camera.
-pub struct Projector {
-    /// The outside camera.
-    pub camera: Camera,
-    view_projection: DMat4,
-    right: DVec3,
-    up: DVec3,
-    rect: Rect,
-    tan_half: f64,
-}
-
-impl Projector {
-    /// The projector of `wc` drawing into `rect`.
-    pub fn new(wc: &WorldCamera, rect: Rect) -> Self {
-        let eye = DVec3::new(
-            wc.pitch.cos() * wc.yaw.sin(),
-            wc.pitch.sin(),
-            wc.pitch.cos() * wc.yaw.cos(),
-        ) * wc.distance;
-        let cam = Camera {
-            eye,
-            target: DVec3::ZERO,
-            up: DVec3::Y,
-            fov_y: 40.0,
-            local_viewer: false,
-        };
-        let frame = cam.frame((rect.width() / rect.height().max(1.0)) as f64, DVec3::ZERO, wc.distance);
-        let right = frame.view.row(0).truncate();
-        let up = frame.view.row(1).truncate();
-        Self {
-            camera: cam,
-            view_projection: frame.view_projection,
-            right,
-            up,
-            rect,
-            tan_half: (20.0f64).to_radians().tan(),
-        }
-    }
-
-    /// Screen position and view depth of `p`, `None` behind the camera.
-    pub fn project(&self, p: DVec3) -> Option<(Pos2, f64)> {
-        let c: DVec4 = self.view_projection * p.extend(1.0);
-        if c.w < 1e-3 {
-            return None;
-        }
-        let (x, y) = (c.x / c.w, c.y / c.w);
-        let pos = egui::pos2(
-            self.rect.left() + ((x + 1.0) * 0.5) as f32 * self.rect.width(),
-            self.rect.top() + ((1.0 - y) * 0.5) as f32 * self.rect.height(),
-        );
-        Some((pos, c.w))
-    }
-
-    /// The world displacement, in the view plane through `at`, of a pointer move `d`.
-    pub fn unproject_delta(&self, at: DVec3, d: Vec2) -> DVec3 {
-        let depth = self.project(at).map(|(_, z)| z).unwrap_or(1.0);
-        let per_point = 2.0 * depth * self.tan_half / self.rect.height().max(1.0) as f64;
-        (self.right * d.x as f64 - self.up * d.y as f64) * per_point
-    }
-}
 
 /// Where a light's gizmo is grabbed: its position, or for a directional light the point at
 /// [`DIRECTIONAL_HANDLE`] it shines from.
@@ -105,39 +46,78 @@ pub fn move_light(light: &mut Light, delta: DVec3) {
     }
 }
 
-/// A light's display colour (its diffuse intensity, brightened to be visible).
-pub fn light_color(light: &Light) -> Color32 {
-    let c = if light.diffuse.max_element() > 1e-6 {
-        light.diffuse
-    } else {
-        light.specular
-    };
-    let m = c.max_element();
-    if m < 0.05 {
-        return Color32::from_gray(170);
+/// The world view's own state: the light being dragged and where the view was drawn.
+#[derive(Default)]
+pub struct WorldView {
+    /// The light being dragged.
+    pub drag: Option<usize>,
+    /// Where the view was drawn last.
+    pub rect: Option<Rect>,
+}
+
+/// What the world view edits besides the scene.
+pub struct Edits<'a> {
+    /// Its outside camera.
+    pub camera: &'a mut WorldCamera,
+    /// The light shown in the lights tab (grabbing a light selects it).
+    pub selected_light: &'a mut usize,
+}
+
+/// What the world view reads.
+pub struct Reads<'a> {
+    /// How intensities become the object's colours.
+    pub encoding: Encoding,
+    /// Width / height of the screen view (for the camera's frustum).
+    pub screen_aspect: f64,
+    /// The instruments (they mark the pinned point).
+    pub instruments: &'a Instruments,
+}
+
+impl WorldView {
+    /// Where light `light`'s gizmo was drawn (the last layout), seen by `camera`.
+    pub fn gizmo(&self, camera: &WorldCamera, light: &Light) -> Option<Pos2> {
+        Projector::new(camera, self.rect?)
+            .project(handle(light))
+            .map(|(p, _)| p)
     }
-    let c = c / m.max(1.0);
-    let c = c * (0.35 / c.max_element()).max(1.0);
-    Color32::from_rgb(to_u8(c.x), to_u8(c.y), to_u8(c.z))
+
+    /// Draws the view of `scene` into `rect` and handles its input: drag a light to move it,
+    /// drag elsewhere to orbit, scroll to zoom, double-click to reset the outside camera.
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        rect: Rect,
+        scene: &mut Scene,
+        edits: Edits<'_>,
+        reads: Reads<'_>,
+        meshes: &mut MeshCache,
+    ) {
+        self.rect = Some(rect);
+        show(ui, rect, &mut self.drag, scene, edits, reads, meshes);
+    }
 }
 
-fn to_u8(v: f64) -> u8 {
-    (v.clamp(0.0, 1.0) * 255.0).round() as u8
-}
-
-/// Draws the view into `rect` and handles its input.
-pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
+#[allow(clippy::too_many_arguments)]
+fn show(
+    ui: &mut Ui,
+    rect: Rect,
+    drag: &mut Option<usize>,
+    scene: &mut Scene,
+    edits: Edits<'_>,
+    reads: Reads<'_>,
+    meshes: &mut MeshCache,
+) {
+    let Edits { camera, selected_light } = edits;
     let id = ui.scope_id().with("world-view");
     let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
         "The scene from outside.\nDrag a light to move it · Drag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
     );
-    app.world_rect = Some(rect);
-    let proj = Projector::new(&app.state.world_camera, rect);
+    let proj = Projector::new(camera, rect);
     if response.drag_started() {
-        app.world_drag = None;
+        *drag = None;
         if let Some(p) = response.interact_pointer_pos() {
             let mut best = (GRAB_RADIUS, None);
-            for (i, l) in app.state.scene.lights.iter().enumerate() {
+            for (i, l) in scene.lights.iter().enumerate() {
                 if let Some((s, _)) = proj.project(handle(l)) {
                     let d = s.distance(p);
                     if d < best.0 {
@@ -145,48 +125,48 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
                     }
                 }
             }
-            app.world_drag = best.1;
+            *drag = best.1;
             if let Some(i) = best.1 {
-                app.state.selected_light = i;
+                *selected_light = i;
             }
         }
     }
     if response.dragged() {
         let d = response.drag_delta();
-        match app.world_drag {
+        match *drag {
             Some(i) => {
-                if let Some(l) = app.state.scene.lights.get_mut(i) {
+                if let Some(l) = scene.lights.get_mut(i) {
                     let delta = proj.unproject_delta(handle(l), d);
                     move_light(l, delta);
                 }
             }
             None => {
-                let wc = &mut app.state.world_camera;
+                let wc = &mut *camera;
                 wc.yaw -= d.x as f64 * 0.01;
                 wc.pitch = (wc.pitch + d.y as f64 * 0.01).clamp(-1.5, 1.5);
             }
         }
     }
     if response.drag_stopped() {
-        app.world_drag = None;
+        *drag = None;
     }
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta().y);
         if scroll != 0.0 {
-            let wc = &mut app.state.world_camera;
+            let wc = &mut *camera;
             wc.distance = (wc.distance * (-(scroll as f64) * 0.002).exp()).clamp(2.0, 80.0);
         }
     }
     if response.double_clicked() {
-        app.state.world_camera = WorldCamera::default();
+        *camera = WorldCamera::default();
     }
-    let proj = Projector::new(&app.state.world_camera, rect);
+    let proj = Projector::new(camera, rect);
 
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, Color32::from_rgb(18, 20, 26));
-    let scene = &app.state.scene;
+    let scene = &*scene;
     let mut occ: Option<std::sync::Arc<Occlusion>> = None;
-    if let Some(mesh) = app.meshes.coarse(&scene.object) {
+    if let Some(mesh) = meshes.coarse(&scene.object) {
         // Closed objects hide their back faces; the plane is seen from both sides.
         let cull = !matches!(
             scene.object,
@@ -195,7 +175,7 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
                 ..
             }
         );
-        painter.add(shaded_object(scene, &mesh, &proj, app.state.encoding, cull));
+        painter.add(shaded_object(scene, &mesh, &proj, reads.encoding, cull));
         // The occlusion image is remade only when the outside camera, the view or the mesh changes.
         let occ_id = id.with("occlusion");
         let cached: Option<std::sync::Arc<Occlusion>> = ui.data(|d| d.get_temp(occ_id));
@@ -212,16 +192,9 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
     // Drawn after the object, each part faint where the object hides it.
     draw_grid(&painter, &proj, occ);
     draw_axes(&painter, &proj, occ);
-    draw_camera(&painter, &proj, occ, scene, app.screen_aspect);
+    draw_camera(&painter, &proj, occ, scene, reads.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
-        draw_light(
-            &painter,
-            &proj,
-            occ,
-            i,
-            l,
-            app.world_drag == Some(i) || app.state.selected_light == i,
-        );
+        draw_light(&painter, &proj, occ, i, l, *drag == Some(i) || *selected_light == i);
     }
     painter.text(
         rect.left_top() + egui::vec2(8.0, 6.0),
@@ -237,6 +210,9 @@ pub fn show(ui: &mut Ui, app: &mut App, rect: Rect) {
         FontId::proportional(13.0),
         Color32::from_gray(130),
     );
+    // The pinned point over everything else, clipped to the view.
+    let marker = ui.ctx().layer_painter(egui::LayerId::background()).with_clip_rect(rect);
+    reads.instruments.paint_world_marker(&marker, &proj, scene);
 }
 
 /// A world line, faint where the object hides it.

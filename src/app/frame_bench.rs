@@ -1,0 +1,72 @@
+//! Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`super::run`]): the camera
+//! orbits a little every frame so that each frame renders anew, and after N frames the
+//! statistics go to stderr and the window closes.
+
+use std::time::Instant;
+
+use crate::scene::Camera;
+
+/// The measurement in progress.
+pub struct FrameBench {
+    frames: usize,
+    times: Vec<f64>,
+    last: Option<Instant>,
+}
+
+/// What the report names besides the frame times.
+pub struct About<'a> {
+    /// Lights in the scene.
+    pub lights: usize,
+    /// The renderer's name.
+    pub backend: &'a str,
+    /// The last render's CPU time, milliseconds.
+    pub render_ms: f64,
+}
+
+impl FrameBench {
+    /// The measurement `LIGHTLAB_BENCH_FRAMES` asks for, if any.
+    pub fn from_env() -> Option<Self> {
+        let frames = std::env::var("LIGHTLAB_BENCH_FRAMES").ok()?.parse::<usize>().ok()?;
+        Some(Self {
+            frames,
+            times: Vec::new(),
+            last: None,
+        })
+    }
+
+    /// Records a frame and orbits `camera`; true when the measurement is done (the report is
+    /// printed and the window asked to close).
+    pub fn step(&mut self, ctx: &egui::Context, camera: &mut Camera, about: About<'_>) -> bool {
+        let now = Instant::now();
+        if let Some(last) = self.last {
+            self.times.push((now - last).as_secs_f64() * 1e3);
+        }
+        self.last = Some(now);
+        if self.times.len() >= self.frames {
+            let mut t = self.times.clone();
+            t.sort_by(f64::total_cmp);
+            let mean = t.iter().sum::<f64>() / t.len().max(1) as f64;
+            let pick = |q: f64| {
+                t.get(((t.len() as f64 - 1.0) * q).round() as usize)
+                    .copied()
+                    .unwrap_or(0.0)
+            };
+            eprintln!(
+                "lightlab bench: {} frames, {} lights, {} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
+                t.len(),
+                about.lights,
+                about.backend,
+                mean,
+                pick(0.5),
+                pick(0.95),
+                about.render_ms
+            );
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            return true;
+        }
+        // Orbit a little so that every frame renders the scene anew.
+        super::views::screen::orbit(camera, egui::vec2(2.0, 0.0));
+        ctx.request_repaint();
+        false
+    }
+}
