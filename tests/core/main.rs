@@ -1,5 +1,6 @@
 //! Core tests: the model, scenes, meshes and the CPU reference renderer, without wgpu or egui (they also run under `--no-default-features`).
 
+mod app_graph;
 mod extremes;
 mod f32_precision;
 mod fuzz_inputs;

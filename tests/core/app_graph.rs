@@ -1,0 +1,262 @@
+//! The explorer's module graph, read from its sources: the parts of `src/app` (its top-level
+//! modules) may depend on one another only without a cycle, none of them may reach up into
+//! the shell (`src/app/mod.rs` and `src/app/apply.rs`, where `App` lives), and nothing under
+//! `src/app/instruments` names `App` at all.
+//!
+//! A reference is a path in code (comments and `#[cfg(test)]` tails left out) that starts
+//! with `crate::app::` or `super::`, also inside `use … {…}` groups; `super::` is resolved
+//! from the file's own module. A name in the root that is not a module (an item of the shell
+//! or one of its re-exports) counts as the shell.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// The files that make up the shell: they may name any part.
+const SHELL_FILES: [&str; 2] = ["mod.rs", "apply.rs"];
+const SHELL: &str = "(shell)";
+
+/// Every `.rs` file under `dir`, sorted.
+fn rust_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display())) {
+            let p = e.expect("directory entry").path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The module path of a file below `src/app` (`views/world.rs` → `[views, world]`,
+/// `views/mod.rs` → `[views]`, `mod.rs` → `[]`).
+fn module_path(rel: &Path) -> Vec<String> {
+    let mut parts: Vec<String> = rel.iter().map(|c| c.to_string_lossy().into_owned()).collect();
+    let file = parts.pop().unwrap_or_default();
+    if file != "mod.rs" {
+        parts.push(file.trim_end_matches(".rs").to_string());
+    }
+    parts
+}
+
+/// `text` without comments and without everything from the first `#[cfg(test)]` on.
+fn code_of(text: &str) -> String {
+    let text = text.split("#[cfg(test)]").next().unwrap_or("");
+    text.lines()
+        .map(|l| match l.find("//") {
+            Some(i) => &l[..i],
+            None => l,
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn ident_at(s: &str) -> &str {
+    let end = s.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(s.len());
+    &s[..end]
+}
+
+/// The first path segment of each item of a `{…}` group starting at `s` (just after `{`).
+fn group_heads(s: &str) -> Vec<String> {
+    let (mut depth, mut item_start, mut heads) = (0usize, true, Vec::new());
+    for (i, c) in s.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth == 0 => break,
+            '}' => depth -= 1,
+            ',' if depth == 0 => item_start = true,
+            c if item_start && (c.is_alphabetic() || c == '_') => {
+                heads.push(ident_at(&s[i..]).to_string());
+                item_start = false;
+            }
+            _ => {}
+        }
+    }
+    heads
+}
+
+/// The names a path continues with at `s` (just after `prefix::`): one name, or a group's heads.
+fn heads_after(s: &str) -> Vec<String> {
+    match s.strip_prefix('{') {
+        Some(group) => group_heads(group),
+        None => vec![ident_at(s).to_string()],
+    }
+}
+
+/// Which part `target` (a module path from `src/app`'s root, its last segment possibly an
+/// item) belongs to; `None` outside the explorer.
+fn part_of(target: &[String], parts: &BTreeSet<String>) -> Option<String> {
+    let first = target.first()?;
+    if first == "self" || first == "super" || first.is_empty() {
+        return None;
+    }
+    Some(if parts.contains(first) {
+        first.clone()
+    } else {
+        SHELL.to_string()
+    })
+}
+
+/// The parts that `code` (of the file whose module path is `module`) refers to.
+fn references(code: &str, module: &[String], parts: &BTreeSet<String>) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for (i, _) in code.match_indices("crate::app::") {
+        for h in heads_after(&code[i + "crate::app::".len()..]) {
+            out.extend(part_of(&[h], parts));
+        }
+    }
+    let mut i = 0;
+    while let Some(at) = code[i..].find("super::") {
+        let start = i + at;
+        let before = code[..start].chars().next_back();
+        i = start + "super::".len();
+        if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
+            continue; // the middle of a longer path, counted from its start
+        }
+        let mut ups = 1;
+        while code[i..].starts_with("super::") {
+            ups += 1;
+            i += "super::".len();
+        }
+        if ups > module.len() {
+            continue; // above the explorer
+        }
+        let base = &module[..module.len() - ups];
+        for h in heads_after(&code[i..]) {
+            let mut target = base.to_vec();
+            target.push(h);
+            out.extend(part_of(&target, parts));
+        }
+    }
+    out
+}
+
+/// The explorer's part graph: part → the parts it refers to (the shell's own references left
+/// out), and the files that name `App`.
+fn graph(app_dir: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
+    let files = rust_files(app_dir);
+    let parts: BTreeSet<String> = files
+        .iter()
+        .filter_map(|f| {
+            let rel = f.strip_prefix(app_dir).ok()?;
+            let m = module_path(rel);
+            let name = rel.to_string_lossy();
+            (!SHELL_FILES.contains(&name.as_ref()))
+                .then(|| m.first().cloned())
+                .flatten()
+        })
+        .collect();
+    let mut edges: BTreeMap<String, BTreeSet<String>> = parts.iter().map(|p| (p.clone(), BTreeSet::new())).collect();
+    let mut naming_app = Vec::new();
+    for f in &files {
+        let rel = f.strip_prefix(app_dir).expect("below src/app");
+        let name = rel.to_string_lossy().replace('\\', "/");
+        if SHELL_FILES.contains(&name.as_str()) {
+            continue;
+        }
+        let text = std::fs::read_to_string(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let code = code_of(&text);
+        let module = module_path(rel);
+        let part = module[0].clone();
+        if code.match_indices("App").any(|(i, _)| {
+            ident_at(&code[i..]) == "App" && !code[..i].ends_with(|c: char| c.is_alphanumeric() || c == '_')
+        }) {
+            naming_app.push(name.clone());
+        }
+        for r in references(&code, &module, &parts) {
+            if r != part {
+                edges.entry(part.clone()).or_default().insert(r);
+            }
+        }
+    }
+    (edges, naming_app)
+}
+
+/// A cycle of `edges`, as the parts along it (the first again at the end), if there is one.
+fn find_cycle(edges: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        n: &str,
+        edges: &BTreeMap<String, BTreeSet<String>>,
+        done: &mut BTreeSet<String>,
+        path: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        if let Some(i) = path.iter().position(|p| p == n) {
+            let mut cycle = path[i..].to_vec();
+            cycle.push(n.to_string());
+            return Some(cycle);
+        }
+        if !done.insert(n.to_string()) {
+            return None;
+        }
+        path.push(n.to_string());
+        for m in edges.get(n).into_iter().flatten() {
+            if let Some(c) = visit(m, edges, done, path) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        None
+    }
+    let mut done = BTreeSet::new();
+    edges.keys().find_map(|n| visit(n, edges, &mut done, &mut Vec::new()))
+}
+
+fn app_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join("app")
+}
+
+#[test]
+fn the_explorers_parts_form_no_cycle_and_none_reaches_into_the_shell() {
+    let (edges, _) = graph(&app_dir());
+    let listing: Vec<String> = edges
+        .iter()
+        .map(|(p, to)| format!("{p} -> {}", to.iter().cloned().collect::<Vec<_>>().join(", ")))
+        .collect();
+    eprintln!("src/app parts:\n{}", listing.join("\n"));
+    assert!(edges.len() >= 10, "too few parts found: {listing:?}");
+    let mut problems = Vec::new();
+    if let Some(c) = find_cycle(&edges) {
+        problems.push(format!("a cycle among src/app's parts: {}", c.join(" -> ")));
+    }
+    let up: Vec<&String> = edges
+        .iter()
+        .filter(|(_, to)| to.contains(SHELL))
+        .map(|(p, _)| p)
+        .collect();
+    if !up.is_empty() {
+        problems.push(format!("parts that reach into the shell: {up:?}"));
+    }
+    assert!(problems.is_empty(), "{}\n{}", problems.join("\n"), listing.join("\n"));
+}
+
+#[test]
+fn nothing_under_instruments_names_app() {
+    let (_, naming) = graph(&app_dir());
+    let bad: Vec<&String> = naming.iter().filter(|f| f.starts_with("instruments/")).collect();
+    assert!(bad.is_empty(), "these instrument files name App: {bad:?}");
+}
+
+#[test]
+fn the_reference_reader_resolves_super_and_groups() {
+    let parts: BTreeSet<String> = ["views", "state", "theme"].iter().map(|s| s.to_string()).collect();
+    let module = vec!["views".to_string(), "world".to_string()];
+    let code = "use super::occlusion;\nuse super::super::{state::Ui, theme};\nlet a = crate::app::App::new();";
+    let r = references(code, &module, &parts);
+    let expect: BTreeSet<String> = ["views", "state", "theme", SHELL]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(r, expect);
+    let mut edges = BTreeMap::new();
+    edges.insert("a".to_string(), BTreeSet::from(["b".to_string()]));
+    edges.insert("b".to_string(), BTreeSet::from(["a".to_string()]));
+    assert_eq!(
+        find_cycle(&edges),
+        Some(vec!["a".to_string(), "b".to_string(), "a".to_string()])
+    );
+}
