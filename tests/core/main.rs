@@ -1,7 +1,9 @@
 //! Core tests: the model, scenes, meshes and the CPU reference renderer, without wgpu or egui (they also run under `--no-default-features`).
 
+mod app_graph;
 mod cpu_render;
 mod extremes;
 mod fuzz_inputs;
 mod lessons;
 mod properties;
+mod set_model;
