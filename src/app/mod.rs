@@ -26,7 +26,7 @@ mod meshes;
 pub mod overlays;
 pub mod panels;
 pub mod state;
-mod theme;
+pub mod theme;
 pub mod viewport;
 pub mod views;
 pub mod world_camera;
@@ -240,7 +240,7 @@ impl App {
                 .resizable(true)
                 .default_size(470.0)
                 .size_range(COMMAND_MIN_WIDTH..=avail - GRAPHICS_MIN_WIDTH)
-                .frame(egui::Frame::NONE)
+                .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
                 .show(ui, |ui| {
                     let r = ui.max_rect();
                     self.command.show(ui, r, &mut self.state.scene);
@@ -250,6 +250,7 @@ impl App {
         let mut drawn = None;
         egui::CentralPanel::no_frame().show(ui, |ui| {
             let gfx = ui.available_rect_before_wrap();
+            // The gap between the views (transparent, so nothing, on a cleared window).
             ui.painter().rect_filled(gfx, 0.0, ui.visuals().panel_fill);
             let gap = 4.0;
             let mid = gfx.center().y;
@@ -307,8 +308,8 @@ impl App {
         self.lesson_panel(ui);
         let mut drawn = None;
         egui::CentralPanel::no_frame().show(ui, |ui| {
+            // The screen view covers `r` (black where it has no image yet).
             let r = ui.available_rect_before_wrap();
-            ui.painter().rect_filled(r, 0.0, egui::Color32::BLACK);
             self.screen_view(ui, r);
             drawn = Some(self.state.scene.clone());
             if self.lesson.session.is_none() {
@@ -385,6 +386,12 @@ impl App {
 }
 
 impl eframe::App for App {
+    /// The window is cleared to the panels' colour, so that in the real window the panels need
+    /// not fill themselves (see [`theme::panels_on_cleared_window`]).
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        theme::PANEL.to_normalized_gamma_f32()
+    }
+
     /// One frame, in the order things are drawn.
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
@@ -438,6 +445,8 @@ pub fn run() -> eframe::Result {
             let mut app = App::new(cc);
             app.run.started = Some(started);
             app.run.real_window = true;
+            // eframe clears the window to `clear_color` (the panels' colour) every frame.
+            theme::panels_on_cleared_window(&cc.egui_ctx);
             Ok(Box::new(app))
         }),
     )

@@ -8,6 +8,18 @@ use crate::shading::Light;
 /// Accent colour (selection, focus).
 pub const ACCENT: Color32 = Color32::from_rgb(255, 190, 70);
 
+/// The panels' background: the window's colour behind everything that has no colour of its own
+/// (the panels, the gap between the views, the world and command views).
+pub const PANEL: Color32 = Color32::from_rgb(28, 30, 36);
+
+/// For a window whose frame is cleared to [`PANEL`] before egui paints ([`eframe::App::clear_color`]):
+/// the panels then draw no background of their own. The picture is the same; on a software
+/// rasteriser (lavapipe) each window-sized fill costs about 40 ms a frame at 1280×800, and
+/// the clear costs nothing.
+pub fn panels_on_cleared_window(ctx: &egui::Context) {
+    ctx.style_mut_of(Theme::Dark, |style| style.visuals.panel_fill = Color32::TRANSPARENT);
+}
+
 /// Applies the theme to `ctx`: colours, text sizes and fonts (see [`fonts`]).
 pub fn apply(ctx: &egui::Context) {
     ctx.set_fonts(fonts());
@@ -25,7 +37,7 @@ pub fn apply(ctx: &egui::Context) {
         style.spacing.button_padding = egui::vec2(8.0, 3.0);
         style.spacing.interact_size.y = 24.0;
         let v = &mut style.visuals;
-        v.panel_fill = Color32::from_rgb(28, 30, 36);
+        v.panel_fill = PANEL;
         v.window_fill = Color32::from_rgb(34, 36, 44);
         v.extreme_bg_color = Color32::from_rgb(16, 17, 21);
         v.faint_bg_color = Color32::from_rgb(36, 38, 46);

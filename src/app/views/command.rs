@@ -478,7 +478,14 @@ impl CommandView {
 }
 
 fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
-    ui.painter().rect_filled(rect, 0.0, Color32::from_rgb(22, 24, 30));
+    // On the window's own background, outlined (a fill of its own costs a software rasteriser
+    // ~13 ms a frame at 1280×800).
+    ui.painter().rect_stroke(
+        rect,
+        0.0,
+        ui.visuals().widgets.noninteractive.bg_stroke,
+        egui::StrokeKind::Inside,
+    );
     app.view.hover_prev = app.view.hover.take();
     let explain_h = 46.0;
     let code_rect = egui::Rect::from_min_max(

@@ -154,18 +154,20 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, Color32::BLACK);
     let shown = fit_fov(scene, rect.width() / rect.height().max(1.0));
     let shown = instruments.screen_scene(shown);
     let texture = viewport.update(ui.ctx(), meshes, &shown, look.options, size);
-    if let Some(t) = texture {
-        painter.image(
+    // The image is opaque and covers the view: black underneath only when there is none (a
+    // second window-sized fill costs a software rasteriser as much as the image itself).
+    match texture {
+        Some(t) => painter.image(
             t.id,
             rect,
             Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
             Color32::WHITE,
-        );
-    }
+        ),
+        None => painter.rect_filled(rect, 0.0, Color32::BLACK),
+    };
     if let Some(e) = &viewport.error {
         painter.text(
             rect.center(),

@@ -163,7 +163,14 @@ fn show(
     let proj = Projector::new(camera, rect);
 
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, Color32::from_rgb(18, 20, 26));
+    // On the window's own background, outlined (a fill of its own costs a software rasteriser
+    // ~7 ms a frame at 1280×800).
+    painter.rect_stroke(
+        rect,
+        0.0,
+        ui.visuals().widgets.noninteractive.bg_stroke,
+        egui::StrokeKind::Inside,
+    );
     let scene = &*scene;
     let mut occ: Option<std::sync::Arc<Occlusion>> = None;
     if let Some(mesh) = meshes.coarse(&scene.object) {
