@@ -1,6 +1,10 @@
 //! Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`super::run`]): the camera
 //! orbits a little every frame so that each frame renders anew, and after N frames the
 //! statistics go to stderr and the window closes.
+//!
+//! To see where a frame goes, `LIGHTLAB_BENCH_VIEWS=screen,world,command` (any of them) shows
+//! only those views, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still (the screen view's
+//! image is then not rendered again; egui still draws the whole window every frame).
 
 use std::time::Instant;
 
@@ -9,6 +13,10 @@ use crate::scene::Camera;
 /// The measurement in progress.
 pub struct FrameBench {
     frames: usize,
+    /// The views to show, when `LIGHTLAB_BENCH_VIEWS` names them.
+    pub views: Option<super::Views>,
+    /// Whether the camera orbits (`LIGHTLAB_BENCH_STILL` unset).
+    orbit: bool,
     times: Vec<f64>,
     last: Option<Instant>,
 }
@@ -27,8 +35,18 @@ impl FrameBench {
     /// The measurement `LIGHTLAB_BENCH_FRAMES` asks for, if any.
     pub fn from_env() -> Option<Self> {
         let frames = std::env::var("LIGHTLAB_BENCH_FRAMES").ok()?.parse::<usize>().ok()?;
+        let views = std::env::var("LIGHTLAB_BENCH_VIEWS").ok().map(|v| {
+            let has = |name: &str| v.split(',').any(|x| x.trim() == name);
+            super::Views {
+                screen: has("screen"),
+                world: has("world"),
+                command: has("command"),
+            }
+        });
         Some(Self {
             frames,
+            views,
+            orbit: std::env::var_os("LIGHTLAB_BENCH_STILL").is_none(),
             times: Vec::new(),
             last: None,
         })
@@ -65,7 +83,9 @@ impl FrameBench {
             return true;
         }
         // Orbit a little so that every frame renders the scene anew.
-        super::views::screen::orbit(camera, egui::vec2(2.0, 0.0));
+        if self.orbit {
+            super::views::screen::orbit(camera, egui::vec2(2.0, 0.0));
+        }
         ctx.request_repaint();
         false
     }

@@ -147,6 +147,9 @@ impl App {
                 .map(panels::lights::new_light)
                 .collect();
         }
+        if let Some(views) = bench.as_ref().and_then(|b| b.views) {
+            state.views = views;
+        }
         let viewport = Viewport::new(render_state);
         let status = match &viewport.error {
             Some(e) => e.clone(),
@@ -427,7 +430,9 @@ impl eframe::App for App {
 ///
 /// Environment: `LIGHTLAB_FRESH=1` neither restores nor stores the state; `LIGHTLAB_BENCH_FRAMES=N`
 /// renders N frames (orbiting the camera), prints frame-time statistics to stderr and quits;
-/// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights.
+/// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights; `LIGHTLAB_BENCH_VIEWS` (e.g.
+/// `screen,world`) shows only those views and `LIGHTLAB_BENCH_STILL=1` keeps the camera still,
+/// so that the frame can be taken apart (see [`frame_bench`]).
 pub fn run() -> eframe::Result {
     let started = Instant::now();
     let options = eframe::NativeOptions {
@@ -436,6 +441,9 @@ pub fn run() -> eframe::Result {
             .with_title("lightlab — the classic illumination model")
             .with_inner_size([1280.0, 800.0])
             .with_min_inner_size([800.0, 560.0]),
+        // The screen view shows the renderer's own 8-bit values (what `lightlab render` stores
+        // in a PNG and the instruments quote), not values dithered by ±½ step.
+        dithering: false,
         ..Default::default()
     };
     eframe::run_native(
