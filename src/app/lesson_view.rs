@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use egui::text::{LayoutJob, TextFormat};
-use egui::{Color32, FontFamily, FontId, RichText, Ui};
+use egui::{FontFamily, FontId, RichText, TextStyle, Ui};
+use egui_commonmark::{CommonMarkCache, CommonMarkViewer};
 
 use super::action::{Action, Loaded, Outcome, StepMove};
 use super::state::LessonPlace;
@@ -30,10 +30,12 @@ impl LessonSession {
     }
 }
 
-/// The lesson part's state: the lesson open, the folder typed in the Lesson menu, and
-/// whether presentation mode is on.
+/// The lesson part's state: the lesson open, the folder typed in the Lesson menu, whether
+/// presentation mode is on, and the Markdown viewer's cache.
 #[derive(Default)]
 pub struct LessonView {
+    /// What the Markdown viewer keeps between frames.
+    markdown: CommonMarkCache,
     /// The lesson open (lesson mode), if any.
     pub session: Option<LessonSession>,
     /// The lesson folder typed in the Lesson menu.
@@ -183,8 +185,9 @@ impl LessonView {
     /// The lesson panel: step number and title, the text and the "Try this" list, and the
     /// step buttons; in presentation mode in large type. `graphics_min_width` is what it
     /// leaves the graphics where it can. Returns the button pressed.
-    pub fn panel(&self, ui: &mut Ui, graphics_min_width: f32) -> Option<Action> {
+    pub fn panel(&mut self, ui: &mut Ui, graphics_min_width: f32) -> Option<Action> {
         let s = self.session.as_ref()?;
+        let cache = &mut self.markdown;
         let big = self.presenting;
         let scale = if big { 1.85 } else { 1.0 };
         let width = ui.ctx().content_rect().width();
@@ -227,7 +230,7 @@ impl LessonView {
                 .auto_shrink([false, false])
                 .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
                 .show(ui, |ui| {
-                    markdown(ui, &step.text, 15.0 * scale);
+                    markdown(ui, cache, &step.text, 15.0 * scale);
                     if !step.try_this.is_empty() {
                         ui.add_space(10.0 * scale);
                         ui.label(
@@ -236,9 +239,8 @@ impl LessonView {
                                 .strong()
                                 .color(theme::ACCENT),
                         );
-                        for t in &step.try_this {
-                            bullet(ui, inline_job(ui, t, 15.0 * scale), 15.0 * scale);
-                        }
+                        let list: String = step.try_this.iter().map(|t| format!("- {t}\n")).collect();
+                        markdown(ui, cache, &list, 15.0 * scale);
                     }
                 });
             ui.separator();
@@ -364,155 +366,19 @@ pub fn printable(ctx: &egui::Context, text: &str, family: &FontFamily) -> String
     })
 }
 
-/// A bullet line: `•` then `job`, wrapped with a hanging indent.
-fn bullet(ui: &mut Ui, job: LayoutJob, size: f32) {
-    ui.horizontal_top(|ui| {
-        ui.add_space(size * 0.4);
-        ui.label(RichText::new("•").size(size).color(theme::ACCENT));
-        ui.add(egui::Label::new(job).wrap());
+/// Shows `text` (CommonMark: headings, paragraphs, lists, code, emphasis) at body size `size`
+/// points, headings and code scaled with it; characters the fonts cannot draw get stand-ins
+/// ([`printable`]).
+fn markdown(ui: &mut Ui, cache: &mut CommonMarkCache, text: &str, size: f32) {
+    let text = printable(ui.ctx(), text, &FontFamily::Proportional);
+    ui.scope(|ui| {
+        // The body's family also has the icon of a code block's copy button (egui draws a
+        // button's text in the body font); the text itself is already printable without it.
+        let body = FontFamily::Name(theme::LESSON_TEXT.into());
+        let styles = &mut ui.style_mut().text_styles;
+        styles.insert(TextStyle::Body, FontId::new(size, body));
+        styles.insert(TextStyle::Heading, FontId::new(size * 1.45, FontFamily::Proportional));
+        styles.insert(TextStyle::Monospace, FontId::new(size * 0.95, FontFamily::Monospace));
+        CommonMarkViewer::new().show(ui, cache, &text);
     });
-}
-
-/// `text` with `` `code` `` and `**bold**` spans, as one wrapping layout job.
-fn inline_job(ui: &Ui, text: &str, size: f32) -> LayoutJob {
-    let normal = TextFormat {
-        font_id: FontId::new(size, FontFamily::Proportional),
-        color: ui.visuals().text_color(),
-        ..Default::default()
-    };
-    let strong = TextFormat {
-        color: ui.visuals().strong_text_color(),
-        ..normal.clone()
-    };
-    let code = TextFormat {
-        font_id: FontId::new(size * 0.95, FontFamily::Monospace),
-        color: Color32::from_rgb(255, 214, 140),
-        background: ui.visuals().code_bg_color,
-        ..Default::default()
-    };
-    let mut job = LayoutJob::default();
-    let (mut in_code, mut in_bold) = (false, false);
-    let mut rest = text;
-    while !rest.is_empty() {
-        let next_code = rest.find('`');
-        let next_bold = if in_code { None } else { rest.find("**") };
-        let (cut, marker) = match (next_code, next_bold) {
-            (Some(c), Some(b)) if b < c => (b, 2),
-            (Some(c), _) => (c, 1),
-            (None, Some(b)) => (b, 2),
-            (None, None) => (rest.len(), 0),
-        };
-        let fmt = if in_code {
-            &code
-        } else if in_bold {
-            &strong
-        } else {
-            &normal
-        };
-        if cut > 0 {
-            job.append(
-                &printable(ui.ctx(), &rest[..cut], &fmt.font_id.family),
-                0.0,
-                fmt.clone(),
-            );
-        }
-        match marker {
-            1 => in_code = !in_code,
-            2 => in_bold = !in_bold,
-            _ => {}
-        }
-        rest = rest.get(cut + marker..).unwrap_or("");
-    }
-    job
-}
-
-/// Shows a little Markdown: `#` headings, paragraphs (lines joined), `-`/`*` bullet lists,
-/// indented (4 spaces) or fenced code blocks, and inline `` `code` `` / `**bold**`.
-pub fn markdown(ui: &mut Ui, text: &str, size: f32) {
-    let mut para = String::new();
-    let mut code_block: Vec<&str> = Vec::new();
-    let mut fenced = false;
-    let flush_para = |ui: &mut Ui, para: &mut String| {
-        if !para.trim().is_empty() {
-            let job = inline_job(ui, para.trim(), size);
-            ui.add(egui::Label::new(job).wrap());
-            ui.add_space(size * 0.5);
-        }
-        para.clear();
-    };
-    let flush_code = |ui: &mut Ui, lines: &mut Vec<&str>| {
-        if !lines.is_empty() {
-            let t = printable(ui.ctx(), &lines.join("\n"), &FontFamily::Monospace);
-            egui::Frame::new()
-                .fill(ui.visuals().code_bg_color)
-                .inner_margin(size * 0.4)
-                .corner_radius(4.0)
-                .show(ui, |ui| {
-                    ui.label(
-                        RichText::new(t)
-                            .monospace()
-                            .size(size * 0.9)
-                            .color(Color32::from_rgb(255, 214, 140)),
-                    );
-                });
-            ui.add_space(size * 0.5);
-        }
-        lines.clear();
-    };
-    for line in text.lines() {
-        if line.trim_start().starts_with("```") {
-            if fenced {
-                flush_code(ui, &mut code_block);
-            } else {
-                flush_para(ui, &mut para);
-            }
-            fenced = !fenced;
-            continue;
-        }
-        if fenced {
-            code_block.push(line);
-            continue;
-        }
-        if let Some(code) = line.strip_prefix("    ").or_else(|| line.strip_prefix('\t'))
-            && para.is_empty()
-        {
-            code_block.push(code);
-            continue;
-        }
-        flush_code(ui, &mut code_block);
-        let t = line.trim();
-        if t.is_empty() {
-            flush_para(ui, &mut para);
-        } else if t.starts_with('#') {
-            flush_para(ui, &mut para);
-            let level = t.chars().take_while(|c| *c == '#').count();
-            let h = t.trim_start_matches('#').trim();
-            let s = size
-                * if level <= 1 {
-                    1.45
-                } else if level == 2 {
-                    1.25
-                } else {
-                    1.1
-                };
-            ui.add_space(size * 0.3);
-            ui.label(
-                RichText::new(printable(ui.ctx(), h, &FontFamily::Proportional))
-                    .size(s)
-                    .strong(),
-            );
-            ui.add_space(size * 0.2);
-        } else if let Some(item) = t.strip_prefix("- ").or_else(|| t.strip_prefix("* ")) {
-            flush_para(ui, &mut para);
-            let job = inline_job(ui, item, size);
-            bullet(ui, job, size);
-        } else {
-            if !para.is_empty() {
-                para.push(' ');
-            }
-            para.push_str(t);
-        }
-    }
-    flush_code(ui, &mut code_block);
-    flush_para(ui, &mut para);
 }

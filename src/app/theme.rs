@@ -52,8 +52,13 @@ pub fn apply(ctx: &egui::Context) {
     });
 }
 
+/// The font family of a lesson's text: the proportional fonts, then egui's emoji-icon font,
+/// which has the icons (🗐 / ✔) of a code block's copy button.
+pub const LESSON_TEXT: &str = "lightlab-lesson-text";
+
 /// egui's built-in fonts, with the monospace font (Hack) added as the last fallback of the
 /// proportional family: Ubuntu Light has no arrows (→ ← ↑ ↓ ⇒), which lessons and hints use.
+/// Also the [`LESSON_TEXT`] family.
 pub fn fonts() -> egui::FontDefinitions {
     let mut fonts = egui::FontDefinitions::default();
     if fonts.font_data.contains_key("Hack")
@@ -62,6 +67,18 @@ pub fn fonts() -> egui::FontDefinitions {
     {
         family.push("Hack".to_owned());
     }
+    let icons = "emoji-icon-font";
+    fonts.font_data.insert(
+        icons.to_owned(),
+        std::sync::Arc::new(egui::FontData::from_static(epaint_default_fonts::EMOJI_ICON)),
+    );
+    let mut lesson = fonts
+        .families
+        .get(&FontFamily::Proportional)
+        .cloned()
+        .unwrap_or_default();
+    lesson.push(icons.to_owned());
+    fonts.families.insert(FontFamily::Name(LESSON_TEXT.into()), lesson);
     fonts
 }
 
