@@ -33,8 +33,6 @@ pub mod world_camera;
 
 use std::time::Instant;
 
-use egui::Rect;
-
 pub use action::{Action, StepMove};
 pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
@@ -45,11 +43,6 @@ pub use state::{LessonPlace, Tab, UiState, Views};
 use crate::scene::Scene;
 use meshes::MeshCache;
 use viewport::Viewport;
-
-/// The command view's narrowest width beside the graphics, points.
-const COMMAND_MIN_WIDTH: f32 = 320.0;
-/// The narrowest the screen and world views get when the command view is beside them, points.
-const GRAPHICS_MIN_WIDTH: f32 = 300.0;
 
 /// The key under which the state is stored between runs.
 pub const STORAGE_KEY: &str = "lightlab-state";
@@ -185,204 +178,6 @@ impl App {
         self.world
             .gizmo(&self.state.world_camera, self.state.scene.lights.get(i)?)
     }
-
-    /// Applies each of `actions` in turn.
-    fn apply_all(&mut self, actions: impl IntoIterator<Item = Action>) {
-        for a in actions {
-            let _ = self.apply(a);
-        }
-    }
-
-    /// The top bar, the status bar, the controls and the lesson panel, then the central views;
-    /// returns the scene as the views drew it.
-    fn panels_and_views(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
-        let actions = bars::top_bar(ui, &mut self.state, &mut self.instruments.state.open, &mut self.lesson);
-        self.apply_all(actions);
-        let figures = bars::Figures {
-            backend: self.viewport.backend_name(),
-            triangles: self
-                .meshes
-                .full(&self.state.scene.object)
-                .map(|m| m.triangle_count())
-                .unwrap_or(0),
-            lights: self.state.scene.lights.len(),
-            render_ms: self.viewport.last_render_ms,
-        };
-        self.status_bar.show(ui, &self.status, figures);
-        let counts = self.viewport.sample_counts();
-        let action = self.panels.show(ui, &mut self.state, &counts, &self.status);
-        self.apply_all(action);
-        self.lesson_panel(ui);
-        self.central(ui)
-    }
-
-    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
-        let action = self.lesson.panel(ui, GRAPHICS_MIN_WIDTH);
-        self.apply_all(action);
-    }
-
-    /// The central area: the screen and world views (one above the other when both are on)
-    /// and the command view beside them, or alone. Returns the scene as the views drew it.
-    fn central(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
-        let v = self.state.views;
-        let graphics = v.screen || v.world;
-        // On a narrow window (or a large UI scale, or beside a lesson) the command view would
-        // squeeze the screen view to nothing: it then waits until there is room, and the
-        // screen view says so. It may never take the graphics below GRAPHICS_MIN_WIDTH.
-        let avail = ui.available_rect_before_wrap().width();
-        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH && (self.lesson.session.is_none() || avail >= 880.0);
-        self.command.hidden = v.command && graphics && !room;
-        if self.command.hidden {
-            self.command.cell_rects.clear();
-        }
-        if v.command && graphics && room {
-            egui::Panel::right("command-panel")
-                .resizable(true)
-                .default_size(470.0)
-                .size_range(COMMAND_MIN_WIDTH..=avail - GRAPHICS_MIN_WIDTH)
-                .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
-                .show(ui, |ui| {
-                    let r = ui.max_rect();
-                    self.command.show(ui, r, &mut self.state.scene);
-                    ui.allocate_rect(r, egui::Sense::hover());
-                });
-        }
-        let mut drawn = None;
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            let gfx = ui.available_rect_before_wrap();
-            // The gap between the views (transparent, so nothing, on a cleared window).
-            ui.painter().rect_filled(gfx, 0.0, ui.visuals().panel_fill);
-            let gap = 4.0;
-            let mid = gfx.center().y;
-            let (top, bottom) = (
-                Rect::from_min_max(gfx.min, egui::pos2(gfx.max.x, mid - gap * 0.5)),
-                Rect::from_min_max(egui::pos2(gfx.min.x, mid + gap * 0.5), gfx.max),
-            );
-            if v.screen {
-                self.screen_view(ui, if v.world { top } else { gfx });
-            }
-            if v.world {
-                self.world_view(ui, if v.screen { bottom } else { gfx });
-            }
-            drawn = Some(self.state.scene.clone());
-            if v.command && !graphics {
-                self.command.show(ui, gfx, &mut self.state.scene);
-            }
-        });
-        drawn
-    }
-
-    fn screen_view(&mut self, ui: &mut egui::Ui, rect: Rect) {
-        let look = views::screen::Look {
-            home_camera: self.state.home_camera,
-            render_scale: self.state.render_scale,
-            options: self.state.draw_options(),
-            command_hidden: self.command.hidden,
-        };
-        let tools = views::screen::Tools {
-            viewport: &mut self.viewport,
-            meshes: &mut self.meshes,
-            instruments: &mut self.instruments,
-        };
-        let action = self.screen.show(ui, rect, &mut self.state.scene, &look, tools);
-        self.apply_all(action);
-    }
-
-    fn world_view(&mut self, ui: &mut egui::Ui, rect: Rect) {
-        let edits = views::world::Edits {
-            camera: &mut self.state.world_camera,
-            selected_light: &mut self.state.selected_light,
-        };
-        let reads = views::world::Reads {
-            encoding: self.state.encoding,
-            screen_aspect: self.screen.aspect,
-            instruments: &self.instruments,
-        };
-        self.world
-            .show(ui, rect, &mut self.state.scene, edits, reads, &mut self.meshes);
-    }
-
-    /// Presentation mode without the panels: the lesson in large type beside the screen view,
-    /// filling the window. Returns the scene as the view drew it.
-    fn presentation(&mut self, ui: &mut egui::Ui) -> Option<Scene> {
-        self.lesson_panel(ui);
-        let mut drawn = None;
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            // The screen view covers `r` (black where it has no image yet).
-            let r = ui.available_rect_before_wrap();
-            self.screen_view(ui, r);
-            drawn = Some(self.state.scene.clone());
-            if self.lesson.session.is_none() {
-                let hint = "Presentation — F5 or Esc leaves · Tab shows the panels";
-                ui.painter().text(
-                    r.left_bottom() + egui::vec2(16.0, -16.0),
-                    egui::Align2::LEFT_BOTTOM,
-                    hint,
-                    egui::FontId::proportional(18.0),
-                    ui.visuals().weak_text_color(),
-                );
-            }
-        });
-        drawn
-    }
-
-    /// The instruments window (when open); the term views set the screen view's term.
-    fn instruments_window(&mut self, ctx: &egui::Context) {
-        let mesh = self.meshes.full(&self.state.scene.object).ok();
-        let inputs = instruments::Inputs {
-            scene: &self.state.scene,
-            mesh: mesh.as_deref(),
-            encoding: self.state.encoding,
-        };
-        if self.instruments.window(ctx, inputs, &mut self.state.term) {
-            ctx.request_repaint();
-        }
-    }
-
-    /// The first frame's chores and the UI scale: a zoom made with Ctrl + / − is kept.
-    fn frame_start(&mut self, ctx: &egui::Context) {
-        if self.run.frames == 0
-            && let Some(t0) = self.run.started
-        {
-            eprintln!(
-                "lightlab: first frame {:.0} ms after start",
-                t0.elapsed().as_secs_f64() * 1e3
-            );
-        }
-        if std::mem::take(&mut self.run.reopen_on_start) {
-            self.reopen_lesson();
-        }
-        self.run.frames += 1;
-        let z = ctx.zoom_factor();
-        if (z - self.run.applied_scale).abs() > 1e-4 {
-            self.state.ui_scale = z;
-            self.run.applied_scale = z;
-        }
-    }
-
-    /// The frame's end: a UI scale set in the top bar, a repaint when the scene changed after
-    /// the views drew it, the undo history, and the frame bench.
-    fn frame_end(&mut self, ctx: &egui::Context, drawn: Option<Scene>) {
-        if (self.state.ui_scale - self.run.applied_scale).abs() > 1e-4 {
-            self.run.applied_scale = self.state.ui_scale;
-            ctx.set_zoom_factor(self.state.ui_scale);
-        }
-        // An edit made after the views were drawn (command view, windows) shows next frame.
-        if drawn.as_ref() != Some(&self.state.scene) {
-            ctx.request_repaint();
-        }
-        self.history.feed(ctx.input(|i| i.time), &self.state);
-        if let Some(b) = &mut self.run.bench {
-            let about = frame_bench::About {
-                lights: self.state.scene.lights.len(),
-                backend: self.viewport.backend_name(),
-                render_ms: self.viewport.last_render_ms,
-            };
-            if b.step(ctx, &mut self.state.scene.camera, about) {
-                self.run.bench = None;
-            }
-        }
-    }
 }
 
 impl eframe::App for App {
@@ -404,7 +199,9 @@ impl eframe::App for App {
         let shortcuts = keys::read(&ctx, modes);
         self.apply_all(shortcuts);
         let drawn = if self.lesson.presenting && !self.lesson.panels_shown {
-            self.presentation(ui)
+            // Presentation without the panels: the lesson in large type beside the screen view.
+            self.lesson_panel(ui);
+            self.central(ui, true)
         } else {
             self.panels_and_views(ui)
         };
@@ -419,6 +216,123 @@ impl eframe::App for App {
         self.state.instruments = self.instruments.state.clone();
         if self.run.persist {
             eframe::set_value(storage, STORAGE_KEY, &self.state);
+        }
+    }
+}
+
+/// The frame's steps, in the order `ui` above takes them.
+impl App {
+    /// The first frame's chores and the UI scale: a zoom made with Ctrl + / − is kept.
+    fn frame_start(&mut self, ctx: &egui::Context) {
+        if self.run.frames == 0
+            && let Some(t0) = self.run.started
+        {
+            eprintln!(
+                "lightlab: first frame {:.0} ms after start",
+                t0.elapsed().as_secs_f64() * 1e3
+            );
+        }
+        if std::mem::take(&mut self.run.reopen_on_start) {
+            self.reopen_lesson();
+        }
+        self.run.frames += 1;
+        let z = ctx.zoom_factor();
+        if (z - self.run.applied_scale).abs() > 1e-4 {
+            self.state.ui_scale = z;
+            self.run.applied_scale = z;
+        }
+    }
+
+    /// The top bar, the status bar, the controls and the lesson panel, then the central views;
+    /// returns the scene as the views drew it.
+    fn panels_and_views(&mut self, ui: &mut egui::Ui) -> Scene {
+        let actions = bars::top_bar(ui, &mut self.state, &mut self.instruments.state.open, &mut self.lesson);
+        self.apply_all(actions);
+        let figures = bars::Figures {
+            backend: self.viewport.backend_name(),
+            triangles: self
+                .meshes
+                .full(&self.state.scene.object)
+                .map(|m| m.triangle_count())
+                .unwrap_or(0),
+            lights: self.state.scene.lights.len(),
+            render_ms: self.viewport.last_render_ms,
+        };
+        self.status_bar.show(ui, &self.status, figures);
+        let counts = self.viewport.sample_counts();
+        let action = self.panels.show(ui, &mut self.state, &counts, &self.status);
+        self.apply_all(action);
+        self.lesson_panel(ui);
+        self.central(ui, false)
+    }
+
+    fn lesson_panel(&mut self, ui: &mut egui::Ui) {
+        let action = self.lesson.panel(ui, views::GRAPHICS_MIN_WIDTH);
+        self.apply_all(action);
+    }
+
+    /// The central views (see [`views::Central`]); returns the scene as they drew it.
+    fn central(&mut self, ui: &mut egui::Ui, presenting: bool) -> Scene {
+        let central = views::Central {
+            state: &mut self.state,
+            viewport: &mut self.viewport,
+            meshes: &mut self.meshes,
+            instruments: &mut self.instruments,
+            screen: &mut self.screen,
+            world: &mut self.world,
+            command: &mut self.command,
+        };
+        let in_lesson = self.lesson.session.is_some();
+        let (drawn, actions) = if presenting {
+            central.presentation(ui, in_lesson)
+        } else {
+            central.show(ui, in_lesson)
+        };
+        self.apply_all(actions);
+        drawn
+    }
+
+    /// The instruments window (when open); the term views set the screen view's term.
+    fn instruments_window(&mut self, ctx: &egui::Context) {
+        let mesh = self.meshes.full(&self.state.scene.object).ok();
+        let inputs = instruments::Inputs {
+            scene: &self.state.scene,
+            mesh: mesh.as_deref(),
+            encoding: self.state.encoding,
+        };
+        if self.instruments.window(ctx, inputs, &mut self.state.term) {
+            ctx.request_repaint();
+        }
+    }
+
+    /// The frame's end: a UI scale set in the top bar, a repaint when the scene changed after
+    /// the views drew it, the undo history, and the frame bench.
+    fn frame_end(&mut self, ctx: &egui::Context, drawn: Scene) {
+        if (self.state.ui_scale - self.run.applied_scale).abs() > 1e-4 {
+            self.run.applied_scale = self.state.ui_scale;
+            ctx.set_zoom_factor(self.state.ui_scale);
+        }
+        // An edit made after the views were drawn (command view, windows) shows next frame.
+        if drawn != self.state.scene {
+            ctx.request_repaint();
+        }
+        self.history.feed(ctx.input(|i| i.time), &self.state);
+        if let Some(b) = &mut self.run.bench {
+            let about = frame_bench::About {
+                lights: self.state.scene.lights.len(),
+                backend: self.viewport.backend_name(),
+                render_ms: self.viewport.last_render_ms,
+            };
+            if b.step(ctx, &mut self.state.scene.camera, about) {
+                self.run.bench = None;
+            }
+        }
+    }
+
+    /// Applies each of `actions` in turn.
+    fn apply_all(&mut self, actions: impl IntoIterator<Item = Action>) {
+        for a in actions {
+            let _ = self.apply(a);
         }
     }
 }
