@@ -362,7 +362,11 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
                     t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
                     let l_plus_v = l + v;
                     if (safe_length(l_plus_v) >= HALF_VECTOR_MIN) {
-                        let c = cos_power(n, safe_normalize(l_plus_v), shininess);
+                        // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights all of N·L > 0.
+                        var c = 1.0;
+                        if (shininess != 0.0) {
+                            c = cos_power(n, safe_normalize(l_plus_v), shininess);
+                        }
                         if (c > 0.0) {
                             t.specular = t.specular + scale * c * light.specular.rgb;
                         }

@@ -242,3 +242,21 @@ fn textbook_cutoff_180_lights_the_backward_axis() {
     }
     assert!(below > 0, "no direction exercised a dot product below −1");
 }
+
+#[test]
+fn opengl_shininess_0_lights_where_n_dot_h_is_negative() {
+    // OpenGL's specular is (max(N·H, 0))^s; with s = 0 that is 0^0 = 1 wherever N·L > 0, also
+    // where N·H ≤ 0 (the eye far below the surface): Ks·Ls = 1 (Mesa gives it too). Before: 0.
+    // N = z, L = (1, 0, 0.2)/|.|, V = (−1, 0, −0.9)/|.|: N·L > 0, N·H < 0.
+    let l = DVec3::new(1.0, 0.0, 0.2).normalize();
+    let v = DVec3::new(-1.0, 0.0, -0.9).normalize();
+    let viewer = Viewer {
+        eye: v * 3.0,
+        direction: v,
+        local: false,
+    };
+    let light = Light::white(LightKind::Directional { direction: -l });
+    let e = eval_at(Model::OpenGl, &[light], &shiny(0.0), DVec3::ZERO, DVec3::Z, viewer);
+    assert!(e.lights[0].spec_cos < 0.0);
+    assert_eq!(e.lights[0].specular, Rgb::ONE);
+}

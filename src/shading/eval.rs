@@ -263,10 +263,14 @@ pub fn evaluate_with(
                     t.ambient = scale * material.ambient * light.ambient;
                     if t.n_dot_l > 0.0 {
                         t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
-                        let p = if h_defined {
-                            cos_power(n, t.r_or_h, material.shininess)
-                        } else {
+                        // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights the whole N·L > 0
+                        // side, as the spec and Mesa do, also where N·H ≤ 0.
+                        let p = if !h_defined {
                             0.0
+                        } else if material.shininess == 0.0 {
+                            1.0
+                        } else {
+                            cos_power(n, t.r_or_h, material.shininess)
                         };
                         if p > 0.0 {
                             t.specular = scale * p * material.specular * light.specular;

@@ -156,3 +156,26 @@ fn cutoff_90_edge_is_inside_on_the_gpu() {
     assert!(covered > 1000);
     assert_eq!((cpu, gpu), (covered, covered));
 }
+
+#[test]
+fn opengl_shininess_0_lights_where_n_dot_h_is_negative_on_the_gpu() {
+    // (max(N·H, 0))^0 = 1 wherever N·L > 0: the plane seen from below (N·V < 0) with the light
+    // above it, where N·H < 0. The specular term is Ks·Ls = 1 on every covered pixel of both
+    // renderers (before: 0 on both; Mesa gives 1).
+    let text = "model = \"opengl\"\n[object]\nshape = \"plane\"\n[camera]\neye = [-3.0, -2.7, 0.0]\nlocal_viewer = false\n\
+                [material]\nspecular = [1.0, 1.0, 1.0]\nshininess = 0.0\n\
+                [[light]]\ntype = \"directional\"\ndirection = [-1.0, -0.2, 0.0]\n";
+    let mut g = gpu();
+    let p = render_both(&mut g, "shininess-0", text, 64, Term::Specular);
+    let covered = p.covered.iter().filter(|&&c| c).count();
+    let full = |img: &[u8]| {
+        img.chunks_exact(3)
+            .zip(&p.covered)
+            .filter(|(px, c)| **c && px.iter().all(|&x| x == 255))
+            .count()
+    };
+    let (cpu, gpu) = (full(&p.cpu), full(&p.gpu));
+    eprintln!("shininess 0, N·H < 0: specular 1 at cpu {cpu} gpu {gpu} of {covered} covered pixels");
+    assert!(covered > 500);
+    assert_eq!((cpu, gpu), (covered, covered));
+}
