@@ -1,7 +1,8 @@
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use crate::scene::SceneError;
+use crate::scene::diagnostics::{Located, format_invalid};
 
 /// One thing wrong in a lesson file, located by line and column (1-based) and key path
 /// (e.g. `step[2].scene`).
@@ -50,15 +51,10 @@ impl LessonError {
     }
 }
 
-fn format_invalid(path: &Path, problems: &[LessonProblem]) -> String {
-    let mut s = String::new();
-    for (i, p) in problems.iter().enumerate() {
-        if i > 0 {
-            s.push('\n');
-        }
-        s.push_str(&format!("{}:{}:{}: {}", path.display(), p.line, p.column, p));
+impl Located for LessonProblem {
+    fn line_column(&self) -> (usize, usize) {
+        (self.line, self.column)
     }
-    s
 }
 
 impl fmt::Display for LessonProblem {

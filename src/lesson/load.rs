@@ -9,6 +9,7 @@ use toml::Spanned;
 
 use super::{Lesson, LessonError, LessonProblem, Step};
 use crate::scene;
+use crate::scene::diagnostics::Diagnostics;
 
 type S<T> = Spanned<T>;
 
@@ -92,43 +93,47 @@ pub fn load(path: &Path) -> Result<Lesson, LessonError> {
 /// read from `dir`.
 pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError> {
     let mut cx = Cx {
-        src: text,
-        problems: Vec::new(),
+        diagnostics: Diagnostics::new(text),
+        scene_errors: Vec::new(),
     };
-    let lesson = match toml::from_str::<RawLesson>(text) {
-        Ok(raw) => Some(cx.lesson(raw, path, dir)),
-        Err(e) => {
-            let at = e.span().map(|s| s.start).unwrap_or(0);
-            let message = e.message().trim().replace('\n', " ");
-            let key = scene::locate::key_at(text, at);
-            cx.push(at..at, &key, message, None);
-            None
-        }
-    };
+    let lesson = cx
+        .diagnostics
+        .parse_toml::<RawLesson>()
+        .map(|raw| cx.lesson(raw, path, dir));
+    // TOML's own error (if any) carries no scene error.
+    cx.scene_errors.resize_with(cx.diagnostics.problems.len(), || None);
     match lesson {
-        Some(l) if cx.problems.is_empty() => Ok(l),
+        Some(l) if cx.diagnostics.problems.is_empty() => Ok(l),
         _ => Err(LessonError::Invalid {
             path: path.to_path_buf(),
-            problems: cx.problems,
+            problems: cx
+                .diagnostics
+                .problems
+                .into_iter()
+                .zip(cx.scene_errors)
+                .map(|(p, scene_error)| LessonProblem {
+                    line: p.line,
+                    column: p.column,
+                    key: p.key,
+                    message: p.message,
+                    scene_error,
+                })
+                .collect(),
         }),
     }
 }
 
+/// The lesson's located problems (the scene files' shared diagnostics) and, beside each, the
+/// broken step scene's own error where there is one.
 struct Cx<'a> {
-    src: &'a str,
-    problems: Vec<LessonProblem>,
+    diagnostics: Diagnostics<'a>,
+    scene_errors: Vec<Option<scene::SceneError>>,
 }
 
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
-        let (line, column) = scene::locate::line_col(self.src, span.start);
-        self.problems.push(LessonProblem {
-            line,
-            column,
-            key: key.to_string(),
-            message,
-            scene_error,
-        });
+        self.diagnostics.push(span, key, message);
+        self.scene_errors.push(scene_error);
     }
 
     /// A required, non-empty string.

@@ -1,6 +1,8 @@
 use std::fmt;
 use std::path::PathBuf;
 
+use super::diagnostics::format_invalid;
+
 /// One thing wrong in a scene file, located by line and column (1-based) and key path
 /// (e.g. `light[2].cutoff`).
 #[derive(Clone, Debug, PartialEq)]
@@ -31,17 +33,6 @@ impl SceneError {
             _ => &[],
         }
     }
-}
-
-fn format_invalid(path: &std::path::Path, problems: &[Problem]) -> String {
-    let mut s = String::new();
-    for (i, p) in problems.iter().enumerate() {
-        if i > 0 {
-            s.push('\n');
-        }
-        s.push_str(&format!("{}:{}:{}: {}", path.display(), p.line, p.column, p));
-    }
-    s
 }
 
 impl fmt::Display for Problem {

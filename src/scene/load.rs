@@ -8,6 +8,7 @@ use glam::DVec3;
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::diagnostics::Diagnostics;
 use super::ranges::{self, COLOR_MAX, COORD_MAX};
 use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
 use crate::shading::{Attenuation, Light, LightKind, Material, Model, Rgb};
@@ -125,20 +126,8 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
 /// Parses and validates scene text. `path` is only used in messages; relative OBJ paths
 /// resolve against `base_dir` (the current directory when `None`).
 pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, SceneError> {
-    let mut cx = Cx {
-        src: text,
-        problems: Vec::new(),
-    };
-    let scene = match toml::from_str::<RawScene>(text) {
-        Ok(raw) => Some(cx.scene(raw, base_dir)),
-        Err(e) => {
-            let at = e.span().map(|s| s.start).unwrap_or(0);
-            let message = e.message().trim().replace('\n', " ");
-            let key = super::locate::key_at(text, at);
-            cx.push(at..at, &key, message);
-            None
-        }
-    };
+    let mut cx = Diagnostics::new(text);
+    let scene = cx.parse_toml::<RawScene>().map(|raw| cx.scene(raw, base_dir));
     match scene {
         Some(s) if cx.problems.is_empty() => Ok(s),
         _ => Err(SceneError::Invalid {
@@ -148,10 +137,8 @@ pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, 
     }
 }
 
-struct Cx<'a> {
-    src: &'a str,
-    problems: Vec<Problem>,
-}
+/// The scene file's checks are methods of its diagnostics: each records what it finds wrong.
+type Cx<'a> = Diagnostics<'a>;
 
 fn fmt_num(x: f64) -> String {
     if x.abs() >= 1e6 && x.is_finite() {
@@ -162,16 +149,6 @@ fn fmt_num(x: f64) -> String {
 }
 
 impl Cx<'_> {
-    fn push(&mut self, span: Range<usize>, key: &str, message: String) {
-        let (line, column) = super::locate::line_col(self.src, span.start);
-        self.problems.push(Problem {
-            line,
-            column,
-            key: key.to_string(),
-            message,
-        });
-    }
-
     fn number(&mut self, v: &S<f64>, key: &str, min: f64, max: f64, range: &str) -> f64 {
         let x = *v.get_ref();
         if !x.is_finite() {
@@ -467,6 +444,8 @@ impl Cx<'_> {
         Object::Shape { shape, detail }
     }
 
+    /// One `[[light]]` table, in its steps: kind, colours, keys the kind does not use, position
+    /// and direction, attenuation, cone.
     fn light(&mut self, raw: &S<RawLight>, i: usize, model: Model) -> Light {
         let span = raw.span();
         let r = raw.get_ref();
@@ -475,20 +454,55 @@ impl Cx<'_> {
             .position
             .as_ref()
             .map(|p| (self.homogeneous(p, &k("position")), p.span()));
-        let kind_name = match (&r.kind, &homogeneous) {
-            (Some(t), _) => self.choice(t, &k("type"), &[("directional", 0), ("point", 1), ("spot", 2)]),
-            // OpenGL's GL_POSITION alone says which: w = 0 directional, else point.
-            (None, Some((Some((_, Some(w))), _))) => Some(if *w == 0.0 { 0 } else { 1 }),
+        let kind = self.light_kind(r, span.clone(), &homogeneous, &k);
+        let mut light = self.light_colours(r, &k);
+        let Some(kind) = kind else { return light };
+        self.unused_light_keys(r, &kind, &k);
+        let (position, direction) = self.light_place(r, &kind, homogeneous, span.clone(), &k);
+        let attenuation = self.light_attenuation(r, &k);
+        light.kind = match kind {
+            LightKind::Directional { .. } => LightKind::Directional { direction },
+            LightKind::Point { .. } => LightKind::Point { position, attenuation },
+            LightKind::Spot { .. } => {
+                let (cutoff, exponent) = self.light_cone(r, span, model, &k);
+                LightKind::Spot {
+                    position,
+                    direction,
+                    cutoff,
+                    exponent,
+                    attenuation,
+                }
+            }
+        };
+        light
+    }
+
+    /// The light's kind from `type`, or from OpenGL's `position` `[x, y, z, w]` alone (w = 0
+    /// directional, else point); its parameters are filled in by the later steps.
+    fn light_kind(
+        &mut self,
+        r: &RawLight,
+        span: Range<usize>,
+        homogeneous: &Option<Homogeneous>,
+        k: &dyn Fn(&str) -> String,
+    ) -> Option<LightKind> {
+        match (&r.kind, homogeneous) {
+            (Some(t), _) => self.choice(t, &k("type"), &LIGHT_KINDS.map(|l| (l.name(), l))),
+            (None, Some((Some((_, Some(w))), _))) => Some(LIGHT_KINDS[if *w == 0.0 { 0 } else { 1 }]),
             (None, Some((None, _))) => None, // the position's own problem is reported
             (None, _) => {
                 self.missing(
-                    span.clone(),
+                    span,
                     &k("type"),
                     "`type` = \"directional\", \"point\" or \"spot\" (or OpenGL's `position` = [x, y, z, w])",
                 );
                 None
             }
-        };
+        }
+    }
+
+    /// `color`, `diffuse`, `specular`, `ambient` and `enabled`, on a directional placeholder.
+    fn light_colours(&mut self, r: &RawLight, k: &dyn Fn(&str) -> String) -> Light {
         let color = r.color.as_ref().map(|c| self.rgb(c, &k("color"))).unwrap_or(Rgb::ONE);
         let mut light = Light::white(LightKind::Directional {
             direction: DVec3::NEG_Z,
@@ -505,144 +519,184 @@ impl Cx<'_> {
             .map(|c| self.rgb(c, &k("ambient")))
             .unwrap_or(Rgb::ZERO);
         light.enabled = r.enabled.as_ref().map(|b| *b.get_ref()).unwrap_or(true);
-        let Some(kind) = kind_name else { return light };
-        let kind_word = ["directional", "point", "spot"][kind];
+        light
+    }
 
-        // Keys a kind does not use are errors, so that a typo'd `type` is noticed.
-        let unused = |cx: &mut Self, present: Option<Range<usize>>, key: &str, users: &str| {
+    /// Keys a kind does not use are errors, so that a typo'd `type` is noticed.
+    fn unused_light_keys(&mut self, r: &RawLight, kind: &LightKind, k: &dyn Fn(&str) -> String) {
+        let word = kind.name();
+        let mut unused = |present: Option<Range<usize>>, key: &str, users: &str| {
             if let Some(s) = present {
-                cx.push(
+                self.push(
                     s,
                     &k(key),
-                    format!("a {kind_word} light has no `{key}` (only {users} lights do)"),
+                    format!("a {word} light has no `{key}` (only {users} lights do)"),
                 );
             }
         };
         let sp = |o: &Option<S<[f64; 3]>>| o.as_ref().map(|v| v.span());
         let spf = |o: &Option<S<f64>>| o.as_ref().map(|v| v.span());
-        if kind == 0 {
-            unused(self, sp(&r.attenuation), "attenuation", "point and spot");
+        if matches!(kind, LightKind::Directional { .. }) {
+            unused(sp(&r.attenuation), "attenuation", "point and spot");
         }
-        if kind != 2 {
-            unused(self, spf(&r.cutoff), "cutoff", "spot");
-            unused(self, spf(&r.exponent), "exponent", "spot");
+        if !matches!(kind, LightKind::Spot { .. }) {
+            unused(spf(&r.cutoff), "cutoff", "spot");
+            unused(spf(&r.exponent), "exponent", "spot");
         }
-        if kind == 1 {
-            unused(self, sp(&r.direction), "direction", "directional and spot");
+        if matches!(kind, LightKind::Point { .. }) {
+            unused(sp(&r.direction), "direction", "directional and spot");
         }
+    }
 
+    /// Position and direction (each `(0, 0, 0)` / `−z` where the kind has none): `position` as
+    /// `[x, y, z]` or `[x, y, z, w]` (a directional light's `[x, y, z, 0]` shines from
+    /// `(x, y, z)`), `direction` where its light travels.
+    fn light_place(
+        &mut self,
+        r: &RawLight,
+        kind: &LightKind,
+        homogeneous: Option<Homogeneous>,
+        span: Range<usize>,
+        k: &dyn Fn(&str) -> String,
+    ) -> (DVec3, DVec3) {
+        let word = kind.name();
+        let directional = matches!(kind, LightKind::Directional { .. });
         let mut position = DVec3::ZERO;
         // A directional light given as OpenGL's [x, y, z, 0]: it shines from (x, y, z).
         let mut from_gl = None;
-        match (kind, homogeneous) {
-            (_, Some((None, _))) => {} // already reported
-            (0, Some((Some((c, Some(w))), s))) if w == 0.0 => {
+        match homogeneous {
+            Some((None, _)) => {} // already reported
+            Some((Some((c, Some(w))), s)) if directional && w == 0.0 => {
                 if r.direction.is_some() {
                     self.push(s, &k("position"), "give `direction` or `position` = [x, y, z, 0], not both".into());
                 } else {
                     from_gl = Some(-self.coords(c, s, &k("position"), true));
                 }
             }
-            (0, Some((Some(_), s))) => self.push(
+            Some((Some(_), s)) if directional => self.push(
                 s,
                 &k("position"),
                 "a directional light has no `position` (only point and spot lights do); OpenGL's [x, y, z, 0] names where it shines from".into(),
             ),
-            (_, Some((Some((_, Some(w))), s))) if w == 0.0 => {
-                self.push(s, &k("position"), format!("w = 0 makes a directional light; a {kind_word} light needs w ≠ 0, or [x, y, z]"))
-            }
-            (_, Some((Some((c, w)), s))) => {
+            Some((Some((_, Some(w))), s)) if w == 0.0 => self.push(
+                s,
+                &k("position"),
+                format!("w = 0 makes a directional light; a {word} light needs w ≠ 0, or [x, y, z]"),
+            ),
+            Some((Some((c, w)), s)) => {
                 let w = w.unwrap_or(1.0);
                 position = self.coords(c.map(|x| x / w), s, &k("position"), false);
             }
-            (0, None) => {}
-            (_, None) => self.missing(span.clone(), &k("position"), &format!("a {kind_word} light needs `position` = [x, y, z]")),
+            None if directional => {}
+            None => self.missing(
+                span.clone(),
+                &k("position"),
+                &format!("a {word} light needs `position` = [x, y, z]"),
+            ),
         }
         let mut direction = DVec3::NEG_Z;
-        if kind != 1 {
+        if !matches!(kind, LightKind::Point { .. }) {
             match (&r.direction, from_gl) {
                 (_, Some(d)) => direction = d,
                 (Some(d), None) => direction = self.vector(d, &k("direction"), true),
-                (None, None) if kind == 0 && r.position.is_some() => {} // its position was reported
+                (None, None) if directional && r.position.is_some() => {} // its position was reported
                 (None, None) => self.missing(
-                    span.clone(),
+                    span,
                     &k("direction"),
-                    &format!("a {kind_word} light needs `direction` = [x, y, z], where its light travels"),
+                    &format!("a {word} light needs `direction` = [x, y, z], where its light travels"),
                 ),
             }
         }
-        let mut attenuation = Attenuation::default();
-        if let Some(a) = &r.attenuation {
-            let c = *a.get_ref();
-            if c.iter()
-                .any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX)
-            {
-                self.push(
-                    a.span(),
-                    &k("attenuation"),
-                    format!(
-                        "{c:?}: each of [a0, a1, a2] must be a finite number from 0 to {:e} (OpenGL rejects negative attenuation)",
-                        ranges::ATTENUATION_MAX
-                    ),
-                );
-            } else {
-                attenuation = Attenuation(c);
-            }
+        (position, direction)
+    }
+
+    /// `attenuation` = `[a0, a1, a2]`, each 0 to `ATTENUATION_MAX`; none is `[1, 0, 0]`.
+    fn light_attenuation(&mut self, r: &RawLight, k: &dyn Fn(&str) -> String) -> Attenuation {
+        let Some(a) = &r.attenuation else {
+            return Attenuation::default();
+        };
+        let c = *a.get_ref();
+        if c.iter()
+            .any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX)
+        {
+            self.push(
+                a.span(),
+                &k("attenuation"),
+                format!(
+                    "{c:?}: each of [a0, a1, a2] must be a finite number from 0 to {:e} (OpenGL rejects negative attenuation)",
+                    ranges::ATTENUATION_MAX
+                ),
+            );
+            return Attenuation::default();
         }
-        light.kind = match kind {
-            0 => LightKind::Directional { direction },
-            1 => LightKind::Point { position, attenuation },
-            _ => {
-                let cutoff = match &r.cutoff {
-                    Some(c) => {
-                        let x = *c.get_ref();
-                        if !x.is_finite() || !ranges::cutoff_allowed(model, x) {
-                            self.push(
-                                c.span(),
-                                &k("cutoff"),
-                                format!(
-                                    "{} is out of range for model = \"{}\"; allowed: {}",
-                                    fmt_num(x),
-                                    model.name(),
-                                    ranges::cutoff_range_text(model)
-                                ),
-                            );
-                            45.0
-                        } else {
-                            x
-                        }
-                    }
-                    None => {
-                        self.missing(
-                            span.clone(),
-                            &k("cutoff"),
-                            "a spot light needs `cutoff`, its cone's half-angle in degrees",
-                        );
-                        45.0
-                    }
-                };
-                let exponent = match &r.exponent {
-                    Some(e) => self.number(
-                        e,
-                        &k("exponent"),
-                        0.0,
-                        ranges::exponent_max(model),
-                        &exponent_range_text(model),
-                    ),
-                    None => 0.0,
-                };
-                LightKind::Spot {
-                    position,
-                    direction,
-                    cutoff,
-                    exponent,
-                    attenuation,
+        Attenuation(c)
+    }
+
+    /// A spotlight's `cutoff` (required; 45 after a problem) and `exponent` (default 0).
+    fn light_cone(&mut self, r: &RawLight, span: Range<usize>, model: Model, k: &dyn Fn(&str) -> String) -> (f64, f64) {
+        let cutoff = match &r.cutoff {
+            Some(c) => {
+                let x = *c.get_ref();
+                if !x.is_finite() || !ranges::cutoff_allowed(model, x) {
+                    self.push(
+                        c.span(),
+                        &k("cutoff"),
+                        format!(
+                            "{} is out of range for model = \"{}\"; allowed: {}",
+                            fmt_num(x),
+                            model.name(),
+                            ranges::cutoff_range_text(model)
+                        ),
+                    );
+                    45.0
+                } else {
+                    x
                 }
             }
+            None => {
+                self.missing(
+                    span,
+                    &k("cutoff"),
+                    "a spot light needs `cutoff`, its cone's half-angle in degrees",
+                );
+                45.0
+            }
         };
-        light
+        let exponent = match &r.exponent {
+            Some(e) => self.number(
+                e,
+                &k("exponent"),
+                0.0,
+                ranges::exponent_max(model),
+                &exponent_range_text(model),
+            ),
+            None => 0.0,
+        };
+        (cutoff, exponent)
     }
 }
+
+/// A light's `position` read as `[x, y, z]` plus OpenGL's `w` (None: `[x, y, z]`; the outer
+/// None: a problem was recorded), and where it is in the file.
+type Homogeneous = (Option<([f64; 3], Option<f64>)>, Range<usize>);
+
+/// The kinds of light a scene file names, in `type`'s order; their parameters are placeholders.
+const LIGHT_KINDS: [LightKind; 3] = [
+    LightKind::Directional {
+        direction: DVec3::NEG_Z,
+    },
+    LightKind::Point {
+        position: DVec3::ZERO,
+        attenuation: Attenuation([1.0, 0.0, 0.0]),
+    },
+    LightKind::Spot {
+        position: DVec3::ZERO,
+        direction: DVec3::NEG_Z,
+        cutoff: 45.0,
+        exponent: 0.0,
+        attenuation: Attenuation([1.0, 0.0, 0.0]),
+    },
+];
 
 fn exponent_range_text(model: Model) -> String {
     match model {

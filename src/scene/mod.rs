@@ -2,6 +2,7 @@
 //! format (TOML, see the README), the explorer's editable state and the renderers' input.
 
 mod camera;
+pub(crate) mod diagnostics;
 mod error;
 #[cfg(test)]
 mod gl_position_tests;

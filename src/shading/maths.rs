@@ -91,22 +91,23 @@ fn cos_pow_of_versine(x: f64, e: f64) -> f64 {
 /// `cos φ ≤ 0` (possible with cutoffs above 90°) follows [`guarded_pow`]: `1` for `al = 0`,
 /// else `0`.
 pub fn angular_attenuation(versin_phi: f64, versin_cutoff: f64, exponent: f64) -> f64 {
-    if !(versin_phi <= versin_cutoff) {
-        0.0
-    } else if versin_phi >= 1.0 {
-        if exponent == 0.0 { 1.0 } else { 0.0 }
-    } else {
+    let inside = versin_phi <= versin_cutoff; // false for NaN too
+    if inside && versin_phi < 1.0 {
         cos_pow_of_versine(versin_phi.max(0.0), exponent)
+    } else if inside && exponent == 0.0 {
+        1.0
+    } else {
+        0.0
     }
 }
 
 /// `cos^e φ` of the specular lobe from the versine `x = 1 − cos φ` ([`versine`]): `0` where
 /// `cos φ ≤ 0` (`x ≥ 1`, where `V·R ≤ 0` or `N·H ≤ 0` switches the term off), for every `e`.
 pub fn lobe_of_versine(x: f64, e: f64) -> f64 {
-    if !(x < 1.0) {
-        0.0
-    } else {
+    if x < 1.0 {
         cos_pow_of_versine(x.max(0.0), e)
+    } else {
+        0.0
     }
 }
 
