@@ -21,7 +21,7 @@ pub fn guarded_pow(x: f64, e: f64) -> f64 {
 /// (`1e200`) and very small (`1e-200`) coordinates neither overflow nor underflow.
 pub fn safe_normalize(v: DVec3) -> DVec3 {
     let m = v.abs().max_element();
-    if !(m > 0.0) || !m.is_finite() {
+    if !m.is_finite() || m <= 0.0 {
         return DVec3::ZERO;
     }
     let s = v / m;
