@@ -14,7 +14,7 @@ use crate::scene::Camera;
 pub struct FrameBench {
     frames: usize,
     /// The views to show, when `LIGHTLAB_BENCH_VIEWS` names them.
-    pub views: Option<super::Views>,
+    pub views: Option<super::state::Views>,
     /// Whether the camera orbits (`LIGHTLAB_BENCH_STILL` unset).
     orbit: bool,
     times: Vec<f64>,
@@ -37,7 +37,7 @@ impl FrameBench {
         let frames = std::env::var("LIGHTLAB_BENCH_FRAMES").ok()?.parse::<usize>().ok()?;
         let views = std::env::var("LIGHTLAB_BENCH_VIEWS").ok().map(|v| {
             let has = |name: &str| v.split(',').any(|x| x.trim() == name);
-            super::Views {
+            super::state::Views {
                 screen: has("screen"),
                 world: has("world"),
                 command: has("command"),

@@ -319,3 +319,47 @@ fn state_persists_between_runs() {
     assert_eq!(restored.tab, Tab::Object);
     assert_eq!(restored.ui_scale, 1.25);
 }
+
+/// An edit re-renders the screen view only when it changes what the screen view shows: the
+/// world view's own camera, the pointer moving over the panels and the command view, and a
+/// tab switch draw no new 3D image; a material edit draws exactly one.
+#[test]
+fn an_edit_redraws_only_what_it_changed() {
+    let mut h = harness();
+    h.run();
+    let renders = h.state().viewport.renders;
+    h.state_mut().state.world_camera.yaw += 0.4;
+    h.run();
+    assert_eq!(
+        h.state().viewport.renders,
+        renders,
+        "the world view's camera re-rendered the screen view"
+    );
+    for p in [
+        egui::pos2(100.0, 300.0),
+        egui::pos2(1000.0, 200.0),
+        egui::pos2(600.0, 600.0),
+    ] {
+        h.hover_at(p);
+        h.run();
+    }
+    assert_eq!(
+        h.state().viewport.renders,
+        renders,
+        "moving the pointer re-rendered the screen view"
+    );
+    h.state_mut().state.tab = Tab::Lights;
+    h.run();
+    assert_eq!(
+        h.state().viewport.renders,
+        renders,
+        "a tab switch re-rendered the screen view"
+    );
+    h.state_mut().state.scene.material.diffuse *= 0.5;
+    h.run();
+    assert_eq!(
+        h.state().viewport.renders,
+        renders + 1,
+        "a material edit draws one new image"
+    );
+}
