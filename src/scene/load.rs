@@ -578,7 +578,7 @@ impl Cx<'_> {
                 &k("position"),
                 "a directional light has no `position` (only point and spot lights do); OpenGL's [x, y, z, 0] names where it shines from".into(),
             ),
-            Some((Some((_, Some(w))), s)) if w == 0.0 => self.push(
+            Some((Some((_, Some(0.0))), s)) => self.push(
                 s,
                 &k("position"),
                 format!("w = 0 makes a directional light; a {word} light needs w ≠ 0, or [x, y, z]"),

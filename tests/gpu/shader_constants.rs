@@ -70,9 +70,9 @@ fn wgsl_constants_equal_their_rust_constants() {
     // The sentinels cannot be mistaken for a real value.
     assert!(![MODEL_TEXTBOOK, MODEL_OPENGL, 0, 1].contains(&FROM_UNIFORM));
     assert!(Term::ALL.iter().all(|t| t.index() != TERM_FROM_UNIFORM));
-    assert!(LIGHT_COUNT_FROM_UNIFORM < 0);
+    const { assert!(LIGHT_COUNT_FROM_UNIFORM < 0) };
     // Kind codes are distinct (a point light is "neither directional nor spot" in the shader).
-    assert!(KIND_POINT != KIND_DIRECTIONAL && KIND_POINT != KIND_SPOT && KIND_DIRECTIONAL != KIND_SPOT);
+    const { assert!(KIND_POINT != KIND_DIRECTIONAL && KIND_POINT != KIND_SPOT && KIND_DIRECTIONAL != KIND_SPOT) };
 }
 
 #[test]
