@@ -13,8 +13,9 @@
 
 // Codes and limits shared with Rust: each equals the Rust constant named beside it, which
 // tests/gpu/shader_constants.rs checks by reading this file with naga.
-// gpu::uniforms::KIND_DIRECTIONAL, KIND_SPOT (LightUniform::kind; a point light is neither).
+// gpu::uniforms::KIND_DIRECTIONAL, KIND_POINT, KIND_SPOT (LightUniform::kind).
 const KIND_DIRECTIONAL: u32 = 0u;
+const KIND_POINT: u32 = 1u;
 const KIND_SPOT: u32 = 2u;
 // gpu::uniforms::MODEL_TEXTBOOK (FrameUniforms::model and the MODEL override).
 const MODEL_TEXTBOOK: u32 = 0u;
@@ -114,6 +115,18 @@ override HAS_POINT: bool = true;
 override HAS_SPOT: bool = true;
 override HAS_ATTENUATION: bool = true;
 override HAS_EMISSION: bool = true;
+// How many lights of each kind are packed (directional, then point, then spot); −1 (the
+// default): one loop over light_count() lights that tests each light's kind.
+override DIRECTIONAL_COUNT: i32 = -1;
+override POINT_COUNT: i32 = -1;
+override SPOT_COUNT: i32 = -1;
+// GUARDS false: the scene cannot reach a huge, non-finite or (but for the normal and the half
+// vector) tiny vector, nor an exponent above 1e3 (gpu::pipeline::Specialisation::without_guards),
+// so vectors are normalised the plain way and x^e takes ln of the rounded cosine.
+override GUARDS: bool = true;
+// UNCLAMPED_OUT false: no target takes the unclamped term, so it is neither interpolated nor
+// written.
+override UNCLAMPED_OUT: bool = true;
 
 fn model() -> u32 {
     if (MODEL == FROM_UNIFORM) {
@@ -195,6 +208,16 @@ fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     return s / len;
 }
 
+// safe_normalize where the scene cannot reach its guards (GUARDS false): v/|v|, zero below
+// |v|² = 1e-36 (a zero normal; no other vector normalised with it can be that short then).
+fn unit(v: vec3<f32>) -> vec3<f32> {
+    if (GUARDS) {
+        return safe_normalize(v);
+    }
+    let d2 = dot(v, v);
+    return select(vec3<f32>(0.0), v * inverseSqrt(d2), d2 > 1e-36);
+}
+
 // |v| without overflow (eval.rs's safe_length); a non-finite vector is "infinitely" far.
 fn safe_length(v: vec3<f32>) -> f32 {
     if (!all_finite(v)) {
@@ -241,6 +264,10 @@ fn versine(a: vec3<f32>, b: vec3<f32>) -> f32 {
 fn cos_pow_of_versine(x: f32, e: f32) -> f32 {
     if (e == 0.0) {
         return 1.0;
+    }
+    if (!GUARDS) {
+        // Exponents up to 1e3: ln of the rounded cosine costs under 1e-4 of the result.
+        return exp(e * log(1.0 - x));
     }
     return exp(e * log1p_f32(-x));
 }
@@ -290,22 +317,99 @@ struct Terms {
     specular: vec3<f32>,
 }
 
+// |L + V| ≥ HALF_VECTOR_MIN (L ≈ −V leaves H undefined); without overflow when guarded.
+fn half_vector_long_enough(l_plus_v: vec3<f32>) -> bool {
+    if (GUARDS) {
+        return safe_length(l_plus_v) >= HALF_VECTOR_MIN;
+    }
+    return dot(l_plus_v, l_plus_v) >= HALF_VECTOR_MIN * HALF_VECTOR_MIN;
+}
+
+// One light's ambient, diffuse and specular terms at `p` (unit normal `n`, view vector `v`),
+// added to `t`. `kind` is the light's KIND_*: a constant in the specialised loops, so that the
+// other kinds' code folds away.
+fn add_light(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) {
+    var l = vec3<f32>(0.0);
+    var scale = 1.0;
+    var positional = true;
+    if (HAS_DIRECTIONAL) {
+        if (!(HAS_POINT || HAS_SPOT) || kind == KIND_DIRECTIONAL) {
+            positional = false;
+            l = light.direction.xyz;
+        }
+    }
+    if ((HAS_POINT || HAS_SPOT) && positional) {
+        let to_light = light.position.xyz - p;
+        var d: f32;
+        if (GUARDS) {
+            l = safe_normalize(to_light);
+            d = safe_length(to_light);
+        } else {
+            // The light is never at the point here: |to_light| is well inside f32's range.
+            let d2 = dot(to_light, to_light);
+            let inv = inverseSqrt(d2);
+            l = to_light * inv;
+            d = d2 * inv;
+        }
+        if (HAS_ATTENUATION) {
+            scale = radial_attenuation(light.attenuation.xyz, d);
+        }
+        if (HAS_SPOT) {
+            if (!HAS_POINT || kind == KIND_SPOT) {
+                scale = scale * spot_factor(light, -l);
+            }
+        }
+    }
+    let n_dot_l = dot(n, l);
+    if (model() == MODEL_TEXTBOOK) {
+        // Phong: R = 2(N·L)N − L, specular (V·R)^ns; only where N·L > 0.
+        if (n_dot_l > 0.0 && scale > 0.0) {
+            (*t).diffuse = (*t).diffuse + scale * n_dot_l * light.diffuse.rgb;
+            let r = 2.0 * n_dot_l * n - l;
+            // No view vector (the eye at the point): no specular term.
+            if (any(v != vec3<f32>(0.0))) {
+                let c = cos_power(v, r, frame.shininess);
+                if (c > 0.0) {
+                    (*t).specular = (*t).specular + scale * c * light.specular.rgb;
+                }
+            }
+        }
+    } else {
+        // OpenGL: Blinn's H = normalize(L + V), per-light ambient, specular only where
+        // N·L > 0 and |L + V| ≥ HALF_VECTOR_MIN (L ≈ −V leaves H undefined).
+        if (scale > 0.0) {
+            (*t).ambient = (*t).ambient + scale * light.ambient.rgb;
+            if (n_dot_l > 0.0) {
+                (*t).diffuse = (*t).diffuse + scale * n_dot_l * light.diffuse.rgb;
+                let l_plus_v = l + v;
+                if (half_vector_long_enough(l_plus_v)) {
+                    // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights all of N·L > 0.
+                    var c = 1.0;
+                    if (frame.shininess != 0.0) {
+                        c = cos_power(n, unit(l_plus_v), frame.shininess);
+                    }
+                    if (c > 0.0) {
+                        (*t).specular = (*t).specular + scale * c * light.specular.rgb;
+                    }
+                }
+            }
+        }
+    }
+}
+
 // shading::evaluate_with. `p` and `normal` are world space; `normal` need not be unit length
 // (zero gives no diffuse or specular light). `back`: the back of the surface is seen.
 fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
-    var n = safe_normalize(normal);
+    var n = unit(normal);
     if (two_sided() && back) {
         n = -n;
     }
     var v: vec3<f32>;
     if (local_viewer()) {
-        v = safe_normalize(frame.eye.xyz - p);
+        v = unit(frame.eye.xyz - p);
     } else {
         v = frame.view_dir.xyz;
     }
-    let textbook = model() == MODEL_TEXTBOOK;
-    let shininess = frame.shininess;
-
     var t: Terms;
     t.emission = vec3<f32>(0.0);
     if (HAS_EMISSION) {
@@ -315,60 +419,27 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
     t.diffuse = vec3<f32>(0.0);
     t.specular = vec3<f32>(0.0);
 
-    let count = light_count();
-    for (var i = 0u; i < count; i = i + 1u) {
-        let light = lights.items[i];
-        var l = vec3<f32>(0.0);
-        var scale = 1.0;
-        var positional = true;
-        if (HAS_DIRECTIONAL) {
-            if (!(HAS_POINT || HAS_SPOT) || light.kind == KIND_DIRECTIONAL) {
-                positional = false;
-                l = light.direction.xyz;
-            }
+    if (DIRECTIONAL_COUNT < 0 || POINT_COUNT < 0 || SPOT_COUNT < 0) {
+        // All features: one loop, each light's kind read from the uniforms.
+        let count = light_count();
+        for (var i = 0u; i < count; i = i + 1u) {
+            let light = lights.items[i];
+            add_light(&t, light, light.kind, p, n, v);
         }
-        if ((HAS_POINT || HAS_SPOT) && positional) {
-            let to_light = light.position.xyz - p;
-            l = safe_normalize(to_light);
-            if (HAS_ATTENUATION) {
-                scale = radial_attenuation(light.attenuation.xyz, safe_length(to_light));
-            }
-            if (HAS_SPOT) {
-                if (!HAS_POINT || light.kind == KIND_SPOT) {
-                    scale = scale * spot_factor(light, -l);
-                }
-            }
+    } else {
+        // Specialised: the lights are packed by kind (gpu::uniforms::LightsUniform), so each
+        // loop's kind is a constant and the other kinds' code is not there.
+        let nd = u32(DIRECTIONAL_COUNT);
+        let np = nd + u32(POINT_COUNT);
+        let ns = min(np + u32(SPOT_COUNT), MAX_LIGHTS);
+        for (var i = 0u; i < nd; i = i + 1u) {
+            add_light(&t, lights.items[i], KIND_DIRECTIONAL, p, n, v);
         }
-        let n_dot_l = dot(n, l);
-        if (textbook) {
-            // Phong: R = 2(N·L)N − L, specular (V·R)^ns; only where N·L > 0.
-            if (n_dot_l > 0.0 && scale > 0.0) {
-                t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
-                let r = 2.0 * n_dot_l * n - l;
-                // No view vector (the eye at the point): no specular term.
-                if (any(v != vec3<f32>(0.0))) {
-                    let c = cos_power(v, r, shininess);
-                    if (c > 0.0) {
-                        t.specular = t.specular + scale * c * light.specular.rgb;
-                    }
-                }
-            }
-        } else {
-            // OpenGL: Blinn's H = normalize(L + V), per-light ambient, specular only where
-            // N·L > 0 and |L + V| ≥ HALF_VECTOR_MIN (L ≈ −V leaves H undefined).
-            if (scale > 0.0) {
-                t.ambient = t.ambient + scale * light.ambient.rgb;
-                if (n_dot_l > 0.0) {
-                    t.diffuse = t.diffuse + scale * n_dot_l * light.diffuse.rgb;
-                    let l_plus_v = l + v;
-                    if (safe_length(l_plus_v) >= HALF_VECTOR_MIN) {
-                        let c = cos_power(n, safe_normalize(l_plus_v), shininess);
-                        if (c > 0.0) {
-                            t.specular = t.specular + scale * c * light.specular.rgb;
-                        }
-                    }
-                }
-            }
+        for (var i = nd; i < np; i = i + 1u) {
+            add_light(&t, lights.items[i], KIND_POINT, p, n, v);
+        }
+        for (var i = np; i < ns; i = i + 1u) {
+            add_light(&t, lights.items[i], KIND_SPOT, p, n, v);
         }
     }
     return t;

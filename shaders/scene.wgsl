@@ -41,7 +41,9 @@ fn fs_pixel(in: PixelVaryings, @builtin(front_facing) front: bool) -> FragmentOu
     let c = select_term(shade(in.world, in.normal, !front), term());
     var out: FragmentOut;
     out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
-    out.unclamped = vec4<f32>(c, 1.0);
+    if (UNCLAMPED_OUT) {
+        out.unclamped = vec4<f32>(c, 1.0);
+    }
     return out;
 }
 
@@ -68,22 +70,27 @@ fn vs_vertex(v: VertexIn) -> VertexVaryings {
         back = select_term(shade(v.position, v.normal, true), which);
     }
     out.front_color = clamp(front, vec3<f32>(0.0), vec3<f32>(1.0));
-    out.front_unclamped = front;
     out.back_color = clamp(back, vec3<f32>(0.0), vec3<f32>(1.0));
-    out.back_unclamped = back;
+    if (UNCLAMPED_OUT) {
+        out.front_unclamped = front;
+        out.back_unclamped = back;
+    }
     return out;
 }
 
 @fragment
 fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
+    // One-sided, the back colour is the front one: only two-sided lighting reads it.
     var c = in.front_color;
     var u = in.front_unclamped;
-    if (!front) {
+    if (two_sided() && !front) {
         c = in.back_color;
         u = in.back_unclamped;
     }
     var out: FragmentOut;
     out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
-    out.unclamped = vec4<f32>(finite3(u), 1.0);
+    if (UNCLAMPED_OUT) {
+        out.unclamped = vec4<f32>(finite3(u), 1.0);
+    }
     return out;
 }

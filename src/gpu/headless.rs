@@ -30,6 +30,8 @@ pub struct Headless {
     pub gpu: GpuContext,
     /// The renderer, created on `gpu.device`.
     pub renderer: Renderer,
+    /// The colour image's readback buffer, kept for the next frame of the same size.
+    color_readback: Option<ReadbackTarget>,
 }
 
 impl Headless {
@@ -38,7 +40,11 @@ impl Headless {
     pub fn new() -> Result<Self, GpuError> {
         let gpu = create_headless()?;
         let renderer = Renderer::new(&gpu.device, &gpu.queue)?;
-        Ok(Headless { gpu, renderer })
+        Ok(Headless {
+            gpu,
+            renderer,
+            color_readback: None,
+        })
     }
 
     /// A human-readable description of the adapter (name, backend, driver).
@@ -73,29 +79,40 @@ impl Headless {
         }
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer.resize(device, width, height)?;
+        // The float target is drawn only when its values are read.
+        self.renderer.set_draw_unclamped(unclamped);
         self.renderer.prepare(device, queue, scene, mesh, opts)?;
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("lightlab headless"),
         });
         self.renderer.paint(&mut encoder);
         let color = self.renderer.color_texture().ok_or(GpuError::NoTarget)?;
-        let mut targets = vec![ReadbackTarget::record(device, &mut encoder, color, 4)];
+        let color_rb = match self.color_readback.take().filter(|t| t.fits(color, 4)) {
+            Some(t) => {
+                t.record_again(&mut encoder, color);
+                t
+            }
+            None => ReadbackTarget::record(device, &mut encoder, color, 4),
+        };
         let format = self.renderer.unclamped_format();
-        if unclamped {
+        let unclamped_rb = if unclamped {
             let t = self.renderer.unclamped_texture().ok_or(GpuError::NoTarget)?;
             let bpp = format
                 .block_copy_size(None)
                 .ok_or_else(|| GpuError::Readback(format!("cannot copy {format:?}")))?;
-            targets.push(ReadbackTarget::record(device, &mut encoder, t, bpp));
-        }
+            Some(ReadbackTarget::record(device, &mut encoder, t, bpp))
+        } else {
+            None
+        };
         queue.submit([encoder.finish()]);
-        let mut data = ReadbackTarget::finish_all(device, targets)?.into_iter();
-        let rgba = data
-            .next()
-            .ok_or_else(|| GpuError::Readback("no colour image".into()))?;
-        let rgb8: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+        let mut mapped = vec![&color_rb];
+        mapped.extend(unclamped_rb.as_ref());
+        ReadbackTarget::map_all(device, &mapped)?;
+        let rgb8 = color_rb.take_rgb8()?;
+        self.color_readback = Some(color_rb);
+        let raw_unclamped = unclamped_rb.map(|t| t.take_rows()).transpose()?;
         let (mut un, mut covered) = (None, None);
-        if let Some(raw) = data.next() {
+        if let Some(raw) = raw_unclamped {
             // The bytes need not be aligned in the Vec: decode each channel.
             let f: Vec<f32> = match format {
                 wgpu::TextureFormat::Rgba32Float => raw

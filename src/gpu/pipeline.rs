@@ -42,12 +42,12 @@ pub struct Specialisation {
     pub model: Model,
     /// Number of enabled lights, 0 to `scene::MAX_LIGHTS`.
     pub light_count: u32,
-    /// Some enabled light is directional.
-    pub has_directional: bool,
-    /// Some enabled light is a point light.
-    pub has_point: bool,
-    /// Some enabled light is a spotlight.
-    pub has_spot: bool,
+    /// Enabled directional lights (packed first, see `LightsUniform::items`).
+    pub directional: u32,
+    /// Enabled point lights (packed next).
+    pub point: u32,
+    /// Enabled spotlights (packed last).
+    pub spot: u32,
     /// Some enabled positional light has attenuation other than `[1, 0, 0]`.
     pub attenuation: bool,
     /// The material's emission is not black.
@@ -58,6 +58,13 @@ pub struct Specialisation {
     pub local_viewer: bool,
     /// The term the image shows.
     pub term: Term,
+    /// Keep every guard against degenerate values (zero, tiny, huge or non-finite vectors).
+    /// False only where the scene cannot reach them (see [`Specialisation::without_guards`]):
+    /// then vectors are normalised the plain way.
+    pub guards: bool,
+    /// The shader writes the unclamped term (false where no target takes it: the renderer sets
+    /// it with the key's `unclamped` and `samples`).
+    pub unclamped_out: bool,
 }
 
 impl Specialisation {
@@ -66,27 +73,61 @@ impl Specialisation {
         let mut s = Specialisation {
             model: scene.model,
             light_count: 0,
-            has_directional: false,
-            has_point: false,
-            has_spot: false,
+            directional: 0,
+            point: 0,
+            spot: 0,
             attenuation: false,
             emission: scene.material.emission != crate::shading::Rgb::ZERO,
             two_sided: scene.two_sided,
             local_viewer: scene.camera.local_viewer,
             term,
+            guards: true,
+            unclamped_out: true,
         };
         for light in scene.lights.iter().filter(|l| l.enabled) {
             s.light_count += 1;
             match light.kind {
-                LightKind::Directional { .. } => s.has_directional = true,
-                LightKind::Point { .. } => s.has_point = true,
-                LightKind::Spot { .. } => s.has_spot = true,
+                LightKind::Directional { .. } => s.directional += 1,
+                LightKind::Point { .. } => s.point += 1,
+                LightKind::Spot { .. } => s.spot += 1,
             }
             if let Some(a) = light.kind.attenuation() {
                 s.attenuation |= !a.is_none();
             }
         }
         s
+    }
+
+    /// The same with the guards of `shade` left out when the scene cannot reach the cases
+    /// they are for: every enabled positional light, the eye and the object (its bounding
+    /// sphere, `centre` and `radius`) lie within 1e15 of the origin, the object is at least
+    /// 1e-6 across, every positional light and the eye are farther than `1.001·radius` from
+    /// the centre, and the shininess and every spot exponent are at most 1000. Then no vector
+    /// `shade` normalises can be huge, none but the interpolated normal and the half vector can
+    /// be tiny (those two keep a cheap zero test, which returns zero below |v|² = 1e-36 as the
+    /// guarded code's 0 case does), and `x^e` may take `ln` of the rounded cosine.
+    pub fn without_guards(mut self, scene: &Scene, centre: glam::DVec3, radius: f64) -> Self {
+        const FAR: f64 = 1e15;
+        let within = |p: glam::DVec3| p.is_finite() && p.abs().max_element() <= FAR;
+        let outside = |p: glam::DVec3| (p - centre).length() > 1.001 * radius;
+        const EXPONENT: f64 = 1e3;
+        let mut ok = within(centre)
+            && (0.0..=EXPONENT).contains(&scene.material.shininess)
+            && radius.is_finite()
+            && (1e-6..=FAR).contains(&radius)
+            && within(scene.camera.eye)
+            && outside(scene.camera.eye);
+        for light in scene.lights.iter().filter(|l| l.enabled) {
+            match light.kind {
+                LightKind::Directional { .. } => {}
+                LightKind::Point { position, .. } => ok &= within(position) && outside(position),
+                LightKind::Spot { position, exponent, .. } => {
+                    ok &= within(position) && outside(position) && (0.0..=EXPONENT).contains(&exponent);
+                }
+            }
+        }
+        self.guards = !ok;
+        self
     }
 
     /// The WGSL override constants, by their names in `lighting.wgsl` (every override there is
@@ -99,11 +140,16 @@ impl Specialisation {
             ("LIGHT_COUNT", self.light_count as f64),
             ("TWO_SIDED", b(self.two_sided)),
             ("LOCAL_VIEWER", b(self.local_viewer)),
-            ("HAS_DIRECTIONAL", b(self.has_directional)),
-            ("HAS_POINT", b(self.has_point)),
-            ("HAS_SPOT", b(self.has_spot)),
+            ("HAS_DIRECTIONAL", b(self.directional > 0)),
+            ("HAS_POINT", b(self.point > 0)),
+            ("HAS_SPOT", b(self.spot > 0)),
+            ("DIRECTIONAL_COUNT", self.directional as f64),
+            ("POINT_COUNT", self.point as f64),
+            ("SPOT_COUNT", self.spot as f64),
             ("HAS_ATTENUATION", b(self.attenuation)),
             ("HAS_EMISSION", b(self.emission)),
+            ("GUARDS", b(self.guards)),
+            ("UNCLAMPED_OUT", b(self.unclamped_out)),
         ]
     }
 }
@@ -121,6 +167,10 @@ pub struct PipelineKey {
     pub specialisation: Option<Specialisation>,
     /// Samples per pixel (1: no multisampling; above 1 the unclamped attachment is left out).
     pub samples: u32,
+    /// The unclamped attachment is drawn (with one sample only; see `samples`).
+    pub unclamped: bool,
+    /// Back faces are culled (only where no pixel can show one: see `Renderer::prepare`).
+    pub cull_back: bool,
 }
 
 impl PipelineKey {
@@ -137,6 +187,8 @@ impl PipelineKey {
             unclamped_format,
             specialisation: Some(Specialisation::of(scene, term)),
             samples: 1,
+            unclamped: true,
+            cull_back: false,
         }
     }
 
@@ -153,6 +205,8 @@ impl PipelineKey {
             unclamped_format,
             specialisation: None,
             samples: 1,
+            unclamped: true,
+            cull_back: false,
         }
     }
 }
@@ -262,9 +316,9 @@ impl Pipelines {
             blend: None,
             write_mask: wgpu::ColorWrites::ALL,
         });
-        // Rgba32Float cannot be multisampled: with MSAA the shader's second output (the
-        // unclamped term) has no target and is ignored.
-        let targets = if key.samples > 1 {
+        // Rgba32Float cannot be multisampled: with MSAA, or when nothing reads it, the shader's
+        // second output (the unclamped term) has no target and is ignored.
+        let targets = if key.samples > 1 || !key.unclamped {
             vec![colour]
         } else {
             vec![colour, unclamped]

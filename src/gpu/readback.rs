@@ -62,9 +62,87 @@ impl ReadbackTarget {
         }
     }
 
+    /// Whether this target's buffer can take a copy of `texture` (same size and texel size).
+    pub fn fits(&self, texture: &wgpu::Texture, bytes_per_pixel: u32) -> bool {
+        self.height == texture.height() && self.unpadded_bytes_per_row == texture.width() * bytes_per_pixel
+    }
+
+    /// Records another copy of `texture` into this target's buffer (which must [`fit`] it and
+    /// be unmapped), instead of creating a new buffer.
+    ///
+    /// [`fit`]: ReadbackTarget::fits
+    pub fn record_again(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture) {
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_bytes_per_row),
+                    rows_per_image: Some(self.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: texture.width(),
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
+        );
+    }
+
     /// Maps the buffers of every target (after the copies were submitted), waits for the GPU,
     /// and returns each image's tightly packed rows, top row first.
     pub fn finish_all(device: &wgpu::Device, targets: Vec<ReadbackTarget>) -> Result<Vec<Vec<u8>>, GpuError> {
+        let refs: Vec<&ReadbackTarget> = targets.iter().collect();
+        Self::map_all(device, &refs)?;
+        refs.iter().map(|t| t.take_rows()).collect()
+    }
+
+    /// The tightly packed rows of a target [`ReadbackTarget::map_all`] mapped; unmaps it (the
+    /// buffer can then take another [`ReadbackTarget::record_again`]).
+    pub fn take_rows(&self) -> Result<Vec<u8>, GpuError> {
+        self.take(|row, out| out.extend_from_slice(row), 4)
+    }
+
+    /// As [`ReadbackTarget::take_rows`] for an RGBA8 target: tightly packed RGB8, the alpha
+    /// dropped while the rows are copied out.
+    pub fn take_rgb8(&self) -> Result<Vec<u8>, GpuError> {
+        self.take(
+            |row, out| {
+                for p in row.chunks_exact(4) {
+                    out.extend_from_slice(&p[..3]);
+                }
+            },
+            3,
+        )
+    }
+
+    /// Hands each mapped row (padding cut off) to `row`, which appends what it keeps to the
+    /// output (`bytes_per_pixel_out` bytes a pixel, for the capacity), then unmaps.
+    fn take(&self, row: impl Fn(&[u8], &mut Vec<u8>), bytes_per_pixel_out: usize) -> Result<Vec<u8>, GpuError> {
+        let bytes = self.unpadded_bytes_per_row as usize * self.height as usize;
+        let mut out = Vec::with_capacity(bytes / 4 * bytes_per_pixel_out);
+        {
+            let view = self
+                .buffer
+                .get_mapped_range(..)
+                .map_err(|e| GpuError::Readback(e.to_string()))?;
+            for r in view.chunks_exact(self.padded_bytes_per_row as usize) {
+                row(&r[..self.unpadded_bytes_per_row as usize], &mut out);
+            }
+        }
+        self.buffer.unmap();
+        Ok(out)
+    }
+
+    /// Maps the buffers of every target (after the copies were submitted) and waits for the
+    /// GPU; read each with [`ReadbackTarget::take_rows`] or [`ReadbackTarget::take_rgb8`].
+    pub fn map_all(device: &wgpu::Device, targets: &[&ReadbackTarget]) -> Result<(), GpuError> {
         let (tx, rx) = mpsc::channel();
         for (i, t) in targets.iter().enumerate() {
             let tx = tx.clone();
@@ -84,21 +162,7 @@ impl ReadbackTarget {
                 Err(_) => return Err(GpuError::Readback("the map callback never ran".into())),
             }
         }
-        let mut out = Vec::with_capacity(targets.len());
-        for t in &targets {
-            let view = t
-                .buffer
-                .get_mapped_range(..)
-                .map_err(|e| GpuError::Readback(e.to_string()))?;
-            let mut rows = Vec::with_capacity(t.unpadded_bytes_per_row as usize * t.height as usize);
-            for row in view.chunks_exact(t.padded_bytes_per_row as usize) {
-                rows.extend_from_slice(&row[..t.unpadded_bytes_per_row as usize]);
-            }
-            drop(view);
-            t.buffer.unmap();
-            out.push(rows);
-        }
-        Ok(out)
+        Ok(())
     }
 }
 

@@ -63,7 +63,11 @@ pub struct Renderer {
     shared_mesh: Option<std::sync::Arc<Mesh>>,
     /// `Mesh::bounds` of the uploaded mesh (centre, radius), for the camera's near/far planes.
     mesh_bounds: (glam::DVec3, f64),
+    /// `Mesh::encloses_volume` of the uploaded mesh.
+    mesh_closed: bool,
     mesh_uploads: usize,
+    /// Whether the pass draws the unclamped target (see [`Renderer::set_draw_unclamped`]).
+    draw_unclamped: bool,
     pipeline: Option<wgpu::RenderPipeline>,
     key: Option<PipelineKey>,
     clear: wgpu::Color,
@@ -119,7 +123,9 @@ impl Renderer {
             mesh_fingerprint: None,
             shared_mesh: None,
             mesh_bounds: (glam::DVec3::ZERO, 1.0),
+            mesh_closed: false,
             mesh_uploads: 0,
+            draw_unclamped: true,
             pipeline: None,
             key: None,
             clear: wgpu::Color::BLACK,
@@ -231,30 +237,44 @@ impl Renderer {
             self.mesh_fingerprint = None;
             self.mesh = GpuMesh::upload(device, mesh)?;
             self.mesh_bounds = mesh.bounds();
+            self.mesh_closed = mesh.encloses_volume();
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
         }
 
-        // Pipeline.
-        let key = if opts.specialised {
-            PipelineKey::specialised(scene, opts.term, COLOR_FORMAT, self.unclamped_format)
+        // Pipeline. The specialised one also leaves out what no pixel of this scene needs: back
+        // faces where none can show (one-sided lighting, a closed mesh, the eye outside its
+        // bounding sphere with nothing cut by the near plane), the guards the scene cannot
+        // reach, and the unclamped target when nobody reads it.
+        let (centre, radius) = self.mesh_bounds;
+        let frame = scene.camera.frame(width as f64 / height as f64, centre, radius);
+        let mut key = if opts.specialised {
+            let mut key = PipelineKey::specialised(scene, opts.term, COLOR_FORMAT, self.unclamped_format);
+            let dist = (scene.camera.eye - centre).length();
+            key.cull_back = !scene.two_sided && self.mesh_closed && frame.near < dist - radius;
+            key.specialisation = key.specialisation.map(|s| s.without_guards(scene, centre, radius));
+            key
         } else {
             PipelineKey::all_features(scene.shading, COLOR_FORMAT, self.unclamped_format)
         }
         .with_samples(opts.samples);
+        key.unclamped = self.draw_unclamped;
+        if let Some(spec) = &mut key.specialisation {
+            spec.unclamped_out = key.unclamped && key.samples == 1;
+        }
         if self.key != Some(key) || self.pipeline.is_none() {
             self.pipeline = Some(self.pipelines.get(device, &key)?.clone());
             self.key = Some(key);
         }
 
         // Uniforms: the same camera matrices as the CPU renderer (`cpu::scene_frame`), from the
-        // bounds kept with the uploaded mesh.
-        let (centre, radius) = self.mesh_bounds;
-        let frame = scene.camera.frame(width as f64 / height as f64, centre, radius);
+        // bounds kept with the uploaded mesh. Only the enabled lights are written (the shader
+        // reads no further), at least one so that the write is never empty.
         let (lights, count) = LightsUniform::from_scene(scene);
         let uniforms = FrameUniforms::new(scene, &frame.view_projection, count, opts.term, opts.encoding);
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniforms));
-        queue.write_buffer(&self.lights_buffer, 0, bytemuck::bytes_of(&lights));
+        let used = (count as usize).clamp(1, MAX_LIGHTS);
+        queue.write_buffer(&self.lights_buffer, 0, bytemuck::cast_slice(&lights.items[..used]));
 
         // Background, encoded as the CPU path does, as an exact byte value.
         let bg = scene
@@ -289,6 +309,7 @@ impl Renderer {
             })
         };
         let colors = match &t.sampled.msaa_color {
+            None if self.key.is_some_and(|k| !k.unclamped) => vec![attachment(&t.color_view, self.clear)],
             None => vec![
                 attachment(&t.color_view, self.clear),
                 attachment(&t.unclamped_view, wgpu::Color::TRANSPARENT),
@@ -344,11 +365,19 @@ impl Renderer {
     pub fn unclamped_view(&self) -> Option<&wgpu::TextureView> {
         self.targets
             .as_ref()
-            .filter(|t| t.sampled.samples == 1)
+            .filter(|t| t.sampled.samples == 1 && self.draw_unclamped)
             .map(|t| &t.unclamped_view)
     }
 
-    /// The format of the unclamped target (the first of [`UNCLAMPED_FORMATS`] the device can
+    /// Whether the following `prepare`s set the pass to draw the unclamped target (default
+    /// true). Off, the float target is not written at all (faster where nothing reads it, as
+    /// for a headless image without its unclamped values), and
+    /// [`Renderer::unclamped_view`] and [`Renderer::unclamped_texture`] give `None`.
+    pub fn set_draw_unclamped(&mut self, on: bool) {
+        self.draw_unclamped = on;
+    }
+
+    /// The format of the unclamped target (the first of [`super::UNCLAMPED_FORMATS`] the device can
     /// render to).
     pub fn unclamped_format(&self) -> wgpu::TextureFormat {
         self.unclamped_format
@@ -358,7 +387,7 @@ impl Renderer {
     pub fn unclamped_texture(&self) -> Option<&wgpu::Texture> {
         self.targets
             .as_ref()
-            .filter(|t| t.sampled.samples == 1)
+            .filter(|t| t.sampled.samples == 1 && self.draw_unclamped)
             .map(|t| &t.unclamped)
     }
 

@@ -124,7 +124,9 @@ pub struct LightUniform {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct LightsUniform {
-    /// The enabled lights of the scene, in order, packed from index 0.
+    /// The enabled lights of the scene packed from index 0: the directional lights, then the
+    /// point lights, then the spotlights, each kind in scene order (so that a specialised
+    /// shader runs one loop per kind with no test of the kind).
     pub items: [LightUniform; MAX_LIGHTS],
 }
 
@@ -188,14 +190,20 @@ impl LightUniform {
 }
 
 impl LightsUniform {
-    /// Packs the scene's enabled lights; returns the block and the number packed. Lights past
-    /// [`MAX_LIGHTS`] are not packed (the caller checks the count first).
+    /// Packs the scene's enabled lights, grouped by kind (see [`LightsUniform::items`]);
+    /// returns the block and the number packed. Lights past [`MAX_LIGHTS`] are not packed (the
+    /// caller checks the count first).
     pub fn from_scene(scene: &Scene) -> (Self, u32) {
         let mut block = LightsUniform::zeroed();
         let mut n = 0;
-        for light in scene.lights.iter().filter(|l| l.enabled).take(MAX_LIGHTS) {
-            block.items[n] = LightUniform::new(scene.model, &scene.material, light);
-            n += 1;
+        for kind in [KIND_DIRECTIONAL, KIND_POINT, KIND_SPOT] {
+            for light in scene.lights.iter().filter(|l| l.enabled) {
+                let u = LightUniform::new(scene.model, &scene.material, light);
+                if u.kind == kind && n < MAX_LIGHTS {
+                    block.items[n] = u;
+                    n += 1;
+                }
+            }
         }
         (block, n as u32)
     }

@@ -1,5 +1,6 @@
 //! Triangle meshes: the built-in shapes and OBJ files, with per-vertex normals.
 
+mod closed;
 mod obj;
 mod shapes;
 

@@ -2,6 +2,7 @@
 
 mod bench_tradeoff;
 mod degenerate;
+mod culling;
 mod extremes;
 mod msaa;
 mod random_scenes;
