@@ -21,7 +21,8 @@
 //!
 //! Conventions shared with [`crate::cpu`]: the camera matrices come from
 //! [`crate::cpu::scene_frame`] (cast to f32), pixel centres at `(x + 0.5, y + 0.5)`, depth
-//! `0..1` with test "less" and clear 1, no culling, front faces counter-clockwise on screen,
+//! `0..1` with test "less" and clear 1, back faces culled only where none can show, front
+//! faces counter-clockwise on screen,
 //! and pixels stored as `round(255·enc(clamp(I)))` exactly as [`crate::output::encode_channel`].
 
 mod device;

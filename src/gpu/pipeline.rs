@@ -341,10 +341,10 @@ impl Pipelines {
                 primitive: wgpu::PrimitiveState {
                     topology: wgpu::PrimitiveTopology::TriangleList,
                     strip_index_format: None,
-                    // Counter-clockwise on screen is the front, as in cpu::rasterize; nothing is
-                    // culled (back faces are drawn, lit two-sided or not).
+                    // Counter-clockwise on screen is the front, as in cpu::rasterize; back faces
+                    // are drawn (lit two-sided or not) unless no pixel can show one.
                     front_face: wgpu::FrontFace::Ccw,
-                    cull_mode: None,
+                    cull_mode: key.cull_back.then_some(wgpu::Face::Back),
                     unclipped_depth: false,
                     polygon_mode: wgpu::PolygonMode::Fill,
                     conservative: false,
