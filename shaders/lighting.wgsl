@@ -116,10 +116,10 @@ override HAS_SPOT: bool = true;
 override HAS_ATTENUATION: bool = true;
 override HAS_EMISSION: bool = true;
 // How many lights of each kind are packed (directional, then point, then spot); −1 (the
-// default): one loop over light_count() lights that tests each light's kind.
-override DIRECTIONAL_COUNT: i32 = -1;
-override POINT_COUNT: i32 = -1;
-override SPOT_COUNT: i32 = -1;
+// default, LIGHT_COUNT_FROM_UNIFORM): one loop over light_count() lights testing each kind.
+override DIRECTIONAL_COUNT: i32 = LIGHT_COUNT_FROM_UNIFORM;
+override POINT_COUNT: i32 = LIGHT_COUNT_FROM_UNIFORM;
+override SPOT_COUNT: i32 = LIGHT_COUNT_FROM_UNIFORM;
 // GUARDS false: the scene cannot reach a huge, non-finite or (but for the normal and the half
 // vector) tiny vector, nor an exponent above 1e3 (gpu::pipeline::Specialisation::without_guards),
 // so vectors are normalised the plain way and x^e takes ln of the rounded cosine.
@@ -419,7 +419,8 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
     t.diffuse = vec3<f32>(0.0);
     t.specular = vec3<f32>(0.0);
 
-    if (DIRECTIONAL_COUNT < 0 || POINT_COUNT < 0 || SPOT_COUNT < 0) {
+    if (DIRECTIONAL_COUNT == LIGHT_COUNT_FROM_UNIFORM || POINT_COUNT == LIGHT_COUNT_FROM_UNIFORM
+        || SPOT_COUNT == LIGHT_COUNT_FROM_UNIFORM) {
         // All features: one loop, each light's kind read from the uniforms.
         let count = light_count();
         for (var i = 0u; i < count; i = i + 1u) {

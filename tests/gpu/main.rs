@@ -1,8 +1,8 @@
 //! GPU tests: the wgpu renderer against the f64 reference, shader layouts, snapshots and the speed/accuracy bench. They fail, never skip, when no adapter is found.
 
 mod bench_tradeoff;
-mod degenerate;
 mod culling;
+mod degenerate;
 mod extremes;
 mod msaa;
 mod random_scenes;

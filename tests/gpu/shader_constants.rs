@@ -45,6 +45,7 @@ fn wgsl_constants_equal_their_rust_constants() {
     let module = module();
     let want = [
         ("KIND_DIRECTIONAL", Value::U32(KIND_DIRECTIONAL)),
+        ("KIND_POINT", Value::U32(KIND_POINT)),
         ("KIND_SPOT", Value::U32(KIND_SPOT)),
         ("MODEL_TEXTBOOK", Value::U32(MODEL_TEXTBOOK)),
         ("ENCODING_SRGB", Value::U32(ENCODING_SRGB)),
@@ -127,7 +128,7 @@ fn override_names_and_defaults_match_the_specialisation() {
         let want = match name.as_str() {
             "MODEL" | "TWO_SIDED" | "LOCAL_VIEWER" => Value::U32(FROM_UNIFORM),
             "TERM" => Value::U32(TERM_FROM_UNIFORM),
-            "LIGHT_COUNT" => Value::I32(LIGHT_COUNT_FROM_UNIFORM),
+            "LIGHT_COUNT" | "DIRECTIONAL_COUNT" | "POINT_COUNT" | "SPOT_COUNT" => Value::I32(LIGHT_COUNT_FROM_UNIFORM),
             _ => Value::Bool(true),
         };
         assert_eq!(*value, want, "default of override {name}");
