@@ -127,6 +127,15 @@ override GUARDS: bool = true;
 // UNCLAMPED_OUT false: no target takes the unclamped term, so it is neither interpolated nor
 // written.
 override UNCLAMPED_OUT: bool = true;
+// ENCODING: 0 linear, ENCODING_SRGB, FROM_UNIFORM read frame.encoding.
+override ENCODING: u32 = FROM_UNIFORM;
+
+fn encoding() -> u32 {
+    if (ENCODING == FROM_UNIFORM) {
+        return frame.encoding;
+    }
+    return ENCODING;
+}
 
 fn model() -> u32 {
     if (MODEL == FROM_UNIFORM) {

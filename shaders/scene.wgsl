@@ -40,7 +40,7 @@ fn vs_pixel(v: VertexIn) -> PixelVaryings {
 fn fs_pixel(in: PixelVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
     let c = select_term(shade(in.world, in.normal, !front), term());
     var out: FragmentOut;
-    out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
+    out.color = vec4<f32>(encode_8bit(c, encoding()), 1.0);
     if (UNCLAMPED_OUT) {
         out.unclamped = vec4<f32>(c, 1.0);
     }
@@ -88,7 +88,7 @@ fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> Fragment
         u = in.back_unclamped;
     }
     var out: FragmentOut;
-    out.color = vec4<f32>(encode_8bit(c, frame.encoding), 1.0);
+    out.color = vec4<f32>(encode_8bit(c, encoding()), 1.0);
     if (UNCLAMPED_OUT) {
         out.unclamped = vec4<f32>(finite3(u), 1.0);
     }

@@ -65,6 +65,8 @@ pub struct Specialisation {
     /// The shader writes the unclamped term (false where no target takes it: the renderer sets
     /// it with the key's `unclamped` and `samples`).
     pub unclamped_out: bool,
+    /// How the colour target stores intensities (the renderer sets it from its options).
+    pub encoding: crate::output::Encoding,
 }
 
 impl Specialisation {
@@ -83,6 +85,7 @@ impl Specialisation {
             term,
             guards: true,
             unclamped_out: true,
+            encoding: crate::output::Encoding::Linear,
         };
         for light in scene.lights.iter().filter(|l| l.enabled) {
             s.light_count += 1;
@@ -150,6 +153,7 @@ impl Specialisation {
             ("HAS_EMISSION", b(self.emission)),
             ("GUARDS", b(self.guards)),
             ("UNCLAMPED_OUT", b(self.unclamped_out)),
+            ("ENCODING", super::uniforms::encoding_code(self.encoding) as f64),
         ]
     }
 }

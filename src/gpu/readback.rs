@@ -114,9 +114,16 @@ impl ReadbackTarget {
     pub fn take_rgb8(&self) -> Result<Vec<u8>, GpuError> {
         self.take(
             |row, out| {
-                for p in row.chunks_exact(4) {
-                    out.extend_from_slice(&p[..3]);
+                // Each pixel is copied as 4 bytes whose last one the next pixel overwrites
+                // (one spare byte at the end, cut off after): plain word moves, no per-byte loop.
+                let start = out.len();
+                let n = row.len() / 4;
+                out.resize(start + 3 * n + 1, 0);
+                let dst = &mut out[start..];
+                for (i, p) in row.chunks_exact(4).enumerate() {
+                    dst[3 * i..3 * i + 4].copy_from_slice(p);
                 }
+                out.truncate(start + 3 * n);
             },
             3,
         )
@@ -126,7 +133,8 @@ impl ReadbackTarget {
     /// output (`bytes_per_pixel_out` bytes a pixel, for the capacity), then unmaps.
     fn take(&self, row: impl Fn(&[u8], &mut Vec<u8>), bytes_per_pixel_out: usize) -> Result<Vec<u8>, GpuError> {
         let bytes = self.unpadded_bytes_per_row as usize * self.height as usize;
-        let mut out = Vec::with_capacity(bytes / 4 * bytes_per_pixel_out);
+        // One spare byte for take_rgb8's overlapping copies.
+        let mut out = Vec::with_capacity(bytes / 4 * bytes_per_pixel_out + 1);
         {
             let view = self
                 .buffer

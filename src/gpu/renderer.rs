@@ -261,6 +261,7 @@ impl Renderer {
         key.unclamped = self.draw_unclamped;
         if let Some(spec) = &mut key.specialisation {
             spec.unclamped_out = key.unclamped && key.samples == 1;
+            spec.encoding = opts.encoding;
         }
         if self.key != Some(key) || self.pipeline.is_none() {
             self.pipeline = Some(self.pipelines.get(device, &key)?.clone());

@@ -126,7 +126,7 @@ fn override_names_and_defaults_match_the_specialisation() {
     // The defaults are the all-features pipeline: read the uniforms, compile every path.
     for (name, value) in &overrides {
         let want = match name.as_str() {
-            "MODEL" | "TWO_SIDED" | "LOCAL_VIEWER" => Value::U32(FROM_UNIFORM),
+            "MODEL" | "TWO_SIDED" | "LOCAL_VIEWER" | "ENCODING" => Value::U32(FROM_UNIFORM),
             "TERM" => Value::U32(TERM_FROM_UNIFORM),
             "LIGHT_COUNT" | "DIRECTIONAL_COUNT" | "POINT_COUNT" | "SPOT_COUNT" => Value::I32(LIGHT_COUNT_FROM_UNIFORM),
             _ => Value::Bool(true),
