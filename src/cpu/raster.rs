@@ -218,6 +218,36 @@ fn bin(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Binned {
     Binned { frame, setups, bands }
 }
 
+/// The columns of row `y` (pixel-centre ordinate) worth testing against `s`: its box's columns
+/// less those more than a pixel outside one of its edges. Only a shortcut: every pixel in the
+/// span is still tested exactly, and none outside it can pass (an edge function's rounding is
+/// many orders of magnitude below a pixel). An empty span has `start > end`.
+fn row_span(s: &Setup, y: f64) -> (usize, usize) {
+    let (mut lo, mut hi) = (s.x0 as f64, s.x1 as f64);
+    let [a, b, c] = s.pts;
+    for (p, q) in [(b, c), (c, a), (a, b)] {
+        // edge(p, q, (x, y)) = (q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x) ≥ 0 is inside.
+        let dy = q.y - p.y;
+        if dy.abs() < 1e-6 {
+            continue;
+        }
+        let cross = p.x + (q.x - p.x) * (y - p.y) / dy - 0.5;
+        if !cross.is_finite() {
+            continue;
+        }
+        if dy > 0.0 {
+            // Inside where the pixel centre is left of the crossing.
+            hi = hi.min((cross + 1.0).floor());
+        } else {
+            lo = lo.max((cross - 1.0).ceil());
+        }
+    }
+    if lo > hi {
+        return (1, 0);
+    }
+    (lo as usize, hi as usize)
+}
+
 /// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
 /// with `depth` as scratch of the same length.
 fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], depth: &mut [f64]) {
@@ -229,7 +259,8 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
         let s = &binned.setups[i as usize];
         let [a, b, c] = s.pts;
         for py in s.y0.max(ys)..=s.y1.min(ye) {
-            for px in s.x0..=s.x1 {
+            let (xa, xb) = row_span(s, py as f64 + 0.5);
+            for px in xa..=xb {
                 let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
                 let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
                 if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {

@@ -35,7 +35,11 @@ pub fn encode_channel(c: f64, enc: Encoding) -> u8 {
         Encoding::Linear => c,
         Encoding::Srgb => srgb_encode(c),
     };
-    (255.0 * c).round() as u8
+    // x.round() (halves away from zero) without the library calls that f64::round and trunc
+    // are on baseline x86-64: for 0 ≤ x ≤ 255 the cast truncates exactly and x − t is exact.
+    let x = 255.0 * c;
+    let t = x as u8;
+    if x - t as f64 >= 0.5 { t + 1 } else { t }
 }
 
 /// Why an image could not be written.
@@ -56,13 +60,21 @@ pub fn write_png_rgb8(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Resul
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => std::path::PathBuf::from("."),
     };
-    let img = image::RgbImage::from_raw(width, height, rgb.to_vec())
-        .ok_or_else(|| err("pixel buffer size mismatch".into()))?;
+    if rgb.len() as u64 != width as u64 * height as u64 * 3 {
+        return Err(err("pixel buffer size mismatch".into()));
+    }
     let mut tmp = new_file_builder(".png")
         .tempfile_in(&dir)
         .map_err(|e| err(e.to_string()))?;
-    img.write_to(&mut std::io::BufWriter::new(tmp.as_file_mut()), image::ImageFormat::Png)
-        .map_err(|e| err(e.to_string()))?;
+    {
+        // Encoded from the caller's slice (no copy into an image buffer first).
+        use image::ImageEncoder;
+        let mut out = std::io::BufWriter::new(tmp.as_file_mut());
+        image::codecs::png::PngEncoder::new(&mut out)
+            .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
+            .map_err(|e| err(e.to_string()))?;
+        std::io::Write::flush(&mut out).map_err(|e| err(e.to_string()))?;
+    }
     tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
     tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
     Ok(())
