@@ -283,6 +283,18 @@ fn cos_pow_of_versine(x: f32, e: f32) -> f32 {
 
 // eval.rs's cos_power: cos^e of the angle between unit vectors a and b, 0 where a·b ≤ 0.
 fn cos_power(a: vec3<f32>, b: vec3<f32>, e: f32) -> f32 {
+    if (!GUARDS) {
+        // Exponents up to 1e3: (a·b)^e through ln of the f32 cosine (its rounding costs under
+        // 1e-4 of the result), 0 where a·b ≤ 0, 0^0 = 1 as cos_pow_of_versine.
+        let c = min(dot(a, b), 1.0);
+        if (!(c > 0.0)) {
+            return 0.0;
+        }
+        if (e == 0.0) {
+            return 1.0;
+        }
+        return exp(e * log(c));
+    }
     let x = versine(a, b);
     if (!(x < 1.0)) {
         return 0.0;
