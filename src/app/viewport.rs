@@ -62,7 +62,10 @@ impl Viewport {
         let mut adapter = "CPU (f64 reference)".to_string();
         let mut device_type = None;
         let gpu = state.and_then(|s| match Renderer::new(&s.device, &s.queue) {
-            Ok(renderer) => {
+            Ok(mut renderer) => {
+                // The explorer shows the RGB8 image only (the instruments read the f64
+                // reference's unclamped values): the float target is not written.
+                renderer.set_draw_unclamped(false);
                 let info = s.adapter.get_info();
                 let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
                 adapter = format!("GPU {name} ({:?})", info.backend);
@@ -254,7 +257,9 @@ impl Viewport {
             Some(g) => {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 if g.export.is_none() {
-                    g.export = Some(Renderer::new(device, queue).map_err(|e| e.to_string())?);
+                    let mut r = Renderer::new(device, queue).map_err(|e| e.to_string())?;
+                    r.set_draw_unclamped(false);
+                    g.export = Some(r);
                 }
                 let r = g.export.as_mut().ok_or("no export renderer")?;
                 r.resize(device, width, height).map_err(|e| e.to_string())?;
