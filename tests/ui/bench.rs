@@ -62,3 +62,53 @@ fn frame_time_1280x800() {
         );
     }
 }
+
+/// Which pixels egui's own pass covers in the default window as the real window draws it
+/// (panels on the cleared background): triangle area of solid fills, glyphs and images, and
+/// the eight meshes with the most solid area, to see where a software rasteriser's time goes.
+#[test]
+#[ignore = "diagnostic, run on demand"]
+fn egui_coverage_1280x800() {
+    let mut h: Harness<'static, App> = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            let app = App::new(cc);
+            lightlab::app::theme::panels_on_cleared_window(&cc.egui_ctx);
+            app
+        });
+    h.run();
+    let out = h.output().clone();
+    let mut big: Vec<(f64, String)> = Vec::new();
+    let prims = h.ctx.tessellate(out.shapes, out.pixels_per_point);
+    let (mut font_solid, mut font_glyph, mut user, mut tris) = (0.0f64, 0.0f64, 0.0f64, 0usize);
+    for p in prims {
+        if let egui::epaint::Primitive::Mesh(m) = p.primitive {
+            let mut solid = 0.0;
+            for t in m.indices.chunks(3) {
+                let [a, b, c] = [t[0], t[1], t[2]].map(|i| m.vertices[i as usize]);
+                let area =
+                    ((b.pos - a.pos).x * (c.pos - a.pos).y - (b.pos - a.pos).y * (c.pos - a.pos).x).abs() as f64 / 2.0;
+                tris += 1;
+                if m.texture_id != egui::TextureId::default() {
+                    user += area;
+                } else if a.uv == b.uv && b.uv == c.uv {
+                    font_solid += area;
+                    solid += area;
+                } else {
+                    font_glyph += area;
+                }
+            }
+            big.push((
+                solid,
+                format!("clip {:?}, {} triangles", p.clip_rect, m.indices.len() / 3),
+            ));
+        }
+    }
+    big.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for (a, what) in big.iter().take(8) {
+        println!("solid {a:.0} px in {what}");
+    }
+    println!("triangles {tris}; solid {font_solid:.0} px, glyphs {font_glyph:.0} px, images {user:.0} px");
+    println!("(run: cargo test --release --test ui egui_coverage -- --ignored --nocapture)");
+}
