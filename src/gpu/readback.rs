@@ -33,33 +33,14 @@ impl ReadbackTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-        );
-        ReadbackTarget {
+        let target = ReadbackTarget {
             buffer,
             padded_bytes_per_row: padded,
             unpadded_bytes_per_row: unpadded,
             height,
-        }
+        };
+        target.record_again(encoder, texture);
+        target
     }
 
     /// Whether this target's buffer can take a copy of `texture` (same size and texel size).
