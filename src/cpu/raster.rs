@@ -295,21 +295,18 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
 /// pixel sees the triangles in the same order as a serial scan: the result does not depend on
 /// scheduling.
 pub fn rasterize(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Coverage {
-    let (w, h) = (width as usize, height as usize);
-    let binned = bin(scene, mesh, width, height);
-    let mut fragments: Vec<Option<Fragment>> = vec![None; w * h];
-    fragments
-        .par_chunks_mut(w * BAND_ROWS)
-        .enumerate()
-        .for_each_init(Vec::new, |depth, (band, frags)| {
-            depth.resize(frags.len(), f64::INFINITY);
-            scan_band(&binned, band, w, frags, depth);
-        });
+    let w = width as usize;
+    let mut fragments: Vec<Option<Fragment>> = vec![None; w * height as usize];
+    let mut rows: Vec<&mut [Option<Fragment>]> = fragments.chunks_mut(w * BAND_ROWS).collect();
+    let frame = for_each_band(scene, mesh, width, height, &mut rows, |_, band, out| {
+        out.copy_from_slice(band)
+    });
+    drop(rows);
     Coverage {
         width,
         height,
         fragments,
-        frame: binned.frame,
+        frame,
     }
 }
 

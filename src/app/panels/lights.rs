@@ -160,31 +160,11 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
                 true,
             );
         }
-        LightKind::Point { position, .. } => {
-            vec3_row(
-                ui,
-                "pos",
-                "Position",
-                "Where the light is, world units",
-                position,
-                100.0,
-                0.02,
-                false,
-            );
-        }
+        LightKind::Point { position, .. } => position_row(ui, position),
         LightKind::Spot {
             position, direction, ..
         } => {
-            vec3_row(
-                ui,
-                "pos",
-                "Position",
-                "Where the light is, world units",
-                position,
-                100.0,
-                0.02,
-                false,
-            );
+            position_row(ui, position);
             vec3_row(
                 ui,
                 "axis",
@@ -300,4 +280,18 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
     }
     ui.add_space(6.0);
     note(ui, "Drag the light's gizmo in the World view to move it.");
+}
+
+/// A point or spot light's position row.
+fn position_row(ui: &mut Ui, position: &mut glam::DVec3) {
+    vec3_row(
+        ui,
+        "pos",
+        "Position",
+        "Where the light is, world units",
+        position,
+        100.0,
+        0.02,
+        false,
+    );
 }
