@@ -172,6 +172,24 @@ fn local_viewer() -> bool {
     return LOCAL_VIEWER == 1u;
 }
 
+// The material's values the lighting reads. gpu::pipeline::specialised_source may replace this
+// block (to its end marker) with the same values as constants, for a pipeline built for one
+// scene's values (gpu::pipeline::Baked): on a SIMD software rasteriser every uniform load in a
+// fragment shader is a per-lane gather, a constant costs nothing.
+// @material begin
+fn shininess() -> f32 {
+    return frame.shininess;
+}
+
+fn base_ambient() -> vec3<f32> {
+    return frame.base_ambient.rgb;
+}
+
+fn emission() -> vec3<f32> {
+    return frame.emission.rgb;
+}
+// @material end
+
 // True unless x is ±inf or NaN. Tests the exponent bits, so no compiler assumption about NaN
 // (fast-math) can remove it.
 fn is_finite_f32(x: f32) -> bool {
@@ -389,7 +407,7 @@ fn add_light(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f3
             let r = 2.0 * n_dot_l * n - l;
             // No view vector (the eye at the point): no specular term.
             if (any(v != vec3<f32>(0.0))) {
-                let c = cos_power(v, r, frame.shininess);
+                let c = cos_power(v, r, shininess());
                 if (c > 0.0) {
                     (*t).specular = (*t).specular + scale * c * light.specular.rgb;
                 }
@@ -406,8 +424,8 @@ fn add_light(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f3
                 if (half_vector_long_enough(l_plus_v)) {
                     // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights all of N·L > 0.
                     var c = 1.0;
-                    if (frame.shininess != 0.0) {
-                        c = cos_power(n, unit(l_plus_v), frame.shininess);
+                    if (shininess() != 0.0) {
+                        c = cos_power(n, unit(l_plus_v), shininess());
                     }
                     if (c > 0.0) {
                         (*t).specular = (*t).specular + scale * c * light.specular.rgb;
@@ -417,6 +435,99 @@ fn add_light(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f3
         }
     }
 }
+
+// add_light where GUARDS is false (the scene cannot reach the degenerate cases), the same
+// answer written with selects instead of branches: a SIMD software rasteriser (llvmpipe) runs
+// straight-line code on all lanes at once, while under a branch it masks the lanes and turns
+// each uniform load into a per-lane gather. Every quantity is computed; the select keeps it
+// only where add_light would have added it (an unused one may be inf or NaN, never kept).
+fn add_light_straight(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) {
+    var l = light.direction.xyz;
+    var scale = 1.0;
+    if (kind != KIND_DIRECTIONAL) {
+        let to_light = light.position.xyz - p;
+        let d2 = dot(to_light, to_light);
+        let inv = inverseSqrt(d2);
+        l = to_light * inv;
+        if (HAS_ATTENUATION) {
+            // radial_attenuation.
+            let d = d2 * inv;
+            let a = light.attenuation.xyz;
+            let denom = a.x + d * (a.y + a.z * d);
+            scale = select(0.0, 1.0 / max(denom, RADIAL_DENOMINATOR_MIN), is_finite_f32(denom));
+        }
+        if (kind == KIND_SPOT) {
+            // spot_factor, with versine(−L, axis) and cos_pow_of_versine inline.
+            let to_point = -l;
+            let c = dot(to_point, light.direction.xyz);
+            let d = to_point - light.direction.xyz;
+            let x = select(1.0 - clamp(c, -1.0, 1.0), 0.5 * dot(d, d), c > 0.5);
+            let e = light.spot_exponent;
+            let zero_exponent = e == 0.0;
+            let inside = select(exp(e * log(1.0 - x)), 1.0, zero_exponent);
+            var f = select(inside, select(0.0, 1.0, zero_exponent), x >= 1.0);
+            f = select(0.0, f, x <= light.spot_cutoff_versin);
+            scale = scale * select(f, 1.0, light.spot_cone == 0u);
+        }
+    }
+    let n_dot_l = dot(n, l);
+    let e = shininess();
+    if (model() == MODEL_TEXTBOOK) {
+        // Phong: R = 2(N·L)N − L, (V·R)^ns as cos_power; nothing unless N·L > 0 and scale > 0,
+        // no specular without a view vector.
+        let on = n_dot_l > 0.0 && scale > 0.0;
+        let r = 2.0 * n_dot_l * n - l;
+        let c = min(dot(v, r), 1.0);
+        let power = select(0.0, select(exp(e * log(c)), 1.0, e == 0.0), c > 0.0);
+        (*t).diffuse = (*t).diffuse + select(0.0, scale * n_dot_l, on) * light.diffuse.rgb;
+        let spec = on && any(v != vec3<f32>(0.0));
+        (*t).specular = (*t).specular + select(0.0, scale * power, spec) * light.specular.rgb;
+    } else {
+        // OpenGL: per-light ambient where scale > 0; diffuse where N·L > 0 too; Blinn's
+        // (N·H)^s where also |L + V| ≥ HALF_VECTOR_MIN, with 0^0 = 1 for s = 0.
+        let on = scale > 0.0;
+        let lit = on && n_dot_l > 0.0;
+        let l_plus_v = l + v;
+        let lv2 = dot(l_plus_v, l_plus_v);
+        let c = min(dot(n, l_plus_v * inverseSqrt(lv2)), 1.0);
+        let power = select(select(0.0, exp(e * log(c)), c > 0.0), 1.0, e == 0.0);
+        (*t).ambient = (*t).ambient + select(0.0, scale, on) * light.ambient.rgb;
+        (*t).diffuse = (*t).diffuse + select(0.0, scale * n_dot_l, lit) * light.diffuse.rgb;
+        let spec = lit && lv2 >= HALF_VECTOR_MIN * HALF_VECTOR_MIN;
+        (*t).specular = (*t).specular + select(0.0, scale * power, spec) * light.specular.rgb;
+    }
+}
+
+// One packed light of a specialised pipeline: the guarded code where the scene can reach the
+// guards, else the straight-line one.
+fn add_packed(t: ptr<function, Terms>, light: LightUniform, kind: u32, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) {
+    if (GUARDS) {
+        add_light(t, light, kind, p, n, v);
+    } else {
+        add_light_straight(t, light, kind, p, n, v);
+    }
+}
+
+// The specialised pipeline's lights, packed by kind (gpu::uniforms::LightsUniform), so that
+// each loop's kind is a constant and the other kinds' code is not there.
+// gpu::pipeline::specialised_source replaces this function (to its end marker) with one call
+// per light at a constant index: llvmpipe loads a uniform at a loop-varying index lane by lane.
+// @packed lights begin
+fn add_packed_lights(t: ptr<function, Terms>, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) {
+    let nd = u32(DIRECTIONAL_COUNT);
+    let np = nd + u32(POINT_COUNT);
+    let ns = min(np + u32(SPOT_COUNT), MAX_LIGHTS);
+    for (var i = 0u; i < nd; i = i + 1u) {
+        add_packed(t, lights.items[i], KIND_DIRECTIONAL, p, n, v);
+    }
+    for (var i = nd; i < np; i = i + 1u) {
+        add_packed(t, lights.items[i], KIND_POINT, p, n, v);
+    }
+    for (var i = np; i < ns; i = i + 1u) {
+        add_packed(t, lights.items[i], KIND_SPOT, p, n, v);
+    }
+}
+// @packed lights end
 
 // shading::evaluate_with. `p` and `normal` are world space; `normal` need not be unit length
 // (zero gives no diffuse or specular light). `back`: the back of the surface is seen.
@@ -434,9 +545,9 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
     var t: Terms;
     t.emission = vec3<f32>(0.0);
     if (HAS_EMISSION) {
-        t.emission = frame.emission.rgb;
+        t.emission = emission();
     }
-    t.ambient = frame.base_ambient.rgb;
+    t.ambient = base_ambient();
     t.diffuse = vec3<f32>(0.0);
     t.specular = vec3<f32>(0.0);
 
@@ -449,20 +560,7 @@ fn shade(p: vec3<f32>, normal: vec3<f32>, back: bool) -> Terms {
             add_light(&t, light, light.kind, p, n, v);
         }
     } else {
-        // Specialised: the lights are packed by kind (gpu::uniforms::LightsUniform), so each
-        // loop's kind is a constant and the other kinds' code is not there.
-        let nd = u32(DIRECTIONAL_COUNT);
-        let np = nd + u32(POINT_COUNT);
-        let ns = min(np + u32(SPOT_COUNT), MAX_LIGHTS);
-        for (var i = 0u; i < nd; i = i + 1u) {
-            add_light(&t, lights.items[i], KIND_DIRECTIONAL, p, n, v);
-        }
-        for (var i = nd; i < np; i = i + 1u) {
-            add_light(&t, lights.items[i], KIND_POINT, p, n, v);
-        }
-        for (var i = np; i < ns; i = i + 1u) {
-            add_light(&t, lights.items[i], KIND_SPOT, p, n, v);
-        }
+        add_packed_lights(&t, p, n, v);
     }
     return t;
 }

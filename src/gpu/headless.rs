@@ -39,7 +39,9 @@ impl Headless {
     /// get an adapter when there is none.
     pub fn new() -> Result<Self, GpuError> {
         let gpu = create_headless()?;
-        let renderer = Renderer::new(&gpu.device, &gpu.queue)?;
+        let mut renderer = Renderer::new(&gpu.device, &gpu.queue)?;
+        // Fixed settings: the scene's values are compiled into the pipeline.
+        renderer.set_bake_values(true);
         Ok(Headless {
             gpu,
             renderer,

@@ -32,6 +32,7 @@ mod mesh_upload;
 mod pipeline;
 mod readback;
 mod renderer;
+mod shader_source;
 mod targets;
 pub mod uniforms;
 
@@ -39,9 +40,10 @@ pub use device::{GpuContext, create_headless};
 pub use error::GpuError;
 pub use headless::{GpuImage, Headless, Rgb8AndUnclamped};
 pub use pipeline::{
-    FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, LIGHTING_WGSL, PipelineKey, Pipelines, SCENE_WGSL, Specialisation,
-    TERM_FROM_UNIFORM, shader_source,
+    FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, LIGHTING_WGSL, MAX_BAKED, PipelineKey, Pipelines, SCENE_WGSL,
+    Specialisation, TERM_FROM_UNIFORM, shader_source,
 };
 pub use readback::{ReadbackTarget, read_texture};
 pub use renderer::{DrawOptions, Renderer};
+pub use shader_source::{Baked, specialised_source};
 pub use targets::{COLOR_FORMAT, DEPTH_FORMAT, UNCLAMPED_FORMATS};

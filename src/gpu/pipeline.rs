@@ -10,6 +10,7 @@
 use std::collections::HashMap;
 
 use super::GpuError;
+use super::shader_source::{Baked, specialised_source};
 use super::targets::validated;
 use super::uniforms::{FrameUniforms, LightsUniform, Vertex, model_code};
 use crate::scene::{Scene, Shading};
@@ -24,6 +25,10 @@ pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
 pub fn shader_source() -> String {
     format!("{LIGHTING_WGSL}\n{SCENE_WGSL}")
 }
+
+/// The most pipelines with baked values a [`Pipelines`] keeps (each a scene's values: a renderer
+/// that draws many scenes would otherwise keep one per scene).
+pub const MAX_BAKED: usize = 16;
 
 /// The value of the `MODEL`, `TWO_SIDED` and `LOCAL_VIEWER` overrides that makes the shader read
 /// the uniform instead (their default: the all-features pipeline). WGSL `FROM_UNIFORM`.
@@ -221,7 +226,7 @@ pub struct Pipelines {
     module: wgpu::ShaderModule,
     bind_group_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
-    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    cache: HashMap<(PipelineKey, Option<Baked>), wgpu::RenderPipeline>,
     built: usize,
 }
 
@@ -282,19 +287,54 @@ impl Pipelines {
         self.built
     }
 
-    /// The pipeline for `key`, built on first use.
-    pub fn get(&mut self, device: &wgpu::Device, key: &PipelineKey) -> Result<&wgpu::RenderPipeline, GpuError> {
-        if !self.cache.contains_key(key) {
-            let p = self.build(device, key)?;
+    /// The pipeline for `key`, with `baked`'s values compiled in when given (a specialised key
+    /// only), built on first use. At most [`MAX_BAKED`] baked pipelines are kept.
+    pub fn get(
+        &mut self,
+        device: &wgpu::Device,
+        key: &PipelineKey,
+        baked: Option<&Baked>,
+    ) -> Result<&wgpu::RenderPipeline, GpuError> {
+        let baked = baked.filter(|_| key.specialisation.is_some());
+        let entry = (*key, baked.cloned());
+        if !self.cache.contains_key(&entry) {
+            if baked.is_some() && self.cache.keys().filter(|(_, b)| b.is_some()).count() >= MAX_BAKED {
+                self.cache.retain(|(_, b), _| b.is_none());
+            }
+            let p = self.build(device, key, baked)?;
             self.built += 1;
-            self.cache.insert(*key, p);
+            self.cache.insert(entry.clone(), p);
         }
         self.cache
-            .get(key)
+            .get(&entry)
             .ok_or_else(|| GpuError::Pipeline("pipeline cache lost an entry".into()))
     }
 
-    fn build(&self, device: &wgpu::Device, key: &PipelineKey) -> Result<wgpu::RenderPipeline, GpuError> {
+    fn build(
+        &self,
+        device: &wgpu::Device,
+        key: &PipelineKey,
+        baked: Option<&Baked>,
+    ) -> Result<wgpu::RenderPipeline, GpuError> {
+        // A specialised pipeline has its own module: the packed lights unrolled (and the values
+        // baked in); the all-features one shares the file as it stands.
+        let own = match &key.specialisation {
+            Some(spec) => {
+                let source = specialised_source(spec, baked)?;
+                let (module, error) = validated(device, || {
+                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some("lightlab scene.wgsl (specialised)"),
+                        source: wgpu::ShaderSource::Wgsl(source.into()),
+                    })
+                });
+                if let Some(e) = error {
+                    return Err(GpuError::Pipeline(e.to_string()));
+                }
+                Some(module)
+            }
+            None => None,
+        };
+        let module = own.as_ref().unwrap_or(&self.module);
         let constants = key.specialisation.map(|s| s.constants()).unwrap_or_default();
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,
@@ -337,7 +377,7 @@ impl Pipelines {
                 }),
                 layout: Some(&self.layout),
                 vertex: wgpu::VertexState {
-                    module: &self.module,
+                    module,
                     entry_point: Some(vs),
                     compilation_options: options.clone(),
                     buffers: &[Some(vertex_layout)],
@@ -366,7 +406,7 @@ impl Pipelines {
                     alpha_to_coverage_enabled: false,
                 },
                 fragment: Some(wgpu::FragmentState {
-                    module: &self.module,
+                    module,
                     entry_point: Some(fs),
                     compilation_options: options,
                     targets: &targets,

@@ -7,6 +7,7 @@ use bytemuck::Zeroable;
 use super::GpuError;
 use super::mesh_upload::{GpuMesh, mesh_fingerprint};
 use super::pipeline::{PipelineKey, Pipelines};
+use super::shader_source::Baked;
 use super::targets::{COLOR_FORMAT, Capabilities, Sampled, Targets};
 use super::uniforms::{FrameUniforms, LightsUniform};
 use crate::mesh::Mesh;
@@ -68,6 +69,11 @@ pub struct Renderer {
     mesh_uploads: usize,
     /// Whether the pass draws the unclamped target (see [`Renderer::set_draw_unclamped`]).
     draw_unclamped: bool,
+    /// Whether specialised pipelines are built with the scene's values as constants (see
+    /// [`Renderer::set_bake_values`]).
+    bake_values: bool,
+    /// The values the current pipeline was built with.
+    baked: Option<Baked>,
     pipeline: Option<wgpu::RenderPipeline>,
     key: Option<PipelineKey>,
     clear: wgpu::Color,
@@ -126,6 +132,8 @@ impl Renderer {
             mesh_closed: false,
             mesh_uploads: 0,
             draw_unclamped: true,
+            bake_values: false,
+            baked: None,
             pipeline: None,
             key: None,
             clear: wgpu::Color::BLACK,
@@ -263,16 +271,19 @@ impl Renderer {
             spec.unclamped_out = key.unclamped && key.samples == 1;
             spec.encoding = opts.encoding;
         }
-        if self.key != Some(key) || self.pipeline.is_none() {
-            self.pipeline = Some(self.pipelines.get(device, &key)?.clone());
-            self.key = Some(key);
-        }
-
         // Uniforms: the same camera matrices as the CPU renderer (`cpu::scene_frame`), from the
         // bounds kept with the uploaded mesh. Only the enabled lights are written (the shader
         // reads no further), at least one so that the write is never empty.
         let (lights, count) = LightsUniform::from_scene(scene);
         let uniforms = FrameUniforms::new(scene, &frame.view_projection, count, opts.term, opts.encoding);
+        let baked = (self.bake_values && key.specialisation.is_some())
+            .then(|| Baked::new(&lights.items[..(count as usize).min(MAX_LIGHTS)], &uniforms))
+            .flatten();
+        if self.key != Some(key) || self.baked != baked || self.pipeline.is_none() {
+            self.pipeline = Some(self.pipelines.get(device, &key, baked.as_ref())?.clone());
+            self.key = Some(key);
+            self.baked = baked;
+        }
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&uniforms));
         let used = (count as usize).clamp(1, MAX_LIGHTS);
         queue.write_buffer(&self.lights_buffer, 0, bytemuck::cast_slice(&lights.items[..used]));
@@ -368,6 +379,15 @@ impl Renderer {
             .as_ref()
             .filter(|t| t.sampled.samples == 1 && self.draw_unclamped)
             .map(|t| &t.unclamped_view)
+    }
+
+    /// Whether the following `prepare`s build specialised pipelines with the scene's light and
+    /// material values as shader constants (default false). On, a software rasteriser draws
+    /// much faster (no uniform loads per pixel: see `gpu::shader_source`), the image is the
+    /// same, and every change of a value builds a pipeline (the last [`super::MAX_BAKED`] are
+    /// kept): right for a headless render of fixed settings, not for a slider being dragged.
+    pub fn set_bake_values(&mut self, on: bool) {
+        self.bake_values = on;
     }
 
     /// Whether the following `prepare`s set the pass to draw the unclamped target (default

@@ -1,5 +1,6 @@
 //! GPU tests: the wgpu renderer against the f64 reference, shader layouts, snapshots and the speed/accuracy bench. They fail, never skip, when no adapter is found.
 
+mod baked;
 mod bench_tradeoff;
 mod culling;
 mod degenerate;

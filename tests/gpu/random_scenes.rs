@@ -22,7 +22,7 @@ fn rgb(max: f64) -> impl Strategy<Value = Rgb> {
     (0.0..max, 0.0..max, 0.0..max).prop_map(|(r, g, b)| Rgb::new(r, g, b))
 }
 
-fn scene() -> impl Strategy<Value = Scene> {
+pub fn scene() -> impl Strategy<Value = Scene> {
     let model = prop_oneof![Just(Model::Textbook), Just(Model::OpenGl)];
     model.prop_flat_map(|m| {
         let max_e: f64 = if m == Model::OpenGl { 128.0 } else { 1000.0 };

@@ -249,13 +249,19 @@ fn run_case(
 fn shipped_scenes_both_shading_modes() {
     let mut gpu = gpu();
     let mut all = Vec::new();
-    for (name, scene, mesh) in shipped_scenes() {
-        for shading in [Shading::Pixel, Shading::Vertex] {
-            let mut scene = scene.clone();
-            scene.shading = shading;
-            let label = format!("{name} / {}", shading.name());
-            let s = run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true);
-            all.push((label, s));
+    // Both ways a specialised pipeline gets its values: baked in as constants (the headless
+    // path's default) and read from the uniforms (the explorer's).
+    for bake in [true, false] {
+        gpu.renderer.set_bake_values(bake);
+        for (name, scene, mesh) in shipped_scenes() {
+            for shading in [Shading::Pixel, Shading::Vertex] {
+                let mut scene = scene.clone();
+                scene.shading = shading;
+                let how = if bake { "baked" } else { "uniforms" };
+                let label = format!("{name} / {} / {how}", shading.name());
+                let s = run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true);
+                all.push((label, s));
+            }
         }
     }
     for (label, s) in &all {
@@ -513,6 +519,8 @@ fn specialised_and_all_features_agree() {
 #[test]
 fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     let mut gpu = gpu();
+    // The explorer's way: values through the uniforms (baked pipelines: tests/gpu/baked.rs).
+    gpu.renderer.set_bake_values(false);
     let (_, scene, mesh) = shipped_scenes()
         .into_iter()
         .find(|(n, ..)| n.starts_with("three"))

@@ -1,0 +1,186 @@
+//! The WGSL source of a specialised pipeline: `lighting.wgsl` + `scene.wgsl` with the packed
+//! lights unrolled, one call per light at a constant index, and, for a pipeline built for one
+//! scene's values ([`Baked`]), the lights and the material as WGSL constants.
+//!
+//! Why: a SIMD software rasteriser (Mesa's llvmpipe, behind lavapipe) loads a uniform at a
+//! loop-varying index, or any uniform in a fragment shader, lane by lane (a gather with a
+//! bounds test per lane). Unrolled, the vertex shader's loads become scalar; baked, the
+//! fragment shader has no light or material load at all. On the peer benchmark's 20k-triangle,
+//! 8-light per-pixel frame this took the CPU time of a frame from 29.7 ms to 11 ms. A GPU
+//! pays for a baked pipeline with a compile on every value change, so only the headless path
+//! bakes (`Renderer::set_bake_values`); the explorer keeps reading uniforms.
+//!
+//! The blocks replaced are marked in `lighting.wgsl` (`// @<name> begin` … `// @<name> end`),
+//! and the file is valid WGSL as it stands: it is what the all-features pipeline runs.
+
+use super::GpuError;
+use super::pipeline::{LIGHTING_WGSL, SCENE_WGSL, Specialisation};
+use super::uniforms::{FrameUniforms, LightUniform};
+
+/// Light and material values to compile into a pipeline as constants: the uniforms' own f32
+/// values, so that a baked pipeline draws what the uniform-fed one draws. Holds the WGSL text
+/// of the constants, which is also its identity (equal text, equal values; every f32 is written
+/// exactly).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Baked {
+    lights: String,
+    material: String,
+}
+
+/// An f32 as a WGSL literal that denotes exactly it: the f64 of equal value, written with the
+/// shortest digits that read back as that f64 (every f32 is an f64, so nothing rounds twice).
+fn literal(x: f32) -> String {
+    let s = format!("{:?}", x as f64);
+    if s.contains(['.', 'e']) { s } else { format!("{s}.0") }
+}
+
+fn vec3(v: &[f32; 4]) -> String {
+    format!("vec3<f32>({}, {}, {})", literal(v[0]), literal(v[1]), literal(v[2]))
+}
+
+fn vec4(v: &[f32; 4]) -> String {
+    format!(
+        "vec4<f32>({}, {}, {}, {})",
+        literal(v[0]),
+        literal(v[1]),
+        literal(v[2]),
+        literal(v[3])
+    )
+}
+
+impl Baked {
+    /// The constants for `lights` (the packed, enabled lights of `LightsUniform::from_scene`)
+    /// and the material values of `frame`; `None` when a value is not finite (the uniform-fed
+    /// pipeline then draws, with its guards).
+    pub fn new(lights: &[LightUniform], frame: &FrameUniforms) -> Option<Self> {
+        let finite = |v: &[f32]| v.iter().all(|x| x.is_finite());
+        let all_finite = lights.iter().all(|l| {
+            finite(&l.position)
+                && finite(&l.direction)
+                && finite(&l.ambient)
+                && finite(&l.diffuse)
+                && finite(&l.specular)
+                && finite(&l.attenuation)
+                && finite(&[l.spot_cutoff_versin, l.spot_exponent])
+        }) && finite(&frame.base_ambient)
+            && finite(&frame.emission)
+            && frame.shininess.is_finite();
+        if !all_finite {
+            return None;
+        }
+        let items: Vec<String> = lights
+            .iter()
+            .map(|l| {
+                format!(
+                    "    LightUniform({}, {}, {}, {}, {}, {}, {}, {}, {}u, {}u)",
+                    vec4(&l.position),
+                    vec4(&l.direction),
+                    vec4(&l.ambient),
+                    vec4(&l.diffuse),
+                    vec4(&l.specular),
+                    vec4(&l.attenuation),
+                    literal(l.spot_cutoff_versin),
+                    literal(l.spot_exponent),
+                    l.kind,
+                    l.spot_cone
+                )
+            })
+            .collect();
+        let lights = if items.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "const BAKED_LIGHTS = array<LightUniform, {}>(\n{}\n);\n",
+                items.len(),
+                items.join(",\n")
+            )
+        };
+        let material = format!(
+            "fn shininess() -> f32 {{\n    return {};\n}}\n\nfn base_ambient() -> vec3<f32> {{\n    return {};\n}}\n\n\
+             fn emission() -> vec3<f32> {{\n    return {};\n}}\n",
+            literal(frame.shininess),
+            vec3(&frame.base_ambient),
+            vec3(&frame.emission)
+        );
+        Some(Baked { lights, material })
+    }
+}
+
+/// `source` with the lines from `// @<name> begin` to `// @<name> end` (both kept) replaced by
+/// `with`.
+fn replace_block(source: &str, name: &str, with: &str) -> Result<String, GpuError> {
+    let begin = format!("// @{name} begin\n");
+    let end = format!("// @{name} end\n");
+    let missing = || GpuError::Pipeline(format!("lighting.wgsl lacks its `// @{name} begin/end` markers"));
+    let a = source.find(&begin).ok_or_else(missing)? + begin.len();
+    let b = a + source[a..].find(&end).ok_or_else(missing)?;
+    Ok(format!("{}{with}{}", &source[..a], &source[b..]))
+}
+
+/// The whole shader module of the specialised pipeline `spec`, baked with `baked` when given.
+pub fn specialised_source(spec: &Specialisation, baked: Option<&Baked>) -> Result<String, GpuError> {
+    let from = if baked.is_some() {
+        "BAKED_LIGHTS"
+    } else {
+        "lights.items"
+    };
+    let mut calls = String::new();
+    let kinds = [
+        (spec.directional, "KIND_DIRECTIONAL"),
+        (spec.point, "KIND_POINT"),
+        (spec.spot, "KIND_SPOT"),
+    ];
+    let mut index = 0;
+    for (count, kind) in kinds {
+        for _ in 0..count {
+            calls.push_str(&format!("    add_packed(t, {from}[{index}], {kind}, p, n, v);\n"));
+            index += 1;
+        }
+    }
+    let function = format!(
+        "fn add_packed_lights(t: ptr<function, Terms>, p: vec3<f32>, n: vec3<f32>, v: vec3<f32>) {{\n{calls}}}\n"
+    );
+    let mut source = replace_block(LIGHTING_WGSL, "packed lights", &function)?;
+    if let Some(b) = baked {
+        source = replace_block(&source, "material", &b.material)?;
+        source.push('\n');
+        source.push_str(&b.lights);
+    }
+    Ok(format!("{source}\n{SCENE_WGSL}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::literal;
+
+    /// Every f32 written as a literal reads back (as WGSL does: an abstract float, f64, then
+    /// converted to f32) as the same bits: checked on a spread of bit patterns covering
+    /// subnormals, both signs, every exponent and the largest finite values.
+    #[test]
+    fn literals_denote_exactly_their_f32() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut checked = 0;
+        for i in 0..200_000u32 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let bits = if i < 1000 { i } else { state as u32 };
+            let x = f32::from_bits(bits);
+            if !x.is_finite() {
+                continue;
+            }
+            let text = literal(x);
+            let back = text.parse::<f64>().unwrap_or_else(|e| panic!("{text}: {e}")) as f32;
+            assert_eq!(back.to_bits(), x.to_bits(), "{x:e} written as {text}");
+            assert!(text.contains(['.', 'e']), "{text} would be an integer literal");
+            checked += 1;
+        }
+        for x in [0.0f32, -0.0, 1.0, 0.1, f32::MAX, f32::MIN_POSITIVE, 1e-45, 3.4e38] {
+            assert_eq!(
+                (literal(x).parse::<f64>().expect("number") as f32).to_bits(),
+                x.to_bits()
+            );
+        }
+        assert!(checked > 190_000);
+    }
+}
