@@ -13,7 +13,7 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Facing, Lighting, Material, Rgb, SurfacePoint, Term, Viewer, evaluate_with};
+use crate::shading::{Facing, Lighting, Material, Rgb, SurfacePoint, Term, Viewer, evaluate_with_view, view_vector};
 
 /// Per-vertex (front, back) colours of a Gouraud-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -39,9 +39,22 @@ impl Default for RenderOptions {
 }
 
 /// The model at one point: (unclamped, clamped) colour of `term`.
+/// The viewer, and its view vector where it is the same at every point (an infinite viewer).
+struct ViewOf {
+    viewer: Viewer,
+    fixed: Option<DVec3>,
+}
+
+impl ViewOf {
+    fn new(viewer: Viewer) -> Self {
+        let fixed = (!viewer.local).then(|| view_vector(&viewer, DVec3::ZERO));
+        ViewOf { viewer, fixed }
+    }
+}
+
 fn shade_point(
     lighting: &Lighting,
-    viewer: &Viewer,
+    viewer: &ViewOf,
     material: &Material,
     p: DVec3,
     n: DVec3,
@@ -53,7 +66,12 @@ fn shade_point(
         normal: n,
         facing,
     };
-    let v = evaluate_with(lighting, material, &point, viewer, |_| {}).term(term);
+    // An infinite viewer's V is the same at every point: computed once per image.
+    let view = match viewer.fixed {
+        Some(v) => v,
+        None => view_vector(&viewer.viewer, p),
+    };
+    let v = evaluate_with_view(lighting, material, &point, view, |_| {}).term(term);
     (v, v.clamp(Rgb::ZERO, Rgb::ONE))
 }
 
@@ -132,7 +150,7 @@ pub fn render_reference(
 /// reference) and, for Gouraud shading, the lit vertices.
 struct FragmentShader<'a> {
     lighting: Lighting<'a>,
-    viewer: Viewer,
+    viewer: ViewOf,
     material: &'a Material,
     mesh: &'a Mesh,
     term: Term,
@@ -147,7 +165,7 @@ impl<'a> FragmentShader<'a> {
             (crate::scene::Object::Shape { shape, .. }, true) => Some(*shape),
             _ => None,
         };
-        let (lighting, viewer, material) = (scene.lighting(), scene.viewer(), &scene.material);
+        let (lighting, viewer, material) = (scene.lighting(), ViewOf::new(scene.viewer()), &scene.material);
         let vertex_colors = (scene.shading == Shading::Vertex).then(|| {
             let shade_all = |facing: Facing| -> Vec<(Rgb, Rgb)> {
                 (0..mesh.positions.len())

@@ -260,3 +260,50 @@ fn opengl_shininess_0_lights_where_n_dot_h_is_negative() {
     assert!(e.lights[0].spec_cos < 0.0);
     assert_eq!(e.lights[0].specular, Rgb::ONE);
 }
+
+/// `length_and_unit` is the separate length (`m·|v/m|`, overflow-free) and `safe_normalize`
+/// bit for bit, on ordinary, tiny, huge, zero and non-finite vectors: the renderers' images
+/// do not change by a bit when they share the work.
+#[test]
+fn length_and_unit_is_the_length_and_the_unit_vector_bit_for_bit() {
+    use super::eval::length_and_unit;
+    use super::safe_normalize;
+    let separate = |v: DVec3| {
+        let m = v.abs().max_element();
+        let length = if !m.is_finite() || m <= 0.0 {
+            if m.is_infinite() { f64::MAX } else { 0.0 }
+        } else {
+            m * (v / m).length()
+        };
+        (length, safe_normalize(v))
+    };
+    let mut vectors = vec![
+        DVec3::ZERO,
+        DVec3::new(3.0, 4.0, 0.0),
+        DVec3::new(1e-310, -2e-310, 0.0),
+        DVec3::new(1e300, 1e300, -1e300),
+        DVec3::new(f64::INFINITY, 0.0, 1.0),
+        DVec3::new(f64::NAN, 1.0, 1.0),
+        DVec3::new(-0.0, 0.0, -0.0),
+    ];
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    for _ in 0..20_000 {
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            // Mantissa and sign random, exponent within ±2^60.
+            f64::from_bits((state & 0x800f_ffff_ffff_ffff) | ((1023 + (state >> 52) % 121 - 60) << 52))
+        };
+        vectors.push(DVec3::new(next(), next(), next()));
+    }
+    for v in vectors {
+        let (a, b) = (length_and_unit(v), separate(v));
+        assert_eq!(a.0.to_bits(), b.0.to_bits(), "length of {v}");
+        assert_eq!(
+            a.1.to_array().map(f64::to_bits),
+            b.1.to_array().map(f64::to_bits),
+            "unit of {v}"
+        );
+    }
+}

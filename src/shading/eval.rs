@@ -153,13 +153,27 @@ fn cos_power(a: DVec3, b: DVec3, e: f64) -> f64 {
     lobe_of_versine(versine(a, b), e)
 }
 
-/// Distance `|v|` without overflow for huge coordinates.
-fn safe_length(v: DVec3) -> f64 {
+/// The distance `|v|` without overflow for huge coordinates (`f64::MAX` for an infinite
+/// vector, 0 for a zero or NaN one), and [`safe_normalize`]`(v)` bit for bit, sharing the
+/// scaling and the square root.
+pub(crate) fn length_and_unit(v: DVec3) -> (f64, DVec3) {
     let m = v.abs().max_element();
     if !m.is_finite() || m <= 0.0 {
-        return if m.is_infinite() { f64::MAX } else { 0.0 };
+        return (if m.is_infinite() { f64::MAX } else { 0.0 }, DVec3::ZERO);
     }
-    m * (v / m).length()
+    let s = v / m;
+    let len = s.length();
+    (m * len, if len > 0.0 { s / len } else { DVec3::ZERO })
+}
+
+/// The unit view vector `V` at `position` as [`evaluate_with`] takes it: towards the eye for a
+/// local viewer, else the viewer's direction (zero where undefined).
+pub fn view_vector(viewer: &Viewer, position: DVec3) -> DVec3 {
+    if viewer.local {
+        safe_normalize(viewer.eye - position)
+    } else {
+        safe_normalize(viewer.direction)
+    }
 }
 
 /// Evaluates the model at `point` and hands each enabled light's terms to `sink` (in light
@@ -174,17 +188,24 @@ pub fn evaluate_with(
     material: &Material,
     point: &SurfacePoint,
     viewer: &Viewer,
+    sink: impl FnMut(&LightTerms),
+) -> PointTerms {
+    evaluate_with_view(lighting, material, point, view_vector(viewer, point.position), sink)
+}
+
+/// [`evaluate_with`] with the view vector given: `v` must be [`view_vector`] of the viewer at
+/// `point.position` (a renderer with an infinite viewer computes it once per image).
+pub fn evaluate_with_view(
+    lighting: &Lighting,
+    material: &Material,
+    point: &SurfacePoint,
+    v: DVec3,
     mut sink: impl FnMut(&LightTerms),
 ) -> PointTerms {
     let mut n = safe_normalize(point.normal);
     if lighting.two_sided && point.facing == Facing::Back {
         n = -n;
     }
-    let v = if viewer.local {
-        safe_normalize(viewer.eye - point.position)
-    } else {
-        safe_normalize(viewer.direction)
-    };
 
     let emission = material.emission;
     let mut ambient = material.ambient * lighting.ambient;
@@ -206,9 +227,8 @@ pub fn evaluate_with(
                 t.l = safe_normalize(-direction);
             }
             LightKind::Point { position, attenuation } => {
-                let to_light = position - point.position;
-                let d = safe_length(to_light);
-                t.l = safe_normalize(to_light);
+                let (d, l) = length_and_unit(position - point.position);
+                t.l = l;
                 t.distance = Some(d);
                 t.f_rad = radial_attenuation(attenuation.0, d);
             }
@@ -219,9 +239,8 @@ pub fn evaluate_with(
                 exponent,
                 attenuation,
             } => {
-                let to_light = position - point.position;
-                let d = safe_length(to_light);
-                t.l = safe_normalize(to_light);
+                let (d, l) = length_and_unit(position - point.position);
+                t.l = l;
                 t.distance = Some(d);
                 t.f_rad = radial_attenuation(attenuation.0, d);
                 let (to_point, axis) = (-t.l, safe_normalize(direction));
@@ -251,13 +270,9 @@ pub fn evaluate_with(
             Model::OpenGl => {
                 // L ≈ −V: L + V is zero or rounding noise and gives no half vector, so no
                 // specular term (H = 0, N·H = 0 reported).
-                let l_plus_v = t.l + v;
-                let h_defined = safe_length(l_plus_v) >= HALF_VECTOR_MIN;
-                t.r_or_h = if h_defined {
-                    safe_normalize(l_plus_v)
-                } else {
-                    DVec3::ZERO
-                };
+                let (length, h) = length_and_unit(t.l + v);
+                let h_defined = length >= HALF_VECTOR_MIN;
+                t.r_or_h = if h_defined { h } else { DVec3::ZERO };
                 t.spec_cos = n.dot(t.r_or_h);
                 if scale > 0.0 {
                     t.ambient = scale * material.ambient * light.ambient;

@@ -15,7 +15,7 @@ mod term;
 
 pub use eval::{
     Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
-    spot_cone, spot_factor,
+    evaluate_with_view, spot_cone, spot_factor, view_vector,
 };
 pub use light::{Attenuation, Light, LightKind};
 pub use material::Material;
