@@ -344,7 +344,7 @@ impl Field {
                 "GL_POSITION w of light {l}: 1 = positional (point or spot) light at (x, y, z), 0 = directional light shining from (x, y, z) towards the origin"
             ),
             Field::LightPos(l, i) => format!(
-                "{} of light {l}: {} coordinate of its position (w = 1) or of the direction it shines from (w = 0), world units",
+                "{} of light {l}: {} coordinate of its position (w = 1) or of the direction it shines from (w = 0), in world or eye coordinates as the light is fixed",
                 if gl { "GL_POSITION" } else { "light position" },
                 xyz(i)
             ),

@@ -16,6 +16,7 @@ mod cells;
 pub mod fields;
 mod files;
 mod frame_bench;
+pub mod gl_code;
 mod help;
 pub mod history;
 pub mod instruments;
@@ -178,8 +179,7 @@ impl App {
 
     /// Where light `i`'s gizmo was drawn in the world view (last frame's layout).
     pub fn world_gizmo(&self, i: usize) -> Option<egui::Pos2> {
-        self.world
-            .gizmo(&self.state.world_camera, self.state.scene.lights.get(i)?)
+        self.world.gizmo(&self.state.world_camera, &self.state.scene, i)
     }
 }
 

@@ -28,7 +28,8 @@ struct PointIn {
 const MAX_POINTS_BYTES: u64 = 64 * 1024 * 1024;
 
 pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
-    let scene = lightlab::scene::load(&a.scene)?;
+    // Eye-fixed lights placed in the world: every vector reported is in world space.
+    let scene = lightlab::scene::load(&a.scene)?.in_world().into_owned();
     let len = std::fs::metadata(&a.points)
         .with_context(|| format!("{}: cannot read the points file", a.points.display()))?
         .len();

@@ -1,6 +1,7 @@
 //! Command-line interface: argument definitions and dispatch.
 
 mod bench;
+mod code;
 mod compare;
 mod eval;
 mod render;
@@ -24,6 +25,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Evaluate the model at world-space points and print every term as JSON.
     Eval(eval::EvalArgs),
+    /// Print a scene's lights, material and camera as OpenGL 1.x C code (the command view's listing).
+    Code(code::CodeArgs),
     /// Compare two PNG images (8-bit differences, RMSE, FLIP) and optionally fail past thresholds.
     Compare(compare::CompareArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
@@ -83,6 +86,7 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Some(Command::Render(a)) => render::run(a),
         Some(Command::Eval(a)) => eval::run(a),
+        Some(Command::Code(a)) => code::run(a),
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Bench(a)) => bench::run(a),
     }

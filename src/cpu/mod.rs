@@ -221,6 +221,7 @@ pub fn render_rgb8(
     encoding: crate::output::Encoding,
 ) -> Vec<u8> {
     let enc = |c: Rgb| [c.x, c.y, c.z].map(|v| crate::output::encode_channel(v, encoding));
+    let scene = &*scene.in_world();
     let shader = FragmentShader::new(scene, mesh, opts.term, false);
     let w = opts.width as usize;
     let mut out = vec![0u8; w * opts.height as usize * 3];
@@ -242,6 +243,7 @@ fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool)
     let w = opts.width as usize;
     let h = opts.height as usize;
     let mut img = Image::new(opts.width, opts.height);
+    let scene = &*scene.in_world();
     let shader = FragmentShader::new(scene, mesh, opts.term, analytic);
     // Each band of rows is scanned and shaded on one thread, straight into its rows of the
     // image: the arithmetic per pixel is the same as a serial pass, so the image is too.

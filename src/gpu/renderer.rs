@@ -201,6 +201,8 @@ impl Renderer {
         opts: &DrawOptions,
         known_unchanged: bool,
     ) -> Result<(), GpuError> {
+        // Eye-fixed lights placed in the world for this frame's camera.
+        let scene = &*scene.in_world();
         let (width, height) = match &self.targets {
             Some(t) => (t.width, t.height),
             None => return Err(GpuError::NoTarget),

@@ -47,6 +47,19 @@ impl Camera {
         crate::shading::safe_normalize(self.eye - self.target)
     }
 
+    /// The world → eye transform (`gluLookAt`'s matrix): the eye at the origin, x right, y up,
+    /// looking down −z.
+    pub fn view_matrix(&self) -> DMat4 {
+        glam::dcamera::rh::view::look_at_mat4(self.eye, self.target, self.up)
+    }
+
+    /// The eye → world transform, the inverse of [`Camera::view_matrix`]: where a light given in
+    /// eye coordinates (OpenGL's `GL_POSITION` under an identity modelview) is in the world.
+    /// It is a rigid motion (rotation and translation), so it keeps lengths and angles.
+    pub fn eye_to_world(&self) -> DMat4 {
+        self.view_matrix().inverse()
+    }
+
     /// Near and far planes that enclose a bounding sphere (`center`, `radius`) with margin;
     /// the near plane lies in `[far·1e-4, far/2]`.
     pub fn clip_planes(&self, center: DVec3, radius: f64) -> (f64, f64) {
@@ -63,7 +76,7 @@ impl Camera {
     /// object in the bounding sphere (`center`, `radius`).
     pub fn frame(&self, aspect: f64, center: DVec3, radius: f64) -> Frame {
         let (near, far) = self.clip_planes(center, radius);
-        let view = glam::dcamera::rh::view::look_at_mat4(self.eye, self.target, self.up);
+        let view = self.view_matrix();
         let projection = glam::dcamera::rh::proj::directx::perspective(self.fov_y.to_radians(), aspect, near, far);
         Frame {
             view,

@@ -11,7 +11,7 @@ use toml::Spanned;
 use super::diagnostics::Diagnostics;
 use super::ranges::{self, COLOR_MAX, COORD_MAX};
 use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
-use crate::shading::{Attenuation, Light, LightKind, Material, Model, Rgb};
+use crate::shading::{Attenuation, Light, LightKind, LightSpace, Material, Model, Rgb};
 
 type S<T> = Spanned<T>;
 
@@ -84,6 +84,8 @@ struct RawLight {
     cutoff: Option<S<f64>>,
     exponent: Option<S<f64>>,
     attenuation: Option<S<[f64; 3]>>,
+    /// `"world"` (default) or `"eye"`: what `position` and `direction` are relative to.
+    space: Option<S<String>>,
 }
 
 /// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
@@ -519,6 +521,10 @@ impl Cx<'_> {
             .map(|c| self.rgb(c, &k("ambient")))
             .unwrap_or(Rgb::ZERO);
         light.enabled = r.enabled.as_ref().map(|b| *b.get_ref()).unwrap_or(true);
+        if let Some(sp) = &r.space {
+            let spaces = [LightSpace::World, LightSpace::Eye].map(|s| (s.name(), s));
+            light.space = self.choice(sp, &k("space"), &spaces).unwrap_or_default();
+        }
         light
     }
 

@@ -12,6 +12,7 @@ pub mod presets;
 pub mod ranges;
 mod write;
 
+use std::borrow::Cow;
 use std::path::PathBuf;
 
 use glam::DVec3;
@@ -22,7 +23,7 @@ pub use error::{Problem, SceneError};
 pub use load::{load, parse};
 pub use write::{save_atomic, to_toml};
 
-use crate::shading::{Light, Lighting, Material, Model, Rgb, Viewer};
+use crate::shading::{Light, LightKind, LightSpace, Lighting, Material, Model, Rgb, Viewer};
 
 /// Per-pixel (Phong shading: the normal is interpolated and renormalised, the model is
 /// evaluated at each pixel) or per-vertex (Gouraud: evaluated at the vertices, clamped, and
@@ -134,6 +135,32 @@ pub struct Scene {
     pub lights: Vec<Light>,
 }
 
+/// `kind` with its position taken through `m` as a point and its direction as a vector.
+fn transform_kind(kind: &LightKind, m: &glam::DMat4) -> LightKind {
+    match *kind {
+        LightKind::Directional { direction } => LightKind::Directional {
+            direction: m.transform_vector3(direction),
+        },
+        LightKind::Point { position, attenuation } => LightKind::Point {
+            position: m.transform_point3(position),
+            attenuation,
+        },
+        LightKind::Spot {
+            position,
+            direction,
+            cutoff,
+            exponent,
+            attenuation,
+        } => LightKind::Spot {
+            position: m.transform_point3(position),
+            direction: m.transform_vector3(direction),
+            cutoff,
+            exponent,
+            attenuation,
+        },
+    }
+}
+
 /// Most lights a scene may hold (the GPU renderer's uniform array).
 pub const MAX_LIGHTS: usize = 64;
 
@@ -163,7 +190,46 @@ impl Default for Scene {
 }
 
 impl Scene {
-    /// The light-model part of the scene, as the shading core wants it.
+    /// `light` as a world-fixed light for this scene's camera: an eye-fixed light's position
+    /// and direction are taken from eye to world coordinates ([`Camera::eye_to_world`]); a
+    /// world-fixed light is returned as it is.
+    pub fn light_in_world(&self, light: &Light) -> Light {
+        match light.space {
+            LightSpace::World => *light,
+            LightSpace::Eye => Light {
+                kind: transform_kind(&light.kind, &self.camera.eye_to_world()),
+                space: LightSpace::World,
+                ..*light
+            },
+        }
+    }
+
+    /// The world-fixed light `world` given in `space` for this scene's camera: the inverse of
+    /// [`Scene::light_in_world`] (what a drag in the world view writes back).
+    pub fn light_from_world(&self, world: &Light, space: LightSpace) -> Light {
+        match space {
+            LightSpace::World => Light { space, ..*world },
+            LightSpace::Eye => Light {
+                kind: transform_kind(&world.kind, &self.camera.view_matrix()),
+                space,
+                ..*world
+            },
+        }
+    }
+
+    /// The scene with every light world-fixed, as the renderers and the evaluation read it
+    /// (see [`Scene::light_in_world`]); the scene itself when all its lights are world-fixed.
+    pub fn in_world(&self) -> Cow<'_, Scene> {
+        if self.lights.iter().all(|l| l.space == LightSpace::World) {
+            return Cow::Borrowed(self);
+        }
+        let mut s = self.clone();
+        s.lights = self.lights.iter().map(|l| self.light_in_world(l)).collect();
+        Cow::Owned(s)
+    }
+
+    /// The light-model part of the scene, as the shading core wants it. Its lights are the
+    /// scene's own: call it on [`Scene::in_world`] when any may be eye-fixed.
     pub fn lighting(&self) -> Lighting<'_> {
         Lighting {
             model: self.model,

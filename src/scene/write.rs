@@ -81,6 +81,7 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
     }
     for l in &scene.lights {
         let _ = writeln!(o, "\n[[light]]\ntype = {}", quote(l.kind.name()));
+        let _ = writeln!(o, "space = {}", quote(l.space.name()));
         if !l.enabled {
             let _ = writeln!(o, "enabled = false");
         }

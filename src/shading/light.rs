@@ -73,6 +73,30 @@ impl LightKind {
     }
 }
 
+/// Where a light's `position` and `direction` are given, which decides what it moves with
+/// (Nate Robins' *lightposition* tutor): OpenGL transforms `GL_POSITION` and
+/// `GL_SPOT_DIRECTION` by the modelview matrix current when they are set.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LightSpace {
+    /// World coordinates (set after `gluLookAt`): the light stays put as the camera moves.
+    #[default]
+    World,
+    /// Eye coordinates (set under an identity modelview, before `gluLookAt`): x right, y up,
+    /// looking down −z, the eye at the origin. The light moves with the camera.
+    Eye,
+}
+
+impl LightSpace {
+    /// The scene-file spelling: `"world"` or `"eye"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightSpace::World => "world",
+            LightSpace::Eye => "eye",
+        }
+    }
+}
+
 /// One light source: its kind and its colours (linear RGB intensities, each ≥ 0).
 ///
 /// The textbook model uses `diffuse` as `Il` in the diffuse term and `specular` as `Il` in
@@ -89,6 +113,11 @@ pub struct Light {
     pub specular: Rgb,
     /// A disabled light contributes nothing (the UI's on/off switch).
     pub enabled: bool,
+    /// What `kind`'s position and direction are relative to. The evaluation functions of this
+    /// module read them as world space: a scene turns eye-fixed lights into world-fixed ones
+    /// for its camera before anything is evaluated (`Scene::in_world`).
+    #[serde(default)]
+    pub space: LightSpace,
 }
 
 impl Light {
@@ -100,6 +129,7 @@ impl Light {
             diffuse: Rgb::ONE,
             specular: Rgb::ONE,
             enabled: true,
+            space: LightSpace::World,
         }
     }
 }

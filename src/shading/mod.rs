@@ -17,7 +17,7 @@ pub use eval::{
     Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
     spot_cone, spot_factor,
 };
-pub use light::{Attenuation, Light, LightKind};
+pub use light::{Attenuation, Light, LightKind, LightSpace};
 pub use material::Material;
 pub use maths::{
     HALF_VECTOR_MIN, RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, lobe_of_versine, radial_attenuation,

@@ -3,3 +3,4 @@
 mod bench_own;
 mod commands;
 mod handouts;
+mod light_space;

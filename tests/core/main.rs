@@ -5,5 +5,6 @@ mod cpu_render;
 mod extremes;
 mod fuzz_inputs;
 mod lessons;
+mod light_space;
 mod properties;
 mod set_model;

@@ -45,15 +45,23 @@ fn light_kind(m: Model) -> impl Strategy<Value = LightKind> {
 }
 
 fn light(m: Model) -> impl Strategy<Value = Light> {
-    (light_kind(m), rgb(2.0), rgb(2.0), rgb(2.0), any::<bool>()).prop_map(|(kind, ambient, diffuse, specular, on)| {
-        Light {
+    // The evaluation reads every light as world-fixed; `space` matters to scenes (round trip).
+    (
+        light_kind(m),
+        rgb(2.0),
+        rgb(2.0),
+        rgb(2.0),
+        any::<bool>(),
+        any::<bool>(),
+    )
+        .prop_map(|(kind, ambient, diffuse, specular, on, eye)| Light {
             kind,
             ambient,
             diffuse,
             specular,
             enabled: on,
-        }
-    })
+            space: if eye { LightSpace::Eye } else { LightSpace::World },
+        })
 }
 
 fn material(m: Model) -> impl Strategy<Value = Material> {

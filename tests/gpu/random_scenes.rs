@@ -53,6 +53,7 @@ fn scene() -> impl Strategy<Value = Scene> {
             diffuse,
             specular,
             enabled: true,
+            space: Default::default(),
         });
         let material = (rgb(1.0), rgb(1.0), rgb(1.0), rgb(0.3), 0.0..max_e).prop_map(
             |(ambient, diffuse, specular, emission, shininess)| Material {

@@ -172,6 +172,7 @@ const CHANNELS: [&str; 3] = ["R", "G", "B"];
 /// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
 /// exactly as `lightlab eval` does.
 pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
+    let scene = &*scene.in_world();
     let e = evaluate(
         &scene.lighting(),
         &scene.material,
@@ -327,7 +328,7 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
 
 /// Draws the inspector.
 pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
-    let scene = inputs.scene;
+    let scene = &*inputs.scene.in_world();
     let Some(pin) = state.pin else {
         ui.add_space(8.0);
         ui.label(RichText::new("Click a point of the object in the screen view to pin it.").size(17.0));
@@ -586,6 +587,7 @@ pub fn paint_screen_marker(
     pin: &Pin,
     state: &InspectorState,
 ) {
+    let shown = &*shown.in_world();
     let frame = crate::cpu::scene_frame(shown, mesh, size[0], size[1]);
     let to_screen = |w: DVec3| -> Option<Pos2> {
         let c = frame.view_projection * w.extend(1.0);
@@ -638,6 +640,7 @@ pub fn paint_world_marker(
     let Some((at, _)) = proj.project(pin.position) else {
         return;
     };
+    let scene = &*scene.in_world();
     let e = evaluate(
         &scene.lighting(),
         &scene.material,

@@ -97,6 +97,7 @@ fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
 
 /// Draws the three plots.
 pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
+    let scene = &*scene.in_world();
     let e = inspector
         .pin
         .map(|p| evaluate(&scene.lighting(), &scene.material, &p.surface_point(), &scene.viewer()));

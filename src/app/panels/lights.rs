@@ -7,7 +7,7 @@ use glam::DVec3;
 use super::{heading, note, rgb_row, vec3_row};
 use crate::app::theme::light_color;
 use crate::scene::{Scene, ranges};
-use crate::shading::{Attenuation, Light, LightKind, Model, Rgb};
+use crate::shading::{Attenuation, Light, LightKind, LightSpace, Model, Rgb};
 
 /// Most lights the tab lets one add (OpenGL 1.x guarantees eight); scene files may hold more.
 pub const MAX_UI_LIGHTS: usize = 8;
@@ -147,6 +147,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             }
         }
     });
+    space_row(ui, light);
     match &mut light.kind {
         LightKind::Directional { direction } => {
             vec3_row(
@@ -282,13 +283,38 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
     note(ui, "Drag the light's gizmo in the World view to move it.");
 }
 
+/// The light's world / eye switch: what its position and direction are relative to. The
+/// numbers stay; what they mean changes (as moving `glLightfv(GL_POSITION)` across
+/// `gluLookAt` does in a GL program).
+fn space_row(ui: &mut Ui, light: &mut Light) {
+    ui.horizontal(|ui| {
+        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Fixed to").strong()))
+            .on_hover_text("What the light moves with: where a GL program sets its GL_POSITION");
+        let tips = [
+            (
+                LightSpace::World,
+                "World",
+                "World coordinates (GL_POSITION set after gluLookAt): the light stays put when the camera moves",
+            ),
+            (
+                LightSpace::Eye,
+                "Eye",
+                "Eye coordinates (GL_POSITION set before gluLookAt, under an identity modelview): x right, y up, looking down −z; the light moves with the camera",
+            ),
+        ];
+        for (space, name, tip) in tips {
+            ui.selectable_value(&mut light.space, space, name).on_hover_text(tip);
+        }
+    });
+}
+
 /// A point or spot light's position row.
 fn position_row(ui: &mut Ui, position: &mut glam::DVec3) {
     vec3_row(
         ui,
         "pos",
         "Position",
-        "Where the light is, world units",
+        "Where the light is, in the coordinates it is fixed to (world or eye)",
         position,
         100.0,
         0.02,

@@ -8,6 +8,7 @@ use egui::{Color32, CursorIcon, Label, RichText, Sense, Ui};
 use std::collections::HashMap;
 
 use crate::app::fields::Field;
+use crate::app::gl_code::{self, Style, Tok};
 use crate::scene::Scene;
 use crate::shading::{LightKind, Model};
 
@@ -124,20 +125,6 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     }
 }
 
-/// `{ a, b, c, d }` with editable channels and a fixed alpha of 1.
-fn vec4(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
-    t(ui, "{ ", CODE);
-    for i in 0..3 {
-        num(ui, app, f(i));
-        t(ui, ", ", CODE);
-    }
-    match alpha {
-        Some(a) => num(ui, app, a),
-        None => t(ui, "1.00", Color32::from_gray(110)),
-    }
-    t(ui, " };", CODE);
-}
-
 fn vec3(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field) {
     t(ui, "( ", CODE);
     for i in 0..3 {
@@ -156,184 +143,32 @@ fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
     });
 }
 
+/// The OpenGL listing of [`crate::app::gl_code`], its numbers draggable.
 fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
-    let vlen = app.scene.lights.len();
-    row(ui, |ui| t(ui, "/* camera */", COMMENT));
-    row(ui, |ui| {
-        t(ui, "gluPerspective(", KEYWORD);
-        num(ui, app, Field::Fov);
-        t(ui, ", aspect, zNear, zFar);", CODE);
-    });
-    let look: [(&str, Channel, &str); 3] = [
-        ("gluLookAt(", Field::Eye, ",   /* eye */"),
-        ("          ", Field::Target, ",   /* center */"),
-        ("          ", Field::Up, ");  /* up */"),
-    ];
-    for (lead, f, tail) in look {
+    for line in gl_code::lines(app.scene) {
+        if line.is_empty() {
+            ui.add_space(6.0);
+            continue;
+        }
         row(ui, |ui| {
-            t(ui, lead, KEYWORD);
-            for i in 0..3 {
-                num(ui, app, f(i));
-                if i < 2 {
-                    t(ui, ", ", CODE);
+            for tok in line {
+                match tok {
+                    Tok::Text(s, style) => t(ui, &s, style_color(style)),
+                    Tok::Num(f) => num(ui, app, f),
+                    Tok::Alpha => t(ui, "1.00", Color32::from_gray(110)),
                 }
             }
-            t(ui, tail, CODE);
         });
     }
-    ui.add_space(6.0);
-    for l in 0..vlen {
-        let Some(light) = app.scene.lights.get(l).copied() else {
-            break;
-        };
-        let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
-        let gl = format!("GL_LIGHT{l}");
-        row(ui, |ui| {
-            t(ui, &format!("/* light {l}: {} */", light.kind.name()), COMMENT)
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_pos[] = "), dim);
-            vec4(ui, app, |i| Field::LightPos(l, i), Some(Field::LightPos(l, 3)));
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Ka[]  = "), dim);
-            vec4(ui, app, |i| Field::LightAmbient(l, i), None);
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Kd[]  = "), dim);
-            vec4(ui, app, |i| Field::LightDiffuse(l, i), None);
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Ks[]  = "), dim);
-            vec4(ui, app, |i| Field::LightSpecular(l, i), None);
-        });
-        for (what, arr) in [
-            ("GL_POSITION", "pos"),
-            ("GL_AMBIENT", "Ka"),
-            ("GL_DIFFUSE", "Kd"),
-            ("GL_SPECULAR", "Ks"),
-        ] {
-            row(ui, |ui| {
-                t(ui, "glLightfv", KEYWORD);
-                t(ui, &format!("({gl}, {what}, light{l}_{arr});"), dim);
-            });
-        }
-        if light.kind.position().is_some() {
-            if matches!(light.kind, LightKind::Spot { .. }) {
-                row(ui, |ui| {
-                    t(ui, &format!("GLfloat spot{l}_dir[]   = "), dim);
-                    t(ui, "{ ", CODE);
-                    for i in 0..3 {
-                        num(ui, app, Field::SpotDir(l, i));
-                        if i < 2 {
-                            t(ui, ", ", CODE);
-                        }
-                    }
-                    t(ui, " };", CODE);
-                });
-                row(ui, |ui| {
-                    t(ui, "glLightfv", KEYWORD);
-                    t(ui, &format!("({gl}, GL_SPOT_DIRECTION, spot{l}_dir);"), dim);
-                });
-                row(ui, |ui| {
-                    t(ui, "glLightf", KEYWORD);
-                    t(ui, &format!("({gl}, GL_SPOT_EXPONENT, "), dim);
-                    num(ui, app, Field::SpotExponent(l));
-                    t(ui, ");", dim);
-                });
-            }
-            row(ui, |ui| {
-                t(ui, "glLightf", KEYWORD);
-                t(ui, &format!("({gl}, GL_SPOT_CUTOFF, "), dim);
-                num(ui, app, Field::SpotCutoff(l));
-                t(ui, ");", dim);
-            });
-            for (k, name) in [
-                "GL_CONSTANT_ATTENUATION",
-                "GL_LINEAR_ATTENUATION",
-                "GL_QUADRATIC_ATTENUATION",
-            ]
-            .iter()
-            .enumerate()
-            {
-                row(ui, |ui| {
-                    t(ui, "glLightf", KEYWORD);
-                    t(ui, &format!("({gl}, {name}, "), dim);
-                    num(ui, app, Field::Atten(l, k));
-                    t(ui, ");", dim);
-                });
-            }
-        }
-        row(ui, |ui| {
-            t(
-                ui,
-                &format!("{}({gl});", if light.enabled { "glEnable" } else { "glDisable" }),
-                KEYWORD,
-            )
-        });
-        ui.add_space(6.0);
+}
+
+fn style_color(style: Style) -> Color32 {
+    match style {
+        Style::Code => CODE,
+        Style::Keyword => KEYWORD,
+        Style::Comment => COMMENT,
+        Style::Dim => Color32::from_gray(100),
     }
-    row(ui, |ui| t(ui, "/* material */", COMMENT));
-    let mats: [(&str, &str, Channel); 4] = [
-        ("Ka", "GL_AMBIENT", Field::MatAmbient),
-        ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
-        ("Ks", "GL_SPECULAR", Field::MatSpecular),
-        ("Ke", "GL_EMISSION", Field::MatEmission),
-    ];
-    for (arr, _, f) in mats {
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat material_{arr}[] = "), CODE);
-            vec4(ui, app, f, None);
-        });
-    }
-    row(ui, |ui| {
-        t(ui, "GLfloat material_Se = ", CODE);
-        num(ui, app, Field::Shininess);
-        t(ui, ";", CODE);
-    });
-    let face = if app.scene.two_sided {
-        "GL_FRONT_AND_BACK"
-    } else {
-        "GL_FRONT"
-    };
-    for (arr, what, _) in mats {
-        row(ui, |ui| {
-            t(ui, "glMaterialfv", KEYWORD);
-            t(ui, &format!("({face}, {what}, material_{arr});"), CODE);
-        });
-    }
-    row(ui, |ui| {
-        t(ui, "glMaterialf", KEYWORD);
-        t(ui, &format!("({face}, GL_SHININESS, material_Se);"), CODE);
-    });
-    ui.add_space(6.0);
-    row(ui, |ui| t(ui, "/* light model */", COMMENT));
-    row(ui, |ui| {
-        t(ui, "GLfloat lmodel_Ka[] = ", CODE);
-        vec4(ui, app, Field::ModelAmbient, None);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModelfv", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_AMBIENT, lmodel_Ka);", CODE);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModeli", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_LOCAL_VIEWER, ", CODE);
-        num(ui, app, Field::LocalViewer);
-        t(ui, ");", CODE);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModeli", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_TWO_SIDE, ", CODE);
-        num(ui, app, Field::TwoSided);
-        t(ui, ");", CODE);
-    });
-    let shade = match app.scene.shading {
-        crate::scene::Shading::Vertex => "glShadeModel(GL_SMOOTH);   /* per-vertex (Gouraud) */",
-        crate::scene::Shading::Pixel => "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
-    };
-    row(ui, |ui| t(ui, shade, COMMENT));
-    row(ui, |ui| t(ui, "glEnable(GL_LIGHTING);", KEYWORD));
 }
 
 fn textbook(ui: &mut Ui, app: &mut Cx<'_>) {
@@ -374,8 +209,12 @@ fn textbook(ui: &mut Ui, app: &mut Cx<'_>) {
         };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
         let state = if light.enabled { "" } else { "  (off)" };
+        let fixed = match light.space {
+            crate::shading::LightSpace::World => "",
+            crate::shading::LightSpace::Eye => ", fixed to the eye (eye coordinates)",
+        };
         row(ui, |ui| {
-            t(ui, &format!("light {l}: {}{state}", light.kind.name()), KEYWORD)
+            t(ui, &format!("light {l}: {}{fixed}{state}", light.kind.name()), KEYWORD)
         });
         row(ui, |ui| {
             let what = if light.kind.position().is_some() {

@@ -14,7 +14,7 @@ use crate::app::theme::light_color;
 use crate::app::world_camera::{Projector, WorldCamera};
 use crate::output::{Encoding, encode_channel};
 use crate::scene::Scene;
-use crate::shading::{Facing, Light, LightKind, Rgb, SurfacePoint, evaluate_with};
+use crate::shading::{Facing, Light, LightKind, LightSpace, Rgb, SurfacePoint, evaluate_with};
 
 /// Distance from the origin at which a directional light's gizmo is drawn.
 pub const DIRECTIONAL_HANDLE: f64 = 3.0;
@@ -74,10 +74,11 @@ pub struct Reads<'a> {
 }
 
 impl WorldView {
-    /// Where light `light`'s gizmo was drawn (the last layout), seen by `camera`.
-    pub fn gizmo(&self, camera: &WorldCamera, light: &Light) -> Option<Pos2> {
+    /// Where the gizmo of `scene`'s light `i` was drawn (the last layout), seen by `camera`.
+    pub fn gizmo(&self, camera: &WorldCamera, scene: &Scene, i: usize) -> Option<Pos2> {
+        let light = scene.light_in_world(scene.lights.get(i)?);
         Projector::new(camera, self.rect?)
-            .project(handle(light))
+            .project(handle(&light))
             .map(|(p, _)| p)
     }
 
@@ -118,7 +119,7 @@ fn show(
         if let Some(p) = response.interact_pointer_pos() {
             let mut best = (GRAB_RADIUS, None);
             for (i, l) in scene.lights.iter().enumerate() {
-                if let Some((s, _)) = proj.project(handle(l)) {
+                if let Some((s, _)) = proj.project(handle(&scene.light_in_world(l))) {
                     let d = s.distance(p);
                     if d < best.0 {
                         best = (d, Some(i));
@@ -135,9 +136,12 @@ fn show(
         let d = response.drag_delta();
         match *drag {
             Some(i) => {
-                if let Some(l) = scene.lights.get_mut(i) {
-                    let delta = proj.unproject_delta(handle(l), d);
-                    move_light(l, delta);
+                if let Some(l) = scene.lights.get(i).copied() {
+                    // Moved in the world, written back in the light's own space.
+                    let mut w = scene.light_in_world(&l);
+                    let delta = proj.unproject_delta(handle(&w), d);
+                    move_light(&mut w, delta);
+                    scene.lights[i] = scene.light_from_world(&w, l.space);
                 }
             }
             None => {
@@ -171,7 +175,8 @@ fn show(
         ui.visuals().widgets.noninteractive.bg_stroke,
         egui::StrokeKind::Inside,
     );
-    let scene = &*scene;
+    let eye_fixed: Vec<LightSpace> = scene.lights.iter().map(|l| l.space).collect();
+    let scene = &*scene.in_world();
     let mut occ: Option<std::sync::Arc<Occlusion>> = None;
     if let Some(mesh) = meshes.coarse(&scene.object) {
         // Closed objects hide their back faces; the plane is seen from both sides.
@@ -202,6 +207,11 @@ fn show(
     draw_camera(&painter, &proj, occ, scene, reads.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
         draw_light(&painter, &proj, occ, i, l, *drag == Some(i) || *selected_light == i);
+    }
+    for (l, space) in scene.lights.iter().zip(eye_fixed) {
+        if space == LightSpace::Eye {
+            draw_attachment(&painter, &proj, scene, l);
+        }
     }
     painter.text(
         rect.left_top() + egui::vec2(8.0, 6.0),
@@ -404,6 +414,24 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
             seen(occ, cam.eye, e, Color32::from_gray(220)),
         );
     }
+}
+
+/// An eye-fixed light's tie to the camera gizmo: a dotted line from the eye to its handle and
+/// "eye" beside the handle (it moves with the camera).
+fn draw_attachment(painter: &egui::Painter, proj: &Projector, scene: &Scene, light: &Light) {
+    let h = handle(light);
+    let (Some((e, _)), Some((hp, _))) = (proj.project(scene.camera.eye), proj.project(h)) else {
+        return;
+    };
+    let color = light_color(light).gamma_multiply(0.8);
+    painter.add(egui::Shape::dotted_line(&[e, hp], color, 6.0, 1.5));
+    painter.text(
+        hp + egui::vec2(12.0, 4.0),
+        Align2::LEFT_TOP,
+        "eye-fixed",
+        FontId::proportional(12.0),
+        color,
+    );
 }
 
 fn draw_light(

@@ -1,0 +1,360 @@
+//! The scene as OpenGL 1.x code, in the order a GL program makes its calls: the projection,
+//! an identity modelview, the lights fixed to the eye (their `GL_POSITION` and
+//! `GL_SPOT_DIRECTION` are taken through that identity), `gluLookAt`, the lights fixed to the
+//! world, then the material and the light model. The command view draws these lines with
+//! every number draggable; `lightlab code SCENE.toml` prints them as C ([`to_c`]).
+
+use super::fields::Field;
+use crate::scene::{Scene, Shading};
+use crate::shading::{LightKind, LightSpace};
+
+/// How a piece of the listing is coloured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Declarations and arguments.
+    Code,
+    /// GL calls.
+    Keyword,
+    /// Comments.
+    Comment,
+    /// A switched-off light's lines.
+    Dim,
+}
+
+/// One piece of a line: text, or a number of the scene (drawn as [`Field::display`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Tok {
+    /// Fixed text.
+    Text(String, Style),
+    /// An editable number.
+    Num(Field),
+    /// The fixed alpha `1.00` of a colour (not editable).
+    Alpha,
+}
+
+/// One line of the listing; an empty line is a gap.
+pub type Line = Vec<Tok>;
+
+/// The lines builder.
+struct Out {
+    lines: Vec<Line>,
+}
+
+impl Out {
+    fn line(&mut self, toks: Line) {
+        self.lines.push(toks);
+    }
+    fn text(&mut self, s: &str, style: Style) {
+        self.lines.push(vec![Tok::Text(s.into(), style)]);
+    }
+    fn gap(&mut self) {
+        self.lines.push(Vec::new());
+    }
+}
+
+fn tx(s: impl Into<String>, style: Style) -> Tok {
+    Tok::Text(s.into(), style)
+}
+
+/// `{ a, b, c, d };` with `f(0..3)` editable and `alpha` editable or the fixed 1.
+fn vec4(toks: &mut Line, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
+    toks.push(tx("{ ", Style::Code));
+    for i in 0..3 {
+        toks.push(Tok::Num(f(i)));
+        toks.push(tx(", ", Style::Code));
+    }
+    toks.push(alpha.map(Tok::Num).unwrap_or(Tok::Alpha));
+    toks.push(tx(" };", Style::Code));
+}
+
+/// A call `name(args…);` whose arguments are text.
+fn call(out: &mut Out, name: &str, args: &str, style: Style) {
+    out.line(vec![tx(name, Style::Keyword), tx(format!("({args});"), style)]);
+}
+
+/// A call `name(prefix, <number>);`.
+fn call_num(out: &mut Out, name: &str, prefix: &str, field: Field, style: Style) {
+    out.line(vec![
+        tx(name, Style::Keyword),
+        tx(format!("({prefix}, "), style),
+        Tok::Num(field),
+        tx(");", style),
+    ]);
+}
+
+/// Light `l`'s declarations and calls.
+fn light_block(out: &mut Out, scene: &Scene, l: usize) {
+    let Some(light) = scene.lights.get(l) else { return };
+    let dim = if light.enabled { Style::Code } else { Style::Dim };
+    let gl = format!("GL_LIGHT{l}");
+    let fixed = match light.space {
+        LightSpace::World => "fixed to the world",
+        LightSpace::Eye => "fixed to the eye",
+    };
+    out.text(
+        &format!("/* light {l}: {}, {fixed} */", light.kind.name()),
+        Style::Comment,
+    );
+    let arrays: [(&str, fn(usize, usize) -> Field, bool); 4] = [
+        ("pos", Field::LightPos, true),
+        ("Ka", Field::LightAmbient, false),
+        ("Kd", Field::LightDiffuse, false),
+        ("Ks", Field::LightSpecular, false),
+    ];
+    for (arr, f, w) in arrays {
+        let mut toks = vec![tx(
+            format!("GLfloat light{l}_{arr}[]{} = ", if arr == "pos" { "" } else { " " }),
+            dim,
+        )];
+        vec4(&mut toks, |i| f(l, i), w.then_some(f(l, 3)));
+        out.line(toks);
+    }
+    for (what, arr) in [
+        ("GL_POSITION", "pos"),
+        ("GL_AMBIENT", "Ka"),
+        ("GL_DIFFUSE", "Kd"),
+        ("GL_SPECULAR", "Ks"),
+    ] {
+        call(out, "glLightfv", &format!("{gl}, {what}, light{l}_{arr}"), dim);
+    }
+    if light.kind.position().is_some() {
+        if matches!(light.kind, LightKind::Spot { .. }) {
+            let mut toks = vec![tx(format!("GLfloat spot{l}_dir[]   = {{ "), dim)];
+            for i in 0..3 {
+                toks.push(Tok::Num(Field::SpotDir(l, i)));
+                toks.push(tx(if i < 2 { ", " } else { " };" }, Style::Code));
+            }
+            out.line(toks);
+            call(out, "glLightfv", &format!("{gl}, GL_SPOT_DIRECTION, spot{l}_dir"), dim);
+            call_num(
+                out,
+                "glLightf",
+                &format!("{gl}, GL_SPOT_EXPONENT"),
+                Field::SpotExponent(l),
+                dim,
+            );
+        }
+        call_num(
+            out,
+            "glLightf",
+            &format!("{gl}, GL_SPOT_CUTOFF"),
+            Field::SpotCutoff(l),
+            dim,
+        );
+        for (k, name) in [
+            "GL_CONSTANT_ATTENUATION",
+            "GL_LINEAR_ATTENUATION",
+            "GL_QUADRATIC_ATTENUATION",
+        ]
+        .iter()
+        .enumerate()
+        {
+            call_num(out, "glLightf", &format!("{gl}, {name}"), Field::Atten(l, k), dim);
+        }
+    }
+    let enable = if light.enabled { "glEnable" } else { "glDisable" };
+    out.line(vec![tx(format!("{enable}({gl});"), Style::Keyword)]);
+    out.gap();
+}
+
+/// The scene's OpenGL listing, line by line (see the module's documentation for the order).
+pub fn lines(scene: &Scene) -> Vec<Line> {
+    let mut out = Out { lines: Vec::new() };
+    let o = &mut out;
+    o.text("/* projection */", Style::Comment);
+    o.text("glMatrixMode(GL_PROJECTION);", Style::Keyword);
+    o.text("glLoadIdentity();", Style::Keyword);
+    o.line(vec![
+        tx("gluPerspective(", Style::Keyword),
+        Tok::Num(Field::Fov),
+        tx(", aspect, zNear, zFar);", Style::Code),
+    ]);
+    o.gap();
+    o.text(
+        "/* modelview: the eye at the origin, looking down -z */",
+        Style::Comment,
+    );
+    o.text("glMatrixMode(GL_MODELVIEW);", Style::Keyword);
+    o.text("glLoadIdentity();", Style::Keyword);
+    o.gap();
+    let in_space = |space: LightSpace| (0..scene.lights.len()).filter(move |&l| scene.lights[l].space == space);
+    if in_space(LightSpace::Eye).next().is_some() {
+        o.text(
+            "/* lights fixed to the eye: set before gluLookAt, in eye coordinates */",
+            Style::Comment,
+        );
+        for l in in_space(LightSpace::Eye) {
+            light_block(o, scene, l);
+        }
+    }
+    let look: [(&str, fn(usize) -> Field, &str); 3] = [
+        ("gluLookAt(", Field::Eye, ",   /* eye */"),
+        ("          ", Field::Target, ",   /* center */"),
+        ("          ", Field::Up, ");  /* up */"),
+    ];
+    for (lead, f, tail) in look {
+        let mut toks = vec![tx(lead, Style::Keyword)];
+        for i in 0..3 {
+            toks.push(Tok::Num(f(i)));
+            if i < 2 {
+                toks.push(tx(", ", Style::Code));
+            }
+        }
+        toks.push(tx(tail, Style::Code));
+        o.line(toks);
+    }
+    o.gap();
+    if in_space(LightSpace::World).next().is_some() {
+        o.text(
+            "/* lights fixed to the world: set after gluLookAt, in world coordinates */",
+            Style::Comment,
+        );
+        for l in in_space(LightSpace::World) {
+            light_block(o, scene, l);
+        }
+    }
+    o.text("/* material */", Style::Comment);
+    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+        ("Ka", "GL_AMBIENT", Field::MatAmbient),
+        ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
+        ("Ks", "GL_SPECULAR", Field::MatSpecular),
+        ("Ke", "GL_EMISSION", Field::MatEmission),
+    ];
+    for (arr, _, f) in mats {
+        let mut toks = vec![tx(format!("GLfloat material_{arr}[] = "), Style::Code)];
+        vec4(&mut toks, f, None);
+        o.line(toks);
+    }
+    o.line(vec![
+        tx("GLfloat material_Se = ", Style::Code),
+        Tok::Num(Field::Shininess),
+        tx(";", Style::Code),
+    ]);
+    let face = if scene.two_sided {
+        "GL_FRONT_AND_BACK"
+    } else {
+        "GL_FRONT"
+    };
+    for (arr, what, _) in mats {
+        call(
+            o,
+            "glMaterialfv",
+            &format!("{face}, {what}, material_{arr}"),
+            Style::Code,
+        );
+    }
+    call(
+        o,
+        "glMaterialf",
+        &format!("{face}, GL_SHININESS, material_Se"),
+        Style::Code,
+    );
+    o.gap();
+    o.text("/* light model */", Style::Comment);
+    let mut toks = vec![tx("GLfloat lmodel_Ka[] = ", Style::Code)];
+    vec4(&mut toks, Field::ModelAmbient, None);
+    o.line(toks);
+    call(o, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT, lmodel_Ka", Style::Code);
+    call_num(
+        o,
+        "glLightModeli",
+        "GL_LIGHT_MODEL_LOCAL_VIEWER",
+        Field::LocalViewer,
+        Style::Code,
+    );
+    call_num(
+        o,
+        "glLightModeli",
+        "GL_LIGHT_MODEL_TWO_SIDE",
+        Field::TwoSided,
+        Style::Code,
+    );
+    match scene.shading {
+        Shading::Vertex => o.line(vec![
+            tx("glShadeModel(GL_SMOOTH);", Style::Keyword),
+            tx("   /* per-vertex (Gouraud) */", Style::Comment),
+        ]),
+        Shading::Pixel => o.text(
+            "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
+            Style::Comment,
+        ),
+    }
+    o.text("glEnable(GL_LIGHTING);", Style::Keyword);
+    out.lines
+}
+
+/// A number as C source: the command view's text where that is the value exactly, else the
+/// shortest text that reads back as the same `f64`.
+fn c_number(field: Field, scene: &Scene) -> String {
+    let shown = field.display(scene);
+    match field.get(scene) {
+        Some(v) if shown.parse::<f64>().ok() != Some(v) && !matches!(field, Field::SpotCutoff(_)) => {
+            let s = format!("{v:?}");
+            if s.contains(['.', 'e']) { s } else { format!("{s}.0") }
+        }
+        _ => shown,
+    }
+}
+
+/// The listing as C text, one line per line, `indent` before each.
+pub fn to_text(scene: &Scene, indent: &str) -> String {
+    let mut s = String::new();
+    for line in lines(scene) {
+        if !line.is_empty() {
+            s.push_str(indent);
+        }
+        for tok in line {
+            match tok {
+                Tok::Text(t, _) => s.push_str(&t),
+                Tok::Num(f) => s.push_str(&c_number(f, scene)),
+                Tok::Alpha => s.push_str("1.00"),
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The scene as a C function for a GL 1.x program to call before drawing the object:
+/// `lightlab_setup(aspect, zNear, zFar)` sets the projection, the camera, the lights, the
+/// material and the light model. What `lightlab code SCENE.toml` prints.
+pub fn to_c(scene: &Scene, name: &str) -> String {
+    let name = name.replace("*/", "* /");
+    format!(
+        "/* lightlab scene {name}: its lights, material and camera as OpenGL 1.x calls.\n \
+         * Call lightlab_setup() before drawing the object (centred on the origin, radius 1). */\n\
+         #include <GL/gl.h>\n#include <GL/glu.h>\n\n\
+         void lightlab_setup(GLdouble aspect, GLdouble zNear, GLdouble zFar)\n{{\n{}}}\n",
+        to_text(scene, "    ")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shading::{Light, LightKind};
+    use glam::DVec3;
+
+    #[test]
+    fn lights_fall_on_either_side_of_look_at() {
+        let mut s = Scene::default();
+        s.lights.push(Light {
+            space: LightSpace::Eye,
+            ..Light::white(LightKind::Point {
+                position: DVec3::ZERO,
+                attenuation: Default::default(),
+            })
+        });
+        let text = to_text(&s, "");
+        let at = |needle: &str| text.find(needle).unwrap_or_else(|| panic!("{needle} in\n{text}"));
+        let identity = at("glMatrixMode(GL_MODELVIEW);\nglLoadIdentity();");
+        let eye = at("glLightfv(GL_LIGHT1, GL_POSITION");
+        let look = at("gluLookAt(");
+        let world = at("glLightfv(GL_LIGHT0, GL_POSITION");
+        assert!(identity < eye && eye < look && look < world, "{text}");
+        assert!(
+            text.contains("GLfloat light1_pos[] = { 0.00, 0.00, 0.00, 1.00 };"),
+            "{text}"
+        );
+    }
+}

@@ -1,0 +1,24 @@
+//! `lightlab code SCENE.toml`: the scene as the OpenGL 1.x C code of the command view, for a
+//! teacher to paste into a GL program.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Args;
+
+#[derive(Args, Debug)]
+pub struct CodeArgs {
+    /// The scene file.
+    pub scene: PathBuf,
+}
+
+pub fn run(a: CodeArgs) -> anyhow::Result<ExitCode> {
+    let scene = lightlab::scene::load(&a.scene)?;
+    let name = a
+        .scene
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    print!("{}", lightlab::app::gl_code::to_c(&scene, &name));
+    Ok(ExitCode::SUCCESS)
+}
