@@ -5,6 +5,17 @@ use std::sync::OnceLock;
 
 const TABLE: &str = include_str!("../../assets/nate-tutor-cells.tsv");
 
+/// How a drag moves a number.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Scale {
+    /// `step` per point dragged.
+    #[default]
+    Linear,
+    /// `ln(1 + v)` moves by `step` per point dragged: an exponent from 0 to 1e4 in about 300
+    /// points, and the same feel at 2 as at 2000.
+    Log,
+}
+
 /// How one number is edited: its allowed range, its default, how much one dragged point
 /// changes it, and how many decimals it is shown with.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -19,6 +30,8 @@ pub struct Spec {
     pub step: f64,
     /// Decimals shown.
     pub decimals: usize,
+    /// How a drag moves it.
+    pub scale: Scale,
 }
 
 impl Spec {
@@ -30,7 +43,31 @@ impl Spec {
             default,
             step,
             decimals,
+            scale: Scale::Linear,
         }
+    }
+
+    /// The same range dragged on a logarithmic scale, `step` in `ln(1 + v)` per point.
+    pub const fn log(self, step: f64) -> Self {
+        Self {
+            step,
+            scale: Scale::Log,
+            ..self
+        }
+    }
+
+    /// The same spec over `[min, max]` (Nate's step and decimals, the model's range).
+    pub const fn within(self, min: f64, max: f64) -> Self {
+        Self { min, max, ..self }
+    }
+
+    /// The value a drag of `points` (upwards positive) makes of `start`, clamped to the range.
+    pub fn dragged(&self, start: f64, points: f64) -> f64 {
+        let v = match self.scale {
+            Scale::Linear => start + points * self.step,
+            Scale::Log => (start.max(0.0).ln_1p() + points * self.step).exp_m1(),
+        };
+        self.clamp(v)
     }
 
     /// `v` clamped to the range (NaN becomes the default).
@@ -100,13 +137,7 @@ fn parse(text: &str) -> Vec<Row> {
             file: f[0].to_string(),
             array: f[1].to_string(),
             index,
-            spec: Spec {
-                min,
-                max,
-                default,
-                step,
-                decimals,
-            },
+            spec: Spec::new(min, max, default, step, decimals),
         });
     }
     out

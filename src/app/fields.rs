@@ -56,6 +56,8 @@ pub enum Field {
 }
 
 const LM: &str = "lightmaterial.c";
+/// `ln(1 + v)` per point of a logarithmic drag: 0 to 1e4 in about 300 points.
+pub const LOG_STEP: f64 = 0.03;
 const LP: &str = "lightposition.c";
 
 /// Index into a vector by coordinate.
@@ -88,19 +90,33 @@ impl Field {
         }
     }
 
-    /// Range, default, step and decimals in `model` (Nate's table where it has the value).
+    /// Range, default, step and decimals in `model`: Nate's range and step where OpenGL limits
+    /// the value (in the OpenGL model: shininess, spot exponent and cutoff), the model's own
+    /// limits elsewhere ([`ranges`]) with Nate's step and decimals. Exponents in the textbook
+    /// model drag on a logarithmic scale, from 0 to its limit (1e30).
     pub fn spec(&self, model: Model) -> Spec {
         let t = |file: &str, array: &str, index: Option<usize>, fallback: Spec| {
             cells::find(file, array, index).unwrap_or(fallback)
         };
-        let color = Spec::new(0.0, 1.0, 1.0, 0.01, 2);
+        let gl = model == Model::OpenGl;
+        let color = |s: Spec| s.within(0.0, ranges::COLOR_MAX);
+        let coord = |s: Spec| s.within(-ranges::COORD_MAX, ranges::COORD_MAX);
+        let exponent = |nate: Spec| {
+            if gl {
+                nate
+            } else {
+                nate.within(0.0, ranges::EXPONENT_MAX_TEXTBOOK).log(LOG_STEP)
+            }
+        };
+        let rgb = Spec::new(0.0, 1.0, 1.0, 0.01, 2);
         match *self {
-            Field::LightPos(_, i) => t(LM, "light_pos", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.01, 2)),
-            Field::LightAmbient(_, i) => t(LM, "light_Ka", Some(i), color),
-            Field::LightDiffuse(_, i) | Field::LightColor(_, i) => t(LM, "light_Kd", Some(i), color),
-            Field::LightSpecular(_, i) => t(LM, "light_Ks", Some(i), color),
-            Field::SpotDir(_, i) => t(LM, "spot_direction", Some(i), Spec::new(-1.0, 1.0, 0.0, 0.01, 2)),
-            Field::SpotExponent(_) => t(LM, "spot_exponent", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0)),
+            Field::LightPos(_, 3) => t(LM, "light_pos", Some(3), Spec::new(0.0, 1.0, 1.0, 1.0, 2)),
+            Field::LightPos(_, i) => coord(t(LM, "light_pos", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.01, 2))),
+            Field::LightAmbient(_, i) => color(t(LM, "light_Ka", Some(i), rgb)),
+            Field::LightDiffuse(_, i) | Field::LightColor(_, i) => color(t(LM, "light_Kd", Some(i), rgb)),
+            Field::LightSpecular(_, i) => color(t(LM, "light_Ks", Some(i), rgb)),
+            Field::SpotDir(_, i) => coord(t(LM, "spot_direction", Some(i), Spec::new(-1.0, 1.0, 0.0, 0.01, 2))),
+            Field::SpotExponent(_) => exponent(t(LM, "spot_exponent", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0))),
             Field::SpotCutoff(_) => match model {
                 // Nate's cell runs to 91, which stands for 180 (no spotlight).
                 Model::OpenGl => t(LM, "spot_cutoff", None, Spec::new(0.0, 91.0, 91.0, 1.0, 0)),
@@ -108,21 +124,52 @@ impl Field {
             },
             Field::Atten(_, k) => {
                 let name = ["Kc", "Kl", "Kq"].get(k).copied().unwrap_or("Kc");
-                t(LM, name, None, Spec::new(0.0, 5.0, 0.0, 0.01, 2))
+                t(LM, name, None, Spec::new(0.0, 5.0, 0.0, 0.01, 2)).within(0.0, ranges::ATTENUATION_MAX)
             }
-            Field::MatAmbient(i) => t(LM, "material_Ka", Some(i), color),
-            Field::MatDiffuse(i) => t(LM, "material_Kd", Some(i), color),
-            Field::MatSpecular(i) => t(LM, "material_Ks", Some(i), color),
-            Field::MatEmission(i) => t(LM, "material_Ke", Some(i), color),
-            Field::Shininess => t(LM, "material_Se", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0)),
-            Field::ModelAmbient(i) => t(LM, "lmodel_Ka", Some(i), color),
+            Field::MatAmbient(i) => color(t(LM, "material_Ka", Some(i), rgb)),
+            Field::MatDiffuse(i) => color(t(LM, "material_Kd", Some(i), rgb)),
+            Field::MatSpecular(i) => color(t(LM, "material_Ks", Some(i), rgb)),
+            Field::MatEmission(i) => color(t(LM, "material_Ke", Some(i), rgb)),
+            Field::Shininess => exponent(t(LM, "material_Se", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0))),
+            Field::ModelAmbient(i) => color(t(LM, "lmodel_Ka", Some(i), rgb)),
             Field::LocalViewer => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
             Field::TwoSided => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
-            Field::Eye(i) => t(LP, "lookat", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.1, 2)),
-            Field::Target(i) => t(LP, "lookat", Some(i + 3), Spec::new(-5.0, 5.0, 0.0, 0.1, 2)),
-            Field::Up(i) => t(LP, "lookat", Some(i + 6), Spec::new(-2.0, 2.0, 0.0, 0.1, 2)),
+            Field::Eye(i) => coord(t(LP, "lookat", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.1, 2))),
+            Field::Target(i) => coord(t(LP, "lookat", Some(i + 3), Spec::new(-5.0, 5.0, 0.0, 0.1, 2))),
+            Field::Up(i) => coord(t(LP, "lookat", Some(i + 6), Spec::new(-2.0, 2.0, 0.0, 0.1, 2))),
             Field::Fov => Spec::new(ranges::FOV_MIN, ranges::FOV_MAX, 40.0, 1.0, 0),
         }
+    }
+
+    /// The three channels of the colour this field is a channel of (red, green, blue), `None`
+    /// for fields that are not colour channels. Linked channels move together.
+    pub fn rgb_group(&self) -> Option<[Field; 3]> {
+        let g = |f: fn(usize) -> Field| Some([f(0), f(1), f(2)]);
+        match *self {
+            Field::LightAmbient(l, _) => Some([0, 1, 2].map(|i| Field::LightAmbient(l, i))),
+            Field::LightDiffuse(l, _) => Some([0, 1, 2].map(|i| Field::LightDiffuse(l, i))),
+            Field::LightSpecular(l, _) => Some([0, 1, 2].map(|i| Field::LightSpecular(l, i))),
+            Field::LightColor(l, _) => Some([0, 1, 2].map(|i| Field::LightColor(l, i))),
+            Field::MatAmbient(_) => g(Field::MatAmbient),
+            Field::MatDiffuse(_) => g(Field::MatDiffuse),
+            Field::MatSpecular(_) => g(Field::MatSpecular),
+            Field::MatEmission(_) => g(Field::MatEmission),
+            Field::ModelAmbient(_) => g(Field::ModelAmbient),
+            _ => None,
+        }
+    }
+
+    /// The value OpenGL 1.x would refuse, if this field holds one (whatever the model).
+    pub fn beyond_opengl(&self, scene: &Scene) -> Option<ranges::Beyond> {
+        let (light, name) = match *self {
+            Field::Shininess => (None, "GL_SHININESS"),
+            Field::SpotExponent(l) => (Some(l), "GL_SPOT_EXPONENT"),
+            Field::SpotCutoff(l) => (Some(l), "GL_SPOT_CUTOFF"),
+            _ => return None,
+        };
+        ranges::beyond_opengl(scene)
+            .into_iter()
+            .find(|b| b.light == light && b.gl_name == name)
     }
 
     /// The value as the command view edits it (`None` if the field does not exist, e.g. a
@@ -162,7 +209,7 @@ impl Field {
                     LightKind::Spot { cutoff, .. } => cutoff,
                     _ => 180.0,
                 };
-                if scene.model == Model::OpenGl && c > 90.0 {
+                if scene.model == Model::OpenGl && c == ranges::CUTOFF_NONE {
                     91.0
                 } else {
                     c
@@ -188,7 +235,14 @@ impl Field {
     pub fn display(&self, scene: &Scene) -> String {
         let spec = self.spec(scene.model);
         match self.get(scene) {
-            Some(v) if matches!(self, Field::SpotCutoff(_)) && scene.model == Model::OpenGl && v > 90.0 => "180".into(),
+            Some(v)
+                if matches!(self, Field::SpotCutoff(_))
+                    && scene.model == Model::OpenGl
+                    && v == 91.0
+                    && self.beyond_opengl(scene).is_none() =>
+            {
+                "180".into()
+            }
             Some(v) => spec.format(v),
             None => "?".into(),
         }
@@ -440,10 +494,32 @@ mod tests {
     }
 
     #[test]
+    fn exponents_drag_on_a_log_scale_in_the_textbook_model_and_keep_their_value_in_opengl() {
+        let spec = Field::Shininess.spec(Model::Textbook);
+        // ln(1 + 1e4)/0.03 ≈ 307 points from 0 reach 1e4.
+        assert!(spec.dragged(0.0, 310.0) >= 1e4, "{}", spec.dragged(0.0, 310.0));
+        assert_eq!(spec.dragged(0.0, -10.0), 0.0);
+        // The same step feels alike at 2 and 2000: each is multiplied by about e^0.03.
+        let r = |v: f64| (spec.dragged(v, 1.0) + 1.0) / (v + 1.0);
+        assert!((r(2.0) - r(2000.0)).abs() < 1e-9);
+        assert_eq!(Field::Shininess.spec(Model::OpenGl).max, 128.0);
+        let mut s = Scene::default();
+        s.material.shininess = 150.0;
+        s.set_model(Model::OpenGl);
+        assert_eq!(Field::Shininess.get(&s), Some(150.0));
+        assert!(Field::Shininess.beyond_opengl(&s).is_some());
+        s.set_model(Model::Textbook);
+        assert_eq!(s.material.shininess, 150.0);
+    }
+
+    #[test]
     fn values_are_clamped() {
         let mut s = Scene::default();
+        // Colours run to the model's limit (1000), not Nate's 1.
         Field::MatDiffuse(0).set(&mut s, 7.0);
-        assert_eq!(s.material.diffuse.x, 1.0);
+        assert_eq!(s.material.diffuse.x, 7.0);
+        Field::MatDiffuse(0).set(&mut s, 2000.0);
+        assert_eq!(s.material.diffuse.x, ranges::COLOR_MAX);
         assert!(!Field::Eye(2).set(&mut s, 0.0) || camera_valid(&s.camera));
     }
 }

@@ -30,6 +30,8 @@ pub enum Tok {
     Num(Field),
     /// The fixed alpha `1.00` of a colour (not editable).
     Alpha,
+    /// The link switch of the colour whose red channel this is (nothing in the C text).
+    Link(Field),
 }
 
 /// One line of the listing; an empty line is a gap.
@@ -65,6 +67,9 @@ fn vec4(toks: &mut Line, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
     }
     toks.push(alpha.map(Tok::Num).unwrap_or(Tok::Alpha));
     toks.push(tx(" };", Style::Code));
+    if f(0).rgb_group().is_some() {
+        toks.push(Tok::Link(f(0)));
+    }
 }
 
 /// A call `name(args…);` whose arguments are text.
@@ -308,6 +313,7 @@ pub fn to_text(scene: &Scene, indent: &str) -> String {
                 Tok::Text(t, _) => s.push_str(&t),
                 Tok::Num(f) => s.push_str(&c_number(f, scene)),
                 Tok::Alpha => s.push_str("1.00"),
+                Tok::Link(_) => {}
             }
         }
         s.push('\n');

@@ -274,7 +274,7 @@ impl Cx<'_> {
             Some(c) => self.rgb(c, "ambient.color"),
             None => Rgb::splat(0.2),
         };
-        let (material, preset) = self.material(raw.material.as_ref(), model);
+        let (material, preset) = self.material(raw.material.as_ref());
         scene.material = material;
         scene.material_preset = preset;
         scene.object = self.object(raw.object.as_ref(), base_dir);
@@ -291,7 +291,7 @@ impl Cx<'_> {
             .iter()
             .enumerate()
             .take(MAX_LIGHTS)
-            .map(|(i, l)| self.light(l, i, model))
+            .map(|(i, l)| self.light(l, i))
             .collect();
         scene
     }
@@ -348,7 +348,7 @@ impl Cx<'_> {
         cam
     }
 
-    fn material(&mut self, raw: Option<&S<RawMaterial>>, model: Model) -> (Material, Option<String>) {
+    fn material(&mut self, raw: Option<&S<RawMaterial>>) -> (Material, Option<String>) {
         let mut m = Material::default();
         let Some(raw) = raw else { return (m, None) };
         let r = raw.get_ref();
@@ -383,8 +383,9 @@ impl Cx<'_> {
             m.emission = self.rgb(c, "material.emission");
         }
         if let Some(v) = &r.shininess {
-            let max = ranges::exponent_max(model);
-            m.shininess = self.number(v, "material.shininess", 0.0, max, &exponent_range_text(model));
+            // OpenGL's 128 is not enforced: a scene keeps what it had in the textbook model.
+            let max = ranges::EXPONENT_MAX_TEXTBOOK;
+            m.shininess = self.number(v, "material.shininess", 0.0, max, &exponent_range_text());
         }
         (m, preset)
     }
@@ -448,7 +449,7 @@ impl Cx<'_> {
 
     /// One `[[light]]` table, in its steps: kind, colours, keys the kind does not use, position
     /// and direction, attenuation, cone.
-    fn light(&mut self, raw: &S<RawLight>, i: usize, model: Model) -> Light {
+    fn light(&mut self, raw: &S<RawLight>, i: usize) -> Light {
         let span = raw.span();
         let r = raw.get_ref();
         let k = |name: &str| format!("light[{i}].{name}");
@@ -466,7 +467,7 @@ impl Cx<'_> {
             LightKind::Directional { .. } => LightKind::Directional { direction },
             LightKind::Point { .. } => LightKind::Point { position, attenuation },
             LightKind::Spot { .. } => {
-                let (cutoff, exponent) = self.light_cone(r, span, model, &k);
+                let (cutoff, exponent) = self.light_cone(r, span, &k);
                 LightKind::Spot {
                     position,
                     direction,
@@ -639,19 +640,19 @@ impl Cx<'_> {
     }
 
     /// A spotlight's `cutoff` (required; 45 after a problem) and `exponent` (default 0).
-    fn light_cone(&mut self, r: &RawLight, span: Range<usize>, model: Model, k: &dyn Fn(&str) -> String) -> (f64, f64) {
+    fn light_cone(&mut self, r: &RawLight, span: Range<usize>, k: &dyn Fn(&str) -> String) -> (f64, f64) {
         let cutoff = match &r.cutoff {
             Some(c) => {
                 let x = *c.get_ref();
-                if !x.is_finite() || !ranges::cutoff_allowed(model, x) {
+                if !x.is_finite() || !ranges::cutoff_allowed(Model::Textbook, x) {
                     self.push(
                         c.span(),
                         &k("cutoff"),
                         format!(
-                            "{} is out of range for model = \"{}\"; allowed: {}",
+                            "{} is out of range; allowed: {} (OpenGL itself takes {})",
                             fmt_num(x),
-                            model.name(),
-                            ranges::cutoff_range_text(model)
+                            ranges::cutoff_range_text(Model::Textbook),
+                            ranges::cutoff_range_text(Model::OpenGl)
                         ),
                     );
                     45.0
@@ -673,8 +674,8 @@ impl Cx<'_> {
                 e,
                 &k("exponent"),
                 0.0,
-                ranges::exponent_max(model),
-                &exponent_range_text(model),
+                ranges::EXPONENT_MAX_TEXTBOOK,
+                &exponent_range_text(),
             ),
             None => 0.0,
         };
@@ -704,9 +705,9 @@ const LIGHT_KINDS: [LightKind; 3] = [
     },
 ];
 
-fn exponent_range_text(model: Model) -> String {
-    match model {
-        Model::Textbook => format!("0 to {:e}", ranges::EXPONENT_MAX_TEXTBOOK),
-        Model::OpenGl => "0 to 128 (OpenGL's limit; use model = \"textbook\" for larger values)".into(),
-    }
+fn exponent_range_text() -> String {
+    format!(
+        "0 to {:e} (OpenGL itself takes 0 to 128; lightlab keeps larger values in model = \"opengl\" and marks them)",
+        ranges::EXPONENT_MAX_TEXTBOOK
+    )
 }

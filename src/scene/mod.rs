@@ -248,22 +248,12 @@ impl Scene {
         }
     }
 
-    /// Switches the scene to `model`, bringing the values the new model does not allow into
-    /// its range ([`ranges::exponent_max`] for shininess and spot exponents, a cutoff beyond
-    /// [`ranges::cutoff_max`] down to it unless it is [`ranges::CUTOFF_NONE`]); everything
-    /// else stays.
+    /// Switches the scene to `model`, keeping every value: a shininess, spot exponent or cutoff
+    /// that OpenGL would refuse stays as it is ([`ranges::beyond_opengl`] lists them, the
+    /// explorer marks them and says what OpenGL would do), so that switching back restores the
+    /// scene exactly.
     pub fn set_model(&mut self, model: Model) {
         self.model = model;
-        let exponent_max = ranges::exponent_max(model);
-        self.material.shininess = self.material.shininess.min(exponent_max);
-        for l in &mut self.lights {
-            if let crate::shading::LightKind::Spot { cutoff, exponent, .. } = &mut l.kind {
-                *exponent = exponent.min(exponent_max);
-                if !ranges::cutoff_allowed(model, *cutoff) {
-                    *cutoff = cutoff.clamp(0.0, ranges::cutoff_max(model));
-                }
-            }
-        }
     }
 
     /// The default for `local_viewer` in each model: the lecture's V runs to the eye (local),

@@ -24,7 +24,9 @@ pub const CUTOFF_NONE: f64 = 180.0;
 pub const FOV_MIN: f64 = 1.0;
 pub const FOV_MAX: f64 = 179.0;
 
-/// Largest shininess or spot exponent allowed in `model`.
+/// Largest shininess or spot exponent OpenGL accepts (`GL_SHININESS`, `GL_SPOT_EXPONENT`) in
+/// `model`: 128 for OpenGL, the textbook's own limit otherwise. A scene keeps larger values
+/// in the OpenGL model too (switching models loses nothing); [`beyond_opengl`] names them.
 pub fn exponent_max(model: Model) -> f64 {
     match model {
         Model::Textbook => EXPONENT_MAX_TEXTBOOK,
@@ -55,4 +57,74 @@ pub fn cutoff_range_text(model: Model) -> &'static str {
         Model::Textbook => "0 to 180 degrees",
         Model::OpenGl => "0 to 90 degrees, or exactly 180 (no spotlight) as in OpenGL",
     }
+}
+
+/// What OpenGL does with a value beyond its range, said where the explorer marks one.
+pub const OPENGL_REJECTS: &str = "glMaterialf / glLightf would fail with GL_INVALID_VALUE and keep the \
+previous value (until set: 0 for GL_SHININESS and GL_SPOT_EXPONENT, 180 for GL_SPOT_CUTOFF); lightlab \
+draws the formula with the value as it is, and the textbook model keeps it";
+
+/// One value of a scene that OpenGL 1.x would refuse.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Beyond {
+    /// The light it belongs to (`None`: the material).
+    pub light: Option<usize>,
+    /// The GL name: `GL_SHININESS`, `GL_SPOT_EXPONENT` or `GL_SPOT_CUTOFF`.
+    pub gl_name: &'static str,
+    /// The value.
+    pub value: f64,
+    /// OpenGL's range, in words.
+    pub range: &'static str,
+}
+
+impl Beyond {
+    /// E.g. "GL_SHININESS 150 is beyond OpenGL's 0 to 128".
+    pub fn describe(&self) -> String {
+        let whose = self.light.map(|l| format!(" of light {l}")).unwrap_or_default();
+        format!(
+            "{}{whose} {} is beyond OpenGL's {}",
+            self.gl_name, self.value, self.range
+        )
+    }
+}
+
+/// Whether an exponent (`GL_SHININESS`, `GL_SPOT_EXPONENT`) is within OpenGL's `[0, 128]`.
+pub fn opengl_exponent_ok(x: f64) -> bool {
+    (0.0..=EXPONENT_MAX_OPENGL).contains(&x)
+}
+
+/// The values of `scene` that OpenGL 1.x would refuse (whatever the scene's model): shininess
+/// and spot exponents above 128, spot cutoffs between 90 and 180 degrees.
+pub fn beyond_opengl(scene: &super::Scene) -> Vec<Beyond> {
+    let mut out = Vec::new();
+    let shininess = scene.material.shininess;
+    if !opengl_exponent_ok(shininess) {
+        out.push(Beyond {
+            light: None,
+            gl_name: "GL_SHININESS",
+            value: shininess,
+            range: "0 to 128",
+        });
+    }
+    for (i, l) in scene.lights.iter().enumerate() {
+        if let crate::shading::LightKind::Spot { cutoff, exponent, .. } = l.kind {
+            if !opengl_exponent_ok(exponent) {
+                out.push(Beyond {
+                    light: Some(i),
+                    gl_name: "GL_SPOT_EXPONENT",
+                    value: exponent,
+                    range: "0 to 128",
+                });
+            }
+            if !cutoff_allowed(Model::OpenGl, cutoff) {
+                out.push(Beyond {
+                    light: Some(i),
+                    gl_name: "GL_SPOT_CUTOFF",
+                    value: cutoff,
+                    range: "0 to 90 degrees, or 180",
+                });
+            }
+        }
+    }
+    out
 }

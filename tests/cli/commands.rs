@@ -146,11 +146,11 @@ fn broken_scene_files_name_file_line_key_and_range() {
         ("unknown-key", format!("{BASE}brightness = 2\n"), vec![":7:", "brightness"]),
         ("wrong-type", format!("{BASE}[material]\nshininess = \"high\"\n"), vec![":8:", "shininess"]),
         ("nan", format!("{BASE}[material]\nshininess = nan\n"), vec![":8:", "material.shininess", "finite"]),
-        ("out-of-range", format!("{BASE}[material]\nshininess = 200.0\n"), vec![":8:", "material.shininess", "0 to 128"]),
+        ("out-of-range", format!("{BASE}[material]\nshininess = -2.0\n"), vec![":8:", "material.shininess", "0 to 1e30", "OpenGL itself takes 0 to 128"]),
         (
             "cutoff",
-            "model = \"opengl\"\n[[light]]\ntype = \"spot\"\nposition = [0.0, 1.0, 0.0]\ndirection = [0.0, -1.0, 0.0]\ncutoff = 95.0\n".into(),
-            vec![":6:", "light[0].cutoff", "0 to 90", "180"],
+            "model = \"opengl\"\n[[light]]\ntype = \"spot\"\nposition = [0.0, 1.0, 0.0]\ndirection = [0.0, -1.0, 0.0]\ncutoff = 195.0\n".into(),
+            vec![":6:", "light[0].cutoff", "0 to 180", "OpenGL itself takes 0 to 90"],
         ),
         ("light-type", "[[light]]\ntype = \"laser\"\n".into(), vec![":2:", "light[0].type", "\"spot\""]),
         (

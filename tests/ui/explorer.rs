@@ -128,7 +128,9 @@ fn command_view_drag_changes_scene_and_pixels() {
     h.drop_at(start - egui::vec2(0.0, 20.0));
     h.run();
     let ns = h.state().state.scene.material.shininess;
-    assert_eq!(ns, ns0 + 20.0, "20 points up at step 1");
+    // The textbook exponent drags on a log scale: ln(1 + ns) + 20 points · 0.03, snapped to 0.01.
+    let want = (ns0.ln_1p() + 20.0 * lightlab::app::fields::LOG_STEP).exp_m1();
+    assert!((ns - want).abs() <= 0.005, "20 points up: {ns}, not {want}");
     let after = pixels(&h);
     assert!(differing(&before, &after) > 200, "{}", differing(&before, &after));
 }
@@ -193,7 +195,7 @@ fn broken_file_shows_the_errors_and_keeps_the_scene() {
     let path = out_dir().join("broken.toml");
     std::fs::write(
         &path,
-        "model = \"opengl\"\n[material]\nshininess = 500.0\n[[light]]\ntype = \"laser\"\n",
+        "model = \"opengl\"\n[material]\nshininess = -500.0\n[[light]]\ntype = \"laser\"\n",
     )
     .expect("write");
     let mut h = harness();

@@ -3,6 +3,7 @@
 mod bench;
 mod cleared_window;
 mod common;
+mod editing;
 mod explorer;
 mod instruments;
 mod lessons;

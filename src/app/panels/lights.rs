@@ -4,7 +4,7 @@
 use egui::{Color32, DragValue, RichText, Ui};
 use glam::DVec3;
 
-use super::{heading, note, rgb_row, vec3_row};
+use super::{exponent_row, heading, note, rgb_row, vec3_row};
 use crate::app::theme::light_color;
 use crate::scene::{Scene, ranges};
 use crate::shading::{Attenuation, Light, LightKind, LightSpace, Model, Rgb};
@@ -187,7 +187,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Il",
             "Il: the light's intensity (diffuse and specular terms)",
             &mut c,
-            10.0,
+            ranges::COLOR_MAX,
         ) {
             light.diffuse = c;
             light.specular = c;
@@ -202,7 +202,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Ld",
             "GL_DIFFUSE: Il of the diffuse term",
             &mut light.diffuse,
-            10.0,
+            ranges::COLOR_MAX,
         );
         rgb_row(
             ui,
@@ -210,7 +210,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Ls",
             "GL_SPECULAR: Il of the specular term",
             &mut light.specular,
-            10.0,
+            ranges::COLOR_MAX,
         );
     }
     if model == Model::OpenGl {
@@ -220,7 +220,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "La",
             "GL_AMBIENT: ambient light this light adds wherever it reaches",
             &mut light.ambient,
-            10.0,
+            ranges::COLOR_MAX,
         );
     }
     if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind {
@@ -270,14 +270,24 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
                 *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
             }
         });
-        ui.horizontal(|ui| {
-            let label = ui
-                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
-                .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
-            let max = super::material::exponent_ui_max(model);
-            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1))
-                .labelled_by(label.id);
-        });
+        if model == Model::OpenGl && !ranges::cutoff_allowed(model, *cutoff) {
+            ui.label(
+                RichText::new(format!(
+                    "{}° is beyond OpenGL's 0 to 90 (or 180): {}.",
+                    *cutoff,
+                    ranges::OPENGL_REJECTS
+                ))
+                .small()
+                .color(Color32::from_rgb(255, 120, 120)),
+            );
+        }
+        exponent_row(
+            ui,
+            "Exponent",
+            "al of f_ang = cos^al φ: concentration towards the axis",
+            exponent,
+            model,
+        );
     }
     ui.add_space(6.0);
     note(ui, "Drag the light's gizmo in the World view to move it.");

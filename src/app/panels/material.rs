@@ -1,21 +1,10 @@
 //! The material tab: ka, kd, ks, ke, ns and the classic presets.
 
-use egui::{DragValue, RichText, Ui};
+use egui::Ui;
 
-use super::{heading, note, rgb_row};
-use crate::scene::{Scene, presets, ranges};
+use super::{exponent_row, heading, note, rgb_row};
+use crate::scene::{Scene, presets};
 use crate::shading::Model;
-
-/// Largest shininess the widgets offer in the textbook model (the model allows more).
-pub const TEXTBOOK_SHININESS_UI_MAX: f64 = 1000.0;
-
-/// Largest shininess / spot exponent the widgets offer in `model`.
-pub fn exponent_ui_max(model: Model) -> f64 {
-    match model {
-        Model::OpenGl => ranges::EXPONENT_MAX_OPENGL,
-        Model::Textbook => TEXTBOOK_SHININESS_UI_MAX,
-    }
-}
 
 /// Draws the tab.
 pub fn show(ui: &mut Ui, scene: &mut Scene) {
@@ -69,28 +58,12 @@ pub fn show(ui: &mut Ui, scene: &mut Scene) {
     changed |= rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0);
     changed |= rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0);
     changed |= rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0);
-    ui.horizontal(|ui| {
-        let label = ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
-        let max = exponent_ui_max(if gl { Model::OpenGl } else { Model::Textbook });
-        let r = ui
-            .add(
-                DragValue::new(&mut m.shininess)
-                    .range(0.0..=max)
-                    .speed(0.5)
-                    .max_decimals(2)
-                    .prefix("ns "),
-            )
-            .on_hover_text(if gl {
-                "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
-            } else {
-                "ns: the Phong exponent of (V·R)^ns"
-            });
-        changed |= r.changed();
-        let r = ui
-            .add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false))
-            .labelled_by(label.id);
-        changed |= r.changed();
-    });
+    let tip = if gl {
+        "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
+    } else {
+        "ns: the Phong exponent of (V·R)^ns; the slider is logarithmic (0 to 1e5), the number goes to 1e30"
+    };
+    changed |= exponent_row(ui, "ns", tip, &mut m.shininess, scene.model);
     if changed {
         scene.material_preset = None;
     }

@@ -14,7 +14,8 @@ use glam::DVec3;
 
 use super::action::Action;
 use super::state::{Tab, UiState};
-use crate::shading::Rgb;
+use crate::scene::ranges;
+use crate::shading::{Model, Rgb};
 
 /// The tabs' own state: the OBJ path typed in the object tab and the quality measurement.
 #[derive(Default)]
@@ -83,35 +84,58 @@ impl Panels {
     }
 }
 
-/// A colour swatch (the byte shown is `255·value`, as the linear encoding stores it) and one
-/// drag value per channel in `[0, max]`. Returns whether the colour changed.
+/// A colour picker, a link switch and one drag value per channel in `[0, max]`. Returns
+/// whether the colour changed.
+///
+/// The link is on by default while the three channels are equal (every shipped lesson's
+/// colours are grey); dragging a channel of a linked colour moves all three by the same
+/// amount. Switched by hand, the choice is kept (in egui's memory, by `id`) for the session.
+/// The picker edits the colour's hue at its intensity: a colour brighter than 1 (a light's
+/// `Il` of 5) is shown as `rgb / max channel` and scaled back after the pick.
 pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max: f64) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
         ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new(label).strong()))
             .on_hover_text(tip);
-        let to8 = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
-        let mut bytes = [to8(rgb.x), to8(rgb.y), to8(rgb.z)];
-        let before = bytes;
         ui.push_id(id, |ui| {
+            let peak = rgb.max_element().max(1.0);
+            let to8 = |v: f64| ((v / peak).clamp(0.0, 1.0) * 255.0).round() as u8;
+            let mut bytes = [to8(rgb.x), to8(rgb.y), to8(rgb.z)];
+            let before = bytes;
             if ui.color_edit_button_srgb(&mut bytes).on_hover_text(tip).changed() && bytes != before {
-                *rgb = Rgb::new(bytes[0] as f64, bytes[1] as f64, bytes[2] as f64) / 255.0;
+                *rgb = Rgb::new(bytes[0] as f64, bytes[1] as f64, bytes[2] as f64) / 255.0 * peak;
                 changed = true;
             }
+            let link_id = ui.scope_id().with("rgb-link");
+            let chosen: Option<bool> = ui.data(|d| d.get_temp(link_id));
+            let mut linked = chosen.unwrap_or(rgb.x == rgb.y && rgb.y == rgb.z);
+            if ui
+                .toggle_value(&mut linked, "=")
+                .on_hover_text("Link the channels: dragging one moves all three by the same amount")
+                .changed()
+            {
+                ui.data_mut(|d| d.insert_temp(link_id, linked));
+            }
+            let speed = (rgb.max_element() * 0.005).max(0.005);
             for (i, ch) in ["R", "G", "B"].iter().enumerate() {
-                let mut v = rgb.to_array()[i];
+                let old = rgb.to_array()[i];
+                let mut v = old;
                 let r = ui.add(
                     DragValue::new(&mut v)
                         .range(0.0..=max)
-                        .speed(0.005)
+                        .speed(speed)
                         .fixed_decimals(2)
                         .prefix(format!("{ch} ")),
                 );
                 let r = r.on_hover_text(format!("{tip} ({ch})"));
                 if r.changed() {
-                    let mut a = rgb.to_array();
-                    a[i] = v;
-                    *rgb = Rgb::from_array(a);
+                    *rgb = if linked {
+                        (*rgb + Rgb::splat(v - old)).clamp(Rgb::ZERO, Rgb::splat(max))
+                    } else {
+                        let mut a = rgb.to_array();
+                        a[i] = v;
+                        Rgb::from_array(a)
+                    };
                     changed = true;
                 }
             }
@@ -119,6 +143,56 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
     });
     changed
 }
+
+/// A shininess or spot exponent: a drag value up to the textbook's limit and a slider,
+/// logarithmic from 0 to 1e5 in the textbook model, OpenGL's 0 to 128 (linear, Nate's) in the
+/// OpenGL model. A value OpenGL refuses is kept as it is (neither widget clamps what it did
+/// not change) and marked, with what OpenGL would do with it. Returns whether it changed.
+pub fn exponent_row(ui: &mut Ui, label: &str, tip: &str, value: &mut f64, model: Model) -> bool {
+    let mut changed = false;
+    let gl = model == Model::OpenGl;
+    ui.horizontal(|ui| {
+        let l = ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong()));
+        let speed = (value.abs() * 0.01).max(0.5);
+        let r = ui
+            .add(
+                DragValue::new(value)
+                    .range(0.0..=ranges::EXPONENT_MAX_TEXTBOOK)
+                    .clamp_existing_to_range(false)
+                    .speed(speed)
+                    .max_decimals(2),
+            )
+            .labelled_by(l.id)
+            .on_hover_text(tip);
+        changed |= r.changed();
+        let slider = if gl {
+            egui::Slider::new(value, 0.0..=ranges::EXPONENT_MAX_OPENGL)
+        } else {
+            egui::Slider::new(value, 0.0..=SLIDER_EXPONENT_MAX)
+                .logarithmic(true)
+                .smallest_positive(0.1)
+        };
+        let r = ui
+            .add(slider.show_value(false).clamping(egui::SliderClamping::Edits))
+            .labelled_by(l.id);
+        changed |= r.changed();
+    });
+    if gl && !ranges::opengl_exponent_ok(*value) {
+        ui.label(
+            RichText::new(format!(
+                "{} is beyond OpenGL's 0 to 128: {}.",
+                *value,
+                ranges::OPENGL_REJECTS
+            ))
+            .small()
+            .color(egui::Color32::from_rgb(255, 120, 120)),
+        );
+    }
+    changed
+}
+
+/// The top of the exponent sliders in the textbook model (the drag value goes further).
+pub const SLIDER_EXPONENT_MAX: f64 = 1e5;
 
 /// Three drag values for a vector; a zero result is refused when `nonzero`. Returns whether
 /// it changed.

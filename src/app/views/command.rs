@@ -21,6 +21,9 @@ pub struct Edit {
     pub start: f64,
     /// Height of the pointer when the button went down (the drag is measured from it).
     pub origin_y: f32,
+    /// The channels that move with it (a linked colour: its three channels and their values
+    /// when the drag started), each by the same amount.
+    pub linked: Option<[(Field, f64); 3]>,
 }
 
 /// The command view's own state: the drag in progress, the number under the pointer and the
@@ -39,6 +42,22 @@ pub struct CommandView {
     pub cell_rects: HashMap<Field, egui::Rect>,
     /// Whether the view is switched on but left out this frame for lack of room.
     pub hidden: bool,
+    /// Colours linked or unlinked by hand, by their red channel's field; the others are linked
+    /// while their three channels are equal.
+    pub links: HashMap<Field, bool>,
+    /// Where each colour's link switch was drawn this frame, by its red channel's field.
+    pub link_rects: HashMap<Field, egui::Rect>,
+}
+
+impl CommandView {
+    /// Whether the colour of `group` moves as one: as switched by hand, else while its three
+    /// channels are equal.
+    pub fn linked(&self, group: [Field; 3], scene: &Scene) -> bool {
+        self.links.get(&group[0]).copied().unwrap_or_else(|| {
+            let v = group.map(|f| f.get(scene));
+            v[0] == v[1] && v[1] == v[2]
+        })
+    }
 }
 
 /// The view and the scene it edits, while it draws.
@@ -52,6 +71,8 @@ const KEYWORD: Color32 = Color32::from_rgb(120, 170, 255);
 const COMMENT: Color32 = Color32::from_rgb(110, 140, 110);
 const NUMBER: Color32 = Color32::from_rgb(255, 200, 90);
 const HIGHLIGHT: Color32 = Color32::from_rgb(255, 200, 90);
+/// A number OpenGL would refuse (see [`crate::scene::ranges::beyond_opengl`]).
+const BEYOND: Color32 = Color32::from_rgb(255, 110, 110);
 
 /// A field of a vector or colour, by channel.
 type Channel = fn(usize) -> Field;
@@ -69,7 +90,11 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     let scene = &*app.scene;
     let text = field.display(scene);
     let active = app.view.edit.map(|e| e.field) == Some(field);
-    let mut rt = RichText::new(text).monospace().color(NUMBER);
+    // A value OpenGL would refuse, in the OpenGL model: shown as it is, in the warning colour.
+    let beyond = scene.model == Model::OpenGl && field.beyond_opengl(scene).is_some();
+    let mut rt = RichText::new(text)
+        .monospace()
+        .color(if beyond { BEYOND } else { NUMBER });
     if active {
         rt = rt.color(Color32::BLACK).background_color(HIGHLIGHT);
     } else if app.view.hover_prev == Some(field) {
@@ -95,10 +120,15 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
             .input(|i| i.pointer.press_origin().or(i.pointer.interact_pos()))
             .map(|p| p.y)
             .unwrap_or(resp.rect.center().y);
+        let linked = field
+            .rgb_group()
+            .filter(|g| app.view.linked(*g, app.scene))
+            .map(|g| g.map(|f| (f, f.get(app.scene).unwrap_or(v))));
         app.view.edit = Some(Edit {
             field,
             start: v,
             origin_y: origin,
+            linked,
         });
     }
     let pointer_y = ui.input(|i| i.pointer.interact_pos()).map(|p| p.y);
@@ -108,10 +138,21 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     {
         // value = start + points dragged upwards × step, as in Nate Robins' tutors.
         let spec = field.spec(model);
-        let v = spec.clamp(edit.start + ((edit.origin_y - y).round() as f64) * spec.step);
+        let v = spec.dragged(edit.start, (edit.origin_y - y).round() as f64);
         // Snap to the shown decimals so that 0.1 + 0.2 shows and saves as 0.3.
         let p = 10f64.powi(spec.decimals as i32 + 2);
-        field.set(app.scene, (v * p).round() / p);
+        let snap = |x: f64| (x * p).round() / p;
+        match edit.linked {
+            // Every channel by the same amount: equal channels stay equal, a tint stays a tint.
+            Some(group) => {
+                for (f, start) in group {
+                    f.set(app.scene, snap(spec.clamp(start + (v - edit.start))));
+                }
+            }
+            None => {
+                field.set(app.scene, snap(v));
+            }
+        }
         app.view.last = Some(field);
     }
     if resp.drag_stopped() {
@@ -134,6 +175,9 @@ fn vec3(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field) {
         }
     }
     t(ui, " )", CODE);
+    if f(0).rgb_group().is_some() {
+        link(ui, app, f(0));
+    }
 }
 
 fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
@@ -156,9 +200,31 @@ fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
                     Tok::Text(s, style) => t(ui, &s, style_color(style)),
                     Tok::Num(f) => num(ui, app, f),
                     Tok::Alpha => t(ui, "1.00", Color32::from_gray(110)),
+                    Tok::Link(f) => link(ui, app, f),
                 }
             }
         });
+    }
+}
+
+/// The link switch of the colour whose red channel is `red`: "⇔ linked" moves its three
+/// channels together, "≠" one at a time. A click switches it.
+fn link(ui: &mut Ui, app: &mut Cx<'_>, red: Field) {
+    let Some(group) = red.rgb_group() else { return };
+    let on = app.view.linked(group, app.scene);
+    let text = RichText::new(if on { "  =rgb" } else { "  ≠rgb" })
+        .monospace()
+        .color(if on { COMMENT } else { Color32::from_gray(110) });
+    let resp = ui
+        .add(Label::new(text).selectable(false).sense(Sense::click()))
+        .on_hover_text(if on {
+            "Linked: dragging one channel moves all three. Click to edit the channels one at a time."
+        } else {
+            "Unlinked: each channel on its own. Click to link them (a drag then moves all three by the same amount)."
+        });
+    app.view.link_rects.insert(red, resp.rect);
+    if resp.clicked() {
+        app.view.links.insert(red, !on);
     }
 }
 
@@ -312,6 +378,7 @@ impl CommandView {
     /// Draws the view of `scene` into `rect`: its numbers can be dragged to change it.
     pub fn show(&mut self, ui: &mut Ui, rect: egui::Rect, scene: &mut Scene) {
         self.cell_rects.clear();
+        self.link_rects.clear();
         show(ui, &mut Cx { view: self, scene }, rect);
     }
 }
@@ -326,7 +393,14 @@ fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
         egui::StrokeKind::Inside,
     );
     app.view.hover_prev = app.view.hover.take();
-    let explain_h = 46.0;
+    // Room for the explanation: more while it says what OpenGL does with a refused value.
+    let refused =
+        |f: Option<Field>| f.is_some_and(|f| app.scene.model == Model::OpenGl && f.beyond_opengl(app.scene).is_some());
+    let explain_h = if refused(app.view.edit.map(|e| e.field).or(app.view.hover_prev).or(app.view.last)) {
+        84.0
+    } else {
+        46.0
+    };
     let code_rect = egui::Rect::from_min_max(
         rect.min + egui::vec2(8.0, 4.0),
         egui::pos2(rect.max.x - 4.0, rect.max.y - explain_h),
@@ -350,6 +424,10 @@ fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
         });
     let shown = app.view.edit.map(|e| e.field).or(app.view.hover).or(app.view.last);
     let text = match shown {
+        Some(f) if app.scene.model == Model::OpenGl && f.beyond_opengl(app.scene).is_some() => {
+            let b = f.beyond_opengl(app.scene).map(|b| b.describe()).unwrap_or_default();
+            format!("{b}: {}.", crate::scene::ranges::OPENGL_REJECTS)
+        }
         Some(f) => f.explain(app.scene.model),
         None => "Press a number and drag up or down to change it; double-click it for its default.".into(),
     };
