@@ -741,3 +741,59 @@ fn cli_without_adapter_fails_cleanly() {
     );
     assert!(!err.contains("panicked"), "lightlab panicked: {err}");
 }
+
+/// Eye-fixed lights (`space = "eye"`): the GPU renderer places them for the camera as the CPU
+/// one does, for every kind in both models and both shading modes; and the image is not the one
+/// of the same numbers fixed to the world.
+#[test]
+fn eye_fixed_lights_match() {
+    let mut gpu = gpu();
+    let eye = |kind| Light {
+        space: lightlab::shading::LightSpace::Eye,
+        ..Light::white(kind)
+    };
+    let lights = vec![
+        eye(LightKind::Directional {
+            direction: DVec3::new(0.4, -0.3, -1.0),
+        }),
+        eye(LightKind::Point {
+            position: DVec3::new(1.0, 1.2, 0.0),
+            attenuation: Attenuation([1.0, 0.1, 0.02]),
+        }),
+        eye(LightKind::Spot {
+            position: DVec3::new(-0.5, 0.5, 0.5),
+            direction: DVec3::new(0.1, -0.1, -1.0),
+            cutoff: 25.0,
+            exponent: 4.0,
+            attenuation: Attenuation::default(),
+        }),
+    ];
+    for model in [Model::Textbook, Model::OpenGl] {
+        for shading in [Shading::Pixel, Shading::Vertex] {
+            let mut s = Scene {
+                model,
+                shading,
+                lights: lights.clone(),
+                ..Scene::default()
+            };
+            s.camera.eye = DVec3::new(2.5, 1.5, 1.8);
+            let mesh = mesh::build(&s.object).unwrap();
+            let label = format!("eye-fixed / {} / {}", model.name(), shading.name());
+            run_case(&mut gpu, &label, &s, &mesh, Term::Full, Encoding::Linear, true).check(&label);
+            let mut world = s.clone();
+            for l in &mut world.lights {
+                l.space = lightlab::shading::LightSpace::World;
+            }
+            let opts = RenderOptions {
+                width: 64,
+                height: 64,
+                term: Term::Full,
+            };
+            assert_ne!(
+                cpu::render(&s, &mesh, &opts).color,
+                cpu::render(&world, &mesh, &opts).color,
+                "{label}"
+            );
+        }
+    }
+}
