@@ -13,6 +13,7 @@ pub mod compare;
 pub mod cpu;
 #[cfg(feature = "gpu")]
 pub mod gpu;
+pub mod grade;
 pub mod lesson;
 pub mod mesh;
 pub mod output;

@@ -7,7 +7,16 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
-    let args = cli::Cli::parse();
+    let args = match cli::Cli::try_parse() {
+        Ok(a) => a,
+        // `grade` keeps 2 for "failed": its usage errors exit 1, like every other error it
+        // reports (an auto-grader must not read a mistyped command as a failed submission).
+        Err(e) if e.use_stderr() && std::env::args().nth(1).as_deref() == Some("grade") => {
+            let _ = e.print();
+            return ExitCode::from(1);
+        }
+        Err(e) => e.exit(),
+    };
     match cli::run(args) {
         Ok(code) => code,
         Err(e) => {

@@ -3,6 +3,7 @@
 mod bench;
 mod compare;
 mod eval;
+mod grade;
 mod render;
 
 use std::process::ExitCode;
@@ -26,6 +27,8 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compare two PNG images (8-bit differences, RMSE, FLIP) and optionally fail past thresholds.
     Compare(compare::CompareArgs),
+    /// Grade a submitted scene against an exercise's target (or a target scene) on the f64 CPU reference: exit 0 passed, 2 failed.
+    Grade(grade::GradeArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
     Bench(bench::BenchArgs),
 }
@@ -85,5 +88,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Eval(a)) => eval::run(a),
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Bench(a)) => bench::run(a),
+        Some(Command::Grade(a)) => grade::run(a),
     }
 }

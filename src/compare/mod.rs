@@ -49,24 +49,65 @@ impl Comparison {
         RgbImage::from_raw(self.width, self.height, rgb).unwrap_or_else(|| RgbImage::new(self.width, self.height))
     }
 
+    /// Each figure `limits` sets, its value and its limit, in the order of [`Check::NAMES`].
+    pub fn checks(&self, limits: &Thresholds) -> Vec<Check> {
+        let figures = [
+            (self.max_diff as f64, limits.max_diff.map(f64::from)),
+            (self.rmse, limits.rmse),
+            (self.share_over_1, limits.share_over_1),
+            (self.share_over_4, limits.share_over_4),
+            (self.flip_mean, limits.flip_mean),
+            (self.flip_p95, limits.flip_p95),
+            (self.flip_p99, limits.flip_p99),
+        ];
+        Check::NAMES
+            .iter()
+            .zip(figures)
+            .filter_map(|(name, (value, limit))| limit.map(|limit| Check { name, value, limit }))
+            .collect()
+    }
+
     /// The figures that exceed `limits`, as human-readable lines (empty when all pass).
     pub fn failures(&self, limits: &Thresholds) -> Vec<String> {
-        let mut out = Vec::new();
-        let mut check = |name: &str, value: f64, limit: Option<f64>| {
-            if let Some(l) = limit
-                && value > l
-            {
-                out.push(format!("{name} = {value:.6} exceeds {l}"));
-            }
-        };
-        check("max_diff", self.max_diff as f64, limits.max_diff.map(f64::from));
-        check("rmse", self.rmse, limits.rmse);
-        check("share_over_1", self.share_over_1, limits.share_over_1);
-        check("share_over_4", self.share_over_4, limits.share_over_4);
-        check("flip_mean", self.flip_mean, limits.flip_mean);
-        check("flip_p95", self.flip_p95, limits.flip_p95);
-        check("flip_p99", self.flip_p99, limits.flip_p99);
-        out
+        self.checks(limits)
+            .into_iter()
+            .filter(|c| !c.passed())
+            .map(|c| format!("{} = {:.6} exceeds {}", c.name, c.value, c.limit))
+            .collect()
+    }
+}
+
+/// One figure of a comparison held against its limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Check {
+    /// The figure's name, one of [`Check::NAMES`].
+    pub name: &'static str,
+    /// Its value (units as in [`Comparison`]).
+    pub value: f64,
+    /// The largest value that passes.
+    pub limit: f64,
+}
+
+impl Check {
+    /// The figures a limit can be set on, in the order they are checked and reported.
+    pub const NAMES: [&'static str; 7] = [
+        "max_diff",
+        "rmse",
+        "share_over_1",
+        "share_over_4",
+        "flip_mean",
+        "flip_p95",
+        "flip_p99",
+    ];
+
+    /// Whether the value is within its limit.
+    pub fn passed(&self) -> bool {
+        self.value <= self.limit
+    }
+
+    /// How far the value is past its limit (0 when it passes), in the figure's units.
+    pub fn over(&self) -> f64 {
+        (self.value - self.limit).max(0.0)
     }
 }
 

@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::exercise::{self, Exercise};
+use super::field_path::{self, FieldPath};
 use super::{Lesson, LessonError, LessonProblem, Step};
 use crate::scene;
 use crate::scene::diagnostics::Diagnostics;
@@ -36,6 +38,16 @@ struct RawStep {
     text: Option<S<String>>,
     #[serde(rename = "try")]
     try_this: Option<S<Vec<S<String>>>>,
+    exercise: Option<S<RawExercise>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawExercise {
+    target: Option<S<String>>,
+    fields: Option<S<Vec<S<String>>>>,
+    size: Option<S<Vec<S<i64>>>>,
+    pass: Option<S<std::collections::BTreeMap<String, S<f64>>>>,
 }
 
 /// Reads and validates a lesson: `path` is the lesson folder or its `lesson.toml`. Every
@@ -278,6 +290,10 @@ impl Cx<'_> {
         });
 
         let (title, (scene, scene_path), (text, text_path)) = (title?, scene?, text?);
+        let exercise = match &r.exercise {
+            None => None,
+            Some(e) => Some(self.exercise(i, e, &scene, dir)?),
+        };
         Some(Step {
             title,
             scene,
@@ -285,6 +301,161 @@ impl Cx<'_> {
             text,
             text_path,
             try_this,
+            exercise,
+        })
+    }
+
+    /// A step's `[step.exercise]`: its target scene, free fields, pass rule and size, checked
+    /// against the step's scene (where the student starts).
+    fn exercise(&mut self, i: usize, raw: &S<RawExercise>, start: &scene::Scene, dir: &Path) -> Option<Exercise> {
+        let at = raw.span();
+        let r = raw.get_ref();
+        let key = |k: &str| format!("step[{i}].exercise.{k}");
+        let before = self.diagnostics.problems.len();
+        let target_name = match r.target.as_ref() {
+            None => {
+                self.push(
+                    at.clone(),
+                    &key("target"),
+                    "missing: an exercise needs a target scene (target = \"NAME.toml\")".into(),
+                    None,
+                );
+                None
+            }
+            Some(t) => self.required(Some(t), at.clone(), &key("target"), "a target"),
+        };
+        let target = target_name.zip(r.target.as_ref()).and_then(|(name, v)| {
+            let p = dir.join(&name);
+            match scene::load(&p) {
+                Ok(s) => Some((s, p)),
+                Err(e) => {
+                    let msg = if p.is_file() {
+                        format!("target scene {name} has errors:")
+                    } else {
+                        format!(
+                            "target scene {name} does not exist or is not a file (looked for {})",
+                            p.display()
+                        )
+                    };
+                    self.push(v.span(), &key("target"), msg, p.is_file().then_some(e));
+                    None
+                }
+            }
+        });
+
+        let mut fields = Vec::new();
+        match &r.fields {
+            None => self.push(
+                at.clone(),
+                &key("fields"),
+                "missing: an exercise names the fields the student may change (fields = [\"material.diffuse\"])".into(),
+                None,
+            ),
+            Some(list) if list.get_ref().is_empty() => self.push(
+                list.span(),
+                &key("fields"),
+                "must name at least one field the student may change".into(),
+                None,
+            ),
+            Some(list) => {
+                for (j, f) in list.get_ref().iter().enumerate() {
+                    let k = format!("step[{i}].exercise.fields[{j}]");
+                    match FieldPath::parse(f.get_ref()) {
+                        Err(e) => self.push(f.span(), &k, e, None),
+                        Ok(p) if !p.can_be_free() => self.push(
+                            f.span(),
+                            &k,
+                            format!(
+                                "`{p}` cannot be free: the object, the number of lights and a light's type stay as the step's scene has them"
+                            ),
+                            None,
+                        ),
+                        Ok(p) if p.get(start).is_none() => self.push(
+                            f.span(),
+                            &k,
+                            format!("the step's scene has no `{p}` (no such light, or a light of a kind without it)"),
+                            None,
+                        ),
+                        Ok(p) if fields.contains(&p) => self.push(f.span(), &k, format!("`{p}` is listed twice"), None),
+                        Ok(p) => fields.push(p),
+                    }
+                }
+            }
+        }
+
+        let mut size = [exercise::DEFAULT_SIZE; 2];
+        if let Some(v) = &r.size {
+            let ok = v.get_ref().len() == 2
+                && v.get_ref()
+                    .iter()
+                    .all(|n| (i64::from(exercise::MIN_SIZE)..=i64::from(exercise::MAX_SIZE)).contains(n.get_ref()));
+            if ok {
+                size = [0, 1].map(|k| *v.get_ref()[k].get_ref() as u32);
+            } else {
+                self.push(
+                    v.span(),
+                    &key("size"),
+                    format!(
+                        "must be [width, height] in pixels, each {} to {}",
+                        exercise::MIN_SIZE,
+                        exercise::MAX_SIZE
+                    ),
+                    None,
+                );
+            }
+        }
+
+        let mut pass = crate::compare::Thresholds::default();
+        match &r.pass {
+            None => self.push(
+                at.clone(),
+                &key("pass"),
+                "missing: an exercise needs a pass rule (pass = { flip_mean = 0.02, max_diff = 8 })".into(),
+                None,
+            ),
+            Some(rule) => {
+                for (name, v) in rule.get_ref() {
+                    if let Err(e) = exercise::set_limit(&mut pass, name, *v.get_ref()) {
+                        self.push(v.span(), &format!("step[{i}].exercise.pass.{name}"), e, None);
+                    }
+                }
+                if rule.get_ref().is_empty() {
+                    self.push(
+                        rule.span(),
+                        &key("pass"),
+                        format!("must set at least one limit: {}", exercise::RULE_KEYS.join(", ")),
+                        None,
+                    );
+                }
+            }
+        }
+
+        let (target, target_path) = target?;
+        if self.diagnostics.problems.len() > before {
+            return None;
+        }
+        // The exercise must be solvable within its fields: the target may differ from the
+        // start only there.
+        let locked = field_path::locked_changes(start, &target, &fields);
+        if !locked.is_empty() {
+            let names: Vec<String> = locked.iter().map(|p| format!("`{p}`")).collect();
+            self.push(
+                r.target.as_ref().map(|t| t.span()).unwrap_or(at),
+                &key("target"),
+                format!(
+                    "the target differs from the step's scene in {}, which the student may not change (add it to `fields`, or make the two scenes agree)",
+                    names.join(", ")
+                ),
+                None,
+            );
+            return None;
+        }
+        Some(Exercise {
+            target,
+            target_path,
+            fields,
+            pass,
+            size,
         })
     }
 }

@@ -20,12 +20,19 @@
 //! scene = "01-why-lighting.toml"      # relative to the lesson folder
 //! text = "01-why-lighting.md"         # relative to the lesson folder
 //! try = ["Turn the light off", "Raise ka"]   # optional: short things to try
+//!
+//! [step.exercise]                     # optional: match a target image (see [`exercise`])
+//! target = "01-target.toml"
+//! fields = ["material.diffuse"]
+//! pass = { flip_mean = 0.02, max_diff = 8 }
 //! ```
 //!
 //! [`load`] reads the lesson, every step's scene and text, and reports every mistake it finds
 //! with the file, line, column and key (see [`LessonError`]).
 
 mod error;
+pub mod exercise;
+pub mod field_path;
 mod load;
 
 use std::path::{Path, PathBuf};
@@ -33,6 +40,8 @@ use std::path::{Path, PathBuf};
 use crate::scene::Scene;
 
 pub use error::{LessonError, LessonProblem};
+pub use exercise::Exercise;
+pub use field_path::FieldPath;
 pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
 /// A loaded, validated lesson.
@@ -63,6 +72,9 @@ pub struct Step {
     pub text_path: PathBuf,
     /// Short "what to try" suggestions (`try` in `lesson.toml`); may be empty.
     pub try_this: Vec<String>,
+    /// The step's exercise (`[step.exercise]`), if it has one: `scene` is then where the
+    /// student starts.
+    pub exercise: Option<Exercise>,
 }
 
 impl Lesson {

@@ -211,3 +211,96 @@ fn shipped_lessons_exist() {
     let v = shipped();
     assert!(v.iter().any(|p| p.ends_with(Path::new("illumination"))), "{v:?}");
 }
+
+/// A lesson of one exercise step, `[step.exercise]` = `exercise`, starting from `SCENE` and
+/// aiming at `TARGET` (the same scene with another kd).
+fn exercise_lesson(exercise: &str) -> String {
+    format!(
+        "title = \"E\"\n\n[[step]]\ntitle = \"Find kd\"\nscene = \"a.toml\"\ntext = \"a.md\"\n\n[step.exercise]\n{exercise}"
+    )
+}
+
+const TARGET: &str =
+    "[material]\ndiffuse = [0.7, 0.3, 0.2]\n\n[[light]]\ntype = \"point\"\nposition = [-2.0, 2.0, 2.0]\n";
+
+fn exercise_files() -> Vec<(&'static str, &'static str)> {
+    vec![("a.toml", SCENE), ("a.md", "Text.\n"), ("t.toml", TARGET)]
+}
+
+const GOOD_EXERCISE: &str =
+    "target = \"t.toml\"\nfields = [\"material.diffuse\"]\npass = { flip_mean = 0.02, max_diff = 8 }\n";
+
+#[test]
+fn an_exercise_step_loads_with_its_target_fields_rule_and_size() {
+    let d = folder(&exercise_lesson(GOOD_EXERCISE), &exercise_files());
+    let l = load(d.path()).unwrap_or_else(|e| panic!("{e}"));
+    let e = l.steps[0].exercise.as_ref().expect("the step has an exercise");
+    assert_eq!(e.fields, vec![FieldPath::parse("material.diffuse").unwrap()]);
+    assert_eq!(e.pass.flip_mean, Some(0.02));
+    assert_eq!(e.pass.max_diff, Some(8));
+    assert_eq!(e.pass.rmse, None);
+    assert_eq!(e.size, [exercise::DEFAULT_SIZE; 2]);
+    assert_eq!(e.target.material.diffuse.to_array(), [0.7, 0.3, 0.2]);
+    let sized = format!("{GOOD_EXERCISE}size = [64, 48]\n");
+    let d = folder(&exercise_lesson(&sized), &exercise_files());
+    assert_eq!(
+        load(d.path()).unwrap().steps[0].exercise.as_ref().unwrap().size,
+        [64, 48]
+    );
+}
+
+#[test]
+fn exercise_mistakes_are_located_and_named() {
+    let cases: [(&str, &str, &str); 8] = [
+        (
+            "target = \"t.toml\"\nfields = [\"material.kd\"]\npass = { flip_mean = 0.02 }\n",
+            "step[0].exercise.fields[0]",
+            "`material.kd` is not a scene field",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"object\"]\npass = { flip_mean = 0.02 }\n",
+            "step[0].exercise.fields[0]",
+            "cannot be free",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"light[3].position\"]\npass = { flip_mean = 0.02 }\n",
+            "step[0].exercise.fields[0]",
+            "has no `light[3].position`",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"material.shininess\"]\npass = { flip_mean = 0.02 }\n",
+            "step[0].exercise.target",
+            "differs from the step's scene in `material.diffuse`",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"material.diffuse\"]\npass = { flip_mean = 2.0 }\n",
+            "step[0].exercise.pass.flip_mean",
+            "from 0 to 1",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"material.diffuse\"]\npass = { sharpness = 1.0 }\n",
+            "step[0].exercise.pass.sharpness",
+            "is not a figure of the comparison",
+        ),
+        (
+            "target = \"t.toml\"\nfields = [\"material.diffuse\"]\npass = { max_diff = 8 }\nsize = [8, 2000]\n",
+            "step[0].exercise.size",
+            "each 16 to 1024",
+        ),
+        (
+            "target = \"missing.toml\"\nfields = [\"material.diffuse\"]\npass = { max_diff = 8 }\n",
+            "step[0].exercise.target",
+            "does not exist",
+        ),
+    ];
+    for (exercise, key, words) in cases {
+        let (e, s) = one_problem(&exercise_lesson(exercise), &exercise_files());
+        assert_eq!(e.problems().len(), 1, "{s}");
+        assert_eq!(e.problems()[0].key, key, "{s}");
+        assert!(s.contains(words), "{s}");
+        assert!(e.problems()[0].line >= 8, "not located in the exercise table: {s}");
+    }
+    let (e, s) = one_problem(&exercise_lesson("fields = [\"material.diffuse\"]\n"), &exercise_files());
+    let keys: Vec<&str> = e.problems().iter().map(|p| p.key.as_str()).collect();
+    assert_eq!(keys, vec!["step[0].exercise.target", "step[0].exercise.pass"], "{s}");
+}

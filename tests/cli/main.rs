@@ -2,4 +2,5 @@
 
 mod bench_own;
 mod commands;
+mod grade;
 mod handouts;

@@ -50,11 +50,17 @@ fn every_shipped_lesson_loads_and_every_step_renders() {
             let lit = rgb.chunks_exact(3).filter(|p| p.iter().any(|&c| c > 40)).count();
             assert!(lit > 96 * 96 / 8, "{what}: only {lit} lit pixels");
         }
-        // Every scene and text file in the folder belongs to a step (no forgotten files).
+        // Every scene and text file in the folder belongs to a step, as its scene, text or
+        // exercise target (no forgotten files).
         let used: BTreeSet<PathBuf> = l
             .steps
             .iter()
             .flat_map(|s| [s.scene_path.clone(), s.text_path.clone()])
+            .chain(
+                l.steps
+                    .iter()
+                    .filter_map(|s| Some(s.exercise.as_ref()?.target_path.clone())),
+            )
             .collect();
         for entry in std::fs::read_dir(&dir).expect("read lesson folder") {
             let p = entry.expect("entry").path();

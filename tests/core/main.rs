@@ -2,6 +2,7 @@
 
 mod app_graph;
 mod cpu_render;
+mod exercises;
 mod extremes;
 mod fuzz_inputs;
 mod lessons;

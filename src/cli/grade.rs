@@ -1,0 +1,261 @@
+//! `lightlab grade`: a submitted scene against an exercise's target (or a target scene), on
+//! the f64 CPU reference, with exit status 0 (passed) or 2 (failed).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::Args;
+use lightlab::compare::Thresholds;
+use lightlab::grade::{self, Grade};
+use lightlab::lesson::{self, exercise};
+use lightlab::scene::Scene;
+
+use super::{Size, parse_size};
+
+/// What the JSON output's `schema` says; a change to its keys or their meaning changes it.
+const SCHEMA: &str = "lightlab-grade/1";
+
+#[derive(Args, Debug)]
+#[command(
+    after_help = "Both scenes are rendered on the f64 CPU reference, so the verdict does not depend on a GPU. \
+Exit status: 0 passed, 2 failed, 1 not graded (a file that does not load, a locked field changed). \
+With --target and no rule options the rule is --max-flip-mean 0.02 --max-diff 8."
+)]
+pub struct GradeArgs {
+    /// The submitted scene file (TOML).
+    pub submission: PathBuf,
+    /// Grade against an exercise of this lesson (its folder or its lesson.toml); needs --step.
+    #[arg(long, value_name = "LESSON_DIR", requires = "step", conflicts_with = "target")]
+    pub exercise: Option<PathBuf>,
+    /// The exercise's step, 1-based as the explorer shows it ("Step 3 of 5").
+    #[arg(long, value_name = "N", requires = "exercise", value_parser = clap::value_parser!(u32).range(1..))]
+    pub step: Option<u32>,
+    /// Grade against this target scene file instead of an exercise.
+    #[arg(long, value_name = "TARGET.toml", required_unless_present = "exercise")]
+    pub target: Option<PathBuf>,
+    /// Image size for --target, WIDTHxHEIGHT (an exercise sets its own).
+    #[arg(long, value_parser = parse_size, conflicts_with = "exercise")]
+    pub size: Option<Size>,
+    /// Print the result as JSON (keys sorted; `schema` names the format).
+    #[arg(long)]
+    pub json: bool,
+    /// Write the FLIP error heat map here (PNG).
+    #[arg(long)]
+    pub diff: Option<PathBuf>,
+    /// --target: fail when any channel differs by more than this many 8-bit steps.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_diff: Option<u8>,
+    /// --target: fail when the RMSE (8-bit steps) exceeds this.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_rmse: Option<f64>,
+    /// --target: fail when more than this share (0..1) of pixels is more than 1 step off.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_share_over_1: Option<f64>,
+    /// --target: fail when more than this share (0..1) of pixels is more than 4 steps off.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_share_over_4: Option<f64>,
+    /// --target: fail when the mean FLIP error exceeds this.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_flip_mean: Option<f64>,
+    /// --target: fail when the 95th percentile of FLIP exceeds this.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_flip_p95: Option<f64>,
+    /// --target: fail when the 99th percentile of FLIP exceeds this.
+    #[arg(long, conflicts_with = "exercise")]
+    pub max_flip_p99: Option<f64>,
+}
+
+/// What is graded against what.
+struct Task {
+    target: Scene,
+    target_path: PathBuf,
+    pass: Thresholds,
+    size: [u32; 2],
+    /// `(lesson folder as given, step 1-based, step title, free fields)` for an exercise.
+    exercise: Option<(PathBuf, u32, String, Vec<lesson::FieldPath>)>,
+}
+
+fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> anyhow::Result<Task> {
+    let l = lesson::load(dir)?;
+    let exercises: Vec<String> = l
+        .steps
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.exercise.is_some())
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    let which = if exercises.is_empty() {
+        "this lesson has no exercises".to_string()
+    } else {
+        format!("the exercises are steps {}", exercises.join(", "))
+    };
+    let Some(s) = l.step(step as usize - 1) else {
+        anyhow::bail!(
+            "{}: --step {step} is out of range; the lesson has {} steps ({which})",
+            l.file.display(),
+            l.len()
+        );
+    };
+    let Some(ex) = &s.exercise else {
+        anyhow::bail!(
+            "{}: step {step} ({}) is not an exercise; {which}",
+            l.file.display(),
+            s.title
+        );
+    };
+    grade::check_locks(ex, &s.scene, submission).with_context(|| format!("{}", sub_path.display()))?;
+    Ok(Task {
+        target: ex.target.clone(),
+        target_path: ex.target_path.clone(),
+        pass: ex.pass,
+        size: ex.size,
+        exercise: Some((dir.to_path_buf(), step, s.title.clone(), ex.fields.clone())),
+    })
+}
+
+fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
+    let scene = lightlab::scene::load(target)?;
+    let mut pass = Thresholds::default();
+    let given = [
+        ("max_diff", a.max_diff.map(f64::from)),
+        ("rmse", a.max_rmse),
+        ("share_over_1", a.max_share_over_1),
+        ("share_over_4", a.max_share_over_4),
+        ("flip_mean", a.max_flip_mean),
+        ("flip_p95", a.max_flip_p95),
+        ("flip_p99", a.max_flip_p99),
+    ];
+    for (key, v) in given {
+        if let Some(v) = v {
+            exercise::set_limit(&mut pass, key, v)
+                .map_err(|e| anyhow::anyhow!("--max-{}: {e}", key.replace('_', "-")))?;
+        }
+    }
+    if !exercise::any_limit(&pass) {
+        pass.flip_mean = Some(0.02);
+        pass.max_diff = Some(8);
+    }
+    let size = a
+        .size
+        .map(|s| [s.width, s.height])
+        .unwrap_or([exercise::DEFAULT_SIZE; 2]);
+    if size.iter().any(|v| *v > exercise::MAX_SIZE) {
+        anyhow::bail!(
+            "--size {}x{}: grading renders at most {} pixels a side",
+            size[0],
+            size[1],
+            exercise::MAX_SIZE
+        );
+    }
+    Ok(Task {
+        target: scene,
+        target_path: target.to_path_buf(),
+        pass,
+        size,
+        exercise: None,
+    })
+}
+
+pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
+    let submission = lightlab::scene::load(&a.submission)?;
+    let task = match (&a.exercise, a.step, &a.target) {
+        (Some(dir), Some(step), _) => exercise_task(dir, step, &submission, &a.submission)?,
+        (None, _, Some(t)) => target_task(&a, t)?,
+        _ => anyhow::bail!("give --exercise LESSON_DIR --step N, or --target TARGET.toml"),
+    };
+    let g = grade::grade(&task.target, &submission, &task.pass, task.size)?;
+    let hints = match &task.exercise {
+        Some((_, _, _, fields)) if !g.passed() => grade::hints(&task.target, &submission, fields),
+        _ => Vec::new(),
+    };
+    if let Some(d) = &a.diff {
+        let img = g.comparison.diff_image();
+        lightlab::output::write_png_rgb8(d, img.width(), img.height(), img.as_raw())?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&json(&a, &task, &g, &hints))?);
+    } else {
+        print_text(&a, &task, &g, &hints);
+    }
+    Ok(if g.passed() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}
+
+/// The JSON result: keys sorted (serde_json's map), figures as numbers, paths as given.
+fn json(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> serde_json::Value {
+    let c = &g.comparison;
+    let checks: Vec<serde_json::Value> = g
+        .checks
+        .iter()
+        .map(|k| {
+            serde_json::json!({
+                "metric": k.name, "value": k.value, "limit": k.limit, "passed": k.passed(), "over": k.over(),
+            })
+        })
+        .collect();
+    let exercise = task.exercise.as_ref().map(|(dir, step, title, fields)| {
+        serde_json::json!({
+            "lesson": dir.display().to_string(), "step": step, "title": title,
+            "fields": fields.iter().map(|f| f.to_string()).collect::<Vec<_>>(),
+        })
+    });
+    serde_json::json!({
+        "schema": SCHEMA,
+        "submission": a.submission.display().to_string(),
+        "target": task.target_path.display().to_string(),
+        "exercise": exercise,
+        "renderer": "cpu-f64",
+        "width": c.width, "height": c.height,
+        "metrics": {
+            "max_diff": c.max_diff, "rmse": c.rmse, "share_over_1": c.share_over_1,
+            "share_over_4": c.share_over_4, "flip_mean": c.flip_mean, "flip_p95": c.flip_p95,
+            "flip_p99": c.flip_p99,
+        },
+        "checks": checks,
+        "passed": g.passed(),
+        "hints": hints,
+    })
+}
+
+fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) {
+    let c = &g.comparison;
+    println!("submission    {}", a.submission.display());
+    match &task.exercise {
+        Some((dir, step, title, fields)) => {
+            println!("exercise      {} step {step}: {title}", dir.display());
+            let f: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
+            println!("fields        {}", f.join(", "));
+        }
+        None => println!("target        {}", task.target_path.display()),
+    }
+    println!("size          {}x{} (f64 CPU reference)", c.width, c.height);
+    let figures = [
+        ("max_diff", c.max_diff as f64, "steps"),
+        ("rmse", c.rmse, "steps"),
+        ("share_over_1", c.share_over_1, ""),
+        ("share_over_4", c.share_over_4, ""),
+        ("flip_mean", c.flip_mean, ""),
+        ("flip_p95", c.flip_p95, ""),
+        ("flip_p99", c.flip_p99, ""),
+    ];
+    for (name, value, unit) in figures {
+        let shown = if name == "max_diff" {
+            format!("{value:.0} {unit}")
+        } else {
+            format!("{value:.6} {unit}")
+        };
+        match g.checks.iter().find(|k| k.name == name) {
+            Some(k) if k.passed() => println!("{name:<13} {shown:<18} limit {}  ok", k.limit),
+            Some(k) => println!("{name:<13} {shown:<18} limit {}  FAIL ({:.6} over)", k.limit, k.over()),
+            None => println!("{name:<13} {shown}"),
+        }
+    }
+    for h in hints {
+        println!("hint          {h}");
+    }
+    println!("result        {}", if g.passed() { "passed" } else { "failed" });
+}

@@ -1,0 +1,109 @@
+//! Grading: a submitted scene rendered on the f64 CPU reference and compared with a target's
+//! image through [`crate::compare`], held against a pass rule; direction-only hints; the
+//! locks of an exercise. The result does not depend on any GPU, so a course's auto-grader
+//! and the explorer's live score agree.
+
+mod hints;
+
+use image::RgbImage;
+
+use crate::compare::{Check, CompareError, Comparison, Thresholds, compare};
+use crate::cpu::{RenderOptions, render_rgb8};
+use crate::lesson::{Exercise, FieldPath, field_path};
+use crate::output::Encoding;
+use crate::scene::Scene;
+use crate::shading::Term;
+
+pub use hints::hints;
+
+/// Why a grade could not be given.
+#[derive(Debug, thiserror::Error)]
+pub enum GradeError {
+    /// A scene's object could not be built (an OBJ file that does not load).
+    #[error("cannot build the {which} scene's object: {source}")]
+    Mesh {
+        /// "target" or "submitted".
+        which: &'static str,
+        /// What went wrong.
+        source: crate::mesh::MeshError,
+    },
+    /// The images could not be compared (never for two renders of the same size).
+    #[error("cannot compare the images: {0}")]
+    Compare(#[from] CompareError),
+    /// The submission changes fields the exercise locks.
+    #[error("{}", locked_message(.0, .1))]
+    Locked(Vec<FieldPath>, Vec<FieldPath>),
+}
+
+fn locked_message(locked: &[FieldPath], free: &[FieldPath]) -> String {
+    let names: Vec<String> = locked.iter().map(|p| format!("`{p}`")).collect();
+    let free: Vec<String> = free.iter().map(|p| p.to_string()).collect();
+    format!(
+        "the submission changes the locked field{} {}; this exercise lets you change {} only",
+        if locked.len() == 1 { "" } else { "s" },
+        names.join(", "),
+        free.join(", ")
+    )
+}
+
+/// The result of grading: the comparison's figures, each limit checked, and the verdict.
+#[derive(Clone, Debug)]
+pub struct Grade {
+    /// Every figure of the comparison of the target's image (reference) with the submission's.
+    pub comparison: Comparison,
+    /// Each limit of the rule, in [`Check::NAMES`] order.
+    pub checks: Vec<Check>,
+}
+
+impl Grade {
+    /// Whether every limit holds.
+    pub fn passed(&self) -> bool {
+        self.checks.iter().all(Check::passed)
+    }
+}
+
+/// Renders `scene` as grading sees it: the f64 CPU reference at `size` (width, height),
+/// the full model, the scene's background and shading, `round(255·clamp(I))` per channel.
+pub fn render(scene: &Scene, size: [u32; 2], which: &'static str) -> Result<RgbImage, GradeError> {
+    let mesh = crate::mesh::build(&scene.object).map_err(|source| GradeError::Mesh { which, source })?;
+    let opts = RenderOptions {
+        width: size[0],
+        height: size[1],
+        term: Term::Full,
+    };
+    let rgb = render_rgb8(scene, &mesh, &opts, scene.background, Encoding::Linear);
+    Ok(RgbImage::from_raw(size[0], size[1], rgb).unwrap_or_else(|| RgbImage::new(size[0], size[1])))
+}
+
+/// Grades the image `submitted` against `target` (same size) under `pass`.
+pub fn grade_images(target: &RgbImage, submitted: &RgbImage, pass: &Thresholds) -> Result<Grade, GradeError> {
+    let comparison = compare(target, submitted)?;
+    let checks = comparison.checks(pass);
+    Ok(Grade { comparison, checks })
+}
+
+/// Renders both scenes at `size` and grades `submitted` against `target` under `pass`.
+pub fn grade(target: &Scene, submitted: &Scene, pass: &Thresholds, size: [u32; 2]) -> Result<Grade, GradeError> {
+    let t = render(target, size, "target")?;
+    let s = render(submitted, size, "submitted")?;
+    grade_images(&t, &s, pass)
+}
+
+/// Grades a submission to an exercise whose student starts from `start`: refused
+/// ([`GradeError::Locked`]) when it changes a field the exercise locks, else rendered and
+/// compared with the exercise's target under its rule.
+pub fn grade_exercise(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Grade, GradeError> {
+    check_locks(exercise, start, submitted)?;
+    grade(&exercise.target, submitted, &exercise.pass, exercise.size)
+}
+
+/// `Ok` when `submitted` changes nothing but the exercise's free fields (compared with
+/// `start`, the step's scene); else the locked fields it changed.
+pub fn check_locks(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<(), GradeError> {
+    let locked = field_path::locked_changes(start, submitted, &exercise.fields);
+    if locked.is_empty() {
+        Ok(())
+    } else {
+        Err(GradeError::Locked(locked, exercise.fields.clone()))
+    }
+}
