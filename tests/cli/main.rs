@@ -2,5 +2,6 @@
 
 mod bench_own;
 mod commands;
+mod grade;
 mod handouts;
 mod light_space;
