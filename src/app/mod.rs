@@ -202,14 +202,16 @@ impl eframe::App for App {
         let shortcuts = keys::read(&ctx, modes);
         self.apply_all(shortcuts);
         let drawn = if self.lesson.presenting && !self.lesson.panels_shown {
-            // Presentation without the panels: the lesson in large type beside the screen view.
+            // Presentation without the panels: the lesson in large type beside the screen view,
+            // and the instrument chosen for it beside the object.
             self.lesson_panel(ui);
+            self.instruments_panel(ui, true);
             self.central(ui, true)
         } else {
             self.panels_and_views(ui)
         };
         self.overlays.help(&ctx);
-        self.instruments_window(&ctx);
+        self.instruments_pop_out(&ctx);
         self.overlays.errors(&ctx);
         self.frame_end(&ctx, drawn);
     }
@@ -266,6 +268,7 @@ impl App {
         let action = self.panels.show(ui, &mut self.state, &counts, &self.status);
         self.apply_all(action);
         self.lesson_panel(ui);
+        self.instruments_panel(ui, false);
         self.central(ui, false)
     }
 
@@ -295,15 +298,35 @@ impl App {
         drawn
     }
 
-    /// The instruments window (when open); the term views set the screen view's term.
-    fn instruments_window(&mut self, ctx: &egui::Context) {
+    /// The instruments' dock (or, `presenting`, their panel beside the object), which takes
+    /// its room from the views; the term strip sets the screen view's term.
+    fn instruments_panel(&mut self, ui: &mut egui::Ui, presenting: bool) {
         let mesh = self.meshes.full(&self.state.scene.object).ok();
         let inputs = instruments::Inputs {
             scene: &self.state.scene,
             mesh: mesh.as_deref(),
             encoding: self.state.encoding,
         };
-        if self.instruments.window(ctx, inputs, &mut self.state.term) {
+        let term = &mut self.state.term;
+        let changed = if presenting {
+            self.instruments.presentation_panel(ui, inputs, term, 0.5)
+        } else {
+            self.instruments.dock(ui, inputs, term)
+        };
+        if changed {
+            ui.ctx().request_repaint();
+        }
+    }
+
+    /// The instruments popped out into a window of their own (when so placed).
+    fn instruments_pop_out(&mut self, ctx: &egui::Context) {
+        let mesh = self.meshes.full(&self.state.scene.object).ok();
+        let inputs = instruments::Inputs {
+            scene: &self.state.scene,
+            mesh: mesh.as_deref(),
+            encoding: self.state.encoding,
+        };
+        if self.instruments.pop_out(ctx, inputs, &mut self.state.term) {
             ctx.request_repaint();
         }
     }

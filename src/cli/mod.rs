@@ -3,6 +3,7 @@
 mod bench;
 mod compare;
 mod eval;
+mod handout;
 mod render;
 
 use std::process::ExitCode;

@@ -15,7 +15,9 @@ use super::{Backend, Size, parse_size};
 #[derive(Args, Debug)]
 #[command(
     after_help = "One scene and -o FILE.png writes that image. Several scenes, a lesson (--lesson), or -o naming a folder \
-write numbered images (01-NAME.png, ...) and contact-sheet.png, a grid of every image with its caption, into that folder."
+write numbered images (01-NAME.png, ...) and contact-sheet.png, a grid of every image with its caption, into that folder; \
+a lesson also gets handout.html, one printable page per step with its text, image, parameters, the equation with the numbers \
+put in at a marked point, and the try-this list."
 )]
 pub struct RenderArgs {
     /// Scene files (TOML).
@@ -188,6 +190,9 @@ struct Job {
     stem: String,
     /// Caption on the contact sheet: `1. Why lighting?`.
     caption: String,
+    /// A lesson step's text and try-this list (for the handout page).
+    text: Option<String>,
+    try_this: Vec<String>,
 }
 
 /// Loads every scene of the command line, or the lesson: all problems are reported before
@@ -201,6 +206,8 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
                 scene: s.scene.clone(),
                 stem: lesson.file_stem(i),
                 caption: format!("{}. {}", i + 1, s.title),
+                text: Some(s.text.clone()),
+                try_this: s.try_this.clone(),
             })
             .collect();
         return Ok((jobs, Some(lesson.title.clone())));
@@ -231,6 +238,8 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
                     scene,
                     stem,
                     caption: format!("{}. {name}", i + 1),
+                    text: None,
+                    try_this: Vec::new(),
                 });
             }
             Err(e) => errors.push(e.to_string()),
@@ -281,7 +290,8 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
         );
         let mut gpu = None;
         let mut tiles = Vec::with_capacity(jobs.len());
-        let mut names = Vec::with_capacity(jobs.len() + 1);
+        let mut names = Vec::with_capacity(jobs.len() + 2);
+        let mut pages = Vec::new();
         for job in &jobs {
             bar.set_message(job.stem.clone());
             let t0 = Instant::now();
@@ -303,6 +313,20 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
                     bar.println(line)
                 }
             }
+            if let Some(text) = &job.text {
+                let size = [a.size.width, a.size.height];
+                let png = std::fs::read(staging.path().join(&name))
+                    .with_context(|| format!("{}: the image was not read back", out.join(&name).display()))?;
+                pages.push(super::handout::Page {
+                    title: job.caption.clone(),
+                    text: text.clone(),
+                    try_this: job.try_this.clone(),
+                    png,
+                    size,
+                    params: super::handout::params(&job.scene),
+                    marked: super::handout::mark(&job.scene, &mesh, &rgb, size),
+                });
+            }
             let tile = Tile {
                 width: a.size.width,
                 height: a.size.height,
@@ -318,6 +342,13 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
         contact_sheet::write(&staging.path().join(&sheet_name), &tiles, columns, title.as_deref())
             .with_context(|| format!("{}: the contact sheet was not written", out.join(&sheet_name).display()))?;
         names.push(sheet_name);
+        if a.lesson.is_some() {
+            let html_name = "handout.html".to_string();
+            let html = super::handout::html(title.as_deref().unwrap_or("Lesson"), &pages);
+            std::fs::write(staging.path().join(&html_name), html)
+                .with_context(|| format!("{}: the handout was not written", out.join(&html_name).display()))?;
+            names.push(html_name);
+        }
         for name in &names {
             std::fs::rename(staging.path().join(name), out.join(name))
                 .with_context(|| format!("{}: cannot move the image into place", out.join(name).display()))?;
@@ -328,10 +359,19 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
     match result {
         Ok(names) => {
             if a.verbose {
+                let images = names.iter().filter(|n| n.ends_with(".png")).count();
+                let others: Vec<&str> = names
+                    .iter()
+                    .filter(|n| !n.ends_with(".png"))
+                    .map(String::as_str)
+                    .collect();
                 eprintln!(
-                    "lightlab: wrote {} images and {} into {}",
-                    names.len() - 1,
-                    names.last().map(String::as_str).unwrap_or(""),
+                    "lightlab: wrote {images} images (contact-sheet.png among them){} into {}",
+                    if others.is_empty() {
+                        String::new()
+                    } else {
+                        format!(" and {}", others.join(", "))
+                    },
                     out.display()
                 );
             }

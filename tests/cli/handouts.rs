@@ -129,6 +129,7 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
         .map(|i| format!("{}.png", lesson.file_stem(i)))
         .collect();
     expected.push("contact-sheet.png".into());
+    expected.push("handout.html".into());
     expected.sort();
     assert_eq!(listing(&out), expected);
     for i in 0..lesson.len() {
@@ -151,7 +152,7 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
         "32x32",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(listing(&out2).len(), lesson.len() + 1);
+    assert_eq!(listing(&out2).len(), lesson.len() + 2);
 }
 
 #[test]
@@ -341,5 +342,89 @@ fn gpu_handout_matches_the_cpu_one() {
             .sum();
         let mean = diff as f64 / g.as_raw().len() as f64;
         assert!(mean < 2.0, "{name}: GPU and CPU differ by {mean:.2} steps on average");
+    }
+}
+
+/// The text between `from` and the next `to` in `s`, after `at`.
+fn between<'a>(s: &'a str, at: usize, from: &str, to: &str) -> Option<&'a str> {
+    let i = s[at..].find(from)? + at + from.len();
+    let j = s[i..].find(to)? + i;
+    Some(&s[i..j])
+}
+
+#[test]
+fn the_lesson_handout_holds_every_steps_title_numbers_and_equation() {
+    use lightlab::app::instruments::inspector;
+    let lesson_dir = lightlab::lesson::shipped_dir().join("illumination");
+    let lesson = lightlab::lesson::load(&lesson_dir).unwrap_or_else(|e| panic!("{e}"));
+    let d = tempfile::tempdir().expect("tempdir");
+    let out = d.path().join("handout");
+    let size = 120u32;
+    let o = run(&[
+        "render",
+        "--lesson",
+        s(&lesson_dir),
+        "-o",
+        s(&out),
+        "--backend",
+        "cpu",
+        "--size",
+        &format!("{size}x{size}"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(out.join("handout.html")).expect("handout.html");
+    // Self-contained: nothing is fetched (no URL other than inline data).
+    for bad in ["http://", "https://", "src=\"/", "<link", "<script"] {
+        assert!(!html.contains(bad), "the handout refers to something outside it: {bad}");
+    }
+    let sections: Vec<usize> = html.match_indices("<section class=\"step").map(|(i, _)| i).collect();
+    assert_eq!(sections.len(), lesson.len(), "one page per step");
+    let esc = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    for (i, &at) in sections.iter().enumerate() {
+        let step = lesson.step(i).expect("step");
+        let end = sections.get(i + 1).copied().unwrap_or(html.len());
+        let page = &html[at..end];
+        assert!(
+            page.contains(&format!("<h2>{}. {}</h2>", i + 1, esc(&step.title))),
+            "step {i}: title"
+        );
+        assert!(page.contains("data:image/png;base64,"), "step {i}: the image inline");
+        for t in &step.try_this {
+            // Inline code is marked up; the words are all there.
+            let plain = t.replace('`', "");
+            let words = plain.split_whitespace().next().expect("a word");
+            assert!(page.contains(&esc(words)), "step {i}: try-this {t:?}");
+        }
+        assert_eq!(
+            page.matches("<li>").count(),
+            step.try_this.len() + step.text.matches("\n- ").count(),
+            "step {i}: every try-this item"
+        );
+        // The numbers: the material's shininess and each light's colour are in the table.
+        let m = &step.scene.material;
+        assert!(
+            page.contains(&format!("<td>{}</td>", inspector::fmt_num(m.shininess))),
+            "step {i}: ns"
+        );
+        assert!(page.contains(&inspector::fmt_num(m.diffuse.x)), "step {i}: kd");
+        assert_eq!(
+            page.matches("<th colspan=\"2\">Light ").count(),
+            step.scene.lights.len(),
+            "step {i}"
+        );
+        // The equation at the marked point is the inspector's at that pixel.
+        let cap = between(page, 0, "The ringed point: pixel (", ")").expect("a marked point");
+        let xy: Vec<u32> = cap.split(", ").map(|v| v.parse().expect("pixel")).collect();
+        let mesh = lightlab::mesh::build(&step.scene.object).expect("mesh");
+        let pin = inspector::pick(&step.scene, &mesh, size, size, xy[0], xy[1]).expect("the point is on the object");
+        let r = inspector::readout(&step.scene, &pin);
+        for (label, eq) in inspector::equations_shown(&r) {
+            assert!(
+                page.contains(&esc(&format!("{label}{eq}"))),
+                "step {i}: equation {label}{eq}"
+            );
+        }
+        let total = inspector::fmt_num(r.evaluation.point.unclamped.x);
+        assert!(page.contains(&format!("= {total}")), "step {i}: the total {total}");
     }
 }

@@ -339,11 +339,19 @@ struct Bench {
     term: Term,
 }
 
+/// The grid the benches' instruments read, as a 400×300 screen view would hand it over.
+const GRID: [u32; 2] = [400, 300];
+
 fn bench(scene: Scene, tab: InstrumentTab) -> Bench {
     let mesh = mesh_of(&scene);
     let mut inst = Instruments::default();
     inst.state.open = true;
     inst.state.tab = tab;
+    inst.set_grid(instruments::grid::Grid {
+        scene: scene.clone(),
+        all_lights: scene.clone(),
+        size: GRID,
+    });
     Bench {
         inst,
         scene,
@@ -366,7 +374,7 @@ fn snapshot(name: &str, b: Bench, size: egui::Vec2) {
                         mesh: Some(&b.mesh),
                         encoding: Encoding::Linear,
                     };
-                    b.inst.ui(ui, inputs, &mut b.term);
+                    b.inst.ui(ui, inputs, &mut b.term, false);
                 });
             },
             {
@@ -457,7 +465,7 @@ fn inspector_follows_edits_live() {
                     mesh: Some(&b.mesh),
                     encoding: Encoding::Linear,
                 };
-                b.inst.ui(ui, inputs, &mut b.term);
+                b.inst.ui(ui, inputs, &mut b.term, false);
             },
             b,
         );
@@ -554,7 +562,8 @@ fn clicking_the_screen_view_pins_a_point() {
         app.instruments.state.open = true;
     }
     h.run();
-    click_screen_view(&mut h, 0.24);
+    // Left of the middle of the sphere (the dock below makes the view wide and low).
+    click_screen_view(&mut h, 0.42);
     let pin = h.state().instruments.state.inspector.pin.expect("a point was pinned");
     assert!(pin.front);
     assert!(
@@ -562,7 +571,7 @@ fn clicking_the_screen_view_pins_a_point() {
         "on the unit sphere: {}",
         pin.position
     );
-    assert!(pin.position.x < -0.3, "left half of the sphere: {}", pin.position);
+    assert!(pin.position.x < -0.2, "left half of the sphere: {}", pin.position);
     // Idle again afterwards.
     let steps = h.run();
     assert!(steps <= 3, "kept repainting ({steps} steps)");
@@ -646,13 +655,16 @@ fn one_light_term_view_applies_to_the_screen_view() {
         .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
     h.state_mut().open_shipped("three-lights").expect("three-lights ships");
     h.run();
-    let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    let closed = h.state().viewport.read_rgb8().expect("GPU viewport").2;
     {
         let app = h.state_mut();
         app.instruments.state.open = true;
         app.instruments.state.tab = InstrumentTab::Terms;
-        app.instruments.state.terms.solo = Some(1);
     }
+    h.run();
+    // The dock makes the screen view shorter: every light, at that size.
+    let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    h.state_mut().instruments.state.terms.solo = Some(1);
     h.run();
     let one = h.state().viewport.read_rgb8().expect("GPU viewport").2;
     assert_eq!(all.len(), one.len());
@@ -663,5 +675,5 @@ fn one_light_term_view_applies_to_the_screen_view() {
     assert!(h.state().state.scene.lights.iter().all(|l| l.enabled));
     h.state_mut().instruments.state.open = false;
     h.run();
-    assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, all);
+    assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, closed);
 }

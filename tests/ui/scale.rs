@@ -102,7 +102,7 @@ fn a_long_status_message_is_shortened_not_overlapped() {
 }
 
 #[test]
-fn the_help_and_instruments_windows_fit_at_150_percent() {
+fn the_help_window_and_the_instruments_dock_fit_at_150_percent() {
     use egui::accesskit::Role;
     let mut h = at_scale(1.5);
     let win = window(&h);
@@ -114,16 +114,15 @@ fn the_help_and_instruments_windows_fit_at_150_percent() {
     h.key_press(egui::Key::Escape);
     h.state_mut().instruments.state.open = true;
     h.run();
-    let inst: Vec<egui::Rect> = h.query_all_by_role(Role::Window).map(|n| n.rect()).collect();
-    assert_eq!(inst.len(), 1, "{inst:?}");
-    assert!(win.contains_rect(inst[0]), "instruments {:?} outside {win:?}", inst[0]);
+    // The instruments are docked: inside the window, and the screen view beside them, uncovered.
+    let dock = h.state().instruments.panel_rect().expect("the dock was drawn");
+    assert!(win.contains_rect(dock), "the dock {dock:?} outside {win:?}");
     let screen = h.state().screen.rect.expect("the screen view was drawn");
-    let free = screen.width() - inst[0].intersect(screen).width().max(0.0);
     assert!(
-        free >= 0.8 * screen.width() && !inst[0].contains(screen.center()),
-        "the instruments {:?} cover the screen view {screen:?}",
-        inst[0]
+        screen.intersect(dock).height() <= 0.5 || screen.intersect(dock).width() <= 0.5,
+        "the dock {dock:?} covers the screen view {screen:?}"
     );
+    assert!(screen.height() >= 100.0, "the screen view keeps some room: {screen:?}");
 }
 
 #[test]

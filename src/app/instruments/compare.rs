@@ -1,8 +1,10 @@
 //! Compare: one image split in two halves with different settings (textbook vs OpenGL,
 //! per-pixel vs per-vertex, the current material vs a preset, the current scene vs a saved
 //! snapshot), and the FLIP difference heat map with [`crate::compare::compare`]'s figures.
+//! The split is drawn across the screen view itself, on its own pixel grid (see
+//! [`super::split`]); the dock holds the settings and the figures.
 
-use egui::{Align2, Color32, FontId, RichText, Stroke, TextureHandle, Ui, Vec2};
+use egui::{Color32, RichText, TextureHandle, Ui};
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
@@ -12,9 +14,6 @@ use crate::mesh::Mesh;
 use crate::output::Encoding;
 use crate::scene::{Scene, Shading, presets};
 use crate::shading::{Model, Term};
-
-/// Pixel size of the compared images (square).
-pub const SIZE: u32 = 300;
 
 /// What the two halves differ in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -60,7 +59,7 @@ pub struct CompareState {
     pub preset: String,
     /// The scene saved for [`CompareMode::Snapshot`].
     pub snapshot: Option<Scene>,
-    /// Show the FLIP difference heat map beside the split image.
+    /// Show the FLIP difference heat map right of the split instead of the right-hand side.
     pub show_diff: bool,
     /// Where the split lies, as a fraction of the width from the left (0.5 = the middle).
     pub split: f32,
@@ -72,7 +71,7 @@ impl Default for CompareState {
             mode: CompareMode::Model,
             preset: "polished_gold".into(),
             snapshot: None,
-            show_diff: true,
+            show_diff: false,
             split: 0.5,
         }
     }
@@ -111,23 +110,24 @@ pub fn sides(scene: &Scene, state: &CompareState) -> ((String, Scene), (String, 
     }
 }
 
-/// Both sides rendered by the CPU renderer as RGB8 images.
+/// Both sides rendered by the CPU renderer as RGB8 images of `size` (width, height) pixels.
 pub fn render_sides(
     a: &Scene,
     b: &Scene,
     mesh_a: &Mesh,
     mesh_b: &Mesh,
-    size: u32,
+    size: [u32; 2],
     encoding: Encoding,
 ) -> (RgbImage, RgbImage) {
+    let [w, h] = size;
     let opts = RenderOptions {
-        width: size,
-        height: size,
+        width: w,
+        height: h,
         term: Term::Full,
     };
     let img = |s: &Scene, m: &Mesh| {
         let rgb = render(s, m, &opts).to_rgb8(s.background, encoding);
-        RgbImage::from_raw(size, size, rgb).unwrap_or_else(|| RgbImage::new(size, size))
+        RgbImage::from_raw(w, h, rgb).unwrap_or_else(|| RgbImage::new(w, h))
     };
     (img(a, mesh_a), img(b, mesh_b))
 }
@@ -139,15 +139,67 @@ fn to_color_image(img: &RgbImage) -> egui::ColorImage {
 /// The images and figures last made.
 #[derive(Default)]
 pub struct CompareCache {
-    key: Option<(Scene, Scene, Encoding)>,
+    key: Option<(Scene, Scene, [u32; 2], Encoding)>,
     left: Option<TextureHandle>,
     right: Option<TextureHandle>,
     diff: Option<TextureHandle>,
     figures: Option<Result<crate::compare::Comparison, String>>,
 }
 
+impl CompareCache {
+    /// The two sides of `shown` (the scene as the screen view drew it, `size` pixels) as
+    /// textures for the split: left, and right (or the difference image, as `state` says).
+    /// Made again only when the sides or the size change.
+    pub fn update(
+        &mut self,
+        ctx: &egui::Context,
+        shown: &Scene,
+        mesh: &Mesh,
+        size: [u32; 2],
+        state: &CompareState,
+        encoding: Encoding,
+    ) -> Option<(egui::TextureId, egui::TextureId)> {
+        let ((_, a), (_, b)) = sides(shown, state);
+        let key = (a.clone(), b.clone(), size, encoding);
+        if self.key.as_ref() != Some(&key) || self.left.is_none() || self.right.is_none() {
+            // The snapshot may hold another object.
+            let other = if b.object != shown.object {
+                crate::mesh::build(&b.object).ok()
+            } else {
+                None
+            };
+            let mesh_b = other.as_ref().unwrap_or(mesh);
+            let (ia, ib) = render_sides(&a, &b, mesh, mesh_b, size, encoding);
+            set_texture(ctx, &mut self.left, "lightlab-compare-left", to_color_image(&ia));
+            set_texture(ctx, &mut self.right, "lightlab-compare-right", to_color_image(&ib));
+            let cmp = crate::compare::compare(&ia, &ib).map_err(|e| e.to_string());
+            if let Ok(c) = &cmp {
+                set_texture(
+                    ctx,
+                    &mut self.diff,
+                    "lightlab-compare-diff",
+                    to_color_image(&c.diff_image()),
+                );
+            }
+            self.figures = Some(cmp);
+            self.key = Some(key);
+        }
+        let right = if state.show_diff {
+            self.diff.as_ref()
+        } else {
+            self.right.as_ref()
+        };
+        Some((self.left.as_ref()?.id(), right?.id()))
+    }
+
+    /// The figures of the last comparison drawn.
+    pub fn figures(&self) -> Option<&Result<crate::compare::Comparison, String>> {
+        self.figures.as_ref()
+    }
+}
+
 /// Draws the comparison.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &mut CompareCache) {
+pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &CompareCache) {
     let scene = inputs.scene;
     ui.horizontal_wrapped(|ui| {
         for m in CompareMode::ALL {
@@ -188,96 +240,19 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
         ui.label("Split at");
         ui.add(egui::Slider::new(&mut state.split, 0.0..=1.0).show_value(false))
             .on_hover_text("Slide the split line across the object");
-        ui.checkbox(&mut state.show_diff, "Difference image (FLIP: black = equal)");
-    });
-    let ((la, a), (lb, b)) = sides(scene, state);
-    let Some(mesh) = inputs.mesh else {
-        note(ui, "The object has no mesh.");
-        return;
-    };
-    let key = (a.clone(), b.clone(), inputs.encoding);
-    if cache.key.as_ref() != Some(&key) || cache.left.is_none() || cache.right.is_none() {
-        // The snapshot may hold another object.
-        let other = if b.object != scene.object {
-            crate::mesh::build(&b.object).ok()
-        } else {
-            None
-        };
-        let mesh_b = other.as_ref().unwrap_or(mesh);
-        let (ia, ib) = render_sides(&a, &b, mesh, mesh_b, SIZE, inputs.encoding);
-        set_texture(ui.ctx(), &mut cache.left, "lightlab-compare-left", to_color_image(&ia));
-        set_texture(
-            ui.ctx(),
-            &mut cache.right,
-            "lightlab-compare-right",
-            to_color_image(&ib),
+        ui.checkbox(
+            &mut state.show_diff,
+            "Difference image right of the line (FLIP: black = equal)",
         );
-        let cmp = crate::compare::compare(&ia, &ib).map_err(|e| e.to_string());
-        if let Ok(c) = &cmp {
-            set_texture(
-                ui.ctx(),
-                &mut cache.diff,
-                "lightlab-compare-diff",
-                to_color_image(&c.diff_image()),
-            );
-        }
-        cache.figures = Some(cmp);
-        cache.key = Some(key);
-    }
-    let side = ((ui.available_width() - 16.0) / if state.show_diff { 2.0 } else { 1.0 }).clamp(120.0, 420.0);
-    ui.horizontal(|ui| {
-        if let (Some(l), Some(r)) = (&cache.left, &cache.right) {
-            let (rect, _) = ui.allocate_exact_size(Vec2::splat(side), egui::Sense::hover());
-            let p = ui.painter_at(rect);
-            let f = state.split.clamp(0.0, 1.0);
-            let x = rect.left() + rect.width() * f;
-            let uv = |u0: f32, u1: f32| egui::Rect::from_min_max(egui::pos2(u0, 0.0), egui::pos2(u1, 1.0));
-            p.image(
-                l.id(),
-                egui::Rect::from_min_max(rect.min, egui::pos2(x, rect.bottom())),
-                uv(0.0, f),
-                Color32::WHITE,
-            );
-            p.image(
-                r.id(),
-                egui::Rect::from_min_max(egui::pos2(x, rect.top()), rect.max),
-                uv(f, 1.0),
-                Color32::WHITE,
-            );
-            p.line_segment(
-                [egui::pos2(x, rect.top()), egui::pos2(x, rect.bottom())],
-                Stroke::new(2.0, super::super::theme::ACCENT),
-            );
-            let font = FontId::proportional(16.0);
-            for (pos, align, text) in [
-                (rect.left_top() + Vec2::new(6.0, 4.0), Align2::LEFT_TOP, &la),
-                (rect.right_top() + Vec2::new(-6.0, 4.0), Align2::RIGHT_TOP, &lb),
-            ] {
-                let r = p.text(pos, align, text, font.clone(), Color32::WHITE);
-                p.rect_filled(r.expand(3.0), 3.0, Color32::from_black_alpha(160));
-                p.text(pos, align, text, font.clone(), Color32::WHITE);
-            }
-        }
-        if state.show_diff
-            && let Some(t) = &cache.diff
-        {
-            let (rect, _) = ui.allocate_exact_size(Vec2::splat(side), egui::Sense::hover());
-            ui.painter().image(
-                t.id(),
-                rect,
-                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                Color32::WHITE,
-            );
-            ui.painter().text(
-                rect.left_top() + Vec2::new(6.0, 4.0),
-                Align2::LEFT_TOP,
-                "FLIP difference",
-                FontId::proportional(16.0),
-                Color32::WHITE,
-            );
-        }
     });
-    match &cache.figures {
+    let ((la, _), (lb, _)) = sides(scene, state);
+    ui.label(
+        RichText::new(format!(
+            "Screen view: {la} left of the line, {lb} right of it (drag the line)"
+        ))
+        .size(16.0),
+    );
+    match cache.figures() {
         Some(Ok(c)) => {
             ui.label(
                 RichText::new(format!(
@@ -297,6 +272,6 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &m
     }
     note(
         ui,
-        "Both halves are the same view rendered by the f64 reference renderer; the figures compare the two whole images.",
+        "Both halves are the screen view's own image, rendered by the f64 reference renderer; the figures compare the two whole images.",
     );
 }

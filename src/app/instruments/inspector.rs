@@ -50,6 +50,19 @@ pub struct InspectorState {
     pub light: usize,
 }
 
+/// What the inspector reads from the screen view's own image ([`super::grid`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GridFacts {
+    /// The image's size in pixels (width, height).
+    pub size: [u32; 2],
+    /// The largest unclamped channel over the object (the over-range view's maximum).
+    pub max: f64,
+    /// The brightest pixel as a pin (`None` when nothing is covered).
+    pub brightest: Option<Pin>,
+    /// The image's unclamped value at the pinned pixel, where the pin lies on this grid.
+    pub at_pin: Option<crate::shading::Rgb>,
+}
+
 /// Formats a number as the inspector shows it: [`DECIMALS`] places, no negative zero.
 pub fn fmt_num(x: f64) -> String {
     let s = format!("{x:.DECIMALS$}");
@@ -274,11 +287,12 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
         };
         let specular = if spec_on {
             format!(
-                "{}·{}·{}^{}",
+                "{}·{}·({}^{} = {})",
                 f(m.specular[c]),
                 f(light.specular[c]),
                 f(t.spec_cos),
-                fmt_exp(m.shininess)
+                fmt_exp(m.shininess),
+                f(t.spec_cos.powf(m.shininess))
             )
         } else {
             "0".into()
@@ -326,8 +340,22 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
 }
 
 /// Draws the inspector.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
+pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: Option<&GridFacts>) {
     let scene = inputs.scene;
+    if let Some(f) = facts {
+        ui.horizontal_wrapped(|ui| {
+            if let Some(b) = f.brightest
+                && ui
+                    .button("Pin the brightest pixel")
+                    .on_hover_text("The pixel of the screen view's image with the largest unclamped value")
+                    .clicked()
+            {
+                state.pin = Some(b);
+            }
+            let [w, h] = f.size;
+            ui.label(format!("screen view {w}×{h} px · brightest I = {}", fmt_num(f.max)));
+        });
+    }
     let Some(pin) = state.pin else {
         ui.add_space(8.0);
         ui.label(RichText::new("Click a point of the object in the screen view to pin it.").size(17.0));
@@ -351,6 +379,17 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
             state.pin = None;
         }
     });
+    if let Some(v) = facts.and_then(|f| f.at_pin) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(format!("screen pixel max I = {}", fmt_num(v.max_element()))).strong());
+            ui.label(format!(
+                "(the screen view's image here: R {}, G {}, B {})",
+                fmt_num(v.x),
+                fmt_num(v.y),
+                fmt_num(v.z)
+            ));
+        });
+    }
     if e.lights.is_empty() {
         note(ui, "No light is on: only emission and ambient light remain.");
     }
@@ -358,34 +397,97 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState) {
     if !enabled.contains(&state.light) {
         state.light = enabled.first().copied().unwrap_or(0);
     }
-    ui.horizontal(|ui| {
-        let size = Vec2::new(230.0, 210.0);
-        let (rect, _) = ui.allocate_exact_size(size, Sense::hover());
+    let gl = scene.model == Model::OpenGl;
+    // Wide (a dock below the views, presentation): diagram, numbers and equation side by side,
+    // so that several lights need no scrolling; narrow: one above the other.
+    let wide = ui.available_width() >= 980.0;
+    let side = (ui.available_width() * if wide { 0.24 } else { 0.45 }).clamp(230.0, 420.0);
+    let left = |ui: &mut Ui, state: &mut InspectorState| {
+        let (rect, _) = ui.allocate_exact_size(Vec2::new(side, side * 0.9), Sense::hover());
         paint_diagram(ui.painter(), rect, scene, e, state.light);
+    };
+    let numbers = |ui: &mut Ui, state: &mut InspectorState| {
+        if enabled.len() > 1 {
+            ui.horizontal_wrapped(|ui| {
+                ui.label("Arrows and details of");
+                for &i in &enabled {
+                    ui.selectable_value(&mut state.light, i, format!("light {i}"));
+                }
+            });
+        }
+        factor_grid(ui, scene, e);
+        ui.add_space(6.0);
+        result(ui, e, inputs.encoding);
+    };
+    let equation = |ui: &mut Ui, state: &InspectorState| {
+        ui.label(
+            RichText::new(&r.symbolic)
+                .monospace()
+                .size(15.0)
+                .color(super::super::theme::ACCENT),
+        );
+        for (label, eq, col) in shown_equations(&r) {
+            ui.label(RichText::new(format!("{label}{eq}")).monospace().size(14.5).color(col));
+        }
+        ui.add_space(6.0);
+        totals_grid(ui, e, gl, state.light);
+    };
+    if wide {
+        ui.horizontal_top(|ui| {
+            left(ui, state);
+            ui.vertical(|ui| {
+                ui.set_width(side * 1.3);
+                numbers(ui, state)
+            });
+            ui.vertical(|ui| equation(ui, state));
+        });
+    } else {
+        ui.horizontal_top(|ui| {
+            left(ui, state);
+            ui.vertical(|ui| numbers(ui, state));
+        });
+        ui.add_space(6.0);
+        equation(ui, state);
+    }
+}
+
+/// The result: the shown colour as a swatch and as the 8-bit values a PNG stores (in
+/// `encoding`), beside the unclamped total.
+fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding) {
+    let p = &e.point;
+    let bytes = [0, 1, 2].map(|c| crate::output::encode_channel(p.color[c], encoding));
+    ui.horizontal(|ui| {
+        let (rect, _) = ui.allocate_exact_size(Vec2::new(54.0, 36.0), Sense::hover());
+        ui.painter()
+            .rect_filled(rect, 4.0, Color32::from_rgb(bytes[0], bytes[1], bytes[2]));
+        ui.painter().rect_stroke(
+            rect,
+            4.0,
+            Stroke::new(1.5, Color32::from_gray(200)),
+            egui::StrokeKind::Outside,
+        );
         ui.vertical(|ui| {
-            if enabled.len() > 1 {
-                ui.horizontal(|ui| {
-                    ui.label("Arrows of");
-                    for &i in &enabled {
-                        ui.selectable_value(&mut state.light, i, format!("light {i}"));
-                    }
-                });
-            }
-            factor_grid(ui, scene, e);
+            ui.label(
+                RichText::new(format!("8-bit ({}, {}, {})", bytes[0], bytes[1], bytes[2]))
+                    .monospace()
+                    .strong()
+                    .size(16.0),
+            );
+            let enc = match encoding {
+                crate::output::Encoding::Srgb => "sRGB",
+                crate::output::Encoding::Linear => "linear",
+            };
+            ui.label(
+                RichText::new(format!(
+                    "what a PNG stores ({enc}) for I = ({}, {}, {}) clamped to 1",
+                    fmt_num(p.unclamped.x),
+                    fmt_num(p.unclamped.y),
+                    fmt_num(p.unclamped.z)
+                ))
+                .color(ui.visuals().weak_text_color()),
+            );
         });
     });
-    ui.add_space(6.0);
-    ui.label(
-        RichText::new(&r.symbolic)
-            .monospace()
-            .size(15.0)
-            .color(super::super::theme::ACCENT),
-    );
-    for (label, eq, col) in shown_equations(&r) {
-        ui.label(RichText::new(format!("{label}{eq}")).monospace().size(14.5).color(col));
-    }
-    ui.add_space(6.0);
-    totals_grid(ui, e, scene.model == Model::OpenGl);
 }
 
 fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
@@ -394,7 +496,16 @@ fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
         .striped(true)
         .spacing([14.0, 4.0])
         .show(ui, |ui| {
-            for h in ["", "N·L", if gl { "N·H" } else { "V·R" }, "d", "f_rad", "f_ang"] {
+            for h in [
+                "",
+                "N·L",
+                "θ",
+                if gl { "N·H" } else { "V·R" },
+                "φ",
+                "d",
+                "f_rad",
+                "f_ang",
+            ] {
                 ui.label(RichText::new(h).strong());
             }
             ui.end_row();
@@ -405,7 +516,9 @@ fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
                         .color(light_color(scene, t.index)),
                 );
                 ui.monospace(fmt_num(t.n_dot_l));
+                ui.monospace(fmt_deg(t.n_dot_l));
                 ui.monospace(fmt_num(t.spec_cos));
+                ui.monospace(fmt_deg(t.spec_cos));
                 ui.monospace(t.distance.map(fmt_num).unwrap_or_else(|| "∞".into()));
                 ui.monospace(fmt_num(t.f_rad));
                 ui.monospace(fmt_num(t.f_ang));
@@ -414,7 +527,14 @@ fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
         });
 }
 
-fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool) {
+/// The angle whose cosine is `c`, in whole degrees and tenths: `57.3°`.
+pub fn fmt_deg(c: f64) -> String {
+    format!("{:.1}°", c.clamp(-1.0, 1.0).acos().to_degrees())
+}
+
+/// The terms, R G B: every light's parts for the light `expanded`, one line (its sum) for each
+/// of the others, then the totals.
+fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize) {
     egui::Grid::new("inspector-totals")
         .striped(true)
         .spacing([18.0, 3.0])
@@ -435,6 +555,11 @@ fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool) {
                 ui.end_row();
             };
             for t in &e.lights {
+                if t.index != expanded && e.lights.len() > 1 {
+                    let sum = t.diffuse + t.specular + if gl { t.ambient } else { Default::default() };
+                    row(ui, format!("light {} (all its terms)", t.index), sum, false);
+                    continue;
+                }
                 if gl {
                     row(ui, format!("light {} ambient", t.index), t.ambient, false);
                 }
@@ -479,6 +604,12 @@ fn shown_equations(r: &Readout) -> Vec<(String, String, Color32)> {
     (0..3)
         .map(|c| (format!("I_{} = ", CHANNELS[c]), bodies[c].clone(), cols[c]))
         .collect()
+}
+
+/// The equations as the inspector shows them, `(label, text)`: one for all three channels
+/// when they read the same, else one per channel.
+pub fn equations_shown(r: &Readout) -> Vec<(String, String)> {
+    shown_equations(r).into_iter().map(|(l, e, _)| (l, e)).collect()
 }
 
 /// Arrow colours: N, L, V, R/H.
@@ -532,7 +663,7 @@ fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluation, light: 
     let right = -right;
     let depth = right.cross(up);
     let origin = rect.center_bottom() + Vec2::new(0.0, -44.0);
-    let s = 110.0;
+    let s = rect.height().min(rect.width()) * 0.52;
     let proj = |v: DVec3| {
         origin
             + Vec2::new(
@@ -562,6 +693,27 @@ fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluation, light: 
         let close = [n, e.point.view].iter().any(|o| o.dot(t.r_or_h) > 0.978);
         let offset = if close { Vec2::new(15.0, 6.0) } else { Vec2::ZERO };
         arrow_label_offset(p, origin, proj(t.r_or_h), ARROW_COLORS[3], label, 2.5, offset);
+        // θ between N and L, φ between V and R (or N and H), as arcs with their degrees.
+        let arc = |a: DVec3, b: DVec3, radius: f64, color: Color32, text: String| {
+            let dir = |k: f64| (a * (1.0 - k) + b * k).try_normalize();
+            let pts: Vec<Pos2> = (0..=32)
+                .filter_map(|i| dir(i as f64 / 32.0))
+                .map(|v| proj(v * radius))
+                .collect();
+            p.add(egui::Shape::line(pts, Stroke::new(2.0, color)));
+            if let Some(mid) = dir(0.5) {
+                let at = proj(mid * (radius + 0.2));
+                let galley = p.layout_no_wrap(text, FontId::proportional(15.0), color);
+                let r = Align2::CENTER_CENTER.anchor_size(at, galley.size());
+                p.rect_filled(r.expand(2.0), 3.0, Color32::from_rgba_unmultiplied(18, 19, 24, 220));
+                p.galley(r.min, galley, color);
+            }
+        };
+        if t.n_dot_l > -1.0 {
+            arc(n, t.l, 0.42, ARROW_COLORS[1], format!("θ {}", fmt_deg(t.n_dot_l)));
+        }
+        let (from, to) = if gl { (n, t.r_or_h) } else { (e.point.view, t.r_or_h) };
+        arc(from, to, 0.7, ARROW_COLORS[3], format!("φ {}", fmt_deg(t.spec_cos)));
     }
     p.circle_filled(origin, 4.0, Color32::WHITE);
     p.text(

@@ -4,16 +4,25 @@
 //!
 //! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
 //! serde state of its own ([`InstrumentsState`]); nothing here knows the explorer. The
-//! explorer shows them in one window ([`Instruments::window`]); the screen view asks which
-//! scene to draw ([`Instruments::screen_scene`]) and lets the pixel inspector pin and mark
-//! points over it ([`Instruments::screen_overlay`]); the world view lets it mark the pinned
-//! point ([`Instruments::paint_world_marker`]). Images are made by the f64 CPU reference renderer at thumbnail size and
-//! cached: nothing is recomputed, and nothing repaints, while the scene stays the same.
+//! explorer shows them in a dock below or beside the views, which it resizes
+//! ([`Instruments::dock`]), or popped out in a window of their own ([`Instruments::pop_out`]),
+//! or large beside the object in presentation mode ([`Instruments::presentation_panel`]). The
+//! screen view asks which scene to draw ([`Instruments::screen_scene`]) and hands over its
+//! pixel grid; over it the instruments pin and mark points, stripe the over-range pixels and
+//! draw the comparison's split ([`Instruments::screen_overlay`]); the world view lets them
+//! mark the pinned point ([`Instruments::paint_world_marker`]).
+//!
+//! Every number and image is made by the f64 reference renderer on the screen view's own
+//! pixel grid ([`grid`]): the inspector, the term strip and the over-range view read the same
+//! unclamped values, so they agree to the digit. Images are cached: nothing is recomputed, and
+//! nothing repaints, while the scene and the view's size stay the same.
 
 pub mod compare;
+pub mod grid;
 pub mod inspector;
 pub mod over_range;
 pub mod plots;
+pub mod split;
 pub mod terms;
 
 use egui::{Color32, Rect, RichText, TextureHandle, TextureOptions};
@@ -67,15 +76,49 @@ impl InstrumentTab {
     }
 }
 
-/// The instruments window's narrowest width, points.
-const MIN_WIDTH: f32 = 380.0;
+/// Where the instruments are shown.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Placement {
+    /// Docked below the views, which get shorter.
+    #[default]
+    Bottom,
+    /// Docked right of the views, which get narrower.
+    Right,
+    /// Popped out into a window of their own (a second window on the desktop, for a second
+    /// screen; inside the main window where the platform has only one).
+    Window,
+}
+
+impl Placement {
+    /// Every placement, in display order.
+    pub const ALL: [Placement; 3] = [Placement::Bottom, Placement::Right, Placement::Window];
+
+    /// The placement's button text.
+    pub fn title(self) -> &'static str {
+        match self {
+            Placement::Bottom => "Dock below",
+            Placement::Right => "Dock right",
+            Placement::Window => "Pop out",
+        }
+    }
+}
+
+/// The dock's smallest and first size (height below, width at the right), points.
+const DOCK_MIN: f32 = 170.0;
+const DOCK_DEFAULT: [f32; 2] = [300.0, 460.0];
+/// What the dock always leaves to the views, points.
+const VIEWS_MIN: f32 = 220.0;
 
 /// Everything the instruments remember (plain data, serialisable).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct InstrumentsState {
-    /// Whether the instruments window is open.
+    /// Whether the instruments are shown.
     pub open: bool,
+    /// Where they are shown.
+    pub placement: Placement,
+    /// Presentation mode shows the open tab large beside the object (while open).
+    pub in_presentation: bool,
     /// The open tab.
     pub tab: InstrumentTab,
     /// The pixel inspector's settings and pinned point.
@@ -114,6 +157,9 @@ impl InstrumentsState {
 pub struct Instruments {
     /// Persistent settings.
     pub state: InstrumentsState,
+    grid: grid::GridRenders,
+    /// Where the dock or the presentation panel was drawn last (`None` while neither is).
+    panel_rect: Option<Rect>,
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
@@ -139,63 +185,167 @@ impl Instruments {
         }
     }
 
-    /// Shows the instruments window (when open). `term` is the screen view's term: the term
-    /// views set it. Returns whether the window changed something outside itself (the caller
-    /// repaints then).
-    pub fn window(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
-        if !self.state.open {
+    /// The dock (when open and docked): a resizable panel below or right of what is left of
+    /// `ui`, which the views then fill. `term` is the screen view's term: the term strip sets
+    /// it. Returns whether something outside the instruments changed (the caller repaints).
+    pub fn dock(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        if !self.state.open || self.state.placement == Placement::Window {
+            self.panel_rect = None;
             return false;
         }
-        // At first 660 points wide at the top right. On a narrow window (a projector at a
-        // large UI scale) that would hide the screen view, so it starts narrower, over the
-        // controls panel on the left, leaving the screen view free to click in.
-        let content = ctx.content_rect();
-        let narrow = content.width() < 1100.0;
-        let width = if narrow {
-            MIN_WIDTH.min(content.width() - 24.0)
-        } else {
-            660.0
+        let before = (*term, self.state.placement);
+        let avail = ui.available_rect_before_wrap();
+        let frame = egui::Frame::NONE
+            .fill(ui.visuals().panel_fill)
+            .inner_margin(egui::Margin::symmetric(10, 6));
+        let panel = match self.state.placement {
+            Placement::Right => egui::Panel::right("instruments-dock")
+                .default_size(DOCK_DEFAULT[1])
+                .size_range(DOCK_MIN..=(avail.width() - VIEWS_MIN).max(DOCK_MIN)),
+            _ => egui::Panel::bottom("instruments-dock")
+                .default_size(DOCK_DEFAULT[0])
+                .size_range(DOCK_MIN..=(avail.height() - VIEWS_MIN).max(DOCK_MIN)),
         };
-        let pos = if narrow {
-            content.left_top() + egui::vec2(8.0, 56.0)
-        } else {
-            content.right_top() + egui::vec2(-width - 12.0, 56.0)
-        };
-        let mut open = true;
-        let before = (*term, self.state.terms.clone());
-        egui::Window::new("Instruments")
-            .id(egui::Id::unique("lightlab-instruments"))
-            .open(&mut open)
-            .default_pos(pos)
-            .default_size([width, (ctx.content_rect().height() - 70.0).clamp(300.0, 640.0)])
-            .min_width(MIN_WIDTH)
-            .resizable(true)
-            .show(ctx, |ui| self.ui(ui, inputs, term));
-        if !open {
-            self.state.open = false;
-        }
-        before != (*term, self.state.terms.clone()) || !open
+        let shown = panel.resizable(true).frame(frame).show(ui, |ui| {
+            self.ui(ui, inputs, term, true);
+        });
+        self.panel_rect = Some(shown.response.rect);
+        before != (*term, self.state.placement)
     }
 
-    /// The instruments' contents (tab bar and the open tab), for a window or a panel.
-    pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
-        ui.horizontal(|ui| {
+    /// The instruments popped out (when open and so placed): a window of their own, or, where
+    /// the platform has one window only, a window inside it. Closing it docks them again.
+    /// Returns as [`Instruments::dock`].
+    pub fn pop_out(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        if !self.state.open || self.state.placement != Placement::Window {
+            return false;
+        }
+        let before = (*term, self.state.placement);
+        let builder = egui::ViewportBuilder::default()
+            .with_title("lightlab — instruments")
+            .with_inner_size([720.0, 640.0]);
+        let id = egui::ViewportId::from_hash_of("lightlab-instruments");
+        ctx.show_viewport_immediate(id, builder, |ui, _class| {
+            egui::CentralPanel::default().show(ui, |ui| self.ui(ui, inputs, term, true));
+            if ui.input(|i| i.viewport().close_requested()) {
+                self.state.placement = Placement::Bottom;
+            }
+        });
+        before != (*term, self.state.placement)
+    }
+
+    /// Presentation mode's instrument: the open tab alone, large, in a panel taking `share`
+    /// (0.3–0.7) of the width right of the screen view (when open and asked for). Returns as
+    /// [`Instruments::dock`].
+    pub fn presentation_panel(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, share: f32) -> bool {
+        if !(self.state.open && self.state.in_presentation) {
+            self.panel_rect = None;
+            return false;
+        }
+        let before = *term;
+        let w = ui.available_rect_before_wrap().width() * share.clamp(0.3, 0.7);
+        let frame = egui::Frame::NONE
+            .fill(ui.visuals().panel_fill)
+            .inner_margin(egui::Margin::symmetric(16, 12));
+        let shown = egui::Panel::right("instruments-presentation")
+            .exact_size(w)
+            .resizable(false)
+            .frame(frame)
+            .show(ui, |ui| {
+                ui.label(RichText::new(self.state.tab.title()).size(26.0).strong());
+                ui.separator();
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| self.tab_ui(ui, inputs, term));
+            });
+        self.panel_rect = Some(shown.response.rect);
+        before != *term
+    }
+
+    /// The instruments' contents (tab bar and the open tab), for the dock, a window or a
+    /// test; `placing` adds the buttons that dock or pop them out.
+    pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, placing: bool) {
+        ui.horizontal_wrapped(|ui| {
             for t in InstrumentTab::ALL {
                 ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
+            }
+            if placing {
+                ui.separator();
+                for p in Placement::ALL {
+                    ui.selectable_value(&mut self.state.placement, p, p.title());
+                }
+                ui.checkbox(&mut self.state.in_presentation, "in presentation")
+                    .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
         });
         ui.separator();
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
-            .show(ui, |ui| match self.state.tab {
-                InstrumentTab::Inspector => inspector::show(ui, inputs, &mut self.state.inspector),
-                InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
-                InstrumentTab::Terms => terms::show(ui, inputs, &mut self.state.terms, &mut self.terms_cache, term),
-                InstrumentTab::OverRange => {
-                    over_range::show(ui, inputs, &mut self.state.over_range, &mut self.over_cache)
-                }
-                InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &mut self.compare_cache),
-            });
+            .show(ui, |ui| self.tab_ui(ui, inputs, term));
+    }
+
+    /// The open tab's contents.
+    fn tab_ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
+        match self.state.tab {
+            InstrumentTab::Inspector => {
+                let facts = self.grid_facts(inputs.mesh);
+                inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref())
+            }
+            InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
+            InstrumentTab::Terms => {
+                let strip = terms::Strip {
+                    grid: &mut self.grid,
+                    cache: &mut self.terms_cache,
+                };
+                terms::show(ui, inputs, &mut self.state.terms, strip, term)
+            }
+            InstrumentTab::OverRange => {
+                let s = inputs.mesh.and_then(|m| self.grid.stats(m));
+                let size = self.grid.grid().map(|g| g.size);
+                over_range::show(ui, &mut self.state.over_range, s, size)
+            }
+            InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
+        }
+    }
+
+    /// Where the dock (or presentation mode's instrument panel) was drawn last frame.
+    pub fn panel_rect(&self) -> Option<Rect> {
+        self.panel_rect
+    }
+
+    /// Hands over the screen view's pixel grid without drawing over it (the screen view does
+    /// this through [`Instruments::screen_overlay`]; a test showing an instrument on its own
+    /// gives it a grid this way). Returns whether it differs from the one held.
+    pub fn set_grid(&mut self, grid: grid::Grid) -> bool {
+        self.grid.set_grid(grid)
+    }
+
+    /// What the inspector reads from the screen view's grid: the brightest pixel as a pin and
+    /// the grid's values at the pinned pixel.
+    fn grid_facts(&mut self, mesh: Option<&Mesh>) -> Option<inspector::GridFacts> {
+        let mesh = mesh?;
+        let stats = self.grid.stats(mesh)?;
+        let g = self.grid.grid()?.clone();
+        let brightest = stats
+            .max_pixel
+            .and_then(|[x, y]| pick(&g.scene, mesh, g.size[0], g.size[1], x, y));
+        // The pin's pixel is this grid's only if picking it here finds the same point.
+        let on_grid = self.state.inspector.pin.filter(|p| {
+            let [x, y] = p.pixel;
+            pick(&g.scene, mesh, g.size[0], g.size[1], x, y).is_some_and(|q| (q.position - p.position).length() < 1e-9)
+        });
+        let img = self.grid.shown(mesh, Term::Full)?;
+        let at_pin = on_grid.and_then(|p| {
+            let [x, y] = p.pixel;
+            let i = (y as usize) * img.width as usize + x as usize;
+            img.covered.get(i).copied().unwrap_or(false).then(|| img.unclamped[i])
+        });
+        Some(inspector::GridFacts {
+            size: g.size,
+            max: stats.max.max_element(),
+            brightest,
+            at_pin,
+        })
     }
 }
 
@@ -219,28 +369,65 @@ impl Instruments {
         }
     }
 
-    /// The screen view's part, drawn over it: while the instruments are open a click on the
-    /// object pins the point under the pointer, and the pinned point is marked with its N, L,
-    /// V and R (or H) arrows. `shown` is the scene exactly as the view rendered it into `rect`,
-    /// `mesh` its object's mesh and `size` the image size in pixels. Returns what the status
-    /// line should say after a click.
+    /// The screen view's part, drawn over it, while the instruments are open: the view hands
+    /// over its pixel grid (`grid`: the scene exactly as rendered into `rect`, and the image
+    /// size); the over-range pixels are striped (Over-range tab), the comparison's two sides
+    /// are drawn split across the view (Compare tab), a click on the object pins the point
+    /// under the pointer, and the pinned point is marked with its N, L, V and R (or H) arrows.
+    /// `mesh` is the object's mesh. Returns what the status line should say after a click.
     pub fn screen_overlay(
         &mut self,
         ui: &egui::Ui,
         response: &egui::Response,
         rect: Rect,
-        shown: &Scene,
+        grid: grid::Grid,
         mesh: &Mesh,
-        size: [u32; 2],
+        encoding: Encoding,
     ) -> Option<String> {
         if !self.state.open {
             return None;
+        }
+        let size = grid.size;
+        if self.grid.set_grid(grid) {
+            // The dock drew from last frame's grid: draw it again from this one.
+            ui.ctx().request_repaint();
+        }
+        let g = self.grid.grid().cloned()?;
+        let shown = &g.scene;
+        let painter = ui.painter_at(rect);
+        let generation = self.grid.generation();
+        match self.state.tab {
+            InstrumentTab::OverRange if self.state.over_range.mark => {
+                let made = self.grid.shown(mesh, Term::Full).is_some();
+                let key = (self.grid.generation(), encoding);
+                if made
+                    && let Some(img) = self.grid.shown(mesh, Term::Full)
+                    && let Some(t) = self.over_cache.stripes(ui.ctx(), key, img, encoding)
+                {
+                    painter.image(t, rect, unit_uv(), Color32::WHITE);
+                }
+            }
+            InstrumentTab::Compare => {
+                let c = &mut self.state.compare;
+                if let Some((l, r)) = self.compare_cache.update(ui.ctx(), shown, mesh, size, c, encoding) {
+                    let ((la, _), (lb, _)) = compare::sides(shown, c);
+                    let lb = if c.show_diff { "FLIP difference".to_string() } else { lb };
+                    split::paint_split(&painter, rect, l, r, c.split, [&la, &lb]);
+                    if split::drag_split(ui, rect, ui.scope_id().with("compare-split"), &mut c.split) {
+                        ui.ctx().request_repaint();
+                    }
+                }
+            }
+            _ => {}
+        }
+        if self.grid.generation() != generation {
+            ui.ctx().request_repaint();
         }
         let mut status = None;
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
         {
-            let ppp = ui.ctx().pixels_per_point();
+            let ppp = size[0] as f32 / rect.width().max(1.0);
             let local = (pos - rect.min) * ppp;
             if local.x >= 0.0 && local.y >= 0.0 {
                 let (px, py) = (local.x.floor() as u32, local.y.floor() as u32);
@@ -260,7 +447,7 @@ impl Instruments {
             && i < shown.lights.len()
         {
             let text = format!("light {i} only (instruments · terms)");
-            ui.painter_at(rect).text(
+            painter.text(
                 rect.left_bottom() + egui::vec2(8.0, -8.0),
                 egui::Align2::LEFT_BOTTOM,
                 text,
@@ -269,20 +456,16 @@ impl Instruments {
             );
         }
         if let Some(pin) = self.state.inspector.pin {
-            let painter = ui.painter_at(rect);
-            inspector::paint_screen_marker(
-                &painter,
-                rect,
-                ui.ctx().pixels_per_point(),
-                shown,
-                mesh,
-                size,
-                &pin,
-                &self.state.inspector,
-            );
+            let ppp = size[0] as f32 / rect.width().max(1.0);
+            inspector::paint_screen_marker(&painter, rect, ppp, shown, mesh, size, &pin, &self.state.inspector);
         }
         status
     }
+}
+
+/// The whole of a texture.
+fn unit_uv() -> Rect {
+    Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0))
 }
 
 /// The explorer's theme, for tests that show one instrument on its own.

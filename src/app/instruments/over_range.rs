@@ -1,18 +1,15 @@
 //! The over-range view: the pixels whose unclamped intensity exceeds 1 in some channel
 //! (where clamping hides how bright the model says the surface is) are striped in magenta,
-//! and the largest unclamped value is given. Uses the CPU renderer's `Image.unclamped`.
+//! in the screen view itself, and the largest unclamped value is given. Uses the f64 reference
+//! renderer's `Image.unclamped` on the screen view's own pixel grid ([`super::grid`]).
 
-use egui::{Color32, RichText, TextureHandle, Ui, Vec2};
+use egui::{Color32, RichText, TextureHandle, Ui};
 use serde::{Deserialize, Serialize};
 
-use super::{Inputs, color_image, note, set_texture, to_u8};
-use crate::cpu::{Image, RenderOptions, render};
+use super::{color_image, note, set_texture, to_u8};
+use crate::cpu::Image;
 use crate::output::Encoding;
-use crate::scene::Scene;
-use crate::shading::{Rgb, Term};
-
-/// Pixel size of the view (square).
-pub const SIZE: u32 = 320;
+use crate::shading::Rgb;
 
 /// The over-range view's settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,14 +64,14 @@ pub fn is_over(img: &Image, i: usize) -> bool {
     img.covered.get(i).copied().unwrap_or(false) && img.unclamped.get(i).is_some_and(|v| v.max_element() > 1.0)
 }
 
-/// The image with its over-range pixels striped in magenta.
+/// The image with its over-range pixels striped in magenta (for an image shown on its own).
 pub fn marked_image(img: &Image, background: Rgb, encoding: Encoding) -> egui::ColorImage {
     let mut out = color_image(img, background, encoding);
     let w = img.width as usize;
     for (i, px) in out.pixels.iter_mut().enumerate() {
         if is_over(img, i) {
             let (x, y) = (i % w, i / w);
-            *px = if (x + y) % 8 < 4 {
+            *px = if on_stripe(x, y) {
                 Color32::from_rgb(255, 0, 220)
             } else {
                 Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding))
@@ -84,67 +81,108 @@ pub fn marked_image(img: &Image, background: Rgb, encoding: Encoding) -> egui::C
     out
 }
 
-/// The image last made.
-#[derive(Default)]
-pub struct OverRangeCache {
-    key: Option<(Scene, bool, Encoding)>,
-    texture: Option<TextureHandle>,
-    stats: OverRange,
+/// Whether a pixel at column `x`, row `y` lies on a stripe (8 pixels a period, diagonal).
+fn on_stripe(x: usize, y: usize) -> bool {
+    (x + y) % 8 < 4
 }
 
-/// Draws the view.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut OverRangeState, cache: &mut OverRangeCache) {
-    let scene = inputs.scene;
-    ui.checkbox(&mut state.mark, "Stripe the pixels whose unclamped intensity exceeds 1");
-    let Some(mesh) = inputs.mesh else {
-        note(ui, "The object has no mesh.");
+/// The stripes alone, over a transparent image of `img`'s size: magenta and a dark magenta,
+/// on the over-range pixels only (drawn over the screen view's own image).
+pub fn stripes_image(img: &Image, encoding: Encoding) -> egui::ColorImage {
+    let w = img.width as usize;
+    let dark = Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding));
+    let pixels = (0..img.covered.len())
+        .map(|i| match is_over(img, i) {
+            true if on_stripe(i % w, i / w) => Color32::from_rgb(255, 0, 220),
+            true => dark,
+            false => Color32::TRANSPARENT,
+        })
+        .collect();
+    egui::ColorImage::new([w, img.height as usize], pixels)
+}
+
+/// The stripes texture last made, with what it was made from.
+#[derive(Default)]
+pub struct OverRangeCache {
+    key: Option<(u64, Encoding)>,
+    texture: Option<TextureHandle>,
+}
+
+impl OverRangeCache {
+    /// The stripes of `img` as a texture; `key` says what `img` is (the grid's generation and
+    /// the encoding): the texture is remade only when it changes.
+    pub fn stripes(
+        &mut self,
+        ctx: &egui::Context,
+        key: (u64, Encoding),
+        img: &Image,
+        encoding: Encoding,
+    ) -> Option<egui::TextureId> {
+        if self.key != Some(key) || self.texture.is_none() {
+            set_texture(
+                ctx,
+                &mut self.texture,
+                "lightlab-over-range",
+                stripes_image(img, encoding),
+            );
+            self.key = Some(key);
+        }
+        self.texture.as_ref().map(|t| t.id())
+    }
+}
+
+/// Draws the view's figures: `stats` of the screen view's image, whose size is `size`
+/// (`None` before the screen view has been drawn).
+pub fn show(ui: &mut Ui, state: &mut OverRangeState, stats: Option<OverRange>, size: Option<[u32; 2]>) {
+    ui.checkbox(
+        &mut state.mark,
+        "Stripe the pixels whose unclamped intensity exceeds 1 (in the screen view)",
+    );
+    let (Some(s), Some([w, h])) = (stats, size) else {
+        note(
+            ui,
+            "Switch the screen view on: the over-range figures are those of its image.",
+        );
         return;
     };
-    let key = (scene.clone(), state.mark, inputs.encoding);
-    if cache.key.as_ref() != Some(&key) || cache.texture.is_none() {
-        let img = render(
-            scene,
-            mesh,
-            &RenderOptions {
-                width: SIZE,
-                height: SIZE,
-                term: Term::Full,
-            },
-        );
-        cache.stats = stats(&img);
-        let image = if state.mark {
-            marked_image(&img, scene.background, inputs.encoding)
-        } else {
-            color_image(&img, scene.background, inputs.encoding)
-        };
-        set_texture(ui.ctx(), &mut cache.texture, "lightlab-over-range", image);
-        cache.key = Some(key);
-    }
-    let s = cache.stats;
-    ui.horizontal(|ui| {
-        if let Some(t) = &cache.texture {
-            let side = (ui.available_width() * 0.5).clamp(160.0, 360.0);
-            ui.image(egui::load::SizedTexture::new(t.id(), Vec2::splat(side)));
-        }
-        ui.vertical(|ui| {
-            let f = super::inspector::fmt_num;
-            ui.label(RichText::new("Unclamped maximum").strong().size(16.0));
-            egui::Grid::new("over-range-max").spacing([12.0, 4.0]).show(ui, |ui| {
-                for (k, ch) in ["R", "G", "B"].iter().enumerate() {
-                    ui.label(*ch);
-                    let v = s.max[k];
-                    let text = RichText::new(f(v)).monospace().size(16.0);
-                    ui.label(if v > 1.0 { text.color(Color32::from_rgb(255, 90, 220)) } else { text });
-                    ui.end_row();
-                }
+    let f = super::inspector::fmt_num;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("Unclamped maximum").strong().size(18.0));
+        for (k, ch) in ["R", "G", "B"].iter().enumerate() {
+            let v = s.max[k];
+            let text = RichText::new(format!("{ch} {}", f(v))).monospace().size(18.0);
+            ui.label(if v > 1.0 {
+                text.color(Color32::from_rgb(255, 90, 220))
+            } else {
+                text
             });
-            if let Some([x, y]) = s.max_pixel {
-                ui.label(format!("brightest at pixel ({x}, {y}) of {SIZE}×{SIZE}"));
-            }
-            ui.add_space(6.0);
-            let share = if s.covered > 0 { 100.0 * s.over as f64 / s.covered as f64 } else { 0.0 };
-            ui.label(RichText::new(format!("{} of {} object pixels over 1 ({share:.1} %)", s.over, s.covered)).strong());
-            note(ui, "The screen shows min(I, 1): where I > 1 the pixel saturates and the highlight's true size and colour are lost.");
-        });
+        }
     });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(
+            RichText::new(format!("max {}", f(s.max.max_element())))
+                .monospace()
+                .strong()
+                .size(18.0),
+        );
+        if let Some([x, y]) = s.max_pixel {
+            ui.label(format!("brightest at pixel ({x}, {y}) of the screen view's {w}×{h}"));
+        }
+    });
+    let share = if s.covered > 0 {
+        100.0 * s.over as f64 / s.covered as f64
+    } else {
+        0.0
+    };
+    ui.label(
+        RichText::new(format!(
+            "{} of {} object pixels over 1 ({share:.1} %)",
+            s.over, s.covered
+        ))
+        .strong(),
+    );
+    note(
+        ui,
+        "The screen shows min(I, 1): where I > 1 the pixel saturates and the highlight's true size and colour are lost.",
+    );
 }

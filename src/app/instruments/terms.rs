@@ -2,19 +2,22 @@
 //! only, and the full sum, as a small-multiples strip (`ke + ambient + diffuse + specular =
 //! full`), for the whole scene or for one light. Clicking a thumbnail (or the row of buttons)
 //! makes the screen view show that term (the GPU renderer's `DrawOptions.term`).
+//!
+//! The images are the screen view's own ([`super::grid`]): same pixel grid, same scene, so
+//! the strip's maxima are the over-range view's and the inspector's numbers. A term much
+//! dimmer than the others (ambient, emission) can be shown normalised: each image scaled so
+//! that its brightest pixel is white, with the factor written under it.
 
 use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
+use super::grid::{GridRenders, max_of};
 use super::{Inputs, caption, color_image, note, set_texture, solo};
 use crate::cpu::{Image, RenderOptions, render};
 use crate::mesh::Mesh;
 use crate::output::Encoding;
 use crate::scene::Scene;
-use crate::shading::Term;
-
-/// Pixel size of each thumbnail (square).
-pub const THUMB: u32 = 150;
+use crate::shading::{Rgb, Term};
 
 /// The term views' settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -24,6 +27,9 @@ pub struct TermsState {
     pub solo: Option<usize>,
     /// The screen view shows that one light alone too (while the instruments are open).
     pub solo_in_screen: bool,
+    /// Each image scaled so that its brightest pixel is white (the factor is written under
+    /// it), instead of all on one scale.
+    pub normalise: bool,
 }
 
 impl Default for TermsState {
@@ -31,16 +37,39 @@ impl Default for TermsState {
         Self {
             solo: None,
             solo_in_screen: true,
+            normalise: false,
         }
     }
 }
 
-/// The term images last made.
+/// The term textures last made.
 #[derive(Default)]
 pub struct TermsCache {
-    key: Option<(Scene, Option<usize>, Encoding)>,
+    key: Option<(Scene, [u32; 2], Encoding, bool)>,
     textures: [Option<TextureHandle>; 5],
     max: [f64; 5],
+}
+
+/// Where the strip's images come from and where their textures are kept.
+pub struct Strip<'a> {
+    /// The screen view's grid and the images made on it.
+    pub grid: &'a mut GridRenders,
+    /// The textures.
+    pub cache: &'a mut TermsCache,
+}
+
+/// The scale a normalised image is shown at: 1 / its maximum (1 for a black image).
+pub fn normalising_scale(max: f64) -> f64 {
+    if max > 1e-12 && max.is_finite() { 1.0 / max } else { 1.0 }
+}
+
+/// `img` with every unclamped value times `scale`, clamped for display.
+pub fn scaled(img: &Image, scale: f64) -> Image {
+    let mut out = img.clone();
+    for (c, u) in out.color.iter_mut().zip(&img.unclamped) {
+        *c = (*u * scale).clamp(Rgb::ZERO, Rgb::ONE);
+    }
+    out
 }
 
 /// The strip's order: the four terms, then their sum.
@@ -65,7 +94,7 @@ pub fn title(t: Term) -> &'static str {
 }
 
 /// Draws the term views; `term` is what the screen view shows.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut TermsCache, term: &mut Term) {
+pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, strip: Strip<'_>, term: &mut Term) {
     let scene = inputs.scene;
     if state.solo.is_some_and(|i| i >= scene.lights.len()) {
         state.solo = None;
@@ -86,37 +115,46 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
         if state.solo.is_some() {
             ui.checkbox(&mut state.solo_in_screen, "in the screen view too");
         }
+        ui.separator();
+        ui.checkbox(&mut state.normalise, "normalise each image")
+            .on_hover_text("Scale each image so that its brightest pixel is white; the factor is written under it");
     });
     let Some(mesh) = inputs.mesh else {
         note(ui, "The object has no mesh.");
         return;
     };
-    let shown = solo(scene, state.solo);
-    let key = (shown.clone(), state.solo, inputs.encoding);
+    let Strip { grid, cache } = strip;
+    let Some(g) = grid.grid().cloned() else {
+        note(ui, "Switch the screen view on: the strip shows its image term by term.");
+        return;
+    };
+    let shown = solo(&g.all_lights, state.solo);
+    let key = (shown.clone(), g.size, inputs.encoding, state.normalise);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
-        let images = render_terms(&shown, mesh, THUMB, THUMB);
         for (k, t) in STRIP.iter().enumerate() {
-            let img = &images[t.index() as usize];
-            let max = img
-                .unclamped
-                .iter()
-                .zip(&img.covered)
-                .filter(|(_, c)| **c)
-                .map(|(v, _)| v.max_element())
-                .fold(0.0, f64::max);
+            let Some(img) = grid.strip(mesh, &shown, *t) else {
+                return;
+            };
+            let max = max_of(img);
             cache.max[k] = max;
+            let image = if state.normalise {
+                color_image(&scaled(img, normalising_scale(max)), shown.background, inputs.encoding)
+            } else {
+                color_image(img, shown.background, inputs.encoding)
+            };
             set_texture(
                 ui.ctx(),
                 &mut cache.textures[k],
                 &format!("lightlab-term-{}", t.name()),
-                color_image(img, shown.background, inputs.encoding),
+                image,
             );
         }
         cache.key = Some(key);
     }
+    let aspect = g.size[1] as f32 / g.size[0].max(1) as f32;
     ui.add_space(6.0);
     let gap = 22.0;
-    let side = ((ui.available_width() - 4.0 * gap) / 5.0).clamp(60.0, 240.0);
+    let side = ((ui.available_width() - 4.0 * gap) / 5.0).clamp(60.0, 480.0);
     ui.horizontal(|ui| {
         ui.spacing_mut().item_spacing.x = 0.0;
         for (k, t) in STRIP.iter().enumerate() {
@@ -124,7 +162,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
                 ui.set_width(side);
                 caption(ui, title(*t));
                 let Some(tex) = &cache.textures[k] else { return };
-                let (rect, resp) = ui.allocate_exact_size(Vec2::splat(side), Sense::click());
+                let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::click());
                 ui.painter().image(
                     tex.id(),
                     rect,
@@ -144,12 +182,21 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
                 {
                     *term = *t;
                 }
-                ui.label(RichText::new(format!("max {}", super::inspector::fmt_num(cache.max[k]))).small());
+                let max = super::inspector::fmt_num(cache.max[k]);
+                ui.label(RichText::new(format!("max {max}")).monospace().size(15.0));
+                if state.normalise {
+                    let s = super::inspector::fmt_num(normalising_scale(cache.max[k]));
+                    ui.label(
+                        RichText::new(format!("shown ×{s}"))
+                            .size(14.0)
+                            .color(super::super::theme::ACCENT),
+                    );
+                }
             });
             if k < 4 {
                 ui.vertical(|ui| {
                     ui.set_width(gap);
-                    ui.add_space(side * 0.5 + 10.0);
+                    ui.add_space(side * aspect * 0.5 + 10.0);
                     ui.vertical_centered(|ui| {
                         ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
                     });
@@ -161,9 +208,21 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, cache: &mut
     note(
         ui,
         match state.solo {
-            Some(i) => format!("Light {i} alone (the others switched off in a copy of the scene). Each image is clamped to [0, 1] for display; the sum holds before clamping."),
-            None => "Every light on. Each image is clamped to [0, 1] for display; the sum holds before clamping.".to_string(),
+            Some(i) => format!(
+                "Light {i} alone (the others switched off in a copy of the scene). {}",
+                scale_note(state.normalise)
+            ),
+            None => format!("Every light on. {}", scale_note(state.normalise)),
         }
         .as_str(),
     );
+}
+
+/// What the strip says about the images' scale.
+fn scale_note(normalise: bool) -> &'static str {
+    if normalise {
+        "Normalised: each image is scaled to its own maximum, so brightness cannot be compared between them; the sum holds before scaling."
+    } else {
+        "One scale for all: each image is clamped to [0, 1] for display; the sum holds before clamping."
+    }
 }

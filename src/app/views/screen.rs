@@ -154,8 +154,8 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
     let painter = ui.painter_at(rect);
-    let shown = fit_fov(scene, rect.width() / rect.height().max(1.0));
-    let shown = instruments.screen_scene(shown);
+    let all_lights = fit_fov(scene, rect.width() / rect.height().max(1.0));
+    let shown = instruments.screen_scene(all_lights.clone());
     let texture = viewport.update(ui.ctx(), meshes, &shown, look.options, size);
     // The image is opaque and covers the view: black underneath only when there is none (a
     // second window-sized fill costs a software rasteriser as much as the image itself).
@@ -227,7 +227,12 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         );
     }
     let mesh = meshes.full(&shown.object).ok()?;
+    let grid = crate::app::instruments::grid::Grid {
+        scene: shown,
+        all_lights,
+        size,
+    };
     instruments
-        .screen_overlay(ui, &response, rect, &shown, &mesh, size)
+        .screen_overlay(ui, &response, rect, grid, &mesh, look.options.encoding)
         .map(Action::Status)
 }
