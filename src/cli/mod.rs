@@ -5,6 +5,7 @@ mod code;
 mod compare;
 mod eval;
 mod grade;
+mod handout;
 mod render;
 
 use std::process::ExitCode;
