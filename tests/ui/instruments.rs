@@ -221,38 +221,47 @@ fn term_images_sum_to_the_full_image_cpu() {
 
 #[test]
 fn term_images_sum_to_the_full_image_gpu() {
-    // On the GPU's unclamped target: within 1e-5·max(1, |full|) in f32 (Vulkan, Metal, DX12);
-    // OpenGL ES devices that only render to Rgba16Float store each term rounded to 11 bits, so
-    // four terms and the full value may differ by 5 half-ulps: 3e-3·max(1, |full|).
+    // On the GPU's unclamped target, with the values read from the uniforms (the explorer's
+    // pipelines, which the instruments read): within 1e-5·max(1, |full|) in f32 (Vulkan,
+    // Metal, DX12); OpenGL ES devices that only render to Rgba16Float store each term rounded
+    // to 11 bits, so four terms and the full value may differ by 5 half-ulps:
+    // 3e-3·max(1, |full|).
+    // With the values baked in as constants (the headless default) each term's pipeline is
+    // compiled, and its constants folded, on its own, so the terms agree with the full image
+    // only as a baked pipeline agrees with a uniform-fed one (tests/gpu/baked.rs): 1e-4
+    // relative, the specular power multiplying the cosine's rounding by the exponent.
     let mut gpu = lightlab::gpu::Headless::new().expect("a wgpu adapter (install mesa-vulkan-drivers)");
-    let rel = match gpu.renderer.unclamped_format() {
+    let rel: f32 = match gpu.renderer.unclamped_format() {
         wgpu::TextureFormat::Rgba32Float => 1e-5,
         wgpu::TextureFormat::Rgba16Float => 3e-3,
         other => panic!("this check needs a float unclamped target, the device gave {other:?}"),
     };
-    for (name, s) in sum_check_scenes() {
-        let m = mesh_of(&s);
-        let mut images = Vec::new();
-        for t in Term::ALL {
-            let opts = lightlab::gpu::DrawOptions {
-                term: t,
-                ..Default::default()
-            };
-            let img = gpu
-                .render_image(&s, &m, 96, 96, &opts, true)
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
-            images.push(img.unclamped.expect("unclamped"));
-        }
-        let [full, em, am, di, sp] = [0, 1, 2, 3, 4].map(|k| &images[k]);
-        for i in 0..full.len() {
-            for c in 0..3 {
-                let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
-                let tol = rel * full[i][c].abs().max(1.0);
-                assert!(
-                    (sum - full[i][c]).abs() <= tol,
-                    "{name} pixel {i} channel {c}: {sum} vs {}",
-                    full[i][c]
-                );
+    for (bake, rel) in [(false, rel), (true, rel.max(1e-4))] {
+        gpu.renderer.set_bake_values(bake);
+        for (name, s) in sum_check_scenes() {
+            let m = mesh_of(&s);
+            let mut images = Vec::new();
+            for t in Term::ALL {
+                let opts = lightlab::gpu::DrawOptions {
+                    term: t,
+                    ..Default::default()
+                };
+                let img = gpu
+                    .render_image(&s, &m, 96, 96, &opts, true)
+                    .unwrap_or_else(|e| panic!("{name}: {e}"));
+                images.push(img.unclamped.expect("unclamped"));
+            }
+            let [full, em, am, di, sp] = [0, 1, 2, 3, 4].map(|k| &images[k]);
+            for i in 0..full.len() {
+                for c in 0..3 {
+                    let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
+                    let tol = rel * full[i][c].abs().max(1.0);
+                    assert!(
+                        (sum - full[i][c]).abs() <= tol,
+                        "{name} (baked {bake}) pixel {i} channel {c}: {sum} vs {}",
+                        full[i][c]
+                    );
+                }
             }
         }
     }
