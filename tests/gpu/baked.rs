@@ -63,18 +63,10 @@ fn same_pixels(g: &mut Headless, label: &str, scene: &Scene, mesh: &Mesh, opts: 
 #[test]
 fn baked_pipelines_draw_what_uniform_fed_ones_draw_on_the_shipped_scenes() {
     let mut g = headless();
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes");
-    let mut paths: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
-    assert!(paths.len() >= 5, "shipped scenes missing in {}", dir.display());
+    let scenes = super::vs_cpu::shipped_scenes();
+    assert!(scenes.len() >= 5, "shipped scenes missing");
     let (mut cases, mut differ) = (0, 0);
-    for p in &paths {
-        let mut scene = scene::load(p).unwrap_or_else(|e| panic!("{e}"));
-        let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
+    for (name, mut scene, mesh) in scenes {
         for shading in [Shading::Pixel, Shading::Vertex] {
             scene.shading = shading;
             for term in Term::ALL {
@@ -82,7 +74,7 @@ fn baked_pipelines_draw_what_uniform_fed_ones_draw_on_the_shipped_scenes() {
                     term,
                     ..DrawOptions::default()
                 };
-                let label = format!("{} {shading:?} {term:?}", p.display());
+                let label = format!("{name} {shading:?} {term:?}");
                 differ += same_pixels(&mut g, &label, &scene, &mesh, &opts).unwrap_or_else(|e| panic!("{e}"));
                 cases += 1;
             }

@@ -48,7 +48,7 @@ fn gpu() -> Headless {
     }
 }
 
-fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
+pub fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes");
     let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
