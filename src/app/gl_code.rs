@@ -37,6 +37,11 @@ pub enum Tok {
 /// One line of the listing; an empty line is a gap.
 pub type Line = Vec<Tok>;
 
+/// A field of a vector or colour, by channel.
+type Channel = fn(usize) -> Field;
+/// A light's field, by light and channel.
+type LightChannel = fn(usize, usize) -> Field;
+
 /// The lines builder.
 struct Out {
     lines: Vec<Line>,
@@ -100,7 +105,7 @@ fn light_block(out: &mut Out, scene: &Scene, l: usize) {
         &format!("/* light {l}: {}, {fixed} */", light.kind.name()),
         Style::Comment,
     );
-    let arrays: [(&str, fn(usize, usize) -> Field, bool); 4] = [
+    let arrays: [(&str, LightChannel, bool); 4] = [
         ("pos", Field::LightPos, true),
         ("Ka", Field::LightAmbient, false),
         ("Kd", Field::LightDiffuse, false),
@@ -192,7 +197,7 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
             light_block(o, scene, l);
         }
     }
-    let look: [(&str, fn(usize) -> Field, &str); 3] = [
+    let look: [(&str, Channel, &str); 3] = [
         ("gluLookAt(", Field::Eye, ",   /* eye */"),
         ("          ", Field::Target, ",   /* center */"),
         ("          ", Field::Up, ");  /* up */"),
@@ -219,7 +224,7 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         }
     }
     o.text("/* material */", Style::Comment);
-    let mats: [(&str, &str, fn(usize) -> Field); 4] = [
+    let mats: [(&str, &str, Channel); 4] = [
         ("Ka", "GL_AMBIENT", Field::MatAmbient),
         ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
         ("Ks", "GL_SPECULAR", Field::MatSpecular),
