@@ -4,6 +4,8 @@ mod bench;
 mod code;
 mod compare;
 mod eval;
+mod grade;
+mod handout;
 mod render;
 
 use std::process::ExitCode;
@@ -29,6 +31,8 @@ pub enum Command {
     Code(code::CodeArgs),
     /// Compare two PNG images (8-bit differences, RMSE, FLIP) and optionally fail past thresholds.
     Compare(compare::CompareArgs),
+    /// Grade a submitted scene against an exercise's target (or a target scene) on the f64 CPU reference: exit 0 passed, 2 failed.
+    Grade(grade::GradeArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
     Bench(bench::BenchArgs),
 }
@@ -89,5 +93,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Code(a)) => code::run(a),
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Bench(a)) => bench::run(a),
+        Some(Command::Grade(a)) => grade::run(a),
     }
 }
