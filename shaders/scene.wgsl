@@ -94,3 +94,61 @@ fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> Fragment
     }
     return out;
 }
+
+// ---- Flat shading: each triangle lit once, at its centroid with its face normal (computed in
+// f64 by mesh::face and given to all three corners of the de-indexed triangle), the colour the
+// same at every pixel (flat interpolation: no rounding across the triangle).
+
+struct FlatVertexIn {
+    // World space: this corner's position.
+    @location(0) position: vec3<f32>,
+    // World space: the triangle's centroid (the same at its three corners).
+    @location(1) centroid: vec3<f32>,
+    // World space: the triangle's unit face normal (zero for no area).
+    @location(2) normal: vec3<f32>,
+}
+
+struct FlatVaryings {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) @interpolate(flat) front_color: vec3<f32>,
+    @location(1) @interpolate(flat) front_unclamped: vec3<f32>,
+    @location(2) @interpolate(flat) back_color: vec3<f32>,
+    @location(3) @interpolate(flat) back_unclamped: vec3<f32>,
+}
+
+@vertex
+fn vs_flat(v: FlatVertexIn) -> FlatVaryings {
+    var out: FlatVaryings;
+    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    let which = term();
+    let front = select_term(shade(v.centroid, v.normal, false), which);
+    var back = front;
+    if (two_sided()) {
+        back = select_term(shade(v.centroid, v.normal, true), which);
+    }
+    out.front_color = clamp(front, vec3<f32>(0.0), vec3<f32>(1.0));
+    out.back_color = clamp(back, vec3<f32>(0.0), vec3<f32>(1.0));
+    out.front_unclamped = vec3<f32>(0.0);
+    out.back_unclamped = vec3<f32>(0.0);
+    if (UNCLAMPED_OUT) {
+        out.front_unclamped = front;
+        out.back_unclamped = back;
+    }
+    return out;
+}
+
+@fragment
+fn fs_flat(in: FlatVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
+    var c = in.front_color;
+    var u = in.front_unclamped;
+    if (two_sided() && !front) {
+        c = in.back_color;
+        u = in.back_unclamped;
+    }
+    var out: FragmentOut;
+    out.color = vec4<f32>(encode_8bit(c, encoding()), 1.0);
+    if (UNCLAMPED_OUT) {
+        out.unclamped = vec4<f32>(finite3(u), 1.0);
+    }
+    return out;
+}

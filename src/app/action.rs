@@ -86,7 +86,7 @@ pub enum Action {
     ToggleView(View),
     /// Textbook ↔ OpenGL (key m).
     SwitchModel,
-    /// Per-pixel ↔ per-vertex (key v).
+    /// Per-pixel → per-vertex → flat → per-pixel (key v).
     SwitchShading,
     /// The next term in the screen view (key t).
     NextTerm,

@@ -109,10 +109,10 @@ impl App {
             }
             Action::SwitchShading => {
                 let s = &mut self.state.scene.shading;
-                *s = if *s == Shading::Pixel {
-                    Shading::Vertex
-                } else {
-                    Shading::Pixel
+                *s = match *s {
+                    Shading::Pixel => Shading::Vertex,
+                    Shading::Vertex => Shading::Flat,
+                    Shading::Flat => Shading::Pixel,
                 };
                 return Ok(());
             }

@@ -284,6 +284,13 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
             tx("glShadeModel(GL_SMOOTH);", Style::Keyword),
             tx("   /* per-vertex (Gouraud) */", Style::Comment),
         ]),
+        Shading::Flat => o.line(vec![
+            tx("glShadeModel(GL_FLAT);", Style::Keyword),
+            tx(
+                "   /* GL lights each vertex and fills with the last one's colour; lightlab lights the centroid */",
+                Style::Comment,
+            ),
+        ]),
         Shading::Pixel => o.text(
             "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
             Style::Comment,

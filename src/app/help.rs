@@ -11,7 +11,7 @@ pub const SHORTCUTS: [(&str, &str); 15] = [
     ),
     ("1  2  3", "show / hide the screen, world and command views"),
     ("m", "switch the model: textbook or OpenGL 1.x"),
-    ("v", "switch shading: per-pixel or per-vertex"),
+    ("v", "switch shading: per-pixel, per-vertex, flat"),
     ("t", "show the next term: full, emission, ambient, diffuse, specular"),
     (
         "Ctrl+Z / Ctrl+Shift+Z",

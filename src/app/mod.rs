@@ -23,6 +23,7 @@ pub mod instruments;
 mod keys;
 mod layout;
 pub mod lesson_view;
+pub mod mesh_overlay;
 mod meshes;
 pub mod overlays;
 pub mod panels;

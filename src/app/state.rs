@@ -130,6 +130,8 @@ pub struct UiState {
     /// The instruments as they were left: open or not, the tab, the pinned point, the term
     /// views', over-range and comparison settings (its saved snapshot included).
     pub instruments: super::instruments::InstrumentsState,
+    /// The screen view's wireframe and vertex-normal overlays.
+    pub overlay: super::mesh_overlay::MeshOverlay,
 }
 
 impl Default for UiState {
@@ -154,6 +156,7 @@ impl Default for UiState {
             scene_name: "default".into(),
             lesson: None,
             instruments: Default::default(),
+            overlay: Default::default(),
         }
     }
 }

@@ -128,6 +128,7 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
                 match scene.shading {
                     Shading::Pixel => "per pixel (Phong shading)".into(),
                     Shading::Vertex => "per vertex (Gouraud shading)".into(),
+                    Shading::Flat => "flat (once per triangle, at its centroid)".into(),
                 },
             ),
             p(

@@ -15,7 +15,7 @@ use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
 use crate::shading::{Facing, Lighting, Material, Rgb, SurfacePoint, Term, Viewer, evaluate_with_view, view_vector};
 
-/// Per-vertex (front, back) colours of a Gouraud-shaded mesh.
+/// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
 
 /// What to render: size and which term.
@@ -80,7 +80,8 @@ fn shade_point(
 /// Per-pixel shading interpolates position and normal perspective-correctly, renormalises the
 /// normal and evaluates the model at the pixel centre. Per-vertex shading evaluates at the
 /// vertices, clamps, and interpolates the colours (the unclamped values are interpolated
-/// alongside for the over-range view).
+/// alongside for the over-range view). Flat shading evaluates once per triangle, at its
+/// centroid with its face normal ([`crate::mesh::face`]), and fills the triangle with it.
 pub fn render(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
     render_with(scene, mesh, opts, false)
 }
@@ -146,8 +147,19 @@ pub fn render_reference(
     out
 }
 
+/// Colours lit ahead of the fragments, front and (if two-sided) back variants: per vertex
+/// (Gouraud) or per triangle (flat), each `(unclamped, clamped)`.
+enum Prelit {
+    /// Per-pixel shading: nothing is lit ahead.
+    None,
+    /// One pair per vertex, interpolated across each triangle.
+    Vertices(VertexColours, VertexColours),
+    /// One pair per triangle, the same at every pixel of it.
+    Faces(VertexColours, VertexColours),
+}
+
 /// What shading a fragment needs: the scene, its mesh, the term, the analytic shape (for the
-/// reference) and, for Gouraud shading, the lit vertices.
+/// reference) and, for Gouraud and flat shading, the lit vertices or triangles.
 struct FragmentShader<'a> {
     lighting: Lighting<'a>,
     viewer: ViewOf,
@@ -155,8 +167,7 @@ struct FragmentShader<'a> {
     mesh: &'a Mesh,
     term: Term,
     analytic_shape: Option<crate::scene::Shape>,
-    /// Per-vertex colours for Gouraud shading, front and (if two-sided) back variants.
-    vertex_colors: Option<(VertexColours, VertexColours)>,
+    prelit: Prelit,
 }
 
 impl<'a> FragmentShader<'a> {
@@ -166,20 +177,14 @@ impl<'a> FragmentShader<'a> {
             _ => None,
         };
         let (lighting, viewer, material) = (scene.lighting(), ViewOf::new(scene.viewer()), &scene.material);
-        let vertex_colors = (scene.shading == Shading::Vertex).then(|| {
-            let shade_all = |facing: Facing| -> Vec<(Rgb, Rgb)> {
-                (0..mesh.positions.len())
+        // Lights `count` points (position and normal of point `i` from `at`), front and back.
+        let light_all = |count: usize, at: &(dyn Fn(usize) -> (DVec3, DVec3) + Sync)| {
+            let shade_all = |facing: Facing| -> VertexColours {
+                (0..count)
                     .into_par_iter()
                     .map(|i| {
-                        shade_point(
-                            &lighting,
-                            &viewer,
-                            material,
-                            mesh.positions[i],
-                            mesh.normals[i],
-                            facing,
-                            term,
-                        )
+                        let (p, n) = at(i);
+                        shade_point(&lighting, &viewer, material, p, n, facing, term)
                     })
                     .collect()
             };
@@ -190,7 +195,21 @@ impl<'a> FragmentShader<'a> {
                 front.clone()
             };
             (front, back)
-        });
+        };
+        let prelit = match scene.shading {
+            Shading::Pixel => Prelit::None,
+            Shading::Vertex => {
+                let (f, b) = light_all(mesh.positions.len(), &|i| (mesh.positions[i], mesh.normals[i]));
+                Prelit::Vertices(f, b)
+            }
+            Shading::Flat => {
+                let (f, b) = light_all(mesh.triangle_count(), &|t| {
+                    let face = crate::mesh::face(mesh, t);
+                    (face.centroid, face.normal)
+                });
+                Prelit::Faces(f, b)
+            }
+        };
         Self {
             lighting,
             viewer,
@@ -198,18 +217,20 @@ impl<'a> FragmentShader<'a> {
             mesh,
             term,
             analytic_shape,
-            vertex_colors,
+            prelit,
         }
     }
 
     /// The (clamped, unclamped) colour of a fragment.
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
         let mesh = self.mesh;
-        let tri = &mesh.indices[3 * f.triangle as usize..3 * f.triangle as usize + 3];
+        let t = f.triangle as usize;
+        let tri = &mesh.indices[3 * t..3 * t + 3];
         let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
         let b = f.bary;
-        match &self.vertex_colors {
-            None => {
+        let pick = |front, back| if f.facing == Facing::Front { front } else { back };
+        match &self.prelit {
+            Prelit::None => {
                 let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
                 let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
                 if let Some(exact) = self.analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
@@ -218,10 +239,14 @@ impl<'a> FragmentShader<'a> {
                 let (un, cl) = shade_point(&self.lighting, &self.viewer, self.material, p, nn, f.facing, self.term);
                 (cl, un)
             }
-            Some((front, back)) => {
-                let vc = if f.facing == Facing::Front { front } else { back };
+            Prelit::Vertices(front, back) => {
+                let vc: &VertexColours = pick(front, back);
                 let cl = vc[i0].1 * b.x + vc[i1].1 * b.y + vc[i2].1 * b.z;
                 let un = vc[i0].0 * b.x + vc[i1].0 * b.y + vc[i2].0 * b.z;
+                (cl, un)
+            }
+            Prelit::Faces(front, back) => {
+                let (un, cl) = pick(front, back)[t];
                 (cl, un)
             }
         }

@@ -1,18 +1,20 @@
-//! The mesh on the GPU: vertex and index buffers, and the content hash that tells whether a
-//! mesh has to be uploaded again.
+//! The mesh on the GPU: vertex and index buffers, the flat-shaded vertex buffer (made when
+//! first drawn flat), and the content hash that tells whether a mesh has to be uploaded again.
 
 use wgpu::util::DeviceExt;
 
 use super::GpuError;
-use super::uniforms::Vertex;
+use super::uniforms::{FlatVertex, Vertex};
 use crate::mesh::Mesh;
 
-/// A mesh's vertex and index buffers.
+/// A mesh's vertex and index buffers, and its flat-shaded vertices once made.
 #[derive(Debug)]
 pub(super) struct GpuMesh {
     pub vertices: wgpu::Buffer,
     pub indices: wgpu::Buffer,
     pub index_count: u32,
+    /// Three [`FlatVertex`]es per triangle ([`GpuMesh::upload_flat`]), drawn without indices.
+    pub flat: Option<wgpu::Buffer>,
 }
 
 impl GpuMesh {
@@ -64,7 +66,41 @@ impl GpuMesh {
             vertices,
             indices,
             index_count,
+            flat: None,
         }))
+    }
+
+    /// Makes the flat-shaded vertex buffer of `mesh` (the mesh this was uploaded from) if it is
+    /// not there yet: each triangle's corners with its centroid and face normal.
+    pub fn upload_flat(&mut self, device: &wgpu::Device, mesh: &Mesh) -> Result<(), GpuError> {
+        if self.flat.is_some() {
+            return Ok(());
+        }
+        let triangles = self.index_count as usize / 3;
+        let bytes = (triangles * 3 * std::mem::size_of::<FlatVertex>()) as u64;
+        let max = device.limits().max_buffer_size;
+        if bytes > max {
+            return Err(GpuError::MeshTooLarge { bytes, max });
+        }
+        let nv = mesh.positions.len();
+        let mut vertices = Vec::with_capacity(triangles * 3);
+        for t in 0..triangles {
+            let face = crate::mesh::face(mesh, t);
+            for &i in &mesh.indices[3 * t..3 * t + 3] {
+                let i = if (i as usize) < nv { i as usize } else { 0 };
+                vertices.push(FlatVertex {
+                    position: mesh.positions[i].as_vec3().to_array(),
+                    centroid: face.centroid.as_vec3().to_array(),
+                    normal: face.normal.as_vec3().to_array(),
+                });
+            }
+        }
+        self.flat = Some(device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("lightlab flat vertices"),
+            contents: bytemuck::cast_slice(&vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        }));
+        Ok(())
     }
 }
 

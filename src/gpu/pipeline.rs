@@ -12,7 +12,7 @@ use std::collections::HashMap;
 use super::GpuError;
 use super::shader_source::{Baked, specialised_source};
 use super::targets::validated;
-use super::uniforms::{FrameUniforms, LightsUniform, Vertex, model_code};
+use super::uniforms::{FlatVertex, FrameUniforms, LightsUniform, Vertex, model_code};
 use crate::scene::{Scene, Shading};
 use crate::shading::{LightKind, Model, Term};
 
@@ -166,7 +166,7 @@ impl Specialisation {
 /// Everything that selects a render pipeline.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PipelineKey {
-    /// Per-pixel or per-vertex (different entry points).
+    /// Per-pixel, per-vertex or flat (different entry points; flat also its own vertex buffer).
     pub shading: Shading,
     /// Format of colour attachment 0 (the displayed image).
     pub format: wgpu::TextureFormat,
@@ -343,12 +343,21 @@ impl Pipelines {
         let (vs, fs) = match key.shading {
             Shading::Pixel => ("vs_pixel", "fs_pixel"),
             Shading::Vertex => ("vs_vertex", "fs_vertex"),
+            Shading::Flat => ("vs_flat", "fs_flat"),
         };
         let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-        let vertex_layout = wgpu::VertexBufferLayout {
-            array_stride: std::mem::size_of::<Vertex>() as u64,
-            step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &attributes,
+        let flat_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3];
+        let vertex_layout = match key.shading {
+            Shading::Flat => wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<FlatVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &flat_attributes,
+            },
+            _ => wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Vertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &attributes,
+            },
         };
         let colour = Some(wgpu::ColorTargetState {
             format: key.format,
@@ -374,6 +383,8 @@ impl Pipelines {
                     (Shading::Pixel, false) => "lightlab per-pixel (all features)",
                     (Shading::Vertex, true) => "lightlab per-vertex (specialised)",
                     (Shading::Vertex, false) => "lightlab per-vertex (all features)",
+                    (Shading::Flat, true) => "lightlab flat (specialised)",
+                    (Shading::Flat, false) => "lightlab flat (all features)",
                 }),
                 layout: Some(&self.layout),
                 vertex: wgpu::VertexState {

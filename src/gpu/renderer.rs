@@ -12,7 +12,7 @@ use super::targets::{COLOR_FORMAT, Capabilities, Sampled, Targets};
 use super::uniforms::{FrameUniforms, LightsUniform};
 use crate::mesh::Mesh;
 use crate::output::{Encoding, encode_channel};
-use crate::scene::{MAX_LIGHTS, Scene};
+use crate::scene::{MAX_LIGHTS, Scene, Shading};
 use crate::shading::Term;
 
 /// What to draw besides the scene itself.
@@ -251,6 +251,11 @@ impl Renderer {
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
         }
+        if scene.shading == Shading::Flat
+            && let Some(m) = &mut self.mesh
+        {
+            m.upload_flat(device, mesh)?;
+        }
 
         // Pipeline. The specialised one also leaves out what no pixel of this scene needs: back
         // faces where none can show (one-sided lighting, a closed mesh, the eye outside its
@@ -356,9 +361,18 @@ impl Renderer {
         if let (Some(pipeline), Some(mesh)) = (&self.pipeline, &self.mesh) {
             pass.set_pipeline(pipeline);
             pass.set_bind_group(0, &self.bind_group, &[]);
-            pass.set_vertex_buffer(0, mesh.vertices.slice(..));
-            pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            match (self.key.map(|k| k.shading), &mesh.flat) {
+                (Some(Shading::Flat), Some(flat)) => {
+                    pass.set_vertex_buffer(0, flat.slice(..));
+                    pass.draw(0..mesh.index_count, 0..1);
+                }
+                (Some(Shading::Flat), None) => {}
+                _ => {
+                    pass.set_vertex_buffer(0, mesh.vertices.slice(..));
+                    pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                }
+            }
         }
     }
 

@@ -244,6 +244,20 @@ pub struct Vertex {
     pub normal: [f32; 3],
 }
 
+/// One vertex of the flat-shaded GPU mesh, three per triangle (not indexed): the corner's
+/// world-space position and, the same at all three corners, the triangle's centroid and face
+/// normal ([`crate::mesh::face`], f64 cast to f32). 36 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct FlatVertex {
+    /// World-space position of the corner.
+    pub position: [f32; 3],
+    /// World-space centroid of the triangle, where it is lit.
+    pub centroid: [f32; 3],
+    /// World-space unit face normal (zero for a triangle of no area).
+    pub normal: [f32; 3],
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

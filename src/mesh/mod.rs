@@ -1,11 +1,13 @@
 //! Triangle meshes: the built-in shapes and OBJ files, with per-vertex normals.
 
 mod closed;
+mod faces;
 mod obj;
 mod shapes;
 
 use glam::DVec3;
 
+pub use faces::{Face, face};
 pub use obj::{MAX_OBJ_BYTES, MAX_TRIANGLES, MeshError, load_obj, parse_obj};
 pub use shapes::{analytic_normal, build_shape};
 

@@ -255,7 +255,15 @@ impl Cx<'_> {
         let model = scene.model;
         if let Some(s) = &raw.shading {
             scene.shading = self
-                .choice(s, "shading", &[("pixel", Shading::Pixel), ("vertex", Shading::Vertex)])
+                .choice(
+                    s,
+                    "shading",
+                    &[
+                        ("pixel", Shading::Pixel),
+                        ("vertex", Shading::Vertex),
+                        ("flat", Shading::Flat),
+                    ],
+                )
                 .unwrap_or_default();
         }
         scene.two_sided = raw.two_sided.map(|b| b.into_inner()).unwrap_or(false);

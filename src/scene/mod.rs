@@ -26,21 +26,28 @@ pub use write::{save_atomic, to_toml};
 use crate::shading::{Light, LightKind, LightSpace, Lighting, Material, Model, Rgb, Viewer};
 
 /// Per-pixel (Phong shading: the normal is interpolated and renormalised, the model is
-/// evaluated at each pixel) or per-vertex (Gouraud: evaluated at the vertices, clamped, and
-/// the colours interpolated, as fixed-function OpenGL did).
+/// evaluated at each pixel), per-vertex (Gouraud: evaluated at the vertices, clamped, and
+/// the colours interpolated, as fixed-function OpenGL did) or flat (evaluated once per
+/// triangle, at its centroid with its face normal: see [`crate::mesh::Face`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Shading {
     #[default]
     Pixel,
     Vertex,
+    Flat,
 }
 
 impl Shading {
+    /// Every mode, in the order the explorer lists them.
+    pub const ALL: [Shading; 3] = [Shading::Pixel, Shading::Vertex, Shading::Flat];
+
+    /// The scene-file value (`shading = "…"`).
     pub fn name(self) -> &'static str {
         match self {
             Shading::Pixel => "pixel",
             Shading::Vertex => "vertex",
+            Shading::Flat => "flat",
         }
     }
 }

@@ -4,6 +4,7 @@ mod app_graph;
 mod cpu_render;
 mod exercises;
 mod extremes;
+mod flat_shading;
 mod fuzz_inputs;
 mod lessons;
 mod light_space;

@@ -304,10 +304,10 @@ proptest! {
     }
 
     #[test]
-    fn scene_files_round_trip(c in case(), shading in any::<bool>(), bg in rgb(1.0)) {
+    fn scene_files_round_trip(c in case(), shading in 0..3usize, bg in rgb(1.0)) {
         let mut s = Scene {
             model: c.model,
-            shading: if shading { scene::Shading::Vertex } else { scene::Shading::Pixel },
+            shading: scene::Shading::ALL[shading],
             two_sided: c.two_sided,
             background: bg,
             ambient: c.ia,

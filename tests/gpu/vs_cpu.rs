@@ -86,18 +86,27 @@ struct Stats {
     edge: usize,
     edge_max: u8,
     edge_over_2: usize,
+    /// Flat shading only: edge pixels whose GPU colour is more than [`INTERIOR_MAX`] steps from
+    /// every CPU pixel of their 3×3 neighbourhood, i.e. from the colour of every triangle the
+    /// CPU shows there. Each triangle has one colour, so a pixel the renderers give to
+    /// different triangles still shows one of the triangles around it, except where a triangle
+    /// thinner than a pixel (at a sphere's pole) covers a pixel centre on one renderer only:
+    /// at most 1 in 2,000 covered pixels.
+    flat_edge_unmatched: usize,
     /// Background pixels (uncovered in both) that differ (must be 0).
     background_diff: usize,
     /// Largest |gpu − cpu| / max(1, |cpu|) of the unclamped term over interior pixels.
     unclamped_rel: f64,
     /// Non-finite unclamped GPU values (must be 0).
     non_finite: usize,
+    /// The image is flat-shaded.
+    flat: bool,
 }
 
 impl Stats {
     fn line(&self, label: &str) -> String {
         format!(
-            "{label:<44} cov cpu {:>6} gpu {:>6} mism {:>4} | interior {:>6} max {} (≠0: {:>5}) | edge {:>5} max {:>3} (>2: {:>4}) | unclamped rel {:.1e}",
+            "{label:<44} cov cpu {:>6} gpu {:>6} mism {:>4} | interior {:>6} max {} (≠0: {:>5}) | edge {:>5} max {:>3} (>2: {:>4}, flat unmatched {}) | unclamped rel {:.1e}",
             self.cpu_covered,
             self.gpu_covered,
             self.coverage_mismatch,
@@ -107,6 +116,7 @@ impl Stats {
             self.edge,
             self.edge_max,
             self.edge_over_2,
+            self.flat_edge_unmatched,
             self.unclamped_rel
         )
     }
@@ -121,7 +131,17 @@ impl Stats {
             self.non_finite, 0,
             "{label}: non-finite values reached the unclamped target"
         );
-        assert!(self.interior > 0, "{label}: no interior pixels to compare");
+        assert!(
+            self.flat_edge_unmatched * 2000 <= self.cpu_covered,
+            "{label}: {} flat-shaded edge pixels whose colour no triangle around them has",
+            self.flat_edge_unmatched
+        );
+        // A flat-shaded mesh finer than 3 pixels has no interior pixel; its edge pixels are
+        // then each checked against the triangles around them (above).
+        assert!(
+            self.interior > 0 || (self.flat && self.edge > 0),
+            "{label}: no interior pixels to compare"
+        );
         assert!(
             self.interior_max <= INTERIOR_MAX,
             "{label}: interior pixels differ by up to {} steps (allowed {INTERIOR_MAX})",
@@ -146,12 +166,39 @@ fn shares_vertex(mesh: &Mesh, a: u32, b: u32) -> bool {
     ta.iter().any(|i| tb.contains(i))
 }
 
-fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding, gpu: &GpuImage) -> Stats {
+/// Whether triangles `a` and `b` are connected for `shading`'s colour: sharing a vertex where
+/// the colour is continuous across edges (per-pixel, per-vertex), the same triangle where it
+/// is not (flat: each triangle has its own colour, and the renderers may give a pixel on an
+/// edge to different triangles).
+fn connected(shading: Shading, mesh: &Mesh, a: u32, b: u32) -> bool {
+    match shading {
+        Shading::Flat => a == b,
+        Shading::Pixel | Shading::Vertex => shares_vertex(mesh, a, b),
+    }
+}
+
+struct Compared<'a> {
+    cpu_img: &'a Image,
+    cov: &'a Coverage,
+    mesh: &'a Mesh,
+    shading: Shading,
+}
+
+fn compare(c: &Compared<'_>, bg: Rgb, enc: Encoding, gpu: &GpuImage) -> Stats {
+    let Compared {
+        cpu_img,
+        cov,
+        mesh,
+        shading,
+    } = *c;
     let (w, h) = (cpu_img.width as usize, cpu_img.height as usize);
     let cpu_rgb = cpu_img.to_rgb8(bg, enc);
     let gpu_cov = gpu.covered.as_ref().expect("coverage was read back");
     let gpu_un = gpu.unclamped.as_ref().expect("unclamped image was read back");
-    let mut s = Stats::default();
+    let mut s = Stats {
+        flat: shading == Shading::Flat,
+        ..Stats::default()
+    };
     let at = |x: i64, y: i64| -> Option<usize> {
         (x >= 0 && y >= 0 && (x as usize) < w && (y as usize) < h).then(|| y as usize * w + x as usize)
     };
@@ -188,7 +235,7 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
                     cpu_img.covered[j]
                         && gpu_cov[j]
                         && match (tri, cov.fragments[j].map(|f| f.triangle)) {
-                            (Some(a), Some(b)) => shares_vertex(mesh, a, b),
+                            (Some(a), Some(b)) => connected(shading, mesh, a, b),
                             _ => false,
                         }
                 }
@@ -203,6 +250,21 @@ fn compare(cpu_img: &Image, cov: &Coverage, mesh: &Mesh, bg: Rgb, enc: Encoding,
                     s.unclamped_rel = s.unclamped_rel.max(rel);
                 }
             } else {
+                if s.flat {
+                    let nearest = (-1..=1)
+                        .flat_map(|dy| (-1..=1).map(move |dx| (x + dx, y + dy)))
+                        .filter_map(|(nx, ny)| at(nx, ny))
+                        .filter(|&j| cpu_img.covered[j])
+                        .map(|j| {
+                            (0..3)
+                                .map(|c| cpu_rgb[3 * j + c].abs_diff(gpu.rgb8[3 * i + c]))
+                                .max()
+                                .unwrap_or(0)
+                        })
+                        .min()
+                        .unwrap_or(u8::MAX);
+                    s.flat_edge_unmatched += (nearest > INTERIOR_MAX) as usize;
+                }
                 s.edge += 1;
                 s.edge_max = s.edge_max.max(d);
                 s.edge_over_2 += (d > 2) as usize;
@@ -240,13 +302,19 @@ fn run_case(
     let g = gpu
         .render_image(scene, mesh, SIZE, SIZE, &opts, true)
         .unwrap_or_else(|e| panic!("{label}: {e}"));
-    let s = compare(&cpu_img, &cov, mesh, scene.background, enc, &g);
+    let compared = Compared {
+        cpu_img: &cpu_img,
+        cov: &cov,
+        mesh,
+        shading: scene.shading,
+    };
+    let s = compare(&compared, scene.background, enc, &g);
     println!("{}", s.line(label));
     s
 }
 
 #[test]
-fn shipped_scenes_both_shading_modes() {
+fn shipped_scenes_every_shading_mode() {
     let mut gpu = gpu();
     let mut all = Vec::new();
     // Both ways a specialised pipeline gets its values: baked in as constants (the headless
@@ -254,7 +322,7 @@ fn shipped_scenes_both_shading_modes() {
     for bake in [true, false] {
         gpu.renderer.set_bake_values(bake);
         for (name, scene, mesh) in shipped_scenes() {
-            for shading in [Shading::Pixel, Shading::Vertex] {
+            for shading in Shading::ALL {
                 let mut scene = scene.clone();
                 scene.shading = shading;
                 let how = if bake { "baked" } else { "uniforms" };
@@ -322,7 +390,7 @@ fn two_sided_lighting_and_facing() {
         ("from above", DVec3::new(0.3, 2.5, 1.4)),
     ] {
         for two_sided in [true, false] {
-            for shading in [Shading::Pixel, Shading::Vertex] {
+            for shading in Shading::ALL {
                 let mut scene = base.clone();
                 scene.camera.eye = eye;
                 scene.two_sided = two_sided;
@@ -443,7 +511,7 @@ fn degenerate_parameters_stay_finite_and_agree() {
         ),
     ];
     for (label, model, ns, lights) in cases {
-        for shading in [Shading::Pixel, Shading::Vertex] {
+        for shading in Shading::ALL {
             for specialised in [true, false] {
                 let scene = Scene {
                     model,
@@ -487,7 +555,7 @@ fn degenerate_parameters_stay_finite_and_agree() {
 fn specialised_and_all_features_agree() {
     let mut gpu = gpu();
     for (name, scene, mesh) in shipped_scenes() {
-        for shading in [Shading::Pixel, Shading::Vertex] {
+        for shading in Shading::ALL {
             let mut scene = scene.clone();
             scene.shading = shading;
             let render = |gpu: &mut Headless, specialised| {
@@ -503,15 +571,33 @@ fn specialised_and_all_features_agree() {
             let b = render(&mut gpu, false);
             let max = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
             let n = a.chunks_exact(3).zip(b.chunks_exact(3)).filter(|(p, q)| p != q).count();
+            let far = a
+                .chunks_exact(3)
+                .zip(b.chunks_exact(3))
+                .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 1))
+                .count();
             println!(
                 "{name:<24} {:<6} specialised vs all-features: max {max} steps, {n} pixels differ",
                 shading.name()
             );
+            // The specialised pipeline culls back faces of a closed mesh; where a back face
+            // ties a front one in depth on a silhouette the all-features pipeline may show it.
+            // Smooth shading hides that (the faces share the silhouette's vertices); a flat
+            // back face has a colour of its own, so a few such pixels (at most 1 in 10,000)
+            // may differ by more.
+            let allowed = if shading == Shading::Flat {
+                (SIZE * SIZE / 10_000) as usize
+            } else {
+                0
+            };
             assert!(
-                max <= 1,
-                "{name} / {}: specialised and all-features pipelines differ by {max} steps",
+                far <= allowed,
+                "{name} / {}: specialised and all-features pipelines differ by {max} steps at {far} pixels",
                 shading.name()
             );
+            if shading != Shading::Flat {
+                assert!(max <= 1, "{name} / {}: differ by {max} steps", shading.name());
+            }
         }
     }
 }
@@ -769,7 +855,7 @@ fn eye_fixed_lights_match() {
         }),
     ];
     for model in [Model::Textbook, Model::OpenGl] {
-        for shading in [Shading::Pixel, Shading::Vertex] {
+        for shading in Shading::ALL {
             let mut s = Scene {
                 model,
                 shading,

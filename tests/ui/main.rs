@@ -10,4 +10,5 @@ mod instruments;
 mod lessons;
 mod quality;
 mod scale;
+mod shading_overlays;
 mod undo;

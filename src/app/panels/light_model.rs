@@ -1,9 +1,11 @@
-//! The light-model tab: textbook or OpenGL, per-pixel or per-vertex, Ia, local viewer,
-//! two-sided lighting, and what the screen view shows (term, encoding, background).
+//! The light-model tab: textbook or OpenGL, per-pixel, per-vertex or flat, Ia, local viewer,
+//! two-sided lighting, and what the screen view shows (term, encoding, background, the
+//! wireframe and normals overlays).
 
 use egui::Ui;
 
 use super::{heading, note, rgb_row};
+use crate::app::mesh_overlay::MeshOverlay;
 use crate::output::Encoding;
 use crate::scene::{Scene, Shading};
 use crate::shading::{Model, Term};
@@ -18,6 +20,8 @@ pub struct Display<'a> {
     pub render_scale: &'a mut f32,
     /// Samples per pixel: one of `sample_counts`.
     pub samples: &'a mut u32,
+    /// The screen view's wireframe and vertex-normal overlays.
+    pub overlay: &'a mut MeshOverlay,
 }
 
 /// Draws the tab (the speed-and-accuracy control goes below it, see
@@ -41,6 +45,17 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts:
             .on_hover_text(
                 "Gouraud shading: the model is evaluated at the vertices and the colours interpolated (as GL 1.x)",
             );
+        ui.selectable_value(&mut scene.shading, Shading::Flat, "Flat")
+            .on_hover_text(
+                "Flat shading: the model is evaluated once per triangle, at its centroid with its face normal",
+            );
+    });
+    ui.horizontal(|ui| {
+        ui.label("Show");
+        ui.checkbox(&mut display.overlay.wireframe, "Wireframe")
+            .on_hover_text("The triangles' edges over the screen view");
+        ui.checkbox(&mut display.overlay.normals, "Normals")
+            .on_hover_text("The vertex normals over the screen view: the points per-vertex shading lights");
     });
     ui.add_space(4.0);
     rgb_row(

@@ -67,6 +67,7 @@ impl Panels {
                     encoding: &mut state.encoding,
                     render_scale: &mut state.render_scale,
                     samples: &mut state.samples,
+                    overlay: &mut state.overlay,
                 };
                 light_model::show(ui, &mut state.scene, display, sample_counts);
                 self.quality.show(ui, &state.scene, state.samples)

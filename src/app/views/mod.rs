@@ -116,6 +116,7 @@ impl Central<'_> {
             render_scale: self.state.render_scale,
             options: self.state.draw_options(),
             command_hidden: self.command.hidden,
+            overlay: self.state.overlay,
         };
         let tools = screen::Tools {
             viewport: &mut *self.viewport,

@@ -6,6 +6,7 @@ use glam::{DQuat, DVec3};
 
 use crate::app::action::Action;
 use crate::app::instruments::Instruments;
+use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs};
 use crate::app::meshes::MeshCache;
 use crate::app::viewport::Viewport;
 use crate::gpu::DrawOptions;
@@ -89,6 +90,8 @@ pub struct Look {
     /// Whether the command view is switched on but left out for lack of room (the view
     /// says so).
     pub command_hidden: bool,
+    /// The wireframe and vertex-normal overlays drawn over the image.
+    pub overlay: MeshOverlay,
 }
 
 /// What the screen view draws with: the renderer, the meshes and the instruments, which
@@ -168,6 +171,18 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         ),
         None => painter.rect_filled(rect, 0.0, Color32::BLACK),
     };
+    if look.overlay.any()
+        && let Ok(mesh) = meshes.full(&shown.object)
+    {
+        let frame = crate::cpu::scene_frame(&shown, &mesh, size[0], size[1]);
+        let inputs = OverlayInputs {
+            rect,
+            view_projection: frame.view_projection,
+            eye: shown.camera.eye,
+            mesh: &mesh,
+        };
+        mesh_overlay::draw(&painter, look.overlay, &inputs);
+    }
     if let Some(e) = &viewport.error {
         painter.text(
             rect.center(),
@@ -185,13 +200,17 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         String::new()
     };
     let label = format!(
-        "{} model · per-{} · {} · {}{msaa}",
+        "{} model · {} · {} · {}{msaa}",
         if s.model == crate::shading::Model::OpenGl {
             "OpenGL"
         } else {
             "textbook"
         },
-        s.shading.name(),
+        match s.shading {
+            crate::scene::Shading::Pixel => "per-pixel",
+            crate::scene::Shading::Vertex => "per-vertex",
+            crate::scene::Shading::Flat => "flat",
+        },
         look.options.term.name(),
         if look.options.encoding == crate::output::Encoding::Srgb {
             "sRGB"
