@@ -81,6 +81,15 @@ impl Projector {
         Some((pos, c.w))
     }
 
+    /// The world displacement along the view direction at `at` of a pointer moved `dy` points
+    /// down (negative: up, into the view), at the scale of [`Projector::unproject_delta`].
+    pub fn depth_delta(&self, at: DVec3, dy: f32) -> DVec3 {
+        let depth = self.project(at).map(|(_, z)| z).unwrap_or(1.0);
+        let per_point = 2.0 * depth * self.tan_half / self.rect.height().max(1.0) as f64;
+        let forward = (self.camera.target - self.camera.eye).normalize_or_zero();
+        -forward * dy as f64 * per_point
+    }
+
     /// The world displacement, in the view plane through `at`, of a pointer move `d`.
     pub fn unproject_delta(&self, at: DVec3, d: Vec2) -> DVec3 {
         let depth = self.project(at).map(|(_, z)| z).unwrap_or(1.0);

@@ -12,3 +12,4 @@ mod quality;
 mod scale;
 mod shading_overlays;
 mod undo;
+mod world_handles;

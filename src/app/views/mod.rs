@@ -2,6 +2,7 @@
 //! area lays them out ([`Central`]).
 
 pub mod command;
+pub mod light_handles;
 pub mod occlusion;
 pub mod screen;
 pub mod world;

@@ -1,12 +1,15 @@
 //! The world-space view: the scene from outside. The object (shaded per vertex with the
 //! scene's own lighting, as the scene camera sees it), the scene camera as a frustum, the xyz
 //! axes and every light as a gizmo in its own colour. Dragging a light moves it in the view
-//! plane; dragging elsewhere orbits this outside camera; scrolling zooms. What the object
+//! plane, with Shift in depth; a spotlight's axis tip and cone rim drag its aim and its cutoff
+//! (see [`super::light_handles`]); dragging elsewhere orbits this outside camera; scrolling
+//! zooms. What the object
 //! hides (see [`super::occlusion`]) is drawn faintly.
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::DVec3;
 
+use super::light_handles::{self, Grab, Part};
 use super::occlusion::{self, Occlusion, faint};
 use crate::app::instruments::Instruments;
 use crate::app::meshes::MeshCache;
@@ -49,8 +52,8 @@ pub fn move_light(light: &mut Light, delta: DVec3) {
 /// The world view's own state: the light being dragged and where the view was drawn.
 #[derive(Default)]
 pub struct WorldView {
-    /// The light being dragged.
-    pub drag: Option<usize>,
+    /// The light being dragged, and by which part.
+    pub drag: Option<Grab>,
     /// Where the view was drawn last.
     pub rect: Option<Rect>,
 }
@@ -82,6 +85,14 @@ impl WorldView {
             .map(|(p, _)| p)
     }
 
+    /// Where part `part` of `scene`'s light `i` was drawn (the last layout), seen by `camera`;
+    /// `None` where the light has no such part or it is off screen.
+    pub fn light_handle(&self, camera: &WorldCamera, scene: &Scene, i: usize, part: Part) -> Option<Pos2> {
+        let light = scene.light_in_world(scene.lights.get(i)?);
+        let (_, at) = light_handles::handles(&light).into_iter().find(|(p, _)| *p == part)?;
+        Projector::new(camera, self.rect?).project(at).map(|(p, _)| p)
+    }
+
     /// Draws the view of `scene` into `rect` and handles its input: drag a light to move it,
     /// drag elsewhere to orbit, scroll to zoom, double-click to reset the outside camera.
     pub fn show(
@@ -102,7 +113,7 @@ impl WorldView {
 fn show(
     ui: &mut Ui,
     rect: Rect,
-    drag: &mut Option<usize>,
+    drag: &mut Option<Grab>,
     scene: &mut Scene,
     edits: Edits<'_>,
     reads: Reads<'_>,
@@ -111,7 +122,7 @@ fn show(
     let Edits { camera, selected_light } = edits;
     let id = ui.scope_id().with("world-view");
     let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
-        "The scene from outside.\nDrag a light to move it · Drag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
+        "The scene from outside.\nDrag a light to move it (Shift: in depth) · a spot's tip: aim · its rim: cutoff\nDrag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
     );
     let proj = Projector::new(camera, rect);
     if response.drag_started() {
@@ -119,28 +130,30 @@ fn show(
         if let Some(p) = response.interact_pointer_pos() {
             let mut best = (GRAB_RADIUS, None);
             for (i, l) in scene.lights.iter().enumerate() {
-                if let Some((s, _)) = proj.project(handle(&scene.light_in_world(l))) {
-                    let d = s.distance(p);
-                    if d < best.0 {
-                        best = (d, Some(i));
+                for (part, at) in light_handles::handles(&scene.light_in_world(l)) {
+                    if let Some((s, _)) = proj.project(at) {
+                        let d = s.distance(p);
+                        if d < best.0 {
+                            best = (d, Some(Grab { light: i, part }));
+                        }
                     }
                 }
             }
             *drag = best.1;
-            if let Some(i) = best.1 {
-                *selected_light = i;
+            if let Some(g) = best.1 {
+                *selected_light = g.light;
             }
         }
     }
     if response.dragged() {
         let d = response.drag_delta();
         match *drag {
-            Some(i) => {
+            Some(Grab { light: i, part }) => {
                 if let Some(l) = scene.lights.get(i).copied() {
                     // Moved in the world, written back in the light's own space.
                     let mut w = scene.light_in_world(&l);
-                    let delta = proj.unproject_delta(handle(&w), d);
-                    move_light(&mut w, delta);
+                    let depth = ui.input(|i| i.modifiers.shift);
+                    light_handles::drag(&mut w, part, &proj, d, depth);
                     scene.lights[i] = scene.light_from_world(&w, l.space);
                 }
             }
@@ -206,7 +219,9 @@ fn show(
     draw_axes(&painter, &proj, occ);
     draw_camera(&painter, &proj, occ, scene, reads.screen_aspect);
     for (i, l) in scene.lights.iter().enumerate() {
-        draw_light(&painter, &proj, occ, i, l, *drag == Some(i) || *selected_light == i);
+        let grabbed = drag.filter(|g| g.light == i).map(|g| g.part);
+        draw_light(&painter, &proj, occ, i, l, grabbed.is_some() || *selected_light == i);
+        draw_spot_handles(&painter, &proj, l, grabbed);
     }
     for (l, space) in scene.lights.iter().zip(eye_fixed) {
         if space == LightSpace::Eye {
@@ -223,7 +238,7 @@ fn show(
     painter.text(
         rect.left_bottom() + egui::vec2(8.0, -6.0),
         Align2::LEFT_BOTTOM,
-        "drag a light to move it · drag elsewhere to orbit",
+        "drag a light (Shift: depth), a spot's tip or rim · elsewhere: orbit",
         FontId::proportional(13.0),
         Color32::from_gray(130),
     );
@@ -480,7 +495,7 @@ fn draw_light(
             ..
         } => {
             let axis = direction.try_normalize().unwrap_or(DVec3::NEG_Z);
-            let len = 1.0;
+            let len = light_handles::SPOT_AXIS;
             if cutoff < 89.0 {
                 let r = len * cutoff.to_radians().tan();
                 let a = axis.any_orthonormal_vector();
@@ -518,4 +533,43 @@ fn draw_light(
         FontId::proportional(14.0),
         color,
     );
+}
+
+/// A spotlight's aim (axis tip) and cone (rim) handles, small rings; the part being dragged
+/// filled, with its number beside it (the direction, the cutoff in degrees, the position).
+fn draw_spot_handles(painter: &egui::Painter, proj: &Projector, light: &Light, grabbed: Option<Part>) {
+    let color = light_color(light);
+    for (part, at) in light_handles::handles(light) {
+        let Some((p, _)) = proj.project(at) else { continue };
+        if part != Part::Position {
+            if grabbed == Some(part) {
+                painter.circle_filled(p, 5.0, color);
+            } else {
+                painter.circle_stroke(p, 5.0, Stroke::new(1.5, color));
+            }
+        }
+        if grabbed != Some(part) {
+            continue;
+        }
+        let text = match (part, light.kind) {
+            (Part::Cone, LightKind::Spot { cutoff, .. }) => format!("cutoff {cutoff:.1}°"),
+            (Part::Aim, LightKind::Spot { direction: d, .. }) => {
+                format!("direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
+            }
+            (Part::Position, LightKind::Directional { direction: d }) => {
+                format!("direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
+            }
+            (_, LightKind::Point { position: q, .. } | LightKind::Spot { position: q, .. }) => {
+                format!("position ({:.2}, {:.2}, {:.2})", q.x, q.y, q.z)
+            }
+            _ => continue,
+        };
+        painter.text(
+            p + egui::vec2(16.0, 12.0),
+            Align2::LEFT_TOP,
+            text,
+            FontId::proportional(13.0),
+            Color32::WHITE,
+        );
+    }
 }
