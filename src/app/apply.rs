@@ -171,7 +171,11 @@ impl App {
     /// Resets the scene to the one last opened (the default scene at first).
     fn reset(&mut self) {
         self.history.checkpoint(&self.state);
-        self.state.scene = self.state.home_scene.clone();
+        // In an exercise: its start, whatever scene was opened since.
+        self.state.scene = match self.exercise.locks() {
+            Some((start, _)) => start.clone(),
+            None => self.state.home_scene.clone(),
+        };
         self.state.selected_light = 0;
         self.history.checkpoint(&self.state);
         self.command.edit = None;

@@ -184,8 +184,14 @@ impl LessonView {
 
     /// The lesson panel: step number and title, the text and the "Try this" list, and the
     /// step buttons; in presentation mode in large type. `graphics_min_width` is what it
-    /// leaves the graphics where it can. Returns the button pressed.
-    pub fn panel(&mut self, ui: &mut Ui, graphics_min_width: f32) -> Option<Action> {
+    /// leaves the graphics where it can. `exercise` draws the step's exercise (if any) above
+    /// the text, given the text scale. Returns the button pressed.
+    pub fn panel(
+        &mut self,
+        ui: &mut Ui,
+        graphics_min_width: f32,
+        exercise: &mut dyn FnMut(&mut Ui, f32) -> Option<Action>,
+    ) -> Option<Action> {
         let s = self.session.as_ref()?;
         let cache = &mut self.markdown;
         let big = self.presenting;
@@ -230,6 +236,9 @@ impl LessonView {
                 .auto_shrink([false, false])
                 .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
                 .show(ui, |ui| {
+                    if let Some(a) = exercise(ui, scale) {
+                        action = Some(a);
+                    }
                     markdown(ui, cache, &step.text, 15.0 * scale);
                     if !step.try_this.is_empty() {
                         ui.add_space(10.0 * scale);

@@ -13,6 +13,7 @@ pub mod action;
 mod apply;
 mod bars;
 mod cells;
+pub mod exercise_view;
 pub mod fields;
 mod files;
 mod frame_bench;
@@ -22,6 +23,7 @@ pub mod instruments;
 mod keys;
 mod layout;
 pub mod lesson_view;
+pub mod locks;
 mod meshes;
 pub mod overlays;
 pub mod panels;
@@ -72,6 +74,8 @@ pub struct App {
     pub panels: panels::Panels,
     /// The lesson open, and presentation mode.
     pub lesson: LessonView,
+    /// The exercise of the lesson step shown, if it has one.
+    pub exercise: exercise_view::ExerciseView,
     /// The help and error windows.
     pub overlays: overlays::Overlays,
     /// The status bar.
@@ -171,6 +175,7 @@ impl App {
             command: Default::default(),
             panels: Default::default(),
             lesson: Default::default(),
+            exercise: Default::default(),
             overlays: Default::default(),
             status_bar: Default::default(),
         }
@@ -270,7 +275,10 @@ impl App {
     }
 
     fn lesson_panel(&mut self, ui: &mut egui::Ui) {
-        let action = self.lesson.panel(ui, views::GRAPHICS_MIN_WIDTH);
+        let (exercise, scene) = (&mut self.exercise, &self.state.scene);
+        let action = self.lesson.panel(ui, views::GRAPHICS_MIN_WIDTH, &mut |ui, scale| {
+            exercise.show(ui, scene, scale)
+        });
         self.apply_all(action);
     }
 
@@ -332,11 +340,42 @@ impl App {
         }
     }
 
-    /// Applies each of `actions` in turn.
+    /// Applies each of `actions` in turn, then the exercise's locks (every part's edits of
+    /// the scene have been made by the time its actions are applied).
     fn apply_all(&mut self, actions: impl IntoIterator<Item = Action>) {
         for a in actions {
             let _ = self.apply(a);
         }
+        self.enforce_locks();
+    }
+
+    /// Follows the lesson step into the exercise part, and puts back any field the exercise
+    /// locks that something changed (a widget, a shortcut, the world view's gizmo, undo, an
+    /// opened file): the one place locks are enforced, whatever made the change. The panels
+    /// are told which fields are free, to show the others disabled.
+    fn enforce_locks(&mut self) {
+        let step = self
+            .lesson
+            .session
+            .as_ref()
+            .and_then(|s| Some((s.lesson.file.as_path(), s.index, s.step()?)));
+        self.exercise.sync(step);
+        self.panels.locks = locks::Locks::new(self.exercise.free_fields());
+        let Some((start, free)) = self.exercise.locks() else {
+            return;
+        };
+        let locked = crate::lesson::field_path::locked_changes(start, &self.state.scene, free);
+        if locked.is_empty() {
+            return;
+        }
+        self.state.scene = crate::lesson::field_path::with_locks(start, &self.state.scene, free);
+        let names: Vec<String> = locked.iter().map(|p| p.to_string()).collect();
+        let free: Vec<String> = free.iter().map(|p| p.to_string()).collect();
+        self.status = format!(
+            "{} is locked in this exercise (you may change {})",
+            names.join(", "),
+            free.join(", ")
+        );
     }
 }
 

@@ -100,7 +100,11 @@ fn triple_hint(f: FieldPath, offs: &[Option<Off>]) -> String {
     let all = |o: Off| offs.iter().all(|x| x.is_none() || *x == Some(o));
     match f {
         FieldPath::Light(i, LightField::Position) => {
-            let axes = [("far right", "far left"), ("high", "low"), ("far forward", "far back")];
+            let axes = [
+                ("far right", "far left"),
+                ("high", "low"),
+                ("far towards +z", "far towards -z"),
+            ];
             let words: Vec<String> = offs
                 .iter()
                 .zip(axes)
@@ -242,7 +246,7 @@ mod tests {
         }
         assert_eq!(
             hints(&target, &s, &[p]),
-            vec!["Light L0 is too far right (lower its x), too far back (raise its z)"]
+            vec!["Light L0 is too far right (lower its x), too far towards -z (raise its z)"]
         );
     }
 }

@@ -3,6 +3,7 @@
 mod bench;
 mod cleared_window;
 mod common;
+mod exercises;
 mod explorer;
 mod instruments;
 mod lessons;

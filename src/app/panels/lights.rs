@@ -2,6 +2,10 @@
 //! direction, colours, attenuation, cone).
 
 use egui::{Color32, DragValue, RichText, Ui};
+
+use crate::app::locks::Locks;
+use crate::lesson::FieldPath;
+use crate::lesson::field_path::LightField as LF;
 use glam::DVec3;
 
 use super::{heading, note, rgb_row, vec3_row};
@@ -65,35 +69,41 @@ pub fn new_light(i: usize) -> Light {
 }
 
 /// Draws the tab: the light list of `scene` and the light `selected` (an index into it).
-pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
+pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks) {
     let n = scene.lights.len();
     heading(ui, &format!("Lights ({n})"));
-    ui.horizontal(|ui| {
-        let can_add = n < MAX_UI_LIGHTS;
-        if ui
-            .add_enabled(can_add, egui::Button::new("Add light"))
-            .on_hover_text("Add a white point light (up to 8)")
-            .clicked()
-        {
-            scene.lights.push(new_light(n));
-            *selected = n;
-        }
-        if ui
-            .add_enabled(n > 0, egui::Button::new("Remove"))
-            .on_hover_text("Remove the selected light")
-            .clicked()
-            && *selected < n
-        {
-            scene.lights.remove(*selected);
-            *selected = selected.saturating_sub(1);
-        }
+    locks.whole(ui, |ui| {
+        ui.horizontal(|ui| {
+            let can_add = n < MAX_UI_LIGHTS;
+            if ui
+                .add_enabled(can_add, egui::Button::new("Add light"))
+                .on_hover_text("Add a white point light (up to 8)")
+                .clicked()
+            {
+                scene.lights.push(new_light(n));
+                *selected = n;
+            }
+            if ui
+                .add_enabled(n > 0, egui::Button::new("Remove"))
+                .on_hover_text("Remove the selected light")
+                .clicked()
+                && *selected < n
+            {
+                scene.lights.remove(*selected);
+                *selected = selected.saturating_sub(1);
+            }
+        })
     });
     ui.add_space(4.0);
     let mut remove = None;
     for (i, l) in scene.lights.iter_mut().enumerate() {
         ui.horizontal(|ui| {
             ui.push_id(("light-row", i), |ui| {
-                ui.checkbox(&mut l.enabled, "").on_hover_text("On / off");
+                locks
+                    .ui(ui, FieldPath::Light(i, LF::Enabled), |ui| {
+                        ui.checkbox(&mut l.enabled, "")
+                    })
+                    .on_hover_text("On / off");
                 let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
                 ui.painter().circle_filled(
                     rect.center(),
@@ -108,7 +118,9 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
                 if ui.selectable_label(*selected == i, text).clicked() {
                     *selected = i;
                 }
-                if ui.small_button("×").on_hover_text("Remove this light").clicked() {
+                if locks.whole(ui, |ui| {
+                    ui.small_button("×").on_hover_text("Remove this light").clicked()
+                }) {
                     remove = Some(i);
                 }
             });
@@ -128,27 +140,29 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
     };
     ui.separator();
     ui.label(RichText::new(format!("Light L{sel}")).strong().size(17.0));
-    ui.horizontal(|ui| {
-        let tips = [
-            (
-                "Directional",
-                "Infinitely far away: one direction L everywhere, no attenuation (w = 0)",
-            ),
-            (
-                "Point",
-                "At a position, shining in every direction, with radial attenuation (w = 1)",
-            ),
-            ("Spot", "At a position, shining into a cone around its axis"),
-        ];
-        for (choice, (name, tip)) in kind_choices(&light.kind).into_iter().zip(tips) {
-            let current = std::mem::discriminant(&choice) == std::mem::discriminant(&light.kind);
-            if ui.selectable_label(current, name).on_hover_text(tip).clicked() {
-                light.kind = choice;
+    locks.whole(ui, |ui| {
+        ui.horizontal(|ui| {
+            let tips = [
+                (
+                    "Directional",
+                    "Infinitely far away: one direction L everywhere, no attenuation (w = 0)",
+                ),
+                (
+                    "Point",
+                    "At a position, shining in every direction, with radial attenuation (w = 1)",
+                ),
+                ("Spot", "At a position, shining into a cone around its axis"),
+            ];
+            for (choice, (name, tip)) in kind_choices(&light.kind).into_iter().zip(tips) {
+                let current = std::mem::discriminant(&choice) == std::mem::discriminant(&light.kind);
+                if ui.selectable_label(current, name).on_hover_text(tip).clicked() {
+                    light.kind = choice;
+                }
             }
-        }
+        })
     });
     match &mut light.kind {
-        LightKind::Directional { direction } => {
+        LightKind::Directional { direction } => locks.ui(ui, FieldPath::Light(sel, LF::Direction), |ui| {
             vec3_row(
                 ui,
                 "dir",
@@ -159,123 +173,145 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
                 0.01,
                 true,
             );
+        }),
+        LightKind::Point { position, .. } => {
+            locks.ui(ui, FieldPath::Light(sel, LF::Position), |ui| position_row(ui, position))
         }
-        LightKind::Point { position, .. } => position_row(ui, position),
         LightKind::Spot {
             position, direction, ..
         } => {
-            position_row(ui, position);
-            vec3_row(
-                ui,
-                "axis",
-                "Axis",
-                "The cone's axis: where the spotlight points",
-                direction,
-                100.0,
-                0.01,
-                true,
-            );
+            locks.ui(ui, FieldPath::Light(sel, LF::Position), |ui| position_row(ui, position));
+            locks.ui(ui, FieldPath::Light(sel, LF::Direction), |ui| {
+                vec3_row(
+                    ui,
+                    "axis",
+                    "Axis",
+                    "The cone's axis: where the spotlight points",
+                    direction,
+                    100.0,
+                    0.01,
+                    true,
+                )
+            });
         }
     }
     ui.add_space(4.0);
-    if model == Model::Textbook && light.diffuse == light.specular {
-        let mut c = light.diffuse;
-        if rgb_row(
-            ui,
-            "il",
-            "Il",
-            "Il: the light's intensity (diffuse and specular terms)",
-            &mut c,
-            10.0,
-        ) {
-            light.diffuse = c;
-            light.specular = c;
+    let (diffuse_free, specular_free) = (
+        locks.allows(FieldPath::Light(sel, LF::Diffuse)),
+        locks.allows(FieldPath::Light(sel, LF::Specular)),
+    );
+    ui.add_enabled_ui(diffuse_free && specular_free, |ui| {
+        if model == Model::Textbook && light.diffuse == light.specular {
+            let mut c = light.diffuse;
+            if rgb_row(
+                ui,
+                "il",
+                "Il",
+                "Il: the light's intensity (diffuse and specular terms)",
+                &mut c,
+                10.0,
+            ) {
+                light.diffuse = c;
+                light.specular = c;
+            }
+            if ui.small_button("separate diffuse / specular").clicked() {
+                light.specular = (light.specular * 0.999).max(Rgb::ZERO);
+            }
+        } else {
+            ui.add_enabled_ui(diffuse_free, |ui| {
+                rgb_row(
+                    ui,
+                    "ld",
+                    "Ld",
+                    "GL_DIFFUSE: Il of the diffuse term",
+                    &mut light.diffuse,
+                    10.0,
+                )
+            });
+            ui.add_enabled_ui(specular_free, |ui| {
+                rgb_row(
+                    ui,
+                    "ls",
+                    "Ls",
+                    "GL_SPECULAR: Il of the specular term",
+                    &mut light.specular,
+                    10.0,
+                )
+            });
         }
-        if ui.small_button("separate diffuse / specular").clicked() {
-            light.specular = (light.specular * 0.999).max(Rgb::ZERO);
-        }
-    } else {
-        rgb_row(
-            ui,
-            "ld",
-            "Ld",
-            "GL_DIFFUSE: Il of the diffuse term",
-            &mut light.diffuse,
-            10.0,
-        );
-        rgb_row(
-            ui,
-            "ls",
-            "Ls",
-            "GL_SPECULAR: Il of the specular term",
-            &mut light.specular,
-            10.0,
-        );
-    }
+    });
     if model == Model::OpenGl {
-        rgb_row(
-            ui,
-            "la",
-            "La",
-            "GL_AMBIENT: ambient light this light adds wherever it reaches",
-            &mut light.ambient,
-            10.0,
-        );
+        locks.ui(ui, FieldPath::Light(sel, LF::Ambient), |ui| {
+            rgb_row(
+                ui,
+                "la",
+                "La",
+                "GL_AMBIENT: ambient light this light adds wherever it reaches",
+                &mut light.ambient,
+                10.0,
+            )
+        });
     }
     if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind {
         ui.add_space(4.0);
-        ui.horizontal(|ui| {
-            ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("f_rad").strong()))
-                .on_hover_text("Radial attenuation 1/(a0 + a1·d + a2·d²)");
-            for (k, name) in ["a0", "a1", "a2"].iter().enumerate() {
-                ui.add(
-                    DragValue::new(&mut attenuation.0[k])
-                        .range(0.0..=100.0)
-                        .speed(0.01)
-                        .fixed_decimals(2)
-                        .prefix(format!("{name} ")),
-                )
-                .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
-            }
+        locks.ui(ui, FieldPath::Light(sel, LF::Attenuation), |ui| {
+            ui.horizontal(|ui| {
+                ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("f_rad").strong()))
+                    .on_hover_text("Radial attenuation 1/(a0 + a1·d + a2·d²)");
+                for (k, name) in ["a0", "a1", "a2"].iter().enumerate() {
+                    ui.add(
+                        DragValue::new(&mut attenuation.0[k])
+                            .range(0.0..=100.0)
+                            .speed(0.01)
+                            .fixed_decimals(2)
+                            .prefix(format!("{name} ")),
+                    )
+                    .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
+                }
+            })
         });
         if attenuation.0.iter().all(|a| *a < 1e-9) {
             attenuation.0[0] = 1e-3;
         }
     }
     if let LightKind::Spot { cutoff, exponent, .. } = &mut light.kind {
-        ui.horizontal(|ui| {
-            let label = ui
-                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
-                .on_hover_text("θl: the cone's half-angle in degrees; 180 = no cone");
-            let max = ranges::cutoff_max(model);
-            let mut c = if *cutoff > max { max } else { *cutoff };
-            let no_cone = *cutoff == ranges::CUTOFF_NONE;
-            if ui
-                .add_enabled(
-                    !no_cone,
-                    egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0),
-                )
-                .labelled_by(label.id)
-                .changed()
-            {
-                *cutoff = c;
-            }
-            let mut nc = no_cone;
-            if ui
-                .checkbox(&mut nc, "180 (none)")
-                .on_hover_text("Cutoff 180: not a spotlight")
-                .changed()
-            {
-                *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
-            }
+        locks.ui(ui, FieldPath::Light(sel, LF::Cutoff), |ui| {
+            ui.horizontal(|ui| {
+                let label = ui
+                    .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
+                    .on_hover_text("θl: the cone's half-angle in degrees; 180 = no cone");
+                let max = ranges::cutoff_max(model);
+                let mut c = if *cutoff > max { max } else { *cutoff };
+                let no_cone = *cutoff == ranges::CUTOFF_NONE;
+                if ui
+                    .add_enabled(
+                        !no_cone,
+                        egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0),
+                    )
+                    .labelled_by(label.id)
+                    .changed()
+                {
+                    *cutoff = c;
+                }
+                let mut nc = no_cone;
+                if ui
+                    .checkbox(&mut nc, "180 (none)")
+                    .on_hover_text("Cutoff 180: not a spotlight")
+                    .changed()
+                {
+                    *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
+                }
+            })
         });
-        ui.horizontal(|ui| {
-            let label = ui
-                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
-                .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
-            let max = super::material::exponent_ui_max(model);
-            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1))
-                .labelled_by(label.id);
+        locks.ui(ui, FieldPath::Light(sel, LF::Exponent), |ui| {
+            ui.horizontal(|ui| {
+                let label = ui
+                    .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
+                    .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
+                let max = super::material::exponent_ui_max(model);
+                ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1))
+                    .labelled_by(label.id);
+            })
         });
     }
     ui.add_space(6.0);

@@ -3,6 +3,9 @@
 use egui::{DragValue, RichText, Ui};
 
 use super::{heading, note, rgb_row};
+use crate::app::locks::Locks;
+use crate::lesson::FieldPath;
+use crate::lesson::field_path::MaterialField as M;
 use crate::scene::{Scene, presets, ranges};
 use crate::shading::Model;
 
@@ -18,30 +21,32 @@ pub fn exponent_ui_max(model: Model) -> f64 {
 }
 
 /// Draws the tab.
-pub fn show(ui: &mut Ui, scene: &mut Scene) {
+pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
     heading(ui, "Material");
     let gl = scene.model == Model::OpenGl;
-    ui.horizontal(|ui| {
-        let label = ui.label("Preset");
-        let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
-        egui::ComboBox::from_id_salt("material-preset")
-            .selected_text(current.replace('_', " "))
-            .height(500.0)
-            .show_ui(ui, |ui| {
-                for p in presets::all() {
-                    let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
-                    if ui
-                        .selectable_label(selected, p.name.replace('_', " "))
-                        .on_hover_text(format!("from {}", p.source))
-                        .clicked()
-                    {
-                        scene.material = p.material;
-                        scene.material_preset = Some(p.name.clone());
+    locks.whole(ui, |ui| {
+        ui.horizontal(|ui| {
+            let label = ui.label("Preset");
+            let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
+            egui::ComboBox::from_id_salt("material-preset")
+                .selected_text(current.replace('_', " "))
+                .height(500.0)
+                .show_ui(ui, |ui| {
+                    for p in presets::all() {
+                        let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
+                        if ui
+                            .selectable_label(selected, p.name.replace('_', " "))
+                            .on_hover_text(format!("from {}", p.source))
+                            .clicked()
+                        {
+                            scene.material = p.material;
+                            scene.material_preset = Some(p.name.clone());
+                        }
                     }
-                }
-            })
-            .response
-            .labelled_by(label.id);
+                })
+                .response
+                .labelled_by(label.id);
+        })
     });
     note(
         ui,
@@ -65,31 +70,41 @@ pub fn show(ui: &mut Ui, scene: &mut Scene) {
             "ke: emission, added unlit",
         )
     };
-    changed |= rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0);
-    changed |= rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0);
-    changed |= rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0);
-    changed |= rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0);
-    ui.horizontal(|ui| {
-        let label = ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
-        let max = exponent_ui_max(if gl { Model::OpenGl } else { Model::Textbook });
-        let r = ui
-            .add(
-                DragValue::new(&mut m.shininess)
-                    .range(0.0..=max)
-                    .speed(0.5)
-                    .max_decimals(2)
-                    .prefix("ns "),
-            )
-            .on_hover_text(if gl {
-                "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
-            } else {
-                "ns: the Phong exponent of (V·R)^ns"
-            });
-        changed |= r.changed();
-        let r = ui
-            .add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false))
-            .labelled_by(label.id);
-        changed |= r.changed();
+    changed |= locks.ui(ui, FieldPath::Material(M::Ambient), |ui| {
+        rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Diffuse), |ui| {
+        rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Specular), |ui| {
+        rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Emission), |ui| {
+        rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0)
+    });
+    locks.ui(ui, FieldPath::Material(M::Shininess), |ui| {
+        ui.horizontal(|ui| {
+            let label = ui.add_sized([44.0, 20.0], egui::Label::new(RichText::new("ns").strong()));
+            let max = exponent_ui_max(if gl { Model::OpenGl } else { Model::Textbook });
+            let r = ui
+                .add(
+                    DragValue::new(&mut m.shininess)
+                        .range(0.0..=max)
+                        .speed(0.5)
+                        .max_decimals(2)
+                        .prefix("ns "),
+                )
+                .on_hover_text(if gl {
+                    "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
+                } else {
+                    "ns: the Phong exponent of (V·R)^ns"
+                });
+            changed |= r.changed();
+            let r = ui
+                .add(egui::Slider::new(&mut m.shininess, 0.0..=max.min(256.0)).show_value(false))
+                .labelled_by(label.id);
+            changed |= r.changed();
+        })
     });
     if changed {
         scene.material_preset = None;

@@ -13,6 +13,7 @@ use egui::{DragValue, RichText, Ui};
 use glam::DVec3;
 
 use super::action::Action;
+use super::locks::Locks;
 use super::state::{Tab, UiState};
 use crate::shading::Rgb;
 
@@ -23,6 +24,9 @@ pub struct Panels {
     pub object: object::ObjectPanel,
     /// The light-model tab's speed-and-accuracy control.
     pub quality: quality::QualityPanel,
+    /// The fields the widgets may change (the shell sets it each frame; in an exercise only
+    /// its free fields).
+    pub locks: Locks,
 }
 
 impl Panels {
@@ -53,11 +57,11 @@ impl Panels {
     fn tab(&mut self, ui: &mut Ui, state: &mut UiState, sample_counts: &[u32], status: &str) -> Option<Action> {
         match state.tab {
             Tab::Material => {
-                material::show(ui, &mut state.scene);
+                material::show(ui, &mut state.scene, &self.locks);
                 None
             }
             Tab::Lights => {
-                lights::show(ui, &mut state.scene, &mut state.selected_light);
+                lights::show(ui, &mut state.scene, &mut state.selected_light, &self.locks);
                 None
             }
             Tab::LightModel => {
@@ -70,7 +74,10 @@ impl Panels {
                 light_model::show(ui, &mut state.scene, display, sample_counts);
                 self.quality.show(ui, &state.scene, state.samples)
             }
-            Tab::Object => self.object.show(ui, &mut state.scene),
+            Tab::Object => {
+                let object = &mut self.object;
+                self.locks.whole(ui, |ui| object.show(ui, &mut state.scene))
+            }
             Tab::Files => {
                 let paths = files::Paths {
                     scene: &mut state.scene_path,
