@@ -4,3 +4,4 @@ mod bench_own;
 mod commands;
 mod grade;
 mod handouts;
+mod light_space;

@@ -6,5 +6,6 @@ mod exercises;
 mod extremes;
 mod fuzz_inputs;
 mod lessons;
+mod light_space;
 mod properties;
 mod set_model;

@@ -48,7 +48,7 @@ fn gpu() -> Headless {
     }
 }
 
-fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
+pub fn shipped_scenes() -> Vec<(String, Scene, Mesh)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes");
     let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
@@ -249,13 +249,19 @@ fn run_case(
 fn shipped_scenes_both_shading_modes() {
     let mut gpu = gpu();
     let mut all = Vec::new();
-    for (name, scene, mesh) in shipped_scenes() {
-        for shading in [Shading::Pixel, Shading::Vertex] {
-            let mut scene = scene.clone();
-            scene.shading = shading;
-            let label = format!("{name} / {}", shading.name());
-            let s = run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true);
-            all.push((label, s));
+    // Both ways a specialised pipeline gets its values: baked in as constants (the headless
+    // path's default) and read from the uniforms (the explorer's).
+    for bake in [true, false] {
+        gpu.renderer.set_bake_values(bake);
+        for (name, scene, mesh) in shipped_scenes() {
+            for shading in [Shading::Pixel, Shading::Vertex] {
+                let mut scene = scene.clone();
+                scene.shading = shading;
+                let how = if bake { "baked" } else { "uniforms" };
+                let label = format!("{name} / {} / {how}", shading.name());
+                let s = run_case(&mut gpu, &label, &scene, &mesh, Term::Full, Encoding::Linear, true);
+                all.push((label, s));
+            }
         }
     }
     for (label, s) in &all {
@@ -513,6 +519,8 @@ fn specialised_and_all_features_agree() {
 #[test]
 fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     let mut gpu = gpu();
+    // The explorer's way: values through the uniforms (baked pipelines: tests/gpu/baked.rs).
+    gpu.renderer.set_bake_values(false);
     let (_, scene, mesh) = shipped_scenes()
         .into_iter()
         .find(|(n, ..)| n.starts_with("three"))
@@ -732,4 +740,60 @@ fn cli_without_adapter_fails_cleanly() {
         "message does not say how to fix it: {err}"
     );
     assert!(!err.contains("panicked"), "lightlab panicked: {err}");
+}
+
+/// Eye-fixed lights (`space = "eye"`): the GPU renderer places them for the camera as the CPU
+/// one does, for every kind in both models and both shading modes; and the image is not the one
+/// of the same numbers fixed to the world.
+#[test]
+fn eye_fixed_lights_match() {
+    let mut gpu = gpu();
+    let eye = |kind| Light {
+        space: lightlab::shading::LightSpace::Eye,
+        ..Light::white(kind)
+    };
+    let lights = vec![
+        eye(LightKind::Directional {
+            direction: DVec3::new(0.4, -0.3, -1.0),
+        }),
+        eye(LightKind::Point {
+            position: DVec3::new(1.0, 1.2, 0.0),
+            attenuation: Attenuation([1.0, 0.1, 0.02]),
+        }),
+        eye(LightKind::Spot {
+            position: DVec3::new(-0.5, 0.5, 0.5),
+            direction: DVec3::new(0.1, -0.1, -1.0),
+            cutoff: 25.0,
+            exponent: 4.0,
+            attenuation: Attenuation::default(),
+        }),
+    ];
+    for model in [Model::Textbook, Model::OpenGl] {
+        for shading in [Shading::Pixel, Shading::Vertex] {
+            let mut s = Scene {
+                model,
+                shading,
+                lights: lights.clone(),
+                ..Scene::default()
+            };
+            s.camera.eye = DVec3::new(2.5, 1.5, 1.8);
+            let mesh = mesh::build(&s.object).unwrap();
+            let label = format!("eye-fixed / {} / {}", model.name(), shading.name());
+            run_case(&mut gpu, &label, &s, &mesh, Term::Full, Encoding::Linear, true).check(&label);
+            let mut world = s.clone();
+            for l in &mut world.lights {
+                l.space = lightlab::shading::LightSpace::World;
+            }
+            let opts = RenderOptions {
+                width: 64,
+                height: 64,
+                term: Term::Full,
+            };
+            assert_ne!(
+                cpu::render(&s, &mesh, &opts).color,
+                cpu::render(&world, &mesh, &opts).color,
+                "{label}"
+            );
+        }
+    }
 }

@@ -221,38 +221,47 @@ fn term_images_sum_to_the_full_image_cpu() {
 
 #[test]
 fn term_images_sum_to_the_full_image_gpu() {
-    // On the GPU's unclamped target: within 1e-5·max(1, |full|) in f32 (Vulkan, Metal, DX12);
-    // OpenGL ES devices that only render to Rgba16Float store each term rounded to 11 bits, so
-    // four terms and the full value may differ by 5 half-ulps: 3e-3·max(1, |full|).
+    // On the GPU's unclamped target, with the values read from the uniforms (the explorer's
+    // pipelines, which the instruments read): within 1e-5·max(1, |full|) in f32 (Vulkan,
+    // Metal, DX12); OpenGL ES devices that only render to Rgba16Float store each term rounded
+    // to 11 bits, so four terms and the full value may differ by 5 half-ulps:
+    // 3e-3·max(1, |full|).
+    // With the values baked in as constants (the headless default) each term's pipeline is
+    // compiled, and its constants folded, on its own, so the terms agree with the full image
+    // only as a baked pipeline agrees with a uniform-fed one (tests/gpu/baked.rs): 1e-4
+    // relative, the specular power multiplying the cosine's rounding by the exponent.
     let mut gpu = lightlab::gpu::Headless::new().expect("a wgpu adapter (install mesa-vulkan-drivers)");
-    let rel = match gpu.renderer.unclamped_format() {
+    let rel: f32 = match gpu.renderer.unclamped_format() {
         wgpu::TextureFormat::Rgba32Float => 1e-5,
         wgpu::TextureFormat::Rgba16Float => 3e-3,
         other => panic!("this check needs a float unclamped target, the device gave {other:?}"),
     };
-    for (name, s) in sum_check_scenes() {
-        let m = mesh_of(&s);
-        let mut images = Vec::new();
-        for t in Term::ALL {
-            let opts = lightlab::gpu::DrawOptions {
-                term: t,
-                ..Default::default()
-            };
-            let img = gpu
-                .render_image(&s, &m, 96, 96, &opts, true)
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
-            images.push(img.unclamped.expect("unclamped"));
-        }
-        let [full, em, am, di, sp] = [0, 1, 2, 3, 4].map(|k| &images[k]);
-        for i in 0..full.len() {
-            for c in 0..3 {
-                let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
-                let tol = rel * full[i][c].abs().max(1.0);
-                assert!(
-                    (sum - full[i][c]).abs() <= tol,
-                    "{name} pixel {i} channel {c}: {sum} vs {}",
-                    full[i][c]
-                );
+    for (bake, rel) in [(false, rel), (true, rel.max(1e-4))] {
+        gpu.renderer.set_bake_values(bake);
+        for (name, s) in sum_check_scenes() {
+            let m = mesh_of(&s);
+            let mut images = Vec::new();
+            for t in Term::ALL {
+                let opts = lightlab::gpu::DrawOptions {
+                    term: t,
+                    ..Default::default()
+                };
+                let img = gpu
+                    .render_image(&s, &m, 96, 96, &opts, true)
+                    .unwrap_or_else(|e| panic!("{name}: {e}"));
+                images.push(img.unclamped.expect("unclamped"));
+            }
+            let [full, em, am, di, sp] = [0, 1, 2, 3, 4].map(|k| &images[k]);
+            for i in 0..full.len() {
+                for c in 0..3 {
+                    let sum = em[i][c] + am[i][c] + di[i][c] + sp[i][c];
+                    let tol = rel * full[i][c].abs().max(1.0);
+                    assert!(
+                        (sum - full[i][c]).abs() <= tol,
+                        "{name} (baked {bake}) pixel {i} channel {c}: {sum} vs {}",
+                        full[i][c]
+                    );
+                }
             }
         }
     }
@@ -339,11 +348,19 @@ struct Bench {
     term: Term,
 }
 
+/// The grid the benches' instruments read, as a 400×300 screen view would hand it over.
+const GRID: [u32; 2] = [400, 300];
+
 fn bench(scene: Scene, tab: InstrumentTab) -> Bench {
     let mesh = mesh_of(&scene);
     let mut inst = Instruments::default();
     inst.state.open = true;
     inst.state.tab = tab;
+    inst.set_grid(instruments::grid::Grid {
+        scene: scene.clone(),
+        all_lights: scene.clone(),
+        size: GRID,
+    });
     Bench {
         inst,
         scene,
@@ -366,7 +383,7 @@ fn snapshot(name: &str, b: Bench, size: egui::Vec2) {
                         mesh: Some(&b.mesh),
                         encoding: Encoding::Linear,
                     };
-                    b.inst.ui(ui, inputs, &mut b.term);
+                    b.inst.ui(ui, inputs, &mut b.term, false);
                 });
             },
             {
@@ -457,7 +474,7 @@ fn inspector_follows_edits_live() {
                     mesh: Some(&b.mesh),
                     encoding: Encoding::Linear,
                 };
-                b.inst.ui(ui, inputs, &mut b.term);
+                b.inst.ui(ui, inputs, &mut b.term, false);
             },
             b,
         );
@@ -554,7 +571,8 @@ fn clicking_the_screen_view_pins_a_point() {
         app.instruments.state.open = true;
     }
     h.run();
-    click_screen_view(&mut h, 0.24);
+    // Left of the middle of the sphere (the dock below makes the view wide and low).
+    click_screen_view(&mut h, 0.42);
     let pin = h.state().instruments.state.inspector.pin.expect("a point was pinned");
     assert!(pin.front);
     assert!(
@@ -562,7 +580,7 @@ fn clicking_the_screen_view_pins_a_point() {
         "on the unit sphere: {}",
         pin.position
     );
-    assert!(pin.position.x < -0.3, "left half of the sphere: {}", pin.position);
+    assert!(pin.position.x < -0.2, "left half of the sphere: {}", pin.position);
     // Idle again afterwards.
     let steps = h.run();
     assert!(steps <= 3, "kept repainting ({steps} steps)");
@@ -646,13 +664,16 @@ fn one_light_term_view_applies_to_the_screen_view() {
         .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
     h.state_mut().open_shipped("three-lights").expect("three-lights ships");
     h.run();
-    let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    let closed = h.state().viewport.read_rgb8().expect("GPU viewport").2;
     {
         let app = h.state_mut();
         app.instruments.state.open = true;
         app.instruments.state.tab = InstrumentTab::Terms;
-        app.instruments.state.terms.solo = Some(1);
     }
+    h.run();
+    // The dock makes the screen view shorter: every light, at that size.
+    let all = h.state().viewport.read_rgb8().expect("GPU viewport").2;
+    h.state_mut().instruments.state.terms.solo = Some(1);
     h.run();
     let one = h.state().viewport.read_rgb8().expect("GPU viewport").2;
     assert_eq!(all.len(), one.len());
@@ -663,5 +684,5 @@ fn one_light_term_view_applies_to_the_screen_view() {
     assert!(h.state().state.scene.lights.iter().all(|l| l.enabled));
     h.state_mut().instruments.state.open = false;
     h.run();
-    assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, all);
+    assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, closed);
 }

@@ -3,6 +3,8 @@
 mod bench;
 mod cleared_window;
 mod common;
+mod dock;
+mod editing;
 mod exercises;
 mod explorer;
 mod instruments;

@@ -8,6 +8,7 @@ use egui::{Color32, CursorIcon, Label, RichText, Sense, Ui};
 use std::collections::HashMap;
 
 use crate::app::fields::Field;
+use crate::app::gl_code::{self, Style, Tok};
 use crate::scene::Scene;
 use crate::shading::{LightKind, Model};
 
@@ -20,6 +21,9 @@ pub struct Edit {
     pub start: f64,
     /// Height of the pointer when the button went down (the drag is measured from it).
     pub origin_y: f32,
+    /// The channels that move with it (a linked colour: its three channels and their values
+    /// when the drag started), each by the same amount.
+    pub linked: Option<[(Field, f64); 3]>,
 }
 
 /// The command view's own state: the drag in progress, the number under the pointer and the
@@ -38,6 +42,22 @@ pub struct CommandView {
     pub cell_rects: HashMap<Field, egui::Rect>,
     /// Whether the view is switched on but left out this frame for lack of room.
     pub hidden: bool,
+    /// Colours linked or unlinked by hand, by their red channel's field; the others are linked
+    /// while their three channels are equal.
+    pub links: HashMap<Field, bool>,
+    /// Where each colour's link switch was drawn this frame, by its red channel's field.
+    pub link_rects: HashMap<Field, egui::Rect>,
+}
+
+impl CommandView {
+    /// Whether the colour of `group` moves as one: as switched by hand, else while its three
+    /// channels are equal.
+    pub fn linked(&self, group: [Field; 3], scene: &Scene) -> bool {
+        self.links.get(&group[0]).copied().unwrap_or_else(|| {
+            let v = group.map(|f| f.get(scene));
+            v[0] == v[1] && v[1] == v[2]
+        })
+    }
 }
 
 /// The view and the scene it edits, while it draws.
@@ -51,6 +71,8 @@ const KEYWORD: Color32 = Color32::from_rgb(120, 170, 255);
 const COMMENT: Color32 = Color32::from_rgb(110, 140, 110);
 const NUMBER: Color32 = Color32::from_rgb(255, 200, 90);
 const HIGHLIGHT: Color32 = Color32::from_rgb(255, 200, 90);
+/// A number OpenGL would refuse (see [`crate::scene::ranges::beyond_opengl`]).
+const BEYOND: Color32 = Color32::from_rgb(255, 110, 110);
 
 /// A field of a vector or colour, by channel.
 type Channel = fn(usize) -> Field;
@@ -68,7 +90,11 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     let scene = &*app.scene;
     let text = field.display(scene);
     let active = app.view.edit.map(|e| e.field) == Some(field);
-    let mut rt = RichText::new(text).monospace().color(NUMBER);
+    // A value OpenGL would refuse, in the OpenGL model: shown as it is, in the warning colour.
+    let beyond = scene.model == Model::OpenGl && field.beyond_opengl(scene).is_some();
+    let mut rt = RichText::new(text)
+        .monospace()
+        .color(if beyond { BEYOND } else { NUMBER });
     if active {
         rt = rt.color(Color32::BLACK).background_color(HIGHLIGHT);
     } else if app.view.hover_prev == Some(field) {
@@ -94,10 +120,15 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
             .input(|i| i.pointer.press_origin().or(i.pointer.interact_pos()))
             .map(|p| p.y)
             .unwrap_or(resp.rect.center().y);
+        let linked = field
+            .rgb_group()
+            .filter(|g| app.view.linked(*g, app.scene))
+            .map(|g| g.map(|f| (f, f.get(app.scene).unwrap_or(v))));
         app.view.edit = Some(Edit {
             field,
             start: v,
             origin_y: origin,
+            linked,
         });
     }
     let pointer_y = ui.input(|i| i.pointer.interact_pos()).map(|p| p.y);
@@ -107,10 +138,21 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     {
         // value = start + points dragged upwards × step, as in Nate Robins' tutors.
         let spec = field.spec(model);
-        let v = spec.clamp(edit.start + ((edit.origin_y - y).round() as f64) * spec.step);
+        let v = spec.dragged(edit.start, (edit.origin_y - y).round() as f64);
         // Snap to the shown decimals so that 0.1 + 0.2 shows and saves as 0.3.
         let p = 10f64.powi(spec.decimals as i32 + 2);
-        field.set(app.scene, (v * p).round() / p);
+        let snap = |x: f64| (x * p).round() / p;
+        match edit.linked {
+            // Every channel by the same amount: equal channels stay equal, a tint stays a tint.
+            Some(group) => {
+                for (f, start) in group {
+                    f.set(app.scene, snap(spec.clamp(start + (v - edit.start))));
+                }
+            }
+            None => {
+                field.set(app.scene, snap(v));
+            }
+        }
         app.view.last = Some(field);
     }
     if resp.drag_stopped() {
@@ -124,20 +166,6 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     }
 }
 
-/// `{ a, b, c, d }` with editable channels and a fixed alpha of 1.
-fn vec4(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
-    t(ui, "{ ", CODE);
-    for i in 0..3 {
-        num(ui, app, f(i));
-        t(ui, ", ", CODE);
-    }
-    match alpha {
-        Some(a) => num(ui, app, a),
-        None => t(ui, "1.00", Color32::from_gray(110)),
-    }
-    t(ui, " };", CODE);
-}
-
 fn vec3(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field) {
     t(ui, "( ", CODE);
     for i in 0..3 {
@@ -147,6 +175,9 @@ fn vec3(ui: &mut Ui, app: &mut Cx<'_>, f: impl Fn(usize) -> Field) {
         }
     }
     t(ui, " )", CODE);
+    if f(0).rgb_group().is_some() {
+        link(ui, app, f(0));
+    }
 }
 
 fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
@@ -156,184 +187,54 @@ fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
     });
 }
 
+/// The OpenGL listing of [`crate::app::gl_code`], its numbers draggable.
 fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
-    let vlen = app.scene.lights.len();
-    row(ui, |ui| t(ui, "/* camera */", COMMENT));
-    row(ui, |ui| {
-        t(ui, "gluPerspective(", KEYWORD);
-        num(ui, app, Field::Fov);
-        t(ui, ", aspect, zNear, zFar);", CODE);
-    });
-    let look: [(&str, Channel, &str); 3] = [
-        ("gluLookAt(", Field::Eye, ",   /* eye */"),
-        ("          ", Field::Target, ",   /* center */"),
-        ("          ", Field::Up, ");  /* up */"),
-    ];
-    for (lead, f, tail) in look {
+    for line in gl_code::lines(app.scene) {
+        if line.is_empty() {
+            ui.add_space(6.0);
+            continue;
+        }
         row(ui, |ui| {
-            t(ui, lead, KEYWORD);
-            for i in 0..3 {
-                num(ui, app, f(i));
-                if i < 2 {
-                    t(ui, ", ", CODE);
+            for tok in line {
+                match tok {
+                    Tok::Text(s, style) => t(ui, &s, style_color(style)),
+                    Tok::Num(f) => num(ui, app, f),
+                    Tok::Alpha => t(ui, "1.00", Color32::from_gray(110)),
+                    Tok::Link(f) => link(ui, app, f),
                 }
             }
-            t(ui, tail, CODE);
         });
     }
-    ui.add_space(6.0);
-    for l in 0..vlen {
-        let Some(light) = app.scene.lights.get(l).copied() else {
-            break;
-        };
-        let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
-        let gl = format!("GL_LIGHT{l}");
-        row(ui, |ui| {
-            t(ui, &format!("/* light {l}: {} */", light.kind.name()), COMMENT)
+}
+
+/// The link switch of the colour whose red channel is `red`: "⇔ linked" moves its three
+/// channels together, "≠" one at a time. A click switches it.
+fn link(ui: &mut Ui, app: &mut Cx<'_>, red: Field) {
+    let Some(group) = red.rgb_group() else { return };
+    let on = app.view.linked(group, app.scene);
+    let text = RichText::new(if on { "  =rgb" } else { "  ≠rgb" })
+        .monospace()
+        .color(if on { COMMENT } else { Color32::from_gray(110) });
+    let resp = ui
+        .add(Label::new(text).selectable(false).sense(Sense::click()))
+        .on_hover_text(if on {
+            "Linked: dragging one channel moves all three. Click to edit the channels one at a time."
+        } else {
+            "Unlinked: each channel on its own. Click to link them (a drag then moves all three by the same amount)."
         });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_pos[] = "), dim);
-            vec4(ui, app, |i| Field::LightPos(l, i), Some(Field::LightPos(l, 3)));
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Ka[]  = "), dim);
-            vec4(ui, app, |i| Field::LightAmbient(l, i), None);
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Kd[]  = "), dim);
-            vec4(ui, app, |i| Field::LightDiffuse(l, i), None);
-        });
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat light{l}_Ks[]  = "), dim);
-            vec4(ui, app, |i| Field::LightSpecular(l, i), None);
-        });
-        for (what, arr) in [
-            ("GL_POSITION", "pos"),
-            ("GL_AMBIENT", "Ka"),
-            ("GL_DIFFUSE", "Kd"),
-            ("GL_SPECULAR", "Ks"),
-        ] {
-            row(ui, |ui| {
-                t(ui, "glLightfv", KEYWORD);
-                t(ui, &format!("({gl}, {what}, light{l}_{arr});"), dim);
-            });
-        }
-        if light.kind.position().is_some() {
-            if matches!(light.kind, LightKind::Spot { .. }) {
-                row(ui, |ui| {
-                    t(ui, &format!("GLfloat spot{l}_dir[]   = "), dim);
-                    t(ui, "{ ", CODE);
-                    for i in 0..3 {
-                        num(ui, app, Field::SpotDir(l, i));
-                        if i < 2 {
-                            t(ui, ", ", CODE);
-                        }
-                    }
-                    t(ui, " };", CODE);
-                });
-                row(ui, |ui| {
-                    t(ui, "glLightfv", KEYWORD);
-                    t(ui, &format!("({gl}, GL_SPOT_DIRECTION, spot{l}_dir);"), dim);
-                });
-                row(ui, |ui| {
-                    t(ui, "glLightf", KEYWORD);
-                    t(ui, &format!("({gl}, GL_SPOT_EXPONENT, "), dim);
-                    num(ui, app, Field::SpotExponent(l));
-                    t(ui, ");", dim);
-                });
-            }
-            row(ui, |ui| {
-                t(ui, "glLightf", KEYWORD);
-                t(ui, &format!("({gl}, GL_SPOT_CUTOFF, "), dim);
-                num(ui, app, Field::SpotCutoff(l));
-                t(ui, ");", dim);
-            });
-            for (k, name) in [
-                "GL_CONSTANT_ATTENUATION",
-                "GL_LINEAR_ATTENUATION",
-                "GL_QUADRATIC_ATTENUATION",
-            ]
-            .iter()
-            .enumerate()
-            {
-                row(ui, |ui| {
-                    t(ui, "glLightf", KEYWORD);
-                    t(ui, &format!("({gl}, {name}, "), dim);
-                    num(ui, app, Field::Atten(l, k));
-                    t(ui, ");", dim);
-                });
-            }
-        }
-        row(ui, |ui| {
-            t(
-                ui,
-                &format!("{}({gl});", if light.enabled { "glEnable" } else { "glDisable" }),
-                KEYWORD,
-            )
-        });
-        ui.add_space(6.0);
+    app.view.link_rects.insert(red, resp.rect);
+    if resp.clicked() {
+        app.view.links.insert(red, !on);
     }
-    row(ui, |ui| t(ui, "/* material */", COMMENT));
-    let mats: [(&str, &str, Channel); 4] = [
-        ("Ka", "GL_AMBIENT", Field::MatAmbient),
-        ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
-        ("Ks", "GL_SPECULAR", Field::MatSpecular),
-        ("Ke", "GL_EMISSION", Field::MatEmission),
-    ];
-    for (arr, _, f) in mats {
-        row(ui, |ui| {
-            t(ui, &format!("GLfloat material_{arr}[] = "), CODE);
-            vec4(ui, app, f, None);
-        });
+}
+
+fn style_color(style: Style) -> Color32 {
+    match style {
+        Style::Code => CODE,
+        Style::Keyword => KEYWORD,
+        Style::Comment => COMMENT,
+        Style::Dim => Color32::from_gray(100),
     }
-    row(ui, |ui| {
-        t(ui, "GLfloat material_Se = ", CODE);
-        num(ui, app, Field::Shininess);
-        t(ui, ";", CODE);
-    });
-    let face = if app.scene.two_sided {
-        "GL_FRONT_AND_BACK"
-    } else {
-        "GL_FRONT"
-    };
-    for (arr, what, _) in mats {
-        row(ui, |ui| {
-            t(ui, "glMaterialfv", KEYWORD);
-            t(ui, &format!("({face}, {what}, material_{arr});"), CODE);
-        });
-    }
-    row(ui, |ui| {
-        t(ui, "glMaterialf", KEYWORD);
-        t(ui, &format!("({face}, GL_SHININESS, material_Se);"), CODE);
-    });
-    ui.add_space(6.0);
-    row(ui, |ui| t(ui, "/* light model */", COMMENT));
-    row(ui, |ui| {
-        t(ui, "GLfloat lmodel_Ka[] = ", CODE);
-        vec4(ui, app, Field::ModelAmbient, None);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModelfv", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_AMBIENT, lmodel_Ka);", CODE);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModeli", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_LOCAL_VIEWER, ", CODE);
-        num(ui, app, Field::LocalViewer);
-        t(ui, ");", CODE);
-    });
-    row(ui, |ui| {
-        t(ui, "glLightModeli", KEYWORD);
-        t(ui, "(GL_LIGHT_MODEL_TWO_SIDE, ", CODE);
-        num(ui, app, Field::TwoSided);
-        t(ui, ");", CODE);
-    });
-    let shade = match app.scene.shading {
-        crate::scene::Shading::Vertex => "glShadeModel(GL_SMOOTH);   /* per-vertex (Gouraud) */",
-        crate::scene::Shading::Pixel => "/* per-pixel (Phong) shading: beyond GL 1.x, as a fragment shader would */",
-    };
-    row(ui, |ui| t(ui, shade, COMMENT));
-    row(ui, |ui| t(ui, "glEnable(GL_LIGHTING);", KEYWORD));
 }
 
 fn textbook(ui: &mut Ui, app: &mut Cx<'_>) {
@@ -374,8 +275,12 @@ fn textbook(ui: &mut Ui, app: &mut Cx<'_>) {
         };
         let dim = if light.enabled { CODE } else { Color32::from_gray(100) };
         let state = if light.enabled { "" } else { "  (off)" };
+        let fixed = match light.space {
+            crate::shading::LightSpace::World => "",
+            crate::shading::LightSpace::Eye => ", fixed to the eye (eye coordinates)",
+        };
         row(ui, |ui| {
-            t(ui, &format!("light {l}: {}{state}", light.kind.name()), KEYWORD)
+            t(ui, &format!("light {l}: {}{fixed}{state}", light.kind.name()), KEYWORD)
         });
         row(ui, |ui| {
             let what = if light.kind.position().is_some() {
@@ -473,6 +378,7 @@ impl CommandView {
     /// Draws the view of `scene` into `rect`: its numbers can be dragged to change it.
     pub fn show(&mut self, ui: &mut Ui, rect: egui::Rect, scene: &mut Scene) {
         self.cell_rects.clear();
+        self.link_rects.clear();
         show(ui, &mut Cx { view: self, scene }, rect);
     }
 }
@@ -487,7 +393,14 @@ fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
         egui::StrokeKind::Inside,
     );
     app.view.hover_prev = app.view.hover.take();
-    let explain_h = 46.0;
+    // Room for the explanation: more while it says what OpenGL does with a refused value.
+    let refused =
+        |f: Option<Field>| f.is_some_and(|f| app.scene.model == Model::OpenGl && f.beyond_opengl(app.scene).is_some());
+    let explain_h = if refused(app.view.edit.map(|e| e.field).or(app.view.hover_prev).or(app.view.last)) {
+        84.0
+    } else {
+        46.0
+    };
     let code_rect = egui::Rect::from_min_max(
         rect.min + egui::vec2(8.0, 4.0),
         egui::pos2(rect.max.x - 4.0, rect.max.y - explain_h),
@@ -511,6 +424,10 @@ fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
         });
     let shown = app.view.edit.map(|e| e.field).or(app.view.hover).or(app.view.last);
     let text = match shown {
+        Some(f) if app.scene.model == Model::OpenGl && f.beyond_opengl(app.scene).is_some() => {
+            let b = f.beyond_opengl(app.scene).map(|b| b.describe()).unwrap_or_default();
+            format!("{b}: {}.", crate::scene::ranges::OPENGL_REJECTS)
+        }
         Some(f) => f.explain(app.scene.model),
         None => "Press a number and drag up or down to change it; double-click it for its default.".into(),
     };
