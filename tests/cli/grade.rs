@@ -199,7 +199,10 @@ fn a_target_scene_with_rule_options() {
     // The default rule (flip_mean 0.02, max_diff 8) fails the start ...
     let o = run(&["grade", s, "--target", t]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
-    // ... a rule it meets passes it, and the size is the one asked for.
+    // ... a rule it meets passes it, the size is the one asked for, and --diff writes the
+    // heat map.
+    let dir = tempfile::tempdir().unwrap();
+    let diff = dir.path().join("diff.png");
     let o = run(&[
         "grade",
         s,
@@ -210,8 +213,16 @@ fn a_target_scene_with_rule_options() {
         "--size",
         "40x30",
         "--json",
+        "--diff",
+        diff.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    let heat = image::open(&diff).expect("the heat map is a PNG").to_rgb8();
+    assert_eq!(heat.dimensions(), (40, 30));
+    assert!(
+        heat.pixels().any(|p| p.0 != [0, 0, 0]),
+        "the heat map shows no difference"
+    );
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!((v["width"].as_u64(), v["height"].as_u64()), (Some(40), Some(30)));
     assert_eq!(v["exercise"], serde_json::Value::Null);
