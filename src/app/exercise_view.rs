@@ -50,22 +50,22 @@ struct Scored {
 impl ExerciseView {
     /// Follows the lesson: `step` is the step shown (the lesson file, its index and the step),
     /// `None` when no lesson is open. A step with an exercise starts it (its target rendered
-    /// once); any other step ends it.
-    pub fn sync(&mut self, step: Option<(&Path, usize, &Step)>) {
+    /// once); any other step ends it. True when an exercise has just started.
+    pub fn sync(&mut self, step: Option<(&Path, usize, &Step)>) -> bool {
         let Some((file, index, step)) = step else {
             self.active = None;
-            return;
+            return false;
         };
         let Some(exercise) = &step.exercise else {
             self.active = None;
-            return;
+            return false;
         };
         if self
             .active
             .as_ref()
             .is_some_and(|a| a.key.0 == file && a.key.1 == index)
         {
-            return;
+            return false;
         }
         let target = grade::render(&exercise.target, exercise.size, "target").map_err(|e| e.to_string());
         self.active = Some(Active {
@@ -76,6 +76,12 @@ impl ExerciseView {
             target_texture: None,
             scored: None,
         });
+        true
+    }
+
+    /// The lesson file and step (0-based) of the exercise open, for its saved attempt.
+    pub fn key(&self) -> Option<(String, usize)> {
+        self.active.as_ref().map(|a| (a.key.0.display().to_string(), a.key.1))
     }
 
     /// The exercise's start scene and the fields the student may change, while one is open.

@@ -375,23 +375,34 @@ impl App {
     /// Follows the lesson step into the exercise part, and puts back any field the exercise
     /// locks that something changed (a widget, a shortcut, the world view's gizmo, undo, an
     /// opened file): the one place locks are enforced, whatever made the change. The panels
-    /// are told which fields are free, to show the others disabled.
+    /// are told which fields are free, to show the others disabled. The scene is remembered as
+    /// the exercise's attempt, and an exercise entered at its start resumes its attempt.
     fn enforce_locks(&mut self) {
         let step = self
             .lesson
             .session
             .as_ref()
             .and_then(|s| Some((s.lesson.file.as_path(), s.index, s.step()?)));
-        self.exercise.sync(step);
+        let started = self.exercise.sync(step);
         self.panels.locks = locks::Locks::new(self.exercise.free_fields());
-        let Some((start, free)) = self.exercise.locks() else {
+        let (Some((start, free)), Some((lesson, index))) = (self.exercise.locks(), self.exercise.key()) else {
             return;
         };
+        // Coming back to an exercise at its start resumes the attempt made there before.
+        if started
+            && self.state.scene == *start
+            && let Some(attempt) = self.state.attempt(&lesson, index)
+        {
+            self.state.scene = crate::lesson::field_path::with_locks(start, attempt, free);
+        }
         let locked = crate::lesson::field_path::locked_changes(start, &self.state.scene, free);
+        if !locked.is_empty() {
+            self.state.scene = crate::lesson::field_path::with_locks(start, &self.state.scene, free);
+        }
+        self.state.remember_attempt(&lesson, index);
         if locked.is_empty() {
             return;
         }
-        self.state.scene = crate::lesson::field_path::with_locks(start, &self.state.scene, free);
         let names: Vec<String> = locked.iter().map(|p| p.to_string()).collect();
         let free: Vec<String> = free.iter().map(|p| p.to_string()).collect();
         self.status = format!(

@@ -130,6 +130,49 @@ pub struct UiState {
     /// The instruments as they were left: open or not, the tab, the pinned point, the term
     /// views', over-range and comparison settings (its saved snapshot included).
     pub instruments: super::instruments::InstrumentsState,
+    /// The student's scene in each exercise worked on, so that leaving a step and coming
+    /// back (or quitting and starting again) resumes it.
+    pub attempts: Vec<Attempt>,
+}
+
+/// Where a student got to in one exercise.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Attempt {
+    /// The lesson file (`lesson.toml`), as loaded.
+    pub lesson: String,
+    /// The exercise's step, 0-based.
+    pub step: usize,
+    /// The student's scene.
+    pub scene: Scene,
+}
+
+/// Most attempts remembered (the oldest go first).
+pub const MAX_ATTEMPTS: usize = 64;
+
+impl UiState {
+    /// The attempt at step `step` of the lesson file `lesson`, if there is one.
+    pub fn attempt(&self, lesson: &str, step: usize) -> Option<&Scene> {
+        self.attempts
+            .iter()
+            .find(|a| a.lesson == lesson && a.step == step)
+            .map(|a| &a.scene)
+    }
+
+    /// Remembers the scene as the attempt at step `step` of `lesson` (the latest last).
+    pub fn remember_attempt(&mut self, lesson: &str, step: usize) {
+        if self.attempt(lesson, step) == Some(&self.scene) {
+            return;
+        }
+        self.attempts.retain(|a| !(a.lesson == lesson && a.step == step));
+        self.attempts.push(Attempt {
+            lesson: lesson.to_string(),
+            step,
+            scene: self.scene.clone(),
+        });
+        if self.attempts.len() > MAX_ATTEMPTS {
+            self.attempts.remove(0);
+        }
+    }
 }
 
 impl Default for UiState {
@@ -154,6 +197,7 @@ impl Default for UiState {
             scene_name: "default".into(),
             lesson: None,
             instruments: Default::default(),
+            attempts: Vec::new(),
         }
     }
 }
@@ -197,6 +241,16 @@ impl UiState {
         }
         self.home_scene = round_trip(&self.home_scene).unwrap_or_default();
         self.instruments = self.instruments.validated(round_trip);
+        // Only attempts a scene file could hold survive a restart.
+        self.attempts = std::mem::take(&mut self.attempts)
+            .into_iter()
+            .filter_map(|a| {
+                Some(Attempt {
+                    scene: round_trip(&a.scene)?,
+                    ..a
+                })
+            })
+            .collect();
         if !super::fields::camera_valid(&self.home_camera) {
             self.home_camera = self.scene.camera;
         }

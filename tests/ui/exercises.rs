@@ -199,3 +199,35 @@ fn the_attempt_is_saved_with_the_state_and_resumed() {
         l.steps[1].scene.material.diffuse
     );
 }
+
+#[test]
+fn leaving_an_exercise_and_coming_back_resumes_the_attempt() {
+    let mut h = at_exercise(1); // ns starts at 8.
+    h.state_mut().state.scene.material.shininess = 33.0;
+    h.run();
+    h.state_mut().lesson_go(2); // Exercise 3 (its own start, ns = 30).
+    h.run();
+    assert_eq!(h.state().state.scene.material.shininess, 30.0);
+    h.state_mut().lesson_go(1);
+    h.run();
+    assert_eq!(
+        h.state().state.scene.material.shininess,
+        33.0,
+        "the attempt was not resumed"
+    );
+    assert!(h.state().exercise.grade().is_some());
+    // The attempts are part of the stored state.
+    let stored = serde_json::to_string(&h.state().state).expect("serialises");
+    let back: lightlab::app::UiState = serde_json::from_str(&stored).expect("reads back");
+    let file = lesson::shipped_dir().join("illumination-exercises").join("lesson.toml");
+    let attempt = back.validated().attempt(&file.display().to_string(), 1).cloned();
+    assert_eq!(attempt.map(|s| s.material.shininess), Some(33.0));
+    // Reset is the start again, and stays so across a step away and back.
+    h.get_by_label("Reset the exercise").click();
+    h.run();
+    h.state_mut().lesson_go(0);
+    h.run();
+    h.state_mut().lesson_go(1);
+    h.run();
+    assert_eq!(h.state().state.scene.material.shininess, 8.0);
+}
