@@ -2,7 +2,8 @@
 //! normal, facing); [`crate::shading::evaluate`] gives every factor there, and the panel
 //! writes N·L, V·R (N·H), d, f_rad, f_ang, each light's terms and the lecture's equation with
 //! the numbers put in. The numbers are those `lightlab eval` prints for the same point,
-//! rounded to [`DECIMALS`] places.
+//! rounded to [`DEFAULT_DIGITS`] significant digits unless the user asks for more
+//! ([`set_digits`]).
 
 use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, RichText, Sense, Stroke, Ui, Vec2};
 use glam::{DVec3, DVec4};
@@ -13,8 +14,58 @@ use crate::mesh::Mesh;
 use crate::scene::Scene;
 use crate::shading::{Evaluation, Facing, LightKind, Model, SurfacePoint, evaluate};
 
-/// Decimal places of every number the inspector shows.
-pub const DECIMALS: usize = 4;
+/// Significant digits of the numbers the instruments show, unless the user asks for more.
+pub const DEFAULT_DIGITS: usize = 3;
+
+/// The most significant digits a user can ask for.
+pub const MAX_DIGITS: usize = 10;
+
+thread_local! {
+    static DIGITS: std::cell::Cell<usize> = const { std::cell::Cell::new(DEFAULT_DIGITS) };
+}
+
+/// Sets the significant digits [`fmt_num`] gives on this thread (clamped to 1–[`MAX_DIGITS`]);
+/// the explorer sets it from the instruments' state each frame.
+pub fn set_digits(digits: usize) {
+    DIGITS.with(|d| d.set(digits.clamp(1, MAX_DIGITS)));
+}
+
+/// The significant digits [`fmt_num`] gives on this thread.
+pub fn digits() -> usize {
+    DIGITS.with(|d| d.get())
+}
+
+/// `x` with `digits` significant digits: fixed-point from 1e-4 to below 1e6 (`0.907`,
+/// `1.17`, `32.0`, `0.000123`), else scientific (`1.23e-7`); zero as `0` with the digits'
+/// places (`0.00`); no negative zero. Not-a-number and infinities as Rust writes them.
+pub fn fmt_sig(x: f64, digits: usize) -> String {
+    let digits = digits.clamp(1, MAX_DIGITS);
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let a = x.abs();
+    let s = if a == 0.0 {
+        format!("{:.*}", digits - 1, 0.0)
+    } else if (1e-4..1e6).contains(&a) {
+        let mag = a.log10().floor() as i32;
+        let places = (digits as i32 - 1 - mag).max(0) as usize;
+        let s = format!("{x:.places$}");
+        // Rounding up may add a digit (9.996 → 10.00): one place fewer then.
+        let rounded: f64 = s.parse().unwrap_or(x);
+        if places > 0 && rounded.abs() >= 10f64.powi(mag + 1) {
+            format!("{x:.*}", places - 1)
+        } else {
+            s
+        }
+    } else {
+        format!("{x:.*e}", digits - 1)
+    };
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
 
 /// A pinned surface point, world space.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -63,14 +114,9 @@ pub struct GridFacts {
     pub at_pin: Option<crate::shading::Rgb>,
 }
 
-/// Formats a number as the inspector shows it: [`DECIMALS`] places, no negative zero.
+/// Formats a number as the instruments show it: [`digits`] significant digits ([`fmt_sig`]).
 pub fn fmt_num(x: f64) -> String {
-    let s = format!("{x:.DECIMALS$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
+    fmt_sig(x, digits())
 }
 
 /// A vector as `(x, y, z)`, each with [`fmt_num`].
@@ -401,7 +447,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
     // Wide (a dock below the views, presentation): diagram, numbers and equation side by side,
     // so that several lights need no scrolling; narrow: one above the other.
     let wide = ui.available_width() >= 980.0;
-    let side = (ui.available_width() * if wide { 0.24 } else { 0.45 }).clamp(230.0, 420.0);
+    let side = (ui.available_width() * if wide { 0.24 } else { 0.36 }).clamp(230.0, 420.0);
     let left = |ui: &mut Ui, state: &mut InspectorState| {
         let (rect, _) = ui.allocate_exact_size(Vec2::new(side, side * 0.9), Sense::hover());
         paint_diagram(ui.painter(), rect, scene, e, state.light);
@@ -835,4 +881,33 @@ pub fn paint_world_marker(
     }
     draw(e.point.view, ARROW_COLORS[2], "V");
     p.circle_filled(at, 4.5, Color32::from_rgb(255, 80, 200));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_sig;
+
+    #[test]
+    fn significant_digits() {
+        for (x, d, want) in [
+            (0.907_012, 3, "0.907"),
+            (1.1737, 3, "1.17"),
+            (1.1769, 3, "1.18"),
+            (32.0, 3, "32.0"),
+            (0.0, 3, "0.00"),
+            (-0.0001, 2, "-0.00010"),
+            (-0.000_000_4, 3, "-4.00e-7"),
+            (9.996, 3, "10.0"),
+            (0.09996, 3, "0.100"),
+            (123_456.0, 3, "123456"),
+            (2.5e6, 3, "2.50e6"),
+            (-1e-12, 1, "-1e-12"),
+            (1.1737, 5, "1.1737"),
+        ] {
+            assert_eq!(fmt_sig(x, d), want, "{x} to {d} digits");
+        }
+        // No negative zero.
+        assert_eq!(fmt_sig(-0.0, 3), "0.00");
+        assert_eq!(fmt_sig(-0.00004, 1), "-4e-5");
+    }
 }

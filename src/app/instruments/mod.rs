@@ -119,6 +119,8 @@ pub struct InstrumentsState {
     pub placement: Placement,
     /// Presentation mode shows the open tab large beside the object (while open).
     pub in_presentation: bool,
+    /// Significant digits asked for beyond the 3 every number gets (0 to 7).
+    pub extra_digits: usize,
     /// The open tab.
     pub tab: InstrumentTab,
     /// The pixel inspector's settings and pinned point.
@@ -141,6 +143,7 @@ impl InstrumentsState {
         {
             self.inspector.pin = None;
         }
+        self.extra_digits = self.extra_digits.min(inspector::MAX_DIGITS - inspector::DEFAULT_DIGITS);
         if !(0.0..=1.0).contains(&self.compare.split) {
             self.compare.split = 0.5;
         }
@@ -189,6 +192,7 @@ impl Instruments {
     /// `ui`, which the views then fill. `term` is the screen view's term: the term strip sets
     /// it. Returns whether something outside the instruments changed (the caller repaints).
     pub fn dock(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        self.use_digits();
         if !self.state.open || self.state.placement == Placement::Window {
             self.panel_rect = None;
             return false;
@@ -217,6 +221,7 @@ impl Instruments {
     /// the platform has one window only, a window inside it. Closing it docks them again.
     /// Returns as [`Instruments::dock`].
     pub fn pop_out(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        self.use_digits();
         if !self.state.open || self.state.placement != Placement::Window {
             return false;
         }
@@ -238,6 +243,7 @@ impl Instruments {
     /// (0.3–0.7) of the width right of the screen view (when open and asked for). Returns as
     /// [`Instruments::dock`].
     pub fn presentation_panel(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, share: f32) -> bool {
+        self.use_digits();
         if !(self.state.open && self.state.in_presentation) {
             self.panel_rect = None;
             return false;
@@ -265,6 +271,7 @@ impl Instruments {
     /// The instruments' contents (tab bar and the open tab), for the dock, a window or a
     /// test; `placing` adds the buttons that dock or pop them out.
     pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, placing: bool) {
+        self.use_digits();
         ui.horizontal_wrapped(|ui| {
             for t in InstrumentTab::ALL {
                 ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
@@ -277,11 +284,24 @@ impl Instruments {
                 ui.checkbox(&mut self.state.in_presentation, "in presentation")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
+            ui.separator();
+            let mut d = inspector::DEFAULT_DIGITS + self.state.extra_digits;
+            let label = ui.label("digits");
+            ui.add(egui::DragValue::new(&mut d).range(inspector::DEFAULT_DIGITS..=inspector::MAX_DIGITS))
+                .on_hover_text("Significant digits of every number (3 unless you ask for more)")
+                .labelled_by(label.id);
+            self.state.extra_digits = d.saturating_sub(inspector::DEFAULT_DIGITS);
+            self.use_digits();
         });
         ui.separator();
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| self.tab_ui(ui, inputs, term));
+    }
+
+    /// Makes [`inspector::fmt_num`] give the digits asked for.
+    fn use_digits(&self) {
+        inspector::set_digits(inspector::DEFAULT_DIGITS + self.state.extra_digits);
     }
 
     /// The open tab's contents.

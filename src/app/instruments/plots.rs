@@ -5,7 +5,7 @@
 //! for the material's ns beside the lecture's reference exponents.
 
 use egui::{Color32, RichText, Ui};
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Points, VLine};
+use egui_plot::{Line, LineStyle, Plot, Points, VLine};
 
 use super::inspector::InspectorState;
 use super::{caption, light_color, note};
@@ -13,6 +13,31 @@ use crate::scene::Scene;
 use crate::shading::{
     Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor, versine_deg,
 };
+
+/// The reference exponents' colours (sky blue, bluish green, reddish purple, light grey):
+/// apart from each other, from the material's curve (the accent) and from the lights.
+pub const REFERENCE_COLORS: [Color32; 4] = [
+    Color32::from_rgb(86, 180, 233),
+    Color32::from_rgb(0, 170, 120),
+    Color32::from_rgb(214, 110, 180),
+    Color32::from_rgb(190, 190, 190),
+];
+
+/// The spotlight cutoff's line.
+const CUTOFF: Color32 = Color32::from_rgb(255, 110, 110);
+
+/// A plot's legend, drawn as a row under it (never over the curves): `(text, colour, dashed)`.
+type Legend = Vec<(String, Color32, bool)>;
+
+fn legend_row(ui: &mut Ui, legend: &Legend) {
+    ui.horizontal_wrapped(|ui| {
+        for (text, col, dashed) in legend {
+            let mark = if *dashed { "╌╌ " } else { "━━ " };
+            ui.label(RichText::new(format!("{mark}{text}")).color(*col).size(14.0));
+            ui.add_space(8.0);
+        }
+    });
+}
 
 /// Samples per curve.
 pub const SAMPLES: usize = 241;
@@ -79,11 +104,6 @@ pub fn radial_range(scene: &Scene, e: Option<&Evaluation>) -> f64 {
 fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
     Plot::new(id.to_string())
         .height(200.0)
-        .legend(
-            Legend::default()
-                .position(Corner::RightTop)
-                .follow_insertion_order(true),
-        )
         .x_axis_label(x_label.to_string())
         .y_axis_label(y_label.to_string())
         .allow_drag(false)
@@ -108,184 +128,214 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
         );
     }
 
-    // Radial attenuation.
-    caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
-    let positional: Vec<usize> = scene
-        .lights
-        .iter()
-        .enumerate()
-        .filter(|(_, l)| l.enabled && l.kind.position().is_some())
-        .map(|(i, _)| i)
-        .collect();
-    if positional.is_empty() {
-        note(
+    let radial = |ui: &mut Ui| {
+        let mut legend = Legend::new();
+        // Radial attenuation.
+        caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
+        let positional: Vec<usize> = scene
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.enabled && l.kind.position().is_some())
+            .map(|(i, _)| i)
+            .collect();
+        if positional.is_empty() {
+            note(
+                ui,
+                "No point light or spotlight is on (directional lights are not attenuated).",
+            );
+        } else {
+            let d_max = radial_range(scene, e.as_ref());
+            plot("plot-radial", "distance d", "f_rad")
+                .include_y(1.3)
+                .include_x(0.0)
+                .include_x(d_max)
+                .show(ui, |pu| {
+                    for &i in &positional {
+                        let Some(a) = scene.lights[i].kind.attenuation() else {
+                            continue;
+                        };
+                        let col = light_color(scene, i);
+                        let a_text = a.0.map(super::inspector::fmt_num).join(", ");
+                        legend.push((format!("light {i}: a = [{a_text}]"), col, false));
+                        pu.line(
+                            Line::new(format!("light {i}: a = {:?}", a.0), radial_curve(a.0, d_max, SAMPLES))
+                                .color(col)
+                                .width(2.5),
+                        );
+                        if let Some(t) = pinned(i)
+                            && let Some(d) = t.distance
+                        {
+                            legend.push((
+                                format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)),
+                                col,
+                                true,
+                            ));
+                            pu.vline(
+                                VLine::new(format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)), d)
+                                    .color(col)
+                                    .style(LineStyle::dashed_loose()),
+                            );
+                            pu.points(
+                                Points::new(
+                                    format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)),
+                                    vec![[d, t.f_rad]],
+                                )
+                                .color(col)
+                                .radius(5.0),
+                            );
+                        }
+                    }
+                });
+        }
+
+        legend_row(ui, &legend);
+    };
+    let angular = |ui: &mut Ui| {
+        let mut legend = Legend::new();
+        // Angular attenuation.
+        ui.add_space(8.0);
+        caption(
             ui,
-            "No point light or spotlight is on (directional lights are not attenuated).",
+            if scene.model == Model::OpenGl {
+                "Spotlight factor  spot(φ) = max(cos φ, 0)^e inside the cutoff"
+            } else {
+                "Angular attenuation  f_ang(φ) = cos^al φ for φ ≤ θ"
+            },
         );
-    } else {
-        let d_max = radial_range(scene, e.as_ref());
-        plot("plot-radial", "distance d", "f_rad")
-            .include_y(1.3)
-            .include_x(0.0)
-            .include_x(d_max)
-            .show(ui, |pu| {
-                for &i in &positional {
-                    let Some(a) = scene.lights[i].kind.attenuation() else {
-                        continue;
-                    };
-                    let col = light_color(scene, i);
-                    pu.line(
-                        Line::new(format!("light {i}: a = {:?}", a.0), radial_curve(a.0, d_max, SAMPLES))
+        let spots: Vec<usize> = scene
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.enabled && matches!(l.kind, LightKind::Spot { .. }))
+            .map(|(i, _)| i)
+            .collect();
+        if spots.is_empty() {
+            note(ui, "No spotlight is on.");
+        } else {
+            let mut phi_max: f64 = 90.0;
+            for &i in &spots {
+                if let LightKind::Spot { cutoff, .. } = scene.lights[i].kind
+                    && cutoff < 180.0
+                {
+                    phi_max = phi_max.max((cutoff * 1.25).min(180.0));
+                }
+            }
+            plot("plot-angular", "φ (degrees from the axis)", "f_ang")
+                .include_y(1.35)
+                .include_x(0.0)
+                .include_x(phi_max)
+                .show(ui, |pu| {
+                    for &i in &spots {
+                        let LightKind::Spot { cutoff, exponent, .. } = scene.lights[i].kind else {
+                            continue;
+                        };
+                        let col = light_color(scene, i);
+                        legend.push((format!("light {i}: al = {exponent}"), col, false));
+                        pu.line(
+                            Line::new(
+                                format!("light {i}: al = {exponent}"),
+                                angular_curve(scene.model, cutoff, exponent, phi_max, SAMPLES),
+                            )
                             .color(col)
                             .width(2.5),
-                    );
-                    if let Some(t) = pinned(i)
-                        && let Some(d) = t.distance
-                    {
-                        pu.vline(
-                            VLine::new(format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)), d)
-                                .color(col)
-                                .style(LineStyle::dashed_loose()),
                         );
-                        pu.points(
-                            Points::new(
-                                format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)),
-                                vec![[d, t.f_rad]],
-                            )
-                            .color(col)
-                            .radius(5.0),
-                        );
-                    }
-                }
-            });
-    }
-
-    // Angular attenuation.
-    ui.add_space(8.0);
-    caption(
-        ui,
-        if scene.model == Model::OpenGl {
-            "Spotlight factor  spot(φ) = max(cos φ, 0)^e inside the cutoff"
-        } else {
-            "Angular attenuation  f_ang(φ) = cos^al φ for φ ≤ θ"
-        },
-    );
-    let spots: Vec<usize> = scene
-        .lights
-        .iter()
-        .enumerate()
-        .filter(|(_, l)| l.enabled && matches!(l.kind, LightKind::Spot { .. }))
-        .map(|(i, _)| i)
-        .collect();
-    if spots.is_empty() {
-        note(ui, "No spotlight is on.");
-    } else {
-        let mut phi_max: f64 = 90.0;
-        for &i in &spots {
-            if let LightKind::Spot { cutoff, .. } = scene.lights[i].kind
-                && cutoff < 180.0
-            {
-                phi_max = phi_max.max((cutoff * 1.25).min(180.0));
-            }
-        }
-        plot("plot-angular", "φ (degrees from the axis)", "f_ang")
-            .include_y(1.35)
-            .include_x(0.0)
-            .include_x(phi_max)
-            .show(ui, |pu| {
-                for &i in &spots {
-                    let LightKind::Spot { cutoff, exponent, .. } = scene.lights[i].kind else {
-                        continue;
-                    };
-                    let col = light_color(scene, i);
-                    pu.line(
-                        Line::new(
-                            format!("light {i}: al = {exponent}"),
-                            angular_curve(scene.model, cutoff, exponent, phi_max, SAMPLES),
-                        )
-                        .color(col)
-                        .width(2.5),
-                    );
-                    if cutoff < 180.0 {
-                        pu.vline(
-                            VLine::new(format!("light {i}: cutoff θ = {cutoff}°"), cutoff)
-                                .color(Color32::from_rgb(255, 110, 110))
-                                .width(1.5),
-                        );
-                    }
-                    if let Some(t) = pinned(i)
-                        && let Some(c) = t.spot_cos
-                    {
-                        let phi = c.clamp(-1.0, 1.0).acos().to_degrees();
-                        pu.points(
-                            Points::new(
+                        if cutoff < 180.0 {
+                            legend.push((format!("light {i}: cutoff θ = {cutoff}°"), CUTOFF, false));
+                            pu.vline(
+                                VLine::new(format!("light {i}: cutoff θ = {cutoff}°"), cutoff)
+                                    .color(CUTOFF)
+                                    .width(1.5),
+                            );
+                        }
+                        if let Some(t) = pinned(i)
+                            && let Some(c) = t.spot_cos
+                        {
+                            let phi = c.clamp(-1.0, 1.0).acos().to_degrees();
+                            legend.push((
                                 format!("light {i}: pinned φ = {}°", super::inspector::fmt_num(phi)),
-                                vec![[phi, t.f_ang]],
-                            )
-                            .color(col)
-                            .radius(5.0),
+                                col,
+                                false,
+                            ));
+                            pu.points(
+                                Points::new(
+                                    format!("light {i}: pinned φ = {}°", super::inspector::fmt_num(phi)),
+                                    vec![[phi, t.f_ang]],
+                                )
+                                .color(col)
+                                .radius(5.0),
+                            );
+                        }
+                    }
+                });
+        }
+
+        legend_row(ui, &legend);
+    };
+    let lobe_plot = |ui: &mut Ui| {
+        let mut legend = Legend::new();
+        // The specular lobe.
+        ui.add_space(8.0);
+        let ns = scene.material.shininess;
+        let gl = scene.model == Model::OpenGl;
+        caption(
+            ui,
+            if gl {
+                "Specular lobe  (N·H)^s = cos^s φ, φ the angle between N and H"
+            } else {
+                "Specular lobe  (V·R)^ns = cos^ns φ, φ the angle between V and R"
+            },
+        );
+        let lobe = plot("plot-lobe", "φ (degrees)", "cos^ns φ")
+            .height(220.0)
+            .include_y(1.1)
+            .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]));
+        lobe.include_x(-90.0).include_x(90.0).show(ui, |pu| {
+            let greys = REFERENCE_COLORS;
+            legend.push((format!("material ns = {ns}"), super::super::theme::ACCENT, false));
+            pu.line(
+                Line::new(format!("material ns = {ns}"), lobe_curve(ns, SAMPLES))
+                    .color(super::super::theme::ACCENT)
+                    .width(3.0),
+            );
+            for (k, r) in REFERENCE_NS.iter().enumerate() {
+                legend.push((format!("ns = {r}"), greys[k], true));
+                pu.line(
+                    Line::new(format!("ns = {r}"), lobe_curve(*r, SAMPLES))
+                        .color(greys[k])
+                        .width(1.2)
+                        .style(LineStyle::dashed_dense()),
+                );
+            }
+            if let Some(e) = &e {
+                for t in &e.lights {
+                    if t.spec_cos > 0.0 {
+                        let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
+                        let name = format!("light {}: pinned φ = {}°", t.index, super::inspector::fmt_num(phi));
+                        legend.push((name.clone(), light_color(scene, t.index), false));
+                        pu.points(
+                            Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
+                                .color(light_color(scene, t.index))
+                                .radius(5.0),
                         );
                     }
                 }
-            });
-    }
-
-    // The specular lobe.
-    ui.add_space(8.0);
-    let ns = scene.material.shininess;
-    let gl = scene.model == Model::OpenGl;
-    caption(
-        ui,
-        if gl {
-            "Specular lobe  (N·H)^s = cos^s φ, φ the angle between N and H"
-        } else {
-            "Specular lobe  (V·R)^ns = cos^ns φ, φ the angle between V and R"
-        },
-    );
-    let lobe = plot("plot-lobe", "φ (degrees)", "cos^ns φ")
-        .height(250.0)
-        .include_y(1.9)
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]))
-        .legend(
-            Legend::default()
-                .position(Corner::RightTop)
-                .background_alpha(0.85)
-                .follow_insertion_order(true),
-        );
-    lobe.include_x(-90.0).include_x(90.0).show(ui, |pu| {
-        let greys = [
-            Color32::from_rgb(120, 140, 200),
-            Color32::from_rgb(120, 180, 150),
-            Color32::from_rgb(190, 150, 110),
-            Color32::from_rgb(170, 120, 170),
-        ];
-        pu.line(
-            Line::new(format!("material ns = {ns}"), lobe_curve(ns, SAMPLES))
-                .color(super::super::theme::ACCENT)
-                .width(3.0),
-        );
-        for (k, r) in REFERENCE_NS.iter().enumerate() {
-            pu.line(
-                Line::new(format!("ns = {r}"), lobe_curve(*r, SAMPLES))
-                    .color(greys[k])
-                    .width(1.2)
-                    .style(LineStyle::dashed_dense()),
-            );
-        }
-        if let Some(e) = &e {
-            for t in &e.lights {
-                if t.spec_cos > 0.0 {
-                    let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
-                    let name = format!("light {}: pinned φ = {}°", t.index, super::inspector::fmt_num(phi));
-                    pu.points(
-                        Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
-                            .color(light_color(scene, t.index))
-                            .radius(5.0),
-                    );
-                }
             }
-        }
-    });
+        });
+        legend_row(ui, &legend);
+    };
+    // Wide (a dock below the views): the three plots side by side.
+    if ui.available_width() >= 980.0 {
+        ui.columns(3, |c| {
+            radial(&mut c[0]);
+            angular(&mut c[1]);
+            lobe_plot(&mut c[2]);
+        });
+    } else {
+        radial(ui);
+        angular(ui);
+        lobe_plot(ui);
+    }
     ui.label(
         RichText::new("Curves are sampled from the shading core itself; nothing here is a separate formula.")
             .small()
