@@ -51,6 +51,9 @@ pub enum Action {
         /// Pixels, 1 to 8192.
         height: u32,
     },
+    /// Save the world view as it is on screen, beside the screen view's PNG at this path
+    /// (`NAME-world.png`).
+    ExportWorld(PathBuf),
     /// Back to the scene last opened (key r).
     Reset,
     /// Back one undo step (Ctrl+Z).

@@ -43,6 +43,13 @@ impl App {
                 &path,
                 [width, height],
             ),
+            Action::ExportWorld(base) => {
+                let parts: Vec<_> = self.world.rect.map(|r| ("world".to_string(), r)).into_iter().collect();
+                if let Some(ctx) = ctx {
+                    self.shots.request(ctx, &base, parts);
+                }
+                return Ok(());
+            }
             Action::Reset => {
                 self.reset();
                 return Ok(());

@@ -25,6 +25,7 @@ pub mod lesson_view;
 mod meshes;
 pub mod overlays;
 pub mod panels;
+mod shots;
 pub mod state;
 pub mod theme;
 pub mod viewport;
@@ -76,6 +77,8 @@ pub struct App {
     pub overlays: overlays::Overlays,
     /// The status bar.
     pub status_bar: bars::StatusBar,
+    /// PNG export of what is on screen (world view, inspector, plots).
+    shots: shots::Shots,
     /// How this run goes: frames drawn, the UI scale applied, what is stored.
     pub run: Run,
 }
@@ -173,6 +176,7 @@ impl App {
             lesson: Default::default(),
             overlays: Default::default(),
             status_bar: Default::default(),
+            shots: Default::default(),
         }
     }
 
@@ -236,6 +240,9 @@ impl App {
                 "lightlab: first frame {:.0} ms after start",
                 t0.elapsed().as_secs_f64() * 1e3
             );
+        }
+        if let Some(s) = self.shots.take_status() {
+            self.status = s;
         }
         if std::mem::take(&mut self.run.reopen_on_start) {
             self.reopen_lesson();
@@ -316,6 +323,7 @@ impl App {
         if changed {
             ui.ctx().request_repaint();
         }
+        self.instruments_export(ui.ctx());
     }
 
     /// The instruments popped out into a window of their own (when so placed).
@@ -328,6 +336,15 @@ impl App {
         };
         if self.instruments.pop_out(ctx, inputs, &mut self.state.term) {
             ctx.request_repaint();
+        }
+        self.instruments_export(ctx);
+    }
+
+    /// The instrument's Export PNG: this frame's inspector or plots, cut out of the window.
+    fn instruments_export(&mut self, ctx: &egui::Context) {
+        if self.instruments.take_export_request() {
+            let base = std::path::PathBuf::from(self.state.export_path.trim());
+            self.shots.request(ctx, &base, self.instruments.shot_parts().to_vec());
         }
     }
 

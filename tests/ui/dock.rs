@@ -215,3 +215,68 @@ fn presentation_mode_shows_one_instrument_large_beside_the_object() {
     assert!(h.state().instruments.panel_rect().is_none());
     assert!(screen_rect(&h).width() > screen.width() + 300.0);
 }
+
+/// The PNG's size and how many different colours it holds.
+fn png_facts(p: &std::path::Path) -> ((u32, u32), usize) {
+    let img = image::open(p)
+        .unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+        .to_rgb8();
+    let colours: std::collections::BTreeSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+    (img.dimensions(), colours.len())
+}
+
+/// Whether an image of `size` pixels is `r` (points = pixels here), give or take the pixel a
+/// fractional edge rounds to.
+fn about(size: (u32, u32), r: egui::Rect) -> bool {
+    (size.0 as f32 - r.width()).abs() <= 1.0 && (size.1 as f32 - r.height()).abs() <= 1.0
+}
+
+#[test]
+fn the_world_view_the_inspector_and_each_plot_export_as_png() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let base = d.path().join("shot.png");
+    let mut h = explorer("spotlight-attenuation");
+    h.state_mut().state.export_path = base.display().to_string();
+    open(&mut h, InstrumentTab::Inspector, Placement::Right);
+    h.get_by_label("Pin the brightest pixel").click();
+    h.run();
+    h.get_by_label("Export PNG").click();
+    h.run();
+    let part = |h: &Harness<'_, App>, name: &str| {
+        h.state()
+            .instruments
+            .shot_parts()
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, r)| *r)
+            .unwrap_or_else(|| panic!("{name} was not drawn"))
+    };
+    let r = part(&h, "inspector");
+    let (size, colours) = png_facts(&d.path().join("shot-inspector.png"));
+    assert!(about(size, r), "the inspector as drawn: {size:?} vs {r:?}");
+    assert!(
+        colours > 20,
+        "the diagram and the equation, not a blank: {colours} colours"
+    );
+    assert!(h.state().status.starts_with("Exported"), "{}", h.state().status);
+
+    h.state_mut().instruments.state.tab = InstrumentTab::Plots;
+    h.run();
+    h.get_by_label("Export PNG").click();
+    h.run();
+    for name in ["plot-radial", "plot-angular", "plot-lobe"] {
+        let (size, colours) = png_facts(&d.path().join(format!("shot-{name}.png")));
+        let r = part(&h, name);
+        assert!(about(size, r), "{name}: {size:?} vs {r:?}");
+        assert!(colours > 10, "{name}: {colours} colours");
+    }
+
+    h.state_mut()
+        .apply(lightlab::app::Action::ExportWorld(base.clone()))
+        .expect("export");
+    h.run();
+    let w = h.state().world.rect.expect("world view");
+    let (size, colours) = png_facts(&d.path().join("shot-world.png"));
+    assert!(about(size, w), "the world view: {size:?} vs {w:?}");
+    assert!(colours > 20, "the world view's drawing: {colours} colours");
+}

@@ -163,6 +163,10 @@ pub struct Instruments {
     grid: grid::GridRenders,
     /// Where the dock or the presentation panel was drawn last (`None` while neither is).
     panel_rect: Option<Rect>,
+    /// The parts of the open tab that Export PNG saves, as drawn this frame.
+    shot_parts: Vec<(String, Rect)>,
+    /// Export PNG was clicked.
+    export_asked: bool,
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
@@ -284,6 +288,14 @@ impl Instruments {
                 ui.checkbox(&mut self.state.in_presentation, "in presentation")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
+            if matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots)
+                && ui
+                    .button("Export PNG")
+                    .on_hover_text("Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG")
+                    .clicked()
+            {
+                self.export_asked = true;
+            }
             ui.separator();
             let mut d = inspector::DEFAULT_DIGITS + self.state.extra_digits;
             let label = ui.label("digits");
@@ -306,12 +318,22 @@ impl Instruments {
 
     /// The open tab's contents.
     fn tab_ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
+        self.shot_parts.clear();
         match self.state.tab {
             InstrumentTab::Inspector => {
                 let facts = self.grid_facts(inputs.mesh);
-                inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref())
+                let r = ui
+                    .scope(|ui| inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref()))
+                    .response
+                    .rect;
+                self.shot_parts.push(("inspector".into(), r.intersect(ui.clip_rect())));
             }
-            InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
+            InstrumentTab::Plots => {
+                let parts = plots::show(ui, inputs.scene, &self.state.inspector);
+                let clip = ui.clip_rect();
+                self.shot_parts
+                    .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
+            }
             InstrumentTab::Terms => {
                 let strip = terms::Strip {
                     grid: &mut self.grid,
@@ -326,6 +348,17 @@ impl Instruments {
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
         }
+    }
+
+    /// The parts of the open tab that Export PNG saves (`inspector`, `plot-radial`, …) and
+    /// where they were drawn this frame, points (visible part only).
+    pub fn shot_parts(&self) -> &[(String, Rect)] {
+        &self.shot_parts
+    }
+
+    /// Whether Export PNG was clicked since the last call.
+    pub fn take_export_request(&mut self) -> bool {
+        std::mem::take(&mut self.export_asked)
     }
 
     /// Where the dock (or presentation mode's instrument panel) was drawn last frame.

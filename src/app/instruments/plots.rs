@@ -115,8 +115,9 @@ fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
         .include_y(1.05)
 }
 
-/// Draws the three plots.
-pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
+/// Draws the three plots. Returns where each was drawn (with its caption and legend), named
+/// `plot-radial`, `plot-angular`, `plot-lobe`.
+pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(String, egui::Rect)> {
     let e = inspector
         .pin
         .map(|p| evaluate(&scene.lighting(), &scene.material, &p.surface_point(), &scene.viewer()));
@@ -325,20 +326,26 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) {
         legend_row(ui, &legend);
     };
     // Wide (a dock below the views): the three plots side by side.
+    let mut parts = Vec::new();
+    let mut part = |ui: &mut Ui, name: &str, f: &dyn Fn(&mut Ui)| {
+        let r = ui.scope(|ui| f(ui)).response.rect;
+        parts.push((name.to_string(), r));
+    };
     if ui.available_width() >= 980.0 {
         ui.columns(3, |c| {
-            radial(&mut c[0]);
-            angular(&mut c[1]);
-            lobe_plot(&mut c[2]);
+            part(&mut c[0], "plot-radial", &radial);
+            part(&mut c[1], "plot-angular", &angular);
+            part(&mut c[2], "plot-lobe", &lobe_plot);
         });
     } else {
-        radial(ui);
-        angular(ui);
-        lobe_plot(ui);
+        part(ui, "plot-radial", &radial);
+        part(ui, "plot-angular", &angular);
+        part(ui, "plot-lobe", &lobe_plot);
     }
     ui.label(
         RichText::new("Curves are sampled from the shading core itself; nothing here is a separate formula.")
             .small()
             .color(ui.visuals().weak_text_color()),
     );
+    parts
 }

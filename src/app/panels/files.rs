@@ -157,6 +157,13 @@ pub fn show(ui: &mut Ui, paths: Paths<'_>, scene_name: &str, status: &str) -> Op
             });
         }
     });
+    if ui
+        .button("Export the world view")
+        .on_hover_text("Save the world view as it is on screen, as NAME-world.png beside the PNG above")
+        .clicked()
+    {
+        action = Some(Action::ExportWorld(PathBuf::from(paths.export.trim())));
+    }
     ui.add_space(6.0);
     ui.label(RichText::new(status).small());
     action
