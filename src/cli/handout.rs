@@ -159,10 +159,19 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
         vec![p(if gl { "global ambient" } else { "Ia" }, rgb(scene.ambient))],
     ));
     for (i, l) in scene.lights.iter().enumerate() {
-        let mut rows = vec![p(
-            "kind",
-            format!("{}{}", l.kind.name(), if l.enabled { "" } else { " (switched off)" }),
-        )];
+        let mut rows = vec![
+            p(
+                "kind",
+                format!("{}{}", l.kind.name(), if l.enabled { "" } else { " (switched off)" }),
+            ),
+            p(
+                "fixed to",
+                match l.space {
+                    lightlab::shading::LightSpace::World => "the world (world coordinates)".into(),
+                    lightlab::shading::LightSpace::Eye => "the eye (eye coordinates, moves with the camera)".into(),
+                },
+            ),
+        ];
         match l.kind {
             LightKind::Directional { direction } => {
                 rows.push(p("direction (w = 0)", fmt_vec(direction)));

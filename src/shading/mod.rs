@@ -15,9 +15,9 @@ mod term;
 
 pub use eval::{
     Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
-    spot_cone, spot_factor,
+    evaluate_with_view, spot_cone, spot_factor, view_vector,
 };
-pub use light::{Attenuation, Light, LightKind};
+pub use light::{Attenuation, Light, LightKind, LightSpace};
 pub use material::Material;
 pub use maths::{
     HALF_VECTOR_MIN, RADIAL_DENOMINATOR_MIN, angular_attenuation, guarded_pow, lobe_of_versine, radial_attenuation,

@@ -2,8 +2,10 @@
 
 mod app_graph;
 mod cpu_render;
+mod exercises;
 mod extremes;
 mod fuzz_inputs;
 mod lessons;
+mod light_space;
 mod properties;
 mod set_model;

@@ -4,6 +4,7 @@ mod bench;
 mod cleared_window;
 mod common;
 mod dock;
+mod editing;
 mod explorer;
 mod instruments;
 mod lessons;

@@ -231,6 +231,7 @@ const CHANNELS: [&str; 3] = ["R", "G", "B"];
 /// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
 /// exactly as `lightlab eval` does.
 pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
+    let scene = &*scene.in_world();
     let e = evaluate(
         &scene.lighting(),
         &scene.material,
@@ -387,7 +388,7 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
 
 /// Draws the inspector.
 pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: Option<&GridFacts>) {
-    let scene = inputs.scene;
+    let scene = &*inputs.scene.in_world();
     if let Some(f) = facts {
         ui.horizontal_wrapped(|ui| {
             if let Some(b) = f.brightest
@@ -784,6 +785,7 @@ pub fn paint_screen_marker(
     pin: &Pin,
     state: &InspectorState,
 ) {
+    let shown = &*shown.in_world();
     let frame = crate::cpu::scene_frame(shown, mesh, size[0], size[1]);
     let to_screen = |w: DVec3| -> Option<Pos2> {
         let c = frame.view_projection * w.extend(1.0);
@@ -836,6 +838,7 @@ pub fn paint_world_marker(
     let Some((at, _)) = proj.project(pin.position) else {
         return;
     };
+    let scene = &*scene.in_world();
     let e = evaluate(
         &scene.lighting(),
         &scene.material,

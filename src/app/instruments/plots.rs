@@ -118,6 +118,7 @@ fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
 /// Draws the three plots. Returns where each was drawn (with its caption and legend), named
 /// `plot-radial`, `plot-angular`, `plot-lobe`.
 pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(String, egui::Rect)> {
+    let scene = &*scene.in_world();
     let e = inspector
         .pin
         .map(|p| evaluate(&scene.lighting(), &scene.material, &p.surface_point(), &scene.viewer()));

@@ -4,10 +4,10 @@
 use egui::{Color32, DragValue, RichText, Ui};
 use glam::DVec3;
 
-use super::{heading, note, rgb_row, vec3_row};
+use super::{exponent_row, heading, note, rgb_row, vec3_row};
 use crate::app::theme::light_color;
 use crate::scene::{Scene, ranges};
-use crate::shading::{Attenuation, Light, LightKind, Model, Rgb};
+use crate::shading::{Attenuation, Light, LightKind, LightSpace, Model, Rgb};
 
 /// Most lights the tab lets one add (OpenGL 1.x guarantees eight); scene files may hold more.
 pub const MAX_UI_LIGHTS: usize = 8;
@@ -147,6 +147,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             }
         }
     });
+    space_row(ui, light);
     match &mut light.kind {
         LightKind::Directional { direction } => {
             vec3_row(
@@ -186,7 +187,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Il",
             "Il: the light's intensity (diffuse and specular terms)",
             &mut c,
-            10.0,
+            ranges::COLOR_MAX,
         ) {
             light.diffuse = c;
             light.specular = c;
@@ -201,7 +202,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Ld",
             "GL_DIFFUSE: Il of the diffuse term",
             &mut light.diffuse,
-            10.0,
+            ranges::COLOR_MAX,
         );
         rgb_row(
             ui,
@@ -209,7 +210,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "Ls",
             "GL_SPECULAR: Il of the specular term",
             &mut light.specular,
-            10.0,
+            ranges::COLOR_MAX,
         );
     }
     if model == Model::OpenGl {
@@ -219,7 +220,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
             "La",
             "GL_AMBIENT: ambient light this light adds wherever it reaches",
             &mut light.ambient,
-            10.0,
+            ranges::COLOR_MAX,
         );
     }
     if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind {
@@ -269,17 +270,52 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize) {
                 *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
             }
         });
-        ui.horizontal(|ui| {
-            let label = ui
-                .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Exponent").strong()))
-                .on_hover_text("al of f_ang = cos^al φ: concentration towards the axis");
-            let max = super::material::exponent_ui_max(model);
-            ui.add(egui::Slider::new(exponent, 0.0..=max.min(128.0)).fixed_decimals(1))
-                .labelled_by(label.id);
-        });
+        if model == Model::OpenGl && !ranges::cutoff_allowed(model, *cutoff) {
+            ui.label(
+                RichText::new(format!(
+                    "{}° is beyond OpenGL's 0 to 90 (or 180): {}.",
+                    *cutoff,
+                    ranges::OPENGL_REJECTS
+                ))
+                .small()
+                .color(Color32::from_rgb(255, 120, 120)),
+            );
+        }
+        exponent_row(
+            ui,
+            "Exponent",
+            "al of f_ang = cos^al φ: concentration towards the axis",
+            exponent,
+            model,
+        );
     }
     ui.add_space(6.0);
     note(ui, "Drag the light's gizmo in the World view to move it.");
+}
+
+/// The light's world / eye switch: what its position and direction are relative to. The
+/// numbers stay; what they mean changes (as moving `glLightfv(GL_POSITION)` across
+/// `gluLookAt` does in a GL program).
+fn space_row(ui: &mut Ui, light: &mut Light) {
+    ui.horizontal(|ui| {
+        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Fixed to").strong()))
+            .on_hover_text("What the light moves with: where a GL program sets its GL_POSITION");
+        let tips = [
+            (
+                LightSpace::World,
+                "World",
+                "World coordinates (GL_POSITION set after gluLookAt): the light stays put when the camera moves",
+            ),
+            (
+                LightSpace::Eye,
+                "Eye",
+                "Eye coordinates (GL_POSITION set before gluLookAt, under an identity modelview): x right, y up, looking down −z; the light moves with the camera",
+            ),
+        ];
+        for (space, name, tip) in tips {
+            ui.selectable_value(&mut light.space, space, name).on_hover_text(tip);
+        }
+    });
 }
 
 /// A point or spot light's position row.
@@ -288,7 +324,7 @@ fn position_row(ui: &mut Ui, position: &mut glam::DVec3) {
         ui,
         "pos",
         "Position",
-        "Where the light is, world units",
+        "Where the light is, in the coordinates it is fixed to (world or eye)",
         position,
         100.0,
         0.02,
