@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Prints the shipped lesson's handout to PDF in a real headless browser (Debian's chromium) and
-# checks the PDF: one page per step, at least, and nothing fetched from the network. CI runs it
+# Prints a lesson's handout (default: the shipped illumination lesson) to PDF in a real headless
+# browser (Debian's chromium) and checks the PDF: exactly one page per step, every step's image
+# in it, and nothing fetched from the network (a proxy that leads nowhere). CI runs it
 # after the tests (see .ci/run); it prints the PDF's page count.
 #
 #   scripts/print-handout.sh [LESSON_DIR] [OUT_DIR]
@@ -31,9 +32,9 @@ timeout 120 "$browser" --headless --no-sandbox --disable-gpu --no-pdf-header-foo
 [ -s "$pdf" ] || { echo "print-handout: no PDF" >&2; exit 1; }
 pages=$(pdfinfo "$pdf" | awk '/^Pages:/ {print $2}')
 echo "print-handout: $steps steps, $pages PDF pages ($pdf)"
-# One page per step (page breaks between steps); a step may not spill over onto two more.
-if [ "$pages" -lt "$steps" ] || [ "$pages" -gt $((steps * 2)) ]; then
-  echo "print-handout: expected $steps to $((steps * 2)) pages for $steps steps, got $pages" >&2
+# One page per step: page breaks between steps, and no step spilling over onto a second page.
+if [ "$pages" -ne "$steps" ]; then
+  echo "print-handout: expected one page per step ($steps), got $pages" >&2
   exit 1
 fi
 # Every image made it into the PDF (pdfimages lists them; each step has one).

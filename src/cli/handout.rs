@@ -335,18 +335,18 @@ pub fn base64(bytes: &[u8]) -> String {
 
 const STYLE: &str = r#"
 :root { color-scheme: light; }
-body { font-family: "DejaVu Sans", Arial, Helvetica, sans-serif; color: #111; background: #fff; margin: 0; font-size: 10pt; line-height: 1.35; }
+body { font-family: "DejaVu Sans", Arial, Helvetica, sans-serif; color: #111; background: #fff; margin: 0; font-size: 9.5pt; line-height: 1.3; }
 header.cover { padding: 10mm 14mm 0; }
 header.cover h1 { font-size: 20pt; margin: 0 0 1mm; }
 header.cover p { margin: 0; }
 section.step { padding: 10mm 14mm; break-before: page; page-break-before: always; }
 section.step.first { break-before: auto; page-break-before: auto; }
 h2 { font-size: 16pt; margin: 0 0 2.5mm; border-bottom: 2px solid #111; padding-bottom: 1mm; }
-h3 { font-size: 11pt; margin: 2.5mm 0 1mm; }
+h3 { font-size: 10.5pt; margin: 2mm 0 0.8mm; }
 .row { display: flex; gap: 6mm; align-items: flex-start; }
-.figure { position: relative; flex: 0 0 66mm; }
-.figure img { width: 66mm; height: auto; display: block; border: 1px solid #444; }
-.figure svg { position: absolute; left: 0; top: 0; width: 66mm; height: 66mm; }
+.figure { position: relative; flex: 0 0 60mm; }
+.figure img { width: 60mm; height: auto; display: block; border: 1px solid #444; }
+.figure svg { position: absolute; left: 0; top: 0; width: 60mm; height: 60mm; }
 .figure .cap { font-size: 9pt; margin-top: 1mm; }
 .text { flex: 1 1 auto; }
 pre, code { font-family: "DejaVu Sans Mono", "Courier New", monospace; font-size: 9.5pt; }
@@ -356,7 +356,9 @@ table.params { border-collapse: collapse; font-size: 8.5pt; margin: 0; }
 table.params th, table.params td { border: 1px solid #888; padding: 0.3mm 1.5mm; text-align: left; vertical-align: top; }
 table.params th { background: #e6e6e6; }
 .params-wrap { display: flex; flex-wrap: wrap; gap: 2mm; align-items: flex-start; }
-.eq { font-family: "DejaVu Sans Mono", "Courier New", monospace; font-size: 9pt; white-space: pre-wrap; border: 1.5px solid #111; padding: 1.2mm 2.5mm; margin: 1mm 0; }
+.eq { font-family: "DejaVu Sans Mono", "Courier New", monospace; font-size: 8pt; line-height: 1.2; white-space: pre-wrap; border: 1.5px solid #111; padding: 1mm 2mm; margin: 0; }
+.eqs { display: flex; flex-wrap: wrap; gap: 1.5mm; margin: 1mm 0; }
+.eqs .eq { flex: 1 1 88mm; }
 .swatch { display: inline-block; width: 10mm; height: 5mm; border: 1px solid #111; vertical-align: middle; }
 ol.try { margin: 1mm 0; } ol.try li { margin: 0.4mm 0; }
 @page { size: A4; margin: 8mm; }
@@ -431,9 +433,11 @@ pub fn html(title: &str, pages: &[Page]) -> String {
                 .map(|(n, v)| format!("{} = {}", esc(n), esc(v)))
                 .collect();
             let _ = writeln!(o, "<p class=\"facts\">{}</p>", facts.join(" · "));
+            o += "<div class=\"eqs\">";
             for (label, text) in &m.equations {
                 let _ = writeln!(o, "<div class=\"eq\">{}{}</div>", esc(label), esc(text));
             }
+            o += "</div>\n";
         }
         if !p.try_this.is_empty() {
             let _ = writeln!(o, "<h3>Try this in the explorer</h3><ol class=\"try\">");
