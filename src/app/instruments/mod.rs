@@ -119,6 +119,8 @@ pub struct InstrumentsState {
     pub placement: Placement,
     /// Presentation mode shows the open tab large beside the object (while open).
     pub in_presentation: bool,
+    /// Significant digits asked for beyond the 3 every number gets (0 to 7).
+    pub extra_digits: usize,
     /// The open tab.
     pub tab: InstrumentTab,
     /// The pixel inspector's settings and pinned point.
@@ -141,6 +143,7 @@ impl InstrumentsState {
         {
             self.inspector.pin = None;
         }
+        self.extra_digits = self.extra_digits.min(inspector::MAX_DIGITS - inspector::DEFAULT_DIGITS);
         if !(0.0..=1.0).contains(&self.compare.split) {
             self.compare.split = 0.5;
         }
@@ -160,6 +163,10 @@ pub struct Instruments {
     grid: grid::GridRenders,
     /// Where the dock or the presentation panel was drawn last (`None` while neither is).
     panel_rect: Option<Rect>,
+    /// The parts of the open tab that Export PNG saves, as drawn this frame.
+    shot_parts: Vec<(String, Rect)>,
+    /// Export PNG was clicked.
+    export_asked: bool,
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
@@ -189,6 +196,7 @@ impl Instruments {
     /// `ui`, which the views then fill. `term` is the screen view's term: the term strip sets
     /// it. Returns whether something outside the instruments changed (the caller repaints).
     pub fn dock(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        self.use_digits();
         if !self.state.open || self.state.placement == Placement::Window {
             self.panel_rect = None;
             return false;
@@ -217,6 +225,7 @@ impl Instruments {
     /// the platform has one window only, a window inside it. Closing it docks them again.
     /// Returns as [`Instruments::dock`].
     pub fn pop_out(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
+        self.use_digits();
         if !self.state.open || self.state.placement != Placement::Window {
             return false;
         }
@@ -238,6 +247,7 @@ impl Instruments {
     /// (0.3–0.7) of the width right of the screen view (when open and asked for). Returns as
     /// [`Instruments::dock`].
     pub fn presentation_panel(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, share: f32) -> bool {
+        self.use_digits();
         if !(self.state.open && self.state.in_presentation) {
             self.panel_rect = None;
             return false;
@@ -265,6 +275,7 @@ impl Instruments {
     /// The instruments' contents (tab bar and the open tab), for the dock, a window or a
     /// test; `placing` adds the buttons that dock or pop them out.
     pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, placing: bool) {
+        self.use_digits();
         ui.horizontal_wrapped(|ui| {
             for t in InstrumentTab::ALL {
                 ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
@@ -277,6 +288,22 @@ impl Instruments {
                 ui.checkbox(&mut self.state.in_presentation, "in presentation")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
+            if matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots)
+                && ui
+                    .button("Export PNG")
+                    .on_hover_text("Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG")
+                    .clicked()
+            {
+                self.export_asked = true;
+            }
+            ui.separator();
+            let mut d = inspector::DEFAULT_DIGITS + self.state.extra_digits;
+            let label = ui.label("digits");
+            ui.add(egui::DragValue::new(&mut d).range(inspector::DEFAULT_DIGITS..=inspector::MAX_DIGITS))
+                .on_hover_text("Significant digits of every number (3 unless you ask for more)")
+                .labelled_by(label.id);
+            self.state.extra_digits = d.saturating_sub(inspector::DEFAULT_DIGITS);
+            self.use_digits();
         });
         ui.separator();
         egui::ScrollArea::vertical()
@@ -284,14 +311,29 @@ impl Instruments {
             .show(ui, |ui| self.tab_ui(ui, inputs, term));
     }
 
+    /// Makes [`inspector::fmt_num`] give the digits asked for.
+    fn use_digits(&self) {
+        inspector::set_digits(inspector::DEFAULT_DIGITS + self.state.extra_digits);
+    }
+
     /// The open tab's contents.
     fn tab_ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
+        self.shot_parts.clear();
         match self.state.tab {
             InstrumentTab::Inspector => {
                 let facts = self.grid_facts(inputs.mesh);
-                inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref())
+                let r = ui
+                    .scope(|ui| inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref()))
+                    .response
+                    .rect;
+                self.shot_parts.push(("inspector".into(), r.intersect(ui.clip_rect())));
             }
-            InstrumentTab::Plots => plots::show(ui, inputs.scene, &self.state.inspector),
+            InstrumentTab::Plots => {
+                let parts = plots::show(ui, inputs.scene, &self.state.inspector);
+                let clip = ui.clip_rect();
+                self.shot_parts
+                    .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
+            }
             InstrumentTab::Terms => {
                 let strip = terms::Strip {
                     grid: &mut self.grid,
@@ -306,6 +348,17 @@ impl Instruments {
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
         }
+    }
+
+    /// The parts of the open tab that Export PNG saves (`inspector`, `plot-radial`, …) and
+    /// where they were drawn this frame, points (visible part only).
+    pub fn shot_parts(&self) -> &[(String, Rect)] {
+        &self.shot_parts
+    }
+
+    /// Whether Export PNG was clicked since the last call.
+    pub fn take_export_request(&mut self) -> bool {
+        std::mem::take(&mut self.export_asked)
     }
 
     /// Where the dock (or presentation mode's instrument panel) was drawn last frame.
