@@ -5,6 +5,7 @@
 use egui::Ui;
 
 use crate::lesson::FieldPath;
+use crate::scene::Scene;
 
 /// The fields the widgets may change.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -27,6 +28,16 @@ impl Locks {
     /// Whether an exercise locks anything.
     pub fn any(&self) -> bool {
         self.free.is_some()
+    }
+
+    /// Whether `edit` of `scene` changes only free fields (always true outside an exercise):
+    /// for widgets whose numbers do not map onto one field (the command view's cells, where a
+    /// light's `w` changes its type).
+    pub fn allows_edit(&self, scene: &Scene, edit: impl FnOnce(&mut Scene)) -> bool {
+        let Some(free) = &self.free else { return true };
+        let mut s = scene.clone();
+        edit(&mut s);
+        crate::lesson::field_path::locked_changes(scene, &s, free).is_empty()
     }
 
     /// Draws `add` enabled when `field` may change, disabled (greyed, not editable) when not.

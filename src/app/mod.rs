@@ -402,6 +402,7 @@ impl App {
             .and_then(|s| Some((s.lesson.file.as_path(), s.index, s.step()?)));
         let started = self.exercise.sync(step);
         self.panels.locks = locks::Locks::new(self.exercise.free_fields());
+        self.command.locks = self.panels.locks.clone();
         let (Some((start, free)), Some((lesson, index))) = (self.exercise.locks(), self.exercise.key()) else {
             return;
         };

@@ -144,16 +144,16 @@ fn a_locked_field_does_not_move() {
     );
     assert_eq!(h.state().state.scene, start, "a locked field moved");
     assert!(!moved_in_frame, "kd moved during the drag");
-    assert!(
-        h.state().status.contains("material.diffuse is locked"),
-        "the status line does not say so: {}",
-        h.state().status
-    );
     // Changed behind the widgets' back (as a shortcut or the world view's gizmo would): put back.
     h.state_mut().state.scene.lights[0].enabled = false;
     h.state_mut().state.scene.material.shininess = 20.0;
     h.run();
     assert!(h.state().state.scene.lights[0].enabled, "the light stayed off");
+    assert!(
+        h.state().status.contains("light[0].enabled is locked"),
+        "the status line does not say so: {}",
+        h.state().status
+    );
     assert_eq!(
         h.state().state.scene.material.shininess,
         20.0,

@@ -47,6 +47,9 @@ pub struct CommandView {
     pub links: HashMap<Field, bool>,
     /// Where each colour's link switch was drawn this frame, by its red channel's field.
     pub link_rects: HashMap<Field, egui::Rect>,
+    /// The fields an open exercise lets change (the shell sets it each frame): the others'
+    /// numbers are dimmed and cannot be dragged.
+    pub locks: crate::app::locks::Locks,
 }
 
 impl CommandView {
@@ -92,9 +95,22 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     let active = app.view.edit.map(|e| e.field) == Some(field);
     // A value OpenGL would refuse, in the OpenGL model: shown as it is, in the warning colour.
     let beyond = scene.model == Model::OpenGl && field.beyond_opengl(scene).is_some();
-    let mut rt = RichText::new(text)
-        .monospace()
-        .color(if beyond { BEYOND } else { NUMBER });
+    // Locked in an exercise when a nudge or a whole step either way (a switch, a light's w)
+    // would change a locked field.
+    let locked = app.view.locks.any()
+        && field.get(scene).is_some_and(|v| {
+            let d = 1e-3 * (1.0 + v.abs());
+            [v + d, v - d, v + 1.0, v - 1.0]
+                .into_iter()
+                .any(|x| !app.view.locks.allows_edit(scene, |s| _ = field.set(s, x)))
+        });
+    let mut rt = RichText::new(text).monospace().color(if locked {
+        Color32::from_gray(120)
+    } else if beyond {
+        BEYOND
+    } else {
+        NUMBER
+    });
     if active {
         rt = rt.color(Color32::BLACK).background_color(HIGHLIGHT);
     } else if app.view.hover_prev == Some(field) {
@@ -104,10 +120,21 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
         // A stable id: the cell keeps its drag when rows appear above it (w or cutoff edits).
         .scope_builder(
             egui::UiBuilder::new().scope_id(egui::Id::unique(("lightlab-cell", field))),
-            |ui| ui.add(Label::new(rt).selectable(false).sense(Sense::click_and_drag())),
+            |ui| {
+                let sense = if locked {
+                    Sense::hover()
+                } else {
+                    Sense::click_and_drag()
+                };
+                ui.add(Label::new(rt).selectable(false).sense(sense))
+            },
         )
-        .inner
-        .on_hover_cursor(CursorIcon::ResizeVertical);
+        .inner;
+    let resp = if locked {
+        resp.on_hover_text("Locked in this exercise")
+    } else {
+        resp.on_hover_cursor(CursorIcon::ResizeVertical)
+    };
     app.view.cell_rects.insert(field, resp.rect);
     if resp.hovered() || resp.dragged() {
         app.view.hover = Some(field);
