@@ -425,18 +425,16 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
         if ui.button("Unpin").clicked() {
             state.pin = None;
         }
+        if let Some(v) = facts.and_then(|f| f.at_pin) {
+            ui.label(RichText::new(format!("screen pixel max I = {}", fmt_num(v.max_element()))).strong())
+                .on_hover_text(format!(
+                    "The screen view's image here: R {}, G {}, B {}",
+                    fmt_num(v.x),
+                    fmt_num(v.y),
+                    fmt_num(v.z)
+                ));
+        }
     });
-    if let Some(v) = facts.and_then(|f| f.at_pin) {
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new(format!("screen pixel max I = {}", fmt_num(v.max_element()))).strong());
-            ui.label(format!(
-                "(the screen view's image here: R {}, G {}, B {})",
-                fmt_num(v.x),
-                fmt_num(v.y),
-                fmt_num(v.z)
-            ));
-        });
-    }
     if e.lights.is_empty() {
         note(ui, "No light is on: only emission and ambient light remain.");
     }
@@ -447,8 +445,10 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
     let gl = scene.model == Model::OpenGl;
     // Wide (a dock below the views, presentation): diagram, numbers and equation side by side,
     // so that several lights need no scrolling; narrow: one above the other.
-    let wide = ui.available_width() >= 980.0;
-    let side = (ui.available_width() * if wide { 0.24 } else { 0.36 }).clamp(230.0, 420.0);
+    let wide = ui.available_width() >= 1200.0;
+    // Wider than tall (a dock below the views): everything beside the diagram.
+    let docked = !wide && ui.available_width() >= 820.0 && ui.available_width() > 1.6 * ui.available_height();
+    let side = (ui.available_width() * if wide || docked { 0.24 } else { 0.36 }).clamp(210.0, 420.0);
     let left = |ui: &mut Ui, state: &mut InspectorState| {
         let (rect, _) = ui.allocate_exact_size(Vec2::new(side, side * 0.9), Sense::hover());
         paint_diagram(ui.painter(), rect, scene, e, state.light);
@@ -477,7 +477,10 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
             ui.label(RichText::new(format!("{label}{eq}")).monospace().size(14.5).color(col));
         }
         ui.add_space(6.0);
-        totals_grid(ui, e, gl, state.light);
+        egui::CollapsingHeader::new(RichText::new("Every term, R G B").strong())
+            .id_salt("inspector-totals-open")
+            .default_open(!docked)
+            .show(ui, |ui| totals_grid(ui, e, gl, state.light));
     };
     if wide {
         ui.horizontal_top(|ui| {
@@ -487,6 +490,17 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
                 numbers(ui, state)
             });
             ui.vertical(|ui| equation(ui, state));
+        });
+    } else if docked {
+        // A dock below the views: the numbers and the equation right of the diagram, so that
+        // little needs scrolling in its height.
+        ui.horizontal_top(|ui| {
+            left(ui, state);
+            ui.vertical(|ui| {
+                numbers(ui, state);
+                ui.add_space(6.0);
+                equation(ui, state);
+            });
         });
     } else {
         ui.horizontal_top(|ui| {

@@ -105,7 +105,7 @@ impl Placement {
 
 /// The dock's smallest and first size (height below, width at the right), points.
 const DOCK_MIN: f32 = 170.0;
-const DOCK_DEFAULT: [f32; 2] = [300.0, 460.0];
+const DOCK_DEFAULT: [f32; 2] = [330.0, 460.0];
 /// What the dock always leaves to the views, points.
 const VIEWS_MIN: f32 = 220.0;
 
@@ -282,10 +282,17 @@ impl Instruments {
             }
             if placing {
                 ui.separator();
-                for p in Placement::ALL {
-                    ui.selectable_value(&mut self.state.placement, p, p.title());
-                }
-                ui.checkbox(&mut self.state.in_presentation, "in presentation")
+                let placement = &mut self.state.placement;
+                egui::ComboBox::from_id_salt("instruments-placement")
+                    .selected_text(placement.title())
+                    .show_ui(ui, |ui| {
+                        for p in Placement::ALL {
+                            ui.selectable_value(placement, p, p.title());
+                        }
+                    })
+                    .response
+                    .on_hover_text("Where the instruments are: docked below or right of the views, or in a window of their own");
+                ui.checkbox(&mut self.state.in_presentation, "in F5")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
             if matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots)
