@@ -25,6 +25,7 @@ mod keys;
 mod layout;
 pub mod lesson_view;
 pub mod locks;
+pub mod mesh_overlay;
 mod meshes;
 pub mod overlays;
 pub mod panels;

@@ -133,6 +133,8 @@ pub struct UiState {
     /// The student's scene in each exercise worked on, so that leaving a step and coming
     /// back (or quitting and starting again) resumes it.
     pub attempts: Vec<Attempt>,
+    /// The screen view's wireframe and vertex-normal overlays.
+    pub overlay: super::mesh_overlay::MeshOverlay,
 }
 
 /// Where a student got to in one exercise.
@@ -198,6 +200,7 @@ impl Default for UiState {
             lesson: None,
             instruments: Default::default(),
             attempts: Vec::new(),
+            overlay: Default::default(),
         }
     }
 }

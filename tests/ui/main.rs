@@ -11,4 +11,5 @@ mod instruments;
 mod lessons;
 mod quality;
 mod scale;
+mod shading_overlays;
 mod undo;
