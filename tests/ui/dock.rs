@@ -70,6 +70,31 @@ fn the_dock_resizes_the_views_and_covers_nothing() {
     assert!(h.state().instruments.panel_rect().is_none());
 }
 
+#[test]
+fn popped_out_the_instruments_leave_the_views_whole_and_dock_again() {
+    use egui::accesskit::Role;
+    let mut h = explorer("lecture-point-light");
+    let screen0 = screen_rect(&h);
+    open(&mut h, InstrumentTab::Terms, Placement::Window);
+    // No dock: the views keep their room; the instruments are in a window of their own (kittest
+    // embeds it, as a platform with one window does).
+    assert!(h.state().instruments.panel_rect().is_none());
+    assert_eq!(screen_rect(&h), screen0);
+    let windows: Vec<egui::Rect> = h.query_all_by_role(Role::Window).map(|n| n.rect()).collect();
+    assert_eq!(windows.len(), 1, "{windows:?}");
+    let tab = h.get_by_label("Over-range").rect();
+    assert!(
+        windows[0].contains_rect(tab),
+        "the tabs are in the window: {tab:?} {windows:?}"
+    );
+    assert_eq!(label_value(&h, "max ").len(), 5, "the term strip is shown in it");
+    // Docked again from its own menu.
+    h.state_mut().instruments.state.placement = Placement::Bottom;
+    h.run();
+    assert!(h.state().instruments.panel_rect().is_some());
+    assert_eq!(h.query_all_by_role(Role::Window).count(), 0);
+}
+
 /// Pixels of the rendered window inside `r` (points = pixels here) equal to `c` within 8.
 fn count_colour(img: &image::RgbaImage, r: egui::Rect, c: [u8; 3]) -> usize {
     let mut n = 0;
