@@ -5,6 +5,7 @@ mod cleared_window;
 mod common;
 mod dock;
 mod editing;
+mod exercises;
 mod explorer;
 mod instruments;
 mod lessons;
