@@ -43,6 +43,13 @@ impl App {
                 &path,
                 [width, height],
             ),
+            Action::ExportWorld(base) => {
+                let parts: Vec<_> = self.world.rect.map(|r| ("world".to_string(), r)).into_iter().collect();
+                if let Some(ctx) = ctx {
+                    self.shots.request(ctx, &base, parts);
+                }
+                return Ok(());
+            }
             Action::Reset => {
                 self.reset();
                 return Ok(());
@@ -171,7 +178,11 @@ impl App {
     /// Resets the scene to the one last opened (the default scene at first).
     fn reset(&mut self) {
         self.history.checkpoint(&self.state);
-        self.state.scene = self.state.home_scene.clone();
+        // In an exercise: its start, whatever scene was opened since.
+        self.state.scene = match self.exercise.locks() {
+            Some((start, _)) => start.clone(),
+            None => self.state.home_scene.clone(),
+        };
         self.state.selected_light = 0;
         self.history.checkpoint(&self.state);
         self.command.edit = None;

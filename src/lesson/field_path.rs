@@ -34,6 +34,8 @@ pub enum LightField {
     Type,
     /// On or off.
     Enabled,
+    /// What its position and direction are relative to: the world or the eye.
+    Space,
     /// OpenGL's per-light ambient, RGB.
     Ambient,
     /// `Il` of the diffuse term, RGB.
@@ -100,9 +102,10 @@ const MATERIAL: [(&str, MaterialField); 5] = [
     ("shininess", MaterialField::Shininess),
 ];
 
-const LIGHT: [(&str, LightField); 10] = [
+const LIGHT: [(&str, LightField); 11] = [
     ("type", LightField::Type),
     ("enabled", LightField::Enabled),
+    ("space", LightField::Space),
     ("ambient", LightField::Ambient),
     ("diffuse", LightField::Diffuse),
     ("specular", LightField::Specular),
@@ -127,7 +130,7 @@ const MAX_LIGHT_INDEX: usize = crate::scene::MAX_LIGHTS - 1;
 /// What the free-field list accepts, in words (for error messages and the README).
 pub const FREE_FIELDS_TEXT: &str = "material.ambient, material.diffuse, material.specular, material.emission, \
 material.shininess, ambient.color, background, model, shading, two_sided, camera.eye, camera.target, camera.up, \
-camera.fov_y, camera.local_viewer, light[i].enabled, light[i].ambient, light[i].diffuse, light[i].specular, \
+camera.fov_y, camera.local_viewer, light[i].enabled, light[i].space, light[i].ambient, light[i].diffuse, light[i].specular, \
 light[i].position, light[i].direction, light[i].cutoff, light[i].exponent, light[i].attenuation (i from 0)";
 
 /// A value of a field, for comparing and for hints.
@@ -264,6 +267,7 @@ impl FieldPath {
                 match (f, &l.kind) {
                     (LightField::Type, k) => Other(k.name().into()),
                     (LightField::Enabled, _) => Other(l.enabled.to_string()),
+                    (LightField::Space, _) => Other(format!("{:?}", l.space)),
                     (LightField::Ambient, _) => t(l.ambient),
                     (LightField::Diffuse, _) => t(l.diffuse),
                     (LightField::Specular, _) => t(l.specular),
@@ -318,6 +322,7 @@ impl FieldPath {
                 match f {
                     LightField::Type => *b = *a,
                     LightField::Enabled => b.enabled = a.enabled,
+                    LightField::Space => b.space = a.space,
                     LightField::Ambient => b.ambient = a.ambient,
                     LightField::Diffuse => b.diffuse = a.diffuse,
                     LightField::Specular => b.specular = a.specular,

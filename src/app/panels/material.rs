@@ -3,34 +3,39 @@
 use egui::Ui;
 
 use super::{exponent_row, heading, note, rgb_row};
+use crate::app::locks::Locks;
+use crate::lesson::FieldPath;
+use crate::lesson::field_path::MaterialField as M;
 use crate::scene::{Scene, presets};
 use crate::shading::Model;
 
 /// Draws the tab.
-pub fn show(ui: &mut Ui, scene: &mut Scene) {
+pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
     heading(ui, "Material");
     let gl = scene.model == Model::OpenGl;
-    ui.horizontal(|ui| {
-        let label = ui.label("Preset");
-        let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
-        egui::ComboBox::from_id_salt("material-preset")
-            .selected_text(current.replace('_', " "))
-            .height(500.0)
-            .show_ui(ui, |ui| {
-                for p in presets::all() {
-                    let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
-                    if ui
-                        .selectable_label(selected, p.name.replace('_', " "))
-                        .on_hover_text(format!("from {}", p.source))
-                        .clicked()
-                    {
-                        scene.material = p.material;
-                        scene.material_preset = Some(p.name.clone());
+    locks.whole(ui, |ui| {
+        ui.horizontal(|ui| {
+            let label = ui.label("Preset");
+            let current = scene.material_preset.clone().unwrap_or_else(|| "custom".into());
+            egui::ComboBox::from_id_salt("material-preset")
+                .selected_text(current.replace('_', " "))
+                .height(500.0)
+                .show_ui(ui, |ui| {
+                    for p in presets::all() {
+                        let selected = scene.material_preset.as_deref() == Some(p.name.as_str());
+                        if ui
+                            .selectable_label(selected, p.name.replace('_', " "))
+                            .on_hover_text(format!("from {}", p.source))
+                            .clicked()
+                        {
+                            scene.material = p.material;
+                            scene.material_preset = Some(p.name.clone());
+                        }
                     }
-                }
-            })
-            .response
-            .labelled_by(label.id);
+                })
+                .response
+                .labelled_by(label.id);
+        })
     });
     note(
         ui,
@@ -54,16 +59,26 @@ pub fn show(ui: &mut Ui, scene: &mut Scene) {
             "ke: emission, added unlit",
         )
     };
-    changed |= rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0);
-    changed |= rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0);
-    changed |= rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0);
-    changed |= rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0);
+    changed |= locks.ui(ui, FieldPath::Material(M::Ambient), |ui| {
+        rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Diffuse), |ui| {
+        rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Specular), |ui| {
+        rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0)
+    });
+    changed |= locks.ui(ui, FieldPath::Material(M::Emission), |ui| {
+        rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0)
+    });
     let tip = if gl {
         "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
     } else {
         "ns: the Phong exponent of (V·R)^ns; the slider is logarithmic (0 to 1e5), the number goes to 1e30"
     };
-    changed |= exponent_row(ui, "ns", tip, &mut m.shininess, scene.model);
+    changed |= locks.ui(ui, FieldPath::Material(M::Shininess), |ui| {
+        exponent_row(ui, "ns", tip, &mut m.shininess, scene.model)
+    });
     if changed {
         scene.material_preset = None;
     }
