@@ -1,6 +1,6 @@
 use rayon::prelude::*;
 
-use crate::output::{Encoding, encode_channel};
+use crate::output::{Encoding, encode_rgb};
 use crate::shading::Rgb;
 
 /// A rendered image in linear f64, row-major from the top-left pixel.
@@ -41,7 +41,7 @@ impl Image {
             .zip(self.color.par_iter().zip(&self.covered))
             .for_each(|(px, (c, &cov))| {
                 let c = if cov { *c } else { background };
-                px.copy_from_slice(&[c.x, c.y, c.z].map(|v| encode_channel(v, encoding)));
+                px.copy_from_slice(&encode_rgb(c, encoding));
             });
         out
     }

@@ -141,7 +141,7 @@ pub fn render_reference(
                 }
             }
             let c = acc / (k * k) as f64;
-            out.extend([c.x, c.y, c.z].map(|v| crate::output::encode_channel(v, encoding)));
+            out.extend(crate::output::encode_rgb(c, encoding));
         }
     }
     out
@@ -263,7 +263,7 @@ pub fn render_rgb8(
     background: Rgb,
     encoding: crate::output::Encoding,
 ) -> Vec<u8> {
-    let enc = |c: Rgb| [c.x, c.y, c.z].map(|v| crate::output::encode_channel(v, encoding));
+    let enc = |c: Rgb| crate::output::encode_rgb(c, encoding);
     let scene = &*scene.in_world();
     let shader = FragmentShader::new(scene, mesh, opts.term, false);
     let w = opts.width as usize;

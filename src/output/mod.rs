@@ -29,14 +29,33 @@ pub fn srgb_encode(c: f64) -> f64 {
 }
 
 /// One channel to 8 bits. NaN (which the renderers never produce) maps to 0.
+#[inline]
 pub fn encode_channel(c: f64, enc: Encoding) -> u8 {
-    let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
-    let c = match enc {
-        Encoding::Linear => c,
-        Encoding::Srgb => srgb_encode(c),
-    };
-    // x.round() (halves away from zero) without the library calls that f64::round and trunc
-    // are on baseline x86-64: for 0 ≤ x ≤ 255 the cast truncates exactly and x − t is exact.
+    match enc {
+        Encoding::Linear => byte_of(clamp_unit(c)),
+        Encoding::Srgb => byte_of(srgb_encode(clamp_unit(c))),
+    }
+}
+
+/// The three channels of `c` as [`encode_channel`] stores them, with the encoding chosen once.
+#[inline]
+pub fn encode_rgb(c: crate::shading::Rgb, enc: Encoding) -> [u8; 3] {
+    match enc {
+        Encoding::Linear => [c.x, c.y, c.z].map(|v| byte_of(clamp_unit(v))),
+        Encoding::Srgb => [c.x, c.y, c.z].map(|v| byte_of(srgb_encode(clamp_unit(v)))),
+    }
+}
+
+/// `c` clamped to `[0, 1]`, NaN to 0 (`max` returns the other argument for NaN).
+#[inline]
+fn clamp_unit(c: f64) -> f64 {
+    c.max(0.0).min(1.0)
+}
+
+/// `round(255·c)` for `c` in `[0, 1]`, halves away from zero, without the library calls that
+/// f64::round and trunc are on baseline x86-64: the cast truncates exactly and x − t is exact.
+#[inline]
+fn byte_of(c: f64) -> u8 {
     let x = 255.0 * c;
     let t = x as u8;
     if x - t as f64 >= 0.5 { t + 1 } else { t }
@@ -97,6 +116,37 @@ pub fn new_file_builder(suffix: &str) -> tempfile::Builder<'_, '_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bytes of the encoding before `clamp_unit` replaced `is_nan`/`clamp`, for comparison.
+    fn old_byte(c: f64, enc: Encoding) -> u8 {
+        let c = if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) };
+        let c = match enc {
+            Encoding::Linear => c,
+            Encoding::Srgb => srgb_encode(c),
+        };
+        let x = 255.0 * c;
+        let t = x as u8;
+        if x - t as f64 >= 0.5 { t + 1 } else { t }
+    }
+
+    /// encode_channel and encode_rgb store the bytes the earlier clamp did, for every value:
+    /// NaN, ±0, ±inf, negatives, values above 1, subnormals and each byte's rounding halves.
+    #[test]
+    fn encode_rgb_is_encode_channel_and_the_earlier_bytes() {
+        let mut values = vec![f64::NAN, 0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, -1.0, 2.0, 1e-310, 1.0];
+        values.extend((0..=510).map(|k| k as f64 / 510.0));
+        values.extend((0..=510).map(|k| (k as f64 / 510.0).next_up()));
+        values.extend((1..=510).map(|k| (k as f64 / 510.0).next_down()));
+        for enc in [Encoding::Linear, Encoding::Srgb] {
+            for &v in &values {
+                assert_eq!(encode_channel(v, enc), old_byte(v, enc), "{v:e} {enc:?}");
+            }
+            for w in values.windows(3) {
+                let c = crate::shading::Rgb::new(w[0], w[1], w[2]);
+                assert_eq!(encode_rgb(c, enc), [w[0], w[1], w[2]].map(|v| encode_channel(v, enc)));
+            }
+        }
+    }
 
     #[test]
     fn encodings() {
