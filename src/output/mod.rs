@@ -133,7 +133,17 @@ mod tests {
     /// NaN, ±0, ±inf, negatives, values above 1, subnormals and each byte's rounding halves.
     #[test]
     fn encode_rgb_is_encode_channel_and_the_earlier_bytes() {
-        let mut values = vec![f64::NAN, 0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, -1.0, 2.0, 1e-310, 1.0];
+        let mut values = vec![
+            f64::NAN,
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            2.0,
+            1e-310,
+            1.0,
+        ];
         values.extend((0..=510).map(|k| k as f64 / 510.0));
         values.extend((0..=510).map(|k| (k as f64 / 510.0).next_up()));
         values.extend((1..=510).map(|k| (k as f64 / 510.0).next_down()));
