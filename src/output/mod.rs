@@ -46,8 +46,10 @@ pub fn encode_rgb(c: crate::shading::Rgb, enc: Encoding) -> [u8; 3] {
     }
 }
 
-/// `c` clamped to `[0, 1]`, NaN to 0 (`max` returns the other argument for NaN).
+/// `c` clamped to `[0, 1]`, NaN to 0 (`max` returns the other argument for NaN; `clamp` would
+/// keep the NaN, hence not `clamp`).
 #[inline]
+#[allow(clippy::manual_clamp)]
 fn clamp_unit(c: f64) -> f64 {
     c.max(0.0).min(1.0)
 }
