@@ -59,18 +59,28 @@ struct VertexVaryings {
     @location(3) back_unclamped: vec3<f32>,
 }
 
-@vertex
-fn vs_vertex(v: VertexIn) -> VertexVaryings {
-    var out: VertexVaryings;
-    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+// The model at one point for the vertex stage: the selected term, clamped and unclamped, of the
+// front and (with two-sided lighting) the back. Per-vertex shading calls it at each vertex,
+// flat shading at the triangle's centroid.
+struct Lit {
+    front_color: vec3<f32>,
+    front_unclamped: vec3<f32>,
+    back_color: vec3<f32>,
+    back_unclamped: vec3<f32>,
+}
+
+fn lit_at(p: vec3<f32>, normal: vec3<f32>) -> Lit {
     let which = term();
-    let front = select_term(shade(v.position, v.normal, false), which);
+    let front = select_term(shade(p, normal, false), which);
     var back = front;
     if (two_sided()) {
-        back = select_term(shade(v.position, v.normal, true), which);
+        back = select_term(shade(p, normal, true), which);
     }
+    var out: Lit;
     out.front_color = clamp(front, vec3<f32>(0.0), vec3<f32>(1.0));
     out.back_color = clamp(back, vec3<f32>(0.0), vec3<f32>(1.0));
+    out.front_unclamped = vec3<f32>(0.0);
+    out.back_unclamped = vec3<f32>(0.0);
     if (UNCLAMPED_OUT) {
         out.front_unclamped = front;
         out.back_unclamped = back;
@@ -78,14 +88,14 @@ fn vs_vertex(v: VertexIn) -> VertexVaryings {
     return out;
 }
 
-@fragment
-fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
-    // One-sided, the back colour is the front one: only two-sided lighting reads it.
-    var c = in.front_color;
-    var u = in.front_unclamped;
+// The fragment of a per-vertex or flat triangle: the back colour where two-sided lighting sees
+// the back (one-sided, the back colour is the front one and is not read), encoded.
+fn lit_fragment(l: Lit, front: bool) -> FragmentOut {
+    var c = l.front_color;
+    var u = l.front_unclamped;
     if (two_sided() && !front) {
-        c = in.back_color;
-        u = in.back_unclamped;
+        c = l.back_color;
+        u = l.back_unclamped;
     }
     var out: FragmentOut;
     out.color = vec4<f32>(encode_8bit(c, encoding()), 1.0);
@@ -93,6 +103,17 @@ fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> Fragment
         out.unclamped = vec4<f32>(finite3(u), 1.0);
     }
     return out;
+}
+
+@vertex
+fn vs_vertex(v: VertexIn) -> VertexVaryings {
+    let l = lit_at(v.position, v.normal);
+    return VertexVaryings(frame.view_proj * vec4<f32>(v.position, 1.0), l.front_color, l.front_unclamped, l.back_color, l.back_unclamped);
+}
+
+@fragment
+fn fs_vertex(in: VertexVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
+    return lit_fragment(Lit(in.front_color, in.front_unclamped, in.back_color, in.back_unclamped), front);
 }
 
 // ---- Flat shading: each triangle lit once, at its centroid with its face normal (computed in
@@ -118,37 +139,11 @@ struct FlatVaryings {
 
 @vertex
 fn vs_flat(v: FlatVertexIn) -> FlatVaryings {
-    var out: FlatVaryings;
-    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
-    let which = term();
-    let front = select_term(shade(v.centroid, v.normal, false), which);
-    var back = front;
-    if (two_sided()) {
-        back = select_term(shade(v.centroid, v.normal, true), which);
-    }
-    out.front_color = clamp(front, vec3<f32>(0.0), vec3<f32>(1.0));
-    out.back_color = clamp(back, vec3<f32>(0.0), vec3<f32>(1.0));
-    out.front_unclamped = vec3<f32>(0.0);
-    out.back_unclamped = vec3<f32>(0.0);
-    if (UNCLAMPED_OUT) {
-        out.front_unclamped = front;
-        out.back_unclamped = back;
-    }
-    return out;
+    let l = lit_at(v.centroid, v.normal);
+    return FlatVaryings(frame.view_proj * vec4<f32>(v.position, 1.0), l.front_color, l.front_unclamped, l.back_color, l.back_unclamped);
 }
 
 @fragment
 fn fs_flat(in: FlatVaryings, @builtin(front_facing) front: bool) -> FragmentOut {
-    var c = in.front_color;
-    var u = in.front_unclamped;
-    if (two_sided() && !front) {
-        c = in.back_color;
-        u = in.back_unclamped;
-    }
-    var out: FragmentOut;
-    out.color = vec4<f32>(encode_8bit(c, encoding()), 1.0);
-    if (UNCLAMPED_OUT) {
-        out.unclamped = vec4<f32>(finite3(u), 1.0);
-    }
-    return out;
+    return lit_fragment(Lit(in.front_color, in.front_unclamped, in.back_color, in.back_unclamped), front);
 }
