@@ -1,5 +1,19 @@
 //! Helpers shared by the UI tests.
 
+use egui_kittest::Harness;
+use lightlab::app::App;
+
+/// The explorer as it starts, in a `width`×`height` window on wgpu, with the status bar's
+/// render time hidden (it varies from run to run: kept out of the snapshots).
+pub fn explorer(width: f32, height: f32) -> Harness<'static, App> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(width, height))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
+    h.state_mut().status_bar.show_timings = false;
+    h
+}
+
 /// An in-memory `eframe::Storage`: what the explorer saves between runs, without a file.
 #[derive(Default)]
 pub struct MemoryStorage(std::collections::HashMap<String, String>);

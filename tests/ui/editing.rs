@@ -2,18 +2,14 @@
 //! logarithmic scale to 1e4 and beyond, and values OpenGL refuses kept through a switch of
 //! model and back.
 
+use crate::common;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::{App, Field};
 use lightlab::shading::{Model, Rgb};
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::new(cc));
-    h.state_mut().status_bar.show_timings = false;
-    h
+    common::explorer(1280.0, 800.0)
 }
 
 /// Presses the command view's number `field` and drags it `up` points upwards, 10 points a step.

@@ -11,13 +11,7 @@ use lightlab::app::{App, Field, SHIPPED, Tab, UiState};
 use lightlab::shading::{LightKind, Model};
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::new(cc));
-    // The render time in the status bar varies from run to run: keep it out of the snapshots.
-    h.state_mut().status_bar.show_timings = false;
-    h
+    common::explorer(1280.0, 800.0)
 }
 
 /// `tests/output/ui` (relative, so that the paths shown in snapshots do not vary).

@@ -12,13 +12,7 @@ use lightlab::app::App;
 use lightlab::lesson;
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1920.0, 1080.0))
-        .wgpu()
-        .build_eframe(|cc| App::new(cc));
-    // The render time in the status bar varies from run to run: keep it out of the snapshots.
-    h.state_mut().status_bar.show_timings = false;
-    h
+    common::explorer(1920.0, 1080.0)
 }
 
 fn shipped_lesson() -> lesson::Lesson {

@@ -2,6 +2,7 @@
 //! (wgpu): each edit is a step, the screen view follows, Reset and opening a scene can be
 //! undone, a new edit drops the redo steps, and a text field keeps Ctrl+Z to itself.
 
+use crate::common;
 use egui::accesskit::Role;
 use egui::{Key, Modifiers};
 use egui_kittest::Harness;
@@ -10,11 +11,7 @@ use lightlab::app::App;
 use lightlab::shading::LightKind;
 
 fn harness() -> Harness<'static, App> {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::new(cc));
-    h.state_mut().status_bar.show_timings = false;
+    let mut h = common::explorer(1280.0, 800.0);
     h.run();
     h
 }
