@@ -18,13 +18,15 @@ use super::pipeline::{LIGHTING_WGSL, SCENE_WGSL, Specialisation};
 use super::uniforms::{FrameUniforms, LightUniform};
 
 /// Light and material values to compile into a pipeline as constants: the uniforms' own f32
-/// values, so that a baked pipeline draws what the uniform-fed one draws. Holds the WGSL text
-/// of the constants, which is also its identity (equal text, equal values; every f32 is written
-/// exactly).
+/// values, so that a baked pipeline draws what the uniform-fed one draws. Its identity is the
+/// values' bits; the WGSL text is written only when a pipeline is built (a renderer compares
+/// the values every frame).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Baked {
-    lights: String,
-    material: String,
+    /// The packed lights' uniforms, as words (`LightUniform` is `Pod`).
+    lights: Vec<u32>,
+    /// Shininess, `ka·Ia` and `ke` (`FrameUniforms`), as bits.
+    material: [u32; 7],
 }
 
 /// An f32 as a WGSL literal that denotes exactly it: the f64 of equal value, written with the
@@ -34,7 +36,7 @@ fn literal(x: f32) -> String {
     if s.contains(['.', 'e']) { s } else { format!("{s}.0") }
 }
 
-fn vec3(v: &[f32; 4]) -> String {
+fn vec3(v: [f32; 3]) -> String {
     format!("vec3<f32>({}, {}, {})", literal(v[0]), literal(v[1]), literal(v[2]))
 }
 
@@ -68,6 +70,20 @@ impl Baked {
         if !all_finite {
             return None;
         }
+        let rgb = |v: &[f32; 4]| [v[0], v[1], v[2]].map(f32::to_bits);
+        let [a, e] = [rgb(&frame.base_ambient), rgb(&frame.emission)];
+        Some(Baked {
+            lights: bytemuck::cast_slice(lights).to_vec(),
+            material: [frame.shininess.to_bits(), a[0], a[1], a[2], e[0], e[1], e[2]],
+        })
+    }
+
+    /// `const BAKED_LIGHTS`: the lights as a WGSL constant array (nothing without lights).
+    fn lights_wgsl(&self) -> String {
+        let lights: &[LightUniform] = bytemuck::cast_slice(&self.lights);
+        if lights.is_empty() {
+            return String::new();
+        }
         let items: Vec<String> = lights
             .iter()
             .map(|l| {
@@ -86,23 +102,23 @@ impl Baked {
                 )
             })
             .collect();
-        let lights = if items.is_empty() {
-            String::new()
-        } else {
-            format!(
-                "const BAKED_LIGHTS = array<LightUniform, {}>(\n{}\n);\n",
-                items.len(),
-                items.join(",\n")
-            )
-        };
-        let material = format!(
+        format!(
+            "const BAKED_LIGHTS = array<LightUniform, {}>(\n{}\n);\n",
+            items.len(),
+            items.join(",\n")
+        )
+    }
+
+    /// The material block's functions returning the values as constants.
+    fn material_wgsl(&self) -> String {
+        let m = self.material.map(f32::from_bits);
+        format!(
             "fn shininess() -> f32 {{\n    return {};\n}}\n\nfn base_ambient() -> vec3<f32> {{\n    return {};\n}}\n\n\
              fn emission() -> vec3<f32> {{\n    return {};\n}}\n",
-            literal(frame.shininess),
-            vec3(&frame.base_ambient),
-            vec3(&frame.emission)
-        );
-        Some(Baked { lights, material })
+            literal(m[0]),
+            vec3([m[1], m[2], m[3]]),
+            vec3([m[4], m[5], m[6]])
+        )
     }
 }
 
@@ -142,9 +158,9 @@ pub fn specialised_source(spec: &Specialisation, baked: Option<&Baked>) -> Resul
     );
     let mut source = replace_block(LIGHTING_WGSL, "packed lights", &function)?;
     if let Some(b) = baked {
-        source = replace_block(&source, "material", &b.material)?;
+        source = replace_block(&source, "material", &b.material_wgsl())?;
         source.push('\n');
-        source.push_str(&b.lights);
+        source.push_str(&b.lights_wgsl());
     }
     Ok(format!("{source}\n{SCENE_WGSL}"))
 }
