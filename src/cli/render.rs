@@ -4,9 +4,9 @@ use std::time::Instant;
 
 use anyhow::Context;
 use clap::Args;
-use lightlab::cpu::{RenderOptions, render_rgb8};
+use lightlab::cpu::{RenderOptions, render_rgb8, render_rgb8_banded};
 use lightlab::mesh::Mesh;
-use lightlab::output::{Encoding, write_png_rgb8};
+use lightlab::output::{Encoding, write_png_rgb8, write_png_rgb8_banded};
 use lightlab::scene::Scene;
 use lightlab::shading::{Rgb, Term};
 
@@ -119,16 +119,28 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     let t_load = t0.elapsed();
     let t1 = Instant::now();
     let mut gpu = None;
-    let rgb = render_rgb(&scene, &mesh, &a, &mut gpu)?;
-    let adapter = gpu
-        .as_ref()
-        .map(|g| format!(" on {}", g.adapter_description()))
-        .unwrap_or_default();
+    let adapter = if a.backend == Backend::Cpu {
+        // The CPU renderer hands over bands of rows as they are shaded, and the PNG is
+        // encoded alongside instead of after the whole image.
+        let (opts, encoding, background) = render_settings(&scene, &a);
+        write_png_rgb8_banded(&a.output, a.size.width, a.size.height, |sink| {
+            render_rgb8_banded(&scene, &mesh, &opts, background, encoding, sink)
+        })
+        .with_context(|| "the image was not written")?;
+        String::new()
+    } else {
+        let rgb = render_rgb(&scene, &mesh, &a, &mut gpu)?;
+        let adapter = gpu
+            .as_ref()
+            .map(|g| format!(" on {}", g.adapter_description()))
+            .unwrap_or_default();
+        write_png_rgb8(&a.output, a.size.width, a.size.height, &rgb).with_context(|| "the image was not written")?;
+        adapter
+    };
     let t_render = t1.elapsed();
-    write_png_rgb8(&a.output, a.size.width, a.size.height, &rgb).with_context(|| "the image was not written")?;
     if a.verbose {
         eprintln!(
-            "lightlab: {} triangles, load {:.1} ms, render ({:?}{adapter}) {:.1} ms, {}x{}",
+            "lightlab: {} triangles, load {:.1} ms, render and write ({:?}{adapter}) {:.1} ms, {}x{}",
             mesh.triangle_count(),
             t_load.as_secs_f64() * 1e3,
             a.backend,
@@ -148,6 +160,17 @@ fn names_a_folder(p: &Path) -> bool {
             .ends_with(['/', std::path::MAIN_SEPARATOR])
 }
 
+/// The size and term, the encoding and the background `a` asks for `scene`.
+fn render_settings(scene: &Scene, a: &RenderArgs) -> (RenderOptions, Encoding, Rgb) {
+    let opts = RenderOptions {
+        width: a.size.width,
+        height: a.size.height,
+        term: a.term.into(),
+    };
+    let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
+    (opts, encoding, a.background.unwrap_or(scene.background))
+}
+
 /// Renders `scene` with the options of `a` (size, term, encoding, background, backend) to
 /// tightly packed RGB8. The GPU device is created on first use and kept in `gpu`.
 pub fn render_rgb(
@@ -156,13 +179,7 @@ pub fn render_rgb(
     a: &RenderArgs,
     gpu: &mut Option<lightlab::gpu::Headless>,
 ) -> anyhow::Result<Vec<u8>> {
-    let opts = RenderOptions {
-        width: a.size.width,
-        height: a.size.height,
-        term: a.term.into(),
-    };
-    let encoding = if a.srgb { Encoding::Srgb } else { Encoding::Linear };
-    let background = a.background.unwrap_or(scene.background);
+    let (opts, encoding, background) = render_settings(scene, a);
     Ok(match a.backend {
         Backend::Cpu => render_rgb8(scene, mesh, &opts, background, encoding),
         Backend::Gpu => {

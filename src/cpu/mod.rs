@@ -263,23 +263,63 @@ pub fn render_rgb8(
     background: Rgb,
     encoding: crate::output::Encoding,
 ) -> Vec<u8> {
-    let enc = |c: Rgb| crate::output::encode_rgb(c, encoding);
     let scene = &*scene.in_world();
     let shader = FragmentShader::new(scene, mesh, opts.term, false);
     let w = opts.width as usize;
     let mut out = vec![0u8; w * opts.height as usize * 3];
-    let bg = enc(background);
+    let bg = crate::output::encode_rgb(background, encoding);
     let mut rows: Vec<&mut [u8]> = out.chunks_mut(w * raster::BAND_ROWS * 3).collect();
     raster::for_each_band(scene, mesh, opts.width, opts.height, &mut rows, |_, fragments, rgb| {
-        for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
-            px.copy_from_slice(&match f {
-                Some(f) => enc(shader.shade(f).0),
-                None => bg,
-            });
-        }
+        shade_rgb8(&shader, encoding, bg, fragments, rgb)
     });
     drop(rows);
     out
+}
+
+/// [`render_rgb8`] band by band: each band of rows is handed to `sink(first_row, rgb)` as soon
+/// as it is shaded, from the renderer's threads and in no set order (`rgb` holds whole rows,
+/// top first). The bytes are [`render_rgb8`]'s; a writer can encode the image while the rest
+/// is still being shaded ([`crate::output::write_png_rgb8_banded`]).
+pub fn render_rgb8_banded(
+    scene: &Scene,
+    mesh: &Mesh,
+    opts: &RenderOptions,
+    background: Rgb,
+    encoding: crate::output::Encoding,
+    sink: impl Fn(u32, Vec<u8>) + Sync,
+) {
+    let scene = &*scene.in_world();
+    let shader = FragmentShader::new(scene, mesh, opts.term, false);
+    let bg = crate::output::encode_rgb(background, encoding);
+    let mut bands = vec![(); (opts.height as usize).div_ceil(raster::BAND_ROWS)];
+    raster::for_each_band(
+        scene,
+        mesh,
+        opts.width,
+        opts.height,
+        &mut bands,
+        |band, fragments, _| {
+            let mut rgb = vec![0u8; fragments.len() * 3];
+            shade_rgb8(&shader, encoding, bg, fragments, &mut rgb);
+            sink((band * raster::BAND_ROWS) as u32, rgb);
+        },
+    );
+}
+
+/// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`.
+fn shade_rgb8(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    fragments: &[Option<Fragment>],
+    rgb: &mut [u8],
+) {
+    for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
+        px.copy_from_slice(&match f {
+            Some(f) => crate::output::encode_rgb(shader.shade(f).0, encoding),
+            None => bg,
+        });
+    }
 }
 
 fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {

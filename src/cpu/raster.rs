@@ -323,15 +323,21 @@ pub(crate) fn for_each_band<T: Send>(
 ) -> Frame {
     let (w, h) = (width as usize, height as usize);
     let binned = bin(scene, mesh, width, height);
-    outputs.par_iter_mut().enumerate().for_each_init(
-        || (Vec::new(), Vec::new()),
-        |(frags, depth), (band, out)| {
+    // Bands are taken in order, one at a time, by whichever thread is free: they finish
+    // roughly top to bottom, so a consumer of finished rows (a PNG stream) can keep up.
+    let next = std::sync::Mutex::new(outputs.iter_mut().enumerate());
+    // One worker per thread; a thread busy elsewhere just leaves its share to the others.
+    (0..rayon::current_num_threads()).into_par_iter().for_each(|_| {
+        let (mut frags, mut depth) = (Vec::new(), Vec::new());
+        loop {
+            let taken = next.lock().map(|mut it| it.next());
+            let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
             frags.resize(rows * w, None);
             depth.resize(rows * w, f64::INFINITY);
-            scan_band(&binned, band, w, frags, depth);
-            f(band, frags, out);
-        },
-    );
+            scan_band(&binned, band, w, &mut frags, &mut depth);
+            f(band, &frags, out);
+        }
+    });
     binned.frame
 }

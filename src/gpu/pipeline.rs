@@ -180,6 +180,9 @@ pub struct PipelineKey {
     pub unclamped: bool,
     /// Back faces are culled (only where no pixel can show one: see `Renderer::prepare`).
     pub cull_back: bool,
+    /// Depth is tested (and the pass has a depth attachment); off only where no two drawn
+    /// triangles can cover one pixel (back faces culled on a convex solid).
+    pub depth_test: bool,
 }
 
 impl PipelineKey {
@@ -198,6 +201,7 @@ impl PipelineKey {
             samples: 1,
             unclamped: true,
             cull_back: false,
+            depth_test: true,
         }
     }
 
@@ -216,6 +220,7 @@ impl PipelineKey {
             samples: 1,
             unclamped: true,
             cull_back: false,
+            depth_test: true,
         }
     }
 }
@@ -404,7 +409,7 @@ impl Pipelines {
                     polygon_mode: wgpu::PolygonMode::Fill,
                     conservative: false,
                 },
-                depth_stencil: Some(wgpu::DepthStencilState {
+                depth_stencil: key.depth_test.then(|| wgpu::DepthStencilState {
                     format: super::DEPTH_FORMAT,
                     depth_write_enabled: Some(true),
                     depth_compare: Some(wgpu::CompareFunction::Less),

@@ -66,6 +66,7 @@ pub struct Renderer {
     mesh_bounds: (glam::DVec3, f64),
     /// `Mesh::encloses_volume` of the uploaded mesh.
     mesh_closed: bool,
+    mesh_convex: bool,
     mesh_uploads: usize,
     /// Whether the pass draws the unclamped target (see [`Renderer::set_draw_unclamped`]).
     draw_unclamped: bool,
@@ -130,6 +131,7 @@ impl Renderer {
             shared_mesh: None,
             mesh_bounds: (glam::DVec3::ZERO, 1.0),
             mesh_closed: false,
+            mesh_convex: false,
             mesh_uploads: 0,
             draw_unclamped: true,
             bake_values: false,
@@ -248,6 +250,7 @@ impl Renderer {
             self.mesh = GpuMesh::upload(device, mesh)?;
             self.mesh_bounds = mesh.bounds();
             self.mesh_closed = mesh.encloses_volume();
+            self.mesh_convex = self.mesh_closed && mesh.is_convex_solid();
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
         }
@@ -259,14 +262,16 @@ impl Renderer {
 
         // Pipeline. The specialised one also leaves out what no pixel of this scene needs: back
         // faces where none can show (one-sided lighting, a closed mesh, the eye outside its
-        // bounding sphere with nothing cut by the near plane), the guards the scene cannot
-        // reach, and the unclamped target when nobody reads it.
+        // bounding sphere with nothing cut by the near plane), the depth test where those faces
+        // are culled on a convex solid (no two drawn triangles then share a pixel), the guards
+        // the scene cannot reach, and the unclamped target when nobody reads it.
         let (centre, radius) = self.mesh_bounds;
         let frame = scene.camera.frame(width as f64 / height as f64, centre, radius);
         let mut key = if opts.specialised {
             let mut key = PipelineKey::specialised(scene, opts.term, COLOR_FORMAT, self.unclamped_format);
             let dist = (scene.camera.eye - centre).length();
             key.cull_back = !scene.two_sided && self.mesh_closed && frame.near < dist - radius;
+            key.depth_test = !(key.cull_back && self.mesh_convex);
             key.specialisation = key.specialisation.map(|s| s.without_guards(scene, centre, radius));
             key
         } else {
@@ -346,14 +351,16 @@ impl Renderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("lightlab scene"),
             color_attachments: &colors,
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &t.sampled.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
+            depth_stencil_attachment: self.key.is_none_or(|k| k.depth_test).then_some(
+                wgpu::RenderPassDepthStencilAttachment {
+                    view: &t.sampled.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                },
+            ),
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,

@@ -2,8 +2,9 @@
 
 #[cfg(feature = "gpu")]
 pub mod contact_sheet;
+mod png_file;
 
-use std::path::Path;
+pub use png_file::{write_png_rgb8, write_png_rgb8_banded};
 
 use serde::{Deserialize, Serialize};
 
@@ -68,37 +69,6 @@ fn byte_of(c: f64) -> u8 {
 pub enum WriteError {
     #[error("{path}: cannot write the PNG: {message}")]
     Write { path: std::path::PathBuf, message: String },
-}
-
-/// Writes tightly packed RGB8 pixels to `path` as PNG, atomically (temporary file in the same
-/// folder, then renamed), so a failure never leaves a half-written image.
-pub fn write_png_rgb8(path: &Path, width: u32, height: u32, rgb: &[u8]) -> Result<(), WriteError> {
-    let err = |m: String| WriteError::Write {
-        path: path.to_path_buf(),
-        message: m,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    if rgb.len() as u64 != width as u64 * height as u64 * 3 {
-        return Err(err("pixel buffer size mismatch".into()));
-    }
-    let mut tmp = new_file_builder(".png")
-        .tempfile_in(&dir)
-        .map_err(|e| err(e.to_string()))?;
-    {
-        // Encoded from the caller's slice (no copy into an image buffer first).
-        use image::ImageEncoder;
-        let mut out = std::io::BufWriter::new(tmp.as_file_mut());
-        image::codecs::png::PngEncoder::new(&mut out)
-            .write_image(rgb, width, height, image::ExtendedColorType::Rgb8)
-            .map_err(|e| err(e.to_string()))?;
-        std::io::Write::flush(&mut out).map_err(|e| err(e.to_string()))?;
-    }
-    tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
-    tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
-    Ok(())
 }
 
 /// A temporary-file builder for atomic saves: hidden name in the target folder, and (on Unix)

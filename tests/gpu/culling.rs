@@ -34,6 +34,10 @@ fn back_faces_are_culled_only_where_none_can_show() {
     let (s, m) = sphere_scene();
     let key = key_after(&mut g, &s, &m);
     assert!(key.cull_back, "closed sphere, one-sided, eye outside");
+    assert!(
+        !key.depth_test,
+        "a convex solid with its back faces culled needs no depth test"
+    );
     assert!(!key.unclamped, "no float target without a reader");
     assert!(
         !key.specialisation.unwrap().guards,
@@ -42,13 +46,14 @@ fn back_faces_are_culled_only_where_none_can_show() {
 
     let mut two = s.clone();
     two.two_sided = true;
-    assert!(!key_after(&mut g, &two, &m).cull_back, "two-sided lighting");
+    let k = key_after(&mut g, &two, &m);
+    assert!(!k.cull_back && k.depth_test, "two-sided lighting");
 
     let mut inside = s.clone();
     inside.camera.eye = DVec3::new(0.0, 0.0, 0.2);
     inside.camera.target = DVec3::new(0.0, 0.0, -1.0);
     let k = key_after(&mut g, &inside, &m);
-    assert!(!k.cull_back, "the eye inside the mesh");
+    assert!(!k.cull_back && k.depth_test, "the eye inside the mesh");
     assert!(
         k.specialisation.unwrap().guards,
         "the eye inside the object keeps the guards"
@@ -65,27 +70,50 @@ fn back_faces_are_culled_only_where_none_can_show() {
         detail: 4,
     };
     let pm = mesh::build(&plane.object).unwrap();
-    assert!(!key_after(&mut g, &plane, &pm).cull_back, "an open mesh");
+    let k = key_after(&mut g, &plane, &pm);
+    assert!(!k.cull_back && k.depth_test, "an open mesh");
+
+    // The torus is closed but not convex: culled, and still depth-tested.
+    let mut torus = s.clone();
+    torus.object = Object::Shape {
+        shape: Shape::Torus,
+        detail: 24,
+    };
+    let tm = mesh::build(&torus.object).unwrap();
+    let k = key_after(&mut g, &torus, &tm);
+    assert!(k.cull_back && k.depth_test, "a torus overlaps itself");
 
     let all = DrawOptions {
         specialised: false,
         ..Default::default()
     };
     g.render_image(&s, &m, 64, 64, &all, false).unwrap();
+    let k = g.renderer.current_key().unwrap();
     assert!(
-        !g.renderer.current_key().unwrap().cull_back,
-        "the all-features pipeline culls nothing"
+        !k.cull_back && k.depth_test,
+        "the all-features pipeline culls nothing and tests depth"
     );
 }
 
 #[test]
 fn the_lean_pipeline_draws_the_image_of_the_full_one() {
     let mut g = gpu();
-    let (s, m) = sphere_scene();
-    for shading in [lightlab::scene::Shading::Pixel, lightlab::scene::Shading::Vertex] {
-        let mut s = s.clone();
+    // The sphere, cube and cylinder are drawn without a depth test, the torus with one.
+    let shapes = [Shape::Sphere, Shape::Cube, Shape::Cylinder, Shape::Torus];
+    let cases = shapes.into_iter().flat_map(|shape| {
+        [lightlab::scene::Shading::Pixel, lightlab::scene::Shading::Vertex].map(|shading| (shape, shading))
+    });
+    for (shape, shading) in cases {
+        let mut s = sphere_scene().0;
+        s.object = Object::Shape { shape, detail: 24 };
+        // Turned so that the cube and cylinder show three faces.
+        s.camera.eye = DVec3::new(1.9, 1.4, 2.3);
+        let m = mesh::build(&s.object).unwrap();
         s.shading = shading;
+        let shading = (shape, shading);
         let lean = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), false).unwrap();
+        let depth_test = g.renderer.current_key().unwrap().depth_test;
+        assert_eq!(depth_test, shape == Shape::Torus, "{shading:?}: depth test");
         let full = g
             .render_image(
                 &s,
