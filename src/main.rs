@@ -19,6 +19,9 @@ fn main() -> ExitCode {
     };
     match cli::run(args) {
         Ok(code) => code,
+        // The reader of standard output went away (`lightlab code | head`): stop quietly, with
+        // the status a program stopped by SIGPIPE has (128 + 13).
+        Err(e) if cli::is_broken_pipe(&e) => ExitCode::from(141),
         Err(e) => {
             eprintln!("lightlab: error: {e:#}");
             ExitCode::from(1)

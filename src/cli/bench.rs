@@ -133,14 +133,14 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     };
     bar.finish_and_clear();
 
-    println!("adapter: {}", gpu.adapter_description());
+    outln!("adapter: {}", gpu.adapter_description())?;
     let missing: Vec<String> = cfg
         .msaa
         .iter()
         .filter(|n| **n > 1 && !gpu.renderer.sample_counts().contains(n))
         .map(|n| n.to_string())
         .collect();
-    println!(
+    outln!(
         "multisampling: this GPU offers {:?} samples per pixel{}",
         gpu.renderer.sample_counts(),
         if missing.is_empty() {
@@ -148,20 +148,31 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         } else {
             format!("; skipped {}", missing.join(", "))
         }
-    );
-    println!(
+    )?;
+    outln!(
         "device start-up: {startup_ms:.1} ms; image {}x{}; {} frames per setting\n",
-        cfg.width, cfg.height, cfg.frames
-    );
-    println!(
+        cfg.width,
+        cfg.height,
+        cfg.frames
+    )?;
+    outln!(
         "error columns: max / rmse / FLIP against the f64 reference; f64>2: share of pixels more than 2 steps from the CPU f64 render of the same setting (precision alone)"
-    );
-    println!(
+    )?;
+    outln!(
         "{:<22} {:<34} {:>9} {:>10} {:>10} {:>5} {:>8} {:>9} {:>7} {:>6}",
-        "scene", "setting", "triangles", "first ms", "median ms", "max", "rmse", "FLIP", "f64>2", "pareto"
-    );
+        "scene",
+        "setting",
+        "triangles",
+        "first ms",
+        "median ms",
+        "max",
+        "rmse",
+        "FLIP",
+        "f64>2",
+        "pareto"
+    )?;
     for r in &rows {
-        println!(
+        outln!(
             "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>7} {:>6}",
             r.scene,
             r.label,
@@ -175,10 +186,10 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
                 .map(|v| format!("{:.2}%", 100.0 * v))
                 .unwrap_or_else(|| "-".into()),
             if r.pareto { "*" } else { "" }
-        );
+        )?;
     }
     for s in &scaling {
-        println!(
+        outln!(
             "\nscaling with {}: {:.6} ms per unit (+{:.3} ms), R² {:.3}; points {:?}",
             s.quantity,
             s.fit.slope,
@@ -188,7 +199,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
                 .iter()
                 .map(|(x, y)| (*x, (y * 1000.0).round() / 1000.0))
                 .collect::<Vec<_>>()
-        );
+        )?;
     }
     let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
     w.write_record([
@@ -249,10 +260,10 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     });
     std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?)
         .context("cannot write bench.json")?;
-    println!(
+    outln!(
         "\nwrote {}/bench.csv, bench.json and one plot per scene",
         a.out.display()
-    );
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -309,21 +320,24 @@ fn run_own_setting(a: &BenchArgs, paths: &[PathBuf]) -> anyhow::Result<ExitCode>
             device_ms,
         });
         if !a.json {
-            println!(
+            outln!(
                 "{name}: {} triangles, {w}x{h}: median {:.3} ms, min {:.3} ms, first {:.2} ms",
-                t.triangles, t.median_ms, t.min_ms, t.first_ms
-            );
+                t.triangles,
+                t.median_ms,
+                t.min_ms,
+                t.first_ms
+            )?;
         }
     }
     if a.json {
-        println!("{}", serde_json::to_string(&OwnReport { scenes: rows })?);
+        outln!("{}", serde_json::to_string(&OwnReport { scenes: rows })?)?;
     } else {
-        println!(
+        outln!(
             "adapter: {}; device start-up {device_ms:.1} ms; {} timed frames after {} untimed",
             gpu.adapter_description(),
             a.frames,
             bench::OWN_SETTING_WARMUP + 1
-        );
+        )?;
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -73,16 +73,16 @@ pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
             "flip_mean": c.flip_mean, "flip_p95": c.flip_p95, "flip_p99": c.flip_p99,
             "pass": failures.is_empty(), "failures": failures,
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?)?;
     } else {
-        println!("size          {}x{}", c.width, c.height);
-        println!("max_diff      {} steps", c.max_diff);
-        println!("rmse          {:.4} steps", c.rmse);
-        println!("share_over_1  {:.4}%", 100.0 * c.share_over_1);
-        println!("share_over_4  {:.4}%", 100.0 * c.share_over_4);
-        println!("flip_mean     {:.6}", c.flip_mean);
-        println!("flip_p95      {:.6}", c.flip_p95);
-        println!("flip_p99      {:.6}", c.flip_p99);
+        outln!("size          {}x{}", c.width, c.height)?;
+        outln!("max_diff      {} steps", c.max_diff)?;
+        outln!("rmse          {:.4} steps", c.rmse)?;
+        outln!("share_over_1  {:.4}%", 100.0 * c.share_over_1)?;
+        outln!("share_over_4  {:.4}%", 100.0 * c.share_over_4)?;
+        outln!("flip_mean     {:.6}", c.flip_mean)?;
+        outln!("flip_p95      {:.6}", c.flip_p95)?;
+        outln!("flip_p99      {:.6}", c.flip_p99)?;
         for f in &failures {
             eprintln!("lightlab: FAIL: {f}");
         }

@@ -59,7 +59,7 @@ pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
     }
     let samples: Vec<Value> = points.iter().map(|p| sample(&scene, p)).collect();
     let out = json!({ "model": scene.model.name(), "samples": samples });
-    println!("{}", serde_json::to_string_pretty(&out)?);
+    outln!("{}", serde_json::to_string_pretty(&out)?)?;
     Ok(ExitCode::SUCCESS)
 }
 

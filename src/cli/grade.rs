@@ -174,9 +174,9 @@ pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
         lightlab::output::write_png_rgb8(d, img.width(), img.height(), img.as_raw())?;
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&json(&a, &task, &g, &hints))?);
+        outln!("{}", serde_json::to_string_pretty(&json(&a, &task, &g, &hints))?)?;
     } else {
-        print_text(&a, &task, &g, &hints);
+        print_text(&a, &task, &g, &hints)?;
     }
     Ok(if g.passed() {
         ExitCode::SUCCESS
@@ -221,18 +221,18 @@ fn json(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> serde_json::
     })
 }
 
-fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) {
+fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> std::io::Result<()> {
     let c = &g.comparison;
-    println!("submission    {}", a.submission.display());
+    outln!("submission    {}", a.submission.display())?;
     match &task.exercise {
         Some((dir, step, title, fields)) => {
-            println!("exercise      {} step {step}: {title}", dir.display());
+            outln!("exercise      {} step {step}: {title}", dir.display())?;
             let f: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
-            println!("fields        {}", f.join(", "));
+            outln!("fields        {}", f.join(", "))?;
         }
-        None => println!("target        {}", task.target_path.display()),
+        None => outln!("target        {}", task.target_path.display())?,
     }
-    println!("size          {}x{} (f64 CPU reference)", c.width, c.height);
+    outln!("size          {}x{} (f64 CPU reference)", c.width, c.height)?;
     let figures = [
         ("max_diff", c.max_diff as f64, "steps"),
         ("rmse", c.rmse, "steps"),
@@ -249,13 +249,13 @@ fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) {
             format!("{value:.6} {unit}")
         };
         match g.checks.iter().find(|k| k.name == name) {
-            Some(k) if k.passed() => println!("{name:<13} {shown:<18} limit {}  ok", k.limit),
-            Some(k) => println!("{name:<13} {shown:<18} limit {}  FAIL ({:.6} over)", k.limit, k.over()),
-            None => println!("{name:<13} {shown}"),
+            Some(k) if k.passed() => outln!("{name:<13} {shown:<18} limit {}  ok", k.limit)?,
+            Some(k) => outln!("{name:<13} {shown:<18} limit {}  FAIL ({:.6} over)", k.limit, k.over())?,
+            None => outln!("{name:<13} {shown}")?,
         }
     }
     for h in hints {
-        println!("hint          {h}");
+        outln!("hint          {h}")?;
     }
-    println!("result        {}", if g.passed() { "passed" } else { "failed" });
+    outln!("result        {}", if g.passed() { "passed" } else { "failed" })
 }

@@ -1,5 +1,31 @@
 //! Command-line interface: argument definitions and dispatch.
 
+/// `println!` that hands back the write's error instead of panicking: standard output may be
+/// a pipe the reader has closed (`lightlab code | head`). Used as `outln!(...)?`.
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($t)*)
+    }};
+}
+
+/// `print!` as [`outln`] is `println!`.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($t)*)
+    }};
+}
+
+/// Whether `e` comes from writing to a pipe whose reader has gone (`| head`): not a failure
+/// to report, only a reason to stop.
+pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 mod bench;
 mod code;
 mod compare;

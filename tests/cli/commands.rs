@@ -410,3 +410,30 @@ fn bench_writes_its_table_csv_json_and_plot() {
     let plot = image::open(out.join("gouraud-coarse.png")).unwrap();
     assert_eq!((plot.width(), plot.height()), (900, 560));
 }
+
+/// A reader that stops early (`lightlab code scene.toml | head`) ends the command quietly
+/// with SIGPIPE's status (141), not a panic; checked for `code`, `eval` and `compare`.
+#[test]
+fn a_closed_pipe_on_stdout_stops_quietly() {
+    let scene = root().join("assets/scenes/three-lights.toml");
+    let snap = root().join("tests/snapshots/three-lights.png");
+    let dir = tempfile::tempdir().unwrap();
+    let pts = dir.path().join("points.json");
+    std::fs::write(&pts, r#"[{"position":[0,0,1],"normal":[0,0,1]}]"#).unwrap();
+    let (scene, snap, pts) = (scene.to_str().unwrap(), snap.to_str().unwrap(), pts.to_str().unwrap());
+    let cases: [&[&str]; 3] = [&["code", scene], &["eval", scene, pts], &["compare", snap, snap]];
+    for args in cases {
+        // Standard output is a pipe whose reading end is closed before the command writes.
+        let mut child = bin()
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let err = stderr(&o);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert_eq!(o.status.code(), Some(141), "{args:?}: {err}");
+    }
+}
