@@ -67,6 +67,13 @@ impl Viewport {
                 // reference's unclamped values): the float target is not written.
                 renderer.set_draw_unclamped(false);
                 let info = s.adapter.get_info();
+                // A software rasteriser loads each uniform lane by lane; there the values are
+                // compiled in while they rest (the camera orbiting), and read from uniforms
+                // while they change. A hardware GPU reads uniforms at no cost and never waits
+                // for a pipeline to be built.
+                if info.device_type == wgpu::DeviceType::Cpu {
+                    renderer.set_bake_values(crate::gpu::BakeValues::WhenResting);
+                }
                 let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
                 adapter = format!("GPU {name} ({:?})", info.backend);
                 device_type = Some(info.device_type);

@@ -41,7 +41,7 @@ impl Headless {
         let gpu = create_headless()?;
         let mut renderer = Renderer::new(&gpu.device, &gpu.queue)?;
         // Fixed settings: the scene's values are compiled into the pipeline.
-        renderer.set_bake_values(true);
+        renderer.set_bake_values(super::BakeValues::Always);
         Ok(Headless {
             gpu,
             renderer,

@@ -44,6 +44,6 @@ pub use pipeline::{
     Specialisation, TERM_FROM_UNIFORM, shader_source,
 };
 pub use readback::{ReadbackTarget, read_texture};
-pub use renderer::{DrawOptions, Renderer};
+pub use renderer::{BakeValues, DrawOptions, Renderer};
 pub use shader_source::{Baked, specialised_source};
 pub use targets::{COLOR_FORMAT, DEPTH_FORMAT, UNCLAMPED_FORMATS};

@@ -44,6 +44,22 @@ impl Default for DrawOptions {
     }
 }
 
+/// When a renderer compiles the scene's light and material values into its pipeline
+/// ([`Renderer::set_bake_values`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BakeValues {
+    /// Always read them from uniforms: no pipeline is built for a change of value (right where
+    /// uniform loads are cheap, as on a hardware GPU).
+    #[default]
+    Never,
+    /// Every frame: right for a headless render of fixed settings.
+    Always,
+    /// When they are the same as in the previous frame: an interactive view on a software
+    /// rasteriser, where the camera orbits with the values at rest (baked) and a dragged
+    /// slider changes them every frame (uniforms, no pipeline per frame).
+    WhenResting,
+}
+
 /// Draws a [`Scene`] into its own colour, unclamped and depth targets.
 ///
 /// Use: [`Renderer::new`] once per device, [`Renderer::resize`] whenever the image size
@@ -70,11 +86,13 @@ pub struct Renderer {
     mesh_uploads: usize,
     /// Whether the pass draws the unclamped target (see [`Renderer::set_draw_unclamped`]).
     draw_unclamped: bool,
-    /// Whether specialised pipelines are built with the scene's values as constants (see
+    /// When specialised pipelines are built with the scene's values as constants (see
     /// [`Renderer::set_bake_values`]).
-    bake_values: bool,
+    bake_values: BakeValues,
     /// The values the current pipeline was built with.
     baked: Option<Baked>,
+    /// The values of the previous `prepare` (for [`BakeValues::WhenResting`]).
+    last_values: Option<Baked>,
     pipeline: Option<wgpu::RenderPipeline>,
     key: Option<PipelineKey>,
     clear: wgpu::Color,
@@ -134,8 +152,9 @@ impl Renderer {
             mesh_convex: false,
             mesh_uploads: 0,
             draw_unclamped: true,
-            bake_values: false,
+            bake_values: BakeValues::Never,
             baked: None,
+            last_values: None,
             pipeline: None,
             key: None,
             clear: wgpu::Color::BLACK,
@@ -288,9 +307,21 @@ impl Renderer {
         // reads no further), at least one so that the write is never empty.
         let (lights, count) = LightsUniform::from_scene(scene);
         let uniforms = FrameUniforms::new(scene, &frame.view_projection, count, opts.term, opts.encoding);
-        let baked = (self.bake_values && key.specialisation.is_some())
+        let values = (self.bake_values != BakeValues::Never && key.specialisation.is_some())
             .then(|| Baked::new(&lights.items[..(count as usize).min(MAX_LIGHTS)], &uniforms))
             .flatten();
+        let baked = match self.bake_values {
+            BakeValues::Never => None,
+            BakeValues::Always => values,
+            // Baked once the values are those of the previous frame: while a slider moves they
+            // change every frame and the uniform-fed pipeline draws; while the camera orbits
+            // they stay, and one pipeline is built for them.
+            BakeValues::WhenResting => {
+                let resting = values.is_some() && values == self.last_values;
+                self.last_values = values.clone();
+                if resting { values } else { None }
+            }
+        };
         if self.key != Some(key) || self.baked != baked || self.pipeline.is_none() {
             self.pipeline = Some(self.pipelines.get(device, &key, baked.as_ref())?.clone());
             self.key = Some(key);
@@ -404,13 +435,13 @@ impl Renderer {
             .map(|t| &t.unclamped_view)
     }
 
-    /// Whether the following `prepare`s build specialised pipelines with the scene's light and
-    /// material values as shader constants (default false). On, a software rasteriser draws
-    /// much faster (no uniform loads per pixel: see `gpu::shader_source`), the image is the
-    /// same, and every change of a value builds a pipeline (the last [`super::MAX_BAKED`] are
-    /// kept): right for a headless render of fixed settings, not for a slider being dragged.
-    pub fn set_bake_values(&mut self, on: bool) {
-        self.bake_values = on;
+    /// When the following `prepare`s build specialised pipelines with the scene's light and
+    /// material values as shader constants (default [`BakeValues::Never`]). Baked, a software
+    /// rasteriser draws much faster (no uniform loads per pixel: see `gpu::shader_source`), the
+    /// image is the same, and each new set of values builds a pipeline (the last
+    /// [`super::MAX_BAKED`] are kept).
+    pub fn set_bake_values(&mut self, when: BakeValues) {
+        self.bake_values = when;
     }
 
     /// Whether the following `prepare`s set the pass to draw the unclamped target (default

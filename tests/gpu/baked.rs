@@ -6,7 +6,9 @@
 use std::path::Path;
 
 use lightlab::gpu::uniforms::{FrameUniforms, LightsUniform};
-use lightlab::gpu::{Baked, DrawOptions, GpuImage, Headless, MAX_BAKED, Specialisation, specialised_source};
+use lightlab::gpu::{
+    BakeValues, Baked, DrawOptions, GpuImage, Headless, MAX_BAKED, Specialisation, specialised_source,
+};
 use lightlab::mesh::{self, Mesh};
 use lightlab::scene::{self, Scene, Shading};
 use lightlab::shading::{Model, Rgb, Term};
@@ -19,7 +21,8 @@ fn headless() -> Headless {
 }
 
 fn draw(g: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, bake: bool) -> GpuImage {
-    g.renderer.set_bake_values(bake);
+    g.renderer
+        .set_bake_values(if bake { BakeValues::Always } else { BakeValues::Never });
     g.render_image(scene, mesh, SIZE, SIZE, opts, true)
         .unwrap_or_else(|e| panic!("render: {e}"))
 }
@@ -219,7 +222,59 @@ fn a_baked_value_edit_builds_one_pipeline_and_the_cache_stays_bounded() {
     s.material.shininess = 10.0;
     let before = g.renderer.pipelines_built();
     let again = render(&mut g, &s);
-    g.renderer.set_bake_values(false);
+    g.renderer.set_bake_values(BakeValues::Never);
     assert_eq!(render(&mut g, &s), again, "baked after eviction = uniform-fed");
     println!("pipelines built: {before} after {} value sets", MAX_BAKED + 6);
+}
+
+/// `BakeValues::WhenResting`, the explorer's mode on a software rasteriser: while a value
+/// changes every frame no pipeline is built for it; once a frame repeats the previous one's
+/// values (the camera orbiting) one baked pipeline is built and kept while the camera moves;
+/// every frame draws what the uniform-fed pipeline draws.
+#[test]
+fn resting_values_are_baked_once_and_moving_ones_never() {
+    let mut g = headless();
+    let scene = scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/three-lights.toml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
+    let opts = DrawOptions::default();
+    let render = |g: &mut Headless, s: &Scene| g.render_image(s, &mesh, SIZE, SIZE, &opts, false).expect("render").rgb8;
+    let uniform_fed = |g: &mut Headless, s: &Scene| {
+        g.renderer.set_bake_values(BakeValues::Never);
+        let img = render(g, s);
+        g.renderer.set_bake_values(BakeValues::WhenResting);
+        img
+    };
+    g.renderer.set_bake_values(BakeValues::WhenResting);
+    render(&mut g, &scene);
+    let built = g.renderer.pipelines_built();
+    // A slider dragged over 12 frames: new values each frame, no pipeline built.
+    for i in 0..12 {
+        let mut s = scene.clone();
+        s.material.shininess = 20.0 + 3.0 * i as f64;
+        let img = render(&mut g, &s);
+        assert_eq!(
+            g.renderer.pipelines_built(),
+            built,
+            "frame {i} of the drag built a pipeline"
+        );
+        assert_eq!(img, uniform_fed(&mut g, &s), "frame {i} of the drag");
+    }
+    // Then the camera orbits with the values at rest: one pipeline, for all 8 frames.
+    let mut s = scene.clone();
+    s.material.shininess = 40.0;
+    render(&mut g, &s);
+    let mut orbit_built = None;
+    for i in 0..8 {
+        s.camera.eye = glam::DVec3::new(3.0 * (i as f64 * 0.2).sin(), 0.8, 3.0 * (i as f64 * 0.2).cos());
+        let img = render(&mut g, &s);
+        let now = g.renderer.pipelines_built();
+        assert!(now > built, "the resting values were not baked");
+        assert_eq!(
+            *orbit_built.get_or_insert(now),
+            now,
+            "orbit frame {i} built another pipeline"
+        );
+        assert_eq!(img, uniform_fed(&mut g, &s), "orbit frame {i}");
+    }
 }

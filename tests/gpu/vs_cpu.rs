@@ -320,7 +320,11 @@ fn shipped_scenes_every_shading_mode() {
     // Both ways a specialised pipeline gets its values: baked in as constants (the headless
     // path's default) and read from the uniforms (the explorer's).
     for bake in [true, false] {
-        gpu.renderer.set_bake_values(bake);
+        gpu.renderer.set_bake_values(if bake {
+            lightlab::gpu::BakeValues::Always
+        } else {
+            lightlab::gpu::BakeValues::Never
+        });
         for (name, scene, mesh) in shipped_scenes() {
             for shading in Shading::ALL {
                 let mut scene = scene.clone();
@@ -606,7 +610,7 @@ fn specialised_and_all_features_agree() {
 fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     let mut gpu = gpu();
     // The explorer's way: values through the uniforms (baked pipelines: tests/gpu/baked.rs).
-    gpu.renderer.set_bake_values(false);
+    gpu.renderer.set_bake_values(lightlab::gpu::BakeValues::Never);
     let (_, scene, mesh) = shipped_scenes()
         .into_iter()
         .find(|(n, ..)| n.starts_with("three"))

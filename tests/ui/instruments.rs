@@ -237,7 +237,11 @@ fn term_images_sum_to_the_full_image_gpu() {
         other => panic!("this check needs a float unclamped target, the device gave {other:?}"),
     };
     for (bake, rel) in [(false, rel), (true, rel.max(1e-4))] {
-        gpu.renderer.set_bake_values(bake);
+        gpu.renderer.set_bake_values(if bake {
+            lightlab::gpu::BakeValues::Always
+        } else {
+            lightlab::gpu::BakeValues::Never
+        });
         for (name, s) in sum_check_scenes() {
             let m = mesh_of(&s);
             let mut images = Vec::new();
