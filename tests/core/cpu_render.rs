@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use lightlab::cpu::{RenderOptions, render, render_rgb8};
+use lightlab::cpu::{RenderOptions, render, render_rgb8, render_rgb8_banded};
 use lightlab::output::Encoding;
 use lightlab::{mesh, scene};
 
@@ -70,10 +70,29 @@ fn straight_to_rgb8_equals_render_then_encode() {
                 (Encoding::Linear, s.background),
                 (Encoding::Srgb, glam::DVec3::new(0.2, 0.5, 0.9)),
             ] {
+                let want = img.to_rgb8(bg, enc);
                 assert!(
-                    render_rgb8(&s, &m, &opts(w, h), bg, enc) == img.to_rgb8(bg, enc),
+                    render_rgb8(&s, &m, &opts(w, h), bg, enc) == want,
                     "{name} {w}x{h} {enc:?}"
                 );
+                // Band by band (as the command line streams its PNG): every row once, the
+                // same bytes.
+                let mut banded = vec![None; want.len()];
+                let bands = std::sync::Mutex::new(Vec::new());
+                render_rgb8_banded(&s, &m, &opts(w, h), bg, enc, |row, rgb| {
+                    bands.lock().unwrap().push((row, rgb))
+                });
+                for (row, rgb) in bands.into_inner().unwrap() {
+                    let at = row as usize * w as usize * 3;
+                    for (k, b) in rgb.into_iter().enumerate() {
+                        assert!(
+                            banded[at + k].replace(b).is_none(),
+                            "{name} {w}x{h}: row {row} given twice"
+                        );
+                    }
+                }
+                let banded: Option<Vec<u8>> = banded.into_iter().collect();
+                assert!(banded == Some(want), "{name} {w}x{h} {enc:?}: banded");
             }
         }
     }
