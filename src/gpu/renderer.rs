@@ -268,8 +268,9 @@ impl Renderer {
             self.mesh_fingerprint = None;
             self.mesh = GpuMesh::upload(device, mesh)?;
             self.mesh_bounds = mesh.bounds();
-            self.mesh_closed = mesh.encloses_volume();
-            self.mesh_convex = self.mesh_closed && mesh.is_convex_solid();
+            let solid = mesh.solid();
+            self.mesh_closed = solid != crate::mesh::Solid::Open;
+            self.mesh_convex = solid == crate::mesh::Solid::Convex;
             self.mesh_fingerprint = Some(fingerprint);
             self.mesh_uploads += 1;
         }

@@ -7,6 +7,7 @@ mod shapes;
 
 use glam::DVec3;
 
+pub use closed::Solid;
 pub use faces::{Face, face};
 pub use obj::{MAX_OBJ_BYTES, MAX_TRIANGLES, MeshError, load_obj, parse_obj};
 pub use shapes::{analytic_normal, build_shape};
