@@ -14,6 +14,21 @@ fn run(args: &[&str]) -> Output {
         .expect("the lightlab binary runs")
 }
 
+/// `lightlab render --lesson LESSON -o OUT --backend cpu --size SIZE`.
+fn render_lesson(lesson: &str, out: &str, size: &str) -> Output {
+    run(&[
+        "render",
+        "--lesson",
+        lesson,
+        "-o",
+        out,
+        "--backend",
+        "cpu",
+        "--size",
+        size,
+    ])
+}
+
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
@@ -113,17 +128,7 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
     let lesson = lightlab::lesson::load(&lesson_dir).unwrap_or_else(|e| panic!("{e}"));
     let d = tempfile::tempdir().expect("tempdir");
     let out = d.path().join("lesson-out");
-    let o = run(&[
-        "render",
-        "--lesson",
-        s(&lesson_dir),
-        "-o",
-        s(&out),
-        "--backend",
-        "cpu",
-        "--size",
-        "96x96",
-    ]);
+    let o = render_lesson(s(&lesson_dir), s(&out), "96x96");
     assert!(o.status.success(), "{}", stderr(&o));
     let mut expected: Vec<String> = (0..lesson.len())
         .map(|i| format!("{}.png", lesson.file_stem(i)))
@@ -140,17 +145,7 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
     assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
     // The lesson file itself may be given instead of its folder.
     let out2 = d.path().join("by-file");
-    let o = run(&[
-        "render",
-        "--lesson",
-        s(&lesson_dir.join("lesson.toml")),
-        "-o",
-        s(&out2),
-        "--backend",
-        "cpu",
-        "--size",
-        "32x32",
-    ]);
+    let o = render_lesson(s(&lesson_dir.join("lesson.toml")), s(&out2), "32x32");
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(listing(&out2).len(), lesson.len() + 2);
 }
@@ -219,17 +214,7 @@ fn a_broken_scene_or_lesson_writes_nothing() {
     )
     .expect("write");
     std::fs::write(lesson.join("a.md"), "A.\n").expect("write");
-    let o = run(&[
-        "render",
-        "--lesson",
-        s(&lesson),
-        "-o",
-        s(&out),
-        "--backend",
-        "cpu",
-        "--size",
-        "16x16",
-    ]);
+    let o = render_lesson(s(&lesson), s(&out), "16x16");
     assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
     assert!(
@@ -360,17 +345,7 @@ fn the_lesson_handout_holds_every_steps_title_numbers_and_equation() {
     let d = tempfile::tempdir().expect("tempdir");
     let out = d.path().join("handout");
     let size = 120u32;
-    let o = run(&[
-        "render",
-        "--lesson",
-        s(&lesson_dir),
-        "-o",
-        s(&out),
-        "--backend",
-        "cpu",
-        "--size",
-        &format!("{size}x{size}"),
-    ]);
+    let o = render_lesson(s(&lesson_dir), s(&out), &format!("{size}x{size}"));
     assert!(o.status.success(), "{}", stderr(&o));
     let html = std::fs::read_to_string(out.join("handout.html")).expect("handout.html");
     // Self-contained: nothing is fetched (no URL other than inline data).

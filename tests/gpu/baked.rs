@@ -27,6 +27,21 @@ fn draw(g: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, bake: 
         .unwrap_or_else(|e| panic!("render: {e}"))
 }
 
+/// The shipped three-lights scene and its mesh.
+fn three_lights() -> (Scene, Mesh) {
+    let scene = scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/three-lights.toml"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
+    (scene, mesh)
+}
+
+/// The RGB8 image of `scene` with the renderer's bake setting as it stands.
+fn rgb8(g: &mut Headless, scene: &Scene, mesh: &Mesh) -> Vec<u8> {
+    g.render_image(scene, mesh, SIZE, SIZE, &DrawOptions::default(), false)
+        .expect("render")
+        .rgb8
+}
+
 /// Baked and uniform-fed: the unclamped values agree to 1e-4 relative or 1% of an 8-bit step
 /// (whichever is larger), since the driver may fuse and fold the constant products
 /// differently: each f32 operation rounds at 6e-8 relative, and a power x^e multiplies the
@@ -185,11 +200,8 @@ fn every_specialised_source_validates_and_unrolls_one_call_per_light() {
 #[test]
 fn a_baked_value_edit_builds_one_pipeline_and_the_cache_stays_bounded() {
     let mut g = headless();
-    let scene = scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/three-lights.toml"))
-        .unwrap_or_else(|e| panic!("{e}"));
-    let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
-    let opts = DrawOptions::default();
-    let render = |g: &mut Headless, s: &Scene| g.render_image(s, &mesh, SIZE, SIZE, &opts, false).expect("render").rgb8;
+    let (scene, mesh) = three_lights();
+    let render = |g: &mut Headless, s: &Scene| rgb8(g, s, &mesh);
     let first = render(&mut g, &scene);
     let built = g.renderer.pipelines_built();
     let mut edited = scene.clone();
@@ -234,11 +246,8 @@ fn a_baked_value_edit_builds_one_pipeline_and_the_cache_stays_bounded() {
 #[test]
 fn resting_values_are_baked_once_and_moving_ones_never() {
     let mut g = headless();
-    let scene = scene::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/three-lights.toml"))
-        .unwrap_or_else(|e| panic!("{e}"));
-    let mesh = mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
-    let opts = DrawOptions::default();
-    let render = |g: &mut Headless, s: &Scene| g.render_image(s, &mesh, SIZE, SIZE, &opts, false).expect("render").rgb8;
+    let (scene, mesh) = three_lights();
+    let render = |g: &mut Headless, s: &Scene| rgb8(g, s, &mesh);
     let uniform_fed = |g: &mut Headless, s: &Scene| {
         g.renderer.set_bake_values(BakeValues::Never);
         let img = render(g, s);
