@@ -53,6 +53,9 @@ pub struct OverlayInputs<'a> {
     pub eye: DVec3,
     /// The object's mesh.
     pub mesh: &'a Mesh,
+    /// Whether `mesh` encloses a volume ([`Mesh::encloses_volume`]): then only what faces the
+    /// eye is drawn.
+    pub closed: bool,
 }
 
 /// Where `p` (world) lands in `rect`, or `None` behind the near plane.
@@ -80,8 +83,8 @@ pub fn draw(painter: &Painter, on: MeshOverlay, inputs: &OverlayInputs<'_>) -> u
         view_projection: vp,
         eye,
         mesh,
+        closed,
     } = *inputs;
-    let closed = mesh.encloses_volume();
     let screen: Vec<Option<Pos2>> = mesh.positions.iter().map(|&p| project(&vp, rect, p)).collect();
     let mut lines = 0;
     if on.wireframe && mesh.indices.len() / 3 * 3 <= MAX_LINES {

@@ -10,6 +10,8 @@ use crate::scene::{Object, Shape};
 pub struct MeshCache {
     object: Option<Object>,
     full: Option<Result<Arc<Mesh>, String>>,
+    /// `Mesh::encloses_volume` of the full mesh, once asked.
+    full_closed: Option<bool>,
     coarse: Option<Arc<Mesh>>,
 }
 
@@ -31,12 +33,23 @@ impl MeshCache {
             Object::Obj { .. } => full.as_ref().ok().cloned(),
         };
         self.full = Some(full);
+        self.full_closed = None;
     }
 
     /// The object's mesh, or why it could not be built.
     pub fn full(&mut self, object: &Object) -> Result<Arc<Mesh>, String> {
         self.refresh(object);
         self.full.clone().unwrap_or_else(|| Err("no mesh".into()))
+    }
+
+    /// Whether the object's full mesh encloses a volume ([`Mesh::encloses_volume`], worked
+    /// out once per mesh, not per frame); false when it could not be built.
+    pub fn full_closed(&mut self, object: &Object) -> bool {
+        self.refresh(object);
+        let full = &self.full;
+        *self
+            .full_closed
+            .get_or_insert_with(|| matches!(full, Some(Ok(m)) if m.encloses_volume()))
     }
 
     /// A mesh of at most a few thousand triangles for the world view's painter.

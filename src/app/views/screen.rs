@@ -180,6 +180,7 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             view_projection: frame.view_projection,
             eye: shown.camera.eye,
             mesh: &mesh,
+            closed: meshes.full_closed(&shown.object),
         };
         mesh_overlay::draw(&painter, look.overlay, &inputs);
     }
