@@ -423,14 +423,16 @@ fn a_closed_pipe_on_stdout_stops_quietly() {
     let (scene, snap, pts) = (scene.to_str().unwrap(), snap.to_str().unwrap(), pts.to_str().unwrap());
     let cases: [&[&str]; 3] = [&["code", scene], &["eval", scene, pts], &["compare", snap, snap]];
     for args in cases {
-        // Standard output is a pipe whose reading end is closed before the command writes.
-        let mut child = bin()
+        // Standard output is a pipe whose reading end is closed before the command starts,
+        // so its first write fails whatever the scheduling.
+        let (reader, writer) = std::io::pipe().unwrap();
+        drop(reader);
+        let child = bin()
             .args(args)
-            .stdout(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::from(writer))
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap();
-        drop(child.stdout.take());
         let o = child.wait_with_output().unwrap();
         let err = stderr(&o);
         assert!(!err.contains("panicked"), "{args:?}: {err}");
