@@ -181,6 +181,11 @@ fn shininess() -> f32 {
     return frame.shininess;
 }
 
+// c^shininess for 0 < c ≤ 1, as the straight-line path (GUARDS false) takes it.
+fn specular_power(c: f32) -> f32 {
+    return exp(shininess() * log(c));
+}
+
 fn base_ambient() -> vec3<f32> {
     return frame.base_ambient.rgb;
 }
@@ -478,7 +483,7 @@ fn add_light_straight(t: ptr<function, Terms>, light: LightUniform, kind: u32, p
         let on = n_dot_l > 0.0 && scale > 0.0;
         let r = 2.0 * n_dot_l * n - l;
         let c = min(dot(v, r), 1.0);
-        let power = select(0.0, select(exp(e * log(c)), 1.0, e == 0.0), c > 0.0);
+        let power = select(0.0, select(specular_power(c), 1.0, e == 0.0), c > 0.0);
         (*t).diffuse = (*t).diffuse + select(0.0, scale * n_dot_l, on) * light.diffuse.rgb;
         let spec = on && any(v != vec3<f32>(0.0));
         (*t).specular = (*t).specular + select(0.0, scale * power, spec) * light.specular.rgb;
@@ -490,7 +495,7 @@ fn add_light_straight(t: ptr<function, Terms>, light: LightUniform, kind: u32, p
         let l_plus_v = l + v;
         let lv2 = dot(l_plus_v, l_plus_v);
         let c = min(dot(n, l_plus_v * inverseSqrt(lv2)), 1.0);
-        let power = select(select(0.0, exp(e * log(c)), c > 0.0), 1.0, e == 0.0);
+        let power = select(select(0.0, specular_power(c), c > 0.0), 1.0, e == 0.0);
         (*t).ambient = (*t).ambient + select(0.0, scale, on) * light.ambient.rgb;
         (*t).diffuse = (*t).diffuse + select(0.0, scale * n_dot_l, lit) * light.diffuse.rgb;
         let spec = lit && lv2 >= HALF_VECTOR_MIN * HALF_VECTOR_MIN;

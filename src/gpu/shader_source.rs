@@ -1,6 +1,8 @@
 //! The WGSL source of a specialised pipeline: `lighting.wgsl` + `scene.wgsl` with the packed
 //! lights unrolled, one call per light at a constant index, and, for a pipeline built for one
-//! scene's values ([`Baked`]), the lights and the material as WGSL constants.
+//! scene's values ([`Baked`]), the lights and the material as WGSL constants, with a whole
+//! shininess taken by repeated squaring instead of `exp(e·ln c)` (llvmpipe's exp and log are
+//! polynomials of some thirty operations each; 50 is five squarings and two products).
 //!
 //! Why: a SIMD software rasteriser (Mesa's llvmpipe, behind lavapipe) loads a uniform at a
 //! loop-varying index, or any uniform in a fragment shader, lane by lane (a gather with a
@@ -113,13 +115,44 @@ impl Baked {
     fn material_wgsl(&self) -> String {
         let m = self.material.map(f32::from_bits);
         format!(
-            "fn shininess() -> f32 {{\n    return {};\n}}\n\nfn base_ambient() -> vec3<f32> {{\n    return {};\n}}\n\n\
+            "fn shininess() -> f32 {{\n    return {};\n}}\n\n{}\nfn base_ambient() -> vec3<f32> {{\n    return {};\n}}\n\n\
              fn emission() -> vec3<f32> {{\n    return {};\n}}\n",
             literal(m[0]),
+            specular_power_wgsl(m[0]),
             vec3([m[1], m[2], m[3]]),
             vec3([m[4], m[5], m[6]])
         )
     }
+}
+
+/// The largest shininess whose power a baked pipeline takes by repeated squaring.
+pub const SQUARED_POWER_MAX: u32 = 1024;
+
+/// `fn specular_power(c)` for a baked shininess `e`: for a whole `e` in 1..=[`SQUARED_POWER_MAX`]
+/// the product of c's repeated squares (at most 10 squarings and 10 products, each rounding at
+/// 6e-8 relative, so within e·6e-8 of c^e), else `exp(e·ln c)` as the uniform-fed pipeline.
+fn specular_power_wgsl(e: f32) -> String {
+    let whole = e >= 1.0 && e <= SQUARED_POWER_MAX as f32 && e.fract() == 0.0;
+    if !whole {
+        return "fn specular_power(c: f32) -> f32 {\n    return exp(shininess() * log(c));\n}\n".to_string();
+    }
+    let n = e as u32;
+    let mut body = String::from("    let c1 = c;\n");
+    let mut factors = Vec::new();
+    let mut bit = 1u32;
+    while bit <= n {
+        if bit > 1 {
+            body.push_str(&format!("    let c{bit} = c{h} * c{h};\n", h = bit / 2));
+        }
+        if n & bit != 0 {
+            factors.push(format!("c{bit}"));
+        }
+        bit <<= 1;
+    }
+    format!(
+        "fn specular_power(c: f32) -> f32 {{\n{body}    return {};\n}}\n",
+        factors.join(" * ")
+    )
 }
 
 /// `source` with the lines from `// @<name> begin` to `// @<name> end` (both kept) replaced by
@@ -167,7 +200,55 @@ pub fn specialised_source(spec: &Specialisation, baked: Option<&Baked>) -> Resul
 
 #[cfg(test)]
 mod tests {
-    use super::literal;
+    use super::{SQUARED_POWER_MAX, literal, specular_power_wgsl};
+
+    /// Runs the straight-line `let cK = cH * cH;` … `return cA * cB;` body that
+    /// `specular_power_wgsl` writes, in f32 as the shader does. `None` for the exp/log form.
+    fn run_chain(text: &str, c: f32) -> Option<f32> {
+        if text.contains("exp(") {
+            return None;
+        }
+        let mut vars = std::collections::HashMap::new();
+        for line in text.lines().map(str::trim) {
+            if let Some(rest) = line.strip_prefix("let ") {
+                let (name, expr) = rest.trim_end_matches(';').split_once(" = ").expect("let x = e");
+                let value = expr
+                    .split(" * ")
+                    .map(|f| if f == "c" { c } else { vars[f] })
+                    .product::<f32>();
+                vars.insert(name.to_string(), value);
+            } else if let Some(expr) = line.strip_prefix("return ") {
+                return Some(expr.trim_end_matches(';').split(" * ").map(|f| vars[f]).product());
+            }
+        }
+        panic!("no return in {text}")
+    }
+
+    /// Every whole exponent 1..=1024 is taken by squaring, within e·1.2e-7 relative of c^e
+    /// (c^e computed in f64 from the same f32 c; two roundings of 6e-8 per step, at most 20
+    /// steps each doubling what came before), with at most 10 squarings and 10 products;
+    /// 0, fractions, 1025 and above keep exp(e·ln c).
+    #[test]
+    fn whole_exponents_are_taken_by_repeated_squaring() {
+        for n in 1..=SQUARED_POWER_MAX {
+            let text = specular_power_wgsl(n as f32);
+            assert!(text.matches('*').count() <= 20, "{n}: {text}");
+            for c in [1.0f32, 0.999_9, 0.99, 0.9, 0.7, 0.5, 0.1] {
+                let got = run_chain(&text, c).unwrap_or_else(|| panic!("{n} not squared: {text}"));
+                let want = (c as f64).powi(n as i32);
+                let err = (got as f64 - want).abs();
+                assert!(
+                    err <= n as f64 * 1.2e-7 * want || want < 1e-30,
+                    "{c}^{n}: {got} against {want}"
+                );
+            }
+        }
+        assert_eq!(run_chain(&specular_power_wgsl(50.0), 0.5), Some(0.5f32.powi(50)));
+        assert!(specular_power_wgsl(50.0).contains("return c2 * c16 * c32;"));
+        for e in [0.0, 0.5, 49.5, 1025.0, 4096.0, 1e30] {
+            assert_eq!(run_chain(&specular_power_wgsl(e), 0.5), None, "{e}");
+        }
+    }
 
     /// Every f32 written as a literal reads back (as WGSL does: an abstract float, f64, then
     /// converted to f32) as the same bits: checked on a spread of bit patterns covering

@@ -127,6 +127,31 @@ fn baked_pipelines_draw_what_uniform_fed_ones_draw_on_random_scenes() {
     );
 }
 
+/// A whole shininess is taken by repeated squaring in a baked pipeline
+/// (`shader_source::SQUARED_POWER_MAX`) and by exp(e·ln c) in the uniform-fed one: both draw
+/// the same, within `same_pixels`' bound, from 1 to past the squaring's end and at a fraction,
+/// in both models and shadings. (The shipped three-lights scene reaches the straight-line
+/// code that takes the power.)
+#[test]
+fn a_whole_shininess_squared_draws_what_exp_log_draws() {
+    let mut g = headless();
+    let (base, mesh) = three_lights();
+    let (mut cases, mut differ) = (0, 0);
+    for shininess in [1.0, 2.0, 3.0, 7.0, 50.0, 127.0, 128.0, 513.0, 1000.0, 50.5] {
+        for model in [Model::Textbook, Model::OpenGl] {
+            for shading in [Shading::Pixel, Shading::Vertex] {
+                let mut s = base.clone();
+                (s.material.shininess, s.model, s.shading) = (shininess, model, shading);
+                let label = format!("shininess {shininess} {model:?} {shading:?}");
+                differ +=
+                    same_pixels(&mut g, &label, &s, &mesh, &DrawOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+                cases += 1;
+            }
+        }
+    }
+    println!("{cases} shininess cases at {SIZE}²: {differ} bytes differ by 1 step");
+}
+
 fn validate(label: &str, source: &str) {
     let module =
         naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{label}: {}", e.emit_to_string(source)));
