@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use crate::mesh::{self, Mesh};
+use crate::mesh::{self, Mesh, Solid};
 use crate::scene::{Object, Shape};
 
 /// The full-detail mesh the renderers draw and a coarse one for the world view.
@@ -10,8 +10,8 @@ use crate::scene::{Object, Shape};
 pub struct MeshCache {
     object: Option<Object>,
     full: Option<Result<Arc<Mesh>, String>>,
-    /// `Mesh::encloses_volume` of the full mesh, once asked.
-    full_closed: Option<bool>,
+    /// `Mesh::solid` of the full mesh, once asked.
+    full_solid: Option<Solid>,
     coarse: Option<Arc<Mesh>>,
 }
 
@@ -33,7 +33,7 @@ impl MeshCache {
             Object::Obj { .. } => full.as_ref().ok().cloned(),
         };
         self.full = Some(full);
-        self.full_closed = None;
+        self.full_solid = None;
     }
 
     /// The object's mesh, or why it could not be built.
@@ -42,14 +42,15 @@ impl MeshCache {
         self.full.clone().unwrap_or_else(|| Err("no mesh".into()))
     }
 
-    /// Whether the object's full mesh encloses a volume ([`Mesh::encloses_volume`], worked
-    /// out once per mesh, not per frame); false when it could not be built.
-    pub fn full_closed(&mut self, object: &Object) -> bool {
+    /// What kind of solid the object's full mesh is ([`Mesh::solid`], worked out once per
+    /// mesh, not per frame); open when it could not be built.
+    pub fn full_solid(&mut self, object: &Object) -> Solid {
         self.refresh(object);
         let full = &self.full;
-        *self
-            .full_closed
-            .get_or_insert_with(|| matches!(full, Some(Ok(m)) if m.encloses_volume()))
+        *self.full_solid.get_or_insert_with(|| match full {
+            Some(Ok(m)) => m.solid(),
+            _ => Solid::Open,
+        })
     }
 
     /// A mesh of at most a few thousand triangles for the world view's painter.

@@ -6,7 +6,9 @@ use glam::{DQuat, DVec3};
 
 use crate::app::action::Action;
 use crate::app::instruments::Instruments;
-use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs};
+use std::sync::Arc;
+
+use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs, Visibility};
 use crate::app::meshes::MeshCache;
 use crate::app::viewport::Viewport;
 use crate::gpu::DrawOptions;
@@ -175,12 +177,29 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         && let Ok(mesh) = meshes.full(&shown.object)
     {
         let frame = crate::cpu::scene_frame(&shown, &mesh, size[0], size[1]);
+        let solid = meshes.full_solid(&shown.object);
+        // What a non-convex mesh hides, from the coarse mesh, remade only when the camera, the
+        // view or the mesh changes.
+        let coarse = meshes.coarse(&shown.object).filter(|c| Visibility::needed(solid, c));
+        let visibility = coarse.map(|coarse| {
+            let id = ui.scope_id().with("overlay visibility");
+            let cached: Option<Arc<Visibility>> = ui.data(|d| d.get_temp(id));
+            match cached {
+                Some(v) if v.is_for(&shown, &coarse, rect) => v,
+                _ => {
+                    let v = Arc::new(Visibility::new(&shown, &coarse, rect));
+                    ui.data_mut(|d| d.insert_temp(id, v.clone()));
+                    v
+                }
+            }
+        });
         let inputs = OverlayInputs {
             rect,
             view_projection: frame.view_projection,
             eye: shown.camera.eye,
             mesh: &mesh,
-            closed: meshes.full_closed(&shown.object),
+            solid,
+            visibility: visibility.as_deref(),
         };
         mesh_overlay::draw(&painter, look.overlay, &inputs);
     }
