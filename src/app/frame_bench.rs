@@ -3,7 +3,8 @@
 //! statistics go to stderr and the window closes.
 //!
 //! To see where a frame goes, `LIGHTLAB_BENCH_VIEWS=screen,world,command` (any of them) shows
-//! only those views, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still (the screen view's
+//! only those views, `LIGHTLAB_BENCH_INSTRUMENTS=Inspector` (or another tab's title) opens the
+//! instruments' dock on that tab, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still (the screen view's
 //! image is then not rendered again; egui still draws the whole window every frame).
 
 use std::time::Instant;
@@ -15,6 +16,8 @@ pub struct FrameBench {
     frames: usize,
     /// The views to show, when `LIGHTLAB_BENCH_VIEWS` names them.
     pub views: Option<super::state::Views>,
+    /// The instruments' tab to open, when `LIGHTLAB_BENCH_INSTRUMENTS` names one by its title.
+    pub instruments: Option<super::instruments::InstrumentTab>,
     /// Whether the camera orbits (`LIGHTLAB_BENCH_STILL` unset).
     orbit: bool,
     times: Vec<f64>,
@@ -43,9 +46,15 @@ impl FrameBench {
                 command: has("command"),
             }
         });
+        let instruments = std::env::var("LIGHTLAB_BENCH_INSTRUMENTS").ok().and_then(|t| {
+            super::instruments::InstrumentTab::ALL
+                .into_iter()
+                .find(|tab| tab.title().eq_ignore_ascii_case(t.trim()))
+        });
         Some(Self {
             frames,
             views,
+            instruments,
             orbit: std::env::var_os("LIGHTLAB_BENCH_STILL").is_none(),
             times: Vec::new(),
             last: None,

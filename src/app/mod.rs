@@ -152,6 +152,10 @@ impl App {
         if let Some(views) = bench.as_ref().and_then(|b| b.views) {
             state.views = views;
         }
+        if let Some(tab) = bench.as_ref().and_then(|b| b.instruments) {
+            state.instruments.open = true;
+            state.instruments.tab = tab;
+        }
         let viewport = Viewport::new(render_state);
         let status = match &viewport.error {
             Some(e) => e.clone(),
@@ -444,7 +448,8 @@ impl App {
 /// Environment: `LIGHTLAB_FRESH=1` neither restores nor stores the state; `LIGHTLAB_BENCH_FRAMES=N`
 /// renders N frames (orbiting the camera), prints frame-time statistics to stderr and quits;
 /// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights; `LIGHTLAB_BENCH_VIEWS` (e.g.
-/// `screen,world`) shows only those views and `LIGHTLAB_BENCH_STILL=1` keeps the camera still,
+/// `screen,world`) shows only those views, `LIGHTLAB_BENCH_INSTRUMENTS=Terms` (a tab's title)
+/// opens the instruments on that tab, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still,
 /// so that the frame can be taken apart (see [`frame_bench`]).
 pub fn run() -> eframe::Result {
     let started = Instant::now();

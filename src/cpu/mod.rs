@@ -13,7 +13,9 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Facing, Lighting, Material, Rgb, SurfacePoint, Term, Viewer, evaluate_with_view, view_vector};
+use crate::shading::{
+    Facing, Lighting, Material, PointTerms, Rgb, SurfacePoint, Term, Viewer, evaluate_with_view, view_vector,
+};
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -38,7 +40,6 @@ impl Default for RenderOptions {
     }
 }
 
-/// The model at one point: (unclamped, clamped) colour of `term`.
 /// The viewer, and its view vector where it is the same at every point (an infinite viewer).
 struct ViewOf {
     viewer: Viewer,
@@ -52,15 +53,15 @@ impl ViewOf {
     }
 }
 
-fn shade_point(
+/// The model at one point, every term (unclamped).
+fn evaluate_point(
     lighting: &Lighting,
     viewer: &ViewOf,
     material: &Material,
     p: DVec3,
     n: DVec3,
     facing: Facing,
-    term: Term,
-) -> (Rgb, Rgb) {
+) -> PointTerms {
     let point = SurfacePoint {
         position: p,
         normal: n,
@@ -71,7 +72,20 @@ fn shade_point(
         Some(v) => v,
         None => view_vector(&viewer.viewer, p),
     };
-    let v = evaluate_with_view(lighting, material, &point, view, |_| {}).term(term);
+    evaluate_with_view(lighting, material, &point, view, |_| {})
+}
+
+/// The model at one point: (unclamped, clamped) colour of `term`.
+fn shade_point(
+    lighting: &Lighting,
+    viewer: &ViewOf,
+    material: &Material,
+    p: DVec3,
+    n: DVec3,
+    facing: Facing,
+    term: Term,
+) -> (Rgb, Rgb) {
+    let v = evaluate_point(lighting, viewer, material, p, n, facing).term(term);
     (v, v.clamp(Rgb::ZERO, Rgb::ONE))
 }
 
@@ -84,6 +98,53 @@ fn shade_point(
 /// centroid with its face normal ([`crate::mesh::face`]), and fills the triangle with it.
 pub fn render(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
     render_with(scene, mesh, opts, false)
+}
+
+/// Every term of `scene` at once, in [`Term::ALL`] order: value for value the images
+/// [`render`] gives term by term, from one scan of the mesh and, for per-pixel shading, one
+/// evaluation of the model per pixel (the explorer's instruments read all five).
+pub fn render_terms(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> [Image; 5] {
+    let scene = &*scene.in_world();
+    let shaders = Term::ALL.map(|term| FragmentShader::new(scene, mesh, term, false));
+    let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] {
+        let s = &shaders[0];
+        if matches!(s.prelit, Prelit::None) {
+            let (p, n) = s.surface(f);
+            let all = evaluate_point(&s.lighting, &s.viewer, s.material, p, n, f.facing);
+            Term::ALL.map(|term| {
+                let v = all.term(term);
+                (v.clamp(Rgb::ZERO, Rgb::ONE), v)
+            })
+        } else {
+            shaders.each_ref().map(|s| s.shade(f))
+        }
+    };
+    let mut images = Term::ALL.map(|_| Image::new(width, height));
+    // Each band of rows is scanned once and shaded straight into its rows of the five images.
+    let band = width as usize * raster::BAND_ROWS;
+    type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
+    let mut rows: Vec<Vec<Rows<'_>>> = Vec::new();
+    for img in images.iter_mut() {
+        let planes = img.color.chunks_mut(band).zip(img.unclamped.chunks_mut(band));
+        for (b, ((c, u), v)) in planes.zip(img.covered.chunks_mut(band)).enumerate() {
+            if b == rows.len() {
+                rows.push(Vec::with_capacity(5));
+            }
+            rows[b].push((c, u, v));
+        }
+    }
+    raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, out| {
+        for (i, f) in fragments.iter().enumerate() {
+            let Some(f) = f else { continue };
+            for ((color, unclamped, covered), (cl, un)) in out.iter_mut().zip(shade(f)) {
+                covered[i] = true;
+                color[i] = cl;
+                unclamped[i] = un;
+            }
+        }
+    });
+    drop(rows);
+    images
 }
 
 /// How the accuracy reference is made (see [`render_reference`]).
@@ -221,6 +282,21 @@ impl<'a> FragmentShader<'a> {
         }
     }
 
+    /// The interpolated position and normal of a fragment (per-pixel shading).
+    fn surface(&self, f: &Fragment) -> (DVec3, DVec3) {
+        let mesh = self.mesh;
+        let t = f.triangle as usize;
+        let tri = &mesh.indices[3 * t..3 * t + 3];
+        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+        let b = f.bary;
+        let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
+        let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
+        if let Some(exact) = self.analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
+            nn = exact;
+        }
+        (p, nn)
+    }
+
     /// The (clamped, unclamped) colour of a fragment.
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
         let mesh = self.mesh;
@@ -231,11 +307,7 @@ impl<'a> FragmentShader<'a> {
         let pick = |front, back| if f.facing == Facing::Front { front } else { back };
         match &self.prelit {
             Prelit::None => {
-                let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
-                let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
-                if let Some(exact) = self.analytic_shape.and_then(|s| crate::mesh::analytic_normal(s, p)) {
-                    nn = exact;
-                }
+                let (p, nn) = self.surface(f);
                 let (un, cl) = shade_point(&self.lighting, &self.viewer, self.material, p, nn, f.facing, self.term);
                 (cl, un)
             }

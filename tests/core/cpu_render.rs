@@ -1,15 +1,15 @@
 //! The f64 reference renderer is exact and deterministic: its images equal, byte for byte, the
 //! ones the serial renderer made before the band-parallel one replaced it
 //! (`tests/snapshots/cpu/<scene>.png`, 161×123 so that the last band of 16 rows is partial);
-//! the straight-to-RGB8 path equals `render(..).to_rgb8(..)`; and the thread count changes
-//! nothing. The threshold is zero: any changed byte fails.
+//! the straight-to-RGB8 path equals `render(..).to_rgb8(..)`; all terms at once equal each
+//! term alone; and the thread count changes nothing. The threshold is zero: any changed byte fails.
 //!
 //! A change to the model that moves these images on purpose regenerates the references with
 //! `LIGHTLAB_UPDATE_CPU_SNAPSHOTS=1 cargo test --test core cpu_render`, and its commit says why.
 
 use std::path::{Path, PathBuf};
 
-use lightlab::cpu::{RenderOptions, render, render_rgb8, render_rgb8_banded};
+use lightlab::cpu::{Image, RenderOptions, render, render_rgb8, render_rgb8_banded, render_terms};
 use lightlab::output::Encoding;
 use lightlab::{mesh, scene};
 
@@ -59,6 +59,57 @@ fn images_equal_the_serial_renderers_byte_for_byte() {
         let differing = want.as_raw().iter().zip(&rgb).filter(|(a, b)| a != b).count();
         assert_eq!(differing, 0, "{name}: {differing} bytes differ from {}", path.display());
     }
+}
+
+/// Whether two images hold the same bits in every plane.
+fn same_image(a: &Image, b: &Image) -> bool {
+    let bits = |v: &[glam::DVec3]| {
+        v.iter()
+            .flat_map(|c| c.to_array().map(f64::to_bits))
+            .collect::<Vec<_>>()
+    };
+    (a.width, a.height, &a.covered) == (b.width, b.height, &b.covered)
+        && bits(&a.color) == bits(&b.color)
+        && bits(&a.unclamped) == bits(&b.unclamped)
+}
+
+/// `render_terms` (one scan, one evaluation per pixel) gives, bit for bit, the image `render`
+/// gives for each term: every shipped scene in all three shadings, one- and two-sided, at
+/// sizes with a partial last band and a single pixel.
+#[test]
+fn all_terms_at_once_equal_each_term_alone() {
+    let mut checked = 0;
+    for (name, s, m) in shipped() {
+        for shading in [scene::Shading::Pixel, scene::Shading::Vertex, scene::Shading::Flat] {
+            for two_sided in [false, true] {
+                let s = scene::Scene {
+                    shading,
+                    two_sided,
+                    ..s.clone()
+                };
+                for (w, h) in [(61, 37), (1, 1)] {
+                    let all = render_terms(&s, &m, w, h);
+                    for (term, img) in lightlab::shading::Term::ALL.into_iter().zip(&all) {
+                        let alone = render(
+                            &s,
+                            &m,
+                            &RenderOptions {
+                                width: w,
+                                height: h,
+                                term,
+                            },
+                        );
+                        assert!(
+                            same_image(img, &alone),
+                            "{name} {shading:?} two-sided {two_sided} {w}x{h} {term:?}"
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked >= 6 * 3 * 2 * 2 * 5);
 }
 
 #[test]

@@ -7,7 +7,7 @@
 //! The screen view hands its grid over each frame ([`GridRenders::set_grid`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
 
-use crate::cpu::{Image, RenderOptions, render};
+use crate::cpu::{Image, RenderOptions, render, render_terms};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
 use crate::shading::Term;
@@ -46,6 +46,22 @@ impl Renders {
                 ..Default::default()
             };
         }
+    }
+
+    /// Makes the images not yet made, all in one pass (`cpu::render_terms`) when more than one
+    /// is missing. Returns whether it made any.
+    fn fill(&mut self, mesh: &Mesh) -> bool {
+        let Some(scene) = self.scene.as_ref() else {
+            return false;
+        };
+        if self.images.iter().filter(|i| i.is_none()).count() < 2 {
+            return false;
+        }
+        let all = render_terms(scene, mesh, self.size[0], self.size[1]);
+        for (term, img) in Term::ALL.into_iter().zip(all) {
+            self.images[term.index() as usize].get_or_insert(img);
+        }
+        true
     }
 
     fn image(&mut self, mesh: &Mesh, term: Term) -> Option<&Image> {
@@ -112,6 +128,23 @@ impl GridRenders {
             self.shown.stats = Some(s);
         }
         self.shown.stats
+    }
+
+    /// Makes every term's image of the strip's `scene` on the grid at once (one scan and, per
+    /// pixel, one evaluation for all five), before the strip asks for them one by one.
+    pub fn strip_all(&mut self, mesh: &Mesh, scene: &Scene) {
+        let Some(size) = self.grid.as_ref().map(|g| g.size) else {
+            return;
+        };
+        let renders = if self.shown.scene.as_ref() == Some(scene) {
+            &mut self.shown
+        } else {
+            self.strip.for_scene(scene, size);
+            &mut self.strip
+        };
+        if renders.fill(mesh) {
+            self.generation += 1;
+        }
     }
 
     /// The term strip's image of `term` for `scene` on the grid: the screen view's own image

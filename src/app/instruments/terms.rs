@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::grid::{GridRenders, max_of};
 use super::{Inputs, caption, color_image, note, set_texture, solo};
-use crate::cpu::{Image, RenderOptions, render};
+use crate::cpu::Image;
 use crate::mesh::Mesh;
 use crate::output::Encoding;
 use crate::scene::Scene;
@@ -79,7 +79,7 @@ pub const STRIP: [Term; 5] = [Term::Emission, Term::Ambient, Term::Diffuse, Term
 /// emission, ambient, diffuse, specular). Each image's `unclamped` holds the term before
 /// clamping, so `emission + ambient + diffuse + specular = full` pixel by pixel.
 pub fn render_terms(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> [Image; 5] {
-    Term::ALL.map(|term| render(scene, mesh, &RenderOptions { width, height, term }))
+    crate::cpu::render_terms(scene, mesh, width, height)
 }
 
 /// A term's title in the strip.
@@ -131,6 +131,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, strip: Stri
     let shown = solo(&g.all_lights, state.solo);
     let key = (shown.clone(), g.size, inputs.encoding, state.normalise);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
+        grid.strip_all(mesh, &shown);
         for (k, t) in STRIP.iter().enumerate() {
             let Some(img) = grid.strip(mesh, &shown, *t) else {
                 return;
