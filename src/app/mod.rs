@@ -32,6 +32,7 @@ pub mod panels;
 mod shots;
 pub mod state;
 pub mod theme;
+pub mod view_blit;
 pub mod viewport;
 pub mod views;
 pub mod world_camera;

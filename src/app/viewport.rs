@@ -1,7 +1,8 @@
 //! The screen view's image: the scene rendered by [`crate::gpu::Renderer`] on eframe's own
-//! wgpu device into the renderer's colour texture, which is registered with egui-wgpu and
-//! shown as an egui texture. It is re-rendered only when the scene, the drawing options (term,
-//! encoding, multisampling) or the size changes. Without a wgpu render state (never in the app, only in odd test set-ups)
+//! wgpu device into the renderer's colour texture, which the screen view draws straight into
+//! egui's render pass ([`super::view_blit`]; it is also registered as an egui texture). It is
+//! re-rendered only when the scene, the drawing options (term, encoding, multisampling) or
+//! the size changes. Without a wgpu render state (never in the app, only in odd test set-ups)
 //! the f64 CPU renderer draws a reduced-size stand-in.
 
 use std::time::Instant;
@@ -9,6 +10,7 @@ use std::time::Instant;
 use egui::load::SizedTexture;
 
 use super::meshes::MeshCache;
+use super::view_blit::{BlitResources, ViewBlit};
 use crate::gpu::{DrawOptions, Renderer};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
@@ -30,6 +32,8 @@ struct Gpu {
     /// A second renderer for PNG export at other sizes (created on first use).
     export: Option<Renderer>,
     texture: Option<egui::TextureId>,
+    /// The blit's bind group for the current colour target.
+    blit: Option<wgpu::BindGroup>,
     generation: u64,
 }
 
@@ -77,11 +81,18 @@ impl Viewport {
                 let name = info.name.split(" (").next().unwrap_or(&info.name).to_string();
                 adapter = format!("GPU {name} ({:?})", info.backend);
                 device_type = Some(info.device_type);
+                let mut egui_renderer = s.renderer.write();
+                if !egui_renderer.callback_resources.contains::<BlitResources>() {
+                    let blit = BlitResources::new(&s.device, s.target_format);
+                    egui_renderer.callback_resources.insert(blit);
+                }
+                drop(egui_renderer);
                 Some(Gpu {
                     state: s.clone(),
                     renderer,
                     export: None,
                     texture: None,
+                    blit: None,
                     generation: 0,
                 })
             }
@@ -213,6 +224,12 @@ impl Viewport {
                     }
                     Some(_) => {}
                 }
+                if g.blit.is_none() || g.generation != g.renderer.targets_generation() {
+                    g.blit = egui_renderer
+                        .callback_resources
+                        .get::<BlitResources>()
+                        .map(|b| b.bind(device, view));
+                }
                 g.generation = g.renderer.targets_generation();
                 Ok(())
             }
@@ -234,6 +251,19 @@ impl Viewport {
                 Ok(())
             }
         }
+    }
+
+    /// What draws the last image straight into egui's render pass over `rect` (the GPU
+    /// renderer only; `None` with the CPU stand-in, which is shown as a texture).
+    pub fn blit(&self, rect: egui::Rect) -> Option<egui::PaintCallback> {
+        let g = self.gpu.as_ref()?;
+        let group = g.blit.clone()?;
+        let tex = g.renderer.color_texture()?;
+        let blit = ViewBlit {
+            group,
+            size: [tex.width(), tex.height()],
+        };
+        Some(egui_wgpu::Callback::new_paint_callback(rect, blit))
     }
 
     /// The pixels now shown (RGB8, width, height), read back from the GPU texture; `None`

@@ -39,8 +39,9 @@ fn every_shader_file_parses_and_validates() {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        // lighting.wgsl stands alone; every other file is appended to it (WGSL has no #include).
-        let source = if name == "lighting.wgsl" {
+        // lighting.wgsl and view_blit.wgsl (the explorer's blit) stand alone; every other file is
+        // appended to lighting.wgsl (WGSL has no #include).
+        let source = if name == "lighting.wgsl" || name == "view_blit.wgsl" {
             text
         } else {
             format!("{lighting}\n{text}")

@@ -39,6 +39,63 @@ fn differing(a: &[u8], b: &[u8]) -> usize {
     a.chunks(3).zip(b.chunks(3)).filter(|(x, y)| x != y).count()
 }
 
+/// The window shows the renderer's own bytes: the screen view's image is drawn into egui's
+/// pass texel for texel (`app::view_blit`), so the window's pixels over the view equal the
+/// renderer's RGB8 image exactly (the middle half of its rows, away from the view's labels),
+/// at 100 % and at 150 % UI scale; at a 50 % render resolution the image is filtered up to
+/// fill the view: within 2 steps of the nearest texel on average (edges blend), and lit.
+#[test]
+fn the_screen_view_shows_the_renderers_bytes() {
+    for (zoom, scale) in [(1.0, 1.0), (1.5, 1.0), (1.0, 0.5)] {
+        let mut h = harness();
+        h.state_mut().state.render_scale = scale;
+        h.ctx.set_zoom_factor(zoom);
+        h.run();
+        h.run();
+        let window = h.render().expect("render");
+        let (w, ht, rgb) = h.state().viewport.read_rgb8().expect("rendered on the GPU");
+        let r = h.state().screen.rect.expect("the screen view was drawn");
+        let ppp = h.ctx.pixels_per_point();
+        // The first pixel whose centre lies in the view (as the screen view snaps its rect).
+        let (x0, y0) = (
+            (r.left() * ppp - 0.5).ceil() as u32,
+            (r.top() * ppp - 0.5).ceil() as u32,
+        );
+        let (vw, vh) = (
+            (r.right() * ppp - 0.5).ceil() as u32 - x0,
+            (r.bottom() * ppp - 0.5).ceil() as u32 - y0,
+        );
+        let label = format!("UI ×{zoom}, render ×{scale}");
+        if scale == 1.0 {
+            assert_eq!((w, ht), (vw, vh), "{label}: the image has the view's size");
+        }
+        let (mut compared, mut worst, mut total, mut bright) = (0usize, 0u8, 0u64, 0u8);
+        for y in vh / 4..vh * 3 / 4 {
+            for x in 0..vw {
+                let shown = window.get_pixel(x0 + x, y0 + y).0;
+                let (ix, iy) = (x * w / vw, y * ht / vh);
+                let i = 3 * (iy * w + ix) as usize;
+                for c in 0..3 {
+                    let d = shown[c].abs_diff(rgb[i + c]);
+                    (worst, total, bright) = (worst.max(d), total + d as u64, bright.max(shown[c]));
+                }
+                compared += 1;
+            }
+        }
+        assert!(compared > 10_000, "{label}: {compared} pixels");
+        if scale == 1.0 {
+            assert_eq!(worst, 0, "{label}: the window differs from the renderer's image");
+        } else {
+            let mean = total as f64 / (3 * compared) as f64;
+            assert!(
+                mean < 2.0,
+                "{label}: filtered image {mean:.2} steps from the renderer's on average"
+            );
+            assert!(bright > 150, "{label}: the view is not lit");
+        }
+    }
+}
+
 #[test]
 fn default_state_renders_on_the_gpu_and_settles() {
     let mut h = harness();

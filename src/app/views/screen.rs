@@ -125,7 +125,27 @@ impl ScreenView {
     }
 }
 
+/// `rect` (points) shrunk to the whole pixels whose centres it covers (the pixels egui fills
+/// for it): a paint callback's viewport is then exactly those pixels, the image has their
+/// count, and the blit and the texture path cover the same pixels.
+fn snap_to_pixels(rect: Rect, pixels_per_point: f32) -> Rect {
+    let ppp = pixels_per_point.max(1e-3);
+    // Pixel k (from k to k + 1) is covered when its centre k + ½ lies in [min, max).
+    let first = |v: f32| (v * ppp - 0.5).ceil();
+    let (x0, y0, x1, y1) = (
+        first(rect.left()),
+        first(rect.top()),
+        first(rect.right()),
+        first(rect.bottom()),
+    );
+    Rect::from_min_max(
+        egui::pos2(x0 / ppp, y0 / ppp),
+        egui::pos2(x1.max(x0) / ppp, y1.max(y0) / ppp),
+    )
+}
+
 fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_>) -> Option<Action> {
+    let rect = snap_to_pixels(rect, ui.ctx().pixels_per_point());
     let Tools {
         viewport,
         meshes,
@@ -163,15 +183,19 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
     let shown = instruments.screen_scene(all_lights.clone());
     let texture = viewport.update(ui.ctx(), meshes, &shown, look.options, size);
     // The image is opaque and covers the view: black underneath only when there is none (a
-    // second window-sized fill costs a software rasteriser as much as the image itself).
-    match texture {
-        Some(t) => painter.image(
+    // second window-sized fill costs a software rasteriser as much as the image itself). The
+    // GPU renderer's image is drawn into egui's pass directly (view_blit), the CPU stand-in's
+    // as a texture.
+    let blit = texture.and_then(|_| viewport.blit(rect));
+    match (texture, blit) {
+        (Some(_), Some(blit)) => painter.add(blit),
+        (Some(t), None) => painter.image(
             t.id,
             rect,
             Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
             Color32::WHITE,
         ),
-        None => painter.rect_filled(rect, 0.0, Color32::BLACK),
+        (None, _) => painter.rect_filled(rect, 0.0, Color32::BLACK),
     };
     if look.overlay.any()
         && let Ok(mesh) = meshes.full(&shown.object)
