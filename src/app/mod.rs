@@ -463,6 +463,10 @@ pub fn run() -> eframe::Result {
         // The screen view shows the renderer's own 8-bit values (what `lightlab render` stores
         // in a PNG and the instruments quote), not values dithered by ±½ step.
         dithering: false,
+        // One sample and no depth buffer in egui's pass: the screen view's blit pipeline
+        // (`view_blit::BlitResources`) is built for exactly that pass.
+        multisampling: 0,
+        depth_buffer: 0,
         ..Default::default()
     };
     eframe::run_native(
