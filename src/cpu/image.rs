@@ -34,6 +34,16 @@ impl Image {
         }
     }
 
+    /// This image made `width`×`height`, its memory reused; what the pixels hold is left as it
+    /// was (a renderer that writes every pixel after this needs no fresh, zeroed pages).
+    pub(crate) fn reshape(&mut self, width: u32, height: u32) {
+        let n = width as usize * height as usize;
+        (self.width, self.height) = (width, height);
+        self.color.resize(n, Rgb::ZERO);
+        self.unclamped.resize(n, Rgb::ZERO);
+        self.covered.resize(n, false);
+    }
+
     /// Tightly packed RGB8 with `background` where nothing is covered.
     pub fn to_rgb8(&self, background: Rgb, encoding: Encoding) -> Vec<u8> {
         let mut out = vec![0; self.color.len() * 3];

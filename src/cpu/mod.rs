@@ -104,6 +104,18 @@ pub fn render(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
 /// [`render`] gives term by term, from one scan of the mesh and, for per-pixel shading, one
 /// evaluation of the model per pixel (the explorer's instruments read all five).
 pub fn render_terms(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> [Image; 5] {
+    let mut images = Term::ALL.map(|_| Image::new(width, height));
+    render_terms_into(scene, mesh, width, height, &mut images);
+    images
+}
+
+/// [`render_terms`] into `images`, whatever they held before: their memory is reused and
+/// every pixel written, which spares a caller that renders every frame the fresh pages of
+/// five images.
+pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, images: &mut [Image; 5]) {
+    for img in images.iter_mut() {
+        img.reshape(width, height);
+    }
     let scene = &*scene.in_world();
     let shaders = Term::ALL.map(|term| FragmentShader::new(scene, mesh, term, false));
     let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] {
@@ -119,7 +131,6 @@ pub fn render_terms(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> [Ima
             shaders.each_ref().map(|s| s.shade(f))
         }
     };
-    let mut images = Term::ALL.map(|_| Image::new(width, height));
     // Each band of rows is scanned once and shaded straight into its rows of the five images.
     let band = width as usize * raster::BAND_ROWS;
     type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
@@ -135,16 +146,17 @@ pub fn render_terms(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> [Ima
     }
     raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, out| {
         for (i, f) in fragments.iter().enumerate() {
-            let Some(f) = f else { continue };
-            for ((color, unclamped, covered), (cl, un)) in out.iter_mut().zip(shade(f)) {
-                covered[i] = true;
+            // Every pixel is written: the background as zero, not covered.
+            let values = f.as_ref().map(shade);
+            for (k, (color, unclamped, covered)) in out.iter_mut().enumerate() {
+                let (cl, un) = values.map_or((Rgb::ZERO, Rgb::ZERO), |v| v[k]);
+                covered[i] = values.is_some();
                 color[i] = cl;
                 unclamped[i] = un;
             }
         }
     });
     drop(rows);
-    images
 }
 
 /// How the accuracy reference is made (see [`render_reference`]).

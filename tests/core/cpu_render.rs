@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use lightlab::cpu::{Image, RenderOptions, render, render_rgb8, render_rgb8_banded, render_terms};
+use lightlab::cpu::{Image, RenderOptions, render, render_rgb8, render_rgb8_banded, render_terms, render_terms_into};
 use lightlab::output::Encoding;
 use lightlab::{mesh, scene};
 
@@ -110,6 +110,23 @@ fn all_terms_at_once_equal_each_term_alone() {
         }
     }
     assert!(checked >= 6 * 3 * 2 * 2 * 5);
+}
+
+/// Rendering into images that held another scene at another size (as the instruments reuse
+/// theirs frame after frame) leaves nothing of it: the same bits as fresh images.
+#[test]
+fn all_terms_into_used_images_equal_fresh_ones() {
+    let scenes = shipped();
+    let mut images = render_terms(&scenes[0].1, &scenes[0].2, 97, 53);
+    for (name, s, m) in scenes.iter().rev() {
+        for (w, h) in [(61, 37), (97, 53), (20, 90)] {
+            render_terms_into(s, m, w, h, &mut images);
+            let fresh = render_terms(s, m, w, h);
+            for (a, b) in images.iter().zip(&fresh) {
+                assert!(same_image(a, b), "{name} {w}x{h}");
+            }
+        }
+    }
 }
 
 #[test]

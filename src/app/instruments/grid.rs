@@ -7,7 +7,7 @@
 //! The screen view hands its grid over each frame ([`GridRenders::set_grid`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
 
-use crate::cpu::{Image, RenderOptions, render, render_terms};
+use crate::cpu::{Image, RenderOptions, render, render_terms, render_terms_into};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
 use crate::shading::Term;
@@ -35,14 +35,24 @@ struct Renders {
     images: [Option<Image>; 5],
     /// Over-range figures of the full image, once made.
     stats: Option<OverRange>,
+    /// The five images of an earlier scene, kept for their memory: the next all-terms pass
+    /// renders into them (while orbiting, a fresh 10-plane set each frame cost more in page
+    /// faults than the shading).
+    spare: Option<Box<[Image; 5]>>,
 }
 
 impl Renders {
     fn for_scene(&mut self, scene: &Scene, size: [u32; 2]) {
         if self.scene.as_ref() != Some(scene) || self.size != size {
+            let old = std::mem::take(&mut self.images);
+            let spare = match old {
+                [Some(a), Some(b), Some(c), Some(d), Some(e)] => Some(Box::new([a, b, c, d, e])),
+                _ => self.spare.take(),
+            };
             *self = Renders {
                 scene: Some(scene.clone()),
                 size,
+                spare,
                 ..Default::default()
             };
         }
@@ -57,7 +67,14 @@ impl Renders {
         if self.images.iter().filter(|i| i.is_none()).count() < 2 {
             return false;
         }
-        let all = render_terms(scene, mesh, self.size[0], self.size[1]);
+        let [w, h] = self.size;
+        let all = match self.spare.take() {
+            Some(mut images) => {
+                render_terms_into(scene, mesh, w, h, &mut images);
+                *images
+            }
+            None => render_terms(scene, mesh, w, h),
+        };
         for (term, img) in Term::ALL.into_iter().zip(all) {
             self.images[term.index() as usize].get_or_insert(img);
         }
