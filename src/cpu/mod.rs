@@ -407,9 +407,21 @@ fn shade_rgb8(
 }
 
 fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {
+    let mut img = Image::new(opts.width, opts.height);
+    render_with_into(scene, mesh, opts, analytic, &mut img);
+    img
+}
+
+/// [`render`] into `img`, whatever it held before: its memory is reused and every pixel is
+/// written (the background as zero, not covered).
+pub fn render_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, img: &mut Image) {
+    render_with_into(scene, mesh, opts, false, img)
+}
+
+fn render_with_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool, img: &mut Image) {
+    img.reshape(opts.width, opts.height);
     let w = opts.width as usize;
     let h = opts.height as usize;
-    let mut img = Image::new(opts.width, opts.height);
     let scene = &*scene.in_world();
     let shader = FragmentShader::new(scene, mesh, opts.term, analytic);
     // Each band of rows is scanned and shaded on one thread, straight into its rows of the
@@ -431,14 +443,12 @@ fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool)
         &mut rows,
         |_, fragments, (color, unclamped, covered)| {
             for (i, f) in fragments.iter().enumerate() {
-                let Some(f) = f else { continue };
-                let (cl, un) = shader.shade(f);
-                covered[i] = true;
+                let (cl, un) = f.as_ref().map_or((Rgb::ZERO, Rgb::ZERO), |f| shader.shade(f));
+                covered[i] = f.is_some();
                 color[i] = cl;
                 unclamped[i] = un;
             }
         },
     );
     drop(rows);
-    img
 }

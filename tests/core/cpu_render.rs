@@ -9,7 +9,9 @@
 
 use std::path::{Path, PathBuf};
 
-use lightlab::cpu::{Image, RenderOptions, render, render_rgb8, render_rgb8_banded, render_terms, render_terms_into};
+use lightlab::cpu::{
+    Image, RenderOptions, render, render_into, render_rgb8, render_rgb8_banded, render_terms, render_terms_into,
+};
 use lightlab::output::Encoding;
 use lightlab::{mesh, scene};
 
@@ -113,11 +115,13 @@ fn all_terms_at_once_equal_each_term_alone() {
 }
 
 /// Rendering into images that held another scene at another size (as the instruments reuse
-/// theirs frame after frame) leaves nothing of it: the same bits as fresh images.
+/// theirs frame after frame) leaves nothing of it: the same bits as fresh images, for all
+/// terms at once and for one term.
 #[test]
-fn all_terms_into_used_images_equal_fresh_ones() {
+fn rendering_into_used_images_equals_fresh_ones() {
     let scenes = shipped();
     let mut images = render_terms(&scenes[0].1, &scenes[0].2, 97, 53);
+    let mut one = render(&scenes[0].1, &scenes[0].2, &opts(97, 53));
     for (name, s, m) in scenes.iter().rev() {
         for (w, h) in [(61, 37), (97, 53), (20, 90)] {
             render_terms_into(s, m, w, h, &mut images);
@@ -125,6 +129,8 @@ fn all_terms_into_used_images_equal_fresh_ones() {
             for (a, b) in images.iter().zip(&fresh) {
                 assert!(same_image(a, b), "{name} {w}x{h}");
             }
+            render_into(s, m, &opts(w, h), &mut one);
+            assert!(same_image(&one, &render(s, m, &opts(w, h))), "{name} {w}x{h}: one term");
         }
     }
 }

@@ -7,7 +7,7 @@
 //! The screen view hands its grid over each frame ([`GridRenders::set_grid`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
 
-use crate::cpu::{Image, RenderOptions, render, render_terms, render_terms_into};
+use crate::cpu::{Image, RenderOptions, render_into, render_terms_into};
 use crate::mesh::Mesh;
 use crate::scene::Scene;
 use crate::shading::Term;
@@ -35,20 +35,17 @@ struct Renders {
     images: [Option<Image>; 5],
     /// Over-range figures of the full image, once made.
     stats: Option<OverRange>,
-    /// The five images of an earlier scene, kept for their memory: the next all-terms pass
-    /// renders into them (while orbiting, a fresh 10-plane set each frame cost more in page
-    /// faults than the shading).
-    spare: Option<Box<[Image; 5]>>,
+    /// Images of an earlier scene, kept for their memory: the next renders go into them
+    /// (while orbiting, fresh images each frame cost more in page faults than the shading).
+    spare: Vec<Image>,
 }
 
 impl Renders {
     fn for_scene(&mut self, scene: &Scene, size: [u32; 2]) {
         if self.scene.as_ref() != Some(scene) || self.size != size {
-            let old = std::mem::take(&mut self.images);
-            let spare = match old {
-                [Some(a), Some(b), Some(c), Some(d), Some(e)] => Some(Box::new([a, b, c, d, e])),
-                _ => self.spare.take(),
-            };
+            let mut spare = std::mem::take(&mut self.spare);
+            spare.extend(std::mem::take(&mut self.images).into_iter().flatten());
+            spare.truncate(5);
             *self = Renders {
                 scene: Some(scene.clone()),
                 size,
@@ -68,15 +65,14 @@ impl Renders {
             return false;
         }
         let [w, h] = self.size;
-        let all = match self.spare.take() {
-            Some(mut images) => {
-                render_terms_into(scene, mesh, w, h, &mut images);
-                *images
-            }
-            None => render_terms(scene, mesh, w, h),
-        };
+        let mut all = Term::ALL.map(|_| self.spare.pop().unwrap_or_else(|| Image::new(0, 0)));
+        render_terms_into(scene, mesh, w, h, &mut all);
         for (term, img) in Term::ALL.into_iter().zip(all) {
-            self.images[term.index() as usize].get_or_insert(img);
+            let slot = &mut self.images[term.index() as usize];
+            match slot {
+                None => *slot = Some(img),
+                Some(_) => self.spare.push(img),
+            }
         }
         true
     }
@@ -90,7 +86,9 @@ impl Renders {
                 height: self.size[1],
                 term,
             };
-            self.images[k] = Some(render(scene, mesh, &opts));
+            let mut img = self.spare.pop().unwrap_or_else(|| Image::new(0, 0));
+            render_into(scene, mesh, &opts, &mut img);
+            self.images[k] = Some(img);
         }
         self.images[k].as_ref()
     }
