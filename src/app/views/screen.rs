@@ -1,13 +1,13 @@
 //! The screen-space view: the lit object as the scene camera sees it. Drag to orbit the
 //! camera around its target, scroll to zoom, double-click to reset the camera.
 
+use std::sync::Arc;
+
 use egui::{Align2, Color32, FontId, Rect, Sense, Ui, Vec2};
 use glam::{DQuat, DVec3};
 
 use crate::app::action::Action;
 use crate::app::instruments::Instruments;
-use std::sync::Arc;
-
 use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs, Visibility};
 use crate::app::meshes::MeshCache;
 use crate::app::viewport::Viewport;
