@@ -27,6 +27,7 @@ pub mod lesson_view;
 pub mod locks;
 pub mod mesh_overlay;
 mod meshes;
+pub mod occlusion;
 pub mod overlays;
 pub mod panels;
 mod shots;

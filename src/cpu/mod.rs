@@ -75,17 +75,8 @@ fn evaluate_point(
     evaluate_with_view(lighting, material, &point, view, |_| {})
 }
 
-/// The model at one point: (unclamped, clamped) colour of `term`.
-fn shade_point(
-    lighting: &Lighting,
-    viewer: &ViewOf,
-    material: &Material,
-    p: DVec3,
-    n: DVec3,
-    facing: Facing,
-    term: Term,
-) -> (Rgb, Rgb) {
-    let v = evaluate_point(lighting, viewer, material, p, n, facing).term(term);
+/// A term's (unclamped, clamped) colour.
+fn with_clamped(v: Rgb) -> (Rgb, Rgb) {
     (v, v.clamp(Rgb::ZERO, Rgb::ONE))
 }
 
@@ -124,8 +115,8 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
             let (p, n) = s.surface(f);
             let all = evaluate_point(&s.lighting, &s.viewer, s.material, p, n, f.facing);
             Term::ALL.map(|term| {
-                let v = all.term(term);
-                (v.clamp(Rgb::ZERO, Rgb::ONE), v)
+                let (un, cl) = with_clamped(all.term(term));
+                (cl, un)
             })
         } else {
             shaders.each_ref().map(|s| s.shade(f))
@@ -257,7 +248,7 @@ impl<'a> FragmentShader<'a> {
                     .into_par_iter()
                     .map(|i| {
                         let (p, n) = at(i);
-                        shade_point(&lighting, &viewer, material, p, n, facing, term)
+                        with_clamped(evaluate_point(&lighting, &viewer, material, p, n, facing).term(term))
                     })
                     .collect()
             };
@@ -320,7 +311,8 @@ impl<'a> FragmentShader<'a> {
         match &self.prelit {
             Prelit::None => {
                 let (p, nn) = self.surface(f);
-                let (un, cl) = shade_point(&self.lighting, &self.viewer, self.material, p, nn, f.facing, self.term);
+                let all = evaluate_point(&self.lighting, &self.viewer, self.material, p, nn, f.facing);
+                let (un, cl) = with_clamped(all.term(self.term));
                 (cl, un)
             }
             Prelit::Vertices(front, back) => {

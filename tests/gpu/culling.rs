@@ -23,6 +23,14 @@ fn sphere_scene() -> (Scene, Mesh) {
     (s, m)
 }
 
+/// `s` with its object replaced by `shape` at `detail`, and that object's mesh.
+fn with_shape(s: &Scene, shape: Shape, detail: u32) -> (Scene, Mesh) {
+    let mut s = s.clone();
+    s.object = Object::Shape { shape, detail };
+    let m = mesh::build(&s.object).unwrap();
+    (s, m)
+}
+
 fn key_after(g: &mut Headless, s: &Scene, m: &Mesh) -> lightlab::gpu::PipelineKey {
     g.render_image(s, m, 64, 64, &DrawOptions::default(), false).unwrap();
     *g.renderer.current_key().unwrap()
@@ -64,22 +72,12 @@ fn back_faces_are_culled_only_where_none_can_show() {
         .unwrap();
     assert!(img.covered.unwrap().iter().all(|&c| c), "the inside is drawn");
 
-    let mut plane = s.clone();
-    plane.object = Object::Shape {
-        shape: Shape::Plane,
-        detail: 4,
-    };
-    let pm = mesh::build(&plane.object).unwrap();
+    let (plane, pm) = with_shape(&s, Shape::Plane, 4);
     let k = key_after(&mut g, &plane, &pm);
     assert!(!k.cull_back && k.depth_test, "an open mesh");
 
     // The torus is closed but not convex: culled, and still depth-tested.
-    let mut torus = s.clone();
-    torus.object = Object::Shape {
-        shape: Shape::Torus,
-        detail: 24,
-    };
-    let tm = mesh::build(&torus.object).unwrap();
+    let (torus, tm) = with_shape(&s, Shape::Torus, 24);
     let k = key_after(&mut g, &torus, &tm);
     assert!(k.cull_back && k.depth_test, "a torus overlaps itself");
 
@@ -104,11 +102,9 @@ fn the_lean_pipeline_draws_the_image_of_the_full_one() {
         [lightlab::scene::Shading::Pixel, lightlab::scene::Shading::Vertex].map(|shading| (shape, shading))
     });
     for (shape, shading) in cases {
-        let mut s = sphere_scene().0;
-        s.object = Object::Shape { shape, detail: 24 };
+        let (mut s, m) = with_shape(&sphere_scene().0, shape, 24);
         // Turned so that the cube and cylinder show three faces.
         s.camera.eye = DVec3::new(1.9, 1.4, 2.3);
-        let m = mesh::build(&s.object).unwrap();
         s.shading = shading;
         let shading = (shape, shading);
         let lean = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), false).unwrap();

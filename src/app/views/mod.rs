@@ -3,7 +3,6 @@
 
 pub mod command;
 pub mod light_handles;
-pub mod occlusion;
 pub mod screen;
 pub mod world;
 

@@ -8,8 +8,9 @@ use glam::{DQuat, DVec3};
 
 use crate::app::action::Action;
 use crate::app::instruments::Instruments;
-use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs, Visibility};
+use crate::app::mesh_overlay::{self, MeshOverlay, OverlayInputs, needs_occlusion};
 use crate::app::meshes::MeshCache;
+use crate::app::occlusion::Occlusion;
 use crate::app::viewport::Viewport;
 use crate::gpu::DrawOptions;
 use crate::scene::{Camera, Scene};
@@ -202,18 +203,18 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
     {
         let frame = crate::cpu::scene_frame(&shown, &mesh, size[0], size[1]);
         let solid = meshes.full_solid(&shown.object);
-        // What a non-convex mesh hides, from the coarse mesh, remade only when the camera, the
-        // view or the mesh changes.
-        let coarse = meshes.coarse(&shown.object).filter(|c| Visibility::needed(solid, c));
-        let visibility = coarse.map(|coarse| {
-            let id = ui.scope_id().with("overlay visibility");
-            let cached: Option<Arc<Visibility>> = ui.data(|d| d.get_temp(id));
+        // What a non-convex mesh covers, from the coarse mesh, remade only when the camera,
+        // the view or the mesh changes.
+        let coarse = meshes.coarse(&shown.object).filter(|c| needs_occlusion(solid, c));
+        let occlusion = coarse.map(|coarse| {
+            let id = ui.scope_id().with("overlay occlusion");
+            let cached: Option<Arc<Occlusion>> = ui.data(|d| d.get_temp(id));
             match cached {
-                Some(v) if v.is_for(&shown, &coarse, rect) => v,
+                Some(o) if o.is_for(&shown.camera, &coarse, rect) => o,
                 _ => {
-                    let v = Arc::new(Visibility::new(&shown, &coarse, rect));
-                    ui.data_mut(|d| d.insert_temp(id, v.clone()));
-                    v
+                    let o = Arc::new(Occlusion::new(&shown.camera, coarse, rect));
+                    ui.data_mut(|d| d.insert_temp(id, o.clone()));
+                    o
                 }
             }
         });
@@ -223,7 +224,7 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             eye: shown.camera.eye,
             mesh: &mesh,
             solid,
-            visibility: visibility.as_deref(),
+            occlusion: occlusion.as_deref(),
         };
         mesh_overlay::draw(&painter, look.overlay, &inputs);
     }

@@ -10,9 +10,9 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::DVec3;
 
 use super::light_handles::{self, Grab, Part};
-use super::occlusion::{self, Occlusion, faint};
 use crate::app::instruments::Instruments;
 use crate::app::meshes::MeshCache;
+use crate::app::occlusion::{self, Occlusion, faint};
 use crate::app::theme::light_color;
 use crate::app::world_camera::{Projector, WorldCamera};
 use crate::output::{Encoding, encode_channel};

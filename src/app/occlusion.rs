@@ -24,8 +24,12 @@ pub struct Occlusion {
     mesh: Arc<Mesh>,
     eye: DVec3,
     rect: Rect,
-    /// What the image was made for: eye, view size and mesh identity.
-    key: ([u64; 3], [u32; 2], usize),
+    /// A point on the surface lies behind a nearer part of it, for [`Occlusion::covered`], when
+    /// it is farther from the eye by more than this (world units: 2 % of the mesh's radius).
+    tolerance: f64,
+    /// What the image was made for: eye, target, up, vertical field of view, view size and
+    /// mesh identity.
+    key: ([u64; 10], [u32; 2], usize),
 }
 
 impl Occlusion {
@@ -39,18 +43,22 @@ impl Occlusion {
         };
         let coverage = rasterize(&scene, &mesh, w.round() as u32, h.round() as u32);
         let key = Self::key_of(camera, &mesh, rect);
+        let (_, radius) = mesh.bounds();
         Occlusion {
             coverage,
             mesh,
             eye: camera.eye,
             rect,
+            tolerance: 0.02 * radius.max(1e-9),
             key,
         }
     }
 
-    fn key_of(camera: &Camera, mesh: &Arc<Mesh>, rect: Rect) -> ([u64; 3], [u32; 2], usize) {
+    fn key_of(camera: &Camera, mesh: &Arc<Mesh>, rect: Rect) -> ([u64; 10], [u32; 2], usize) {
+        let [e, t, u] = [camera.eye, camera.target, camera.up];
+        let v = [e.x, e.y, e.z, t.x, t.y, t.z, u.x, u.y, u.z, camera.fov_y];
         (
-            camera.eye.to_array().map(f64::to_bits),
+            v.map(f64::to_bits),
             [rect.width().to_bits(), rect.height().to_bits()],
             Arc::as_ptr(mesh) as usize,
         )
@@ -65,15 +73,33 @@ impl Occlusion {
     /// its eight neighbours are asked, so that a line passing behind the silhouette does not
     /// show through it where the small image and the screen disagree by a pixel.
     pub fn hidden(&self, p: DVec3, screen: Pos2) -> bool {
+        let dp = p.distance(self.eye);
+        // A point on the surface itself (a light placed on the object) counts as visible.
+        let d = dp - 0.02 * (1.0 + dp * 0.01);
+        self.neighbours(screen).any(|(x, y)| self.nearer_at(x, y, d))
+    }
+
+    /// Whether a nearer part of the surface covers `p` (a point of the surface itself, drawn at
+    /// `screen`): the surface is nearer to the eye than `p` by more than the tolerance at the
+    /// pixel and at each of its eight neighbours (so that a point near a silhouette, where the
+    /// small image and the screen disagree by a pixel, stays seen). The screen view's
+    /// wireframe and normals ask this.
+    pub fn covered(&self, p: DVec3, screen: Pos2) -> bool {
+        let d = p.distance(self.eye) - self.tolerance;
+        self.neighbours(screen).all(|(x, y)| self.nearer_at(x, y, d))
+    }
+
+    /// The image's pixel under `screen` and its eight neighbours (some may lie off the image).
+    fn neighbours(&self, screen: Pos2) -> impl Iterator<Item = (f32, f32)> {
         let (w, h) = (self.coverage.width as f32, self.coverage.height as f32);
         let x = ((screen.x - self.rect.left()) / self.rect.width().max(1.0) * w).floor();
         let y = ((screen.y - self.rect.top()) / self.rect.height().max(1.0) * h).floor();
-        let dp = p.distance(self.eye);
-        (-1..=1).any(|dy| (-1..=1).any(|dx| self.nearer_at(x + dx as f32, y + dy as f32, dp)))
+        (-1..=1).flat_map(move |dy| (-1..=1).map(move |dx| (x + dx as f32, y + dy as f32)))
     }
 
-    /// Whether the surface at pixel (`x`, `y`) of the image is nearer to the eye than `dp`.
-    fn nearer_at(&self, x: f32, y: f32, dp: f64) -> bool {
+    /// Whether the surface at pixel (`x`, `y`) of the image is nearer to the eye than `d`;
+    /// false off the image and where no surface is.
+    fn nearer_at(&self, x: f32, y: f32, d: f64) -> bool {
         let (w, h) = (self.coverage.width as f32, self.coverage.height as f32);
         if !(0.0..w).contains(&x) || !(0.0..h).contains(&y) {
             return false;
@@ -101,9 +127,7 @@ impl Occlusion {
             return false;
         };
         let surface = *pa * f.bary.x + *pb * f.bary.y + *pc * f.bary.z;
-        let ds = surface.distance(self.eye);
-        // A point on the surface itself (a light placed on the object) counts as visible.
-        ds < dp - 0.02 * (1.0 + dp * 0.01)
+        surface.distance(self.eye) < d
     }
 }
 
@@ -121,32 +145,47 @@ pub fn segment(
         painter.line_segment([a.1, b.1], stroke);
         return;
     };
-    let n = ((a.1.distance(b.1) / 6.0).ceil() as usize).clamp(1, 64);
-    let mut start = 0;
+    segment_by(painter, a, b, 6.0, [stroke, hidden.unwrap_or(Stroke::NONE)], |p, s| {
+        occ.hidden(p, s)
+    });
+}
+
+/// Draws `a`–`b` (world, with screen positions) in pieces of about `piece` points, each as
+/// `strokes[0]` where `is_hidden` says its middle is seen and as `strokes[1]` where hidden
+/// (not drawn when that stroke is empty); equal neighbours are joined into one line.
+pub fn segment_by(
+    painter: &egui::Painter,
+    a: (DVec3, Pos2),
+    b: (DVec3, Pos2),
+    piece: f32,
+    strokes: [Stroke; 2],
+    is_hidden: impl Fn(DVec3, Pos2) -> bool,
+) {
+    let n = ((a.1.distance(b.1) / piece).ceil() as usize).clamp(1, 64);
     let hidden_at = |k: usize| {
         let t = (k as f64 + 0.5) / n as f64;
-        occ.hidden(a.0.lerp(b.0, t), a.1.lerp(b.1, t as f32))
+        is_hidden(a.0.lerp(b.0, t), a.1.lerp(b.1, t as f32))
     };
-    // Runs of equally hidden pieces become one line each.
-    let mut state = hidden_at(0);
-    for k in 1..=n {
-        let next = if k < n { hidden_at(k) } else { !state };
-        if next != state {
-            let (t0, t1) = (start as f32 / n as f32, k as f32 / n as f32);
-            let part = [a.1.lerp(b.1, t0), a.1.lerp(b.1, t1)];
-            match (state, hidden) {
-                (false, _) => {
-                    painter.line_segment(part, stroke);
-                }
-                (true, Some(h)) => {
-                    painter.line_segment(part, h);
-                }
-                (true, None) => {}
-            }
-            start = k;
-            state = next;
+    for (start, end, hidden) in runs(n, hidden_at) {
+        let stroke = strokes[usize::from(hidden)];
+        if !stroke.is_empty() {
+            let (t0, t1) = (start as f32 / n as f32, end as f32 / n as f32);
+            painter.line_segment([a.1.lerp(b.1, t0), a.1.lerp(b.1, t1)], stroke);
         }
     }
+}
+
+/// Pieces `0..n` grouped into runs of equal `state(k)`: (first, end, state), in order.
+pub fn runs(n: usize, state: impl Fn(usize) -> bool) -> Vec<(usize, usize, bool)> {
+    let mut out: Vec<(usize, usize, bool)> = Vec::new();
+    for k in 0..n {
+        let s = state(k);
+        match out.last_mut() {
+            Some(last) if last.2 == s => last.1 = k + 1,
+            _ => out.push((k, k + 1, s)),
+        }
+    }
+    out
 }
 
 /// `c` as it is drawn when hidden behind the object.
