@@ -285,12 +285,17 @@ impl<'a> FragmentShader<'a> {
         }
     }
 
+    /// The vertex indices of a fragment's triangle.
+    fn corners(&self, f: &Fragment) -> [usize; 3] {
+        let t = f.triangle as usize;
+        let tri = &self.mesh.indices[3 * t..3 * t + 3];
+        [tri[0] as usize, tri[1] as usize, tri[2] as usize]
+    }
+
     /// The interpolated position and normal of a fragment (per-pixel shading).
     fn surface(&self, f: &Fragment) -> (DVec3, DVec3) {
         let mesh = self.mesh;
-        let t = f.triangle as usize;
-        let tri = &mesh.indices[3 * t..3 * t + 3];
-        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+        let [i0, i1, i2] = self.corners(f);
         let b = f.bary;
         let p = mesh.positions[i0] * b.x + mesh.positions[i1] * b.y + mesh.positions[i2] * b.z;
         let mut nn = mesh.normals[i0] * b.x + mesh.normals[i1] * b.y + mesh.normals[i2] * b.z;
@@ -302,10 +307,8 @@ impl<'a> FragmentShader<'a> {
 
     /// The (clamped, unclamped) colour of a fragment.
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
-        let mesh = self.mesh;
+        let [i0, i1, i2] = self.corners(f);
         let t = f.triangle as usize;
-        let tri = &mesh.indices[3 * t..3 * t + 3];
-        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
         let b = f.bary;
         let pick = |front, back| if f.facing == Facing::Front { front } else { back };
         match &self.prelit {
