@@ -11,6 +11,8 @@ pub mod app;
 pub mod bench;
 pub mod compare;
 pub mod cpu;
+pub mod fields;
+pub mod gl_code;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod grade;

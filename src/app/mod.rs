@@ -12,12 +12,9 @@
 pub mod action;
 mod apply;
 mod bars;
-mod cells;
 pub mod exercise_view;
-pub mod fields;
 mod files;
 mod frame_bench;
-pub mod gl_code;
 mod help;
 pub mod history;
 pub mod instruments;
@@ -41,8 +38,6 @@ pub mod world_camera;
 use std::time::Instant;
 
 pub use action::{Action, StepMove};
-pub use cells::{Spec, find as find_cell, rows as cell_rows};
-pub use fields::Field;
 pub use files::{SHIPPED, scenes_dir, shipped};
 pub use lesson_view::{LessonSession, LessonView};
 pub use state::{LessonPlace, Tab, UiState, Views};

@@ -254,7 +254,7 @@ impl UiState {
                 })
             })
             .collect();
-        if !super::fields::camera_valid(&self.home_camera) {
+        if !crate::fields::camera_valid(&self.home_camera) {
             self.home_camera = self.scene.camera;
         }
         if !(0.25..=1.0).contains(&self.render_scale) {

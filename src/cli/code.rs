@@ -19,6 +19,6 @@ pub fn run(a: CodeArgs) -> anyhow::Result<ExitCode> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    out!("{}", lightlab::app::gl_code::to_c(&scene, &name))?;
+    out!("{}", lightlab::gl_code::to_c(&scene, &name))?;
     Ok(ExitCode::SUCCESS)
 }

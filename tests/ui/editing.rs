@@ -5,7 +5,8 @@
 use crate::common;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::{App, Field};
+use lightlab::app::App;
+use lightlab::fields::Field;
 use lightlab::shading::{Model, Rgb};
 
 fn harness() -> Harness<'static, App> {
@@ -101,6 +102,6 @@ fn exponents_drag_on_a_log_scale_past_1e4() {
     drag_cell(&mut h, Field::Shininess, 160.0);
     let ns = h.state().state.scene.material.shininess;
     assert!(ns >= 1e4, "{ns}");
-    let want = (101f64.ln() + 160.0 * lightlab::app::fields::LOG_STEP).exp() - 1.0;
+    let want = (101f64.ln() + 160.0 * lightlab::fields::LOG_STEP).exp() - 1.0;
     assert!((ns - want).abs() <= 0.005, "{ns} vs {want}");
 }

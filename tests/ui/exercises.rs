@@ -5,7 +5,8 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::{App, Field};
+use lightlab::app::App;
+use lightlab::fields::Field;
 use lightlab::lesson;
 
 /// The shipped exercises open at step `index` (0-based) in a 1920×1080 window.

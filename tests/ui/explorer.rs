@@ -7,7 +7,8 @@ use crate::common;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::{App, Field, SHIPPED, Tab, UiState};
+use lightlab::app::{App, SHIPPED, Tab, UiState};
+use lightlab::fields::Field;
 use lightlab::shading::{LightKind, Model};
 
 fn harness() -> Harness<'static, App> {
@@ -180,7 +181,7 @@ fn command_view_drag_changes_scene_and_pixels() {
     h.run();
     let ns = h.state().state.scene.material.shininess;
     // The textbook exponent drags on a log scale: ln(1 + ns) + 20 points · 0.03, snapped to 0.01.
-    let want = (ns0.ln_1p() + 20.0 * lightlab::app::fields::LOG_STEP).exp_m1();
+    let want = (ns0.ln_1p() + 20.0 * lightlab::fields::LOG_STEP).exp_m1();
     assert!((ns - want).abs() <= 0.005, "20 points up: {ns}, not {want}");
     let after = pixels(&h);
     assert!(differing(&before, &after) > 200, "{}", differing(&before, &after));

@@ -7,8 +7,8 @@ use egui::{Color32, CursorIcon, Label, RichText, Sense, Ui};
 
 use std::collections::HashMap;
 
-use crate::app::fields::Field;
-use crate::app::gl_code::{self, Style, Tok};
+use crate::fields::Field;
+use crate::gl_code::{self, Style, Tok};
 use crate::scene::Scene;
 use crate::shading::{LightKind, Model};
 
@@ -214,7 +214,7 @@ fn row(ui: &mut Ui, add: impl FnOnce(&mut Ui)) {
     });
 }
 
-/// The OpenGL listing of [`crate::app::gl_code`], its numbers draggable.
+/// The OpenGL listing of [`crate::gl_code`], its numbers draggable.
 fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
     for line in gl_code::lines(app.scene) {
         if line.is_empty() {

@@ -1,11 +1,13 @@
 //! Every number of the scene that the command view shows: how to read it from the scene,
 //! how to write it back (keeping the scene valid), its drag spec and its explanation.
 
+pub mod cells;
+
 use glam::DVec3;
 
-use super::cells::{self, Spec};
 use crate::scene::{Scene, ranges};
 use crate::shading::{Attenuation, LightKind, Model};
+use cells::Spec;
 
 /// One editable number. Light fields carry the light's index, colour and vector fields the
 /// channel / coordinate (0 = x or red … 3 = w).

@@ -4,7 +4,7 @@
 //! world, then the material and the light model. The command view draws these lines with
 //! every number draggable; `lightlab code SCENE.toml` prints them as C ([`to_c`]).
 
-use super::fields::Field;
+use crate::fields::Field;
 use crate::scene::{Scene, Shading};
 use crate::shading::{LightKind, LightSpace};
 
