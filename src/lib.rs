@@ -19,5 +19,6 @@ pub mod grade;
 pub mod lesson;
 pub mod mesh;
 pub mod output;
+pub mod readout;
 pub mod scene;
 pub mod shading;

@@ -10,8 +10,8 @@
 
 use std::fmt::Write as _;
 
-use lightlab::app::instruments::inspector::{self, fmt_num, fmt_vec};
 use lightlab::mesh::Mesh;
+use lightlab::readout::{self, NumberFormat};
 use lightlab::scene::{Scene, Shading};
 use lightlab::shading::{LightKind, Model, Rgb};
 
@@ -49,7 +49,7 @@ pub struct Page {
 
 /// The marked point of `scene`'s image `rgb` (tightly packed RGB8, `size` pixels): the
 /// brightest covered pixel, with the inspector's readout there.
-pub fn mark(scene: &Scene, mesh: &Mesh, rgb: &[u8], size: [u32; 2]) -> Option<Marked> {
+pub fn mark(scene: &Scene, mesh: &Mesh, rgb: &[u8], size: [u32; 2], format: NumberFormat) -> Option<Marked> {
     let [w, h] = size;
     let cov = lightlab::cpu::rasterize(scene, mesh, w, h);
     let covered = |i: usize| cov.fragments.get(i).is_some_and(|f| f.is_some());
@@ -67,49 +67,49 @@ pub fn mark(scene: &Scene, mesh: &Mesh, rgb: &[u8], size: [u32; 2]) -> Option<Ma
     let d2 = |i: usize| (at(i).0 - cx).powi(2) + (at(i).1 - cy).powi(2);
     let i = *brightest.iter().min_by(|a, b| d2(**a).total_cmp(&d2(**b)))?;
     let (x, y) = ((i % w as usize) as u32, (i / w as usize) as u32);
-    let pin = inspector::pick(scene, mesh, w, h, x, y)?;
-    let r = inspector::readout(scene, &pin);
+    let pin = readout::pick(scene, mesh, w, h, x, y)?;
+    let r = readout::readout(scene, &pin, format);
     let e = &r.evaluation;
     let gl = scene.model == Model::OpenGl;
     let mut facts = vec![
-        ("P".to_string(), fmt_vec(pin.position)),
-        ("N".to_string(), fmt_vec(e.point.normal)),
-        ("V".to_string(), fmt_vec(e.point.view)),
+        ("P".to_string(), format.vec(pin.position)),
+        ("N".to_string(), format.vec(e.point.normal)),
+        ("V".to_string(), format.vec(e.point.view)),
     ];
     for t in &e.lights {
         let name = format!("light {}", t.index);
-        facts.push((format!("{name}: N·L"), fmt_num(t.n_dot_l)));
+        facts.push((format!("{name}: N·L"), format.num(t.n_dot_l)));
         facts.push((
             format!("{name}: {}", if gl { "N·H" } else { "V·R" }),
-            fmt_num(t.spec_cos),
+            format.num(t.spec_cos),
         ));
         if let Some(d) = t.distance {
             facts.push((
                 format!("{name}: d, f_rad"),
-                format!("{}, {}", fmt_num(d), fmt_num(t.f_rad)),
+                format!("{}, {}", format.num(d), format.num(t.f_rad)),
             ));
         }
         if t.f_ang != 1.0 {
-            facts.push((format!("{name}: f_ang"), fmt_num(t.f_ang)));
+            facts.push((format!("{name}: f_ang"), format.num(t.f_ang)));
         }
     }
     let pxl = &rgb[i * 3..i * 3 + 3];
     Some(Marked {
         pixel: [x, y],
         symbolic: r.symbolic.clone(),
-        equations: inspector::equations_shown(&r),
+        equations: readout::equations_shown(&r),
         facts,
         rgb8: [pxl[0], pxl[1], pxl[2]],
     })
 }
 
-fn rgb(c: Rgb) -> String {
-    format!("[{}, {}, {}]", fmt_num(c.x), fmt_num(c.y), fmt_num(c.z))
+fn rgb(c: Rgb, format: NumberFormat) -> String {
+    format!("[{}, {}, {}]", format.num(c.x), format.num(c.y), format.num(c.z))
 }
 
 /// The parameters that matter, grouped: the model, the material, the scene's ambient light
 /// and each light (its kind, where it is, its colours, attenuation and cone).
-pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
+pub fn params(scene: &Scene, format: NumberFormat) -> Vec<(String, Vec<(String, String)>)> {
     let gl = scene.model == Model::OpenGl;
     let p = |a: &str, b: String| (a.to_string(), b);
     let mut out = vec![(
@@ -134,7 +134,7 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
             p(
                 "viewer",
                 if scene.camera.local_viewer {
-                    format!("local, at the eye {}", fmt_vec(scene.camera.eye))
+                    format!("local, at the eye {}", format.vec(scene.camera.eye))
                 } else {
                     "infinite (V = (0, 0, 1) in eye space)".into()
                 },
@@ -145,19 +145,19 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
     out.push((
         "Material".to_string(),
         vec![
-            p("ke (emission)", rgb(m.emission)),
-            p("ka (ambient)", rgb(m.ambient)),
-            p("kd (diffuse)", rgb(m.diffuse)),
-            p("ks (specular)", rgb(m.specular)),
+            p("ke (emission)", rgb(m.emission, format)),
+            p("ka (ambient)", rgb(m.ambient, format)),
+            p("kd (diffuse)", rgb(m.diffuse, format)),
+            p("ks (specular)", rgb(m.specular, format)),
             p(
                 if gl { "s (shininess)" } else { "ns (shininess)" },
-                fmt_num(m.shininess),
+                format.num(m.shininess),
             ),
         ],
     ));
     out.push((
         "Ambient light".to_string(),
-        vec![p(if gl { "global ambient" } else { "Ia" }, rgb(scene.ambient))],
+        vec![p(if gl { "global ambient" } else { "Ia" }, rgb(scene.ambient, format))],
     ));
     for (i, l) in scene.lights.iter().enumerate() {
         let mut rows = vec![
@@ -175,11 +175,11 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
         ];
         match l.kind {
             LightKind::Directional { direction } => {
-                rows.push(p("direction (w = 0)", fmt_vec(direction)));
+                rows.push(p("direction (w = 0)", format.vec(direction)));
             }
             LightKind::Point { position, attenuation } => {
-                rows.push(p("position (w = 1)", fmt_vec(position)));
-                rows.push(p("attenuation a0, a1, a2", rgb(Rgb::from_array(attenuation.0))));
+                rows.push(p("position (w = 1)", format.vec(position)));
+                rows.push(p("attenuation a0, a1, a2", rgb(Rgb::from_array(attenuation.0), format)));
             }
             LightKind::Spot {
                 position,
@@ -188,21 +188,21 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
                 exponent,
                 attenuation,
             } => {
-                rows.push(p("position (w = 1)", fmt_vec(position)));
-                rows.push(p("direction", fmt_vec(direction)));
+                rows.push(p("position (w = 1)", format.vec(position)));
+                rows.push(p("direction", format.vec(direction)));
                 rows.push(p(
                     "cutoff, exponent",
-                    format!("{}°, {}", fmt_num(cutoff), fmt_num(exponent)),
+                    format!("{}°, {}", format.num(cutoff), format.num(exponent)),
                 ));
-                rows.push(p("attenuation a0, a1, a2", rgb(Rgb::from_array(attenuation.0))));
+                rows.push(p("attenuation a0, a1, a2", rgb(Rgb::from_array(attenuation.0), format)));
             }
         }
         if gl {
-            rows.push(p("ambient La", rgb(l.ambient)));
-            rows.push(p("diffuse Ld", rgb(l.diffuse)));
-            rows.push(p("specular Ls", rgb(l.specular)));
+            rows.push(p("ambient La", rgb(l.ambient, format)));
+            rows.push(p("diffuse Ld", rgb(l.diffuse, format)));
+            rows.push(p("specular Ls", rgb(l.specular, format)));
         } else {
-            rows.push(p("colour Il", rgb(l.diffuse)));
+            rows.push(p("colour Il", rgb(l.diffuse, format)));
         }
         out.push((format!("Light {i}"), rows));
     }

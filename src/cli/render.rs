@@ -7,6 +7,7 @@ use clap::Args;
 use lightlab::cpu::{RenderOptions, render_rgb8, render_rgb8_banded};
 use lightlab::mesh::Mesh;
 use lightlab::output::{Encoding, write_png_rgb8, write_png_rgb8_banded};
+use lightlab::readout::NumberFormat;
 use lightlab::scene::Scene;
 use lightlab::shading::{Rgb, Term};
 
@@ -340,8 +341,8 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
                     try_this: job.try_this.clone(),
                     png,
                     size,
-                    params: super::handout::params(&job.scene),
-                    marked: super::handout::mark(&job.scene, &mesh, &rgb, size),
+                    params: super::handout::params(&job.scene, NumberFormat::default()),
+                    marked: super::handout::mark(&job.scene, &mesh, &rgb, size, NumberFormat::default()),
                 });
             }
             let tile = Tile {

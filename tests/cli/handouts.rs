@@ -339,7 +339,7 @@ fn between<'a>(s: &'a str, at: usize, from: &str, to: &str) -> Option<&'a str> {
 
 #[test]
 fn the_lesson_handout_holds_every_steps_title_numbers_and_equation() {
-    use lightlab::app::instruments::inspector;
+    use lightlab::readout::{self, NumberFormat};
     let lesson_dir = lightlab::lesson::shipped_dir().join("illumination");
     let lesson = lightlab::lesson::load(&lesson_dir).unwrap_or_else(|e| panic!("{e}"));
     let d = tempfile::tempdir().expect("tempdir");
@@ -378,10 +378,10 @@ fn the_lesson_handout_holds_every_steps_title_numbers_and_equation() {
         // The numbers: the material's shininess and each light's colour are in the table.
         let m = &step.scene.material;
         assert!(
-            page.contains(&format!("<td>{}</td>", inspector::fmt_num(m.shininess))),
+            page.contains(&format!("<td>{}</td>", NumberFormat::default().num(m.shininess))),
             "step {i}: ns"
         );
-        assert!(page.contains(&inspector::fmt_num(m.diffuse.x)), "step {i}: kd");
+        assert!(page.contains(&NumberFormat::default().num(m.diffuse.x)), "step {i}: kd");
         assert_eq!(
             page.matches("<th colspan=\"2\">Light ").count(),
             step.scene.lights.len(),
@@ -391,15 +391,15 @@ fn the_lesson_handout_holds_every_steps_title_numbers_and_equation() {
         let cap = between(page, 0, "The ringed point: pixel (", ")").expect("a marked point");
         let xy: Vec<u32> = cap.split(", ").map(|v| v.parse().expect("pixel")).collect();
         let mesh = lightlab::mesh::build(&step.scene.object).expect("mesh");
-        let pin = inspector::pick(&step.scene, &mesh, size, size, xy[0], xy[1]).expect("the point is on the object");
-        let r = inspector::readout(&step.scene, &pin);
-        for (label, eq) in inspector::equations_shown(&r) {
+        let pin = readout::pick(&step.scene, &mesh, size, size, xy[0], xy[1]).expect("the point is on the object");
+        let r = readout::readout(&step.scene, &pin, NumberFormat::default());
+        for (label, eq) in readout::equations_shown(&r) {
             assert!(
                 page.contains(&esc(&format!("{label}{eq}"))),
                 "step {i}: equation {label}{eq}"
             );
         }
-        let total = inspector::fmt_num(r.evaluation.point.unclamped.x);
+        let total = NumberFormat::default().num(r.evaluation.point.unclamped.x);
         assert!(page.contains(&format!("= {total}")), "step {i}: the total {total}");
     }
 }

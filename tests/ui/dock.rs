@@ -6,8 +6,9 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::instruments::{InstrumentTab, Placement, inspector};
+use lightlab::app::instruments::{InstrumentTab, Placement};
 use lightlab::app::{App, UiState};
+use lightlab::readout::{self, NumberFormat};
 
 fn explorer(scene: &str) -> Harness<'static, App> {
     let mut h = Harness::builder()
@@ -193,10 +194,10 @@ fn inspector_terms_and_over_range_give_the_same_maximum() {
         .inspector
         .pin
         .expect("the brightest pixel pinned");
-    let r = inspector::readout(&h.state().state.scene, &pin);
+    let r = readout::readout(&h.state().state.scene, &pin, NumberFormat::default());
     let total = r.evaluation.point.unclamped.max_element();
     assert_eq!(
-        inspector::fmt_num(total),
+        NumberFormat::default().num(total),
         over,
         "the inspector's total at the brightest pixel"
     );

@@ -13,10 +13,11 @@ use std::path::Path;
 use std::process::Command;
 
 use egui_kittest::Harness;
-use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments, Pin, inspector, plots, terms};
+use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments, Pin, plots, terms};
 use lightlab::app::{App, UiState};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
+use lightlab::readout::{self, NumberFormat};
 use lightlab::scene::{Scene, Shading};
 use lightlab::shading::{Model, Term, radial_attenuation, specular_lobe, spot_factor, versine_deg};
 use serde_json::Value;
@@ -37,7 +38,7 @@ fn pins(s: &Scene, m: &Mesh, size: u32, grid: u32) -> Vec<Pin> {
     let mut out = Vec::new();
     for j in 1..grid {
         for i in 1..grid {
-            if let Some(p) = inspector::pick(s, m, size, size, size * i / grid, size * j / grid) {
+            if let Some(p) = readout::pick(s, m, size, size, size * i / grid, size * j / grid) {
                 out.push(p);
             }
         }
@@ -92,7 +93,7 @@ fn inspector_numbers_equal_lightlab_eval() {
             if cli_front != pin.front {
                 continue;
             }
-            let r = inspector::readout(&s, pin);
+            let r = readout::readout(&s, pin, NumberFormat::default());
             assert!(r.rows.len() > 20, "{name}: {} rows", r.rows.len());
             for row in &r.rows {
                 let v = sample
@@ -101,7 +102,7 @@ fn inspector_numbers_equal_lightlab_eval() {
                     .unwrap_or_else(|| panic!("{name}: eval has no {} ({})", row.pointer, row.label));
                 assert_eq!(
                     row.value,
-                    inspector::fmt_num(v),
+                    NumberFormat::default().num(v),
                     "{name} pixel {:?}: {} ({})",
                     pin.pixel,
                     row.label,
@@ -114,7 +115,7 @@ fn inspector_numbers_equal_lightlab_eval() {
                 let total = sample["unclamped"][c].as_f64().expect("unclamped");
                 let last = eq.lines().last().expect("equation");
                 assert!(
-                    last.contains(&format!("= {}", inspector::fmt_num(total))),
+                    last.contains(&format!("= {}", NumberFormat::default().num(total))),
                     "{name}: {eq}"
                 );
             }
@@ -137,7 +138,7 @@ fn pick_equals_the_rasterizer() {
         for y in 0..size {
             for x in 0..size {
                 let f = cov.fragments[(y * size + x) as usize];
-                let p = inspector::pick(&s, &m, size, size, x, y);
+                let p = readout::pick(&s, &m, size, size, x, y);
                 match (f, p) {
                     (Some(f), Some(p)) => {
                         let tri = &m.indices[3 * f.triangle as usize..3 * f.triangle as usize + 3];
@@ -412,7 +413,7 @@ fn pick_some(s: &Scene, m: &Mesh) -> Option<Pin> {
         .iter()
         .max_by(|a, b| {
             let score = |p: &Pin| {
-                let r = inspector::readout(s, p);
+                let r = readout::readout(s, p, NumberFormat::default());
                 r.evaluation
                     .lights
                     .iter()
@@ -483,7 +484,9 @@ fn inspector_follows_edits_live() {
             b,
         );
     h.run();
-    let n_dot_l = |s: &Scene| inspector::fmt_num(inspector::readout(s, &pin).evaluation.lights[0].n_dot_l);
+    let n_dot_l = |s: &Scene| {
+        NumberFormat::default().num(readout::readout(s, &pin, NumberFormat::default()).evaluation.lights[0].n_dot_l)
+    };
     let before = n_dot_l(&h.state().scene);
     h.get_by_label(&before);
     // Move the light: the numbers shown follow without a click.

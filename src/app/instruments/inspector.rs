@@ -1,95 +1,19 @@
-//! The pixel inspector: a clicked pixel becomes a surface point (position, interpolated
-//! normal, facing); [`crate::shading::evaluate`] gives every factor there, and the panel
-//! writes N·L, V·R (N·H), d, f_rad, f_ang, each light's terms and the lecture's equation with
-//! the numbers put in. The numbers are those `lightlab eval` prints for the same point,
-//! rounded to [`DEFAULT_DIGITS`] significant digits unless the user asks for more
-//! ([`set_digits`]).
+//! The pixel inspector's panel: a clicked pixel becomes a surface point
+//! ([`crate::readout::pick`]), and the panel draws what [`crate::readout::readout`] says there
+//! (N·L, V·R (N·H), d, f_rad, f_ang, each light's terms and the lecture's equation with the
+//! numbers put in) beside an arrow diagram, and marks the point in the screen and world views.
+//! The numbers are those `lightlab eval` prints for the same point, written in the
+//! [`NumberFormat`] the instruments hand in.
 
 use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, RichText, Sense, Stroke, Ui, Vec2};
-use glam::{DVec3, DVec4};
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 use super::{Inputs, light_color, note};
 use crate::mesh::Mesh;
+use crate::readout::{NumberFormat, Pin, equations_shown, fmt_deg, readout};
 use crate::scene::Scene;
-use crate::shading::{Evaluation, Facing, LightKind, Model, SurfacePoint, evaluate};
-
-/// Significant digits of the numbers the instruments show, unless the user asks for more.
-pub const DEFAULT_DIGITS: usize = 3;
-
-/// The most significant digits a user can ask for.
-pub const MAX_DIGITS: usize = 10;
-
-thread_local! {
-    static DIGITS: std::cell::Cell<usize> = const { std::cell::Cell::new(DEFAULT_DIGITS) };
-}
-
-/// Sets the significant digits [`fmt_num`] gives on this thread (clamped to 1–[`MAX_DIGITS`]);
-/// the explorer sets it from the instruments' state each frame.
-pub fn set_digits(digits: usize) {
-    DIGITS.with(|d| d.set(digits.clamp(1, MAX_DIGITS)));
-}
-
-/// The significant digits [`fmt_num`] gives on this thread.
-pub fn digits() -> usize {
-    DIGITS.with(|d| d.get())
-}
-
-/// `x` with `digits` significant digits: fixed-point from 1e-4 to below 1e6 (`0.907`,
-/// `1.17`, `32.0`, `0.000123`), else scientific (`1.23e-7`); zero as `0` with the digits'
-/// places (`0.00`); no negative zero. Not-a-number and infinities as Rust writes them.
-pub fn fmt_sig(x: f64, digits: usize) -> String {
-    let digits = digits.clamp(1, MAX_DIGITS);
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let a = x.abs();
-    let s = if a == 0.0 {
-        format!("{:.*}", digits - 1, 0.0)
-    } else if (1e-4..1e6).contains(&a) {
-        let mag = a.log10().floor() as i32;
-        let places = (digits as i32 - 1 - mag).max(0) as usize;
-        let s = format!("{x:.places$}");
-        // Rounding up may add a digit (9.996 → 10.00): one place fewer then.
-        let rounded: f64 = s.parse().unwrap_or(x);
-        if places > 0 && rounded.abs() >= 10f64.powi(mag + 1) {
-            format!("{x:.*}", places - 1)
-        } else {
-            s
-        }
-    } else {
-        format!("{x:.*e}", digits - 1)
-    };
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
-
-/// A pinned surface point, world space.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Pin {
-    /// The image pixel that was clicked (column, row).
-    pub pixel: [u32; 2],
-    /// The surface point under the pixel centre.
-    pub position: DVec3,
-    /// The vertex normals interpolated there (not normalised: the model normalises).
-    pub normal: DVec3,
-    /// Whether the front of the triangle faces the camera.
-    pub front: bool,
-}
-
-impl Pin {
-    /// The pin as the shading core's surface point.
-    pub fn surface_point(&self) -> SurfacePoint {
-        SurfacePoint {
-            position: self.position,
-            normal: self.normal,
-            facing: if self.front { Facing::Front } else { Facing::Back },
-        }
-    }
-}
+use crate::shading::{Evaluation, Model, evaluate};
 
 /// The inspector's settings.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -114,280 +38,14 @@ pub struct GridFacts {
     pub at_pin: Option<crate::shading::Rgb>,
 }
 
-/// Formats a number as the instruments show it: [`digits`] significant digits ([`fmt_sig`]).
-pub fn fmt_num(x: f64) -> String {
-    fmt_sig(x, digits())
-}
-
-/// A vector as `(x, y, z)`, each with [`fmt_num`].
-pub fn fmt_vec(v: DVec3) -> String {
-    format!("({}, {}, {})", fmt_num(v.x), fmt_num(v.y), fmt_num(v.z))
-}
-
-/// An exponent: whole numbers without decimals.
-fn fmt_exp(e: f64) -> String {
-    if e.fract() == 0.0 && e.abs() < 1e15 {
-        format!("{e:.0}")
-    } else {
-        fmt_num(e)
-    }
-}
-
-/// The surface point under pixel (`px`, `py`) of a `width`×`height` image of `scene`: the
-/// nearest triangle hit by the ray through the pixel centre (between the near and far
-/// planes), with the barycentric weights there (in world space, so perspective-correct: the
-/// weights [`crate::cpu::rasterize`] gives at that pixel). `None` on the background.
-pub fn pick(scene: &Scene, mesh: &Mesh, width: u32, height: u32, px: u32, py: u32) -> Option<Pin> {
-    if px >= width || py >= height || width == 0 || height == 0 {
-        return None;
-    }
-    let frame = crate::cpu::scene_frame(scene, mesh, width, height);
-    let inv = frame.view_projection.inverse();
-    let ndc_x = (px as f64 + 0.5) / width as f64 * 2.0 - 1.0;
-    let ndc_y = 1.0 - (py as f64 + 0.5) / height as f64 * 2.0;
-    let unproject = |z: f64| {
-        let p: DVec4 = inv * DVec4::new(ndc_x, ndc_y, z, 1.0);
-        p.truncate() / p.w
-    };
-    let (near, far) = (unproject(0.0), unproject(1.0));
-    let dir = far - near;
-    if !dir.is_finite() || dir.length_squared() == 0.0 {
-        return None;
-    }
-    let mut best: Option<(f64, usize, DVec3)> = None;
-    for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
-        let get = |i: u32| mesh.positions.get(i as usize).copied();
-        let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else {
-            continue;
-        };
-        // Möller–Trumbore, with the segment near → far as the ray (s in [0, 1]).
-        let (e1, e2) = (b - a, c - a);
-        let p = dir.cross(e2);
-        let det = e1.dot(p);
-        if det == 0.0 || !det.is_finite() {
-            continue;
-        }
-        let inv_det = 1.0 / det;
-        let s0 = near - a;
-        let u = s0.dot(p) * inv_det;
-        if !(0.0..=1.0).contains(&u) {
-            continue;
-        }
-        let q = s0.cross(e1);
-        let v = dir.dot(q) * inv_det;
-        if v < 0.0 || u + v > 1.0 {
-            continue;
-        }
-        let s = e2.dot(q) * inv_det;
-        if !(0.0..=1.0).contains(&s) || best.is_some_and(|(bs, _, _)| s >= bs) {
-            continue;
-        }
-        best = Some((s, t, DVec3::new(1.0 - u - v, u, v)));
-    }
-    let (_, t, bary) = best?;
-    let tri = &mesh.indices[3 * t..3 * t + 3];
-    let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
-    let position = mesh.positions[i0] * bary.x + mesh.positions[i1] * bary.y + mesh.positions[i2] * bary.z;
-    let n = |i: usize| mesh.normals.get(i).copied().unwrap_or(DVec3::ZERO);
-    let normal = n(i0) * bary.x + n(i1) * bary.y + n(i2) * bary.z;
-    // Counter-clockwise on screen (the front) is the side the geometric normal points to.
-    let geometric = (mesh.positions[i1] - mesh.positions[i0]).cross(mesh.positions[i2] - mesh.positions[i0]);
-    let front = geometric.dot(scene.camera.eye - position) > 0.0;
-    Some(Pin {
-        pixel: [px, py],
-        position,
-        normal,
-        front,
-    })
-}
-
-/// One number the inspector shows, with where `lightlab eval` prints the same number.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Row {
-    /// JSON pointer into one sample of `lightlab eval`'s output, e.g. `/terms/lights/0/n_dot_l`.
-    pub pointer: String,
-    /// What the number is, as shown.
-    pub label: String,
-    /// The number as shown ([`fmt_num`]).
-    pub value: String,
-}
-
-/// Everything the inspector shows about one point, as text.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Readout {
-    /// The evaluation itself.
-    pub evaluation: Evaluation,
-    /// Every number, labelled.
-    pub rows: Vec<Row>,
-    /// The model's equation with the numbers put in, one per channel (R, G, B); each is a few
-    /// lines.
-    pub equations: [String; 3],
-    /// The equation in symbols.
-    pub symbolic: String,
-}
-
-const CHANNELS: [&str; 3] = ["R", "G", "B"];
-
-/// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
-/// exactly as `lightlab eval` does.
-pub fn readout(scene: &Scene, pin: &Pin) -> Readout {
-    let scene = &*scene.in_world();
-    let e = evaluate(
-        &scene.lighting(),
-        &scene.material,
-        &pin.surface_point(),
-        &scene.viewer(),
-    );
-    let gl = scene.model == Model::OpenGl;
-    let mut rows = Vec::new();
-    let mut push = |pointer: String, label: String, x: f64| {
-        rows.push(Row {
-            pointer,
-            label,
-            value: fmt_num(x),
-        })
-    };
-    let pt = &e.point;
-    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-        push(format!("/terms/N/{k}"), format!("N.{axis}"), pt.normal[k]);
-        push(format!("/terms/V/{k}"), format!("V.{axis}"), pt.view[k]);
-    }
-    for (j, t) in e.lights.iter().enumerate() {
-        let p = format!("/terms/lights/{j}");
-        let name = format!("light {}", t.index);
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            push(format!("{p}/L/{k}"), format!("{name} L.{axis}"), t.l[k]);
-            push(
-                format!("{p}/{}/{k}", if gl { "H" } else { "R" }),
-                format!("{name} {}.{axis}", if gl { "H" } else { "R" }),
-                t.r_or_h[k],
-            );
-        }
-        push(format!("{p}/n_dot_l"), format!("{name} N·L"), t.n_dot_l);
-        push(
-            format!("{p}/{}", if gl { "n_dot_h" } else { "v_dot_r" }),
-            format!("{name} {}", if gl { "N·H" } else { "V·R" }),
-            t.spec_cos,
-        );
-        if let Some(d) = t.distance {
-            push(format!("{p}/distance"), format!("{name} d"), d);
-        }
-        push(format!("{p}/f_rad"), format!("{name} f_rad"), t.f_rad);
-        push(format!("{p}/f_ang"), format!("{name} f_ang"), t.f_ang);
-        if let (Some(c), Some(LightKind::Spot { .. })) = (t.spot_cos, scene.lights.get(t.index).map(|l| l.kind)) {
-            push(format!("{p}/cos_phi"), format!("{name} cos φ"), c);
-        }
-        for (k, ch) in CHANNELS.iter().enumerate() {
-            push(format!("{p}/ambient/{k}"), format!("{name} ambient {ch}"), t.ambient[k]);
-            push(format!("{p}/diffuse/{k}"), format!("{name} diffuse {ch}"), t.diffuse[k]);
-            push(
-                format!("{p}/specular/{k}"),
-                format!("{name} specular {ch}"),
-                t.specular[k],
-            );
-        }
-    }
-    for (k, ch) in CHANNELS.iter().enumerate() {
-        push(format!("/terms/emission/{k}"), format!("emission {ch}"), pt.emission[k]);
-        push(format!("/terms/ambient/{k}"), format!("ambient {ch}"), pt.ambient[k]);
-        push(format!("/terms/diffuse/{k}"), format!("diffuse {ch}"), pt.diffuse[k]);
-        push(format!("/terms/specular/{k}"), format!("specular {ch}"), pt.specular[k]);
-        push(format!("/unclamped/{k}"), format!("I {ch} unclamped"), pt.unclamped[k]);
-        push(format!("/color/{k}"), format!("I {ch} shown"), pt.color[k]);
-    }
-    let symbolic = if gl {
-        "I = ke + ka·Ia + Σ att·spot·( ka·La + kd·Ld·(N·L) + ks·Ls·(N·H)^s )".to_string()
-    } else {
-        "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )".to_string()
-    };
-    let equations = [0, 1, 2].map(|c| equation(scene, &e, c));
-    Readout {
-        evaluation: e,
-        rows,
-        equations,
-        symbolic,
-    }
-}
-
-/// The equation of channel `c` with the numbers put in.
-fn equation(scene: &Scene, e: &Evaluation, c: usize) -> String {
-    let m = &scene.material;
-    let gl = scene.model == Model::OpenGl;
-    let f = fmt_num;
-    let mut s = format!(
-        "I_{} = {} + {}·{}",
-        CHANNELS[c],
-        f(m.emission[c]),
-        f(m.ambient[c]),
-        f(scene.ambient[c])
-    );
-    for t in &e.lights {
-        let Some(light) = scene.lights.get(t.index) else {
-            continue;
-        };
-        let lit = t.n_dot_l > 0.0 && t.f_rad * t.f_ang > 0.0;
-        let spec_on = lit && t.spec_cos > 0.0;
-        let diffuse = if lit {
-            format!("{}·{}·{}", f(m.diffuse[c]), f(light.diffuse[c]), f(t.n_dot_l))
-        } else {
-            "0".into()
-        };
-        let specular = if spec_on {
-            format!(
-                "{}·{}·({}^{} = {})",
-                f(m.specular[c]),
-                f(light.specular[c]),
-                f(t.spec_cos),
-                fmt_exp(m.shininess),
-                f(t.spec_cos.powf(m.shininess))
-            )
-        } else {
-            "0".into()
-        };
-        let ambient = if gl {
-            format!("{}·{} + ", f(m.ambient[c]), f(light.ambient[c]))
-        } else {
-            String::new()
-        };
-        let why = if t.f_rad * t.f_ang <= 0.0 {
-            ": outside the cone"
-        } else if t.n_dot_l <= 0.0 {
-            ": N·L ≤ 0, the surface faces away"
-        } else if t.spec_cos <= 0.0 {
-            if gl {
-                ": N·H ≤ 0, no highlight"
-            } else {
-                ": V·R ≤ 0, no highlight"
-            }
-        } else {
-            ""
-        };
-        let head = format!("    + {}·{}·(", f(t.f_rad), f(t.f_ang));
-        let one_line = format!("{head}{ambient}{diffuse} + {specular})");
-        let many = e.lights.len() > 1;
-        let tag = if many || !why.is_empty() {
-            format!("   [light {}{why}]", t.index)
-        } else {
-            String::new()
-        };
-        if !many && one_line.chars().count() + tag.chars().count() <= 72 {
-            s += &format!("\n{one_line}{tag}");
-        } else {
-            // The specular part on a line of its own, under the "(", followed by the light.
-            let indent = " ".repeat(head.chars().count());
-            s += &format!("\n{head}{ambient}{diffuse}\n{indent}+ {specular}){tag}");
-        }
-    }
-    let pt = &e.point;
-    s += &format!("\n    = {}", f(pt.unclamped[c]));
-    if pt.unclamped[c] > 1.0 {
-        s += &format!("  → shown as {} (clamped)", f(pt.color[c]));
-    }
-    s
-}
-
 /// Draws the inspector.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: Option<&GridFacts>) {
+pub fn show(
+    ui: &mut Ui,
+    inputs: Inputs<'_>,
+    state: &mut InspectorState,
+    facts: Option<&GridFacts>,
+    format: NumberFormat,
+) {
     let scene = &*inputs.scene.in_world();
     if let Some(f) = facts {
         ui.horizontal_wrapped(|ui| {
@@ -400,7 +58,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
                 state.pin = Some(b);
             }
             let [w, h] = f.size;
-            ui.label(format!("screen view {w}×{h} px · brightest I = {}", fmt_num(f.max)));
+            ui.label(format!("screen view {w}×{h} px · brightest I = {}", format.num(f.max)));
         });
     }
     let Some(pin) = state.pin else {
@@ -412,7 +70,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
         );
         return;
     };
-    let r = readout(scene, &pin);
+    let r = readout(scene, &pin, format);
     let e = &r.evaluation;
     ui.horizontal_wrapped(|ui| {
         ui.label(
@@ -420,18 +78,18 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
                 .strong()
                 .size(16.0),
         );
-        ui.label(format!("P = {}", fmt_vec(pin.position)));
+        ui.label(format!("P = {}", format.vec(pin.position)));
         ui.label(if pin.front { "front face" } else { "back face" });
         if ui.button("Unpin").clicked() {
             state.pin = None;
         }
         if let Some(v) = facts.and_then(|f| f.at_pin) {
-            ui.label(RichText::new(format!("screen pixel max I = {}", fmt_num(v.max_element()))).strong())
+            ui.label(RichText::new(format!("screen pixel max I = {}", format.num(v.max_element()))).strong())
                 .on_hover_text(format!(
                     "The screen view's image here: R {}, G {}, B {}",
-                    fmt_num(v.x),
-                    fmt_num(v.y),
-                    fmt_num(v.z)
+                    format.num(v.x),
+                    format.num(v.y),
+                    format.num(v.z)
                 ));
         }
     });
@@ -462,9 +120,9 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
                 }
             });
         }
-        factor_grid(ui, scene, e);
+        factor_grid(ui, scene, e, format);
         ui.add_space(6.0);
-        result(ui, e, inputs.encoding);
+        result(ui, e, inputs.encoding, format);
     };
     let equation = |ui: &mut Ui, state: &InspectorState| {
         ui.label(
@@ -473,14 +131,20 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
                 .size(15.0)
                 .color(super::super::theme::ACCENT),
         );
-        for (label, eq, col) in shown_equations(&r) {
+        let shown = equations_shown(&r);
+        for (c, (label, eq)) in shown.iter().enumerate() {
+            let col = if shown.len() == 1 {
+                Color32::from_gray(235)
+            } else {
+                CHANNEL_COLORS[c]
+            };
             ui.label(RichText::new(format!("{label}{eq}")).monospace().size(14.5).color(col));
         }
         ui.add_space(6.0);
         egui::CollapsingHeader::new(RichText::new("Every term, R G B").strong())
             .id_salt("inspector-totals-open")
             .default_open(!docked)
-            .show(ui, |ui| totals_grid(ui, e, gl, state.light));
+            .show(ui, |ui| totals_grid(ui, e, gl, state.light, format));
     };
     if wide {
         ui.horizontal_top(|ui| {
@@ -514,7 +178,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut InspectorState, facts: 
 
 /// The result: the shown colour as a swatch and as the 8-bit values a PNG stores (in
 /// `encoding`), beside the unclamped total.
-fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding) {
+fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding, format: NumberFormat) {
     let p = &e.point;
     let bytes = [0, 1, 2].map(|c| crate::output::encode_channel(p.color[c], encoding));
     ui.horizontal(|ui| {
@@ -541,9 +205,9 @@ fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding) {
             ui.label(
                 RichText::new(format!(
                     "what a PNG stores ({enc}) for I = ({}, {}, {}) clamped to 1",
-                    fmt_num(p.unclamped.x),
-                    fmt_num(p.unclamped.y),
-                    fmt_num(p.unclamped.z)
+                    format.num(p.unclamped.x),
+                    format.num(p.unclamped.y),
+                    format.num(p.unclamped.z)
                 ))
                 .color(ui.visuals().weak_text_color()),
             );
@@ -551,7 +215,7 @@ fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding) {
     });
 }
 
-fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
+fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation, format: NumberFormat) {
     let gl = scene.model == Model::OpenGl;
     egui::Grid::new("inspector-factors")
         .striped(true)
@@ -576,26 +240,21 @@ fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation) {
                         .strong()
                         .color(light_color(scene, t.index)),
                 );
-                ui.monospace(fmt_num(t.n_dot_l));
+                ui.monospace(format.num(t.n_dot_l));
                 ui.monospace(fmt_deg(t.n_dot_l));
-                ui.monospace(fmt_num(t.spec_cos));
+                ui.monospace(format.num(t.spec_cos));
                 ui.monospace(fmt_deg(t.spec_cos));
-                ui.monospace(t.distance.map(fmt_num).unwrap_or_else(|| "∞".into()));
-                ui.monospace(fmt_num(t.f_rad));
-                ui.monospace(fmt_num(t.f_ang));
+                ui.monospace(t.distance.map(|d| format.num(d)).unwrap_or_else(|| "∞".into()));
+                ui.monospace(format.num(t.f_rad));
+                ui.monospace(format.num(t.f_ang));
                 ui.end_row();
             }
         });
 }
 
-/// The angle whose cosine is `c`, in whole degrees and tenths: `57.3°`.
-pub fn fmt_deg(c: f64) -> String {
-    format!("{:.1}°", c.clamp(-1.0, 1.0).acos().to_degrees())
-}
-
 /// The terms, R G B: every light's parts for the light `expanded`, one line (its sum) for each
 /// of the others, then the totals.
-fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize) {
+fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize, format: NumberFormat) {
     egui::Grid::new("inspector-totals")
         .striped(true)
         .spacing([18.0, 3.0])
@@ -611,7 +270,7 @@ fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize) {
                     RichText::new(name)
                 });
                 for c in 0..3 {
-                    ui.monospace(fmt_num(v[c]));
+                    ui.monospace(format.num(v[c]));
                 }
                 ui.end_row();
             };
@@ -641,37 +300,12 @@ fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize) {
         });
 }
 
-/// The equations to show: one for all three channels when they read the same, else one per
-/// channel; each with its label and colour.
-fn shown_equations(r: &Readout) -> Vec<(String, String, Color32)> {
-    let body = |eq: &str| {
-        eq.split_once(" = ")
-            .map(|(_, b)| b.to_string())
-            .unwrap_or_else(|| eq.to_string())
-    };
-    let bodies: Vec<String> = r.equations.iter().map(|e| body(e)).collect();
-    if bodies[0] == bodies[1] && bodies[1] == bodies[2] {
-        return vec![(
-            "I = ".into(),
-            format!("{}\n    (R = G = B: one equation for all three channels)", bodies[0]),
-            Color32::from_gray(235),
-        )];
-    }
-    let cols = [
-        Color32::from_rgb(255, 130, 120),
-        Color32::from_rgb(130, 230, 130),
-        Color32::from_rgb(140, 170, 255),
-    ];
-    (0..3)
-        .map(|c| (format!("I_{} = ", CHANNELS[c]), bodies[c].clone(), cols[c]))
-        .collect()
-}
-
-/// The equations as the inspector shows them, `(label, text)`: one for all three channels
-/// when they read the same, else one per channel.
-pub fn equations_shown(r: &Readout) -> Vec<(String, String)> {
-    shown_equations(r).into_iter().map(|(l, e, _)| (l, e)).collect()
-}
+/// The colours of the equations of the red, green and blue channels.
+const CHANNEL_COLORS: [Color32; 3] = [
+    Color32::from_rgb(255, 130, 120),
+    Color32::from_rgb(130, 230, 130),
+    Color32::from_rgb(140, 170, 255),
+];
 
 /// Arrow colours: N, L, V, R/H.
 pub const ARROW_COLORS: [Color32; 4] = [
@@ -848,6 +482,7 @@ pub fn paint_world_marker(
     scene: &Scene,
     pin: &Pin,
     state: &InspectorState,
+    format: NumberFormat,
 ) {
     let Some((at, _)) = proj.project(pin.position) else {
         return;
@@ -881,7 +516,7 @@ pub fn paint_world_marker(
             p.text(
                 at + (ls - at) * 0.5 + Vec2::new(6.0, -6.0),
                 Align2::LEFT_BOTTOM,
-                format!("d = {}", fmt_num(d)),
+                format!("d = {}", format.num(d)),
                 FontId::proportional(15.0),
                 ARROW_COLORS[1],
             );
@@ -898,33 +533,4 @@ pub fn paint_world_marker(
     }
     draw(e.point.view, ARROW_COLORS[2], "V");
     p.circle_filled(at, 4.5, Color32::from_rgb(255, 80, 200));
-}
-
-#[cfg(test)]
-mod tests {
-    use super::fmt_sig;
-
-    #[test]
-    fn significant_digits() {
-        for (x, d, want) in [
-            (0.907_012, 3, "0.907"),
-            (1.1737, 3, "1.17"),
-            (1.1769, 3, "1.18"),
-            (32.0, 3, "32.0"),
-            (0.0, 3, "0.00"),
-            (-0.0001, 2, "-0.00010"),
-            (-0.000_000_4, 3, "-4.00e-7"),
-            (9.996, 3, "10.0"),
-            (0.09996, 3, "0.100"),
-            (123_456.0, 3, "123456"),
-            (2.5e6, 3, "2.50e6"),
-            (-1e-12, 1, "-1e-12"),
-            (1.1737, 5, "1.1737"),
-        ] {
-            assert_eq!(fmt_sig(x, d), want, "{x} to {d} digits");
-        }
-        // No negative zero.
-        assert_eq!(fmt_sig(-0.0, 3), "0.00");
-        assert_eq!(fmt_sig(-0.00004, 1), "-4e-5");
-    }
 }

@@ -31,12 +31,13 @@ use serde::{Deserialize, Serialize};
 use crate::cpu::Image;
 use crate::mesh::Mesh;
 use crate::output::{Encoding, encode_channel};
+use crate::readout::{DEFAULT_DIGITS, MAX_DIGITS, NumberFormat};
 use crate::scene::Scene;
 use crate::shading::{Rgb, Term};
 
 use super::world_camera::Projector;
 
-pub use inspector::{Pin, pick};
+pub use crate::readout::{Pin, pick};
 
 /// The instruments window's tabs.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -143,7 +144,7 @@ impl InstrumentsState {
         {
             self.inspector.pin = None;
         }
-        self.extra_digits = self.extra_digits.min(inspector::MAX_DIGITS - inspector::DEFAULT_DIGITS);
+        self.extra_digits = self.extra_digits.min(MAX_DIGITS - DEFAULT_DIGITS);
         if !(0.0..=1.0).contains(&self.compare.split) {
             self.compare.split = 0.5;
         }
@@ -196,7 +197,6 @@ impl Instruments {
     /// `ui`, which the views then fill. `term` is the screen view's term: the term strip sets
     /// it. Returns whether something outside the instruments changed (the caller repaints).
     pub fn dock(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) -> bool {
-        self.use_digits();
         if !self.state.open || self.state.placement == Placement::Window {
             self.panel_rect = None;
             return false;
@@ -225,7 +225,6 @@ impl Instruments {
     /// the platform has one window only, a window inside it. Closing it docks them again.
     /// Returns as [`Instruments::dock`].
     pub fn pop_out(&mut self, ctx: &egui::Context, inputs: Inputs<'_>, term: &mut Term) -> bool {
-        self.use_digits();
         if !self.state.open || self.state.placement != Placement::Window {
             return false;
         }
@@ -247,7 +246,6 @@ impl Instruments {
     /// (0.3–0.7) of the width right of the screen view (when open and asked for). Returns as
     /// [`Instruments::dock`].
     pub fn presentation_panel(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, share: f32) -> bool {
-        self.use_digits();
         if !(self.state.open && self.state.in_presentation) {
             self.panel_rect = None;
             return false;
@@ -275,7 +273,6 @@ impl Instruments {
     /// The instruments' contents (tab bar and the open tab), for the dock, a window or a
     /// test; `placing` adds the buttons that dock or pop them out.
     pub fn ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term, placing: bool) {
-        self.use_digits();
         ui.horizontal_wrapped(|ui| {
             for t in InstrumentTab::ALL {
                 ui.selectable_value(&mut self.state.tab, t, RichText::new(t.title()).size(16.0));
@@ -304,39 +301,39 @@ impl Instruments {
                 self.export_asked = true;
             }
             ui.separator();
-            let mut d = inspector::DEFAULT_DIGITS + self.state.extra_digits;
+            let mut d = DEFAULT_DIGITS + self.state.extra_digits;
             let label = ui.label("digits");
-            ui.add(egui::DragValue::new(&mut d).range(inspector::DEFAULT_DIGITS..=inspector::MAX_DIGITS))
+            ui.add(egui::DragValue::new(&mut d).range(DEFAULT_DIGITS..=MAX_DIGITS))
                 .on_hover_text("Significant digits of every number (3 unless you ask for more)")
                 .labelled_by(label.id);
-            self.state.extra_digits = d.saturating_sub(inspector::DEFAULT_DIGITS);
-            self.use_digits();
-        });
+            self.state.extra_digits = d.saturating_sub(DEFAULT_DIGITS);
+            });
         ui.separator();
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| self.tab_ui(ui, inputs, term));
     }
 
-    /// Makes [`inspector::fmt_num`] give the digits asked for.
-    fn use_digits(&self) {
-        inspector::set_digits(inspector::DEFAULT_DIGITS + self.state.extra_digits);
+    /// How the instruments write numbers: the digits asked for.
+    pub fn number_format(&self) -> NumberFormat {
+        NumberFormat::new(DEFAULT_DIGITS + self.state.extra_digits)
     }
 
     /// The open tab's contents.
     fn tab_ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
         self.shot_parts.clear();
+        let format = self.number_format();
         match self.state.tab {
             InstrumentTab::Inspector => {
                 let facts = self.grid_facts(inputs.mesh);
                 let r = ui
-                    .scope(|ui| inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref()))
+                    .scope(|ui| inspector::show(ui, inputs, &mut self.state.inspector, facts.as_ref(), format))
                     .response
                     .rect;
                 self.shot_parts.push(("inspector".into(), r.intersect(ui.clip_rect())));
             }
             InstrumentTab::Plots => {
-                let parts = plots::show(ui, inputs.scene, &self.state.inspector);
+                let parts = plots::show(ui, inputs.scene, &self.state.inspector, format);
                 let clip = ui.clip_rect();
                 self.shot_parts
                     .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
@@ -346,12 +343,12 @@ impl Instruments {
                     grid: &mut self.grid,
                     cache: &mut self.terms_cache,
                 };
-                terms::show(ui, inputs, &mut self.state.terms, strip, term)
+                terms::show(ui, inputs, &mut self.state.terms, strip, term, format)
             }
             InstrumentTab::OverRange => {
                 let s = inputs.mesh.and_then(|m| self.grid.stats(m));
                 let size = self.grid.grid().map(|g| g.size);
-                over_range::show(ui, &mut self.state.over_range, s, size)
+                over_range::show(ui, &mut self.state.over_range, s, size, format)
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
         }
@@ -414,7 +411,7 @@ impl Instruments {
     /// by `proj`), while the instruments are open.
     pub fn paint_world_marker(&self, painter: &egui::Painter, proj: &Projector, scene: &Scene) {
         if let (true, Some(pin)) = (self.state.open, self.state.inspector.pin) {
-            inspector::paint_world_marker(painter, proj, scene, &pin, &self.state.inspector);
+            inspector::paint_world_marker(painter, proj, scene, &pin, &self.state.inspector, self.number_format());
         }
     }
 
@@ -493,7 +490,10 @@ impl Instruments {
                 let (px, py) = (local.x.floor() as u32, local.y.floor() as u32);
                 let pin = pick(shown, mesh, size[0], size[1], px, py);
                 status = Some(match &pin {
-                    Some(p) => format!("Pinned pixel ({px}, {py}): P = {}", inspector::fmt_vec(p.position)),
+                    Some(p) => format!(
+                        "Pinned pixel ({px}, {py}): P = {}",
+                        self.number_format().vec(p.position)
+                    ),
                     None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
                 });
                 self.state.inspector.pin = pin;

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::{color_image, note, set_texture, to_u8};
 use crate::cpu::Image;
 use crate::output::Encoding;
+use crate::readout::NumberFormat;
 use crate::shading::Rgb;
 
 /// The over-range view's settings.
@@ -133,7 +134,13 @@ impl OverRangeCache {
 
 /// Draws the view's figures: `stats` of the screen view's image, whose size is `size`
 /// (`None` before the screen view has been drawn).
-pub fn show(ui: &mut Ui, state: &mut OverRangeState, stats: Option<OverRange>, size: Option<[u32; 2]>) {
+pub fn show(
+    ui: &mut Ui,
+    state: &mut OverRangeState,
+    stats: Option<OverRange>,
+    size: Option<[u32; 2]>,
+    format: NumberFormat,
+) {
     ui.checkbox(
         &mut state.mark,
         "Stripe the pixels whose unclamped intensity exceeds 1 (in the screen view)",
@@ -145,7 +152,7 @@ pub fn show(ui: &mut Ui, state: &mut OverRangeState, stats: Option<OverRange>, s
         );
         return;
     };
-    let f = super::inspector::fmt_num;
+    let f = |x: f64| format.num(x);
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Unclamped maximum").strong().size(18.0));
         for (k, ch) in ["R", "G", "B"].iter().enumerate() {

@@ -9,6 +9,7 @@ use egui_plot::{Line, LineStyle, Plot, Points, VLine};
 
 use super::inspector::InspectorState;
 use super::{caption, light_color, note};
+use crate::readout::NumberFormat;
 use crate::scene::Scene;
 use crate::shading::{
     Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor, versine_deg,
@@ -117,7 +118,7 @@ fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
 
 /// Draws the three plots. Returns where each was drawn (with its caption and legend), named
 /// `plot-radial`, `plot-angular`, `plot-lobe`.
-pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(String, egui::Rect)> {
+pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: NumberFormat) -> Vec<(String, egui::Rect)> {
     let scene = &*scene.in_world();
     let e = inspector
         .pin
@@ -158,7 +159,7 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(Stri
                             continue;
                         };
                         let col = light_color(scene, i);
-                        let a_text = a.0.map(super::inspector::fmt_num).join(", ");
+                        let a_text = a.0.map(|x| format.num(x)).join(", ");
                         legend.push((format!("light {i}: a = [{a_text}]"), col, false));
                         pu.line(
                             Line::new(format!("light {i}: a = {:?}", a.0), radial_curve(a.0, d_max, SAMPLES))
@@ -168,23 +169,16 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(Stri
                         if let Some(t) = pinned(i)
                             && let Some(d) = t.distance
                         {
-                            legend.push((
-                                format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)),
-                                col,
-                                true,
-                            ));
+                            legend.push((format!("light {i}: pinned d = {}", format.num(d)), col, true));
                             pu.vline(
-                                VLine::new(format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)), d)
+                                VLine::new(format!("light {i}: pinned d = {}", format.num(d)), d)
                                     .color(col)
                                     .style(LineStyle::dashed_loose()),
                             );
                             pu.points(
-                                Points::new(
-                                    format!("light {i}: pinned d = {}", super::inspector::fmt_num(d)),
-                                    vec![[d, t.f_rad]],
-                                )
-                                .color(col)
-                                .radius(5.0),
+                                Points::new(format!("light {i}: pinned d = {}", format.num(d)), vec![[d, t.f_rad]])
+                                    .color(col)
+                                    .radius(5.0),
                             );
                         }
                     }
@@ -254,14 +248,10 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(Stri
                             && let Some(c) = t.spot_cos
                         {
                             let phi = c.clamp(-1.0, 1.0).acos().to_degrees();
-                            legend.push((
-                                format!("light {i}: pinned φ = {}°", super::inspector::fmt_num(phi)),
-                                col,
-                                false,
-                            ));
+                            legend.push((format!("light {i}: pinned φ = {}°", format.num(phi)), col, false));
                             pu.points(
                                 Points::new(
-                                    format!("light {i}: pinned φ = {}°", super::inspector::fmt_num(phi)),
+                                    format!("light {i}: pinned φ = {}°", format.num(phi)),
                                     vec![[phi, t.f_ang]],
                                 )
                                 .color(col)
@@ -313,7 +303,7 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState) -> Vec<(Stri
                 for t in &e.lights {
                     if t.spec_cos > 0.0 {
                         let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
-                        let name = format!("light {}: pinned φ = {}°", t.index, super::inspector::fmt_num(phi));
+                        let name = format!("light {}: pinned φ = {}°", t.index, format.num(phi));
                         legend.push((name.clone(), light_color(scene, t.index), false));
                         pu.points(
                             Points::new(name, vec![[phi, specular_lobe(phi, ns)]])

@@ -16,6 +16,7 @@ use super::{Inputs, caption, color_image, note, set_texture, solo};
 use crate::cpu::Image;
 use crate::mesh::Mesh;
 use crate::output::Encoding;
+use crate::readout::NumberFormat;
 use crate::scene::Scene;
 use crate::shading::{Rgb, Term};
 
@@ -94,7 +95,14 @@ pub fn title(t: Term) -> &'static str {
 }
 
 /// Draws the term views; `term` is what the screen view shows.
-pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, strip: Strip<'_>, term: &mut Term) {
+pub fn show(
+    ui: &mut Ui,
+    inputs: Inputs<'_>,
+    state: &mut TermsState,
+    strip: Strip<'_>,
+    term: &mut Term,
+    format: NumberFormat,
+) {
     let scene = inputs.scene;
     if state.solo.is_some_and(|i| i >= scene.lights.len()) {
         state.solo = None;
@@ -183,10 +191,10 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut TermsState, strip: Stri
                 {
                     *term = *t;
                 }
-                let max = super::inspector::fmt_num(cache.max[k]);
+                let max = format.num(cache.max[k]);
                 ui.label(RichText::new(format!("max {max}")).monospace().size(15.0));
                 if state.normalise {
-                    let s = super::inspector::fmt_num(normalising_scale(cache.max[k]));
+                    let s = format.num(normalising_scale(cache.max[k]));
                     ui.label(
                         RichText::new(format!("shown ×{s}"))
                             .size(14.0)
