@@ -26,6 +26,7 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
     })
 }
 
+#[cfg(feature = "gpu")]
 mod bench;
 mod code;
 mod compare;
@@ -60,16 +61,27 @@ pub enum Command {
     /// Grade a submitted scene against an exercise's target (or a target scene) on the f64 CPU reference: exit 0 passed, 2 failed.
     Grade(grade::GradeArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
+    #[cfg(feature = "gpu")]
     Bench(bench::BenchArgs),
 }
 
 /// Which renderer draws the image.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
-    /// The wgpu renderer (f32 shaders; a software adapter such as Mesa's lavapipe works).
+    /// The wgpu renderer (f32 shaders; a software adapter such as Mesa's lavapipe works). A
+    /// build without the `gpu` feature refuses it with a message that says so.
     Gpu,
     /// The double-precision CPU reference renderer.
     Cpu,
+}
+
+impl Backend {
+    /// The renderer used when none is named: the GPU where this build has it, else the CPU.
+    pub const DEFAULT: Backend = if cfg!(feature = "gpu") {
+        Backend::Gpu
+    } else {
+        Backend::Cpu
+    };
 }
 
 /// `WIDTHxHEIGHT`, each 1 to 8192, at most 40 megapixels in all.
@@ -110,14 +122,21 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
 
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
+        #[cfg(feature = "app")]
         None => {
             lightlab::app::run().map_err(|e| anyhow::anyhow!("the explorer failed: {e}"))?;
             Ok(ExitCode::SUCCESS)
         }
+        #[cfg(not(feature = "app"))]
+        None => anyhow::bail!(
+            "this lightlab was built without the explorer (cargo feature `app`); \
+             `lightlab --help` lists the headless subcommands"
+        ),
         Some(Command::Render(a)) => render::run(a),
         Some(Command::Eval(a)) => eval::run(a),
         Some(Command::Code(a)) => code::run(a),
         Some(Command::Compare(a)) => compare::run(a),
+        #[cfg(feature = "gpu")]
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Grade(a)) => grade::run(a),
     }

@@ -33,8 +33,8 @@ pub struct RenderArgs {
     /// Image size, WIDTHxHEIGHT.
     #[arg(long, default_value = "512x512", value_parser = parse_size)]
     pub size: Size,
-    /// Renderer.
-    #[arg(long, value_enum, default_value_t = Backend::Gpu)]
+    /// Renderer (the GPU where this build has it, else the CPU).
+    #[arg(long, value_enum, default_value_t = Backend::DEFAULT)]
     pub backend: Backend,
     /// Store sRGB-encoded values instead of round(255·clamp(I)).
     #[arg(long)]
@@ -97,7 +97,33 @@ pub fn parse_rgb(s: &str) -> Result<Rgb, String> {
     Ok(Rgb::from_array(c))
 }
 
+/// What the GPU renderer is in this build: the headless wgpu renderer, created on first use, or
+/// nothing in a build without the `gpu` feature.
+#[cfg(feature = "gpu")]
+pub type Gpu = Option<lightlab::gpu::Headless>;
+/// What the GPU renderer is in this build: nothing (the `gpu` feature is off).
+#[cfg(not(feature = "gpu"))]
+pub type Gpu = Option<std::convert::Infallible>;
+
+/// The refusal of `--backend gpu` in a build without the GPU renderer.
+#[cfg(not(feature = "gpu"))]
+const NO_GPU: &str =
+    "--backend gpu: this lightlab was built without the GPU renderer (cargo feature `gpu`); use --backend cpu";
+
+/// ` on ADAPTER` for the verbose line, once the GPU renderer has been made.
+fn adapter_of(gpu: &Gpu) -> String {
+    #[cfg(feature = "gpu")]
+    let adapter = gpu.as_ref().map(|g| format!(" on {}", g.adapter_description()));
+    #[cfg(not(feature = "gpu"))]
+    let adapter: Option<String> = (*gpu).map(|never| match never {});
+    adapter.unwrap_or_default()
+}
+
 pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
+    #[cfg(not(feature = "gpu"))]
+    if a.backend == Backend::Gpu {
+        anyhow::bail!(NO_GPU);
+    }
     if a.msaa > 1 && a.backend == Backend::Cpu {
         anyhow::bail!(
             "--msaa {} needs the GPU renderer; the CPU renderer takes one sample per pixel (drop --backend cpu, or --msaa)",
@@ -119,7 +145,7 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     let mesh = lightlab::mesh::build(&scene.object)?;
     let t_load = t0.elapsed();
     let t1 = Instant::now();
-    let mut gpu = None;
+    let mut gpu: Gpu = None;
     let adapter = if a.backend == Backend::Cpu {
         // The CPU renderer hands over bands of rows as they are shaded, and the PNG is
         // encoded alongside instead of after the whole image.
@@ -131,10 +157,7 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
         String::new()
     } else {
         let rgb = render_rgb(&scene, &mesh, &a, &mut gpu)?;
-        let adapter = gpu
-            .as_ref()
-            .map(|g| format!(" on {}", g.adapter_description()))
-            .unwrap_or_default();
+        let adapter = adapter_of(&gpu);
         write_png_rgb8(&a.output, a.size.width, a.size.height, &rgb).with_context(|| "the image was not written")?;
         adapter
     };
@@ -174,15 +197,16 @@ fn render_settings(scene: &Scene, a: &RenderArgs) -> (RenderOptions, Encoding, R
 
 /// Renders `scene` with the options of `a` (size, term, encoding, background, backend) to
 /// tightly packed RGB8. The GPU device is created on first use and kept in `gpu`.
-pub fn render_rgb(
-    scene: &Scene,
-    mesh: &Mesh,
-    a: &RenderArgs,
-    gpu: &mut Option<lightlab::gpu::Headless>,
-) -> anyhow::Result<Vec<u8>> {
+pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Gpu) -> anyhow::Result<Vec<u8>> {
     let (opts, encoding, background) = render_settings(scene, a);
     Ok(match a.backend {
         Backend::Cpu => render_rgb8(scene, mesh, &opts, background, encoding),
+        #[cfg(not(feature = "gpu"))]
+        Backend::Gpu => {
+            let _ = gpu;
+            anyhow::bail!(NO_GPU)
+        }
+        #[cfg(feature = "gpu")]
         Backend::Gpu => {
             let g = match gpu {
                 Some(g) => g,

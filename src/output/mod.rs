@@ -1,6 +1,6 @@
 //! Turning linear intensities into stored pixels, and writing PNG files.
 
-#[cfg(feature = "gpu")]
+#[cfg(any(feature = "cli", feature = "gpu"))]
 pub mod contact_sheet;
 mod png_file;
 

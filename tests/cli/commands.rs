@@ -339,6 +339,7 @@ fn compare_reports_and_fails_past_thresholds() {
     assert!(diff.exists());
 }
 
+#[cfg(feature = "gpu")]
 #[test]
 fn msaa_renders_smoother_edges_and_bad_counts_are_refused() {
     // Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
@@ -372,6 +373,7 @@ fn msaa_renders_smoother_edges_and_bad_counts_are_refused() {
     assert!(!Path::new(&bad).exists());
 }
 
+#[cfg(feature = "gpu")]
 #[test]
 fn bench_writes_its_table_csv_json_and_plot() {
     // Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
@@ -438,4 +440,71 @@ fn a_closed_pipe_on_stdout_stops_quietly() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert_eq!(o.status.code(), Some(141), "{args:?}: {err}");
     }
+}
+
+/// A build without the GPU renderer renders on the CPU when no backend is named, refuses
+/// `--backend gpu` with a message naming the missing feature, writes nothing then, and has no
+/// `bench`; without the explorer, no arguments is an error that points to `--help`.
+#[cfg(not(feature = "gpu"))]
+#[test]
+fn a_headless_build_renders_on_the_cpu_and_says_what_it_lacks() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("assets/scenes/lecture-point-light.toml");
+    let (default, gpu) = (dir.path().join("default.png"), dir.path().join("gpu.png"));
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        default.to_str().unwrap(),
+        "--size",
+        "16x16",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let cpu = dir.path().join("cpu.png");
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        cpu.to_str().unwrap(),
+        "--size",
+        "16x16",
+        "--backend",
+        "cpu",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(&default).unwrap(),
+        std::fs::read(&cpu).unwrap(),
+        "the default is the CPU"
+    );
+    let o = run(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        gpu.to_str().unwrap(),
+        "--backend",
+        "gpu",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("built without the GPU renderer (cargo feature `gpu`); use --backend cpu"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!gpu.exists());
+    let o = run(&["bench", scene.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("unrecognized subcommand 'bench'"), "{}", stderr(&o));
+}
+
+#[cfg(not(feature = "app"))]
+#[test]
+fn a_build_without_the_explorer_says_so_when_started_without_arguments() {
+    let o = run(&[]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stderr(&o).contains("built without the explorer (cargo feature `app`)") && stderr(&o).contains("--help"),
+        "{}",
+        stderr(&o)
+    );
 }

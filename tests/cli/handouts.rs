@@ -297,6 +297,7 @@ fn an_unusable_output_folder_is_a_clear_error() {
     }
 }
 
+#[cfg(feature = "gpu")]
 #[test]
 fn gpu_handout_matches_the_cpu_one() {
     // Runs on whatever adapter wgpu finds; fails (never skips) without one.

@@ -1,5 +1,6 @@
 //! Command-line tests: the `lightlab` binary's subcommands, errors and exit codes, and the lesson handouts.
 
+#[cfg(feature = "gpu")]
 mod bench_own;
 mod commands;
 mod grade;
