@@ -33,17 +33,16 @@ mod pipeline;
 mod readback;
 mod renderer;
 mod shader_source;
+mod specialisation;
 mod targets;
 pub mod uniforms;
 
 pub use device::{GpuContext, create_headless};
 pub use error::GpuError;
 pub use headless::{GpuImage, Headless, Rgb8AndUnclamped};
-pub use pipeline::{
-    FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, LIGHTING_WGSL, MAX_BAKED, PipelineKey, Pipelines, SCENE_WGSL,
-    Specialisation, TERM_FROM_UNIFORM, shader_source,
-};
+pub use pipeline::{FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, MAX_BAKED, PipelineKey, Pipelines, TERM_FROM_UNIFORM};
 pub use readback::{ReadbackTarget, read_texture};
 pub use renderer::{BakeValues, DrawOptions, Renderer};
-pub use shader_source::{Baked, specialised_source};
+pub use shader_source::{Baked, LIGHTING_WGSL, SCENE_WGSL, shader_source, specialised_source};
+pub use specialisation::Specialisation;
 pub use targets::{COLOR_FORMAT, DEPTH_FORMAT, UNCLAMPED_FORMATS};

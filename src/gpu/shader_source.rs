@@ -16,8 +16,18 @@
 //! and the file is valid WGSL as it stands: it is what the all-features pipeline runs.
 
 use super::GpuError;
-use super::pipeline::{LIGHTING_WGSL, SCENE_WGSL, Specialisation};
+use super::specialisation::Specialisation;
 use super::uniforms::{FrameUniforms, LightUniform};
+
+/// `shaders/lighting.wgsl`: uniform structs, overrides and the lighting functions.
+pub const LIGHTING_WGSL: &str = include_str!("../../shaders/lighting.wgsl");
+/// `shaders/scene.wgsl`: the entry points (to be appended to [`LIGHTING_WGSL`]).
+pub const SCENE_WGSL: &str = include_str!("../../shaders/scene.wgsl");
+
+/// The complete shader module: `lighting.wgsl` followed by `scene.wgsl`.
+pub fn shader_source() -> String {
+    format!("{LIGHTING_WGSL}\n{SCENE_WGSL}")
+}
 
 /// Light and material values to compile into a pipeline as constants: the uniforms' own f32
 /// values, so that a baked pipeline draws what the uniform-fed one draws. Its identity is the

@@ -4,9 +4,36 @@
 
 use glam::DVec3;
 
-use super::world::{handle, move_light};
 use crate::app::world_camera::Projector;
 use crate::shading::{Light, LightKind};
+
+/// Distance from the origin at which a directional light's gizmo is drawn.
+pub const DIRECTIONAL_HANDLE: f64 = 3.0;
+
+/// Where a light's gizmo is grabbed: its position, or for a directional light the point at
+/// [`DIRECTIONAL_HANDLE`] it shines from.
+pub fn handle(light: &Light) -> DVec3 {
+    match light.kind {
+        LightKind::Directional { direction } => -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE,
+        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => position,
+    }
+}
+
+/// Moves light `light`'s handle by `delta` (world units).
+pub fn move_light(light: &mut Light, delta: DVec3) {
+    let limit = 1e6;
+    match &mut light.kind {
+        LightKind::Directional { direction } => {
+            let h = -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE + delta;
+            if let Some(n) = h.try_normalize() {
+                *direction = -n * direction.length().max(1e-6);
+            }
+        }
+        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
+            *position = (*position + delta).clamp(DVec3::splat(-limit), DVec3::splat(limit));
+        }
+    }
+}
 
 /// Length of a spotlight's drawn axis, world units: its aim handle is at its tip, and its cone
 /// is drawn as the ring at this distance.

@@ -9,7 +9,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::DVec3;
 
-use super::light_handles::{self, Grab, Part};
+use super::light_handles::{self, Grab, Part, handle};
 use crate::app::instruments::Instruments;
 use crate::app::meshes::MeshCache;
 use crate::app::occlusion::{self, Occlusion, faint};
@@ -19,35 +19,8 @@ use crate::output::{Encoding, encode_channel};
 use crate::scene::Scene;
 use crate::shading::{Facing, Light, LightKind, LightSpace, Rgb, SurfacePoint, evaluate_with};
 
-/// Distance from the origin at which a directional light's gizmo is drawn.
-pub const DIRECTIONAL_HANDLE: f64 = 3.0;
 /// How close (points) the pointer must be to grab a light.
 const GRAB_RADIUS: f32 = 16.0;
-
-/// Where a light's gizmo is grabbed: its position, or for a directional light the point at
-/// [`DIRECTIONAL_HANDLE`] it shines from.
-pub fn handle(light: &Light) -> DVec3 {
-    match light.kind {
-        LightKind::Directional { direction } => -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE,
-        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => position,
-    }
-}
-
-/// Moves light `light`'s handle by `delta` (world units).
-pub fn move_light(light: &mut Light, delta: DVec3) {
-    let limit = 1e6;
-    match &mut light.kind {
-        LightKind::Directional { direction } => {
-            let h = -direction.try_normalize().unwrap_or(DVec3::NEG_Z) * DIRECTIONAL_HANDLE + delta;
-            if let Some(n) = h.try_normalize() {
-                *direction = -n * direction.length().max(1e-6);
-            }
-        }
-        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
-            *position = (*position + delta).clamp(DVec3::splat(-limit), DVec3::splat(limit));
-        }
-    }
-}
 
 /// The world view's own state: the light being dragged and where the view was drawn.
 #[derive(Default)]
