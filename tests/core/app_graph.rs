@@ -3,7 +3,7 @@
 //! the shell (`src/app/mod.rs` and `src/app/apply.rs`, where `App` lives), and nothing under
 //! `src/app/instruments` names `App` at all.
 //!
-//! A reference is a path in code (comments and `#[cfg(test)]` tails left out) that starts
+//! A reference is a path in code (comments, literals and test-only items left out) that starts
 //! with `crate::app::` or `super::`, also inside `use … {…}` groups; `super::` is resolved
 //! from the file's own module. A name in the root that is not a module (an item of the shell
 //! or one of its re-exports) counts as the shell.
@@ -11,27 +11,11 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
+use super::source_graph::{code_without_tests, find_cycle, ident_at, paths_from, rust_files};
+
 /// The files that make up the shell: they may name any part.
 const SHELL_FILES: [&str; 2] = ["mod.rs", "apply.rs"];
 const SHELL: &str = "(shell)";
-
-/// Every `.rs` file under `dir`, sorted.
-fn rust_files(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display())) {
-            let p = e.expect("directory entry").path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "rs") {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
 
 /// The module path of a file below `src/app` (`views/world.rs` → `[views, world]`,
 /// `views/mod.rs` → `[views]`, `mod.rs` → `[]`).
@@ -42,50 +26,6 @@ fn module_path(rel: &Path) -> Vec<String> {
         parts.push(file.trim_end_matches(".rs").to_string());
     }
     parts
-}
-
-/// `text` without comments and without everything from the first `#[cfg(test)]` on.
-fn code_of(text: &str) -> String {
-    let text = text.split("#[cfg(test)]").next().unwrap_or("");
-    text.lines()
-        .map(|l| match l.find("//") {
-            Some(i) => &l[..i],
-            None => l,
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-fn ident_at(s: &str) -> &str {
-    let end = s.find(|c: char| !(c.is_alphanumeric() || c == '_')).unwrap_or(s.len());
-    &s[..end]
-}
-
-/// The first path segment of each item of a `{…}` group starting at `s` (just after `{`).
-fn group_heads(s: &str) -> Vec<String> {
-    let (mut depth, mut item_start, mut heads) = (0usize, true, Vec::new());
-    for (i, c) in s.char_indices() {
-        match c {
-            '{' => depth += 1,
-            '}' if depth == 0 => break,
-            '}' => depth -= 1,
-            ',' if depth == 0 => item_start = true,
-            c if item_start && (c.is_alphabetic() || c == '_') => {
-                heads.push(ident_at(&s[i..]).to_string());
-                item_start = false;
-            }
-            _ => {}
-        }
-    }
-    heads
-}
-
-/// The names a path continues with at `s` (just after `prefix::`): one name, or a group's heads.
-fn heads_after(s: &str) -> Vec<String> {
-    match s.strip_prefix('{') {
-        Some(group) => group_heads(group),
-        None => vec![ident_at(s).to_string()],
-    }
 }
 
 /// Which part `target` (a module path from `src/app`'s root, its last segment possibly an
@@ -105,33 +45,16 @@ fn part_of(target: &[String], parts: &BTreeSet<String>) -> Option<String> {
 /// The parts that `code` (of the file whose module path is `module`) refers to.
 fn references(code: &str, module: &[String], parts: &BTreeSet<String>) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
-    for (i, _) in code.match_indices("crate::app::") {
-        for h in heads_after(&code[i + "crate::app::".len()..]) {
-            out.extend(part_of(&[h], parts));
-        }
+    for p in paths_from(code, "crate::app::") {
+        out.extend(part_of(&p, parts));
     }
-    let mut i = 0;
-    while let Some(at) = code[i..].find("super::") {
-        let start = i + at;
-        let before = code[..start].chars().next_back();
-        i = start + "super::".len();
-        if before.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == ':') {
-            continue; // the middle of a longer path, counted from its start
-        }
-        let mut ups = 1;
-        while code[i..].starts_with("super::") {
-            ups += 1;
-            i += "super::".len();
-        }
+    for p in paths_from(code, "super::") {
+        let ups = 1 + p.iter().take_while(|s| *s == "super").count();
         if ups > module.len() {
             continue; // above the explorer
         }
-        let base = &module[..module.len() - ups];
-        for h in heads_after(&code[i..]) {
-            let mut target = base.to_vec();
-            target.push(h);
-            out.extend(part_of(&target, parts));
-        }
+        let target = [&module[..module.len() - ups], &p[ups - 1..]].concat();
+        out.extend(part_of(&target, parts));
     }
     out
 }
@@ -160,7 +83,7 @@ fn graph(app_dir: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
             continue;
         }
         let text = std::fs::read_to_string(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
-        let code = code_of(&text);
+        let (code, _) = code_without_tests(&text);
         let module = module_path(rel);
         let part = module[0].clone();
         if code.match_indices("App").any(|(i, _)| {
@@ -175,35 +98,6 @@ fn graph(app_dir: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
         }
     }
     (edges, naming_app)
-}
-
-/// A cycle of `edges`, as the parts along it (the first again at the end), if there is one.
-fn find_cycle(edges: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
-    fn visit(
-        n: &str,
-        edges: &BTreeMap<String, BTreeSet<String>>,
-        done: &mut BTreeSet<String>,
-        path: &mut Vec<String>,
-    ) -> Option<Vec<String>> {
-        if let Some(i) = path.iter().position(|p| p == n) {
-            let mut cycle = path[i..].to_vec();
-            cycle.push(n.to_string());
-            return Some(cycle);
-        }
-        if !done.insert(n.to_string()) {
-            return None;
-        }
-        path.push(n.to_string());
-        for m in edges.get(n).into_iter().flatten() {
-            if let Some(c) = visit(m, edges, done, path) {
-                return Some(c);
-            }
-        }
-        path.pop();
-        None
-    }
-    let mut done = BTreeSet::new();
-    edges.keys().find_map(|n| visit(n, edges, &mut done, &mut Vec::new()))
 }
 
 fn app_dir() -> PathBuf {
@@ -252,11 +146,4 @@ fn the_reference_reader_resolves_super_and_groups() {
         .map(|s| s.to_string())
         .collect();
     assert_eq!(r, expect);
-    let mut edges = BTreeMap::new();
-    edges.insert("a".to_string(), BTreeSet::from(["b".to_string()]));
-    edges.insert("b".to_string(), BTreeSet::from(["a".to_string()]));
-    assert_eq!(
-        find_cycle(&edges),
-        Some(vec!["a".to_string(), "b".to_string(), "a".to_string()])
-    );
 }
