@@ -1,6 +1,5 @@
 //! Explorer tests: egui_kittest drives the app on wgpu (widgets, views, instruments, lessons, undo, UI scale).
 
-mod bench;
 mod cleared_window;
 mod common;
 mod dock;

@@ -1,7 +1,11 @@
-//! Frame time of the explorer at 1280×800 with the default scene and with 8 lights, measured
-//! headless with egui_kittest on wgpu (lavapipe here): each frame orbits the camera, so the
-//! GPU renderer draws the scene anew, and the whole window is rendered and read back.
-//! `cargo test --release --test ui bench -- --ignored --nocapture`
+//! Frame time of the explorer at 1280×800 (not a test; nothing is asserted), measured headless
+//! with egui_kittest on wgpu (a software adapter such as lavapipe works): with the default
+//! scene and with 8 lights, all views or the screen view alone, at full and half resolution.
+//! Each frame orbits the camera, so the GPU renderer draws the scene anew, and the whole window
+//! is rendered and read back. `cargo bench --bench ui_frame`.
+//!
+//! `cargo bench --bench ui_frame -- coverage` prints instead which pixels egui's own pass
+//! covers in the default window, to see where a software rasteriser's time goes.
 
 use std::time::Instant;
 
@@ -38,8 +42,6 @@ fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_sca
     )
 }
 
-#[test]
-#[ignore = "timing, run on demand"]
 fn frame_time_1280x800() {
     use lightlab::app::Views;
     let all = Views::default();
@@ -66,8 +68,6 @@ fn frame_time_1280x800() {
 /// Which pixels egui's own pass covers in the default window as the real window draws it
 /// (panels on the cleared background): triangle area of solid fills, glyphs and images, and
 /// the eight meshes with the most solid area, to see where a software rasteriser's time goes.
-#[test]
-#[ignore = "diagnostic, run on demand"]
 fn egui_coverage_1280x800() {
     let mut h: Harness<'static, App> = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
@@ -110,5 +110,13 @@ fn egui_coverage_1280x800() {
         println!("solid {a:.0} px in {what}");
     }
     println!("triangles {tris}; solid {font_solid:.0} px, glyphs {font_glyph:.0} px, images {user:.0} px");
-    println!("(run: cargo test --release --test ui egui_coverage -- --ignored --nocapture)");
+}
+
+fn main() {
+    // `cargo bench` passes `--bench`; the one argument of this bench's own is `coverage`.
+    if std::env::args().skip(1).any(|a| a == "coverage") {
+        egui_coverage_1280x800();
+    } else {
+        frame_time_1280x800();
+    }
 }
