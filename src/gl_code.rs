@@ -42,12 +42,12 @@ type Channel = fn(usize) -> Field;
 /// A light's field, by light and channel.
 type LightChannel = fn(usize, usize) -> Field;
 
-/// The lines builder.
-struct Out {
+/// The listing being written, line by line.
+struct Listing {
     lines: Vec<Line>,
 }
 
-impl Out {
+impl Listing {
     fn line(&mut self, toks: Line) {
         self.lines.push(toks);
     }
@@ -59,41 +59,42 @@ impl Out {
     }
 }
 
-fn tx(s: impl Into<String>, style: Style) -> Tok {
+/// A piece of fixed text.
+fn plain(s: impl Into<String>, style: Style) -> Tok {
     Tok::Text(s.into(), style)
 }
 
 /// `{ a, b, c, d };` with `f(0..3)` editable and `alpha` editable or the fixed 1.
 fn vec4(toks: &mut Line, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
-    toks.push(tx("{ ", Style::Code));
+    toks.push(plain("{ ", Style::Code));
     for i in 0..3 {
         toks.push(Tok::Num(f(i)));
-        toks.push(tx(", ", Style::Code));
+        toks.push(plain(", ", Style::Code));
     }
     toks.push(alpha.map(Tok::Num).unwrap_or(Tok::Alpha));
-    toks.push(tx(" };", Style::Code));
+    toks.push(plain(" };", Style::Code));
     if f(0).rgb_group().is_some() {
         toks.push(Tok::Link(f(0)));
     }
 }
 
 /// A call `name(args…);` whose arguments are text.
-fn call(out: &mut Out, name: &str, args: &str, style: Style) {
-    out.line(vec![tx(name, Style::Keyword), tx(format!("({args});"), style)]);
+fn call(out: &mut Listing, name: &str, args: &str, style: Style) {
+    out.line(vec![plain(name, Style::Keyword), plain(format!("({args});"), style)]);
 }
 
 /// A call `name(prefix, <number>);`.
-fn call_num(out: &mut Out, name: &str, prefix: &str, field: Field, style: Style) {
+fn call_num(out: &mut Listing, name: &str, prefix: &str, field: Field, style: Style) {
     out.line(vec![
-        tx(name, Style::Keyword),
-        tx(format!("({prefix}, "), style),
+        plain(name, Style::Keyword),
+        plain(format!("({prefix}, "), style),
         Tok::Num(field),
-        tx(");", style),
+        plain(");", style),
     ]);
 }
 
 /// Light `l`'s declarations and calls.
-fn light_block(out: &mut Out, scene: &Scene, l: usize) {
+fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
     let Some(light) = scene.lights.get(l) else { return };
     let dim = if light.enabled { Style::Code } else { Style::Dim };
     let gl = format!("GL_LIGHT{l}");
@@ -112,7 +113,7 @@ fn light_block(out: &mut Out, scene: &Scene, l: usize) {
         ("Ks", Field::LightSpecular, false),
     ];
     for (arr, f, w) in arrays {
-        let mut toks = vec![tx(
+        let mut toks = vec![plain(
             format!("GLfloat light{l}_{arr}[]{} = ", if arr == "pos" { "" } else { " " }),
             dim,
         )];
@@ -129,10 +130,10 @@ fn light_block(out: &mut Out, scene: &Scene, l: usize) {
     }
     if light.kind.position().is_some() {
         if matches!(light.kind, LightKind::Spot { .. }) {
-            let mut toks = vec![tx(format!("GLfloat spot{l}_dir[]   = {{ "), dim)];
+            let mut toks = vec![plain(format!("GLfloat spot{l}_dir[]   = {{ "), dim)];
             for i in 0..3 {
                 toks.push(Tok::Num(Field::SpotDir(l, i)));
-                toks.push(tx(if i < 2 { ", " } else { " };" }, Style::Code));
+                toks.push(plain(if i < 2 { ", " } else { " };" }, Style::Code));
             }
             out.line(toks);
             call(out, "glLightfv", &format!("{gl}, GL_SPOT_DIRECTION, spot{l}_dir"), dim);
@@ -163,21 +164,21 @@ fn light_block(out: &mut Out, scene: &Scene, l: usize) {
         }
     }
     let enable = if light.enabled { "glEnable" } else { "glDisable" };
-    out.line(vec![tx(format!("{enable}({gl});"), Style::Keyword)]);
+    out.line(vec![plain(format!("{enable}({gl});"), Style::Keyword)]);
     out.gap();
 }
 
 /// The scene's OpenGL listing, line by line (see the module's documentation for the order).
 pub fn lines(scene: &Scene) -> Vec<Line> {
-    let mut out = Out { lines: Vec::new() };
+    let mut out = Listing { lines: Vec::new() };
     let o = &mut out;
     o.text("/* projection */", Style::Comment);
     o.text("glMatrixMode(GL_PROJECTION);", Style::Keyword);
     o.text("glLoadIdentity();", Style::Keyword);
     o.line(vec![
-        tx("gluPerspective(", Style::Keyword),
+        plain("gluPerspective(", Style::Keyword),
         Tok::Num(Field::Fov),
-        tx(", aspect, zNear, zFar);", Style::Code),
+        plain(", aspect, zNear, zFar);", Style::Code),
     ]);
     o.gap();
     o.text(
@@ -203,14 +204,14 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         ("          ", Field::Up, ");  /* up */"),
     ];
     for (lead, f, tail) in look {
-        let mut toks = vec![tx(lead, Style::Keyword)];
+        let mut toks = vec![plain(lead, Style::Keyword)];
         for i in 0..3 {
             toks.push(Tok::Num(f(i)));
             if i < 2 {
-                toks.push(tx(", ", Style::Code));
+                toks.push(plain(", ", Style::Code));
             }
         }
-        toks.push(tx(tail, Style::Code));
+        toks.push(plain(tail, Style::Code));
         o.line(toks);
     }
     o.gap();
@@ -231,14 +232,14 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         ("Ke", "GL_EMISSION", Field::MatEmission),
     ];
     for (arr, _, f) in mats {
-        let mut toks = vec![tx(format!("GLfloat material_{arr}[] = "), Style::Code)];
+        let mut toks = vec![plain(format!("GLfloat material_{arr}[] = "), Style::Code)];
         vec4(&mut toks, f, None);
         o.line(toks);
     }
     o.line(vec![
-        tx("GLfloat material_Se = ", Style::Code),
+        plain("GLfloat material_Se = ", Style::Code),
         Tok::Num(Field::Shininess),
-        tx(";", Style::Code),
+        plain(";", Style::Code),
     ]);
     let face = if scene.two_sided {
         "GL_FRONT_AND_BACK"
@@ -261,7 +262,7 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
     );
     o.gap();
     o.text("/* light model */", Style::Comment);
-    let mut toks = vec![tx("GLfloat lmodel_Ka[] = ", Style::Code)];
+    let mut toks = vec![plain("GLfloat lmodel_Ka[] = ", Style::Code)];
     vec4(&mut toks, Field::ModelAmbient, None);
     o.line(toks);
     call(o, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT, lmodel_Ka", Style::Code);
@@ -281,12 +282,12 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
     );
     match scene.shading {
         Shading::Vertex => o.line(vec![
-            tx("glShadeModel(GL_SMOOTH);", Style::Keyword),
-            tx("   /* per-vertex (Gouraud) */", Style::Comment),
+            plain("glShadeModel(GL_SMOOTH);", Style::Keyword),
+            plain("   /* per-vertex (Gouraud) */", Style::Comment),
         ]),
         Shading::Flat => o.line(vec![
-            tx("glShadeModel(GL_FLAT);", Style::Keyword),
-            tx(
+            plain("glShadeModel(GL_FLAT);", Style::Keyword),
+            plain(
                 "   /* GL lights each vertex and fills with the last one's colour; lightlab lights the centroid */",
                 Style::Comment,
             ),

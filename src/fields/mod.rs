@@ -57,17 +57,19 @@ pub enum Field {
     Fov,
 }
 
-const LM: &str = "lightmaterial.c";
 /// `ln(1 + v)` per point of a logarithmic drag: 0 to 1e4 in about 300 points.
 pub const LOG_STEP: f64 = 0.03;
-const LP: &str = "lightposition.c";
+/// The tutor program whose cells give the lights', the material's and the light model's specs.
+const LIGHTMATERIAL_C: &str = "lightmaterial.c";
+/// The tutor program whose cells give the camera's specs.
+const LIGHTPOSITION_C: &str = "lightposition.c";
 
 /// Index into a vector by coordinate.
-fn comp(v: DVec3, i: usize) -> f64 {
+fn component(v: DVec3, i: usize) -> f64 {
     v.to_array().get(i).copied().unwrap_or(0.0)
 }
 
-fn set_comp(v: &mut DVec3, i: usize, x: f64) {
+fn set_component(v: &mut DVec3, i: usize, x: f64) {
     let mut a = v.to_array();
     if let Some(c) = a.get_mut(i) {
         *c = x;
@@ -112,33 +114,63 @@ impl Field {
         };
         let rgb = Spec::new(0.0, 1.0, 1.0, 0.01, 2);
         match *self {
-            Field::LightPos(_, 3) => t(LM, "light_pos", Some(3), Spec::new(0.0, 1.0, 1.0, 1.0, 2)),
-            Field::LightPos(_, i) => coord(t(LM, "light_pos", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.01, 2))),
-            Field::LightAmbient(_, i) => color(t(LM, "light_Ka", Some(i), rgb)),
-            Field::LightDiffuse(_, i) | Field::LightColor(_, i) => color(t(LM, "light_Kd", Some(i), rgb)),
-            Field::LightSpecular(_, i) => color(t(LM, "light_Ks", Some(i), rgb)),
-            Field::SpotDir(_, i) => coord(t(LM, "spot_direction", Some(i), Spec::new(-1.0, 1.0, 0.0, 0.01, 2))),
-            Field::SpotExponent(_) => exponent(t(LM, "spot_exponent", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0))),
+            Field::LightPos(_, 3) => t(LIGHTMATERIAL_C, "light_pos", Some(3), Spec::new(0.0, 1.0, 1.0, 1.0, 2)),
+            Field::LightPos(_, i) => coord(t(
+                LIGHTMATERIAL_C,
+                "light_pos",
+                Some(i),
+                Spec::new(-5.0, 5.0, 0.0, 0.01, 2),
+            )),
+            Field::LightAmbient(_, i) => color(t(LIGHTMATERIAL_C, "light_Ka", Some(i), rgb)),
+            Field::LightDiffuse(_, i) | Field::LightColor(_, i) => color(t(LIGHTMATERIAL_C, "light_Kd", Some(i), rgb)),
+            Field::LightSpecular(_, i) => color(t(LIGHTMATERIAL_C, "light_Ks", Some(i), rgb)),
+            Field::SpotDir(_, i) => coord(t(
+                LIGHTMATERIAL_C,
+                "spot_direction",
+                Some(i),
+                Spec::new(-1.0, 1.0, 0.0, 0.01, 2),
+            )),
+            Field::SpotExponent(_) => exponent(t(
+                LIGHTMATERIAL_C,
+                "spot_exponent",
+                None,
+                Spec::new(0.0, 128.0, 0.0, 1.0, 0),
+            )),
             Field::SpotCutoff(_) => match model {
                 // Nate's cell runs to 91, which stands for 180 (no spotlight).
-                Model::OpenGl => t(LM, "spot_cutoff", None, Spec::new(0.0, 91.0, 91.0, 1.0, 0)),
+                Model::OpenGl => t(LIGHTMATERIAL_C, "spot_cutoff", None, Spec::new(0.0, 91.0, 91.0, 1.0, 0)),
                 Model::Textbook => Spec::new(0.0, 180.0, 180.0, 1.0, 0),
             },
             Field::Atten(_, k) => {
                 let name = ["Kc", "Kl", "Kq"].get(k).copied().unwrap_or("Kc");
-                t(LM, name, None, Spec::new(0.0, 5.0, 0.0, 0.01, 2)).within(0.0, ranges::ATTENUATION_MAX)
+                t(LIGHTMATERIAL_C, name, None, Spec::new(0.0, 5.0, 0.0, 0.01, 2)).within(0.0, ranges::ATTENUATION_MAX)
             }
-            Field::MatAmbient(i) => color(t(LM, "material_Ka", Some(i), rgb)),
-            Field::MatDiffuse(i) => color(t(LM, "material_Kd", Some(i), rgb)),
-            Field::MatSpecular(i) => color(t(LM, "material_Ks", Some(i), rgb)),
-            Field::MatEmission(i) => color(t(LM, "material_Ke", Some(i), rgb)),
-            Field::Shininess => exponent(t(LM, "material_Se", None, Spec::new(0.0, 128.0, 0.0, 1.0, 0))),
-            Field::ModelAmbient(i) => color(t(LM, "lmodel_Ka", Some(i), rgb)),
+            Field::MatAmbient(i) => color(t(LIGHTMATERIAL_C, "material_Ka", Some(i), rgb)),
+            Field::MatDiffuse(i) => color(t(LIGHTMATERIAL_C, "material_Kd", Some(i), rgb)),
+            Field::MatSpecular(i) => color(t(LIGHTMATERIAL_C, "material_Ks", Some(i), rgb)),
+            Field::MatEmission(i) => color(t(LIGHTMATERIAL_C, "material_Ke", Some(i), rgb)),
+            Field::Shininess => exponent(t(
+                LIGHTMATERIAL_C,
+                "material_Se",
+                None,
+                Spec::new(0.0, 128.0, 0.0, 1.0, 0),
+            )),
+            Field::ModelAmbient(i) => color(t(LIGHTMATERIAL_C, "lmodel_Ka", Some(i), rgb)),
             Field::LocalViewer => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
             Field::TwoSided => Spec::new(0.0, 1.0, 0.0, 1.0, 0),
-            Field::Eye(i) => coord(t(LP, "lookat", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.1, 2))),
-            Field::Target(i) => coord(t(LP, "lookat", Some(i + 3), Spec::new(-5.0, 5.0, 0.0, 0.1, 2))),
-            Field::Up(i) => coord(t(LP, "lookat", Some(i + 6), Spec::new(-2.0, 2.0, 0.0, 0.1, 2))),
+            Field::Eye(i) => coord(t(LIGHTPOSITION_C, "lookat", Some(i), Spec::new(-5.0, 5.0, 0.0, 0.1, 2))),
+            Field::Target(i) => coord(t(
+                LIGHTPOSITION_C,
+                "lookat",
+                Some(i + 3),
+                Spec::new(-5.0, 5.0, 0.0, 0.1, 2),
+            )),
+            Field::Up(i) => coord(t(
+                LIGHTPOSITION_C,
+                "lookat",
+                Some(i + 6),
+                Spec::new(-2.0, 2.0, 0.0, 0.1, 2),
+            )),
             Field::Fov => Spec::new(ranges::FOV_MIN, ranges::FOV_MAX, 40.0, 1.0, 0),
         }
     }
@@ -184,23 +216,23 @@ impl Field {
                     if i == 3 {
                         0.0
                     } else {
-                        -comp(direction, i)
+                        -component(direction, i)
                     }
                 }
                 LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
                     if i == 3 {
                         1.0
                     } else {
-                        comp(position, i)
+                        component(position, i)
                     }
                 }
             },
-            Field::LightAmbient(l, i) => comp(light(l)?.ambient, i),
-            Field::LightDiffuse(l, i) | Field::LightColor(l, i) => comp(light(l)?.diffuse, i),
-            Field::LightSpecular(l, i) => comp(light(l)?.specular, i),
+            Field::LightAmbient(l, i) => component(light(l)?.ambient, i),
+            Field::LightDiffuse(l, i) | Field::LightColor(l, i) => component(light(l)?.diffuse, i),
+            Field::LightSpecular(l, i) => component(light(l)?.specular, i),
             Field::SpotDir(l, i) => match light(l)?.kind {
-                LightKind::Spot { direction, .. } => comp(direction, i),
-                _ => comp(DVec3::NEG_Z, i),
+                LightKind::Spot { direction, .. } => component(direction, i),
+                _ => component(DVec3::NEG_Z, i),
             },
             Field::SpotExponent(l) => match light(l)?.kind {
                 LightKind::Spot { exponent, .. } => exponent,
@@ -218,17 +250,17 @@ impl Field {
                 }
             }
             Field::Atten(l, k) => light(l)?.kind.attenuation()?.0.get(k).copied()?,
-            Field::MatAmbient(i) => comp(scene.material.ambient, i),
-            Field::MatDiffuse(i) => comp(scene.material.diffuse, i),
-            Field::MatSpecular(i) => comp(scene.material.specular, i),
-            Field::MatEmission(i) => comp(scene.material.emission, i),
+            Field::MatAmbient(i) => component(scene.material.ambient, i),
+            Field::MatDiffuse(i) => component(scene.material.diffuse, i),
+            Field::MatSpecular(i) => component(scene.material.specular, i),
+            Field::MatEmission(i) => component(scene.material.emission, i),
             Field::Shininess => scene.material.shininess,
-            Field::ModelAmbient(i) => comp(scene.ambient, i),
+            Field::ModelAmbient(i) => component(scene.ambient, i),
             Field::LocalViewer => f64::from(u8::from(scene.camera.local_viewer)),
             Field::TwoSided => f64::from(u8::from(scene.two_sided)),
-            Field::Eye(i) => comp(scene.camera.eye, i),
-            Field::Target(i) => comp(scene.camera.target, i),
-            Field::Up(i) => comp(scene.camera.up, i),
+            Field::Eye(i) => component(scene.camera.eye, i),
+            Field::Target(i) => component(scene.camera.target, i),
+            Field::Up(i) => component(scene.camera.up, i),
             Field::Fov => scene.camera.fov_y,
         })
     }
@@ -275,7 +307,7 @@ impl Field {
                     }
                     (LightKind::Directional { direction }, i) => {
                         let mut p = -*direction;
-                        set_comp(&mut p, i, v);
+                        set_component(&mut p, i, v);
                         if p != DVec3::ZERO {
                             *direction = -p;
                         }
@@ -291,29 +323,29 @@ impl Field {
                         }
                     }
                     (LightKind::Point { position, .. } | LightKind::Spot { position, .. }, i) => {
-                        set_comp(position, i, v)
+                        set_component(position, i, v)
                     }
                 }
             }
             Field::LightAmbient(l, i) => {
                 if let Some(light) = scene.lights.get_mut(l) {
-                    set_comp(&mut light.ambient, i, v.clamp(0.0, rgb_max));
+                    set_component(&mut light.ambient, i, v.clamp(0.0, rgb_max));
                 }
             }
             Field::LightDiffuse(l, i) => {
                 if let Some(light) = scene.lights.get_mut(l) {
-                    set_comp(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
+                    set_component(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
                 }
             }
             Field::LightSpecular(l, i) => {
                 if let Some(light) = scene.lights.get_mut(l) {
-                    set_comp(&mut light.specular, i, v.clamp(0.0, rgb_max));
+                    set_component(&mut light.specular, i, v.clamp(0.0, rgb_max));
                 }
             }
             Field::LightColor(l, i) => {
                 if let Some(light) = scene.lights.get_mut(l) {
-                    set_comp(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
-                    set_comp(&mut light.specular, i, v.clamp(0.0, rgb_max));
+                    set_component(&mut light.diffuse, i, v.clamp(0.0, rgb_max));
+                    set_component(&mut light.specular, i, v.clamp(0.0, rgb_max));
                 }
             }
             Field::SpotDir(l, _) | Field::SpotExponent(l) | Field::SpotCutoff(l) => {
@@ -341,7 +373,7 @@ impl Field {
                     match *self {
                         Field::SpotDir(_, i) => {
                             let mut d = *direction;
-                            set_comp(&mut d, i, v);
+                            set_component(&mut d, i, v);
                             if d != DVec3::ZERO {
                                 *direction = d;
                             }
@@ -366,20 +398,20 @@ impl Field {
                     *a = v.clamp(0.0, ranges::ATTENUATION_MAX);
                 }
             }
-            Field::MatAmbient(i) => set_comp(&mut scene.material.ambient, i, v.clamp(0.0, rgb_max)),
-            Field::MatDiffuse(i) => set_comp(&mut scene.material.diffuse, i, v.clamp(0.0, rgb_max)),
-            Field::MatSpecular(i) => set_comp(&mut scene.material.specular, i, v.clamp(0.0, rgb_max)),
-            Field::MatEmission(i) => set_comp(&mut scene.material.emission, i, v.clamp(0.0, rgb_max)),
+            Field::MatAmbient(i) => set_component(&mut scene.material.ambient, i, v.clamp(0.0, rgb_max)),
+            Field::MatDiffuse(i) => set_component(&mut scene.material.diffuse, i, v.clamp(0.0, rgb_max)),
+            Field::MatSpecular(i) => set_component(&mut scene.material.specular, i, v.clamp(0.0, rgb_max)),
+            Field::MatEmission(i) => set_component(&mut scene.material.emission, i, v.clamp(0.0, rgb_max)),
             Field::Shininess => scene.material.shininess = v.clamp(0.0, ranges::exponent_max(model)),
-            Field::ModelAmbient(i) => set_comp(&mut scene.ambient, i, v.clamp(0.0, rgb_max)),
+            Field::ModelAmbient(i) => set_component(&mut scene.ambient, i, v.clamp(0.0, rgb_max)),
             Field::LocalViewer => scene.camera.local_viewer = v >= 0.5,
             Field::TwoSided => scene.two_sided = v >= 0.5,
             Field::Eye(i) | Field::Target(i) | Field::Up(i) => {
                 let mut cam = scene.camera;
                 match *self {
-                    Field::Eye(_) => set_comp(&mut cam.eye, i, v),
-                    Field::Target(_) => set_comp(&mut cam.target, i, v),
-                    _ => set_comp(&mut cam.up, i, v),
+                    Field::Eye(_) => set_component(&mut cam.eye, i, v),
+                    Field::Target(_) => set_component(&mut cam.target, i, v),
+                    _ => set_component(&mut cam.up, i, v),
                 }
                 if camera_valid(&cam) {
                     scene.camera = cam;

@@ -13,8 +13,6 @@ use super::{Lesson, LessonError, LessonProblem, Step};
 use crate::scene;
 use crate::scene::diagnostics::Diagnostics;
 
-type S<T> = Spanned<T>;
-
 /// The name of the lesson file inside a lesson folder.
 pub const LESSON_FILE: &str = "lesson.toml";
 /// Largest lesson file or step text read, bytes (these are short texts; this only stops mistakes).
@@ -25,29 +23,29 @@ pub const MAX_STEPS: usize = 200;
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawLesson {
-    title: Option<S<String>>,
+    title: Option<Spanned<String>>,
     #[serde(default)]
-    step: Vec<S<RawStep>>,
+    step: Vec<Spanned<RawStep>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawStep {
-    title: Option<S<String>>,
-    scene: Option<S<String>>,
-    text: Option<S<String>>,
+    title: Option<Spanned<String>>,
+    scene: Option<Spanned<String>>,
+    text: Option<Spanned<String>>,
     #[serde(rename = "try")]
-    try_this: Option<S<Vec<S<String>>>>,
-    exercise: Option<S<RawExercise>>,
+    try_this: Option<Spanned<Vec<Spanned<String>>>>,
+    exercise: Option<Spanned<RawExercise>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawExercise {
-    target: Option<S<String>>,
-    fields: Option<S<Vec<S<String>>>>,
-    size: Option<S<Vec<S<i64>>>>,
-    pass: Option<S<std::collections::BTreeMap<String, S<f64>>>>,
+    target: Option<Spanned<String>>,
+    fields: Option<Spanned<Vec<Spanned<String>>>>,
+    size: Option<Spanned<Vec<Spanned<i64>>>>,
+    pass: Option<Spanned<std::collections::BTreeMap<String, Spanned<f64>>>>,
 }
 
 /// Reads and validates a lesson: `path` is the lesson folder or its `lesson.toml`. Every
@@ -104,7 +102,7 @@ pub fn load(path: &Path) -> Result<Lesson, LessonError> {
 /// Parses and validates lesson text. `path` is only used in messages; the step files are
 /// read from `dir`.
 pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError> {
-    let mut cx = Cx {
+    let mut cx = LessonDiagnostics {
         diagnostics: Diagnostics::new(text),
         scene_errors: Vec::new(),
     };
@@ -137,19 +135,19 @@ pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError>
 
 /// The lesson's located problems (the scene files' shared diagnostics) and, beside each, the
 /// broken step scene's own error where there is one.
-struct Cx<'a> {
+struct LessonDiagnostics<'a> {
     diagnostics: Diagnostics<'a>,
     scene_errors: Vec<Option<scene::SceneError>>,
 }
 
-impl Cx<'_> {
+impl LessonDiagnostics<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
         self.diagnostics.push(span, key, message);
         self.scene_errors.push(scene_error);
     }
 
     /// A required, non-empty string.
-    fn required(&mut self, v: Option<&S<String>>, at: Range<usize>, key: &str, what: &str) -> Option<String> {
+    fn required(&mut self, v: Option<&Spanned<String>>, at: Range<usize>, key: &str, what: &str) -> Option<String> {
         match v {
             None => {
                 self.push(at, key, format!("missing: every step needs {what}"), None);
@@ -211,7 +209,7 @@ impl Cx<'_> {
         }
     }
 
-    fn step(&mut self, i: usize, raw: &S<RawStep>, dir: &Path) -> Option<Step> {
+    fn step(&mut self, i: usize, raw: &Spanned<RawStep>, dir: &Path) -> Option<Step> {
         let at = raw.span();
         let r = raw.get_ref();
         let key = |k: &str| format!("step[{i}].{k}");
@@ -307,7 +305,7 @@ impl Cx<'_> {
 
     /// A step's `[step.exercise]`: its target scene, free fields, pass rule and size, checked
     /// against the step's scene (where the student starts).
-    fn exercise(&mut self, i: usize, raw: &S<RawExercise>, start: &scene::Scene, dir: &Path) -> Option<Exercise> {
+    fn exercise(&mut self, i: usize, raw: &Spanned<RawExercise>, start: &scene::Scene, dir: &Path) -> Option<Exercise> {
         let at = raw.span();
         let r = raw.get_ref();
         let key = |k: &str| format!("step[{i}].exercise.{k}");

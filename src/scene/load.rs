@@ -13,79 +13,77 @@ use super::ranges::{self, COLOR_MAX, COORD_MAX};
 use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
 use crate::shading::{Attenuation, Light, LightKind, LightSpace, Material, Model, Rgb};
 
-type S<T> = Spanned<T>;
-
 /// Largest scene file read, bytes (a scene is a few hundred bytes; this only stops mistakes).
 pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawScene {
-    model: Option<S<String>>,
-    shading: Option<S<String>>,
-    two_sided: Option<S<bool>>,
-    background: Option<S<[f64; 3]>>,
-    camera: Option<S<RawCamera>>,
-    ambient: Option<S<RawAmbient>>,
-    material: Option<S<RawMaterial>>,
-    object: Option<S<RawObject>>,
+    model: Option<Spanned<String>>,
+    shading: Option<Spanned<String>>,
+    two_sided: Option<Spanned<bool>>,
+    background: Option<Spanned<[f64; 3]>>,
+    camera: Option<Spanned<RawCamera>>,
+    ambient: Option<Spanned<RawAmbient>>,
+    material: Option<Spanned<RawMaterial>>,
+    object: Option<Spanned<RawObject>>,
     #[serde(default)]
-    light: Vec<S<RawLight>>,
+    light: Vec<Spanned<RawLight>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawCamera {
-    eye: Option<S<[f64; 3]>>,
-    target: Option<S<[f64; 3]>>,
-    up: Option<S<[f64; 3]>>,
-    fov_y: Option<S<f64>>,
-    local_viewer: Option<S<bool>>,
+    eye: Option<Spanned<[f64; 3]>>,
+    target: Option<Spanned<[f64; 3]>>,
+    up: Option<Spanned<[f64; 3]>>,
+    fov_y: Option<Spanned<f64>>,
+    local_viewer: Option<Spanned<bool>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawAmbient {
-    color: Option<S<[f64; 3]>>,
+    color: Option<Spanned<[f64; 3]>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawMaterial {
-    preset: Option<S<String>>,
-    ambient: Option<S<[f64; 3]>>,
-    diffuse: Option<S<[f64; 3]>>,
-    specular: Option<S<[f64; 3]>>,
-    emission: Option<S<[f64; 3]>>,
-    shininess: Option<S<f64>>,
+    preset: Option<Spanned<String>>,
+    ambient: Option<Spanned<[f64; 3]>>,
+    diffuse: Option<Spanned<[f64; 3]>>,
+    specular: Option<Spanned<[f64; 3]>>,
+    emission: Option<Spanned<[f64; 3]>>,
+    shininess: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawObject {
-    shape: Option<S<String>>,
-    detail: Option<S<i64>>,
-    obj: Option<S<String>>,
+    shape: Option<Spanned<String>>,
+    detail: Option<Spanned<i64>>,
+    obj: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawLight {
     #[serde(rename = "type")]
-    kind: Option<S<String>>,
-    enabled: Option<S<bool>>,
-    color: Option<S<[f64; 3]>>,
-    ambient: Option<S<[f64; 3]>>,
-    diffuse: Option<S<[f64; 3]>>,
-    specular: Option<S<[f64; 3]>>,
+    kind: Option<Spanned<String>>,
+    enabled: Option<Spanned<bool>>,
+    color: Option<Spanned<[f64; 3]>>,
+    ambient: Option<Spanned<[f64; 3]>>,
+    diffuse: Option<Spanned<[f64; 3]>>,
+    specular: Option<Spanned<[f64; 3]>>,
     /// `[x, y, z]`, or OpenGL's `GL_POSITION` `[x, y, z, w]` (w = 0: a directional light).
-    position: Option<S<Vec<f64>>>,
-    direction: Option<S<[f64; 3]>>,
-    cutoff: Option<S<f64>>,
-    exponent: Option<S<f64>>,
-    attenuation: Option<S<[f64; 3]>>,
+    position: Option<Spanned<Vec<f64>>>,
+    direction: Option<Spanned<[f64; 3]>>,
+    cutoff: Option<Spanned<f64>>,
+    exponent: Option<Spanned<f64>>,
+    attenuation: Option<Spanned<[f64; 3]>>,
     /// `"world"` (default) or `"eye"`: what `position` and `direction` are relative to.
-    space: Option<S<String>>,
+    space: Option<Spanned<String>>,
 }
 
 /// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
@@ -139,9 +137,6 @@ pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, 
     }
 }
 
-/// The scene file's checks are methods of its diagnostics: each records what it finds wrong.
-type Cx<'a> = Diagnostics<'a>;
-
 fn fmt_num(x: f64) -> String {
     if x.abs() >= 1e6 && x.is_finite() {
         format!("{x:e}")
@@ -150,8 +145,9 @@ fn fmt_num(x: f64) -> String {
     }
 }
 
-impl Cx<'_> {
-    fn number(&mut self, v: &S<f64>, key: &str, min: f64, max: f64, range: &str) -> f64 {
+/// The scene file's checks are methods of its diagnostics: each records what it finds wrong.
+impl Diagnostics<'_> {
+    fn number(&mut self, v: &Spanned<f64>, key: &str, min: f64, max: f64, range: &str) -> f64 {
         let x = *v.get_ref();
         if !x.is_finite() {
             self.push(
@@ -169,7 +165,7 @@ impl Cx<'_> {
         if x.is_finite() { x.clamp(min, max) } else { min }
     }
 
-    fn rgb(&mut self, v: &S<[f64; 3]>, key: &str) -> Rgb {
+    fn rgb(&mut self, v: &Spanned<[f64; 3]>, key: &str) -> Rgb {
         let c = *v.get_ref();
         for (i, x) in c.iter().enumerate() {
             if !x.is_finite() || *x < 0.0 || *x > COLOR_MAX {
@@ -193,7 +189,7 @@ impl Cx<'_> {
         Rgb::from_array(c)
     }
 
-    fn vector(&mut self, v: &S<[f64; 3]>, key: &str, nonzero: bool) -> DVec3 {
+    fn vector(&mut self, v: &Spanned<[f64; 3]>, key: &str, nonzero: bool) -> DVec3 {
         self.coords(*v.get_ref(), v.span(), key, nonzero)
     }
 
@@ -215,7 +211,7 @@ impl Cx<'_> {
 
     /// A light's `position`: `[x, y, z]` (w = None) or OpenGL's `[x, y, z, w]`; None (with a
     /// problem recorded) for any other length or a non-finite w.
-    fn homogeneous(&mut self, v: &S<Vec<f64>>, key: &str) -> Option<([f64; 3], Option<f64>)> {
+    fn homogeneous(&mut self, v: &Spanned<Vec<f64>>, key: &str) -> Option<([f64; 3], Option<f64>)> {
         match v.get_ref()[..] {
             [x, y, z] => Some(([x, y, z], None)),
             [x, y, z, w] if w.is_finite() => Some(([x, y, z], Some(w))),
@@ -231,7 +227,7 @@ impl Cx<'_> {
         }
     }
 
-    fn choice<T: Copy>(&mut self, v: &S<String>, key: &str, allowed: &[(&str, T)]) -> Option<T> {
+    fn choice<T: Copy>(&mut self, v: &Spanned<String>, key: &str, allowed: &[(&str, T)]) -> Option<T> {
         let s = v.get_ref().as_str();
         if let Some((_, t)) = allowed.iter().find(|(n, _)| *n == s) {
             return Some(*t);
@@ -304,7 +300,7 @@ impl Cx<'_> {
         scene
     }
 
-    fn camera(&mut self, raw: Option<&S<RawCamera>>, model: Model) -> Camera {
+    fn camera(&mut self, raw: Option<&Spanned<RawCamera>>, model: Model) -> Camera {
         let mut cam = Camera {
             local_viewer: Scene::default_local_viewer(model),
             ..Camera::default()
@@ -356,7 +352,7 @@ impl Cx<'_> {
         cam
     }
 
-    fn material(&mut self, raw: Option<&S<RawMaterial>>) -> (Material, Option<String>) {
+    fn material(&mut self, raw: Option<&Spanned<RawMaterial>>) -> (Material, Option<String>) {
         let mut m = Material::default();
         let Some(raw) = raw else { return (m, None) };
         let r = raw.get_ref();
@@ -398,7 +394,7 @@ impl Cx<'_> {
         (m, preset)
     }
 
-    fn object(&mut self, raw: Option<&S<RawObject>>, base_dir: Option<&Path>) -> Object {
+    fn object(&mut self, raw: Option<&Spanned<RawObject>>, base_dir: Option<&Path>) -> Object {
         let Some(raw) = raw else { return Object::default() };
         let r = raw.get_ref();
         if let Some(p) = &r.obj {
@@ -457,7 +453,7 @@ impl Cx<'_> {
 
     /// One `[[light]]` table, in its steps: kind, colours, keys the kind does not use, position
     /// and direction, attenuation, cone.
-    fn light(&mut self, raw: &S<RawLight>, i: usize) -> Light {
+    fn light(&mut self, raw: &Spanned<RawLight>, i: usize) -> Light {
         let span = raw.span();
         let r = raw.get_ref();
         let k = |name: &str| format!("light[{i}].{name}");
@@ -549,8 +545,8 @@ impl Cx<'_> {
                 );
             }
         };
-        let sp = |o: &Option<S<[f64; 3]>>| o.as_ref().map(|v| v.span());
-        let spf = |o: &Option<S<f64>>| o.as_ref().map(|v| v.span());
+        let sp = |o: &Option<Spanned<[f64; 3]>>| o.as_ref().map(|v| v.span());
+        let spf = |o: &Option<Spanned<f64>>| o.as_ref().map(|v| v.span());
         if matches!(kind, LightKind::Directional { .. }) {
             unused(sp(&r.attenuation), "attenuation", "point and spot");
         }
