@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Random OpenGL scenes with degenerate geometry: lightlab's f64 model against Mesa.
 
-A development instrument (issue #13), not a test: it needs Mesa's legacy GL through
-../shared/peer/gl_oracle.py (install once with `bash ../shared/peer/setup.sh`), which no test
-may need.
+A development instrument, not a test: it needs Mesa's legacy GL through an OpenGL oracle, a
+Python program that reads a scene's GL state and points as JSON on standard input and prints
+Mesa's colours (named with --oracle, or the GL_ORACLE environment variable), which no test may
+need.
 
     python3 scripts/mesa-degenerate.py [--scenes 200] [--seed 1] [--oracle PATH] [--lightlab BIN]
 
@@ -22,7 +23,7 @@ state, and the clamped colours are compared channel by channel.
 
 Mesa deviates from the OpenGL 1.x spec where the shininess is 0 and the light has attenuation
 or is a spotlight: it gives (N·H)^0 as (n·l)^(n·l)-like values instead of 1 (the spec's 0^0 = 1
-rule; see ../shared/peer/README.md). lightlab follows the spec, so such samples are reported
+rule). lightlab follows the spec, so such samples are reported
 apart, as "Mesa's shininess-0 deviation", when they differ.
 
 Prints, per case: samples, samples whose colours differ by more than 1e-4 (f32 vs f64) and by
@@ -40,7 +41,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-DEFAULT_ORACLE = os.path.join(ROOT, "..", "shared", "peer", "gl_oracle.py")
+DEFAULT_ORACLE = os.environ.get("GL_ORACLE")
 TOL = 1e-4
 STEP = 1.0 / 255.0
 
@@ -228,7 +229,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scenes", type=int, default=200)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--oracle", default=DEFAULT_ORACLE)
+    ap.add_argument("--oracle", default=DEFAULT_ORACLE, required=DEFAULT_ORACLE is None,
+                    help="the OpenGL oracle program (default: $GL_ORACLE)")
     ap.add_argument("--lightlab", help="lightlab binary (default: cargo build, copied aside)")
     a = ap.parse_args()
     exe = a.lightlab or build_lightlab()

@@ -2,8 +2,10 @@
 //! attenuation, spotlights) and OpenGL 1.x fixed-function lighting, rendered exactly on the
 //! CPU in f64 and fast on the GPU with wgpu.
 //!
-//! Layers, each using only those below it:
-//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
+//! Layers, each using only those below it (`tests/core/layers.rs` checks them, and
+//! `docs/architecture.md` draws them): `app` (the explorer) → `bench` → `gpu`, `grade`,
+//! `readout` → `cpu`, `gl_code` → `mesh`, `lesson`, `fields` → `scene` → `output`, `compare`
+//! → `shading` (the model). The `lightlab` command (`main.rs`, `cli`) stands on top.
 
 #[cfg(feature = "app")]
 pub mod app;

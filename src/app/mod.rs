@@ -6,8 +6,8 @@
 //! The explorer is a shell ([`App`]) over parts, each with its own state, drawing from what
 //! it is given and returning what it wants changed as an [`Action`] that the shell applies
 //! (see `docs/architecture.md`). The screen view is drawn by [`crate::gpu::Renderer`] on
-//! eframe's wgpu device into the renderer's own colour + depth texture, shown as an egui
-//! texture. Nothing repaints unless something changed (no continuous repaint).
+//! eframe's wgpu device into the renderer's own colour + depth texture, which a paint callback
+//! draws straight into egui's render pass ([`view_blit`]). Nothing repaints unless something changed (no continuous repaint).
 
 pub mod action;
 mod apply;

@@ -1,5 +1,5 @@
 //! Timing a scene's own setting only (`lightlab bench --own-setting`): no reference, no knobs,
-//! no CPU renderer; what `../shared/peer/run.sh`-style comparisons with other renderers need.
+//! no CPU renderer; the figures a side-by-side comparison with another renderer needs.
 
 use std::time::Instant;
 

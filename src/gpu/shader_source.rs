@@ -7,10 +7,10 @@
 //! Why: a SIMD software rasteriser (Mesa's llvmpipe, behind lavapipe) loads a uniform at a
 //! loop-varying index, or any uniform in a fragment shader, lane by lane (a gather with a
 //! bounds test per lane). Unrolled, the vertex shader's loads become scalar; baked, the
-//! fragment shader has no light or material load at all. On the peer benchmark's 20k-triangle,
-//! 8-light per-pixel frame this took the CPU time of a frame from 29.7 ms to 11 ms. A GPU
-//! pays for a baked pipeline with a compile on every value change, so only the headless path
-//! bakes (`Renderer::set_bake_values`); the explorer keeps reading uniforms.
+//! fragment shader has no light or material load at all (`cargo bench --bench gpu_frame`
+//! measures the frames). A GPU pays for a baked pipeline with a compile on every value
+//! change, so only the headless path bakes (`Renderer::set_bake_values`); the explorer keeps
+//! reading uniforms.
 //!
 //! The blocks replaced are marked in `lighting.wgsl` (`// @<name> begin` … `// @<name> end`),
 //! and the file is valid WGSL as it stands: it is what the all-features pipeline runs.

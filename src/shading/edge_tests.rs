@@ -1,4 +1,4 @@
-//! The degenerate edges of issue #13, each with its hand-computed answer: the undefined half
+//! The model's degenerate edges, each with its hand-computed answer: the undefined half
 //! vector, spot factors for huge exponents and tiny cutoffs, the 90° and 180° cutoffs.
 
 use glam::DVec3;

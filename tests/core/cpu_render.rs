@@ -1,6 +1,6 @@
 //! The f64 reference renderer is exact and deterministic: its images equal, byte for byte, the
-//! ones the serial renderer made before the band-parallel one replaced it
-//! (`tests/snapshots/cpu/<scene>.png`, 161×123 so that the last band of 16 rows is partial);
+//! stored snapshots (`tests/snapshots/cpu/<scene>.png`, 161×123 so that the last band of 16
+//! rows is partial);
 //! the straight-to-RGB8 path equals `render(..).to_rgb8(..)`; all terms at once equal each
 //! term alone; and the thread count changes nothing. The threshold is zero: any changed byte fails.
 //!
