@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Random OpenGL scenes with degenerate geometry: lightlab's f64 model against Mesa.
 
-A development instrument (issue #13), not a test: it needs Mesa's legacy GL through
-../shared/peer/gl_oracle.py (install once with `bash ../shared/peer/setup.sh`), which no test
+A development instrument, not a test: it needs Mesa's legacy GL through
+scripts/mesa-peer/gl_oracle.py (install once with `bash scripts/mesa-peer/setup.sh`), which no test
 may need.
 
     python3 scripts/mesa-degenerate.py [--scenes 200] [--seed 1] [--oracle PATH] [--lightlab BIN]
@@ -22,7 +22,7 @@ state, and the clamped colours are compared channel by channel.
 
 Mesa deviates from the OpenGL 1.x spec where the shininess is 0 and the light has attenuation
 or is a spotlight: it gives (N·H)^0 as (n·l)^(n·l)-like values instead of 1 (the spec's 0^0 = 1
-rule; see ../shared/peer/README.md). lightlab follows the spec, so such samples are reported
+rule; see scripts/mesa-peer/README.md). lightlab follows the spec, so such samples are reported
 apart, as "Mesa's shininess-0 deviation", when they differ.
 
 Prints, per case: samples, samples whose colours differ by more than 1e-4 (f32 vs f64) and by
@@ -40,7 +40,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-DEFAULT_ORACLE = os.path.join(ROOT, "..", "shared", "peer", "gl_oracle.py")
+DEFAULT_ORACLE = os.path.join(ROOT, "scripts", "mesa-peer", "gl_oracle.py")
 TOL = 1e-4
 STEP = 1.0 / 255.0
 

@@ -1,5 +1,5 @@
 //! Timing a scene's own setting only (`lightlab bench --own-setting`): no reference, no knobs,
-//! no CPU renderer; what `../shared/peer/run.sh`-style comparisons with other renderers need.
+//! no CPU renderer; what comparisons with other renderers need (`scripts/mesa-peer/run.sh`).
 
 use std::time::Instant;
 
