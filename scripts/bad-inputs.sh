@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs lightlab on every kind of bad input and prints a Markdown table of the messages, as in
-# the README's "Bad input" section. Usage: bash scripts/bad-inputs.sh [path/to/lightlab]
+# docs/extremes.md's "Bad input" section. Usage: bash scripts/bad-inputs.sh [path/to/lightlab]
 set -u
 BIN="${1:-target/debug/lightlab}"
 T=$(mktemp -d)

@@ -325,7 +325,7 @@ impl Viewport {
 
 /// The explorer's multisampling on a first start: 4× MSAA on a hardware GPU that offers it
 /// (smooth silhouettes for next to nothing), 1 sample on a software rasteriser such as
-/// lavapipe (where 4× costs 1.7–2× the frame, see the README) or with no GPU at all.
+/// lavapipe (where 4× costs 1.7–2× the frame, see docs/performance.md) or with no GPU at all.
 pub fn default_samples(device_type: Option<wgpu::DeviceType>, counts: &[u32]) -> u32 {
     let software = matches!(device_type, None | Some(wgpu::DeviceType::Cpu));
     if !software && counts.contains(&4) { 4 } else { 1 }

@@ -127,7 +127,7 @@ const CAMERA: [(&str, CameraField); 5] = [
 /// Most lights a path may index (the scene's own limit).
 const MAX_LIGHT_INDEX: usize = crate::scene::MAX_LIGHTS - 1;
 
-/// What the free-field list accepts, in words (for error messages and the README).
+/// What the free-field list accepts, in words (for error messages and docs/lesson-files.md).
 pub const FREE_FIELDS_TEXT: &str = "material.ambient, material.diffuse, material.specular, material.emission, \
 material.shininess, ambient.color, background, model, shading, two_sided, camera.eye, camera.target, camera.up, \
 camera.fov_y, camera.local_viewer, light[i].enabled, light[i].space, light[i].ambient, light[i].diffuse, light[i].specular, \

@@ -5,7 +5,7 @@
 //! ```text
 //! assets/lessons/illumination/
 //!     lesson.toml          title, and one [[step]] table per step
-//!     01-why-lighting.toml the step's scene (an ordinary scene file, see the README)
+//!     01-why-lighting.toml the step's scene (an ordinary scene file, see docs/scene-files.md)
 //!     01-why-lighting.md   the step's text (Markdown)
 //!     ...
 //! ```

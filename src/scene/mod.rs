@@ -1,5 +1,5 @@
 //! The scene: everything one image depends on. This plain data is at once the scene file
-//! format (TOML, see the README), the explorer's editable state and the renderers' input.
+//! format (TOML, see docs/scene-files.md), the explorer's editable state and the renderers' input.
 
 mod camera;
 pub(crate) mod diagnostics;

@@ -1,5 +1,5 @@
 //! The allowed range of every scene value, in one place: validation, the UI's widgets and
-//! the README's tables use these.
+//! docs/scene-files.md quotes these.
 
 use crate::shading::Model;
 

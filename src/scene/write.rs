@@ -45,7 +45,7 @@ fn quote(s: &str) -> String {
 /// relative to `dir` (the folder the file will be saved in) when it lies below it.
 pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
     let mut o = String::new();
-    let _ = writeln!(o, "# lightlab scene (see README.md, \"Scene files\")");
+    let _ = writeln!(o, "# lightlab scene (format: docs/scene-files.md)");
     let _ = writeln!(o, "model = {}", quote(scene.model.name()));
     let _ = writeln!(o, "shading = {}", quote(scene.shading.name()));
     let _ = writeln!(o, "two_sided = {}", scene.two_sided);

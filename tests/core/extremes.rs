@@ -1,5 +1,5 @@
 //! Numerical extremes on the CPU reference path: every one has a defined, finite answer
-//! (the README's "Extremes" table lists them). The GPU renderer's tests check the same scenes.
+//! (docs/extremes.md lists them). The GPU renderer's tests check the same scenes.
 
 use glam::DVec3;
 use lightlab::cpu::{RenderOptions, render};

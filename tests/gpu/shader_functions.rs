@@ -1,7 +1,7 @@
 //! The shader's own lighting functions measured on the adapter: `cos_power`, `spot_factor` and
 //! `versine` of `shaders/lighting.wgsl`, run through a test-only compute entry point
 //! (`shader_functions.wgsl`, appended to `lighting.wgsl`) against f64. Prints the f32 precision
-//! table quoted in the README (`cargo test --test gpu shader_functions -- --nocapture`).
+//! table in docs/extremes.md (`cargo test --test gpu shader_functions -- --nocapture`).
 
 use lightlab::gpu::{LIGHTING_WGSL, create_headless};
 use lightlab::shading::versine_deg;
