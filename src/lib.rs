@@ -3,7 +3,8 @@
 //! CPU in f64 and fast on the GPU with wgpu.
 //!
 //! Layers, each using only those below it:
-//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
+//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `lesson`, `scene`, `mesh` → `files` (reading
+//! other people's files, and the shipped content) and `shading` (the model).
 
 #[cfg(feature = "app")]
 pub mod app;
@@ -11,6 +12,7 @@ pub mod app;
 pub mod bench;
 pub mod compare;
 pub mod cpu;
+pub mod files;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod grade;

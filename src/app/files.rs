@@ -10,9 +10,10 @@ use super::viewport::Viewport;
 use crate::gpu::DrawOptions;
 use crate::scene::{self, Scene, SceneError};
 
-/// The folder of the shipped scenes (relative OBJ paths in them resolve against it).
+/// The folder of the shipped scenes, compiled into the binary (`shipped:scenes`; relative OBJ
+/// paths in them resolve against it, among the shipped files).
 pub fn scenes_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join("scenes")
+    crate::files::shipped::path("scenes")
 }
 
 /// The shipped scenes: name and TOML text (compiled in).
@@ -37,11 +38,9 @@ pub const SHIPPED: [(&str, &str); 6] = [
     ("knot-model", include_str!("../../assets/scenes/knot-model.toml")),
 ];
 
-/// Parses the shipped scene `name`.
+/// Loads the shipped scene `name` from the shipped files (`shipped:scenes/NAME.toml`).
 pub fn shipped(name: &str) -> Result<Scene, SceneError> {
-    let dir = scenes_dir();
-    let text = SHIPPED.iter().find(|(n, _)| *n == name).map(|(_, t)| *t).unwrap_or("");
-    scene::parse(text, &dir.join(format!("{name}.toml")), Some(&dir))
+    scene::load(&scenes_dir().join(format!("{name}.toml")))
 }
 
 /// The first line of a scene file's comment header, as a description.

@@ -47,20 +47,26 @@ pub struct LessonView {
 }
 
 impl LessonView {
-    /// Opens the lesson folder (or `lesson.toml`) at `path` and answers with its first step's
+    /// Opens the lesson `path` names (a folder, its `lesson.toml`, or a shipped lesson's name:
+    /// see [`lesson::open`]) and answers with its first step's
     /// scene. On failure nothing changes (the current lesson stays) and the answer lists the
     /// located problems. `ctx` tells which characters the fonts can draw.
     pub fn open(&mut self, path: &Path, ctx: Option<&egui::Context>) -> Outcome {
-        match lesson::load(path) {
+        let target = lesson::LessonRef::parse(path).path();
+        match lesson::open(path) {
             Ok(l) => {
                 let title = printable_status(ctx, &l.title);
                 self.session = Some(LessonSession {
                     lesson: l,
                     index: 0,
-                    path: std::path::absolute(path)
-                        .unwrap_or_else(|_| path.to_path_buf())
-                        .display()
-                        .to_string(),
+                    path: if crate::files::is_shipped(&target) {
+                        target.display().to_string()
+                    } else {
+                        std::path::absolute(&target)
+                            .unwrap_or_else(|_| target.clone())
+                            .display()
+                            .to_string()
+                    },
                 });
                 let status = format!(
                     "Opened the lesson \"{title}\" (Right / PageDown: next step, Left / PageUp: previous, F5: present)"
@@ -81,7 +87,7 @@ impl LessonView {
         }
     }
 
-    /// Opens the first shipped lesson (`assets/lessons/illumination`).
+    /// Opens the first shipped lesson (`shipped:lessons/illumination`).
     pub fn open_shipped(&mut self, ctx: Option<&egui::Context>) -> Outcome {
         match lesson::shipped().first() {
             Some(p) => self.open(&p.clone(), ctx),
@@ -89,10 +95,7 @@ impl LessonView {
                 let dir = lesson::shipped_dir();
                 Outcome::Problems {
                     file: dir.display().to_string(),
-                    lines: vec![format!(
-                        "{}: no lesson found (the folder cannot be read)",
-                        dir.display()
-                    )],
+                    lines: vec![format!("{}: no shipped lesson found", dir.display())],
                     status: None,
                 }
             }
@@ -111,7 +114,7 @@ impl LessonView {
     /// user's edits to a step survive a restart). Answers with the status line: `Err` when the
     /// lesson can no longer be opened (the saved place should then be forgotten).
     pub fn reopen(&mut self, place: LessonPlace, ctx: Option<&egui::Context>) -> Result<String, String> {
-        match lesson::load(Path::new(&place.path)) {
+        match lesson::open(Path::new(&place.path)) {
             Ok(l) => {
                 let index = place.step.min(l.len().saturating_sub(1));
                 let title = printable_status(ctx, &l.title);

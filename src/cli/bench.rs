@@ -15,7 +15,7 @@ use super::{Size, parse_size};
 /// all-features pipeline, multisampling, resolution scale), plus scaling with pixels, triangles and lights.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// Scene files (default: every assets/scenes/*.toml under the current directory).
+    /// Scene files (default: the shipped scenes, `shipped:scenes/*.toml`, the same as assets/scenes in the source tree).
     pub scenes: Vec<PathBuf>,
     /// Image size.
     #[arg(long, default_value = "256x256", value_parser = parse_size)]
@@ -46,19 +46,15 @@ pub struct BenchArgs {
     pub json: bool,
 }
 
+/// The shipped scenes (compiled in), sorted by name.
 fn default_scenes() -> anyhow::Result<Vec<PathBuf>> {
-    let dir = PathBuf::from("assets/scenes");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .with_context(|| {
-            format!(
-                "{}: no scenes given and no shipped scenes here; pass scene files",
-                dir.display()
-            )
-        })?
-        .filter_map(|e| e.ok().map(|e| e.path()))
+    let v: Vec<PathBuf> = lightlab::files::shipped::list(&lightlab::files::shipped::path("scenes"))
+        .into_iter()
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
-    v.sort();
+    if v.is_empty() {
+        anyhow::bail!("no scenes given and no shipped scenes; pass scene files");
+    }
     Ok(v)
 }
 

@@ -43,8 +43,14 @@ pub struct CompareArgs {
     pub max_flip_p99: Option<f64>,
 }
 
+/// Largest PNG file read, bytes: a 40-megapixel RGBA image (the most `render` writes) stored
+/// without compression, and room for its chunk headers.
+pub const MAX_PNG_BYTES: u64 = 4 * 40_000_000 + 16 * 1024 * 1024;
+
 fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
-    let img = image::open(path).with_context(|| format!("{}: cannot read the image", path.display()))?;
+    let bytes = lightlab::files::read_bounded(path, MAX_PNG_BYTES, "image")?;
+    let img = image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
+        .with_context(|| format!("{}: cannot read the image", path.display()))?;
     Ok(img.to_rgb8())
 }
 

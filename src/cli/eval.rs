@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, bail};
+use anyhow::bail;
 use clap::Args;
 use glam::DVec3;
 use lightlab::scene::Scene;
@@ -30,17 +30,14 @@ const MAX_POINTS_BYTES: u64 = 64 * 1024 * 1024;
 pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
     // Eye-fixed lights placed in the world: every vector reported is in world space.
     let scene = lightlab::scene::load(&a.scene)?.in_world().into_owned();
-    let len = std::fs::metadata(&a.points)
-        .with_context(|| format!("{}: cannot read the points file", a.points.display()))?
-        .len();
-    if len > MAX_POINTS_BYTES {
-        bail!(
-            "{}: the file is {len} bytes; at most {MAX_POINTS_BYTES} are read",
-            a.points.display()
-        );
-    }
-    let text = std::fs::read_to_string(&a.points)
-        .with_context(|| format!("{}: cannot read the points file", a.points.display()))?;
+    let bytes = lightlab::files::read_bounded(&a.points, MAX_POINTS_BYTES, "points file")?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: the points file is not UTF-8 text (invalid byte at offset {})",
+            a.points.display(),
+            e.utf8_error().valid_up_to()
+        )
+    })?;
     let points: Vec<PointIn> = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
             "{}:{}:{}: {e} (expected [{{\"position\":[x,y,z],\"normal\":[x,y,z]}}, ...])",

@@ -25,8 +25,8 @@ With --target and no rule options the rule is --max-flip-mean 0.02 --max-diff 8.
 pub struct GradeArgs {
     /// The submitted scene file (TOML).
     pub submission: PathBuf,
-    /// Grade against an exercise of this lesson (its folder or its lesson.toml); needs --step.
-    #[arg(long, value_name = "LESSON_DIR", requires = "step", conflicts_with = "target")]
+    /// Grade against an exercise of this lesson (a shipped lesson's name, or a lesson folder or its lesson.toml); needs --step.
+    #[arg(long, value_name = "NAME|DIR", requires = "step", conflicts_with = "target")]
     pub exercise: Option<PathBuf>,
     /// The exercise's step, 1-based as the explorer shows it ("Step 3 of 5").
     #[arg(long, value_name = "N", requires = "exercise", value_parser = clap::value_parser!(u32).range(1..))]
@@ -76,8 +76,9 @@ struct Task {
     exercise: Option<(PathBuf, u32, String, Vec<lesson::FieldPath>)>,
 }
 
-fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> anyhow::Result<Task> {
-    let l = lesson::load(dir)?;
+/// The exercise's task and the submission as graded (see [`grade::check_locks`]).
+fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> anyhow::Result<(Task, Scene)> {
+    let l = lesson::open(dir)?;
     let exercises: Vec<String> = l
         .steps
         .iter()
@@ -104,14 +105,15 @@ fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> 
             s.title
         );
     };
-    grade::check_locks(ex, &s.scene, submission).with_context(|| format!("{}", sub_path.display()))?;
-    Ok(Task {
+    let admitted = grade::check_locks(ex, &s.scene, submission).with_context(|| format!("{}", sub_path.display()))?;
+    let task = Task {
         target: ex.target.clone(),
         target_path: ex.target_path.clone(),
         pass: ex.pass,
         size: ex.size,
         exercise: Some((dir.to_path_buf(), step, s.title.clone(), ex.fields.clone())),
-    })
+    };
+    Ok((task, admitted))
 }
 
 fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
@@ -158,11 +160,16 @@ fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
 }
 
 pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
-    let submission = lightlab::scene::load(&a.submission)?;
-    let task = match (&a.exercise, a.step, &a.target) {
-        (Some(dir), Some(step), _) => exercise_task(dir, step, &submission, &a.submission)?,
-        (None, _, Some(t)) => target_task(&a, t)?,
-        _ => anyhow::bail!("give --exercise LESSON_DIR --step N, or --target TARGET.toml"),
+    let submitted = lightlab::scene::load(&a.submission)?;
+    let (task, submission) = match (&a.exercise, a.step, &a.target) {
+        (Some(dir), Some(step), _) => exercise_task(dir, step, &submitted, &a.submission)?,
+        (None, _, Some(t)) => {
+            let task = target_task(&a, t)?;
+            let admitted = grade::admit_object(&task.target.object, &submitted)
+                .with_context(|| format!("{}", a.submission.display()))?;
+            (task, admitted)
+        }
+        _ => anyhow::bail!("give --exercise NAME|DIR --step N, or --target TARGET.toml"),
     };
     let g = grade::grade(&task.target, &submission, &task.pass, task.size)?;
     let hints = match &task.exercise {

@@ -32,6 +32,7 @@ mod compare;
 mod eval;
 mod grade;
 mod handout;
+mod lessons;
 mod render;
 
 use std::process::ExitCode;
@@ -61,6 +62,8 @@ pub enum Command {
     Grade(grade::GradeArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
     Bench(bench::BenchArgs),
+    /// List the lessons shipped inside lightlab, or copy one out (`lessons copy NAME DIR`) as the start of your own.
+    Lessons(lessons::LessonsArgs),
 }
 
 /// Which renderer draws the image.
@@ -120,5 +123,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Grade(a)) => grade::run(a),
+        Some(Command::Lessons(a)) => lessons::run(a),
     }
 }

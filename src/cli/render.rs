@@ -23,8 +23,8 @@ pub struct RenderArgs {
     /// Scene files (TOML).
     #[arg(required_unless_present = "lesson", conflicts_with = "lesson", value_name = "SCENE")]
     pub scenes: Vec<PathBuf>,
-    /// Render every step of a lesson (its folder or its lesson.toml) into the folder -o names.
-    #[arg(long, value_name = "LESSON")]
+    /// Render every step of a lesson (a shipped lesson's name, or a lesson folder or its lesson.toml) into the folder -o names.
+    #[arg(long, value_name = "NAME|DIR")]
     pub lesson: Option<PathBuf>,
     /// Output PNG file (one scene), or output folder (several scenes, or a lesson); the folder is created if needed.
     #[arg(short, long)]
@@ -216,7 +216,7 @@ struct Job {
 /// any work starts.
 fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
     if let Some(dir) = &a.lesson {
-        let lesson = lightlab::lesson::load(dir)?;
+        let lesson = lightlab::lesson::open(dir)?;
         let jobs = (0..lesson.len())
             .filter_map(|i| lesson.step(i).map(|s| (i, s)))
             .map(|(i, s)| Job {

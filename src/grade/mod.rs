@@ -5,13 +5,15 @@
 
 mod hints;
 
+use std::path::{Path, PathBuf};
+
 use image::RgbImage;
 
 use crate::compare::{Check, CompareError, Comparison, Thresholds, compare};
 use crate::cpu::{RenderOptions, render_rgb8};
 use crate::lesson::{Exercise, FieldPath, field_path};
 use crate::output::Encoding;
-use crate::scene::Scene;
+use crate::scene::{Object, Scene};
 use crate::shading::Term;
 
 pub use hints::hints;
@@ -33,6 +35,27 @@ pub enum GradeError {
     /// The submission changes fields the exercise locks.
     #[error("{}", locked_message(.0, .1))]
     Locked(Vec<FieldPath>, Vec<FieldPath>),
+    /// The submission's `obj` names a file other than the exercise's own OBJ file.
+    #[error("{}", foreign_obj_message(submitted, own.as_deref()))]
+    ForeignObj {
+        /// The OBJ file the submission names.
+        submitted: PathBuf,
+        /// The exercise's own OBJ file; `None` when its object is a built-in shape.
+        own: Option<PathBuf>,
+    },
+}
+
+fn foreign_obj_message(submitted: &Path, own: Option<&Path>) -> String {
+    let sub = crate::files::shown(submitted);
+    match own {
+        Some(own) => format!(
+            "the submission's `object.obj` names {sub}, which is not the exercise's own OBJ file {}; a submission may name only that file (any spelling of it)",
+            crate::files::shown(own)
+        ),
+        None => format!(
+            "the submission's `object.obj` names {sub}, but the exercise's object is a built-in shape; a submission may name no OBJ file"
+        ),
+    }
 }
 
 fn locked_message(locked: &[FieldPath], free: &[FieldPath]) -> String {
@@ -90,20 +113,50 @@ pub fn grade(target: &Scene, submitted: &Scene, pass: &Thresholds, size: [u32; 2
 }
 
 /// Grades a submission to an exercise whose student starts from `start`: refused
-/// ([`GradeError::Locked`]) when it changes a field the exercise locks, else rendered and
-/// compared with the exercise's target under its rule.
+/// ([`GradeError::Locked`], [`GradeError::ForeignObj`]) when it changes a field the exercise
+/// locks or names another OBJ file, else rendered and compared with the exercise's target
+/// under its rule.
 pub fn grade_exercise(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Grade, GradeError> {
-    check_locks(exercise, start, submitted)?;
-    grade(&exercise.target, submitted, &exercise.pass, exercise.size)
+    let admitted = check_locks(exercise, start, submitted)?;
+    grade(&exercise.target, &admitted, &exercise.pass, exercise.size)
 }
 
-/// `Ok` when `submitted` changes nothing but the exercise's free fields (compared with
-/// `start`, the step's scene); else the locked fields it changed.
-pub fn check_locks(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<(), GradeError> {
-    let locked = field_path::locked_changes(start, submitted, &exercise.fields);
+/// The submission as it is graded, when it changes nothing but the exercise's free fields
+/// (compared with `start`, the step's scene); else the locked fields it changed. Its OBJ file
+/// is checked first with [`admit_object`].
+pub fn check_locks(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Scene, GradeError> {
+    let admitted = admit_object(&start.object, submitted)?;
+    let locked = field_path::locked_changes(start, &admitted, &exercise.fields);
     if locked.is_empty() {
-        Ok(())
+        Ok(admitted)
     } else {
         Err(GradeError::Locked(locked, exercise.fields.clone()))
+    }
+}
+
+/// The submission with its OBJ file checked against `own`, the object of the scene it is
+/// graded against: a submission may name only that file. The files are compared, not their
+/// spellings: `./knot.obj`, an absolute path and another folder's path to it all name the
+/// same file (the same canonical path, or the same content). The answer names the exercise's
+/// own path, so that grading reads no file the submission chose. A built-in shape passes
+/// unchanged (the object's lock is [`check_locks`]'s).
+pub fn admit_object(own: &Object, submitted: &Scene) -> Result<Scene, GradeError> {
+    let Object::Obj { path: theirs } = &submitted.object else {
+        return Ok(submitted.clone());
+    };
+    match own {
+        Object::Obj { path: ours } if crate::files::same_file(theirs, ours, crate::mesh::MAX_OBJ_BYTES) => {
+            let mut s = submitted.clone();
+            s.object = own.clone();
+            Ok(s)
+        }
+        Object::Obj { path: ours } => Err(GradeError::ForeignObj {
+            submitted: theirs.clone(),
+            own: Some(ours.clone()),
+        }),
+        Object::Shape { .. } => Err(GradeError::ForeignObj {
+            submitted: theirs.clone(),
+            own: None,
+        }),
     }
 }

@@ -31,6 +31,19 @@ pub enum LessonError {
         /// The I/O error.
         reason: std::io::Error,
     },
+    /// A lesson named on a command line or in saved state is neither a folder or file on disk
+    /// nor a shipped lesson.
+    #[error(
+        "{}: no lesson folder or lesson.toml there, and no shipped lesson of that name (the shipped lessons are {}; `lightlab lessons` lists them)",
+        crate::files::shown(arg),
+        shipped.join(", ")
+    )]
+    NotFound {
+        /// What was given.
+        arg: PathBuf,
+        /// The names of the shipped lessons.
+        shipped: Vec<String>,
+    },
     /// The lesson file was read but has mistakes; every one found is listed.
     #[error("{}", format_invalid(path, problems))]
     Invalid {
@@ -46,7 +59,7 @@ impl LessonError {
     pub fn problems(&self) -> &[LessonProblem] {
         match self {
             LessonError::Invalid { problems, .. } => problems,
-            LessonError::Read { .. } => &[],
+            LessonError::Read { .. } | LessonError::NotFound { .. } => &[],
         }
     }
 }

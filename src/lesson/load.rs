@@ -10,6 +10,7 @@ use toml::Spanned;
 use super::exercise::{self, Exercise};
 use super::field_path::{self, FieldPath};
 use super::{Lesson, LessonError, LessonProblem, Step};
+use crate::files::{self, ReadProblem};
 use crate::scene;
 use crate::scene::diagnostics::Diagnostics;
 
@@ -50,22 +51,23 @@ struct RawExercise {
     pass: Option<S<std::collections::BTreeMap<String, S<f64>>>>,
 }
 
-/// Reads and validates a lesson: `path` is the lesson folder or its `lesson.toml`. Every
-/// step's scene and text file is read too (paths relative to the lesson folder).
+/// Reads and validates a lesson: `path` is the lesson folder or its `lesson.toml`, on disk or
+/// shipped (a `shipped:` path, see [`crate::files::shipped`]). Every step's scene and text
+/// file is read too (paths relative to the lesson folder).
+///
+/// The lesson folder is a root: the files a lesson names (`text`, `scene`, `target`, and the
+/// OBJ files its scenes name) are resolved after symlinks and must lie inside the folder.
+/// Every file is read with a byte limit ([`MAX_FILE_BYTES`] for `lesson.toml` and the texts),
+/// and only regular files are read.
 ///
 /// Errors name the file, line, column and key; a broken step scene carries the scene's own
 /// located errors ([`LessonProblem::scene_error`]).
 pub fn load(path: &Path) -> Result<Lesson, LessonError> {
-    let file = if path.is_dir() {
+    let file = if files::is_dir(path) {
         path.join(LESSON_FILE)
     } else {
         path.to_path_buf()
     };
-    let read_err = |reason| LessonError::Read {
-        path: file.clone(),
-        reason,
-    };
-    let meta = std::fs::metadata(&file).map_err(read_err)?;
     let whole_file = |message: String| LessonError::Invalid {
         path: file.clone(),
         problems: vec![LessonProblem {
@@ -76,37 +78,40 @@ pub fn load(path: &Path) -> Result<Lesson, LessonError> {
             scene_error: None,
         }],
     };
-    if !meta.is_file() {
-        return Err(whole_file(
-            "not a file (give a lesson folder or its lesson.toml)".into(),
-        ));
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(whole_file(format!(
-            "the file is {} bytes; a lesson file may be at most {MAX_FILE_BYTES} bytes",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(&file).map_err(read_err)?;
-    let text = String::from_utf8(bytes).map_err(|e| {
+    let bytes = files::read(&file, MAX_FILE_BYTES, "lesson file").map_err(|e| match e.problem {
+        ReadProblem::Io(reason) => LessonError::Read {
+            path: file.clone(),
+            reason,
+        },
+        ReadProblem::NotRegular(kind) => whole_file(format!(
+            "it is {kind}, not a regular file (give a lesson folder or its lesson.toml)"
+        )),
+        other => whole_file(other.to_string()),
+    })?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
         whole_file(format!(
             "the file is not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
+            e.valid_up_to()
         ))
     })?;
     let dir = match file.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    parse(&text, &file, &dir)
+    parse(text, &file, &dir)
 }
 
 /// Parses and validates lesson text. `path` is only used in messages; the step files are
-/// read from `dir`.
+/// read from `dir`, and must lie inside it (after symlinks).
 pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError> {
+    let root = files::Root::folder(dir).map_err(|reason| LessonError::Read {
+        path: dir.to_path_buf(),
+        reason,
+    })?;
     let mut cx = Cx {
         diagnostics: Diagnostics::new(text),
         scene_errors: Vec::new(),
+        root,
     };
     let lesson = cx
         .diagnostics
@@ -140,12 +145,38 @@ pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError>
 struct Cx<'a> {
     diagnostics: Diagnostics<'a>,
     scene_errors: Vec<Option<scene::SceneError>>,
+    /// The lesson folder, which every file the lesson names must lie in.
+    root: files::Root,
 }
 
 impl Cx<'_> {
     fn push(&mut self, span: Range<usize>, key: &str, message: String, scene_error: Option<scene::SceneError>) {
         self.diagnostics.push(span, key, message);
         self.scene_errors.push(scene_error);
+    }
+
+    /// The file `name` (written at `span` under `key`, a `what`) names in the lesson folder
+    /// `dir`, after symlinks; `None`, with the problem recorded, when it cannot be resolved or
+    /// lies outside the folder.
+    fn confined(&mut self, span: Range<usize>, key: &str, what: &str, dir: &Path, name: &str) -> Option<PathBuf> {
+        match files::resolve(&self.root, Some(dir), name) {
+            Ok(p) => Some(p),
+            Err(why) => {
+                let shown = files::shown(Path::new(name));
+                let looked = files::shown(&dir.join(name));
+                let message = match why {
+                    files::Refused::Missing(e) if what == "text file" => {
+                        format!("{what} {shown} cannot be read: {e} (looked for {looked})")
+                    }
+                    files::Refused::Missing(_) => {
+                        format!("{what} {shown} does not exist or is not a file (looked for {looked})")
+                    }
+                    outside => format!("{what} {shown} {outside}"),
+                };
+                self.push(span, key, message, None);
+                None
+            }
+        }
     }
 
     /// A required, non-empty string.
@@ -246,20 +277,21 @@ impl Cx<'_> {
         }
 
         let scene = scene_name.zip(r.scene.as_ref()).and_then(|(name, v)| {
-            let p = dir.join(&name);
-            if !p.is_file() {
+            let p = self.confined(v.span(), &key("scene"), "scene file", dir, &name)?;
+            if !files::is_file(&p) {
                 self.push(
                     v.span(),
                     &key("scene"),
                     format!(
-                        "scene file {name} does not exist or is not a file (looked for {})",
-                        p.display()
+                        "scene file {} does not exist or is not a file (looked for {})",
+                        files::shown(Path::new(&name)),
+                        files::shown(&p)
                     ),
                     None,
                 );
                 return None;
             }
-            match scene::load(&p) {
+            match scene::load_in(&p, &self.root) {
                 Ok(s) => Some((s, p)),
                 Err(e) => {
                     let what = match &e {
@@ -270,7 +302,7 @@ impl Cx<'_> {
                     self.push(
                         v.span(),
                         &key("scene"),
-                        format!("scene file {name} has {what}:"),
+                        format!("scene file {} has {what}:", files::shown(Path::new(&name))),
                         Some(e),
                     );
                     None
@@ -279,10 +311,11 @@ impl Cx<'_> {
         });
 
         let text = text_name.zip(r.text.as_ref()).and_then(|(name, v)| {
-            let p = dir.join(&name);
+            let p = self.confined(v.span(), &key("text"), "text file", dir, &name)?;
             match read_text(&p) {
                 Ok(t) => Some((t, p)),
                 Err(why) => {
+                    let name = files::shown(Path::new(&name));
                     self.push(v.span(), &key("text"), format!("text file {name} {why}"), None);
                     None
                 }
@@ -325,19 +358,20 @@ impl Cx<'_> {
             Some(t) => self.required(Some(t), at.clone(), &key("target"), "a target"),
         };
         let target = target_name.zip(r.target.as_ref()).and_then(|(name, v)| {
-            let p = dir.join(&name);
-            match scene::load(&p) {
+            let p = self.confined(v.span(), &key("target"), "target scene", dir, &name)?;
+            match scene::load_in(&p, &self.root) {
                 Ok(s) => Some((s, p)),
                 Err(e) => {
-                    let msg = if p.is_file() {
-                        format!("target scene {name} has errors:")
+                    let shown = files::shown(Path::new(&name));
+                    let msg = if files::is_file(&p) {
+                        format!("target scene {shown} has errors:")
                     } else {
                         format!(
-                            "target scene {name} does not exist or is not a file (looked for {})",
-                            p.display()
+                            "target scene {shown} does not exist or is not a file (looked for {})",
+                            files::shown(&p)
                         )
                     };
-                    self.push(v.span(), &key("target"), msg, p.is_file().then_some(e));
+                    self.push(v.span(), &key("target"), msg, files::is_file(&p).then_some(e));
                     None
                 }
             }
@@ -462,19 +496,12 @@ impl Cx<'_> {
 
 /// Reads a step's Markdown text, or says why not (completing "text file NAME ...").
 fn read_text(p: &Path) -> Result<String, String> {
-    let meta = match std::fs::metadata(p) {
-        Ok(m) if m.is_file() => m,
-        Ok(_) => return Err(format!("is not a file ({})", p.display())),
-        Err(e) => return Err(format!("cannot be read: {e} (looked for {})", p.display())),
-    };
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(format!(
-            "is {} bytes; a step text may be at most {MAX_FILE_BYTES} bytes",
-            meta.len()
-        ));
-    }
-    let bytes = std::fs::read(p).map_err(|e| format!("cannot be read: {e}"))?;
-    String::from_utf8(bytes).map_err(|e| {
+    let bytes = files::read(p, MAX_FILE_BYTES, "text file").map_err(|e| match e.problem {
+        ReadProblem::Io(reason) => format!("cannot be read: {reason} (looked for {})", files::shown(p)),
+        ReadProblem::TooLarge { .. } => format!("is too large: {}", e.problem),
+        other => format!("cannot be read: {other}"),
+    })?;
+    String::from_utf8(bytes.into_owned()).map_err(|e| {
         format!(
             "is not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()

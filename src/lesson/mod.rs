@@ -37,6 +37,7 @@ mod load;
 
 use std::path::{Path, PathBuf};
 
+use crate::files;
 use crate::scene::Scene;
 
 pub use error::{LessonError, LessonProblem};
@@ -143,24 +144,76 @@ pub fn slug(s: &str) -> String {
     out
 }
 
-/// The folder that holds the lessons shipped with lightlab (`assets/lessons` in the source tree).
+/// The folder of the lessons shipped with lightlab, compiled into the binary:
+/// `shipped:lessons` (see [`crate::files::shipped`]). [`load`] reads lessons there as it reads
+/// folders on disk.
 pub fn shipped_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join("lessons")
+    files::shipped::path("lessons")
 }
 
-/// The shipped lesson folders (each holding a `lesson.toml`), sorted by name. Empty when the
-/// folder cannot be read (for example when the binary runs away from its source tree).
+/// The shipped lesson folders (each holding a `lesson.toml`), as `shipped:` paths sorted by
+/// name.
 pub fn shipped() -> Vec<PathBuf> {
-    let Ok(entries) = std::fs::read_dir(shipped_dir()) else {
-        return Vec::new();
-    };
-    let mut v: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok())
-        .map(|e| e.path())
-        .filter(|p| p.join(LESSON_FILE).is_file())
-        .collect();
-    v.sort();
-    v
+    files::shipped::list(&shipped_dir())
+        .into_iter()
+        .filter(|p| files::is_file(&p.join(LESSON_FILE)))
+        .collect()
+}
+
+/// The names of the shipped lessons (their folder names), sorted.
+pub fn shipped_names() -> Vec<String> {
+    shipped()
+        .iter()
+        .filter_map(|p| p.file_name().and_then(|n| n.to_str()).map(str::to_string))
+        .collect()
+}
+
+/// A lesson as a command line, a menu or saved state names it: a shipped lesson's name, or
+/// a folder (or its `lesson.toml`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum LessonRef {
+    /// A shipped lesson, by name (`illumination`).
+    Shipped(String),
+    /// A lesson folder or `lesson.toml`, on disk or a `shipped:` path.
+    Folder(PathBuf),
+}
+
+impl LessonRef {
+    /// What `arg` names: a folder or file on disk when one is there (a teacher's copy
+    /// `illumination/` wins over the shipped lesson of that name), else the shipped lesson of
+    /// that name, else the folder (which then fails to load with [`LessonError::NotFound`]
+    /// from [`open`]).
+    pub fn parse(arg: &Path) -> LessonRef {
+        if files::is_shipped(arg) || arg.exists() {
+            return LessonRef::Folder(arg.to_path_buf());
+        }
+        match arg.to_str() {
+            Some(name) if shipped_names().iter().any(|n| n == name) => LessonRef::Shipped(name.to_string()),
+            _ => LessonRef::Folder(arg.to_path_buf()),
+        }
+    }
+
+    /// The folder (or `lesson.toml`) to load: the shipped lesson's `shipped:` path.
+    pub fn path(&self) -> PathBuf {
+        match self {
+            LessonRef::Shipped(name) => shipped_dir().join(name),
+            LessonRef::Folder(p) => p.clone(),
+        }
+    }
+}
+
+/// Loads the lesson `arg` names, a shipped lesson's name or a folder (see [`LessonRef::parse`]):
+/// the one function behind every `--lesson NAME|DIR`.
+pub fn open(arg: &Path) -> Result<Lesson, LessonError> {
+    let r = LessonRef::parse(arg);
+    let path = r.path();
+    if matches!(r, LessonRef::Folder(_)) && !files::is_shipped(&path) && !path.exists() {
+        return Err(LessonError::NotFound {
+            arg: arg.to_path_buf(),
+            shipped: shipped_names(),
+        });
+    }
+    load(&path)
 }
 
 #[cfg(test)]

@@ -133,26 +133,18 @@ fn scan(text: &str) -> Scan {
     s
 }
 
-/// Loads an OBJ file into one mesh (all its objects merged), centred and scaled to fit the
+/// Loads an OBJ file (a regular file of at most [`MAX_OBJ_BYTES`], or a shipped model's
+/// `shipped:` path) into one mesh (all its objects merged), centred and scaled to fit the
 /// unit sphere. Polygons are triangulated; normals come from the file when every vertex has
 /// one, and are generated (area-weighted) otherwise.
 pub fn load_obj(path: &Path) -> Result<Mesh, MeshError> {
-    let read_err = |reason| MeshError::Read {
-        path: path.to_path_buf(),
-        reason,
-    };
-    let meta = std::fs::metadata(path).map_err(read_err)?;
-    if !meta.is_file() {
-        return Err(invalid(path, None, "is not a file"));
-    }
-    if meta.len() > MAX_OBJ_BYTES {
-        return Err(invalid(
-            path,
-            None,
-            format!("the file is {} bytes; at most {MAX_OBJ_BYTES} are read", meta.len()),
-        ));
-    }
-    let bytes = std::fs::read(path).map_err(read_err)?;
+    let bytes = crate::files::read(path, MAX_OBJ_BYTES, "OBJ file").map_err(|e| match e.problem {
+        crate::files::ReadProblem::Io(reason) => MeshError::Read {
+            path: path.to_path_buf(),
+            reason,
+        },
+        other => invalid(path, None, other.to_string()),
+    })?;
     parse_obj(&bytes, path)
 }
 

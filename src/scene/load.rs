@@ -11,6 +11,7 @@ use toml::Spanned;
 use super::diagnostics::Diagnostics;
 use super::ranges::{self, COLOR_MAX, COORD_MAX};
 use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
+use crate::files::{self, ReadProblem, Root};
 use crate::shading::{Attenuation, Light, LightKind, LightSpace, Material, Model, Rgb};
 
 type S<T> = Spanned<T>;
@@ -88,48 +89,51 @@ struct RawLight {
     space: Option<S<String>>,
 }
 
-/// Reads and validates the scene file at `path` (relative OBJ paths resolve against its folder).
+/// Reads and validates the scene file at `path` (relative OBJ paths resolve against its
+/// folder). A scene the user opens may name any regular file; a `shipped:` path reads the
+/// scene compiled into lightlab.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let read_err = |reason| SceneError::Read {
-        path: path.to_path_buf(),
-        reason,
-    };
-    let meta = std::fs::metadata(path).map_err(read_err)?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(SceneError::Invalid {
-            path: path.to_path_buf(),
-            problems: vec![Problem {
-                line: 1,
-                column: 1,
-                key: String::new(),
-                message: format!(
-                    "the file is {} bytes; a scene file may be at most {MAX_FILE_BYTES} bytes",
-                    meta.len()
-                ),
-            }],
-        });
-    }
-    let bytes = std::fs::read(path).map_err(read_err)?;
-    let text = String::from_utf8(bytes).map_err(|e| SceneError::Invalid {
+    load_in(path, &Root::Any)
+}
+
+/// Reads and validates the scene file at `path` as [`load`] does, with the OBJ file it names
+/// confined to `root` (a lesson's scenes name files inside the lesson folder only).
+pub fn load_in(path: &Path, root: &Root) -> Result<Scene, SceneError> {
+    let whole_file = |message: String| SceneError::Invalid {
         path: path.to_path_buf(),
         problems: vec![Problem {
             line: 1,
             column: 1,
             key: String::new(),
-            message: format!(
-                "the file is not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ),
+            message,
         }],
+    };
+    let bytes = files::read(path, MAX_FILE_BYTES, "scene file").map_err(|e| match e.problem {
+        ReadProblem::Io(reason) => SceneError::Read {
+            path: path.to_path_buf(),
+            reason,
+        },
+        other => whole_file(other.to_string()),
     })?;
-    parse(&text, path, path.parent())
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        whole_file(format!(
+            "the file is not UTF-8 text (invalid byte at offset {})",
+            e.valid_up_to()
+        ))
+    })?;
+    parse_in(text, path, path.parent(), root)
 }
 
 /// Parses and validates scene text. `path` is only used in messages; relative OBJ paths
 /// resolve against `base_dir` (the current directory when `None`).
 pub fn parse(text: &str, path: &Path, base_dir: Option<&Path>) -> Result<Scene, SceneError> {
+    parse_in(text, path, base_dir, &Root::Any)
+}
+
+/// [`parse`] with the OBJ file confined to `root`.
+pub fn parse_in(text: &str, path: &Path, base_dir: Option<&Path>, root: &Root) -> Result<Scene, SceneError> {
     let mut cx = Diagnostics::new(text);
-    let scene = cx.parse_toml::<RawScene>().map(|raw| cx.scene(raw, base_dir));
+    let scene = cx.parse_toml::<RawScene>().map(|raw| cx.scene(raw, base_dir, root));
     match scene {
         Some(s) if cx.problems.is_empty() => Ok(s),
         _ => Err(SceneError::Invalid {
@@ -245,7 +249,7 @@ impl Cx<'_> {
         self.push(span, key, format!("missing: {why}"));
     }
 
-    fn scene(&mut self, raw: RawScene, base_dir: Option<&Path>) -> Scene {
+    fn scene(&mut self, raw: RawScene, base_dir: Option<&Path>, root: &Root) -> Scene {
         let mut scene = Scene::default();
         if let Some(m) = &raw.model {
             scene.model = self
@@ -285,7 +289,7 @@ impl Cx<'_> {
         let (material, preset) = self.material(raw.material.as_ref());
         scene.material = material;
         scene.material_preset = preset;
-        scene.object = self.object(raw.object.as_ref(), base_dir);
+        scene.object = self.object(raw.object.as_ref(), base_dir, root);
         if raw.light.len() > MAX_LIGHTS {
             let span = raw.light[MAX_LIGHTS].span();
             self.push(
@@ -398,7 +402,7 @@ impl Cx<'_> {
         (m, preset)
     }
 
-    fn object(&mut self, raw: Option<&S<RawObject>>, base_dir: Option<&Path>) -> Object {
+    fn object(&mut self, raw: Option<&S<RawObject>>, base_dir: Option<&Path>, root: &Root) -> Object {
         let Some(raw) = raw else { return Object::default() };
         let r = raw.get_ref();
         if let Some(p) = &r.obj {
@@ -416,16 +420,24 @@ impl Cx<'_> {
                     "`detail` applies to built-in shapes, not to `obj` files".into(),
                 );
             }
-            let rel = PathBuf::from(p.get_ref());
-            let path = match base_dir {
-                Some(dir) if rel.is_relative() => dir.join(&rel),
-                _ => rel,
+            let path = match files::resolve(root, base_dir, p.get_ref()) {
+                Ok(path) => path,
+                Err(why) => {
+                    self.push(
+                        p.span(),
+                        "object.obj",
+                        format!("OBJ file {} {why}", files::shown(Path::new(p.get_ref()))),
+                    );
+                    return Object::Obj {
+                        path: PathBuf::from(p.get_ref()),
+                    };
+                }
             };
-            if !path.is_file() {
+            if !files::is_file(&path) {
                 self.push(
                     p.span(),
                     "object.obj",
-                    format!("OBJ file {} does not exist or is not a file", path.display()),
+                    format!("OBJ file {} does not exist or is not a file", files::shown(&path)),
                 );
             }
             return Object::Obj { path };

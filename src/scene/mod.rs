@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 pub use camera::{Camera, Frame};
 pub use error::{Problem, SceneError};
-pub use load::{load, parse};
+pub use load::{load, load_in, parse, parse_in};
 pub use write::{save_atomic, to_toml};
 
 use crate::shading::{Light, LightKind, LightSpace, Lighting, Material, Model, Rgb, Viewer};

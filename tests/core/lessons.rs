@@ -6,6 +6,7 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 use lightlab::cpu::{RenderOptions, render};
+use lightlab::files;
 use lightlab::lesson::{self, LESSON_FILE, Lesson, LessonError};
 use lightlab::output::Encoding;
 use lightlab::shading::{LightKind, Term};
@@ -62,14 +63,70 @@ fn every_shipped_lesson_loads_and_every_step_renders() {
                     .filter_map(|s| Some(s.exercise.as_ref()?.target_path.clone())),
             )
             .collect();
-        for entry in std::fs::read_dir(&dir).expect("read lesson folder") {
-            let p = entry.expect("entry").path();
-            if p.file_name().is_some_and(|n| n == LESSON_FILE) {
+        let used: BTreeSet<PathBuf> = used.iter().map(|p| files::identity(p)).collect();
+        for (rel, _) in files::shipped::files_under(&dir) {
+            if rel == LESSON_FILE {
                 continue;
             }
+            let p = files::identity(&dir.join(&rel));
             assert!(used.contains(&p), "{} is not used by any step", p.display());
         }
     }
+}
+
+/// The lesson at `dir` with the paths it was read from left out: what a lesson is, wherever
+/// it was read from.
+fn content(l: &Lesson) -> String {
+    let steps: Vec<String> = l
+        .steps
+        .iter()
+        .map(|s| {
+            let exercise = s.exercise.clone().map(|mut e| {
+                e.target_path = PathBuf::new();
+                e
+            });
+            format!("{}\n{:?}\n{}\n{:?}\n{exercise:?}", s.title, s.scene, s.text, s.try_this)
+        })
+        .collect();
+    format!("{}\n{}", l.title, steps.join("\n---\n"))
+}
+
+#[test]
+fn every_shipped_lesson_loads_from_the_binary_as_from_its_folder_on_disk() {
+    let on_disk = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/lessons");
+    let mut names: Vec<String> = std::fs::read_dir(&on_disk)
+        .expect("assets/lessons")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        lesson::shipped_names(),
+        "the shipped lessons are the folders of assets/lessons"
+    );
+    for name in names {
+        let disk = lesson::load(&on_disk.join(&name)).unwrap_or_else(|e| panic!("{e}"));
+        let shipped = lesson::open(Path::new(&name)).unwrap_or_else(|e| panic!("{e}"));
+        assert!(files::is_shipped(&shipped.file), "{name}: {}", shipped.file.display());
+        assert_eq!(content(&shipped), content(&disk), "{name}");
+        // Every file, byte for byte.
+        for (rel, bytes) in files::shipped::files_under(&lesson::shipped_dir().join(&name)) {
+            let disk_bytes = std::fs::read(on_disk.join(&name).join(&rel)).expect("the file on disk");
+            assert_eq!(bytes, &disk_bytes[..], "{name}/{rel}");
+        }
+    }
+}
+
+#[test]
+fn a_shipped_scene_names_its_model_among_the_shipped_files() {
+    let s = lightlab::scene::load(&files::shipped::path("scenes/knot-model.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let lightlab::scene::Object::Obj { path } = &s.object else {
+        panic!("the knot scene names an OBJ file")
+    };
+    assert_eq!(path, Path::new("shipped:models/knot.obj"));
+    let shipped = lightlab::mesh::build(&s.object).unwrap_or_else(|e| panic!("{e}"));
+    let disk = lightlab::mesh::load_obj(&Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/knot.obj")).unwrap();
+    assert_eq!(shipped, disk);
 }
 
 #[test]

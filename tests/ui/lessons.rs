@@ -296,3 +296,39 @@ fn lesson_text_arrows_are_drawn_as_arrows() {
         "done ?"
     );
 }
+
+#[test]
+fn a_lesson_and_the_model_shipped_inside_the_binary_open_from_the_menus() {
+    let on_disk = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/lessons/illumination-exercises");
+    let disk = lesson::load(&on_disk).expect("the lesson on disk loads");
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Lesson").click();
+    h.run();
+    h.get_by_label("Open illumination-exercises").click();
+    h.run();
+    let s = h.state().lesson.session.as_ref().expect("a lesson is open");
+    assert!(
+        lightlab::files::is_shipped(&s.lesson.file),
+        "{}",
+        s.lesson.file.display()
+    );
+    assert_eq!(s.lesson.title, disk.title);
+    assert_eq!(h.state().state.scene, disk.steps[0].scene, "the first step's scene");
+    h.get_by_label("Lesson").click();
+    h.run();
+    h.get_by_label("Close lesson").click();
+    h.run();
+    h.state_mut().state.tab = lightlab::app::Tab::Object;
+    h.run();
+    h.get_by_label("knot.obj").click();
+    h.run();
+    let knot = std::path::PathBuf::from("shipped:models/knot.obj");
+    assert_eq!(
+        h.state().state.scene.object,
+        lightlab::scene::Object::Obj { path: knot.clone() }
+    );
+    h.get_by_label_contains("Showing shipped:models/knot.obj");
+    let mesh = lightlab::mesh::build(&h.state().state.scene.object).expect("the shipped knot builds");
+    assert!(mesh.triangle_count() > 1000);
+}

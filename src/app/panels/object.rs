@@ -1,6 +1,6 @@
 //! The object tab: built-in shapes with their detail, the shipped OBJ models, any OBJ file.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use egui::{DragValue, RichText, Ui};
 
@@ -8,22 +8,17 @@ use super::{heading, note};
 use crate::app::action::Action;
 use crate::scene::{Object, Scene, Shape};
 
-/// The folder of the shipped OBJ models.
+/// The folder of the shipped OBJ models, compiled into the binary (`shipped:models`).
 pub fn models_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets").join("models")
+    crate::files::shipped::path("models")
 }
 
-/// The shipped OBJ models, sorted by name.
+/// The shipped OBJ models, as `shipped:` paths sorted by name.
 pub fn shipped_models() -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(models_dir())
-        .map(|d| {
-            d.filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("obj")))
-                .collect()
-        })
-        .unwrap_or_default();
-    v.sort();
-    v
+    crate::files::shipped::list(&models_dir())
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("obj")))
+        .collect()
 }
 
 /// The object tab's own state.

@@ -1,0 +1,118 @@
+//! `lightlab lessons`: the lessons shipped inside the binary, and `lessons copy NAME DIR`,
+//! which writes one out as the start of a teacher's own.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::{Args, Subcommand};
+use lightlab::files;
+use lightlab::lesson;
+
+#[derive(Args, Debug)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    after_help = "With no subcommand: one line per shipped lesson, its name, number of steps (and exercises) and title. \
+A shipped lesson's name works wherever a lesson folder does: `lightlab render --lesson NAME -o OUT/`, \
+`lightlab grade SUBMISSION --exercise NAME --step N`."
+)]
+pub struct LessonsArgs {
+    #[command(subcommand)]
+    pub command: Option<LessonsCommand>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum LessonsCommand {
+    /// Write a shipped lesson's files (lesson.toml, the steps' scenes and texts) into DIR, as the start of your own lesson.
+    Copy {
+        /// The shipped lesson (`lightlab lessons` lists them).
+        name: String,
+        /// The folder to write; created if missing, refused if it exists and is not empty.
+        dir: PathBuf,
+    },
+}
+
+pub fn run(a: LessonsArgs) -> anyhow::Result<ExitCode> {
+    match a.command {
+        None => list(),
+        Some(LessonsCommand::Copy { name, dir }) => copy(&name, &dir),
+    }
+}
+
+/// One line per shipped lesson: name, steps, exercises, title.
+fn list() -> anyhow::Result<ExitCode> {
+    let names = lesson::shipped_names();
+    let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
+    for name in names {
+        let l = lesson::load(&lesson::shipped_dir().join(&name))?;
+        let exercises = l.steps.iter().filter(|s| s.exercise.is_some()).count();
+        let steps = match exercises {
+            0 => format!("{} steps", l.len()),
+            n => format!("{} steps, {n} exercises", l.len()),
+        };
+        outln!("{name:<width$}  {steps:<20}  {}", l.title)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes the shipped lesson `name` into `dir`: staged in a hidden folder beside it and
+/// renamed into place, so that a failure leaves nothing half-written.
+fn copy(name: &str, dir: &Path) -> anyhow::Result<ExitCode> {
+    let names = lesson::shipped_names();
+    if !names.iter().any(|n| n == name) {
+        anyhow::bail!(
+            "{}: no shipped lesson of that name; the shipped lessons are {}",
+            files::shown(Path::new(name)),
+            names.join(", ")
+        );
+    }
+    let source = lesson::shipped_dir().join(name);
+    // What is copied loads: the shipped lesson is checked before anything is written.
+    lesson::load(&source)?;
+    let exists = match std::fs::symlink_metadata(dir) {
+        Ok(m) if m.is_dir() => {
+            let mut entries = std::fs::read_dir(dir).with_context(|| format!("{}: cannot read", files::shown(dir)))?;
+            if entries.next().is_some() {
+                anyhow::bail!(
+                    "{}: the folder exists and is not empty; give a new or empty folder",
+                    files::shown(dir)
+                );
+            }
+            true
+        }
+        Ok(_) => anyhow::bail!("{}: exists and is not a folder", files::shown(dir)),
+        Err(_) => false,
+    };
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent).with_context(|| format!("{}: cannot create the folder", files::shown(&parent)))?;
+    let staging = tempfile::Builder::new()
+        .prefix(".lightlab-lesson-")
+        .tempdir_in(&parent)
+        .with_context(|| format!("{}: cannot write there", files::shown(&parent)))?;
+    let list = files::shipped::files_under(&source);
+    for (rel, bytes) in &list {
+        let to = staging.path().join(rel);
+        if let Some(p) = to.parent() {
+            std::fs::create_dir_all(p).with_context(|| format!("{}: cannot create the folder", files::shown(p)))?;
+        }
+        std::fs::write(&to, bytes).with_context(|| format!("{}: cannot write", files::shown(&dir.join(rel))))?;
+    }
+    if exists {
+        std::fs::remove_dir(dir).with_context(|| format!("{}: cannot replace the empty folder", files::shown(dir)))?;
+    }
+    let staged = staging.keep();
+    if let Err(e) = std::fs::rename(&staged, dir) {
+        let _ = std::fs::remove_dir_all(&staged);
+        return Err(e).with_context(|| format!("{}: cannot move the lesson into place", files::shown(dir)));
+    }
+    eprintln!(
+        "lightlab: wrote the lesson {name} ({} files) into {}; open it with --lesson {}",
+        list.len(),
+        files::shown(dir),
+        files::shown(dir)
+    );
+    Ok(ExitCode::SUCCESS)
+}
