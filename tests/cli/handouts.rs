@@ -208,9 +208,10 @@ fn a_broken_scene_or_lesson_writes_nothing() {
     // A lesson whose step scene is broken: the lesson's location and the scene's.
     let lesson = d.path().join("lesson");
     std::fs::create_dir(&lesson).expect("mkdir");
+    std::fs::copy(&bad, lesson.join("bad.toml")).expect("copy");
     std::fs::write(
         lesson.join("lesson.toml"),
-        "title = \"L\"\n[[step]]\ntitle = \"A\"\nscene = \"../bad.toml\"\ntext = \"a.md\"\n",
+        "title = \"L\"\n[[step]]\ntitle = \"A\"\nscene = \"bad.toml\"\ntext = \"a.md\"\n",
     )
     .expect("write");
     std::fs::write(lesson.join("a.md"), "A.\n").expect("write");

@@ -2,6 +2,8 @@
 
 mod bench_own;
 mod commands;
+mod confinement;
 mod grade;
 mod handouts;
 mod light_space;
+mod shipped;
