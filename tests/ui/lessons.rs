@@ -245,7 +245,13 @@ fn the_open_lesson_and_step_come_back_after_a_restart_with_the_edited_scene() {
     let saved: lightlab::app::UiState = eframe::get_value(&mem, lightlab::app::STORAGE_KEY).expect("stored");
     let place = saved.lesson.clone().expect("the open lesson is saved");
     assert_eq!(place.step, 2);
-    assert!(std::path::Path::new(&place.path).is_absolute(), "{}", place.path);
+    // Saved as a path that does not depend on the working folder: absolute, or shipped.
+    let saved_path = std::path::Path::new(&place.path);
+    assert!(
+        saved_path.is_absolute() || lightlab::files::is_shipped(saved_path),
+        "{}",
+        place.path
+    );
 
     let mut h = restored_harness(saved.clone());
     h.run();
@@ -315,9 +321,8 @@ fn a_lesson_and_the_model_shipped_inside_the_binary_open_from_the_menus() {
     );
     assert_eq!(s.lesson.title, disk.title);
     assert_eq!(h.state().state.scene, disk.steps[0].scene, "the first step's scene");
-    h.get_by_label("Lesson").click();
-    h.run();
-    h.get_by_label("Close lesson").click();
+    // The model, in a fresh explorer (no lesson locks the object).
+    let mut h = harness();
     h.run();
     h.state_mut().state.tab = lightlab::app::Tab::Object;
     h.run();
