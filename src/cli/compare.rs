@@ -1,4 +1,4 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context;
@@ -47,7 +47,7 @@ pub struct CompareArgs {
 /// without compression, and room for its chunk headers.
 pub const MAX_PNG_BYTES: u64 = 4 * 40_000_000 + 16 * 1024 * 1024;
 
-fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
+fn read(path: &Path) -> anyhow::Result<image::RgbImage> {
     let bytes = lightlab::files::read_bounded(path, MAX_PNG_BYTES, "image")?;
     let img = image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
         .with_context(|| format!("{}: cannot read the image", path.display()))?;
