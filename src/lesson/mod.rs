@@ -50,7 +50,8 @@ pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 pub struct Lesson {
     /// The lesson's title (`title` in `lesson.toml`).
     pub title: String,
-    /// The lesson folder; step files are resolved against it.
+    /// The lesson folder as given (on disk, or a `shipped:` path); step files are resolved
+    /// against it and must lie inside it.
     pub dir: PathBuf,
     /// The `lesson.toml` file itself.
     pub file: PathBuf,
@@ -65,11 +66,12 @@ pub struct Step {
     pub title: String,
     /// The step's scene, loaded and validated.
     pub scene: Scene,
-    /// Where the scene was loaded from (the lesson folder joined with `scene`).
+    /// Where the scene was loaded from: `scene` resolved in the lesson folder, after symlinks
+    /// (a canonical path on disk, a normalised `shipped:` path for a shipped lesson).
     pub scene_path: PathBuf,
     /// The step's text, Markdown, as written in the file.
     pub text: String,
-    /// Where the text was loaded from.
+    /// Where the text was loaded from (resolved as `scene_path` is).
     pub text_path: PathBuf,
     /// Short "what to try" suggestions (`try` in `lesson.toml`); may be empty.
     pub try_this: Vec<String>,
