@@ -5,7 +5,8 @@
 //! Layers, each using only those below it (`tests/core/layers.rs` checks them, and
 //! `docs/architecture.md` draws them): `app` (the explorer) → `bench` → `gpu`, `grade`,
 //! `readout` → `cpu`, `gl_code` → `mesh`, `lesson`, `fields` → `scene` → `output`, `compare`
-//! → `shading` (the model). The `lightlab` command (`main.rs`, `cli`) stands on top.
+//! → `files` (other people's files read with limits, and the
+//! shipped content) → `shading` (the model). The `lightlab` command (`main.rs`, `cli`) stands on top.
 
 #[cfg(feature = "app")]
 pub mod app;
@@ -14,6 +15,7 @@ pub mod bench;
 pub mod compare;
 pub mod cpu;
 pub mod fields;
+pub mod files;
 pub mod gl_code;
 #[cfg(feature = "gpu")]
 pub mod gpu;

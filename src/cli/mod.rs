@@ -33,6 +33,7 @@ mod compare;
 mod eval;
 mod grade;
 mod handout;
+mod lessons;
 mod render;
 
 use std::process::ExitCode;
@@ -63,6 +64,8 @@ pub enum Command {
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
     #[cfg(feature = "gpu")]
     Bench(bench::BenchArgs),
+    /// List the lessons shipped inside lightlab, or copy one out (`lessons copy NAME DIR`) as the start of your own.
+    Lessons(lessons::LessonsArgs),
 }
 
 /// Which renderer draws the image.
@@ -139,5 +142,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         #[cfg(feature = "gpu")]
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Grade(a)) => grade::run(a),
+        Some(Command::Lessons(a)) => lessons::run(a),
     }
 }

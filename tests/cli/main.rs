@@ -3,6 +3,8 @@
 #[cfg(feature = "gpu")]
 mod bench_own;
 mod commands;
+mod confinement;
 mod grade;
 mod handouts;
 mod light_space;
+mod shipped;

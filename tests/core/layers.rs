@@ -32,6 +32,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     ("scenes", &["scene"]),
     ("pixels and PNG, image comparison", &["output", "compare"]),
+    ("other people's files read with limits, the shipped content", &["files"]),
     ("the illumination model", &["shading"]),
 ];
 
