@@ -3,7 +3,8 @@
 //! CPU in f64 and fast on the GPU with wgpu.
 //!
 //! Layers, each using only those below it:
-//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model).
+//! `app` (explorer UI) → `gpu`, `cpu` (renderers) → `scene`, `mesh` → `shading` (the model);
+//! `text` (what a file holds, made safe to print) sits at the bottom beside `shading`.
 
 #[cfg(feature = "app")]
 pub mod app;
@@ -19,3 +20,4 @@ pub mod mesh;
 pub mod output;
 pub mod scene;
 pub mod shading;
+pub mod text;

@@ -19,6 +19,8 @@ pub fn run(a: CodeArgs) -> anyhow::Result<ExitCode> {
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    out!("{}", lightlab::app::gl_code::to_c(&scene, &name))?;
+    // The file name goes into a comment of the listing: escaped, as every printed name is.
+    let code = lightlab::app::gl_code::to_c(&scene, &lightlab::text::escape(&name));
+    out!("{}", lightlab::text::escape_lines(&code))?;
     Ok(ExitCode::SUCCESS)
 }

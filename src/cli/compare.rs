@@ -24,23 +24,43 @@ pub struct CompareArgs {
     #[arg(long)]
     pub max_diff: Option<u8>,
     /// Fail when the RMSE (8-bit steps) exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_limit)]
     pub max_rmse: Option<f64>,
     /// Fail when more than this share (0..1) of pixels is more than 1 step off.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_share_over_1: Option<f64>,
     /// Fail when more than this share (0..1) of pixels is more than 4 steps off.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_share_over_4: Option<f64>,
     /// Fail when the mean FLIP error exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_mean: Option<f64>,
     /// Fail when the 95th percentile of FLIP exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_p95: Option<f64>,
     /// Fail when the 99th percentile of FLIP exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_p99: Option<f64>,
+}
+
+/// The image's width and height from its header, refused past `render`'s size limits
+/// ([`super::MAX_SIDE`] a side, [`super::MAX_PIXELS`] in all) before any pixel is decoded.
+fn checked_size(path: &PathBuf) -> anyhow::Result<(u32, u32)> {
+    let (w, h) = image::ImageReader::open(path)
+        .and_then(|r| r.with_guessed_format())
+        .map_err(image::ImageError::IoError)
+        .and_then(|r| r.into_dimensions())
+        .with_context(|| format!("{}: cannot read the image", path.display()))?;
+    let pixels = w as u64 * h as u64;
+    if w > super::MAX_SIDE || h > super::MAX_SIDE || pixels > super::MAX_PIXELS {
+        anyhow::bail!(
+            "{}: the image is {w}x{h} ({pixels} pixels); compare takes at most {} a side and {} pixels in all",
+            path.display(),
+            super::MAX_SIDE,
+            super::MAX_PIXELS
+        );
+    }
+    Ok((w, h))
 }
 
 fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
@@ -49,6 +69,13 @@ fn read(path: &PathBuf) -> anyhow::Result<image::RgbImage> {
 }
 
 pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
+    // Both headers first: an image too large for the memory budget is refused before either
+    // is decoded.
+    checked_size(&a.reference)?;
+    checked_size(&a.test)?;
+    if let Some(d) = &a.diff {
+        super::check_output(d, &[&a.reference, &a.test])?;
+    }
     let (r, t) = (read(&a.reference)?, read(&a.test)?);
     let c = compare(&r, &t)
         .with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;

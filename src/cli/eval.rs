@@ -27,6 +27,23 @@ struct PointIn {
 /// Largest points file read, bytes.
 const MAX_POINTS_BYTES: u64 = 64 * 1024 * 1024;
 
+/// Most evaluations one run makes: points × lights (a scene without lights counts as one light).
+/// Each is about 0.9 KB of output; the output is written point by point as it is computed, so
+/// memory does not grow with it.
+pub const MAX_EVALUATIONS: u64 = 1_000_000;
+
+/// The `samples` array, computed and written one point at a time while it is serialised.
+struct Samples<'a> {
+    scene: &'a Scene,
+    points: &'a [PointIn],
+}
+
+impl serde::Serialize for Samples<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.points.iter().map(|p| sample(self.scene, p)))
+    }
+}
+
 pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
     // Eye-fixed lights placed in the world: every vector reported is in world space.
     let scene = lightlab::scene::load(&a.scene)?.in_world().into_owned();
@@ -43,12 +60,23 @@ pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
         .with_context(|| format!("{}: cannot read the points file", a.points.display()))?;
     let points: Vec<PointIn> = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
-            "{}:{}:{}: {e} (expected [{{\"position\":[x,y,z],\"normal\":[x,y,z]}}, ...])",
+            "{}:{}:{}: {} (expected [{{\"position\":[x,y,z],\"normal\":[x,y,z]}}, ...])",
             a.points.display(),
             e.line(),
-            e.column()
+            e.column(),
+            lightlab::text::clip_quoted(&e.to_string())
         )
     })?;
+    drop(text);
+    let lights = scene.lights.len().max(1) as u64;
+    let evaluations = points.len() as u64 * lights;
+    if evaluations > MAX_EVALUATIONS {
+        bail!(
+            "{}: {} points × {lights} lights is {evaluations} evaluations; at most {MAX_EVALUATIONS} are made in one run",
+            a.points.display(),
+            points.len()
+        );
+    }
     for (i, p) in points.iter().enumerate() {
         if p.position.iter().chain(&p.normal).any(|x| !x.is_finite()) {
             bail!(
@@ -57,9 +85,26 @@ pub fn run(a: EvalArgs) -> anyhow::Result<ExitCode> {
             );
         }
     }
-    let samples: Vec<Value> = points.iter().map(|p| sample(&scene, p)).collect();
-    let out = json!({ "model": scene.model.name(), "samples": samples });
-    outln!("{}", serde_json::to_string_pretty(&out)?)?;
+    // The document `{"model": …, "samples": […]}`, pretty-printed, streamed to standard output.
+    #[derive(serde::Serialize)]
+    struct Out<'a> {
+        model: &'a str,
+        samples: Samples<'a>,
+    }
+    let out = Out {
+        model: scene.model.name(),
+        samples: Samples {
+            scene: &scene,
+            points: &points,
+        },
+    };
+    let mut w = std::io::BufWriter::new(std::io::stdout().lock());
+    serde_json::to_writer_pretty(&mut w, &out).map_err(|e| match e.io_error_kind() {
+        Some(kind) => anyhow::Error::from(std::io::Error::from(kind)),
+        None => anyhow::Error::from(e),
+    })?;
+    std::io::Write::write_all(&mut w, b"\n")?;
+    std::io::Write::flush(&mut w)?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -47,22 +47,22 @@ pub struct GradeArgs {
     #[arg(long, conflicts_with = "exercise")]
     pub max_diff: Option<u8>,
     /// --target: fail when the RMSE (8-bit steps) exceeds this.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_limit)]
     pub max_rmse: Option<f64>,
     /// --target: fail when more than this share (0..1) of pixels is more than 1 step off.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_unit_limit)]
     pub max_share_over_1: Option<f64>,
     /// --target: fail when more than this share (0..1) of pixels is more than 4 steps off.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_unit_limit)]
     pub max_share_over_4: Option<f64>,
     /// --target: fail when the mean FLIP error exceeds this.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_unit_limit)]
     pub max_flip_mean: Option<f64>,
     /// --target: fail when the 95th percentile of FLIP exceeds this.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_unit_limit)]
     pub max_flip_p95: Option<f64>,
     /// --target: fail when the 99th percentile of FLIP exceeds this.
-    #[arg(long, conflicts_with = "exercise")]
+    #[arg(long, conflicts_with = "exercise", value_parser = super::parse_unit_limit)]
     pub max_flip_p99: Option<f64>,
 }
 
@@ -74,6 +74,8 @@ struct Task {
     size: [u32; 2],
     /// `(lesson folder as given, step 1-based, step title, free fields)` for an exercise.
     exercise: Option<(PathBuf, u32, String, Vec<lesson::FieldPath>)>,
+    /// The lesson's files, for an exercise (an output may not replace them).
+    inputs: Vec<PathBuf>,
 }
 
 fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> anyhow::Result<Task> {
@@ -111,6 +113,7 @@ fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> 
         pass: ex.pass,
         size: ex.size,
         exercise: Some((dir.to_path_buf(), step, s.title.clone(), ex.fields.clone())),
+        inputs: super::lesson_inputs(&l),
     })
 }
 
@@ -154,6 +157,7 @@ fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
         pass,
         size,
         exercise: None,
+        inputs: Vec::new(),
     })
 }
 
@@ -164,6 +168,12 @@ pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
         (None, _, Some(t)) => target_task(&a, t)?,
         _ => anyhow::bail!("give --exercise LESSON_DIR --step N, or --target TARGET.toml"),
     };
+    if let Some(d) = &a.diff {
+        let mut inputs = super::scene_inputs(&a.submission, &submission);
+        inputs.extend(super::scene_inputs(&task.target_path, &task.target));
+        inputs.extend(task.inputs.iter().cloned());
+        super::check_output(d, &inputs)?;
+    }
     let g = grade::grade(&task.target, &submission, &task.pass, task.size)?;
     let hints = match &task.exercise {
         Some((_, _, _, fields)) if !g.passed() => grade::hints(&task.target, &submission, fields),
@@ -223,14 +233,17 @@ fn json(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> serde_json::
 
 fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> std::io::Result<()> {
     let c = &g.comparison;
-    outln!("submission    {}", a.submission.display())?;
+    // Paths and titles come from others (a submission's file name, a lesson's step title):
+    // escaped, so that none of them can move the cursor or recolour the verdict below.
+    use lightlab::text::{escape, path};
+    outln!("submission    {}", path(&a.submission))?;
     match &task.exercise {
         Some((dir, step, title, fields)) => {
-            outln!("exercise      {} step {step}: {title}", dir.display())?;
+            outln!("exercise      {} step {step}: {}", path(dir), escape(title))?;
             let f: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
-            outln!("fields        {}", f.join(", "))?;
+            outln!("fields        {}", escape(&f.join(", ")))?;
         }
-        None => outln!("target        {}", task.target_path.display())?,
+        None => outln!("target        {}", path(&task.target_path))?,
     }
     outln!("size          {}x{} (f64 CPU reference)", c.width, c.height)?;
     let figures = [
@@ -255,7 +268,7 @@ fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> std::i
         }
     }
     for h in hints {
-        outln!("hint          {h}")?;
+        outln!("hint          {}", escape(h))?;
     }
     outln!("result        {}", if g.passed() { "passed" } else { "failed" })
 }

@@ -209,19 +209,9 @@ pub fn params(scene: &Scene) -> Vec<(String, Vec<(String, String)>)> {
     out
 }
 
-/// Escapes text for HTML.
+/// Escapes text for HTML, with control characters (a NUL in a step title) replaced.
 pub fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => o.push_str("&amp;"),
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '"' => o.push_str("&quot;"),
-            _ => o.push(c),
-        }
-    }
-    o
+    lightlab::text::html(s)
 }
 
 /// Inline Markdown of one line: `code`, **bold** and *emphasis*, escaped.

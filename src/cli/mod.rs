@@ -108,6 +108,59 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
     Ok(Size { width, height })
 }
 
+/// A comparison limit (`--max-rmse`): a finite number, 0 or more. NaN, infinities and
+/// negative numbers are refused while the arguments are read.
+pub fn parse_limit(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{}` is not a number", lightlab::text::quote(s)))?;
+    if !v.is_finite() || v < 0.0 {
+        return Err(format!("{v} is out of range; allowed a finite number, 0 or more"));
+    }
+    Ok(v)
+}
+
+/// A limit on a share of pixels or on a FLIP error (`--max-flip-mean`): a number from 0 to 1.
+pub fn parse_unit_limit(s: &str) -> Result<f64, String> {
+    let v = parse_limit(s)?;
+    if v > 1.0 {
+        return Err(format!("{v} is out of range; allowed 0 to 1"));
+    }
+    Ok(v)
+}
+
+/// Refuses `output` before any work starts when it may not be written (see
+/// [`lightlab::output::atomic`]) or is one of `inputs`.
+pub fn check_output<P: AsRef<std::path::Path>>(output: &std::path::Path, inputs: &[P]) -> anyhow::Result<()> {
+    lightlab::output::destination(output)?;
+    lightlab::output::refuse_inputs(output, inputs)?;
+    Ok(())
+}
+
+/// The files `scene` was made from: its own file and the OBJ it names, if any.
+pub fn scene_inputs(scene_path: &std::path::Path, scene: &lightlab::scene::Scene) -> Vec<std::path::PathBuf> {
+    let mut v = vec![scene_path.to_path_buf()];
+    if let lightlab::scene::Object::Obj { path } = &scene.object {
+        v.push(path.clone());
+    }
+    v
+}
+
+/// Every file a lesson was read from: `lesson.toml`, each step's scene (and its OBJ), text and
+/// exercise target.
+pub fn lesson_inputs(l: &lightlab::lesson::Lesson) -> Vec<std::path::PathBuf> {
+    let mut v = vec![l.file.clone()];
+    for s in &l.steps {
+        v.extend(scene_inputs(&s.scene_path, &s.scene));
+        v.push(s.text_path.clone());
+        if let Some(ex) = &s.exercise {
+            v.extend(scene_inputs(&ex.target_path, &ex.target));
+        }
+    }
+    v
+}
+
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
     match cli.command {
         None => {

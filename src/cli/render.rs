@@ -115,6 +115,7 @@ pub fn run(a: RenderArgs) -> anyhow::Result<ExitCode> {
     };
     let t0 = Instant::now();
     let scene = lightlab::scene::load(scene_path)?;
+    super::check_output(&a.output, &super::scene_inputs(scene_path, &scene))?;
     let mesh = lightlab::mesh::build(&scene.object)?;
     let t_load = t0.elapsed();
     let t1 = Instant::now();
@@ -213,8 +214,8 @@ struct Job {
 }
 
 /// Loads every scene of the command line, or the lesson: all problems are reported before
-/// any work starts.
-fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
+/// any work starts. Also returns the lesson's title and every file read (for the output check).
+fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>, Vec<PathBuf>)> {
     if let Some(dir) = &a.lesson {
         let lesson = lightlab::lesson::load(dir)?;
         let jobs = (0..lesson.len())
@@ -227,10 +228,11 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
                 try_this: s.try_this.clone(),
             })
             .collect();
-        return Ok((jobs, Some(lesson.title.clone())));
+        return Ok((jobs, Some(lesson.title.clone()), super::lesson_inputs(&lesson)));
     }
     let mut jobs = Vec::new();
     let mut errors = Vec::new();
+    let mut inputs = Vec::new();
     for (i, p) in a.scenes.iter().enumerate() {
         if p.join(lightlab::lesson::LESSON_FILE).is_file() {
             errors.push(format!(
@@ -242,6 +244,7 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
         }
         match lightlab::scene::load(p) {
             Ok(scene) => {
+                inputs.extend(super::scene_inputs(p, &scene));
                 let name = p
                     .file_name()
                     .map(|n| n.to_string_lossy().into_owned())
@@ -265,7 +268,7 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>)> {
     if !errors.is_empty() {
         anyhow::bail!("{}", errors.join("\n"));
     }
-    Ok((jobs, None))
+    Ok((jobs, None, inputs))
 }
 
 /// The output folder, created if missing. Returns whether it was created (so that a failed
@@ -290,16 +293,32 @@ fn output_folder(out: &Path) -> anyhow::Result<bool> {
 fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
     use lightlab::output::contact_sheet::{self, Layout, Tile};
 
-    let (jobs, title) = jobs(a)?;
+    let (jobs, title, inputs) = jobs(a)?;
     let columns = a.columns.unwrap_or_else(|| contact_sheet::default_columns(jobs.len()));
     let layout = Layout::fit(jobs.len(), a.size.width, a.size.height, columns, title.is_some())?;
     let out = a.output.as_path();
     let created = output_folder(out)?;
+    // Every file the folder will get is checked before any work starts.
+    let mut planned: Vec<String> = jobs.iter().map(|j| format!("{}.png", j.stem)).collect();
+    planned.push("contact-sheet.png".into());
+    if a.lesson.is_some() {
+        planned.push("handout.html".into());
+    }
+    if let Err(e) = planned
+        .iter()
+        .try_for_each(|name| super::check_output(&out.join(name), &inputs))
+    {
+        if created {
+            let _ = std::fs::remove_dir(out);
+        }
+        return Err(e);
+    }
     let result = (|| -> anyhow::Result<Vec<String>> {
         let staging = tempfile::Builder::new()
             .prefix(".lightlab-handout-")
             .tempdir_in(out)
             .with_context(|| format!("{}: cannot write into the output folder", out.display()))?;
+        let _listed = lightlab::output::atomic::temporary::Listed::new(staging.path());
         let bar = indicatif::ProgressBar::new(jobs.len() as u64 + 1);
         bar.set_style(
             indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
@@ -310,7 +329,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
         let mut names = Vec::with_capacity(jobs.len() + 2);
         let mut pages = Vec::new();
         for job in &jobs {
-            bar.set_message(job.stem.clone());
+            bar.set_message(lightlab::text::escape(&job.stem));
             let t0 = Instant::now();
             let mesh = lightlab::mesh::build(&job.scene.object)
                 .with_context(|| format!("{}: the scene's object", job.caption))?;
@@ -367,8 +386,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
             names.push(html_name);
         }
         for name in &names {
-            std::fs::rename(staging.path().join(name), out.join(name))
-                .with_context(|| format!("{}: cannot move the image into place", out.join(name).display()))?;
+            lightlab::output::install(&staging.path().join(name), &out.join(name))?;
         }
         bar.finish_and_clear();
         Ok(names)

@@ -24,7 +24,7 @@ pub struct LessonProblem {
 #[derive(Debug, thiserror::Error)]
 pub enum LessonError {
     /// The lesson file could not be read at all.
-    #[error("{path}: cannot read the lesson file: {reason}")]
+    #[error("{}: cannot read the lesson file: {reason}", crate::text::path(path))]
     Read {
         /// The `lesson.toml` (or the path given, when it is neither a folder nor a file).
         path: PathBuf,
@@ -60,10 +60,12 @@ impl Located for LessonProblem {
 impl fmt::Display for LessonProblem {
     /// `` `key`: message ``, then the scene's own errors indented on the following lines.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // The key and every value quoted in the message came from the file: escaped and cut.
+        let message = crate::text::clip_quoted(&self.message);
         if self.key.is_empty() {
-            write!(f, "{}", self.message)?;
+            write!(f, "{message}")?;
         } else {
-            write!(f, "`{}`: {}", self.key, self.message)?;
+            write!(f, "`{}`: {message}", crate::text::quote(&self.key))?;
         }
         if let Some(e) = &self.scene_error {
             for line in e.to_string().lines() {

@@ -9,7 +9,7 @@ use glam::DVec3;
 
 pub use closed::Solid;
 pub use faces::{Face, face};
-pub use obj::{MAX_OBJ_BYTES, MAX_TRIANGLES, MeshError, load_obj, parse_obj};
+pub use obj::{MAX_FACE_VERTICES, MAX_OBJ_BYTES, MAX_TRIANGLES, MeshError, load_obj, parse_obj};
 pub use shapes::{analytic_normal, build_shape};
 
 use crate::scene::Object;

@@ -10,15 +10,18 @@ use super::Mesh;
 
 /// Largest OBJ file read, bytes.
 pub const MAX_OBJ_BYTES: u64 = 256 * 1024 * 1024;
-/// Most triangles a mesh may have (after polygons are split into triangles).
+/// Most triangles a mesh may have (after polygons are split into triangles). Set from the
+/// memory budget: see `docs/files-from-others.md` for the bytes a triangle was measured to take.
 pub const MAX_TRIANGLES: usize = 4_000_000;
+/// Most vertices one face (polygon) may have. Set from the memory budget as [`MAX_TRIANGLES`].
+pub const MAX_FACE_VERTICES: usize = 100_000;
 
 /// Why an OBJ file could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
-    #[error("{path}: cannot read the OBJ file: {reason}")]
+    #[error("{}: cannot read the OBJ file: {reason}", crate::text::path(path))]
     Read { path: PathBuf, reason: std::io::Error },
-    #[error("{path}{}: {message}", line.map(|l| format!(":{l}")).unwrap_or_default())]
+    #[error("{}{}: {}", crate::text::path(path), line.map(|l| format!(":{l}")).unwrap_or_default(), crate::text::clip_quoted(message))]
     Invalid {
         path: PathBuf,
         line: Option<usize>,
@@ -69,22 +72,44 @@ fn scan(text: &str) -> Scan {
         let mut it = line.split_whitespace();
         match it.next() {
             Some(kind @ ("v" | "vn")) => {
+                // The line itself is never quoted (the file may not be an OBJ at all): the
+                // message names the field and its column instead.
                 let vals: Vec<&str> = it.collect();
-                let ok = vals.len() >= 3
-                    && vals
-                        .iter()
-                        .take(3)
-                        .all(|v| v.parse::<f32>().map(f32::is_finite).unwrap_or(false));
-                if !ok {
+                if vals.len() < 3 {
                     bad(
                         n,
-                        format!("`{kind}` needs three finite numbers, found `{}`", line.trim()),
+                        format!("`{kind}` needs three finite numbers, found {} fields", vals.len()),
+                        &mut s,
+                    );
+                } else if let Some(k) = vals
+                    .iter()
+                    .take(3)
+                    .position(|v| !v.parse::<f32>().map(f32::is_finite).unwrap_or(false))
+                {
+                    let column = column_of(line, vals[k]);
+                    bad(
+                        n,
+                        format!(
+                            "`{kind}` needs three finite numbers; its field {} (column {column}) is not one",
+                            k + 1
+                        ),
                         &mut s,
                     );
                 }
             }
             Some("f") => {
                 let verts: Vec<&str> = it.collect();
+                if verts.len() > MAX_FACE_VERTICES {
+                    bad(
+                        n,
+                        format!(
+                            "a face of {} vertices; at most {MAX_FACE_VERTICES} are allowed",
+                            verts.len()
+                        ),
+                        &mut s,
+                    );
+                    continue;
+                }
                 if verts.len() < 3 {
                     bad(
                         n,
@@ -108,7 +133,10 @@ fn scan(text: &str) -> Scan {
                         ),
                         Err(_) => bad(
                             n,
-                            format!("`{v}` is not a face vertex (expected v, v/vt, v//vn or v/vt/vn)"),
+                            format!(
+                                "the face vertex at column {} is not one (expected v, v/vt, v//vn or v/vt/vn)",
+                                column_of(line, v)
+                            ),
                             &mut s,
                         ),
                     }
@@ -118,7 +146,8 @@ fn scan(text: &str) -> Scan {
                             _ => bad(
                                 n,
                                 format!(
-                                    "face normal index `{nk}` does not exist (the file has {} normals)",
+                                    "the face normal index at column {} does not exist (the file has {} normals)",
+                                    column_of(line, v),
                                     s.normals
                                 ),
                                 &mut s,
@@ -131,6 +160,14 @@ fn scan(text: &str) -> Scan {
         }
     }
     s
+}
+
+/// The column (1-based, in characters) where `field`, a slice of `line`, starts.
+fn column_of(line: &str, field: &str) -> usize {
+    let at = (field.as_ptr() as usize)
+        .saturating_sub(line.as_ptr() as usize)
+        .min(line.len());
+    line[..at].chars().count() + 1
 }
 
 /// Loads an OBJ file into one mesh (all its objects merged), centred and scaled to fit the

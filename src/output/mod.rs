@@ -1,9 +1,11 @@
 //! Turning linear intensities into stored pixels, and writing PNG files.
 
+pub mod atomic;
 #[cfg(feature = "gpu")]
 pub mod contact_sheet;
 mod png_file;
 
+pub use atomic::{destination, install, refuse_inputs, write_atomically};
 pub use png_file::{write_png_rgb8, write_png_rgb8_banded};
 
 use serde::{Deserialize, Serialize};
@@ -64,11 +66,30 @@ fn byte_of(c: f64) -> u8 {
     if x - t as f64 >= 0.5 { t + 1 } else { t }
 }
 
-/// Why an image could not be written.
+/// Why an output file could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum WriteError {
-    #[error("{path}: cannot write the PNG: {message}")]
-    Write { path: std::path::PathBuf, message: String },
+    /// Writing failed (no room, no such folder, ...); the destination is as it was.
+    #[error(
+        "{}: cannot write the file: {}",
+        crate::text::path(path),
+        crate::text::escape(message)
+    )]
+    Write {
+        /// The output path as given.
+        path: std::path::PathBuf,
+        /// What went wrong.
+        message: String,
+    },
+    /// The destination may not be replaced (a folder, a device, a read-only file, one of the
+    /// command's inputs); nothing was written.
+    #[error("{}: {}", crate::text::path(path), crate::text::escape(reason))]
+    Refused {
+        /// The output path as given.
+        path: std::path::PathBuf,
+        /// Which rule refuses it.
+        reason: String,
+    },
 }
 
 /// A temporary-file builder for atomic saves: hidden name in the target folder, and (on Unix)

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
-use super::{WriteError, new_file_builder};
+use super::WriteError;
 
 /// Writes tightly packed RGB8 pixels to `path` as PNG, atomically (temporary file in the same
 /// folder, then renamed), so a failure never leaves a half-written image.
@@ -109,28 +109,13 @@ fn write_png_stream<W: Write>(
     writer.finish().map_err(|e| e.to_string())
 }
 
-/// Runs `write` on a temporary file beside `path`, then syncs it and renames it over `path`;
-/// on any failure the temporary file is removed and `path` is left as it was.
+/// Runs `write` on a temporary file beside the destination, then renames it over the
+/// destination (see [`super::atomic`]); on any failure the destination is left as it was.
 fn atomically(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<&mut std::fs::File>) -> Result<(), String>,
 ) -> Result<(), WriteError> {
-    let err = |m: String| write_error(path, m);
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    let mut tmp = new_file_builder(".png")
-        .tempfile_in(&dir)
-        .map_err(|e| err(e.to_string()))?;
-    {
-        let mut out = BufWriter::new(tmp.as_file_mut());
-        write(&mut out).map_err(err)?;
-        out.flush().map_err(|e| err(e.to_string()))?;
-    }
-    tmp.as_file().sync_all().map_err(|e| err(e.to_string()))?;
-    tmp.persist(path).map_err(|e| err(e.error.to_string()))?;
-    Ok(())
+    super::atomic::write_atomically(path, ".png", write)
 }
 
 #[cfg(test)]

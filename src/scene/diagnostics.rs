@@ -44,9 +44,15 @@ impl<'a> Diagnostics<'a> {
         match toml::from_str::<T>(self.src) {
             Ok(t) => Some(t),
             Err(e) => {
+                // toml's message without its source snippet. A file that is not TOML at all
+                // (a syntax error) gets no key path: its text is never quoted back.
                 let at = e.span().map(|s| s.start).unwrap_or(0);
                 let message = e.message().trim().replace('\n', " ");
-                let key = key_at(self.src, at);
+                let key = if self.src.parse::<toml::Table>().is_ok() {
+                    key_at(self.src, at)
+                } else {
+                    String::new()
+                };
                 self.push(at..at, &key, message);
                 None
             }
@@ -73,7 +79,7 @@ pub(crate) fn format_invalid<P: Located>(path: &Path, problems: &[P]) -> String 
             s.push('\n');
         }
         let (line, column) = p.line_column();
-        s.push_str(&format!("{}:{line}:{column}: {p}", path.display()));
+        s.push_str(&format!("{}:{line}:{column}: {p}", crate::text::path(path)));
     }
     s
 }

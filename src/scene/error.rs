@@ -17,9 +17,9 @@ pub struct Problem {
 /// Why a scene could not be loaded or saved.
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
-    #[error("{path}: cannot read the scene file: {reason}")]
+    #[error("{}: cannot read the scene file: {reason}", crate::text::path(path))]
     Read { path: PathBuf, reason: std::io::Error },
-    #[error("{path}: cannot write the scene file: {reason}")]
+    #[error("{}: cannot write the scene file: {reason}", crate::text::path(path))]
     Write { path: PathBuf, reason: std::io::Error },
     #[error("{}", format_invalid(path, problems))]
     Invalid { path: PathBuf, problems: Vec<Problem> },
@@ -37,10 +37,12 @@ impl SceneError {
 
 impl fmt::Display for Problem {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // The key and every value quoted in the message came from the file: escaped and cut.
+        let message = crate::text::clip_quoted(&self.message);
         if self.key.is_empty() {
-            write!(f, "{}", self.message)
+            write!(f, "{message}")
         } else {
-            write!(f, "`{}`: {}", self.key, self.message)
+            write!(f, "`{}`: {message}", crate::text::quote(&self.key))
         }
     }
 }
