@@ -19,31 +19,22 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/lightlab-rss.XXXXXX")
 [ "${KEEP:-0}" = 1 ] || trap 'rm -rf "$WORK"' EXIT
 
 # The limits, read from the binary's own messages would be circular: they are the documented ones.
-MAX_TRIANGLES=${MAX_TRIANGLES:-1000000}
-MAX_FACE_VERTICES=${MAX_FACE_VERTICES:-100000}
+MAX_TRIANGLES=${MAX_TRIANGLES:-1500000}
+MAX_FACE_VERTICES=${MAX_FACE_VERTICES:-500000}
 MAX_EVALUATIONS=${MAX_EVALUATIONS:-1000000}
 
 python3 - "$WORK" "$MAX_TRIANGLES" "$MAX_FACE_VERTICES" "$MAX_EVALUATIONS" <<'EOF'
 import math, os, struct, sys, zlib
 work, max_tri, max_face, max_eval = sys.argv[1], *map(int, sys.argv[2:])
 
-def grid_obj(path, triangles):
-    # A k×k grid of vertices has 2(k-1)² triangles; the last row of quads is cut to fit.
-    k = math.isqrt(triangles // 2) + 2
+def soup_obj(path, triangles):
+    # Every triangle with three vertices of its own: the most vertices (and memory) a
+    # triangle can bring.
     with open(path, "w") as f:
-        for j in range(k):
-            f.write("".join(f"v {i} {j} {((i * 7 + j * 3) % 11) / 11}\n" for i in range(k)))
-        n = 0
-        for j in range(k - 1):
-            row = []
-            for i in range(k - 1):
-                a = j * k + i + 1
-                for tri in ((a, a + 1, a + k + 1), (a, a + k + 1, a + k)):
-                    if n < triangles:
-                        row.append("f %d %d %d\n" % tri)
-                        n += 1
-            f.write("".join(row))
-        assert n == triangles, (n, triangles)
+        for t in range(triangles):
+            x, y = t % 1000, t // 1000
+            f.write(f"v {x} {y} 0\nv {x + 1} {y} 0\nv {x} {y + 1} {(t % 7) / 7}\n")
+        f.write("".join(f"f {3 * t + 1} {3 * t + 2} {3 * t + 3}\n" for t in range(triangles)))
 
 def polygon_obj(path, vertices):
     with open(path, "w") as f:
@@ -75,21 +66,29 @@ def png(path, w, h, value):
                 + chunk(b"IDAT", data) + chunk(b"IEND", b""))
 
 j = lambda n: os.path.join(work, n)
-grid_obj(j("tri-limit.obj"), max_tri)
-grid_obj(j("tri-over.obj"), max_tri + 1)
+soup_obj(j("tri-limit.obj"), max_tri)
+soup_obj(j("tri-over.obj"), max_tri + 1)
 polygon_obj(j("poly-limit.obj"), max_face)
 polygon_obj(j("poly-over.obj"), max_face + 1)
 scene(j("tri-limit.toml"), "tri-limit.obj")
 scene(j("tri-over.toml"), "tri-over.obj")
+scene(j("tri-limit-copy.toml"), "tri-limit.obj")
 scene(j("poly-limit.toml"), "poly-limit.obj")
 scene(j("poly-over.toml"), "poly-over.obj")
 scene(j("sphere.toml"))
 scene(j("lights64.toml"), lights=64)
 points(j("eval-limit.json"), max_eval // 64)
 points(j("eval-over.json"), max_eval // 64 + 1)
-# 6324 × 6324 = 39 992 976 pixels: the largest square at the 40 MP limit; 8192² is past it.
-png(j("limit-a.png"), 6324, 6324, 40)
-png(j("limit-b.png"), 6324, 6324, 41)
+# 3464 × 3464 = 11 999 296 pixels: the largest square at the 12 MP limit; 8192² is past it.
+png(j("limit-a.png"), 3464, 3464, 40)
+png(j("limit-b.png"), 3464, 3464, 41)
+os.makedirs(j("lesson"))
+scene(j("lesson/s.toml"))
+open(j("lesson/a.md"), "w").write("A step.\n")
+open(j("lesson/lesson.toml"), "w").write(
+    'title = "L"\n[[step]]\ntitle = "One"\nscene = "s.toml"\ntext = "a.md"\n')
+png(j("big-a.png"), 6324, 6324, 40)
+png(j("big-b.png"), 6324, 6324, 41)
 png(j("over.png"), 8192, 8192, 40)
 EOF
 
@@ -98,13 +97,19 @@ cd "$WORK"
 CASE_LIST=(
   "obj-triangles-at-limit|render tri-limit.toml -o out.png --backend cpu --size 64x64"
   "obj-triangles-over-limit|render tri-over.toml -o out.png --backend cpu --size 64x64"
+  "grade-two-objs-at-limit|grade tri-limit.toml --target tri-limit-copy.toml --size 64x64"
   "obj-polygon-at-limit|render poly-limit.toml -o out.png --backend cpu --size 64x64"
   "obj-polygon-over-limit|render poly-over.toml -o out.png --backend cpu --size 64x64"
   "eval-at-limit|eval lights64.toml eval-limit.json"
   "eval-over-limit|eval lights64.toml eval-over.json"
-  "render-cpu-40MP|render sphere.toml -o out.png --backend cpu --size 6324x6324"
+  "obj-triangles-at-limit-gpu|render tri-limit.toml -o out.png --backend gpu --size 512x512"
+  "render-cpu-12MP|render sphere.toml -o out.png --backend cpu --size 3464x3464"
+  "render-gpu-12MP|render sphere.toml -o out.png --backend gpu --size 3464x3464"
+  "render-gpu-12MP-msaa4|render sphere.toml -o out.png --backend gpu --size 3464x3464 --msaa 4"
   "render-gpu-40MP|render sphere.toml -o out.png --backend gpu --size 6324x6324"
-  "compare-40MP|compare limit-a.png limit-b.png --diff diff.png"
+  "lesson-handout-12MP|render --lesson lesson -o handout/ --backend cpu --size 3464x3464"
+  "compare-12MP|compare limit-a.png limit-b.png --diff diff.png"
+  "compare-40MP|compare big-a.png big-b.png --diff diff.png"
   "compare-67MP|compare over.png over.png"
 )
 printf '%-26s %-6s %-10s %-9s %s\n' case status peak_MB wall_s "first line of stderr"
@@ -112,13 +117,13 @@ for entry in "${CASE_LIST[@]}"; do
   name=${entry%%|*}
   cmd=${entry#*|}
   if [ -n "${CASES:-}" ] && [[ " $CASES " != *" $name "* ]]; then continue; fi
-  rm -f out.png diff.png
+  rm -rf out.png diff.png handout
   set +e
   # shellcheck disable=SC2086
   ( ulimit -v "$VMEM_KB"; exec "$TIME" -o time.txt -f '%x %M %e' "$BIN" $cmd >/dev/null 2>stderr.txt )
   set -e
   read -r status kb wall < <(tail -n 1 time.txt) || true
-  first=$(grep -v '^Command ' stderr.txt | head -n 1 | cut -c1-110)
+  first=$( (grep -v '^Command ' stderr.txt || true) | head -n 1 | cut -c1-110)
   printf '%-26s %-6s %-10s %-9s %s\n' "$name" "$status" "$(( ${kb:-0} / 1024 ))" "$wall" "$first"
 done
 [ "${KEEP:-0}" = 1 ] && echo "inputs kept in $WORK"

@@ -72,7 +72,7 @@ pub enum Backend {
     Cpu,
 }
 
-/// `WIDTHxHEIGHT`, each 1 to 8192, at most 40 megapixels in all.
+/// `WIDTHxHEIGHT`, each 1 to 8192, at most [`MAX_PIXELS`] (12 megapixels) in all.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Size {
     pub width: u32,
@@ -81,8 +81,10 @@ pub struct Size {
 
 /// Largest image side, pixels (WebGPU's default texture limit).
 pub const MAX_SIDE: u32 = 8192;
-/// Largest image, pixels.
-pub const MAX_PIXELS: u64 = 40_000_000;
+/// Largest image, pixels: for `render` and for each image `compare` reads. Set from the memory
+/// budget (1 GiB): `compare` was measured at about 82 bytes a pixel (both images, FLIP's
+/// working images and the heat map), the largest of the commands that take an image size.
+pub const MAX_PIXELS: u64 = 12_000_000;
 
 pub fn parse_size(s: &str) -> Result<Size, String> {
     let (w, h) = s

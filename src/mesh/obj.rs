@@ -11,10 +11,12 @@ use super::Mesh;
 /// Largest OBJ file read, bytes.
 pub const MAX_OBJ_BYTES: u64 = 256 * 1024 * 1024;
 /// Most triangles a mesh may have (after polygons are split into triangles). Set from the
-/// memory budget: see `docs/files-from-others.md` for the bytes a triangle was measured to take.
-pub const MAX_TRIANGLES: usize = 4_000_000;
-/// Most vertices one face (polygon) may have. Set from the memory budget as [`MAX_TRIANGLES`].
-pub const MAX_FACE_VERTICES: usize = 100_000;
+/// memory budget (1 GiB): a triangle with three vertices of its own was measured at about
+/// 500 bytes from file to image (see `docs/files-from-others.md`).
+pub const MAX_TRIANGLES: usize = 1_500_000;
+/// Most vertices one face (polygon) may have. Set from the memory budget as [`MAX_TRIANGLES`]:
+/// about 1 KB a vertex was measured for one large polygon.
+pub const MAX_FACE_VERTICES: usize = 500_000;
 
 /// Why an OBJ file could not be used.
 #[derive(Debug, thiserror::Error)]

@@ -223,7 +223,7 @@ fn bad_arguments_are_refused_before_work_starts() {
         "--size",
         "8192x8192",
     ]);
-    assert!(stderr(&o).contains("at most 40000000"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("at most 12000000"), "{}", stderr(&o));
     let o = run(&[
         "render",
         scene.to_str().unwrap(),

@@ -198,13 +198,27 @@ fn run_within(args: &[&str], limit: Duration) -> Output {
 fn an_output_that_is_not_a_regular_file_is_refused() {
     let d = tempfile::tempdir().expect("tempdir");
     let scene = write(d.path(), "s.toml", SCENE);
-    let o = render_to(&scene, Path::new("/dev/null"));
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("/dev/null: exists and is a device"),
-        "{}",
-        stderr(&o)
-    );
+    // A device node of the test's own (never the system's /dev/null: a regression would
+    // replace it). Making one needs privileges; where it cannot be made, the FIFO and the
+    // folder below stand for every kind of non-regular file.
+    let device = d.path().join("null.png");
+    if Command::new("mknod")
+        .arg(&device)
+        .args(["c", "1", "3"])
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        let o = render_to(&scene, &device);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("null.png: exists and is a device"),
+            "{}",
+            stderr(&o)
+        );
+        let meta = std::fs::symlink_metadata(&device).expect("the device is still there");
+        assert!(std::os::unix::fs::FileTypeExt::is_char_device(&meta.file_type()));
+    }
     let fifo = d.path().join("fifo.png");
     assert!(Command::new("mkfifo").arg(&fifo).status().expect("mkfifo").success());
     let o = run_within(
@@ -338,7 +352,7 @@ fn temporary_files_are_removed_on_sigterm_and_sigint() {
         "--backend",
         "cpu",
         "--size",
-        "8192x4096",
+        "8192x1464",
     ];
     let status = stopped_render(&args, d.path(), "-TERM");
     assert_eq!(status.code(), Some(143), "{status:?}");
@@ -356,7 +370,7 @@ fn temporary_files_are_removed_on_sigterm_and_sigint() {
         "--backend",
         "cpu",
         "--size",
-        "6000x6000",
+        "3464x3464",
     ];
     let status = stopped_render(&args, &folder, "-INT");
     assert_eq!(status.code(), Some(130), "{status:?}");
@@ -493,4 +507,47 @@ fn eval_refuses_more_points_times_lights_than_its_bound() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("15626 points × 64 lights"), "{}", stderr(&o));
     assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn an_obj_past_the_triangle_or_polygon_limit_is_refused_before_it_is_built() {
+    let d = tempfile::tempdir().expect("tempdir");
+    let tris = lightlab::mesh::MAX_TRIANGLES + 1;
+    write(
+        d.path(),
+        "many.obj",
+        &format!("v 0 0 0\nv 1 0 0\nv 0 1 0\n{}", "f 1 2 3\n".repeat(tris)),
+    );
+    let verts = lightlab::mesh::MAX_FACE_VERTICES + 1;
+    let mut poly = String::new();
+    for i in 0..verts {
+        let t = i as f64 / verts as f64 * std::f64::consts::TAU;
+        poly += &format!("v {} {} 0\n", t.cos(), t.sin());
+    }
+    poly += "f";
+    for i in 1..=verts {
+        poly += &format!(" {i}");
+    }
+    write(d.path(), "poly.obj", &(poly + "\n"));
+    for (obj, want) in [
+        ("many.obj", format!("{tris} triangles; at most {}", tris - 1)),
+        (
+            "poly.obj",
+            format!(
+                "poly.obj:{}: a face of {verts} vertices; at most {}",
+                verts + 1,
+                verts - 1
+            ),
+        ),
+    ] {
+        let scene = write(
+            d.path(),
+            "s.toml",
+            &SCENE.replace("shape = \"sphere\"\ndetail = 8", &format!("obj = \"{obj}\"")),
+        );
+        let out = d.path().join("o.png");
+        let o = run(&["render", s(&scene), "-o", s(&out), "--backend", "cpu", "--size", "8x8"]);
+        assert_eq!(o.status.code(), Some(1), "{obj}: {}", stderr(&o));
+        assert!(stderr(&o).contains(&want), "{}", stderr(&o));
+    }
 }
