@@ -339,7 +339,8 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
                 .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
             if a.verbose {
                 let line = format!(
-                    "lightlab: {name}: {} triangles, {:.1} ms",
+                    "lightlab: {}: {} triangles, {:.1} ms",
+                    lightlab::text::escape(&name),
                     mesh.triangle_count(),
                     t0.elapsed().as_secs_f64() * 1e3
                 );
@@ -407,7 +408,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
                     } else {
                         format!(" and {}", others.join(", "))
                     },
-                    out.display()
+                    lightlab::text::path(out)
                 );
             }
             Ok(ExitCode::SUCCESS)

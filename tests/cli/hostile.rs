@@ -56,7 +56,7 @@ fn assert_printable(o: &Output) {
         let text = String::from_utf8_lossy(bytes);
         let bad: Vec<char> = text
             .chars()
-            .filter(|&c| (c.is_control() && c != '\n') || lightlab::text::is_unsafe(c) && c != '\n')
+            .filter(|&c| c != '\n' && lightlab::text::is_unsafe(c))
             .collect();
         assert!(bad.is_empty(), "raw {bad:?} on {name}: {text:?}");
     }
