@@ -114,8 +114,9 @@ fn own_setting_errors_are_clear_and_write_nothing() {
     assert!(err.contains("broken.toml") && err.contains("shininess"), "{err}");
     assert!(o.stdout.is_empty(), "every scene is checked before any is timed");
 
+    // A usage error: status 1, as every error (2 is only "compared and failed").
     let o = run(&["bench", "--json", &scene("three-lights.toml")]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--own-setting"));
 
     for (flag, value, says) in [("--frames", "0", "out of range"), ("--size", "0x10", "out of range")] {
