@@ -6,7 +6,8 @@
 //! `docs/architecture.md` draws them): `app` (the explorer) → `bench` → `gpu`, `grade`,
 //! `readout` → `cpu`, `gl_code` → `mesh`, `lesson`, `fields` → `scene` → `output`, `compare`
 //! → `files` (other people's files read with limits, and the
-//! shipped content) → `shading` (the model). The `lightlab` command (`main.rs`, `cli`) stands on top.
+//! shipped content) → `shading` (the model) and `text` (what a file holds, made safe
+//! to print). The `lightlab` command (`main.rs`, `cli`) stands on top.
 
 #[cfg(feature = "app")]
 pub mod app;
@@ -26,3 +27,4 @@ pub mod output;
 pub mod readout;
 pub mod scene;
 pub mod shading;
+pub mod text;

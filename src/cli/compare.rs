@@ -24,38 +24,65 @@ pub struct CompareArgs {
     #[arg(long)]
     pub max_diff: Option<u8>,
     /// Fail when the RMSE (8-bit steps) exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_limit)]
     pub max_rmse: Option<f64>,
     /// Fail when more than this share (0..1) of pixels is more than 1 step off.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_share_over_1: Option<f64>,
     /// Fail when more than this share (0..1) of pixels is more than 4 steps off.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_share_over_4: Option<f64>,
     /// Fail when the mean FLIP error exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_mean: Option<f64>,
     /// Fail when the 95th percentile of FLIP exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_p95: Option<f64>,
     /// Fail when the 99th percentile of FLIP exceeds this.
-    #[arg(long)]
+    #[arg(long, value_parser = super::parse_unit_limit)]
     pub max_flip_p99: Option<f64>,
 }
 
-/// Largest PNG file read, bytes: a 40-megapixel RGBA image (the most `render` writes) stored
-/// without compression, and room for its chunk headers.
-pub const MAX_PNG_BYTES: u64 = 4 * 40_000_000 + 16 * 1024 * 1024;
+/// Largest PNG file read, bytes: an RGBA image of [`super::MAX_PIXELS`] stored without
+/// compression, and room for its chunk headers.
+pub const MAX_PNG_BYTES: u64 = 4 * super::MAX_PIXELS + 16 * 1024 * 1024;
 
-fn read(path: &Path) -> anyhow::Result<image::RgbImage> {
+/// An image file's bytes (a regular file of at most [`MAX_PNG_BYTES`]) and its width and
+/// height from its header, refused past `render`'s size limits ([`super::MAX_SIDE`] a side,
+/// [`super::MAX_PIXELS`] in all) before any pixel is decoded.
+fn checked(path: &Path) -> anyhow::Result<Vec<u8>> {
     let bytes = lightlab::files::read_bounded(path, MAX_PNG_BYTES, "image")?;
-    let img = image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
+    let (w, h) = image::ImageReader::with_format(std::io::Cursor::new(&bytes), image::ImageFormat::Png)
+        .into_dimensions()
+        .with_context(|| format!("{}: cannot read the image", path.display()))?;
+    let pixels = w as u64 * h as u64;
+    if w > super::MAX_SIDE || h > super::MAX_SIDE || pixels > super::MAX_PIXELS {
+        anyhow::bail!(
+            "{}: the image is {w}x{h} ({pixels} pixels); compare takes at most {} a side and {} pixels in all",
+            path.display(),
+            super::MAX_SIDE,
+            super::MAX_PIXELS
+        );
+    }
+    Ok(bytes)
+}
+
+/// Decodes an image [`checked`] has read.
+fn decode(path: &Path, bytes: &[u8]) -> anyhow::Result<image::RgbImage> {
+    let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
         .with_context(|| format!("{}: cannot read the image", path.display()))?;
     Ok(img.to_rgb8())
 }
 
 pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
-    let (r, t) = (read(&a.reference)?, read(&a.test)?);
+    // Both headers first: an image too large for the memory budget is refused before either
+    // is decoded.
+    let (r_bytes, t_bytes) = (checked(&a.reference)?, checked(&a.test)?);
+    if let Some(d) = &a.diff {
+        super::check_output(d, &[&a.reference, &a.test])?;
+    }
+    let (r, t) = (decode(&a.reference, &r_bytes)?, decode(&a.test, &t_bytes)?);
+    drop((r_bytes, t_bytes));
     let c = compare(&r, &t)
         .with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;
     let limits = Thresholds {

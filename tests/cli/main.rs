@@ -6,5 +6,6 @@ mod commands;
 mod confinement;
 mod grade;
 mod handouts;
+mod hostile;
 mod light_space;
 mod shipped;
