@@ -445,6 +445,26 @@ impl App {
     }
 }
 
+/// lightlab's icon, 256×256 px: the lit sphere of `assets/icon/icon.toml` as the f64 CPU
+/// renderer draws it (`scripts/make-icons.sh`), compiled into the binary.
+pub const ICON_PNG: &[u8] = include_bytes!("../../assets/icon/hicolor/256x256/apps/lightlab.png");
+
+/// The window icon: [`ICON_PNG`] decoded to RGBA. Should the PNG not decode, an empty icon, which
+/// leaves the window with the platform's default icon.
+pub fn window_icon() -> egui::IconData {
+    match image::load_from_memory_with_format(ICON_PNG, image::ImageFormat::Png) {
+        Ok(img) => {
+            let rgba = img.into_rgba8();
+            egui::IconData {
+                width: rgba.width(),
+                height: rgba.height(),
+                rgba: rgba.into_raw(),
+            }
+        }
+        Err(_) => egui::IconData::default(),
+    }
+}
+
 /// Opens the explorer window (1280×800, wgpu renderer on eframe's device).
 ///
 /// Environment: `LIGHTLAB_FRESH=1` neither restores nor stores the state; `LIGHTLAB_BENCH_FRAMES=N`
@@ -460,7 +480,8 @@ pub fn run() -> eframe::Result {
         viewport: egui::ViewportBuilder::default()
             .with_title("lightlab — the classic illumination model")
             .with_inner_size([1280.0, 800.0])
-            .with_min_inner_size([800.0, 560.0]),
+            .with_min_inner_size([800.0, 560.0])
+            .with_icon(window_icon()),
         // The screen view shows the renderer's own 8-bit values (what `lightlab render` stores
         // in a PNG and the instruments quote), not values dithered by ±½ step.
         dithering: false,

@@ -30,6 +30,7 @@ mod bench;
 mod code;
 mod compare;
 mod eval;
+mod generate;
 mod grade;
 mod handout;
 mod render;
@@ -41,7 +42,15 @@ use clap::{Parser, Subcommand, ValueEnum};
 /// lightlab — explore the classic illumination model (ambient, diffuse, specular, attenuation,
 /// spotlights; textbook and OpenGL 1.x) interactively or headless.
 #[derive(Parser, Debug)]
-#[command(version, about, long_about = None)]
+#[command(
+    version,
+    about,
+    long_about = "Explore the classic illumination model (ambient, Lambert diffuse, Phong specular, \
+attenuation, spotlights; the textbook form and OpenGL 1.x) interactively and headless.\n\n\
+With no command, lightlab opens the explorer: a window with the lit scene, every term of the model \
+at the pixel under the pointer, and the OpenGL 1.x code of the scene. The commands render, evaluate, \
+compare and grade scene files without a display."
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -61,6 +70,9 @@ pub enum Command {
     Grade(grade::GradeArgs),
     /// Measure frame time and error against the f64 reference for each speed/accuracy setting.
     Bench(bench::BenchArgs),
+    /// Write man pages or shell completions generated from these definitions (for packaging).
+    #[command(hide = true)]
+    Generate(generate::GenerateArgs),
 }
 
 /// Which renderer draws the image.
@@ -120,5 +132,6 @@ pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Grade(a)) => grade::run(a),
+        Some(Command::Generate(a)) => generate::run(a),
     }
 }

@@ -5,3 +5,4 @@ mod commands;
 mod grade;
 mod handouts;
 mod light_space;
+mod packaging;
