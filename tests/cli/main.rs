@@ -8,4 +8,5 @@ mod grade;
 mod handouts;
 mod hostile;
 mod light_space;
+mod packaging;
 mod shipped;
