@@ -22,9 +22,21 @@ impl App {
         let outcome = match action {
             Action::OpenScene(p) => files::open(&p),
             Action::SaveScene(p) => {
+                let lesson_dir = self.lesson_dir();
+                if let Some(why) = files::read_only_reason(&p, lesson_dir.as_deref()) {
+                    self.save_own_copy(&p, &why);
+                    return Ok(());
+                }
+                if p.starts_with(&self.run.own_dir)
+                    && let Some(dir) = p.parent()
+                {
+                    // The user's own folder is made on the first save into it.
+                    let _ = std::fs::create_dir_all(dir);
+                }
                 let o = files::save(&self.state.scene, &p);
                 if matches!(o, Outcome::Done(_)) {
                     self.state.scene_path = p.display().to_string();
+                    self.run.saved_scene = Some(self.state.scene.clone());
                 }
                 o
             }
@@ -69,8 +81,16 @@ impl App {
                 self.state.samples = samples;
                 return Ok(());
             }
-            Action::OpenLesson(p) => self.lesson.open(&p, ctx),
-            Action::OpenShippedLesson => self.lesson.open_shipped(ctx),
+            Action::OpenLesson(p) => {
+                let o = self.lesson.open(&p, ctx);
+                self.lesson_opened(&o);
+                o
+            }
+            Action::OpenShippedLesson => {
+                let o = self.lesson.open_shipped(ctx);
+                self.lesson_opened(&o);
+                o
+            }
             Action::CloseLesson => {
                 self.close_lesson();
                 return Ok(());
@@ -129,7 +149,66 @@ impl App {
             }
             Action::Status(s) => Outcome::Done(s),
         };
-        self.take(outcome)
+        let r = self.take(outcome);
+        self.state.lesson = self.lesson.place();
+        r
+    }
+
+    /// A lesson that opened shows its step in the left column's Step tab.
+    fn lesson_opened(&mut self, o: &Outcome) {
+        if matches!(o, Outcome::Opened(_) | Outcome::Done(_)) && self.lesson.session.is_some() {
+            self.state.tab = super::Tab::Lesson;
+        }
+    }
+
+    /// Whether the scene holds work that replacing it would lose: changed since it was
+    /// opened, and not saved as it is.
+    fn edited(&self) -> bool {
+        self.state.scene != self.state.home_scene && self.run.saved_scene.as_ref() != Some(&self.state.scene)
+    }
+
+    /// The open lesson's folder.
+    fn lesson_dir(&self) -> Option<std::path::PathBuf> {
+        let s = self.lesson.session.as_ref()?;
+        s.lesson.file.parent().map(Path::to_path_buf)
+    }
+
+    /// Save on a file that is not the user's (`why` says whose): nothing is written there.
+    /// In a real window the system's Save as… dialog opens in the user's own folder
+    /// ([`files::own_dir`]); elsewhere, or where no dialog service runs, the files tab's path
+    /// becomes the user's own copy and the status line says how to save it.
+    fn save_own_copy(&mut self, p: &Path, why: &str) {
+        let lesson = self
+            .lesson
+            .session
+            .as_ref()
+            .and_then(|s| s.lesson.file.parent()?.file_name())
+            .map(|n| n.to_string_lossy().into_owned());
+        let copy = files::own_copy(&self.run.own_dir, p, lesson.as_deref());
+        self.state.scene_path = copy.display().to_string();
+        if self.run.real_window {
+            if let Some(dir) = copy.parent() {
+                let _ = std::fs::create_dir_all(dir);
+            }
+            let mut d = rfd::FileDialog::new()
+                .add_filter("lightlab scene", &["toml"])
+                .set_title("Save your copy of the scene");
+            if let Some(dir) = copy.parent() {
+                d = d.set_directory(dir);
+            }
+            if let Some(name) = copy.file_name() {
+                d = d.set_file_name(name.to_string_lossy());
+            }
+            if let Some(to) = d.save_file() {
+                // The dialog may be steered back into the lesson: that is refused the same way.
+                let _ = self.apply(Action::SaveScene(to));
+                return;
+            }
+        }
+        self.status = format!(
+            "Not saved: {why}. Save again to keep your copy in {}, or use Save as…",
+            copy.display()
+        );
     }
 
     /// Applies what an operation came to.
@@ -166,17 +245,33 @@ impl App {
         }
     }
 
-    /// Replaces the scene (and what `r` resets to) with `scene`, called `name`: one undo step.
+    /// Replaces the scene (and what `r` resets to) with `scene`, called `name`: one undo step,
+    /// the lesson and step shown with it. An edited scene replaced so is announced, with Undo
+    /// (see [`super::notice`]).
     fn set_scene(&mut self, scene: Scene, name: &str) {
+        let edited = self.edited() && self.state.scene != scene;
+        // The lesson and step shown before (the lesson part has already moved on).
+        let before = self.state.lesson.clone();
         self.history.checkpoint(&self.state);
         self.state.load_scene(scene, name);
+        self.state.lesson = self.lesson.place();
         self.history.checkpoint(&self.state);
         self.command.edit = None;
         self.world.drag = None;
+        if edited {
+            let what = match self.lesson.session.as_ref() {
+                Some(s) if self.state.lesson != before => {
+                    format!("Step {} of \"{}\" is shown", s.index + 1, s.lesson.title)
+                }
+                _ => format!("Opened {name}"),
+            };
+            self.notice.replaced(what, self.state.scene.clone());
+        }
     }
 
     /// Resets the scene to the one last opened (the default scene at first).
     fn reset(&mut self) {
+        let edited = self.edited();
         self.history.checkpoint(&self.state);
         // In an exercise: its start, whatever scene was opened since.
         self.state.scene = match self.exercise.locks() {
@@ -187,6 +282,10 @@ impl App {
         self.history.checkpoint(&self.state);
         self.command.edit = None;
         self.status = format!("Reset to {} (Ctrl+Z undoes)", self.state.scene_name);
+        if self.history.can_undo(&self.state) && edited {
+            let what = format!("Reset to {}", self.state.scene_name);
+            self.notice.replaced(what, self.state.scene.clone());
+        }
     }
 
     /// Goes back to the scene before the last change (Ctrl+Z); says so on the status line.
@@ -202,11 +301,47 @@ impl App {
     }
 
     fn after_history(&mut self, done: bool, yes: &str, no: &str) {
+        self.status = if done { yes } else { no }.to_string();
         if done {
             self.command.edit = None;
             self.world.drag = None;
+            self.notice.replaced = None;
+            self.follow_history_lesson();
         }
-        self.status = if done { yes } else { no }.to_string();
+    }
+
+    /// After undo or redo: the lesson and step shown become those of the restored point
+    /// (`state.lesson`), the scene left as restored.
+    fn follow_history_lesson(&mut self) {
+        let want = self.state.lesson.clone();
+        if want == self.lesson.place() {
+            return;
+        }
+        match want {
+            None => {
+                self.lesson.close();
+                if self.lesson.presenting {
+                    self.present(false);
+                }
+                self.status = "Undone: the lesson is closed, as it was".into();
+            }
+            Some(place) => {
+                let same = self.lesson.session.as_mut().filter(|s| s.path == place.path);
+                if let Some(s) = same {
+                    s.index = place.step.min(s.lesson.len().saturating_sub(1));
+                    self.status = format!("Back at step {} with its scene as it was", s.index + 1);
+                } else {
+                    match self.lesson.reopen(place, self.run.ctx.as_ref()) {
+                        Ok(s) => self.status = s,
+                        Err(s) => {
+                            self.lesson.close();
+                            self.status = s;
+                        }
+                    }
+                }
+            }
+        }
+        self.state.lesson = self.lesson.place();
     }
 
     /// Enters or leaves presentation mode (full screen in a real window).
@@ -240,7 +375,10 @@ impl App {
     pub(super) fn reopen_lesson(&mut self) {
         let Some(place) = self.state.lesson.clone() else { return };
         match self.lesson.reopen(place, self.run.ctx.as_ref()) {
-            Ok(s) => self.status = s,
+            Ok(s) => {
+                self.status = s;
+                self.state.tab = super::Tab::Lesson;
+            }
             Err(s) => {
                 self.state.lesson = None;
                 self.status = s;

@@ -11,12 +11,15 @@ use super::{layout, theme};
 use crate::shading::Model;
 
 /// Draws the top bar. It edits the view toggles, the model and the UI scale in `state`
-/// directly, and whether the instruments are open; the rest it returns.
+/// directly, and whether the instruments are open; the rest it returns. `command_hidden` is
+/// what the screen view said last frame about a command view left out for lack of room: the
+/// Command button then reads "Command (hidden)" and its tip says why.
 pub fn top_bar(
     ui: &mut egui::Ui,
     state: &mut UiState,
     instruments_open: &mut bool,
     lesson: &mut LessonView,
+    command_hidden: Option<&str>,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
     egui::Panel::top("top-bar").show(ui, |ui| {
@@ -57,8 +60,16 @@ pub fn top_bar(
                 .on_hover_text("The lit object (key 1)");
             ui.toggle_value(&mut v.world, "World")
                 .on_hover_text("The scene from outside: camera, lights, axes (key 2)");
-            ui.toggle_value(&mut v.command, "Command")
-                .on_hover_text("The settings as code; drag the numbers (key 3)");
+            match command_hidden {
+                Some(why) if v.command => {
+                    let text = RichText::new("Command (hidden)").color(ui.visuals().weak_text_color());
+                    ui.toggle_value(&mut v.command, text).on_hover_text(why);
+                }
+                _ => {
+                    ui.toggle_value(&mut v.command, "Command")
+                        .on_hover_text("The settings as code; drag the numbers (key 3)");
+                }
+            }
             ui.toggle_value(instruments_open, "Instruments")
                 .on_hover_text("Pixel inspector, plots, term views, over-range view and comparison");
             if !v.screen && !v.world && !v.command {

@@ -14,6 +14,35 @@ use crate::grade::{self, Grade};
 use crate::lesson::{Exercise, FieldPath, Step};
 use crate::scene::Scene;
 
+/// Which part of an exercise [`ExerciseView::show`] draws.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// The target's and the student's images (kept in view above the step's scrolled text).
+    Images,
+    /// The score, "Solved" or the hints, the free fields and Reset (scrolled with the text).
+    Score,
+}
+
+/// What a figure of the score measures, in words (shown on hover).
+pub fn explain_figure(name: &str) -> &'static str {
+    match name {
+        "max_diff" => {
+            "The largest difference between the two images at any one pixel and colour channel, in 8-bit steps (0 to 255): 0 means no pixel differs at all."
+        }
+        "rmse" => {
+            "Root-mean-square difference over every pixel and channel, in 8-bit steps: a typical pixel's difference, large errors weighing more."
+        }
+        "share_over_1" => "The share of pixels (0 to 1) with some channel more than 1 step off.",
+        "share_over_4" => "The share of pixels (0 to 1) with some channel more than 4 steps off.",
+        "flip_mean" => {
+            "NVIDIA's FLIP: how different the images look to a viewer, averaged over the image (0: identical, 1: as different as can be)."
+        }
+        "flip_p95" => "FLIP's per-pixel difference that 95 % of the pixels stay under (0 to 1).",
+        "flip_p99" => "FLIP's per-pixel difference that 99 % of the pixels stay under (0 to 1).",
+        _ => "A figure of the comparison between your image and the target's.",
+    }
+}
+
 /// The colour of "Solved".
 const SOLVED: Color32 = Color32::from_rgb(90, 200, 110);
 /// The colour of a figure past its limit.
@@ -140,23 +169,39 @@ impl ExerciseView {
         });
     }
 
-    /// Draws the exercise (nothing when the step has none): the two images side by side, the
-    /// score, "Solved" or the hints, the free fields and Reset. `scene` is the student's;
-    /// `scale` the text scale (presentation mode is larger). Returns Reset when pressed.
-    pub fn show(&mut self, ui: &mut Ui, scene: &Scene, scale: f32) -> Option<Action> {
+    /// Draws `part` of the exercise (nothing when the step has none): the two images side by
+    /// side ([`Part::Images`], kept in view above the scrolled text), or the score, "Solved"
+    /// with the next step or the hints, the free fields and Reset ([`Part::Score`]). `scene`
+    /// is the student's; `scale` the text scale (presentation mode is larger); `has_next`
+    /// whether the lesson has a step after this one. Returns Reset or Next when pressed.
+    pub fn show(&mut self, ui: &mut Ui, scene: &Scene, scale: f32, part: Part, has_next: bool) -> Option<Action> {
         self.score(scene);
-        let a = self.active.as_mut()?;
-        let mut action = None;
+        match part {
+            Part::Images => {
+                self.images(ui, scale);
+                None
+            }
+            Part::Score => self.score_part(ui, scale, has_next),
+        }
+    }
+
+    fn images(&mut self, ui: &mut Ui, scale: f32) {
+        let Some(a) = self.active.as_mut() else { return };
         ui.add_space(6.0 * scale);
         ui.label(
             RichText::new("Exercise: match the target")
                 .size(17.0 * scale)
                 .strong()
                 .color(theme::ACCENT),
-        );
+        )
+        .on_hover_text("Change the free fields until your image is close enough to the target's by every figure below");
         let [w, h] = a.exercise.size;
         let gap = 8.0;
-        let side = ((ui.available_width() - gap) / 2.0).min(w as f32 * scale).max(32.0);
+        // At most about a fifth of the height left, so that the text below keeps its room.
+        let side = ((ui.available_width() - gap) / 2.0)
+            .min(w as f32 * scale)
+            .min(ui.available_height() * 0.22)
+            .max(32.0);
         let shown = egui::vec2(side, side * h as f32 / w as f32);
         let target_tex = match &a.target {
             Ok(img) => Some(
@@ -186,6 +231,11 @@ impl ExerciseView {
                 });
             }
         });
+    }
+
+    fn score_part(&mut self, ui: &mut Ui, scale: f32, has_next: bool) -> Option<Action> {
+        let a = self.active.as_mut()?;
+        let mut action = None;
         if let Some(s) = &a.scored {
             match &s.grade {
                 Ok(g) => score_table(ui, g, scale),
@@ -195,7 +245,17 @@ impl ExerciseView {
             }
             let passed = s.grade.as_ref().is_ok_and(Grade::passed);
             if passed {
-                ui.label(RichText::new("Solved").size(20.0 * scale).strong().color(SOLVED));
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(RichText::new("Solved").size(20.0 * scale).strong().color(SOLVED));
+                    if has_next
+                        && ui
+                            .button(RichText::new("Next step →").size(15.0 * scale))
+                            .on_hover_text("On to the next step (→ or PageDown)")
+                            .clicked()
+                    {
+                        action = Some(Action::Step(crate::app::action::StepMove::Next));
+                    }
+                });
             } else {
                 ui.label(RichText::new("Not yet").size(15.0 * scale).strong().color(OVER));
                 for hint in &s.hints {
@@ -231,8 +291,17 @@ fn score_table(ui: &mut Ui, g: &Grade, scale: f32) {
         .spacing([12.0, 2.0])
         .show(ui, |ui| {
             let size = 13.0 * scale;
-            for h in ["figure", "yours", "limit", ""] {
-                ui.label(RichText::new(h).size(size).color(ui.visuals().weak_text_color()));
+            let tips = [
+                "Each figure compares your image with the target's (hover one for what it measures)",
+                "Your image's figure",
+                "The most it may be for the exercise to count as solved",
+                "",
+            ];
+            for (h, tip) in ["figure", "yours", "limit", ""].into_iter().zip(tips) {
+                let l = ui.label(RichText::new(h).size(size).color(ui.visuals().weak_text_color()));
+                if !tip.is_empty() {
+                    l.on_hover_text(tip);
+                }
             }
             ui.end_row();
             for c in &g.checks {
@@ -243,9 +312,13 @@ fn score_table(ui: &mut Ui, g: &Grade, scale: f32) {
                         format!("{v:.4}")
                     }
                 };
-                ui.label(RichText::new(c.name).size(size).monospace());
-                ui.label(RichText::new(fmt(c.value)).size(size).monospace());
-                ui.label(RichText::new(fmt(c.limit)).size(size).monospace());
+                let why = explain_figure(c.name);
+                ui.label(RichText::new(c.name).size(size).monospace())
+                    .on_hover_text(why);
+                ui.label(RichText::new(fmt(c.value)).size(size).monospace())
+                    .on_hover_text(why);
+                ui.label(RichText::new(fmt(c.limit)).size(size).monospace())
+                    .on_hover_text(why);
                 if c.passed() {
                     ui.label(RichText::new("ok").size(size).color(SOLVED));
                 } else {

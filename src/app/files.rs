@@ -126,3 +126,60 @@ pub fn export_png(
         Err(e) => Outcome::Failed(format!("Export failed: {e}")),
     }
 }
+
+/// The folder where the explorer offers to keep the user's own copies of lesson and shipped
+/// scenes: `lightlab` in the home folder (`HOME`, or `USERPROFILE` on Windows), else in the
+/// current folder.
+pub fn own_dir() -> PathBuf {
+    std::env::var_os("HOME")
+        .or_else(|| std::env::var_os("USERPROFILE"))
+        .map(PathBuf::from)
+        .filter(|p| p.is_absolute())
+        .or_else(|| std::env::current_dir().ok())
+        .unwrap_or_default()
+        .join("lightlab")
+}
+
+/// `path` made absolute with its links resolved as far as it exists (a file not written yet
+/// is resolved through its folder).
+fn resolved(path: &Path) -> PathBuf {
+    if let Ok(p) = path.canonicalize() {
+        return p;
+    }
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    match (abs.parent(), abs.file_name()) {
+        (Some(dir), Some(name)) => dir.canonicalize().map(|d| d.join(name)).unwrap_or(abs),
+        _ => abs,
+    }
+}
+
+/// Why saving to `path` would overwrite something that is not the user's: a file of the open
+/// lesson (its folder is `lesson_dir`) or of the content shipped with lightlab (its lessons
+/// and scenes). `None` when `path` is the user's to write.
+pub fn read_only_reason(path: &Path, lesson_dir: Option<&Path>) -> Option<String> {
+    let p = resolved(path);
+    let inside = |dir: &Path| dir.canonicalize().is_ok_and(|d| p.starts_with(d));
+    if let Some(dir) = lesson_dir
+        && inside(dir)
+    {
+        return Some(format!("{} belongs to the open lesson", path.display()));
+    }
+    let shipped = [crate::lesson::shipped_dir(), scenes_dir()];
+    if shipped.iter().any(|d| inside(d)) {
+        return Some(format!("{} is shipped with lightlab", path.display()));
+    }
+    None
+}
+
+/// Where the user's own copy of the lesson or shipped file `path` goes: the same file name in
+/// `own` (see [`own_dir`]), in a folder named after the lesson when there is one.
+pub fn own_copy(own: &Path, path: &Path, lesson: Option<&str>) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_else(|| "scene.toml".into());
+    match lesson.filter(|l| !l.is_empty()) {
+        Some(l) => own.join(l).join(name),
+        None => own.join(name),
+    }
+}

@@ -3,7 +3,7 @@
 use egui::{Align2, RichText};
 
 /// Shortcut, meaning.
-pub const SHORTCUTS: [(&str, &str); 15] = [
+pub const SHORTCUTS: [(&str, &str); 16] = [
     ("F1  or  ?", "show / hide this help"),
     (
         "r",
@@ -30,6 +30,10 @@ pub const SHORTCUTS: [(&str, &str); 15] = [
     (
         "Command view",
         "press a number and drag up/down to change it · double-click: its default",
+    ),
+    (
+        "Tab  ↑ ↓  Enter",
+        "command view: Tab to a number, ↑ ↓ by Nate's steps, Enter: type it in",
     ),
     (
         "Right/PageDown  Left/PageUp",

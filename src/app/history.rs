@@ -1,11 +1,13 @@
 //! Undo and redo of the scene (Ctrl+Z; Ctrl+Shift+Z or Ctrl+Y), kept by egui's
 //! [`Undoer`]: a change becomes an undo point once the scene has stayed put for
 //! [`STABLE_SECONDS`], so one drag of a number or a light is one step. Opening a scene,
-//! a lesson step, Reset and the quality table's Use are steps of their own.
+//! a lesson step, Reset and the quality table's Use are steps of their own. Each point holds
+//! the lesson and step shown with its scene, so that undo never leaves a step's number over
+//! another step's scene.
 
 use egui::util::undoer::{Settings, Undoer};
 
-use super::state::UiState;
+use super::state::{LessonPlace, UiState};
 use crate::scene::Scene;
 
 /// Seconds a scene must stay unchanged before its change becomes an undo point.
@@ -14,12 +16,14 @@ pub const STABLE_SECONDS: f32 = 0.5;
 /// Undo points kept (the oldest are dropped).
 pub const MAX_UNDOS: usize = 200;
 
-/// What one undo point restores: the scene, what `r` resets to, and the scene's name.
+/// What one undo point restores: the scene, what `r` resets to, the scene's name, and the
+/// lesson and step shown with it.
 #[derive(Clone, PartialEq)]
 struct Point {
     scene: Scene,
     home: Scene,
     name: String,
+    lesson: Option<LessonPlace>,
 }
 
 impl Point {
@@ -28,6 +32,7 @@ impl Point {
             scene: state.scene.clone(),
             home: state.home_scene.clone(),
             name: state.scene_name.clone(),
+            lesson: state.lesson.clone(),
         }
     }
 
@@ -36,6 +41,7 @@ impl Point {
         state.home_scene = self.home.clone();
         state.home_camera = self.home.camera;
         state.scene_name = self.name.clone();
+        state.lesson = self.lesson.clone();
         state.selected_light = state.selected_light.min(state.scene.lights.len().saturating_sub(1));
     }
 }

@@ -59,7 +59,8 @@ pub fn read(ctx: &egui::Context, modes: Modes<'_>) -> Vec<Action> {
                 }
             }
         }
-        if i.key_pressed(Key::Escape) {
+        // Esc in a text field leaves the field (egui's), and only that.
+        if !editing && i.key_pressed(Key::Escape) {
             pressed.push(Key::Escape);
         }
         if !typing && !i.modifiers.command && !i.modifiers.alt {

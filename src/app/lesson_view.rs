@@ -8,6 +8,7 @@ use egui::{FontFamily, FontId, RichText, TextStyle, Ui};
 use egui_commonmark::{CommonMarkCache, CommonMarkViewer};
 
 use super::action::{Action, Loaded, Outcome, StepMove};
+use super::exercise_view::Part as ExercisePart;
 use super::state::LessonPlace;
 use super::theme;
 use crate::lesson::{self, Lesson};
@@ -44,6 +45,10 @@ pub struct LessonView {
     pub presenting: bool,
     /// In presentation mode, whether the side panels are shown (Tab or h).
     pub panels_shown: bool,
+    /// Where the step's text (its scrolled part) was drawn last frame.
+    pub text_rect: Option<egui::Rect>,
+    /// The steps (0-based) of the open lesson whose exercise has been solved.
+    pub solved: std::collections::BTreeSet<usize>,
 }
 
 impl LessonView {
@@ -54,6 +59,7 @@ impl LessonView {
         match lesson::load(path) {
             Ok(l) => {
                 let title = printable_status(ctx, &l.title);
+                self.solved.clear();
                 self.session = Some(LessonSession {
                     lesson: l,
                     index: 0,
@@ -115,6 +121,7 @@ impl LessonView {
             Ok(l) => {
                 let index = place.step.min(l.len().saturating_sub(1));
                 let title = printable_status(ctx, &l.title);
+                self.solved.clear();
                 self.session = Some(LessonSession {
                     lesson: l,
                     index,
@@ -137,6 +144,7 @@ impl LessonView {
 
     /// Closes the lesson; true when one was open.
     pub fn close(&mut self) -> bool {
+        self.solved.clear();
         self.session.take().is_some()
     }
 
@@ -182,101 +190,117 @@ impl LessonView {
         })
     }
 
-    /// The lesson panel: step number and title, the text and the "Try this" list, and the
-    /// step buttons; in presentation mode in large type. `graphics_min_width` is what it
-    /// leaves the graphics where it can. `exercise` draws the step's exercise (if any) above
-    /// the text, given the text scale. Returns the button pressed.
-    pub fn panel(
+    /// Presentation mode's lesson panel: the step in large type on the right, taking 45 % of
+    /// the window (420 to 1000 points). `exercise` draws as in [`LessonView::contents`].
+    /// Returns the button pressed.
+    pub fn presentation_panel(
         &mut self,
         ui: &mut Ui,
-        graphics_min_width: f32,
-        exercise: &mut dyn FnMut(&mut Ui, f32) -> Option<Action>,
+        exercise: &mut dyn FnMut(&mut Ui, f32, ExercisePart, bool) -> Option<Action>,
+    ) -> Option<Action> {
+        self.session.as_ref()?;
+        let size = (ui.ctx().content_rect().width() * 0.45).clamp(420.0, 1000.0);
+        egui::Panel::right("lesson-presentation")
+            .resizable(false)
+            .exact_size(size)
+            .show(ui, |ui| self.contents(ui, exercise))
+            .inner
+    }
+
+    /// The step shown: lesson title, step number and title, the text and the "Try this"
+    /// list (scrolled), and the step buttons below; in presentation mode in large type.
+    /// `exercise` draws a part of the step's exercise (if any): its images above the scrolled
+    /// text, its score at the top of it; it is given the text scale and whether a next step
+    /// follows. Returns the button pressed.
+    pub fn contents(
+        &mut self,
+        ui: &mut Ui,
+        exercise: &mut dyn FnMut(&mut Ui, f32, ExercisePart, bool) -> Option<Action>,
     ) -> Option<Action> {
         let s = self.session.as_ref()?;
         let cache = &mut self.markdown;
-        let big = self.presenting;
-        let scale = if big { 1.85 } else { 1.0 };
-        let width = ui.ctx().content_rect().width();
-        // Beside the controls it leaves the graphics their minimum where it can (at a large UI
-        // scale it narrows to 240 points rather than hide them).
-        let room = (ui.available_rect_before_wrap().width() - graphics_min_width).max(240.0);
-        let size = if big {
-            (width * 0.45).clamp(420.0, 1000.0)
-        } else {
-            430.0f32.min(room)
-        };
-        let panel = egui::Panel::right("lesson-panel").resizable(!big).default_size(size);
-        let panel = if big {
-            panel.exact_size(size)
-        } else {
-            panel.size_range(320.0f32.min(room)..=room)
-        };
+        let scale = if self.presenting { 1.85 } else { 1.0 };
+        let step = s.step()?;
         let mut action = None;
-        panel.show(ui, |ui| {
-            let Some(step) = s.step() else { return };
-            let p = |ui: &Ui, t: &str| printable(ui.ctx(), t, &FontFamily::Proportional);
-            ui.add_space(8.0 * scale);
-            ui.label(
-                RichText::new(p(ui, &s.lesson.title))
-                    .size(13.0 * scale)
-                    .color(ui.visuals().weak_text_color()),
-            );
+        let p = |ui: &Ui, t: &str| printable(ui.ctx(), t, &FontFamily::Proportional);
+        ui.add_space(8.0 * scale);
+        ui.label(
+            RichText::new(p(ui, &s.lesson.title))
+                .size(13.0 * scale)
+                .color(ui.visuals().weak_text_color()),
+        );
+        ui.horizontal(|ui| {
             ui.label(
                 RichText::new(format!("Step {} of {}", s.index + 1, s.lesson.len()))
                     .size(14.0 * scale)
                     .color(theme::ACCENT),
             );
-            ui.add_space(2.0 * scale);
-            ui.label(RichText::new(p(ui, &step.title)).size(22.0 * scale).strong());
-            ui.separator();
-            // The buttons below take two rows on a narrow panel (see the wrap there).
-            let rows = if ui.available_width() < 300.0 * scale { 2.0 } else { 1.0 };
-            let nav_h = 36.0 * scale * rows;
-            egui::ScrollArea::vertical()
-                .auto_shrink([false, false])
-                .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
-                .show(ui, |ui| {
-                    if let Some(a) = exercise(ui, scale) {
-                        action = Some(a);
-                    }
-                    markdown(ui, cache, &step.text, 15.0 * scale);
-                    if !step.try_this.is_empty() {
-                        ui.add_space(10.0 * scale);
-                        ui.label(
-                            RichText::new("Try this")
-                                .size(17.0 * scale)
-                                .strong()
-                                .color(theme::ACCENT),
-                        );
-                        let list: String = step.try_this.iter().map(|t| format!("- {t}\n")).collect();
-                        markdown(ui, cache, &list, 15.0 * scale);
-                    }
-                });
-            ui.separator();
-            ui.horizontal_wrapped(|ui| {
-                let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
-                if ui
-                    .add_enabled(s.index > 0, b("← Previous"))
-                    .on_hover_text("Previous step (← or PageUp)")
-                    .clicked()
-                {
-                    action = Some(Action::Step(StepMove::Previous));
+            if self.solved.contains(&s.index) {
+                ui.label(
+                    RichText::new("solved")
+                        .size(14.0 * scale)
+                        .strong()
+                        .color(egui::Color32::from_rgb(90, 200, 110)),
+                )
+                .on_hover_text("This step's exercise is solved");
+            }
+        });
+        ui.add_space(2.0 * scale);
+        ui.label(RichText::new(p(ui, &step.title)).size(22.0 * scale).strong());
+        ui.separator();
+        // The buttons below take two rows on a narrow panel (see the wrap there).
+        let rows = if ui.available_width() < 300.0 * scale { 2.0 } else { 1.0 };
+        let nav_h = 36.0 * scale * rows;
+        let has_next = s.index + 1 < s.lesson.len();
+        // An exercise's two images stay in view above the scrolled text.
+        if let Some(a) = exercise(ui, scale, ExercisePart::Images, has_next) {
+            action = Some(a);
+        }
+        let text = egui::ScrollArea::vertical()
+            .auto_shrink([false, false])
+            .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
+            .show(ui, |ui| {
+                if let Some(a) = exercise(ui, scale, ExercisePart::Score, has_next) {
+                    action = Some(a);
                 }
-                if ui
-                    .add_enabled(s.index + 1 < s.lesson.len(), b("Next →"))
-                    .on_hover_text("Next step (→ or PageDown)")
-                    .clicked()
-                {
-                    action = Some(Action::Step(StepMove::Next));
-                }
-                if super::layout::row_end(ui, 120.0 * scale, |ui, _| {
-                    ui.add(b("Close lesson"))
-                        .on_hover_text("Close the lesson (Esc)")
-                        .clicked()
-                }) {
-                    action = Some(Action::CloseLesson);
+                markdown(ui, cache, &step.text, 15.0 * scale);
+                if !step.try_this.is_empty() {
+                    ui.add_space(10.0 * scale);
+                    ui.label(
+                        RichText::new("Try this")
+                            .size(17.0 * scale)
+                            .strong()
+                            .color(theme::ACCENT),
+                    );
+                    let list: String = step.try_this.iter().map(|t| format!("- {t}\n")).collect();
+                    markdown(ui, cache, &list, 15.0 * scale);
                 }
             });
+        self.text_rect = Some(text.inner_rect);
+        ui.separator();
+        ui.horizontal_wrapped(|ui| {
+            let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));
+            if ui
+                .add_enabled(s.index > 0, b("← Previous"))
+                .on_hover_text("Previous step (← or PageUp)")
+                .clicked()
+            {
+                action = Some(Action::Step(StepMove::Previous));
+            }
+            if ui
+                .add_enabled(s.index + 1 < s.lesson.len(), b("Next →"))
+                .on_hover_text("Next step (→ or PageDown)")
+                .clicked()
+            {
+                action = Some(Action::Step(StepMove::Next));
+            }
+            if super::layout::row_end(ui, 120.0 * scale, |ui, _| {
+                ui.add(b("Close lesson"))
+                    .on_hover_text("Close the lesson (Esc)")
+                    .clicked()
+            }) {
+                action = Some(Action::CloseLesson);
+            }
         });
         action
     }

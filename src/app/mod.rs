@@ -27,6 +27,7 @@ pub mod lesson_view;
 pub mod locks;
 pub mod mesh_overlay;
 mod meshes;
+pub mod notice;
 pub mod occlusion;
 pub mod overlays;
 pub mod panels;
@@ -44,6 +45,7 @@ pub use action::{Action, StepMove};
 pub use cells::{Spec, find as find_cell, rows as cell_rows};
 pub use fields::Field;
 pub use files::{SHIPPED, scenes_dir, shipped};
+pub use help::SHORTCUTS as HELP_SHORTCUTS;
 pub use lesson_view::{LessonSession, LessonView};
 pub use state::{LessonPlace, Tab, UiState, Views};
 
@@ -85,6 +87,8 @@ pub struct App {
     pub overlays: overlays::Overlays,
     /// The status bar.
     pub status_bar: bars::StatusBar,
+    /// What says an edited scene was replaced, with Undo.
+    pub notice: notice::Notice,
     /// PNG export of what is on screen (world view, inspector, plots).
     shots: shots::Shots,
     /// How this run goes: frames drawn, the UI scale applied, what is stored.
@@ -106,6 +110,13 @@ pub struct Run {
     bench: Option<frame_bench::FrameBench>,
     /// Reopen the saved lesson on the first frame (fonts are needed for its title).
     reopen_on_start: bool,
+    /// The scene as last saved to a file (replacing it loses nothing).
+    saved_scene: Option<Scene>,
+    /// How to start, applied on the first frame (see [`App::start`]).
+    pub start: Option<StartOptions>,
+    /// The user's own folder, where copies of lesson and shipped scenes are saved
+    /// ([`files::own_dir`] unless set otherwise).
+    pub own_dir: std::path::PathBuf,
 }
 
 impl App {
@@ -175,6 +186,9 @@ impl App {
                 started: None,
                 bench,
                 reopen_on_start: false,
+                own_dir: files::own_dir(),
+                start: None,
+                saved_scene: None,
             },
             state,
             viewport,
@@ -189,6 +203,7 @@ impl App {
             exercise: Default::default(),
             overlays: Default::default(),
             status_bar: Default::default(),
+            notice: Default::default(),
             shots: Default::default(),
         }
     }
@@ -229,10 +244,12 @@ impl eframe::App for App {
             // and the instrument chosen for it beside the object.
             self.lesson_panel(ui);
             self.instruments_panel(ui, true);
-            self.central(ui, true)
+            self.central(ui, true, None)
         } else {
             self.panels_and_views(ui)
         };
+        let undo = self.notice.show(&ctx, &self.state.scene);
+        self.apply_all(undo);
         self.overlays.help(&ctx);
         self.instruments_pop_out(&ctx);
         self.overlays.errors(&ctx);
@@ -263,10 +280,21 @@ impl App {
         if let Some(s) = self.shots.take_status() {
             self.status = s;
         }
+        if let Some(start) = self.run.start.take() {
+            // A lesson named on the command line wins over the one open last time.
+            if start.lesson.is_some() {
+                self.run.reopen_on_start = false;
+            }
+            if let Err(lines) = self.start(&start) {
+                self.status = lines.first().cloned().unwrap_or_default();
+            }
+        }
         if std::mem::take(&mut self.run.reopen_on_start) {
             self.reopen_lesson();
+            self.state.lesson = self.lesson.place();
         }
         self.run.frames += 1;
+        self.lesson.text_rect = None;
         let z = ctx.zoom_factor();
         if (z - self.run.applied_scale).abs() > 1e-4 {
             self.state.ui_scale = z;
@@ -277,7 +305,13 @@ impl App {
     /// The top bar, the status bar, the controls and the lesson panel, then the central views;
     /// returns the scene as the views drew it.
     fn panels_and_views(&mut self, ui: &mut egui::Ui) -> Scene {
-        let actions = bars::top_bar(ui, &mut self.state, &mut self.instruments.state.open, &mut self.lesson);
+        let actions = bars::top_bar(
+            ui,
+            &mut self.state,
+            &mut self.instruments.state.open,
+            &mut self.lesson,
+            self.command.hidden_hint.as_deref(),
+        );
         self.apply_all(actions);
         let figures = bars::Figures {
             backend: self.viewport.backend_name(),
@@ -291,23 +325,38 @@ impl App {
         };
         self.status_bar.show(ui, &self.status, figures);
         let counts = self.viewport.sample_counts();
-        let action = self.panels.show(ui, &mut self.state, &counts, &self.status);
+        // The lesson takes the left column's first tab, so that the screen view, the command
+        // view and the step's text are on screen together; in presentation it has a panel
+        // of its own in large type.
+        let (lesson, exercise) = (&mut self.lesson, &mut self.exercise);
+        let in_column = lesson.session.is_some() && !lesson.presenting;
+        let mut tab = |ui: &mut egui::Ui, scene: &Scene| {
+            lesson.contents(ui, &mut |ui, scale, part, next| {
+                exercise.show(ui, scene, scale, part, next)
+            })
+        };
+        let lesson_tab: Option<panels::LessonTab<'_>> = if in_column { Some(&mut tab) } else { None };
+        let (action, controls_width) = self.panels.show(ui, &mut self.state, &counts, &self.status, lesson_tab);
         self.apply_all(action);
-        self.lesson_panel(ui);
+        if self.lesson.presenting {
+            self.lesson_panel(ui);
+        }
         self.instruments_panel(ui, false);
-        self.central(ui, false)
+        self.central(ui, false, Some(controls_width))
     }
 
+    /// Presentation mode's lesson panel, beside the screen view.
     fn lesson_panel(&mut self, ui: &mut egui::Ui) {
         let (exercise, scene) = (&mut self.exercise, &self.state.scene);
-        let action = self.lesson.panel(ui, views::GRAPHICS_MIN_WIDTH, &mut |ui, scale| {
-            exercise.show(ui, scene, scale)
+        let action = self.lesson.presentation_panel(ui, &mut |ui, scale, part, next| {
+            exercise.show(ui, scene, scale, part, next)
         });
         self.apply_all(action);
     }
 
-    /// The central views (see [`views::Central`]); returns the scene as they drew it.
-    fn central(&mut self, ui: &mut egui::Ui, presenting: bool) -> Scene {
+    /// The central views (see [`views::Central`]); `controls_width` is the left column's
+    /// width when it is shown. Returns the scene as the views drew it.
+    fn central(&mut self, ui: &mut egui::Ui, presenting: bool, controls_width: Option<f32>) -> Scene {
         let central = views::Central {
             state: &mut self.state,
             viewport: &mut self.viewport,
@@ -316,12 +365,13 @@ impl App {
             screen: &mut self.screen,
             world: &mut self.world,
             command: &mut self.command,
+            controls_width,
         };
         let in_lesson = self.lesson.session.is_some();
         let (drawn, actions) = if presenting {
             central.presentation(ui, in_lesson)
         } else {
-            central.show(ui, in_lesson)
+            central.show(ui)
         };
         self.apply_all(actions);
         drawn
@@ -415,6 +465,11 @@ impl App {
             .as_ref()
             .and_then(|s| Some((s.lesson.file.as_path(), s.index, s.step()?)));
         let started = self.exercise.sync(step);
+        if self.exercise.solved()
+            && let Some(s) = &self.lesson.session
+        {
+            self.lesson.solved.insert(s.index);
+        }
         self.panels.locks = locks::Locks::new(self.exercise.free_fields());
         self.command.locks = self.panels.locks.clone();
         let (Some((start, free)), Some((lesson, index))) = (self.exercise.locks(), self.exercise.key()) else {
@@ -445,6 +500,44 @@ impl App {
     }
 }
 
+/// How the explorer starts (`lightlab --lesson DIR --step N --present`).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct StartOptions {
+    /// The lesson to open: its folder or its `lesson.toml`.
+    pub lesson: Option<std::path::PathBuf>,
+    /// The step to show, 0-based (the first when `None`); must be one of the lesson's.
+    pub step: Option<usize>,
+    /// Start in presentation mode (full screen in a real window, large type).
+    pub present: bool,
+}
+
+impl App {
+    /// Applies the start-up `options`: opens the lesson at the step, then presentation mode.
+    /// `Err` holds the problems (one per line; a step out of range names the lesson's); the
+    /// explorer then starts as it would without them.
+    pub fn start(&mut self, options: &StartOptions) -> Result<(), Vec<String>> {
+        if let Some(path) = &options.lesson {
+            self.open_lesson(path)?;
+            if let Some(step) = options.step {
+                let len = self.lesson.session.as_ref().map_or(0, |s| s.lesson.len());
+                if step >= len {
+                    return Err(vec![format!(
+                        "{}: there is no step {}; the lesson has steps 1 to {len}",
+                        path.display(),
+                        step + 1
+                    )]);
+                }
+                self.lesson_go(step);
+                self.state.lesson = self.lesson.place();
+            }
+        }
+        if options.present {
+            self.apply_all([Action::Present(true)]);
+        }
+        Ok(())
+    }
+}
+
 /// Opens the explorer window (1280×800, wgpu renderer on eframe's device).
 ///
 /// Environment: `LIGHTLAB_FRESH=1` neither restores nor stores the state; `LIGHTLAB_BENCH_FRAMES=N`
@@ -453,7 +546,8 @@ impl App {
 /// `screen,world`) shows only those views, `LIGHTLAB_BENCH_INSTRUMENTS=Terms` (a tab's title)
 /// opens the instruments on that tab, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still,
 /// so that the frame can be taken apart (see [`frame_bench`]).
-pub fn run() -> eframe::Result {
+/// `options` say what it starts on (a lesson, its step, presentation mode).
+pub fn run(start: StartOptions) -> eframe::Result {
     let started = Instant::now();
     let options = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,
@@ -475,6 +569,7 @@ pub fn run() -> eframe::Result {
         options,
         Box::new(move |cc| {
             let mut app = App::new(cc);
+            app.run.start = Some(start);
             app.run.started = Some(started);
             app.run.real_window = true;
             // eframe clears the window to `clear_color` (the panels' colour) every frame.

@@ -24,6 +24,9 @@ pub enum Tab {
     Object,
     /// Open, save, export.
     Files,
+    /// The open lesson's step: its text, exercise and step buttons (the tab "Step", offered
+    /// while a lesson is open, and chosen when one opens).
+    Lesson,
 }
 
 impl Tab {
@@ -38,6 +41,7 @@ impl Tab {
             Tab::LightModel => "Light model",
             Tab::Object => "Object",
             Tab::Files => "Files",
+            Tab::Lesson => "Step",
         }
     }
 }
@@ -74,6 +78,29 @@ impl Default for Views {
             screen: true,
             world: true,
             command: true,
+        }
+    }
+}
+
+/// The widths of the side panels as the user set them by dragging their edges (outer
+/// widths, points; `None` until set): kept across presentation mode, UI scale changes and
+/// restarts. Each is shown narrower only while the window has no room for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Widths {
+    /// The left column: the controls' tabs and the lesson.
+    pub controls: Option<f32>,
+    /// The command view beside the graphics.
+    pub command: Option<f32>,
+}
+
+impl Widths {
+    /// Widths a stored state may hold: finite, 100 to 4000 points (others are forgotten).
+    pub fn validated(self) -> Self {
+        let ok = |w: Option<f32>| w.filter(|w| w.is_finite() && (100.0..=4000.0).contains(w));
+        Self {
+            controls: ok(self.controls),
+            command: ok(self.command),
         }
     }
 }
@@ -125,7 +152,7 @@ pub struct UiState {
     pub export_size: [u32; 2],
     /// The name of the shipped scene or preset last loaded, shown in the title bar.
     pub scene_name: String,
-    /// The lesson open when the explorer last saved its state, and its step.
+    /// The lesson open and its step (kept up to date by the shell; what a restart reopens).
     pub lesson: Option<LessonPlace>,
     /// The instruments as they were left: open or not, the tab, the pinned point, the term
     /// views', over-range and comparison settings (its saved snapshot included).
@@ -135,6 +162,8 @@ pub struct UiState {
     pub attempts: Vec<Attempt>,
     /// The screen view's wireframe and vertex-normal overlays.
     pub overlay: super::mesh_overlay::MeshOverlay,
+    /// The side panels' widths as the user set them.
+    pub widths: Widths,
 }
 
 /// Where a student got to in one exercise.
@@ -201,6 +230,7 @@ impl Default for UiState {
             instruments: Default::default(),
             attempts: Vec::new(),
             overlay: Default::default(),
+            widths: Widths::default(),
         }
     }
 }
@@ -267,6 +297,7 @@ impl UiState {
             self.ui_scale = 1.0;
         }
         self.export_size = self.export_size.map(|v| v.clamp(16, 8192));
+        self.widths = self.widths.validated();
         self
     }
 }

@@ -45,6 +45,69 @@ use clap::{Parser, Subcommand, ValueEnum};
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Open the explorer on this lesson: a shipped lesson's name (e.g. `illumination`) or a
+    /// lesson folder (or its lesson.toml).
+    #[arg(long, value_name = "NAME|DIR")]
+    pub lesson: Option<String>,
+    /// With --lesson: the step to show, 1 for the first.
+    #[arg(long, value_name = "N", requires = "lesson")]
+    pub step: Option<usize>,
+    /// Start in presentation mode (full screen, large type).
+    #[arg(long)]
+    pub present: bool,
+}
+
+/// The lesson a `--lesson` argument names: a folder or `lesson.toml` as given, else the
+/// shipped lesson of that name. The one place the explorer's `--lesson` is resolved.
+pub fn resolve_lesson(arg: &str) -> anyhow::Result<std::path::PathBuf> {
+    let p = std::path::Path::new(arg);
+    if p.exists() {
+        return Ok(p.to_path_buf());
+    }
+    let shipped = lightlab::lesson::shipped();
+    if let Some(dir) = shipped.iter().find(|d| d.file_name().is_some_and(|n| n == arg)) {
+        return Ok(dir.clone());
+    }
+    let names: Vec<String> = shipped
+        .iter()
+        .filter_map(|d| Some(d.file_name()?.to_string_lossy().into_owned()))
+        .collect();
+    anyhow::bail!(
+        "--lesson {arg}: no such lesson folder, and no shipped lesson of that name (shipped: {})",
+        if names.is_empty() {
+            "none found".into()
+        } else {
+            names.join(", ")
+        }
+    )
+}
+
+/// The explorer's start-up options from the command line's `--lesson`, `--step` and
+/// `--present`; the lesson is loaded once here, so that a broken lesson or a step it does not
+/// have is reported before a window opens.
+pub fn start_options(cli: &Cli) -> anyhow::Result<lightlab::app::StartOptions> {
+    let Some(arg) = &cli.lesson else {
+        return Ok(lightlab::app::StartOptions {
+            present: cli.present,
+            ..Default::default()
+        });
+    };
+    let path = resolve_lesson(arg)?;
+    let lesson = lightlab::lesson::load(&path).map_err(|e| anyhow::anyhow!("--lesson {arg}: {e}"))?;
+    let step = match cli.step {
+        None => None,
+        Some(n) if (1..=lesson.len()).contains(&n) => Some(n - 1),
+        Some(n) => anyhow::bail!(
+            "--step {n}: out of range; the lesson \"{}\" has steps 1 to {}",
+            lesson.title,
+            lesson.len()
+        ),
+    };
+    Ok(lightlab::app::StartOptions {
+        lesson: Some(path),
+        step,
+        present: cli.present,
+    })
 }
 
 #[derive(Subcommand, Debug)]
@@ -109,9 +172,13 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
 }
 
 pub fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    if cli.command.is_some() && (cli.lesson.is_some() || cli.present) {
+        anyhow::bail!("--lesson, --step and --present open the explorer: give them without a subcommand");
+    }
     match cli.command {
         None => {
-            lightlab::app::run().map_err(|e| anyhow::anyhow!("the explorer failed: {e}"))?;
+            let options = start_options(&cli)?;
+            lightlab::app::run(options).map_err(|e| anyhow::anyhow!("the explorer failed: {e}"))?;
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Render(a)) => render::run(a),

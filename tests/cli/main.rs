@@ -4,4 +4,5 @@ mod bench_own;
 mod commands;
 mod grade;
 mod handouts;
+mod lesson_start;
 mod light_space;

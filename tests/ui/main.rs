@@ -8,6 +8,7 @@ mod editing;
 mod exercises;
 mod explorer;
 mod instruments;
+mod lesson_room;
 mod lessons;
 mod quality;
 mod scale;

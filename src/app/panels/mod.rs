@@ -30,33 +30,81 @@ pub struct Panels {
     pub locks: Locks,
 }
 
+/// The left column's narrowest width, points.
+pub const CONTROLS_MIN_WIDTH: f32 = 300.0;
+/// The left column's width until the user sets one, points.
+pub const CONTROLS_DEFAULT_WIDTH: f32 = 360.0;
+
+/// Draws the open lesson's step into the left column (the Step tab); returns what it asks.
+pub type LessonTab<'a> = &'a mut dyn FnMut(&mut Ui, &crate::scene::Scene) -> Option<Action>;
+
 impl Panels {
-    /// Draws the left panel: the tab bar and the open tab (`state.tab`). `sample_counts` are
-    /// the multisample counts the screen view's renderer offers, `status` the status line.
-    pub fn show(&mut self, ui: &mut Ui, state: &mut UiState, sample_counts: &[u32], status: &str) -> Option<Action> {
+    /// Draws the left column: the tab bar and the open tab (`state.tab`), at the width the
+    /// user set (`state.widths.controls`). With a lesson open (`lesson`) its step is the
+    /// first tab, "Step". `sample_counts` are the multisample counts the screen view's
+    /// renderer offers, `status` the status line. Returns what a tab asks for and the
+    /// column's outer width. The Step tab, chosen while `lesson` is `None` (presentation has
+    /// the lesson elsewhere), shows Material and stays chosen for later.
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        state: &mut UiState,
+        sample_counts: &[u32],
+        status: &str,
+        lesson: Option<LessonTab<'_>>,
+    ) -> (Option<Action>, f32) {
         let mut action = None;
-        egui::Panel::left("controls")
+        // The lesson's tab, chosen while no lesson is shown here, shows Material meanwhile.
+        let mut shown = match state.tab {
+            Tab::Lesson if lesson.is_none() => Tab::Material,
+            t => t,
+        };
+        let panel = egui::Panel::left("controls")
             .resizable(true)
-            .default_size(360.0)
-            .min_size(300.0)
-            .show(ui, |ui| {
+            .default_size(CONTROLS_DEFAULT_WIDTH)
+            .min_size(CONTROLS_MIN_WIDTH);
+        let mut widths = state.widths;
+        let shown = super::layout::remembered_width(
+            ui,
+            panel,
+            "controls",
+            &mut widths.controls,
+            CONTROLS_DEFAULT_WIDTH,
+            |ui| {
                 ui.add_space(4.0);
                 ui.horizontal_wrapped(|ui| {
                     ui.spacing_mut().item_spacing.x = 3.0;
-                    for t in Tab::ALL {
-                        ui.selectable_value(&mut state.tab, t, RichText::new(t.title()).size(15.0));
+                    let lesson_tab = lesson.is_some().then_some(Tab::Lesson);
+                    for t in lesson_tab.into_iter().chain(Tab::ALL) {
+                        if ui
+                            .selectable_value(&mut shown, t, RichText::new(t.title()).size(15.0))
+                            .clicked()
+                        {
+                            state.tab = t;
+                        }
                     }
                 });
                 ui.separator();
-                egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
-                    action = self.tab(ui, state, sample_counts, status);
-                });
-            });
-        action
+                match lesson {
+                    Some(draw) if shown == Tab::Lesson => action = draw(ui, &state.scene),
+                    _ => {
+                        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| {
+                            action = self.tab(ui, state, sample_counts, status);
+                        });
+                    }
+                }
+            },
+        );
+        state.widths = widths;
+        (action, shown.response.rect.width())
     }
 
     fn tab(&mut self, ui: &mut Ui, state: &mut UiState, sample_counts: &[u32], status: &str) -> Option<Action> {
-        match state.tab {
+        let shown = match state.tab {
+            Tab::Lesson => Tab::Material,
+            t => t,
+        };
+        match shown {
             Tab::Material => {
                 material::show(ui, &mut state.scene, &self.locks);
                 None
@@ -88,6 +136,8 @@ impl Panels {
                 };
                 files::show(ui, paths, &state.scene_name, status)
             }
+            // Drawn by the caller (see `show`).
+            Tab::Lesson => None,
         }
     }
 }

@@ -42,6 +42,10 @@ pub struct CommandView {
     pub cell_rects: HashMap<Field, egui::Rect>,
     /// Whether the view is switched on but left out this frame for lack of room.
     pub hidden: bool,
+    /// While hidden: what says so, with the remedies that would bring it back.
+    pub hidden_hint: Option<String>,
+    /// Where the view was drawn this frame (`None` when it was not).
+    pub rect: Option<egui::Rect>,
     /// Colours linked or unlinked by hand, by their red channel's field; the others are linked
     /// while their three channels are equal.
     pub links: HashMap<Field, bool>,
@@ -50,6 +54,12 @@ pub struct CommandView {
     /// The fields an open exercise lets change (the shell sets it each frame): the others'
     /// numbers are dimmed and cannot be dragged.
     pub locks: crate::app::locks::Locks,
+    /// The number being typed in (Enter on a focused number): the field and the text so far.
+    pub typing: Option<(Field, String)>,
+    /// The number with the keyboard focus this frame.
+    pub focused: Option<Field>,
+    /// Each number's widget id (the focus goes back to it after typing).
+    cell_ids: HashMap<Field, egui::Id>,
 }
 
 impl CommandView {
@@ -116,6 +126,10 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
     } else if app.view.hover_prev == Some(field) {
         rt = rt.background_color(Color32::from_rgb(70, 60, 30));
     }
+    if !locked && app.view.typing.as_ref().is_some_and(|(f, _)| *f == field) {
+        typed(ui, app, field);
+        return;
+    }
     let resp = ui
         // A stable id: the cell keeps its drag when rows appear above it (w or cutoff edits).
         .scope_builder(
@@ -136,6 +150,7 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
         resp.on_hover_cursor(CursorIcon::ResizeVertical)
     };
     app.view.cell_rects.insert(field, resp.rect);
+    app.view.cell_ids.insert(field, resp.id);
     if resp.hovered() || resp.dragged() {
         app.view.hover = Some(field);
     }
@@ -190,6 +205,123 @@ fn num(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
         let spec = field.spec(model);
         field.set(app.scene, spec.default);
         app.view.last = Some(field);
+    }
+    if resp.has_focus() && !locked {
+        keys(ui, app, field, &resp);
+    }
+}
+
+/// A focused number (Tab moves the focus from number to number): ↑ / ↓ change it by one of
+/// Nate's steps (the change one dragged point makes), with Shift by ten; Enter or a digit
+/// starts typing it in; Delete restores its default.
+fn keys(ui: &mut Ui, app: &mut Cx<'_>, field: Field, resp: &egui::Response) {
+    use egui::{Key, Modifiers};
+    ui.painter().rect_stroke(
+        resp.rect.expand(1.5),
+        2.0,
+        egui::Stroke::new(1.5, HIGHLIGHT),
+        egui::StrokeKind::Outside,
+    );
+    app.view.hover = Some(field);
+    app.view.focused = Some(field);
+    // The arrows change the number (or step a lesson) rather than move the focus.
+    let filter = egui::EventFilter {
+        horizontal_arrows: true,
+        vertical_arrows: true,
+        ..Default::default()
+    };
+    ui.memory_mut(|m| m.set_focus_lock_filter(resp.id, filter));
+    let (steps, enter, digit, reset) = ui.input_mut(|i| {
+        let mut steps = 0.0;
+        // Shift first: a key without Shift in its pattern matches with Shift held too.
+        for (m, k, n) in [
+            (Modifiers::SHIFT, Key::ArrowUp, 10.0),
+            (Modifiers::SHIFT, Key::ArrowDown, -10.0),
+            (Modifiers::NONE, Key::ArrowUp, 1.0),
+            (Modifiers::NONE, Key::ArrowDown, -1.0),
+        ] {
+            if i.consume_key(m, k) {
+                steps += n;
+            }
+        }
+        let enter = i.consume_key(Modifiers::NONE, Key::Enter);
+        let digit = i.events.iter().find_map(|e| match e {
+            egui::Event::Text(t) if t.chars().all(|c| c.is_ascii_digit() || c == '.' || c == '-') => Some(t.clone()),
+            _ => None,
+        });
+        let reset = i.consume_key(Modifiers::NONE, Key::Delete);
+        (steps, enter, digit, reset)
+    });
+    let Some(v) = field.get(app.scene) else { return };
+    let spec = field.spec(app.scene.model);
+    if steps != 0.0 {
+        set_linked(app, field, v, spec.dragged(v, steps));
+    }
+    if reset {
+        set_linked(app, field, v, spec.default);
+    }
+    if enter {
+        app.view.typing = Some((field, field.display(app.scene).trim().to_string()));
+    } else if let Some(d) = digit {
+        app.view.typing = Some((field, d));
+    }
+}
+
+/// Sets `field` (now `from`) to `to`, with the other channels of a linked colour moved by the
+/// same amount, snapped to the shown decimals.
+fn set_linked(app: &mut Cx<'_>, field: Field, from: f64, to: f64) {
+    let spec = field.spec(app.scene.model);
+    let p = 10f64.powi(spec.decimals as i32 + 2);
+    let snap = |x: f64| (x * p).round() / p;
+    match field.rgb_group().filter(|g| app.view.linked(*g, app.scene)) {
+        Some(group) => {
+            for f in group {
+                if let Some(start) = f.get(app.scene) {
+                    f.set(app.scene, snap(spec.clamp(start + (to - from))));
+                }
+            }
+        }
+        None => {
+            field.set(app.scene, snap(to));
+        }
+    }
+    app.view.last = Some(field);
+}
+
+/// The number being typed in: a text field in its place. Enter sets it (clamped to its range),
+/// Esc or a click elsewhere leaves it as it was; the focus goes back to the number.
+fn typed(ui: &mut Ui, app: &mut Cx<'_>, field: Field) {
+    let Some((_, text)) = app.view.typing.as_mut() else {
+        return;
+    };
+    let id = egui::Id::unique(("lightlab-cell-typing", field));
+    let width = (text.len().max(4) as f32 + 1.0) * 9.0;
+    let resp = ui.add(
+        egui::TextEdit::singleline(text)
+            .id(id)
+            .font(egui::TextStyle::Monospace)
+            .desired_width(width),
+    );
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::TextInput, true, "Type the number, then Enter"));
+    app.view.cell_rects.insert(field, resp.rect);
+    app.view.hover = Some(field);
+    if !resp.has_focus() && !resp.lost_focus() {
+        resp.request_focus();
+    }
+    if resp.lost_focus() {
+        let enter = ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let text = app.view.typing.take().map(|(_, t)| t).unwrap_or_default();
+        if enter
+            && let Ok(v) = text.trim().parse::<f64>()
+            && v.is_finite()
+            && let Some(from) = field.get(app.scene)
+        {
+            let spec = field.spec(app.scene.model);
+            set_linked(app, field, from, spec.clamp(v));
+        }
+        if let Some(cell) = app.view.cell_ids.get(&field).copied() {
+            ui.memory_mut(|m| m.request_focus(cell));
+        }
     }
 }
 
@@ -406,6 +538,8 @@ impl CommandView {
     pub fn show(&mut self, ui: &mut Ui, rect: egui::Rect, scene: &mut Scene) {
         self.cell_rects.clear();
         self.link_rects.clear();
+        self.rect = Some(rect);
+        self.focused = None;
         show(ui, &mut Cx { view: self, scene }, rect);
     }
 }

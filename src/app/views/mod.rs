@@ -17,6 +17,8 @@ use crate::scene::Scene;
 
 /// The command view's narrowest width beside the graphics, points.
 pub const COMMAND_MIN_WIDTH: f32 = 320.0;
+/// The command view's width beside the graphics until the user sets one, points.
+pub const COMMAND_DEFAULT_WIDTH: f32 = 470.0;
 /// The narrowest the screen and world views get when the command view is beside them, points.
 pub const GRAPHICS_MIN_WIDTH: f32 = 300.0;
 
@@ -36,34 +38,50 @@ pub struct Central<'a> {
     pub world: &'a mut world::WorldView,
     /// The command view.
     pub command: &'a mut command::CommandView,
+    /// The left column's width, points, when it is shown (how much narrowing it could give).
+    pub controls_width: Option<f32>,
 }
 
 impl Central<'_> {
     /// The views switched on: the screen and world views one above the other, the command view
-    /// beside them, or alone. On a narrow window (or a large UI scale, or `beside_lesson`) the
-    /// command view would squeeze the screen view to nothing: it then waits until there is
-    /// room, and the screen view says so; it never takes the graphics below
-    /// [`GRAPHICS_MIN_WIDTH`]. Returns the scene as the views drew it and what they ask for.
-    pub fn show(mut self, ui: &mut egui::Ui, beside_lesson: bool) -> (Scene, Vec<Action>) {
+    /// beside them (at the width the user set), or alone. Where the command view would squeeze
+    /// the graphics below [`GRAPHICS_MIN_WIDTH`] (a narrow window, a large UI scale) it waits
+    /// until there is room: the screen view and the top bar's Command button say so, with the
+    /// remedies that would bring it back ([`remedies`]). Returns the scene as the views drew
+    /// it and what they ask for.
+    pub fn show(mut self, ui: &mut egui::Ui) -> (Scene, Vec<Action>) {
         let v = self.state.views;
         let graphics = v.screen || v.world;
         let avail = ui.available_rect_before_wrap().width();
-        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH && (!beside_lesson || avail >= 880.0);
+        let room = avail - COMMAND_MIN_WIDTH >= GRAPHICS_MIN_WIDTH;
         self.command.hidden = v.command && graphics && !room;
+        self.command.hidden_hint = None;
+        self.command.rect = None;
         if self.command.hidden {
             self.command.cell_rects.clear();
+            let short = COMMAND_MIN_WIDTH + GRAPHICS_MIN_WIDTH - avail;
+            let hint = remedies(ui.ctx(), short, self.controls_width, avail);
+            self.command.hidden_hint = Some(hint);
         }
         if v.command && graphics && room {
-            egui::Panel::right("command-panel")
+            let panel = egui::Panel::right("command-panel")
                 .resizable(true)
-                .default_size(470.0)
+                .default_size(COMMAND_DEFAULT_WIDTH)
                 .size_range(COMMAND_MIN_WIDTH..=avail - GRAPHICS_MIN_WIDTH)
-                .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill))
-                .show(ui, |ui| {
+                .frame(egui::Frame::NONE.fill(ui.visuals().panel_fill));
+            let (command, scene) = (&mut *self.command, &mut self.state.scene);
+            super::layout::remembered_width(
+                ui,
+                panel,
+                "command-panel",
+                &mut self.state.widths.command,
+                COMMAND_DEFAULT_WIDTH,
+                |ui| {
                     let r = ui.max_rect();
-                    self.command.show(ui, r, &mut self.state.scene);
+                    command.show(ui, r, scene);
                     ui.allocate_rect(r, egui::Sense::hover());
-                });
+                },
+            );
         }
         let mut out = (Scene::default(), Vec::new());
         egui::CentralPanel::no_frame().show(ui, |ui| {
@@ -115,7 +133,7 @@ impl Central<'_> {
             home_camera: self.state.home_camera,
             render_scale: self.state.render_scale,
             options: self.state.draw_options(),
-            command_hidden: self.command.hidden,
+            command_hidden: self.command.hidden_hint.clone(),
             overlay: self.state.overlay,
         };
         let tools = screen::Tools {
@@ -139,4 +157,40 @@ impl Central<'_> {
         self.world
             .show(ui, rect, &mut self.state.scene, edits, reads, &mut *self.meshes);
     }
+}
+
+/// What would bring back the command view, which is `short` points short of room beside the
+/// graphics in a central area `avail` points wide: only what works here. A narrower left
+/// column (`controls_width`, when it can give that much), a smaller UI scale (when one of at
+/// least 50 % is enough), a wider window (unless it is maximised or full screen), and always
+/// the command view alone (keys 1 and 2 hide the screen and world views).
+pub fn remedies(ctx: &egui::Context, short: f32, controls_width: Option<f32>, avail: f32) -> String {
+    let mut ways = Vec::new();
+    if let Some(w) = controls_width
+        && w - super::panels::CONTROLS_MIN_WIDTH >= short
+    {
+        ways.push(format!(
+            "the left column {:.0} points narrower (drag its edge)",
+            short.ceil()
+        ));
+    }
+    // At zoom z the window is `px / z` points wide; the rest of the row keeps its points.
+    let zoom = ctx.zoom_factor();
+    let window = ctx.content_rect().width();
+    let others = window - avail;
+    let px = window * zoom;
+    let z = px / (COMMAND_MIN_WIDTH + GRAPHICS_MIN_WIDTH + others);
+    let percent = (z * 100.0 / 5.0).floor() * 5.0;
+    if percent >= 50.0 && percent < zoom * 100.0 {
+        ways.push(format!("UI scale {percent:.0} % or less (Ctrl −)"));
+    }
+    let (maximized, fullscreen) = ctx.input(|i| (i.viewport().maximized, i.viewport().fullscreen));
+    if maximized != Some(true) && fullscreen != Some(true) {
+        ways.push(format!("a window {:.0} pixels wider", (short * zoom).ceil()));
+    }
+    ways.push("keys 1 and 2 (the command view alone)".into());
+    format!(
+        "Command view hidden: no room. It comes back with {}.",
+        ways.join(", or ")
+    )
 }

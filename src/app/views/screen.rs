@@ -90,9 +90,9 @@ pub struct Look {
     pub render_scale: f32,
     /// Term, encoding and multisampling.
     pub options: DrawOptions,
-    /// Whether the command view is switched on but left out for lack of room (the view
-    /// says so).
-    pub command_hidden: bool,
+    /// While the command view is switched on but left out for lack of room: what the view
+    /// says about it (the remedies that would bring it back).
+    pub command_hidden: Option<String>,
     /// The wireframe and vertex-normal overlays drawn over the image.
     pub overlay: MeshOverlay,
 }
@@ -280,15 +280,20 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             Color32::from_gray(150),
         );
     }
-    if look.command_hidden {
-        let note = "command view hidden: no room (wider window, or Ctrl − for a smaller UI)";
-        painter.text(
-            rect.left_bottom() + egui::vec2(8.0, -6.0),
-            Align2::LEFT_BOTTOM,
-            note,
+    if let Some(note) = &look.command_hidden {
+        let galley = painter.layout(
+            note.clone(),
             FontId::proportional(13.0),
-            Color32::from_gray(170),
+            Color32::from_gray(190),
+            (rect.width() - 16.0).max(40.0),
         );
+        let at = rect.left_bottom() + egui::vec2(8.0, -6.0 - galley.size().y);
+        painter.rect_filled(
+            egui::Rect::from_min_size(at, galley.size()).expand(3.0),
+            3.0,
+            Color32::from_black_alpha(170),
+        );
+        painter.galley(at, galley, Color32::from_gray(190));
     }
     let mesh = meshes.full(&shown.object).ok()?;
     let grid = crate::app::instruments::grid::Grid {
