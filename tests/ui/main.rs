@@ -7,6 +7,7 @@ mod editing;
 mod exercises;
 mod explorer;
 mod instruments;
+mod lesson_room;
 mod lessons;
 mod quality;
 mod scale;
