@@ -469,7 +469,7 @@ fn the_start_up_options_open_the_lesson_at_its_step_in_presentation() {
 
 #[test]
 fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_in() {
-    use lightlab::app::Field;
+    use lightlab::fields::Field;
     let mut h = common::explorer(1280.0, 800.0);
     h.run();
     h.state_mut().state.scene.material.shininess = 40.0;
