@@ -69,28 +69,9 @@ pub struct Cli {
 }
 
 /// The lesson a `--lesson` argument names: a folder or `lesson.toml` as given, else the
-/// shipped lesson of that name. The one place the explorer's `--lesson` is resolved.
+/// shipped lesson of that name ([`lightlab::lesson::locate`], as every `--lesson` resolves).
 pub fn resolve_lesson(arg: &str) -> anyhow::Result<std::path::PathBuf> {
-    let p = std::path::Path::new(arg);
-    if p.exists() {
-        return Ok(p.to_path_buf());
-    }
-    let shipped = lightlab::lesson::shipped();
-    if let Some(dir) = shipped.iter().find(|d| d.file_name().is_some_and(|n| n == arg)) {
-        return Ok(dir.clone());
-    }
-    let names: Vec<String> = shipped
-        .iter()
-        .filter_map(|d| Some(d.file_name()?.to_string_lossy().into_owned()))
-        .collect();
-    anyhow::bail!(
-        "--lesson {arg}: no such lesson folder, and no shipped lesson of that name (shipped: {})",
-        if names.is_empty() {
-            "none found".into()
-        } else {
-            names.join(", ")
-        }
-    )
+    Ok(lightlab::lesson::locate(std::path::Path::new(arg))?)
 }
 
 /// The explorer's start-up options from the command line's `--lesson`, `--step` and

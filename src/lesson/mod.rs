@@ -204,9 +204,10 @@ impl LessonRef {
     }
 }
 
-/// Loads the lesson `arg` names, a shipped lesson's name or a folder (see [`LessonRef::parse`]):
-/// the one function behind every `--lesson NAME|DIR`.
-pub fn open(arg: &Path) -> Result<Lesson, LessonError> {
+/// The folder (or `lesson.toml`, on disk or a `shipped:` path) that `arg` names, a shipped
+/// lesson's name or a folder (see [`LessonRef::parse`]); [`LessonError::NotFound`], listing the
+/// shipped lessons, when it names neither.
+pub fn locate(arg: &Path) -> Result<PathBuf, LessonError> {
     let r = LessonRef::parse(arg);
     let path = r.path();
     if matches!(r, LessonRef::Folder(_)) && !files::is_shipped(&path) && !path.exists() {
@@ -215,7 +216,13 @@ pub fn open(arg: &Path) -> Result<Lesson, LessonError> {
             shipped: shipped_names(),
         });
     }
-    load(&path)
+    Ok(path)
+}
+
+/// Loads the lesson `arg` names, a shipped lesson's name or a folder (see [`locate`]): the one
+/// function behind every `--lesson NAME|DIR`.
+pub fn open(arg: &Path) -> Result<Lesson, LessonError> {
+    load(&locate(arg)?)
 }
 
 #[cfg(test)]
