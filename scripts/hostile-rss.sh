@@ -120,9 +120,14 @@ for entry in "${CASE_LIST[@]}"; do
   rm -rf out.png diff.png handout
   set +e
   # shellcheck disable=SC2086
-  ( ulimit -v "$VMEM_KB"; exec "$TIME" -o time.txt -f '%x %M %e' "$BIN" $cmd >/dev/null 2>stderr.txt )
+  ( ulimit -v "$VMEM_KB"; exec "$TIME" -o time.txt -f '%M %e' "$BIN" $cmd >/dev/null 2>stderr.txt )
+  status=$?
   set -e
-  read -r status kb wall < <(tail -n 1 time.txt) || true
+  # GNU time exits with the command's status, or 128 + the signal that stopped it.
+  read -r kb wall < <(tail -n 1 time.txt) || true
+  if grep -q '^Command terminated by signal' time.txt; then
+    status="sig$(sed -n 's/^Command terminated by signal \([0-9]*\).*/\1/p' time.txt)"
+  fi
   first=$( (grep -v '^Command ' stderr.txt || true) | head -n 1 | cut -c1-110)
   printf '%-26s %-6s %-10s %-9s %s\n' "$name" "$status" "$(( ${kb:-0} / 1024 ))" "$wall" "$first"
 done
