@@ -15,6 +15,7 @@ cleanup() {
 }
 trap cleanup EXIT
 sleep 1
-LIGHTLAB_FRESH=1 "$bin" &
+# LIGHTLAB_ARGS: arguments for the explorer (e.g. "--lesson illumination --step 3").
+LIGHTLAB_FRESH=1 "$bin" ${LIGHTLAB_ARGS:-} &
 app=$!
 sleep "$wait_s"

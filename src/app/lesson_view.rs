@@ -256,6 +256,9 @@ impl LessonView {
         if let Some(a) = exercise(ui, scale, ExercisePart::Images, has_next) {
             action = Some(a);
         }
+        // A solid bar, drawn whenever the text goes on below the fold (a projector's large
+        // type): egui's floating bar shows only under the pointer.
+        ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
         let text = egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .max_height((ui.available_height() - nav_h - 12.0).max(80.0))

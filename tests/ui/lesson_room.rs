@@ -339,7 +339,12 @@ fn save_onto_a_shipped_scene_is_refused_and_the_file_stays() {
     h.run();
     h.state_mut().state.scene.material.shininess = 3.0;
     h.state_mut().save_scene(&shipped).expect("refused without an error");
-    assert_eq!(std::fs::read(&shipped).expect("still there"), before);
+    let after = std::fs::read(&shipped).expect("still there");
+    if after != before {
+        // Put the shipped file back before failing, so that the checkout stays whole.
+        std::fs::write(&shipped, &before).expect("restore the shipped scene");
+    }
+    assert_eq!(after, before, "Save wrote the shipped scene");
     assert!(
         h.state().status.contains("shipped with lightlab"),
         "{}",
