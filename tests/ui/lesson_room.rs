@@ -579,3 +579,41 @@ fn a_solved_exercise_marks_its_step_and_offers_the_next_and_every_figure_is_expl
     assert_eq!(h.state().lesson.session.as_ref().map(|s| s.index), Some(2));
     assert!(h.state().lesson.solved.contains(&1), "the step is remembered as solved");
 }
+
+#[test]
+fn the_ns_slider_spans_the_row_and_moves_a_little_a_pixel_without_snapping_to_round_values() {
+    use egui::accesskit::Role;
+    let mut h = common::explorer(1280.0, 800.0);
+    h.state_mut().state.tab = Tab::Material;
+    h.run();
+    let slider = h.get_by_role_and_label(Role::Slider, "ns").rect();
+    assert!(slider.width() >= 180.0, "the ns slider is {slider:?}");
+    let at = slider.center();
+    h.hover_at(at);
+    h.step();
+    h.drag_at(at);
+    h.run();
+    let mut values = vec![h.state().state.scene.material.shininess];
+    for k in 1..=3 {
+        h.hover_at(at + egui::vec2(k as f32, 0.0));
+        h.run();
+        values.push(h.state().state.scene.material.shininess);
+    }
+    h.drop_at(at + egui::vec2(3.0, 0.0));
+    h.run();
+    // Once the drag is under way (the first move starts it), each pixel moves ns by less
+    // than 12 % (a 100-point log slider over 0 to 1e5 moved it by 14 % a pixel).
+    assert!(values[1] > 1.0, "{values:?}");
+    for w in values[1..].windows(2) {
+        assert!(
+            w[1] > w[0] && w[1] / w[0] < 1.12,
+            "one pixel moved ns from {} to {}: {values:?}",
+            w[0],
+            w[1]
+        );
+    }
+    // No aiming at round values: each pixel gives a value of its own, not a whole number.
+    for v in &values {
+        assert!((v - v.round()).abs() > 1e-6, "ns snapped to {v}: {values:?}");
+    }
+}

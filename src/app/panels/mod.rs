@@ -202,8 +202,9 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
     changed
 }
 
-/// A shininess or spot exponent: a drag value up to the textbook's limit and a slider,
-/// logarithmic from 0 to 1e5 in the textbook model, OpenGL's 0 to 128 (linear, Nate's) in the
+/// A shininess or spot exponent: a drag value up to the textbook's limit and a slider across
+/// the rest of the row (it does not snap to round values), logarithmic from 0 to 1e5 in the
+/// textbook model, OpenGL's 0 to 128 (linear, Nate's) in the
 /// OpenGL model. A value OpenGL refuses is kept as it is (neither widget clamps what it did
 /// not change) and marked, with what OpenGL would do with it. Returns whether it changed.
 pub fn exponent_row(ui: &mut Ui, label: &str, tip: &str, value: &mut f64, model: Model) -> bool {
@@ -230,8 +231,16 @@ pub fn exponent_row(ui: &mut Ui, label: &str, tip: &str, value: &mut f64, model:
                 .logarithmic(true)
                 .smallest_positive(0.1)
         };
+        // The rest of the row, and no aiming at round values: a pixel moves the value a
+        // little, never onto a round number (a target's, in an exercise) by itself.
+        ui.spacing_mut().slider_width = (ui.available_width() - 12.0).max(100.0);
         let r = ui
-            .add(slider.show_value(false).clamping(egui::SliderClamping::Edits))
+            .add(
+                slider
+                    .show_value(false)
+                    .smart_aim(false)
+                    .clamping(egui::SliderClamping::Edits),
+            )
             .labelled_by(l.id);
         changed |= r.changed();
     });
