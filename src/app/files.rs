@@ -156,16 +156,23 @@ fn resolved(path: &Path) -> PathBuf {
 /// lesson (its folder is `lesson_dir`) or of the content shipped with lightlab (its lessons
 /// and scenes). `None` when `path` is the user's to write.
 pub fn read_only_reason(path: &Path, lesson_dir: Option<&Path>) -> Option<String> {
+    // A shipped lesson's or scene's `shipped:` path is inside the binary: never a file to write.
+    let shipped = |p: &Path| crate::files::is_shipped(p).then(|| format!("{} is shipped with lightlab", p.display()));
+    if let Some(dir) = lesson_dir
+        && crate::files::is_shipped(dir)
+        && path.starts_with(dir)
+    {
+        return Some(format!("{} belongs to the open lesson", path.display()));
+    }
+    if let Some(why) = shipped(path) {
+        return Some(why);
+    }
     let p = resolved(path);
     let inside = |dir: &Path| dir.canonicalize().is_ok_and(|d| p.starts_with(d));
     if let Some(dir) = lesson_dir
         && inside(dir)
     {
         return Some(format!("{} belongs to the open lesson", path.display()));
-    }
-    let shipped = [crate::lesson::shipped_dir(), scenes_dir()];
-    if shipped.iter().any(|d| inside(d)) {
-        return Some(format!("{} is shipped with lightlab", path.display()));
     }
     None
 }

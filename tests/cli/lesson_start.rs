@@ -23,10 +23,7 @@ fn a_lesson_that_is_neither_a_folder_nor_a_shipped_name_is_refused_naming_the_sh
     let o = run(&["--lesson", "no-such-lesson-here"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let e = stderr(&o);
-    assert!(
-        e.contains("--lesson no-such-lesson-here") && e.contains("illumination"),
-        "{e}"
-    );
+    assert!(e.contains("no-such-lesson-here") && e.contains("illumination"), "{e}");
 }
 
 #[test]
@@ -62,6 +59,10 @@ fn the_explorer_flags_do_not_go_with_a_subcommand_and_step_needs_a_lesson() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("without a subcommand"), "{}", stderr(&o));
     let o = run(&["--step", "2"]);
-    assert_eq!(o.status.code(), Some(2), "clap's usage error");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "a usage error (2 is only \"compared and failed\")"
+    );
     assert!(stderr(&o).contains("--lesson"), "{}", stderr(&o));
 }

@@ -156,6 +156,8 @@ fn generated_man_pages_cover_every_subcommand() {
     let subs = subcommands();
     let mut want: Vec<String> = subs.iter().map(|n| format!("lightlab-{n}.1")).collect();
     want.push("lightlab.1".into());
+    // The one nested subcommand, `lessons copy`, has a page of its own.
+    want.push("lightlab-lessons-copy.1".into());
     want.sort();
     let mut have: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
@@ -217,7 +219,11 @@ fn generated_completions_cover_every_subcommand() {
 fn generate_completions_names_the_shells_it_knows() {
     let dir = tempfile::tempdir().unwrap();
     let o = run(&["generate", "completions", "tcsh", s(dir.path())]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "a usage error (2 is only \"compared and failed\")"
+    );
     let err = stderr(&o);
     for shell in ["bash", "zsh", "fish"] {
         assert!(err.contains(shell), "{err}");

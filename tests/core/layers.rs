@@ -33,7 +33,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("scenes", &["scene"]),
     ("pixels and PNG, image comparison", &["output", "compare"]),
     ("other people's files read with limits, the shipped content", &["files"]),
-    ("the illumination model", &["shading"]),
+    ("the illumination model, text made safe to print", &["shading", "text"]),
 ];
 
 /// The layer of a top-level module, 0 at the bottom; `None` for a module not in [`LAYERS`].

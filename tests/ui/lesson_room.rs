@@ -264,9 +264,13 @@ fn a_narrower_left_column_is_offered_where_it_is_enough_and_then_brings_the_comm
     assert!(!h.state().command.hidden, "20 points narrower and still hidden");
 }
 
-/// A copy of the first shipped lesson in a folder of its own (what Save must not overwrite).
+/// A copy of the first shipped lesson (from the checkout's `assets/lessons`) in a folder of its
+/// own (what Save must not overwrite).
 fn lesson_copy() -> (tempfile::TempDir, std::path::PathBuf) {
-    let src = lesson::shipped().into_iter().next().expect("a shipped lesson");
+    let name = lesson::shipped_names().into_iter().next().expect("a shipped lesson");
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/lessons")
+        .join(&name);
     let tmp = tempfile::tempdir().expect("temp dir");
     let dir = tmp.path().join(src.file_name().expect("name"));
     std::fs::create_dir_all(&dir).expect("mkdir");
@@ -330,21 +334,17 @@ fn save_on_a_lesson_step_writes_the_users_own_copy_and_leaves_the_lesson_untouch
 }
 
 #[test]
-fn save_onto_a_shipped_scene_is_refused_and_the_file_stays() {
+fn save_onto_a_shipped_scene_is_refused_and_nothing_is_written() {
+    // The shipped scene lives inside the binary (`shipped:scenes/...`): Save must neither
+    // refuse with an error nor write a file of that name anywhere.
     let shipped = lightlab::app::scenes_dir().join("three-lights.toml");
-    let before = std::fs::read(&shipped).expect("the shipped scene");
     let own = tempfile::tempdir().expect("own folder");
     let mut h = common::explorer(1280.0, 800.0);
     h.state_mut().run.own_dir = own.path().to_path_buf();
     h.run();
     h.state_mut().state.scene.material.shininess = 3.0;
     h.state_mut().save_scene(&shipped).expect("refused without an error");
-    let after = std::fs::read(&shipped).expect("still there");
-    if after != before {
-        // Put the shipped file back before failing, so that the checkout stays whole.
-        std::fs::write(&shipped, &before).expect("restore the shipped scene");
-    }
-    assert_eq!(after, before, "Save wrote the shipped scene");
+    assert!(!shipped.exists(), "Save wrote a file named {shipped:?}");
     assert!(
         h.state().status.contains("shipped with lightlab"),
         "{}",
