@@ -31,7 +31,7 @@ impl App {
             Action::OpenShipped(name) => files::open_shipped(&name),
             Action::OpenDefault => Outcome::Stepped(Loaded {
                 scene: Scene::default(),
-                name: "default".into(),
+                name: super::state::DEFAULT_SCENE_NAME.into(),
                 path: None,
                 status: None,
             }),

@@ -3,7 +3,7 @@
 use egui::{Align2, RichText};
 
 /// Shortcut, meaning.
-pub const SHORTCUTS: [(&str, &str); 15] = [
+pub const SHORTCUTS: [(&str, &str); 16] = [
     ("F1  or  ?", "show / hide this help"),
     (
         "r",
@@ -18,6 +18,10 @@ pub const SHORTCUTS: [(&str, &str); 15] = [
         "undo / redo a change to the scene (Ctrl+Y also redoes)",
     ),
     ("Ctrl+O / Ctrl+S", "open / save the scene file named in the Files tab"),
+    (
+        "Ctrl+Shift+C",
+        "copy the command view's listing as C (what lightlab code prints)",
+    ),
     ("Ctrl +  /  Ctrl −", "larger / smaller UI (also the UI scale box)"),
     (
         "Screen view",

@@ -308,6 +308,7 @@ impl App {
 
     /// The central views (see [`views::Central`]); returns the scene as they drew it.
     fn central(&mut self, ui: &mut egui::Ui, presenting: bool) -> Scene {
+        self.command.scene_name.clone_from(&self.state.scene_name);
         let central = views::Central {
             state: &mut self.state,
             viewport: &mut self.viewport,

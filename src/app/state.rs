@@ -148,6 +148,9 @@ pub struct Attempt {
     pub scene: Scene,
 }
 
+/// The name of the built-in default scene (the scene list's "default").
+pub const DEFAULT_SCENE_NAME: &str = "default";
+
 /// Most attempts remembered (the oldest go first).
 pub const MAX_ATTEMPTS: usize = 64;
 
@@ -196,7 +199,7 @@ impl Default for UiState {
             scene_path: "scene.toml".into(),
             export_path: "lightlab.png".into(),
             export_size: [1024, 1024],
-            scene_name: "default".into(),
+            scene_name: DEFAULT_SCENE_NAME.into(),
             lesson: None,
             instruments: Default::default(),
             attempts: Vec::new(),

@@ -50,9 +50,27 @@ pub struct CommandView {
     /// The fields an open exercise lets change (the shell sets it each frame): the others'
     /// numbers are dimmed and cannot be dragged.
     pub locks: crate::app::locks::Locks,
+    /// The scene's name as the title bar shows it (the shell sets it each frame): named in the
+    /// listing that "Copy as C" puts on the clipboard.
+    pub scene_name: String,
+    /// Whether the listing was copied and nothing has been pointed at since (the bottom line
+    /// says so).
+    pub copied: bool,
 }
 
 impl CommandView {
+    /// What "Copy as C" puts on the clipboard: the listing as a C function, exactly what
+    /// `lightlab code FILE` prints for the scene's file. A scene opened from a file or a
+    /// shipped scene is named by its file, `NAME.toml`; the built-in default scene by its name.
+    pub fn c_listing(&self, scene: &Scene) -> String {
+        let name = if self.scene_name == crate::app::state::DEFAULT_SCENE_NAME {
+            self.scene_name.clone()
+        } else {
+            format!("{}.toml", self.scene_name)
+        };
+        gl_code::to_c(scene, &name)
+    }
+
     /// Whether the colour of `group` moves as one: as switched by hand, else while its three
     /// channels are equal.
     pub fn linked(&self, group: [Field; 3], scene: &Scene) -> bool {
@@ -231,6 +249,24 @@ fn gl_code(ui: &mut Ui, app: &mut Cx<'_>) {
                 }
             }
         });
+    }
+}
+
+/// The "Copy as C" button (and Ctrl+Shift+C while the view is shown): the listing as a C
+/// function on the clipboard.
+fn copy_as_c(ui: &mut Ui, app: &mut Cx<'_>) {
+    let shortcut = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND | egui::Modifiers::SHIFT, egui::Key::C);
+    let pressed = !ui.ctx().egui_wants_keyboard_input() && ui.input_mut(|i| i.consume_shortcut(&shortcut));
+    let clicked = ui
+        .small_button("Copy as C")
+        .on_hover_text(format!(
+            "Copy this listing to the clipboard as a C function, what lightlab code prints ({})",
+            ui.ctx().format_shortcut(&shortcut)
+        ))
+        .clicked();
+    if clicked || pressed {
+        ui.ctx().copy_text(app.view.c_listing(app.scene));
+        app.view.copied = true;
     }
 }
 
@@ -443,14 +479,21 @@ fn show(ui: &mut Ui, app: &mut Cx<'_>, rect: egui::Rect) {
         .id_salt("command-scroll")
         .auto_shrink([false, false])
         .show(&mut code_ui, |ui| {
-            ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
+            ui.horizontal(|ui| {
+                ui.label(RichText::new("COMMAND").size(13.0).color(Color32::from_gray(150)));
+                copy_as_c(ui, app);
+            });
             match app.scene.model {
                 Model::OpenGl => gl_code(ui, app),
                 Model::Textbook => textbook(ui, app),
             }
         });
     let shown = app.view.edit.map(|e| e.field).or(app.view.hover).or(app.view.last);
+    if app.view.edit.is_some() || app.view.hover.is_some() {
+        app.view.copied = false;
+    }
     let text = match shown {
+        _ if app.view.copied => "Copied as C: the listing is on the clipboard, as lightlab code prints it.".into(),
         Some(f) if app.scene.model == Model::OpenGl && f.beyond_opengl(app.scene).is_some() => {
             let b = f.beyond_opengl(app.scene).map(|b| b.describe()).unwrap_or_default();
             format!("{b}: {}.", crate::scene::ranges::OPENGL_REJECTS)
