@@ -117,6 +117,7 @@ fn top_bar_end(ui: &mut egui::Ui, reversed: bool, ui_scale: &mut f32) -> Option<
                             .map(|v| v / 100.0)
                     }),
             )
+            .accessible_name("UI scale")
             .on_hover_text("UI scale (Ctrl + / Ctrl −): larger for a projector");
             None
         },

@@ -307,7 +307,8 @@ impl LessonView {
                     egui::TextEdit::singleline(&mut self.path)
                         .desired_width(260.0)
                         .hint_text("path/to/lesson"),
-                );
+                )
+                .accessible_name("Lesson folder");
                 if ui.button("Open").clicked() {
                     let p = std::path::PathBuf::from(self.path.trim());
                     action = Some(Action::OpenLesson(p.clone()));

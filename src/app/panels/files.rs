@@ -44,6 +44,7 @@ pub fn show(ui: &mut Ui, paths: Paths<'_>, scene_name: &str, status: &str) -> Op
             .desired_width(f32::INFINITY)
             .hint_text("path/to/scene.toml"),
     )
+    .accessible_name("Scene file")
     .on_hover_text("The same TOML that `lightlab render` reads");
     ui.horizontal(|ui| {
         if ui
@@ -104,7 +105,8 @@ pub fn show(ui: &mut Ui, paths: Paths<'_>, scene_name: &str, status: &str) -> Op
         egui::TextEdit::singleline(paths.export)
             .desired_width(f32::INFINITY)
             .hint_text("image.png"),
-    );
+    )
+    .accessible_name("Export PNG file");
     ui.horizontal(|ui| {
         ui.label("Size");
         ui.add(
@@ -112,14 +114,16 @@ pub fn show(ui: &mut Ui, paths: Paths<'_>, scene_name: &str, status: &str) -> Op
                 .range(16..=8192)
                 .speed(4.0)
                 .suffix(" px"),
-        );
+        )
+        .accessible_name("Export width");
         ui.label("×");
         ui.add(
             egui::DragValue::new(&mut paths.export_size[1])
                 .range(16..=8192)
                 .speed(4.0)
                 .suffix(" px"),
-        );
+        )
+        .accessible_name("Export height");
     });
     ui.horizontal(|ui| {
         for s in [512u32, 1024, 2048] {

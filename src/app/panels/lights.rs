@@ -102,6 +102,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
                 locks
                     .ui(ui, FieldPath::Light(i, LF::Enabled), |ui| {
                         ui.checkbox(&mut l.enabled, "")
+                            .accessible_name(format!("Light L{i} on"))
                     })
                     .on_hover_text("On / off");
                 let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
@@ -119,7 +120,10 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
                     *selected = i;
                 }
                 if locks.whole(ui, |ui| {
-                    ui.small_button("×").on_hover_text("Remove this light").clicked()
+                    ui.small_button("×")
+                        .accessible_name(format!("Remove light L{i}"))
+                        .on_hover_text("Remove this light")
+                        .clicked()
                 }) {
                     remove = Some(i);
                 }
@@ -267,6 +271,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
                             .fixed_decimals(2)
                             .prefix(format!("{name} ")),
                     )
+                    .accessible_name(format!("attenuation {name}"))
                     .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
                 }
             })

@@ -135,7 +135,9 @@ pub fn rgb_row(ui: &mut Ui, id: &str, label: &str, tip: &str, rgb: &mut Rgb, max
                         .fixed_decimals(2)
                         .prefix(format!("{ch} ")),
                 );
-                let r = r.on_hover_text(format!("{tip} ({ch})"));
+                let r = r
+                    .accessible_name(format!("{label} {ch}"))
+                    .on_hover_text(format!("{tip} ({ch})"));
                 if r.changed() {
                     *rgb = if linked {
                         (*rgb + Rgb::splat(v - old)).clamp(Rgb::ZERO, Rgb::splat(max))
@@ -230,6 +232,7 @@ pub fn vec3_row(
                             .fixed_decimals(2)
                             .prefix(format!("{ch} ")),
                     )
+                    .accessible_name(format!("{label} {ch}"))
                     .on_hover_text(tip)
                     .changed()
                 {

@@ -59,6 +59,7 @@ fn show(ui: &mut Ui, scene: &mut Scene, obj_path: &mut String) -> Option<Action>
         ui.horizontal(|ui| {
             let label = ui.label(RichText::new("Detail").strong());
             ui.add(DragValue::new(detail).range(lo..=hi).speed(0.3).prefix("detail "))
+                .labelled_by(label.id)
                 .on_hover_text("Segments or subdivisions: coarse meshes show what per-vertex shading loses");
             ui.add(egui::Slider::new(detail, lo..=hi.min(192)).show_value(false))
                 .labelled_by(label.id);
@@ -83,7 +84,8 @@ fn show(ui: &mut Ui, scene: &mut Scene, obj_path: &mut String) -> Option<Action>
             egui::TextEdit::singleline(obj_path)
                 .desired_width(200.0)
                 .hint_text("path/to/model.obj"),
-        );
+        )
+        .accessible_name("OBJ file");
         if ui.button("Open OBJ").clicked() {
             let path = PathBuf::from(obj_path.trim());
             match crate::mesh::build(&Object::Obj { path: path.clone() }) {
