@@ -1,5 +1,6 @@
 //! Explorer tests: egui_kittest drives the app on wgpu (widgets, views, instruments, lessons, undo, UI scale).
 
+mod accessibility;
 mod bench;
 mod cleared_window;
 mod common;
