@@ -3,7 +3,8 @@
 # Mesa's software Vulkan driver (lavapipe) so wgpu finds an adapter without a GPU, and
 # Xvfb + ImageMagick + xdotool for the real-window screenshot script, and openbox + xprop
 # (x11-utils) for scripts/check-fullscreen.sh, and chromium + poppler-utils (pdfinfo) for
-# scripts/print-handout.sh, which prints a lesson handout to PDF in a headless browser.
+# scripts/print-handout.sh, which prints a lesson handout to PDF in a headless browser, and xclip
+# for scripts/check-clipboard.sh, which reads the X clipboard back.
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -12,4 +13,4 @@ DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recomme
   libvulkan1 mesa-vulkan-drivers \
   libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon0 libxkbcommon-x11-0 \
   xvfb imagemagick xdotool x11-utils openbox g++ pkg-config \
-  chromium poppler-utils fonts-dejavu-core >/dev/null
+  chromium poppler-utils fonts-dejavu-core xclip >/dev/null
