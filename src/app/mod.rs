@@ -352,6 +352,7 @@ impl App {
     /// The central views (see [`views::Central`]); `controls_width` is the left column's
     /// width when it is shown. Returns the scene as the views drew it.
     fn central(&mut self, ui: &mut egui::Ui, presenting: bool, controls_width: Option<f32>) -> Scene {
+        self.command.scene_name.clone_from(&self.state.scene_name);
         let central = views::Central {
             state: &mut self.state,
             viewport: &mut self.viewport,
