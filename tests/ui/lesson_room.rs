@@ -617,3 +617,47 @@ fn the_ns_slider_spans_the_row_and_moves_a_little_a_pixel_without_snapping_to_ro
         assert!((v - v.round()).abs() > 1e-6, "ns snapped to {v}: {values:?}");
     }
 }
+
+#[test]
+fn the_views_show_no_hover_tip_while_a_drag_is_under_way() {
+    let mut h = common::explorer(1280.0, 800.0);
+    h.run();
+    let screen = h.state().screen.rect.expect("the screen view");
+    let world = h.state().world.rect.expect("the world view");
+    let tip = "The lit object as the scene camera sees it";
+    // Resting on the screen view shows its tip.
+    h.hover_at(screen.center());
+    for _ in 0..3 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(600));
+    }
+    h.run();
+    assert!(
+        h.query_all_by_label_contains(tip).next().is_some(),
+        "the tip shows on a rest"
+    );
+    h.remove_cursor();
+    h.run();
+    // A drag from an empty part of the world view over the screen view: no tip on the way.
+    let from = world.left_bottom() + egui::vec2(40.0, -40.0);
+    h.hover_at(from);
+    h.step();
+    h.drag_at(from);
+    h.step();
+    for k in 1..=6 {
+        h.hover_at(from.lerp(screen.center(), k as f32 / 6.0));
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(200));
+    }
+    h.run();
+    assert!(
+        h.query_all_by_label_contains(tip).next().is_none(),
+        "the screen view's tip shows during a drag"
+    );
+    assert!(
+        h.query_all_by_label_contains("The scene from outside").next().is_none(),
+        "the world view's tip shows during a drag"
+    );
+    h.drop_at(screen.center());
+    h.run();
+}

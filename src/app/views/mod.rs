@@ -194,3 +194,10 @@ pub fn remedies(ctx: &egui::Context, short: f32, controls_width: Option<f32>, av
         ways.join(", or ")
     )
 }
+
+/// `response` with the hover tip `tip`, except while anything is being dragged or a pointer
+/// button is held (a drag from one view over another shows no tip over the views).
+pub fn tip_unless_dragging(ui: &egui::Ui, response: egui::Response, tip: &str) -> egui::Response {
+    let busy = ui.ctx().dragged_id().is_some() || ui.input(|i| i.pointer.any_down());
+    if busy { response } else { response.on_hover_text(tip) }
+}

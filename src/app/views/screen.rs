@@ -153,7 +153,9 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         instruments,
     } = tools;
     let id = ui.scope_id().with("screen-view");
-    let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
+    let response = super::tip_unless_dragging(
+        ui,
+        ui.interact(rect, id, Sense::click_and_drag()),
         "The lit object as the scene camera sees it.\nDrag: orbit the camera · Scroll: zoom · Double-click: reset the camera",
     );
     let cam = &mut scene.camera;

@@ -121,7 +121,9 @@ fn show(
 ) {
     let Edits { camera, selected_light } = edits;
     let id = ui.scope_id().with("world-view");
-    let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
+    let response = super::tip_unless_dragging(
+        ui,
+        ui.interact(rect, id, Sense::click_and_drag()),
         "The scene from outside.\nDrag a light to move it (Shift: in depth) · a spot's tip: aim · its rim: cutoff\nDrag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
     );
     let proj = Projector::new(camera, rect);
