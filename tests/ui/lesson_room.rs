@@ -661,3 +661,25 @@ fn the_views_show_no_hover_tip_while_a_drag_is_under_way() {
     h.drop_at(screen.center());
     h.run();
 }
+
+#[test]
+fn a_quick_drag_that_starts_on_a_lights_disc_moves_the_light_not_the_view() {
+    let mut h = common::explorer(1280.0, 800.0);
+    h.run();
+    let at = h.state().world_gizmo(0).expect("the light's disc is drawn");
+    let before = (h.state().state.scene.lights[0], h.state().state.world_camera);
+    h.hover_at(at);
+    h.step();
+    h.drag_at(at);
+    h.step();
+    // The first move is a long one: the drag is recognised 30 points from the disc.
+    for k in 1..=3 {
+        h.hover_at(at + egui::vec2(30.0 * k as f32, 0.0));
+        h.step();
+    }
+    h.drop_at(at + egui::vec2(90.0, 0.0));
+    h.run();
+    let after = (h.state().state.scene.lights[0], h.state().state.world_camera);
+    assert_eq!(after.1, before.1, "the world view orbited");
+    assert_ne!(after.0, before.0, "the light did not move");
+}

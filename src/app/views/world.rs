@@ -129,7 +129,10 @@ fn show(
     let proj = Projector::new(camera, rect);
     if response.drag_started() {
         *drag = None;
-        if let Some(p) = response.interact_pointer_pos() {
+        // Where the button went down, not where the drag was recognised (some points on):
+        // a quick drag that starts on a light's disc moves the light.
+        let pressed = ui.input(|i| i.pointer.press_origin());
+        if let Some(p) = pressed.or(response.interact_pointer_pos()) {
             let mut best = (GRAB_RADIUS, None);
             for (i, l) in scene.lights.iter().enumerate() {
                 for (part, at) in light_handles::handles(&scene.light_in_world(l)) {
