@@ -94,13 +94,18 @@ fn show(
 ) {
     let Edits { camera, selected_light } = edits;
     let id = ui.scope_id().with("world-view");
-    let response = ui.interact(rect, id, Sense::click_and_drag()).on_hover_text(
+    let response = super::tip_unless_dragging(
+        ui,
+        ui.interact(rect, id, Sense::click_and_drag()),
         "The scene from outside.\nDrag a light to move it (Shift: in depth) · a spot's tip: aim · its rim: cutoff\nDrag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
     );
     let proj = Projector::new(camera, rect);
     if response.drag_started() {
         *drag = None;
-        if let Some(p) = response.interact_pointer_pos() {
+        // Where the button went down, not where the drag was recognised (some points on):
+        // a quick drag that starts on a light's disc moves the light.
+        let pressed = ui.input(|i| i.pointer.press_origin());
+        if let Some(p) = pressed.or(response.interact_pointer_pos()) {
             let mut best = (GRAB_RADIUS, None);
             for (i, l) in scene.lights.iter().enumerate() {
                 for (part, at) in light_handles::handles(&scene.light_in_world(l)) {
