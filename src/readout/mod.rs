@@ -39,16 +39,23 @@ pub struct Readout {
 
 const CHANNELS: [&str; 3] = ["R", "G", "B"];
 
-/// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
-/// exactly as `lightlab eval` does.
-pub fn readout(scene: &Scene, pin: &Pin, format: NumberFormat) -> Readout {
+/// Every factor of the model at `pin` in `scene` (its eye-fixed lights taken to the world), as
+/// [`crate::shading::evaluate`] gives them and `lightlab eval` prints them.
+pub fn evaluate_at(scene: &Scene, pin: &Pin) -> Evaluation {
     let scene = &*scene.in_world();
-    let e = evaluate(
+    evaluate(
         &scene.lighting(),
         &scene.material,
         &pin.surface_point(),
         &scene.viewer(),
-    );
+    )
+}
+
+/// The inspector's readout of `pin` in `scene`, computed with [`crate::shading::evaluate`]
+/// exactly as `lightlab eval` does.
+pub fn readout(scene: &Scene, pin: &Pin, format: NumberFormat) -> Readout {
+    let scene = &*scene.in_world();
+    let e = evaluate_at(scene, pin);
     let gl = scene.model == Model::OpenGl;
     let mut rows = Vec::new();
     let mut push = |pointer: String, label: String, x: f64| {

@@ -450,41 +450,29 @@ fn a_closed_pipe_on_stdout_stops_quietly() {
 fn a_headless_build_renders_on_the_cpu_and_says_what_it_lacks() {
     let dir = tempfile::tempdir().unwrap();
     let scene = root().join("assets/scenes/lecture-point-light.toml");
-    let (default, gpu) = (dir.path().join("default.png"), dir.path().join("gpu.png"));
-    let o = run(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        default.to_str().unwrap(),
-        "--size",
-        "16x16",
-    ]);
+    let render = |name: &str, backend: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--size",
+            "16x16",
+        ];
+        args.extend(backend);
+        (run(&args), out)
+    };
+    let (o, default) = render("default.png", &[]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let cpu = dir.path().join("cpu.png");
-    let o = run(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        cpu.to_str().unwrap(),
-        "--size",
-        "16x16",
-        "--backend",
-        "cpu",
-    ]);
+    let (o, cpu) = render("cpu.png", &["--backend", "cpu"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         std::fs::read(&default).unwrap(),
         std::fs::read(&cpu).unwrap(),
         "the default is the CPU"
     );
-    let o = run(&[
-        "render",
-        scene.to_str().unwrap(),
-        "-o",
-        gpu.to_str().unwrap(),
-        "--backend",
-        "gpu",
-    ]);
+    let (o, gpu) = render("gpu.png", &["--backend", "gpu"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(
         stderr(&o).contains("built without the GPU renderer (cargo feature `gpu`); use --backend cpu"),

@@ -11,9 +11,9 @@ use serde::{Deserialize, Serialize};
 
 use super::{Inputs, light_color, note};
 use crate::mesh::Mesh;
-use crate::readout::{NumberFormat, Pin, equations_shown, fmt_deg, readout};
+use crate::readout::{NumberFormat, Pin, equations_shown, evaluate_at, fmt_deg, readout};
 use crate::scene::Scene;
-use crate::shading::{Evaluation, Model, evaluate};
+use crate::shading::{Evaluation, Model};
 
 /// The inspector's settings.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -445,12 +445,7 @@ pub fn paint_screen_marker(
         Some(rect.min + Vec2::new(x as f32, y as f32) / ppp)
     };
     let Some(at) = to_screen(pin.position) else { return };
-    let e = evaluate(
-        &shown.lighting(),
-        &shown.material,
-        &pin.surface_point(),
-        &shown.viewer(),
-    );
+    let e = evaluate_at(shown, pin);
     let len = 0.6 * mesh.bounds().1.max(1e-6);
     let draw = |v: DVec3, color: Color32, label: &str| {
         if let Some(tip) = to_screen(pin.position + v * len) {
@@ -488,12 +483,7 @@ pub fn paint_world_marker(
         return;
     };
     let scene = &*scene.in_world();
-    let e = evaluate(
-        &scene.lighting(),
-        &scene.material,
-        &pin.surface_point(),
-        &scene.viewer(),
-    );
+    let e = evaluate_at(scene, pin);
     let len = 0.8;
     let draw = |v: DVec3, color: Color32, label: &str| {
         if let Some((tip, _)) = proj.project(pin.position + v * len) {
