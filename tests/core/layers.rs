@@ -79,7 +79,7 @@ fn arrows(sources: &[(String, String)]) -> Vec<Arrow> {
     for (rel, text) in sources {
         let (code, test_mods) = code_without_tests(text);
         let dir = match rel.rsplit_once('/') {
-            Some((d, f)) if f == "mod.rs" => d.to_string(),
+            Some((d, "mod.rs")) => d.to_string(),
             Some((d, f)) => format!("{d}/{}", f.trim_end_matches(".rs")),
             None if rel == "lib.rs" || rel == "main.rs" => String::new(),
             None => rel.trim_end_matches(".rs").to_string(),
