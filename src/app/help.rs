@@ -3,7 +3,7 @@
 use egui::{Align2, RichText};
 
 /// Shortcut, meaning.
-pub const SHORTCUTS: [(&str, &str); 16] = [
+pub const SHORTCUTS: [(&str, &str); 17] = [
     ("F1  or  ?", "show / hide this help"),
     (
         "r",
