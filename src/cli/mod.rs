@@ -70,6 +70,7 @@ pub struct Cli {
 
 /// The lesson a `--lesson` argument names: a folder or `lesson.toml` as given, else the
 /// shipped lesson of that name ([`lightlab::lesson::locate`], as every `--lesson` resolves).
+#[cfg(feature = "app")]
 pub fn resolve_lesson(arg: &str) -> anyhow::Result<std::path::PathBuf> {
     Ok(lightlab::lesson::locate(std::path::Path::new(arg))?)
 }
@@ -77,6 +78,7 @@ pub fn resolve_lesson(arg: &str) -> anyhow::Result<std::path::PathBuf> {
 /// The explorer's start-up options from the command line's `--lesson`, `--step` and
 /// `--present`; the lesson is loaded once here, so that a broken lesson or a step it does not
 /// have is reported before a window opens.
+#[cfg(feature = "app")]
 pub fn start_options(cli: &Cli) -> anyhow::Result<lightlab::app::StartOptions> {
     let Some(arg) = &cli.lesson else {
         return Ok(lightlab::app::StartOptions {

@@ -7,6 +7,7 @@ mod confinement;
 mod grade;
 mod handouts;
 mod hostile;
+#[cfg(feature = "app")]
 mod lesson_start;
 mod light_space;
 mod packaging;

@@ -132,6 +132,7 @@ fn the_smallest_icon_is_a_bright_sphere_on_a_dark_ground() {
 }
 
 /// The explorer's window icon is the embedded 256 px render, decoded to RGBA.
+#[cfg(feature = "app")]
 #[test]
 fn the_window_icon_is_the_256_px_render() {
     let icon = lightlab::app::window_icon();
