@@ -59,7 +59,13 @@ fn subcommands() -> Vec<String> {
         .filter(|&n| n != "help")
         .map(str::to_owned)
         .collect();
-    for known in ["render", "eval", "code", "compare", "grade", "bench"] {
+    // `bench` needs the GPU renderer (feature `gpu`); the headless build has no such subcommand.
+    let known: &[&str] = if cfg!(feature = "gpu") {
+        &["render", "eval", "code", "compare", "grade", "lessons", "bench"]
+    } else {
+        &["render", "eval", "code", "compare", "grade", "lessons"]
+    };
+    for &known in known {
         assert!(
             names.iter().any(|n| n == known),
             "`{known}` missing from --help's list {names:?}"
