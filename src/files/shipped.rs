@@ -14,10 +14,11 @@ use include_dir::{Dir, DirEntry, include_dir};
 /// The start of every shipped path.
 pub const SHIPPED_PREFIX: &str = "shipped:";
 
-/// The shipped tree: the lessons, scenes and models folders of `assets`.
-static LESSONS: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/assets/lessons");
-static SCENES: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/assets/scenes");
-static MODELS: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/assets/models");
+/// The shipped tree: the lessons, scenes and models folders of `assets` (`LIGHTLAB_ASSETS`, set
+/// by `build.rs` at compile time).
+static LESSONS: Dir<'static> = include_dir!("$LIGHTLAB_ASSETS/lessons");
+static SCENES: Dir<'static> = include_dir!("$LIGHTLAB_ASSETS/scenes");
+static MODELS: Dir<'static> = include_dir!("$LIGHTLAB_ASSETS/models");
 
 /// The top-level shipped folders, by name.
 const TOP: [(&str, &Dir<'static>); 3] = [("lessons", &LESSONS), ("scenes", &SCENES), ("models", &MODELS)];
