@@ -53,9 +53,9 @@ fn exact_cos_pow(a: DVec3, b: DVec3, e: f64) -> f64 {
 
 #[test]
 fn no_half_vector_no_specular() {
-    // Issue #13's example: eye (0, −3, 1), infinite viewer, a directional light shining along
-    // (0, −3, 1): L = −V exactly, L + V = 0. N = y, N·L = 3/√10: diffuse 0.5·3/√10, no specular
-    // (before: H = 0 gave 0.5^1 = 0.5).
+    // Eye (0, −3, 1), infinite viewer, a directional light shining along (0, −3, 1): L = −V
+    // exactly, L + V = 0, so H is undefined. N = y, N·L = 3/√10: diffuse 0.5·3/√10, and no
+    // specular (an H of zero must not give 0.5^1 = 0.5).
     let eye = DVec3::new(0.0, -3.0, 1.0);
     let viewer = Viewer {
         eye,
@@ -94,7 +94,7 @@ fn no_half_vector_no_specular() {
 
 #[test]
 fn textbook_eye_at_the_point_has_no_specular() {
-    // Local viewer with the eye at the point: V = 0, no specular term (before: 0.5^ns).
+    // Local viewer with the eye at the point: V = 0, no specular term (not 0.5^ns).
     let viewer = Viewer {
         eye: DVec3::ZERO,
         direction: DVec3::Z,
@@ -184,7 +184,7 @@ fn tiny_cutoffs_light_only_their_cone() {
 fn cutoff_90_edge_is_inside() {
     // OpenGL spot at the origin pointing down, cutoff 90, exponent 0, light ambient 1: a point
     // in the light's own plane (y = 0) is on the edge, so inside: f_ang = 1 and the light's
-    // ambient Ka·La = 1 shows (before: cos 90° = 6e-17 > 0 = cos φ put it outside).
+    // ambient Ka·La = 1 shows (comparing cos 90° = 6e-17 with cos φ = 0 would put it outside).
     let viewer = Viewer {
         eye: DVec3::new(0.0, 3.0, 3.0),
         direction: DVec3::new(0.0, 1.0, 1.0).normalize(),
@@ -246,7 +246,7 @@ fn textbook_cutoff_180_lights_the_backward_axis() {
 #[test]
 fn opengl_shininess_0_lights_where_n_dot_h_is_negative() {
     // OpenGL's specular is (max(N·H, 0))^s; with s = 0 that is 0^0 = 1 wherever N·L > 0, also
-    // where N·H ≤ 0 (the eye far below the surface): Ks·Ls = 1 (Mesa gives it too). Before: 0.
+    // where N·H ≤ 0 (the eye far below the surface): Ks·Ls = 1 (Mesa gives it too), not 0.
     // N = z, L = (1, 0, 0.2)/|.|, V = (−1, 0, −0.9)/|.|: N·L > 0, N·H < 0.
     let l = DVec3::new(1.0, 0.0, 0.2).normalize();
     let v = DVec3::new(-1.0, 0.0, -0.9).normalize();

@@ -1,4 +1,4 @@
-//! The degenerate edges of issue #13 rendered on the GPU beside the f64 CPU renderer: the
+//! The model's degenerate edges rendered on the GPU beside the f64 CPU renderer: the
 //! undefined half vector, a spot exponent of 1e6, tiny cutoffs and the 90° cutoff's edge.
 //! (The textbook's 180° backward axis is one direction, not an image: `shader_functions.rs`
 //! checks it on the shader's own `spot_factor`.)
@@ -69,9 +69,8 @@ fn gpu() -> Headless {
 
 #[test]
 fn no_half_vector_no_specular_on_the_gpu() {
-    // Issue #13 item 1: L = −V (eye (0, −3, 1), infinite viewer, light shining along the view
-    // ray). The specular term is black on both renderers (before: 0.5, 128 steps, on the GPU
-    // and the CPU alike).
+    // L = −V (eye (0, −3, 1), infinite viewer, light shining along the view ray): H is
+    // undefined. The specular term is black on both renderers (not 0.5, 128 steps).
     let text = "model = \"opengl\"\n[object]\nshape = \"plane\"\n[camera]\neye = [0.0, -3.0, 1.0]\nlocal_viewer = false\n\
                 [material]\nspecular = [1.0, 1.0, 1.0]\nshininess = 1.0\n\
                 [[light]]\ntype = \"directional\"\ndirection = [0.0, -3.0, 1.0]\n";
@@ -96,9 +95,9 @@ fn no_half_vector_no_specular_on_the_gpu() {
 
 #[test]
 fn spot_exponent_1e6_agrees_with_the_cpu() {
-    // Issue #13 item 2's scene: textbook plane, spot at (0.05, 20, 0.03) along
+    // A textbook plane, spot at (0.05, 20, 0.03) along
     // (0.01, −1, 0.02), cutoff 10°, exponent 1e6, 512², the camera over the lit patch (about
-    // 30 pixels in radius). Before: the f32 dot product raised to 1e6 put hundreds of pixels
+    // 30 pixels in radius). An f32 dot product raised to 1e6 would put hundreds of pixels
     // more than 2 steps from the f64 image.
     let text = "[object]\nshape = \"plane\"\n[camera]\neye = [0.25, 1.2, 0.9]\ntarget = [0.25, 0.0, 0.43]\n\
                 [ambient]\ncolor = [0.0, 0.0, 0.0]\n[material]\ndiffuse = [1.0, 1.0, 1.0]\n\
@@ -114,9 +113,9 @@ fn spot_exponent_1e6_agrees_with_the_cpu() {
 
 #[test]
 fn tiny_cutoffs_light_the_same_cone_on_the_gpu() {
-    // Issue #13 item 3: a spot 1000 above the plane, exponent 0. Its cone of 0.001° meets the
-    // plane in a disc of radius 0.017 (a few pixels); before, the GPU lit every pixel whose
-    // f32 cos φ rounded to 1, a disc of radius ~0.3. At 1e-6° the disc (radius 1.7e-5) covers
+    // A spot 1000 above the plane, exponent 0. Its cone of 0.001° meets the plane in a disc
+    // of radius 0.017 (a few pixels); a test of f32 cos φ against the cutoff would light every
+    // pixel whose cos φ rounds to 1, a disc of radius ~0.3. At 1e-6° the disc (radius 1.7e-5) covers
     // no pixel centre.
     let mut g = gpu();
     for (cutoff, max_cpu) in [("0.001", 40), ("1e-6", 0)] {
@@ -136,9 +135,9 @@ fn tiny_cutoffs_light_the_same_cone_on_the_gpu() {
 
 #[test]
 fn cutoff_90_edge_is_inside_on_the_gpu() {
-    // Issue #13 item 4: an OpenGL spot in the plane y = 0 pointing down, cutoff 90, exponent
+    // An OpenGL spot in the plane y = 0 pointing down, cutoff 90, exponent
     // 0, light ambient 1: every point of the plane is on the cone's edge, so inside, and the
-    // ambient term Ka·La = 1 shows everywhere (before: 0 on both renderers).
+    // ambient term Ka·La = 1 shows everywhere (not 0).
     let text = "model = \"opengl\"\n[object]\nshape = \"plane\"\n[camera]\neye = [0.0, 2.0, 2.0]\n[ambient]\ncolor = [0.0, 0.0, 0.0]\n\
                 [material]\nambient = [1.0, 1.0, 1.0]\n\
                 [[light]]\ntype = \"spot\"\nposition = [0.0, 0.0, 0.0]\ndirection = [0.0, -1.0, 0.0]\ncutoff = 90.0\nambient = [1.0, 1.0, 1.0]\n";

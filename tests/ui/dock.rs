@@ -1,4 +1,4 @@
-//! The instruments in the explorer (#16): docked below or beside the views, which they resize
+//! The instruments in the explorer: docked below or beside the views, which they resize
 //! and never cover; over-range stripes and the comparison's split drawn in the screen view
 //! itself; the inspector, the term strip and the over-range view quoting the same maximum for
 //! the same scene (they read the screen view's own grid); presentation mode with one
@@ -133,7 +133,7 @@ fn over_range_stripes_and_the_compare_split_are_drawn_in_the_screen_view() {
         striped > 300,
         "the three highlights are striped in the screen view: {striped} pixels"
     );
-    // The dock holds no image of its own any more: no stripes there.
+    // The dock holds no image of its own: no stripes there.
     let dock = h.state().instruments.panel_rect().expect("dock");
     assert_eq!(count_colour(&img, dock, MAGENTA), 0);
 

@@ -1,4 +1,4 @@
-//! Editing as a teacher does (issue #15): linked colour channels, exponents that drag on a
+//! Editing as a teacher does: linked colour channels, exponents that drag on a
 //! logarithmic scale to 1e4 and beyond, and values OpenGL refuses kept through a switch of
 //! model and back.
 
