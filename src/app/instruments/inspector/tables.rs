@@ -1,0 +1,134 @@
+//! The inspector's tables: the factors of each light at the pin (N·L, θ, V·R or N·H, φ, d,
+//! f_rad, f_ang), every term in R G B, and the shown colour beside the 8-bit values a PNG
+//! stores.
+
+use egui::{Color32, RichText, Sense, Stroke, Ui, Vec2};
+
+use super::super::light_color;
+use crate::readout::{NumberFormat, fmt_deg};
+use crate::scene::Scene;
+use crate::shading::{Evaluation, Model};
+
+/// The result: the shown colour as a swatch and as the 8-bit values a PNG stores (in
+/// `encoding`), beside the unclamped total.
+pub(super) fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encoding, format: NumberFormat) {
+    let p = &e.point;
+    let bytes = [0, 1, 2].map(|c| crate::output::encode_channel(p.color[c], encoding));
+    ui.horizontal(|ui| {
+        let (rect, _) = ui.allocate_exact_size(Vec2::new(54.0, 36.0), Sense::hover());
+        ui.painter()
+            .rect_filled(rect, 4.0, Color32::from_rgb(bytes[0], bytes[1], bytes[2]));
+        ui.painter().rect_stroke(
+            rect,
+            4.0,
+            Stroke::new(1.5, Color32::from_gray(200)),
+            egui::StrokeKind::Outside,
+        );
+        ui.vertical(|ui| {
+            ui.label(
+                RichText::new(format!("8-bit ({}, {}, {})", bytes[0], bytes[1], bytes[2]))
+                    .monospace()
+                    .strong()
+                    .size(16.0),
+            );
+            let enc = match encoding {
+                crate::output::Encoding::Srgb => "sRGB",
+                crate::output::Encoding::Linear => "linear",
+            };
+            ui.label(
+                RichText::new(format!(
+                    "what a PNG stores ({enc}) for I = ({}, {}, {}) clamped to 1",
+                    format.num(p.unclamped.x),
+                    format.num(p.unclamped.y),
+                    format.num(p.unclamped.z)
+                ))
+                .color(ui.visuals().weak_text_color()),
+            );
+        });
+    });
+}
+
+pub(super) fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation, format: NumberFormat) {
+    let gl = scene.model == Model::OpenGl;
+    egui::Grid::new("inspector-factors")
+        .striped(true)
+        .spacing([14.0, 4.0])
+        .show(ui, |ui| {
+            for h in [
+                "",
+                "N·L",
+                "θ",
+                if gl { "N·H" } else { "V·R" },
+                "φ",
+                "d",
+                "f_rad",
+                "f_ang",
+            ] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            for t in &e.lights {
+                ui.label(
+                    RichText::new(format!("light {}", t.index))
+                        .strong()
+                        .color(light_color(scene, t.index)),
+                );
+                ui.monospace(format.num(t.n_dot_l));
+                ui.monospace(fmt_deg(t.n_dot_l));
+                ui.monospace(format.num(t.spec_cos));
+                ui.monospace(fmt_deg(t.spec_cos));
+                ui.monospace(t.distance.map(|d| format.num(d)).unwrap_or_else(|| "∞".into()));
+                ui.monospace(format.num(t.f_rad));
+                ui.monospace(format.num(t.f_ang));
+                ui.end_row();
+            }
+        });
+}
+
+/// The terms, R G B: every light's parts for the light `expanded`, one line (its sum) for each
+/// of the others, then the totals.
+pub(super) fn totals_grid(ui: &mut Ui, e: &Evaluation, gl: bool, expanded: usize, format: NumberFormat) {
+    egui::Grid::new("inspector-totals")
+        .striped(true)
+        .spacing([18.0, 3.0])
+        .show(ui, |ui| {
+            for h in ["term", "R", "G", "B"] {
+                ui.label(RichText::new(h).strong());
+            }
+            ui.end_row();
+            let row = |ui: &mut Ui, name: String, v: crate::shading::Rgb, strong: bool| {
+                ui.label(if strong {
+                    RichText::new(name).strong()
+                } else {
+                    RichText::new(name)
+                });
+                for c in 0..3 {
+                    ui.monospace(format.num(v[c]));
+                }
+                ui.end_row();
+            };
+            for t in &e.lights {
+                if t.index != expanded && e.lights.len() > 1 {
+                    let sum = t.diffuse + t.specular + if gl { t.ambient } else { Default::default() };
+                    row(ui, format!("light {} (all its terms)", t.index), sum, false);
+                    continue;
+                }
+                if gl {
+                    row(ui, format!("light {} ambient", t.index), t.ambient, false);
+                }
+                row(ui, format!("light {} diffuse", t.index), t.diffuse, false);
+                row(ui, format!("light {} specular", t.index), t.specular, false);
+            }
+            let p = &e.point;
+            for (name, v) in [
+                ("emission", p.emission),
+                ("ambient (all)", p.ambient),
+                ("diffuse (all)", p.diffuse),
+                ("specular (all)", p.specular),
+            ] {
+                row(ui, name.to_string(), v, false);
+            }
+            row(ui, "total I (unclamped)".into(), p.unclamped, true);
+            row(ui, "shown (clamped to 1)".into(), p.color, true);
+        });
+}
