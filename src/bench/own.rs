@@ -5,7 +5,9 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::{BenchError, Setting, frame, median};
+use super::frame::frame;
+use super::median::median;
+use super::{BenchError, Setting};
 use crate::gpu::Headless;
 use crate::mesh;
 use crate::scene::Scene;
