@@ -1,6 +1,7 @@
-//! Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`super::run`]): the camera
-//! orbits a little every frame so that each frame renders anew, and after N frames the
-//! statistics go to stderr and the window closes.
+//! Frame-time measurement driven by `LIGHTLAB_BENCH_FRAMES` (see [`super::run`], which calls
+//! [`configure`] on the app it made): the camera orbits a little every frame so that each frame
+//! renders anew, and after N frames the statistics go to stderr and the window closes.
+//! `LIGHTLAB_BENCH_LIGHTS=K` replaces the scene's lights with K point lights.
 //!
 //! To see where a frame goes, `LIGHTLAB_BENCH_VIEWS=screen,world,command` (any of them) shows
 //! only those views, `LIGHTLAB_BENCH_INSTRUMENTS=Inspector` (or another tab's title) opens the
@@ -9,19 +10,45 @@
 
 use std::time::Instant;
 
+use super::instruments::{InstrumentTab, InstrumentsState};
+use super::state::{UiState, Views};
 use crate::scene::Camera;
 
 /// The measurement in progress.
 pub struct FrameBench {
     frames: usize,
     /// The views to show, when `LIGHTLAB_BENCH_VIEWS` names them.
-    pub views: Option<super::state::Views>,
+    views: Option<Views>,
     /// The instruments' tab to open, when `LIGHTLAB_BENCH_INSTRUMENTS` names one by its title.
-    pub instruments: Option<super::instruments::InstrumentTab>,
+    instruments: Option<InstrumentTab>,
     /// Whether the camera orbits (`LIGHTLAB_BENCH_STILL` unset).
     orbit: bool,
     times: Vec<f64>,
     last: Option<Instant>,
+}
+
+/// The benchmark the `LIGHTLAB_BENCH_*` variables ask for, set up on the explorer's `state`
+/// and `instruments`: `LIGHTLAB_BENCH_LIGHTS` replaces the lights (with or without a
+/// measurement); with `LIGHTLAB_BENCH_FRAMES`, the views and the instruments' tab it names are
+/// shown, and the measurement is returned for the frame loop to step.
+pub fn configure(state: &mut UiState, instruments: &mut InstrumentsState) -> Option<FrameBench> {
+    if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS")
+        .ok()
+        .and_then(|s| s.parse::<usize>().ok())
+    {
+        state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS))
+            .map(super::panels::lights::new_light)
+            .collect();
+    }
+    let bench = FrameBench::from_env()?;
+    if let Some(views) = bench.views {
+        state.views = views;
+    }
+    if let Some(tab) = bench.instruments {
+        instruments.open = true;
+        instruments.tab = tab;
+    }
+    Some(bench)
 }
 
 /// What the report names besides the frame times.
@@ -40,14 +67,14 @@ impl FrameBench {
         let frames = std::env::var("LIGHTLAB_BENCH_FRAMES").ok()?.parse::<usize>().ok()?;
         let views = std::env::var("LIGHTLAB_BENCH_VIEWS").ok().map(|v| {
             let has = |name: &str| v.split(',').any(|x| x.trim() == name);
-            super::state::Views {
+            Views {
                 screen: has("screen"),
                 world: has("world"),
                 command: has("command"),
             }
         });
         let instruments = std::env::var("LIGHTLAB_BENCH_INSTRUMENTS").ok().and_then(|t| {
-            super::instruments::InstrumentTab::ALL
+            InstrumentTab::ALL
                 .into_iter()
                 .find(|tab| tab.title().eq_ignore_ascii_case(t.trim()))
         });

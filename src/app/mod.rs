@@ -116,7 +116,7 @@ pub struct Run {
 
 impl App {
     /// The app as eframe creates it: the theme, the state restored from `cc.storage` (unless
-    /// `LIGHTLAB_FRESH` is set; benches and `LIGHTLAB_FRESH` runs store nothing either), and
+    /// `LIGHTLAB_FRESH` is set; such runs store nothing either), and
     /// the GPU renderer on eframe's wgpu device.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         let fresh = std::env::var_os("LIGHTLAB_FRESH").is_some();
@@ -148,22 +148,6 @@ impl App {
     pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, mut state: UiState) -> Self {
         theme::apply(ctx);
         ctx.set_zoom_factor(state.ui_scale);
-        let bench = frame_bench::FrameBench::from_env();
-        if let Some(n) = std::env::var("LIGHTLAB_BENCH_LIGHTS")
-            .ok()
-            .and_then(|s| s.parse::<usize>().ok())
-        {
-            state.scene.lights = (0..n.min(crate::scene::MAX_LIGHTS))
-                .map(panels::lights::new_light)
-                .collect();
-        }
-        if let Some(views) = bench.as_ref().and_then(|b| b.views) {
-            state.views = views;
-        }
-        if let Some(tab) = bench.as_ref().and_then(|b| b.instruments) {
-            state.instruments.open = true;
-            state.instruments.tab = tab;
-        }
         let viewport = Viewport::new(render_state);
         let status = match &viewport.error {
             Some(e) => e.clone(),
@@ -177,9 +161,9 @@ impl App {
                 real_window: false,
                 ctx: Some(ctx.clone()),
                 applied_scale: state.ui_scale,
-                persist: std::env::var_os("LIGHTLAB_FRESH").is_none() && bench.is_none(),
+                persist: std::env::var_os("LIGHTLAB_FRESH").is_none(),
                 started: None,
-                bench,
+                bench: None,
                 reopen_on_start: false,
                 own_dir: files::own_dir(),
                 start: None,
@@ -561,7 +545,8 @@ impl App {
 /// `LIGHTLAB_BENCH_LIGHTS=K` replaces the lights with K point lights; `LIGHTLAB_BENCH_VIEWS` (e.g.
 /// `screen,world`) shows only those views, `LIGHTLAB_BENCH_INSTRUMENTS=Terms` (a tab's title)
 /// opens the instruments on that tab, and `LIGHTLAB_BENCH_STILL=1` keeps the camera still,
-/// so that the frame can be taken apart (see [`frame_bench`]).
+/// so that the frame can be taken apart. These are read here, by [`frame_bench::configure`],
+/// not by the app's constructors.
 /// `options` say what it starts on (a lesson, its step, presentation mode).
 pub fn run(start: StartOptions) -> eframe::Result {
     let started = Instant::now();
@@ -586,6 +571,10 @@ pub fn run(start: StartOptions) -> eframe::Result {
         options,
         Box::new(move |cc| {
             let mut app = App::new(cc);
+            app.run.bench = frame_bench::configure(&mut app.state, &mut app.instruments.state);
+            if app.run.bench.is_some() {
+                app.run.persist = false;
+            }
             app.run.start = Some(start);
             app.run.started = Some(started);
             app.run.real_window = true;
