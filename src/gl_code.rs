@@ -4,7 +4,7 @@
 //! world, then the material and the light model. The command view draws these lines with
 //! every number draggable; `lightlab code SCENE.toml` prints them as C ([`to_c`]).
 
-use crate::fields::Field;
+use crate::fields::Cell;
 use crate::scene::{Scene, Shading};
 use crate::shading::{LightKind, LightSpace};
 
@@ -21,26 +21,26 @@ pub enum Style {
     Dim,
 }
 
-/// One piece of a line: text, or a number of the scene (drawn as [`Field::display`]).
+/// One piece of a line: text, or a cell of the scene (drawn as [`Cell::display`]).
 #[derive(Clone, Debug, PartialEq)]
-pub enum Tok {
+pub enum Piece {
     /// Fixed text.
     Text(String, Style),
-    /// An editable number.
-    Num(Field),
+    /// A cell: an editable number.
+    Cell(Cell),
     /// The fixed alpha `1.00` of a colour (not editable).
     Alpha,
     /// The link switch of the colour whose red channel this is (nothing in the C text).
-    Link(Field),
+    Link(Cell),
 }
 
 /// One line of the listing; an empty line is a gap.
-pub type Line = Vec<Tok>;
+pub type Line = Vec<Piece>;
 
-/// A field of a vector or colour, by channel.
-type Channel = fn(usize) -> Field;
-/// A light's field, by light and channel.
-type LightChannel = fn(usize, usize) -> Field;
+/// A cell of a vector or colour, by channel.
+type Channel = fn(usize) -> Cell;
+/// A light's cell, by light and channel.
+type LightChannel = fn(usize, usize) -> Cell;
 
 /// The listing being written, line by line.
 struct Listing {
@@ -48,11 +48,11 @@ struct Listing {
 }
 
 impl Listing {
-    fn line(&mut self, toks: Line) {
-        self.lines.push(toks);
+    fn line(&mut self, pieces: Line) {
+        self.lines.push(pieces);
     }
     fn text(&mut self, s: &str, style: Style) {
-        self.lines.push(vec![Tok::Text(s.into(), style)]);
+        self.lines.push(vec![Piece::Text(s.into(), style)]);
     }
     fn gap(&mut self) {
         self.lines.push(Vec::new());
@@ -60,21 +60,21 @@ impl Listing {
 }
 
 /// A piece of fixed text.
-fn plain(s: impl Into<String>, style: Style) -> Tok {
-    Tok::Text(s.into(), style)
+fn plain(s: impl Into<String>, style: Style) -> Piece {
+    Piece::Text(s.into(), style)
 }
 
 /// `{ a, b, c, d };` with `f(0..3)` editable and `alpha` editable or the fixed 1.
-fn vec4(toks: &mut Line, f: impl Fn(usize) -> Field, alpha: Option<Field>) {
-    toks.push(plain("{ ", Style::Code));
+fn vec4(pieces: &mut Line, f: impl Fn(usize) -> Cell, alpha: Option<Cell>) {
+    pieces.push(plain("{ ", Style::Code));
     for i in 0..3 {
-        toks.push(Tok::Num(f(i)));
-        toks.push(plain(", ", Style::Code));
+        pieces.push(Piece::Cell(f(i)));
+        pieces.push(plain(", ", Style::Code));
     }
-    toks.push(alpha.map(Tok::Num).unwrap_or(Tok::Alpha));
-    toks.push(plain(" };", Style::Code));
+    pieces.push(alpha.map(Piece::Cell).unwrap_or(Piece::Alpha));
+    pieces.push(plain(" };", Style::Code));
     if f(0).rgb_group().is_some() {
-        toks.push(Tok::Link(f(0)));
+        pieces.push(Piece::Link(f(0)));
     }
 }
 
@@ -84,11 +84,11 @@ fn call(out: &mut Listing, name: &str, args: &str, style: Style) {
 }
 
 /// A call `name(prefix, <number>);`.
-fn call_num(out: &mut Listing, name: &str, prefix: &str, field: Field, style: Style) {
+fn call_num(out: &mut Listing, name: &str, prefix: &str, cell: Cell, style: Style) {
     out.line(vec![
         plain(name, Style::Keyword),
         plain(format!("({prefix}, "), style),
-        Tok::Num(field),
+        Piece::Cell(cell),
         plain(");", style),
     ]);
 }
@@ -107,18 +107,18 @@ fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
         Style::Comment,
     );
     let arrays: [(&str, LightChannel, bool); 4] = [
-        ("pos", Field::LightPos, true),
-        ("Ka", Field::LightAmbient, false),
-        ("Kd", Field::LightDiffuse, false),
-        ("Ks", Field::LightSpecular, false),
+        ("pos", Cell::LightPos, true),
+        ("Ka", Cell::LightAmbient, false),
+        ("Kd", Cell::LightDiffuse, false),
+        ("Ks", Cell::LightSpecular, false),
     ];
     for (arr, f, w) in arrays {
-        let mut toks = vec![plain(
+        let mut pieces = vec![plain(
             format!("GLfloat light{l}_{arr}[]{} = ", if arr == "pos" { "" } else { " " }),
             dim,
         )];
-        vec4(&mut toks, |i| f(l, i), w.then_some(f(l, 3)));
-        out.line(toks);
+        vec4(&mut pieces, |i| f(l, i), w.then_some(f(l, 3)));
+        out.line(pieces);
     }
     for (what, arr) in [
         ("GL_POSITION", "pos"),
@@ -130,18 +130,18 @@ fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
     }
     if light.kind.position().is_some() {
         if matches!(light.kind, LightKind::Spot { .. }) {
-            let mut toks = vec![plain(format!("GLfloat spot{l}_dir[]   = {{ "), dim)];
+            let mut pieces = vec![plain(format!("GLfloat spot{l}_dir[]   = {{ "), dim)];
             for i in 0..3 {
-                toks.push(Tok::Num(Field::SpotDir(l, i)));
-                toks.push(plain(if i < 2 { ", " } else { " };" }, Style::Code));
+                pieces.push(Piece::Cell(Cell::SpotDir(l, i)));
+                pieces.push(plain(if i < 2 { ", " } else { " };" }, Style::Code));
             }
-            out.line(toks);
+            out.line(pieces);
             call(out, "glLightfv", &format!("{gl}, GL_SPOT_DIRECTION, spot{l}_dir"), dim);
             call_num(
                 out,
                 "glLightf",
                 &format!("{gl}, GL_SPOT_EXPONENT"),
-                Field::SpotExponent(l),
+                Cell::SpotExponent(l),
                 dim,
             );
         }
@@ -149,7 +149,7 @@ fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
             out,
             "glLightf",
             &format!("{gl}, GL_SPOT_CUTOFF"),
-            Field::SpotCutoff(l),
+            Cell::SpotCutoff(l),
             dim,
         );
         for (k, name) in [
@@ -160,7 +160,7 @@ fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
         .iter()
         .enumerate()
         {
-            call_num(out, "glLightf", &format!("{gl}, {name}"), Field::Atten(l, k), dim);
+            call_num(out, "glLightf", &format!("{gl}, {name}"), Cell::Atten(l, k), dim);
         }
     }
     let enable = if light.enabled { "glEnable" } else { "glDisable" };
@@ -177,7 +177,7 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
     o.text("glLoadIdentity();", Style::Keyword);
     o.line(vec![
         plain("gluPerspective(", Style::Keyword),
-        Tok::Num(Field::Fov),
+        Piece::Cell(Cell::Fov),
         plain(", aspect, zNear, zFar);", Style::Code),
     ]);
     o.gap();
@@ -199,20 +199,20 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         }
     }
     let look: [(&str, Channel, &str); 3] = [
-        ("gluLookAt(", Field::Eye, ",   /* eye */"),
-        ("          ", Field::Target, ",   /* center */"),
-        ("          ", Field::Up, ");  /* up */"),
+        ("gluLookAt(", Cell::Eye, ",   /* eye */"),
+        ("          ", Cell::Target, ",   /* center */"),
+        ("          ", Cell::Up, ");  /* up */"),
     ];
     for (lead, f, tail) in look {
-        let mut toks = vec![plain(lead, Style::Keyword)];
+        let mut pieces = vec![plain(lead, Style::Keyword)];
         for i in 0..3 {
-            toks.push(Tok::Num(f(i)));
+            pieces.push(Piece::Cell(f(i)));
             if i < 2 {
-                toks.push(plain(", ", Style::Code));
+                pieces.push(plain(", ", Style::Code));
             }
         }
-        toks.push(plain(tail, Style::Code));
-        o.line(toks);
+        pieces.push(plain(tail, Style::Code));
+        o.line(pieces);
     }
     o.gap();
     if in_space(LightSpace::World).next().is_some() {
@@ -226,19 +226,19 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
     }
     o.text("/* material */", Style::Comment);
     let mats: [(&str, &str, Channel); 4] = [
-        ("Ka", "GL_AMBIENT", Field::MatAmbient),
-        ("Kd", "GL_DIFFUSE", Field::MatDiffuse),
-        ("Ks", "GL_SPECULAR", Field::MatSpecular),
-        ("Ke", "GL_EMISSION", Field::MatEmission),
+        ("Ka", "GL_AMBIENT", Cell::MatAmbient),
+        ("Kd", "GL_DIFFUSE", Cell::MatDiffuse),
+        ("Ks", "GL_SPECULAR", Cell::MatSpecular),
+        ("Ke", "GL_EMISSION", Cell::MatEmission),
     ];
     for (arr, _, f) in mats {
-        let mut toks = vec![plain(format!("GLfloat material_{arr}[] = "), Style::Code)];
-        vec4(&mut toks, f, None);
-        o.line(toks);
+        let mut pieces = vec![plain(format!("GLfloat material_{arr}[] = "), Style::Code)];
+        vec4(&mut pieces, f, None);
+        o.line(pieces);
     }
     o.line(vec![
         plain("GLfloat material_Se = ", Style::Code),
-        Tok::Num(Field::Shininess),
+        Piece::Cell(Cell::Shininess),
         plain(";", Style::Code),
     ]);
     let face = if scene.two_sided {
@@ -262,22 +262,22 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
     );
     o.gap();
     o.text("/* light model */", Style::Comment);
-    let mut toks = vec![plain("GLfloat lmodel_Ka[] = ", Style::Code)];
-    vec4(&mut toks, Field::ModelAmbient, None);
-    o.line(toks);
+    let mut pieces = vec![plain("GLfloat lmodel_Ka[] = ", Style::Code)];
+    vec4(&mut pieces, Cell::ModelAmbient, None);
+    o.line(pieces);
     call(o, "glLightModelfv", "GL_LIGHT_MODEL_AMBIENT, lmodel_Ka", Style::Code);
     call_num(
         o,
         "glLightModeli",
         "GL_LIGHT_MODEL_LOCAL_VIEWER",
-        Field::LocalViewer,
+        Cell::LocalViewer,
         Style::Code,
     );
     call_num(
         o,
         "glLightModeli",
         "GL_LIGHT_MODEL_TWO_SIDE",
-        Field::TwoSided,
+        Cell::TwoSided,
         Style::Code,
     );
     match scene.shading {
@@ -303,10 +303,10 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
 
 /// A number as C source: the command view's text where that is the value exactly, else the
 /// shortest text that reads back as the same `f64`.
-fn c_number(field: Field, scene: &Scene) -> String {
-    let shown = field.display(scene);
-    match field.get(scene) {
-        Some(v) if shown.parse::<f64>().ok() != Some(v) && !matches!(field, Field::SpotCutoff(_)) => {
+fn c_number(cell: Cell, scene: &Scene) -> String {
+    let shown = cell.display(scene);
+    match cell.get(scene) {
+        Some(v) if shown.parse::<f64>().ok() != Some(v) && !matches!(cell, Cell::SpotCutoff(_)) => {
             let s = format!("{v:?}");
             if s.contains(['.', 'e']) { s } else { format!("{s}.0") }
         }
@@ -321,12 +321,12 @@ pub fn to_text(scene: &Scene, indent: &str) -> String {
         if !line.is_empty() {
             s.push_str(indent);
         }
-        for tok in line {
-            match tok {
-                Tok::Text(t, _) => s.push_str(&t),
-                Tok::Num(f) => s.push_str(&c_number(f, scene)),
-                Tok::Alpha => s.push_str("1.00"),
-                Tok::Link(_) => {}
+        for piece in line {
+            match piece {
+                Piece::Text(t, _) => s.push_str(&t),
+                Piece::Cell(f) => s.push_str(&c_number(f, scene)),
+                Piece::Alpha => s.push_str("1.00"),
+                Piece::Link(_) => {}
             }
         }
         s.push('\n');

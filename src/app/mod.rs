@@ -460,11 +460,11 @@ impl App {
             && self.state.scene == *start
             && let Some(attempt) = self.state.attempt(&lesson, index)
         {
-            self.state.scene = crate::lesson::field_path::with_locks(start, attempt, free);
+            self.state.scene = crate::fields::with_locks(start, attempt, free);
         }
-        let locked = crate::lesson::field_path::locked_changes(start, &self.state.scene, free);
+        let locked = crate::fields::locked_changes(start, &self.state.scene, free);
         if !locked.is_empty() {
-            self.state.scene = crate::lesson::field_path::with_locks(start, &self.state.scene, free);
+            self.state.scene = crate::fields::with_locks(start, &self.state.scene, free);
         }
         self.state.remember_attempt(&lesson, index);
         if locked.is_empty() {

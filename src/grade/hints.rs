@@ -1,8 +1,7 @@
 //! Direction-only hints: for each free field the student has not got right, which way it is
 //! off, in the words of what the image shows ("the highlight is too wide"), never the value.
 
-use crate::lesson::FieldPath;
-use crate::lesson::field_path::{FieldValue, LightField, MaterialField};
+use crate::fields::{FieldPath, FieldValue, LightField, MaterialField};
 use crate::scene::Scene;
 
 /// A number counts as right when within this share of its target (or of 1, for targets
@@ -192,7 +191,7 @@ fn axis_words(offs: &[Option<Off>], names: [&str; 3]) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::field_path::LightField;
+    use crate::fields::LightField;
     use glam::DVec3;
 
     fn ns() -> FieldPath {

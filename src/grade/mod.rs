@@ -11,7 +11,8 @@ use image::RgbImage;
 
 use crate::compare::{Check, CompareError, Comparison, Thresholds, compare};
 use crate::cpu::{RenderOptions, render_rgb8};
-use crate::lesson::{Exercise, FieldPath, field_path};
+use crate::fields::{self, FieldPath};
+use crate::lesson::Exercise;
 use crate::output::Encoding;
 use crate::scene::{Object, Scene};
 use crate::shading::Term;
@@ -126,7 +127,7 @@ pub fn grade_exercise(exercise: &Exercise, start: &Scene, submitted: &Scene) -> 
 /// is checked first with [`admit_object`].
 pub fn check_locks(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Scene, GradeError> {
     let admitted = admit_object(&start.object, submitted)?;
-    let locked = field_path::locked_changes(start, &admitted, &exercise.fields);
+    let locked = fields::locked_changes(start, &admitted, &exercise.fields);
     if locked.is_empty() {
         Ok(admitted)
     } else {

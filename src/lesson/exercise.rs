@@ -17,8 +17,8 @@
 
 use std::path::PathBuf;
 
-use super::field_path::FieldPath;
 use crate::compare::Thresholds;
+use crate::fields::FieldPath;
 use crate::scene::Scene;
 
 /// Default side of the graded image, pixels.

@@ -8,8 +8,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::exercise::{self, Exercise};
-use super::field_path::{self, FieldPath};
 use super::{Lesson, LessonError, LessonProblem, Step};
+use crate::fields::{self, FieldPath};
 use crate::files::{self, ReadProblem};
 use crate::scene;
 use crate::scene::diagnostics::Diagnostics;
@@ -468,7 +468,7 @@ impl LessonDiagnostics<'_> {
         }
         // The exercise must be solvable within its fields: the target may differ from the
         // start only there.
-        let locked = field_path::locked_changes(start, &target, &fields);
+        let locked = fields::locked_changes(start, &target, &fields);
         if !locked.is_empty() {
             let names: Vec<String> = locked.iter().map(|p| format!("`{p}`")).collect();
             self.push(

@@ -32,7 +32,6 @@
 
 mod error;
 pub mod exercise;
-pub mod field_path;
 mod load;
 
 use std::path::{Path, PathBuf};
@@ -40,9 +39,9 @@ use std::path::{Path, PathBuf};
 use crate::files;
 use crate::scene::Scene;
 
+pub use crate::fields::FieldPath;
 pub use error::{LessonError, LessonProblem};
 pub use exercise::Exercise;
-pub use field_path::FieldPath;
 pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
 /// A loaded, validated lesson.

@@ -3,8 +3,9 @@
 //! trivially different scene (the light switched off, a black material, the free fields at
 //! zero, one of two fields right and the other left as it started).
 
+use lightlab::fields::{FieldPath, FieldValue};
 use lightlab::grade::{self, GradeError};
-use lightlab::lesson::{self, Exercise, FieldPath, field_path::FieldValue};
+use lightlab::lesson::{self, Exercise};
 use lightlab::scene::Scene;
 
 /// Every exercise of every shipped lesson: (what, start scene, exercise).
@@ -52,7 +53,7 @@ fn scaled(scene: &Scene, e: &Exercise, field: FieldPath, k: f64) -> Scene {
 }
 
 fn scale_field(s: &mut Scene, field: FieldPath, k: f64) {
-    use lightlab::lesson::field_path::{LightField, MaterialField};
+    use lightlab::fields::{LightField, MaterialField};
     use lightlab::shading::LightKind;
     match field {
         FieldPath::Material(MaterialField::Diffuse) => s.material.diffuse *= k,
@@ -103,7 +104,7 @@ fn every_exercise_is_solved_by_its_target_and_a_little_off_it() {
         }
         assert_eq!(
             solved,
-            lesson::field_path::with_locks(&start, &e.target, &e.fields),
+            lightlab::fields::with_locks(&start, &e.target, &e.fields),
             "{what}"
         );
         let g = grade::grade_exercise(&e, &start, &solved).unwrap_or_else(|err| panic!("{what}: {err}"));

@@ -26,10 +26,8 @@ const LAYERS: &[(&str, &[&str])] = &[
         &["gpu", "grade", "readout"],
     ),
     ("the f64 reference renderer, the OpenGL listing", &["cpu", "gl_code"]),
-    (
-        "meshes, lessons, the command view's fields",
-        &["mesh", "lesson", "fields"],
-    ),
+    ("meshes, lessons", &["mesh", "lesson"]),
+    ("the scene's fields: paths, cells, locks", &["fields"]),
     ("scenes", &["scene"]),
     ("pixels and PNG, image comparison", &["output", "compare"]),
     ("other people's files read with limits, the shipped content", &["files"]),

@@ -6,20 +6,20 @@ use crate::common;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::App;
-use lightlab::fields::Field;
+use lightlab::fields::Cell;
 use lightlab::shading::{Model, Rgb};
 
 fn harness() -> Harness<'static, App> {
     common::explorer(1280.0, 800.0)
 }
 
-/// Presses the command view's number `field` and drags it `up` points upwards, 10 points a step.
-fn drag_cell(h: &mut Harness<'static, App>, field: Field, up: f32) {
+/// Presses the command view's cell `cell` and drags it `up` points upwards, 10 points a step.
+fn drag_cell(h: &mut Harness<'static, App>, cell: Cell, up: f32) {
     let start = h
         .state()
         .command
         .cell_rects
-        .get(&field)
+        .get(&cell)
         .expect("the cell is shown")
         .center();
     h.hover_at(start);
@@ -51,7 +51,7 @@ fn linked_channels_move_together_and_unlinked_ones_alone() {
     h.run();
     assert_eq!(h.state().state.scene.material.diffuse, Rgb::splat(0.8));
     // Grey, so linked by default: 10 points up at Nate's 0.01 moves all three channels.
-    drag_cell(&mut h, Field::MatDiffuse(1), 10.0);
+    drag_cell(&mut h, Cell::MatDiffuse(1), 10.0);
     let kd = h.state().state.scene.material.diffuse;
     assert!((kd - Rgb::splat(0.9)).abs().max_element() < 1e-9, "{kd}");
     // Unlinked: the red channel alone.
@@ -59,16 +59,16 @@ fn linked_channels_move_together_and_unlinked_ones_alone() {
         .state()
         .command
         .link_rects
-        .get(&Field::MatDiffuse(0))
+        .get(&Cell::MatDiffuse(0))
         .expect("kd's link")
         .center();
     click_at(&mut h, switch);
-    drag_cell(&mut h, Field::MatDiffuse(0), -20.0);
+    drag_cell(&mut h, Cell::MatDiffuse(0), -20.0);
     let kd = h.state().state.scene.material.diffuse;
     assert!((kd - Rgb::new(0.7, 0.9, 0.9)).abs().max_element() < 1e-9, "{kd}");
     // Linked again, a tint stays a tint: each channel moves by the same amount.
     click_at(&mut h, switch);
-    drag_cell(&mut h, Field::MatDiffuse(2), 10.0);
+    drag_cell(&mut h, Cell::MatDiffuse(2), 10.0);
     let kd = h.state().state.scene.material.diffuse;
     assert!((kd - Rgb::new(0.8, 1.0, 1.0)).abs().max_element() < 1e-9, "{kd}");
 }
@@ -99,7 +99,7 @@ fn exponents_drag_on_a_log_scale_past_1e4() {
     h.state_mut().state.scene.material.shininess = 100.0;
     h.run();
     // ln(1 + ns) grows by 0.03 a point: 160 points from 100 give about 12,000.
-    drag_cell(&mut h, Field::Shininess, 160.0);
+    drag_cell(&mut h, Cell::Shininess, 160.0);
     let ns = h.state().state.scene.material.shininess;
     assert!(ns >= 1e4, "{ns}");
     let want = (101f64.ln() + 160.0 * lightlab::fields::LOG_STEP).exp() - 1.0;

@@ -6,7 +6,7 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::App;
-use lightlab::fields::Field;
+use lightlab::fields::Cell;
 use lightlab::lesson;
 
 /// The shipped exercises open at step `index` (0-based) in a 1920×1080 window.
@@ -80,7 +80,7 @@ fn a_drag_of_ns_that_matches_the_highlight_turns_solved_on_and_the_score_follows
         .state()
         .command
         .cell_rects
-        .get(&Field::Shininess)
+        .get(&Cell::Shininess)
         .expect("ns is in the command view");
     // Up raises ns; stop once it is inside the target's window (60 ± a few).
     let mut seen = vec![start_flip.clone()];
@@ -132,7 +132,7 @@ fn a_locked_field_does_not_move() {
         .state()
         .command
         .cell_rects
-        .get(&Field::MatDiffuse(0))
+        .get(&Cell::MatDiffuse(0))
         .expect("kd's red is in the command view");
     let mut moved_in_frame = false;
     drag(

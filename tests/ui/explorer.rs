@@ -8,7 +8,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::{App, SHIPPED, Tab, UiState};
-use lightlab::fields::Field;
+use lightlab::fields::Cell;
 use lightlab::shading::{LightKind, Model};
 
 fn harness() -> Harness<'static, App> {
@@ -163,7 +163,7 @@ fn command_view_drag_changes_scene_and_pixels() {
         .state()
         .command
         .cell_rects
-        .get(&Field::Shininess)
+        .get(&Cell::Shininess)
         .expect("ns is in the command view");
     let start = rect.center();
     let ns0 = h.state().state.scene.material.shininess;
@@ -197,7 +197,7 @@ fn command_view_opengl_cutoff_makes_a_spotlight() {
         .state()
         .command
         .cell_rects
-        .get(&Field::SpotCutoff(0))
+        .get(&Cell::SpotCutoff(0))
         .expect("GL_SPOT_CUTOFF cell");
     let start = rect.center();
     h.hover_at(start);

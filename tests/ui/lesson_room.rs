@@ -474,20 +474,20 @@ fn the_start_up_options_open_the_lesson_at_its_step_in_presentation() {
 
 #[test]
 fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_in() {
-    use lightlab::fields::Field;
+    use lightlab::fields::Cell;
     let mut h = common::explorer(1280.0, 800.0);
     h.run();
     h.state_mut().state.scene.material.shininess = 40.0;
     h.run();
     let mut presses = 0;
-    while h.state().command.focused != Some(Field::Shininess) {
+    while h.state().command.focused != Some(Cell::Shininess) {
         h.key_press(Key::Tab);
         h.run();
         presses += 1;
         assert!(presses < 400, "Tab never reached ns");
     }
     let step = |from: f64, n: f64| {
-        let s = Field::Shininess.spec(lightlab::shading::Model::Textbook);
+        let s = Cell::Shininess.spec(lightlab::shading::Model::Textbook);
         let p = 10f64.powi(s.decimals as i32 + 2);
         (s.dragged(from, n) * p).round() / p
     };
@@ -505,7 +505,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     );
     assert_eq!(
         h.state().command.focused,
-        Some(Field::Shininess),
+        Some(Cell::Shininess),
         "the arrows kept the focus"
     );
     // Enter, then a value typed in and Enter.
@@ -521,7 +521,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     assert_eq!(h.state().state.scene.material.shininess, 12.5);
     assert_eq!(
         h.state().command.focused,
-        Some(Field::Shininess),
+        Some(Cell::Shininess),
         "the focus is back on ns"
     );
     // Out of range: clamped to the number's range.
@@ -532,7 +532,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     h.key_press(Key::Enter);
     h.run();
     h.run();
-    let min = Field::Shininess.spec(lightlab::shading::Model::Textbook).min;
+    let min = Cell::Shininess.spec(lightlab::shading::Model::Textbook).min;
     assert_eq!(h.state().state.scene.material.shininess, min);
     // The keys are in the help.
     assert!(

@@ -3,9 +3,9 @@
 
 use egui::{Color32, DragValue, RichText, Ui};
 
-use crate::app::locks::Locks;
-use crate::lesson::FieldPath;
-use crate::lesson::field_path::LightField as LF;
+use crate::app::locks::{LockedUi, Locks};
+use crate::fields::FieldPath;
+use crate::fields::LightField as LF;
 use glam::DVec3;
 
 use super::{exponent_row, heading, note, rgb_row, vec3_row};

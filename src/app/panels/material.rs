@@ -3,9 +3,9 @@
 use egui::Ui;
 
 use super::{exponent_row, heading, note, rgb_row};
-use crate::app::locks::Locks;
-use crate::lesson::FieldPath;
-use crate::lesson::field_path::MaterialField as M;
+use crate::app::locks::{LockedUi, Locks};
+use crate::fields::FieldPath;
+use crate::fields::MaterialField as M;
 use crate::scene::{Scene, presets};
 use crate::shading::Model;
 

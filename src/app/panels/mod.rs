@@ -13,7 +13,7 @@ use egui::{DragValue, RichText, Ui};
 use glam::DVec3;
 
 use super::action::Action;
-use super::locks::Locks;
+use super::locks::{LockedUi, Locks};
 use super::state::{Tab, UiState};
 use crate::scene::ranges;
 use crate::shading::{Model, Rgb};

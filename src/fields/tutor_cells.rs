@@ -1,5 +1,6 @@
-//! The editable numbers of Nate Robins' lightmaterial and lightposition tutors (range,
-//! default and drag step), shipped in `assets/nate-tutor-cells.tsv` and compiled in.
+//! The cells of Nate Robins' lightmaterial and lightposition tutors (each cell's range, default
+//! and drag step), shipped in `assets/nate-tutor-cells.tsv` and compiled in, and how a cell is
+//! edited ([`CellSpec`]).
 
 use std::sync::OnceLock;
 
@@ -16,10 +17,10 @@ pub enum Scale {
     Log,
 }
 
-/// How one number is edited: its allowed range, its default, how much one dragged point
+/// How one cell is edited: its allowed range, its default, how much one dragged point
 /// changes it, and how many decimals it is shown with.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Spec {
+pub struct CellSpec {
     /// Smallest value a drag can reach.
     pub min: f64,
     /// Largest value a drag can reach.
@@ -34,8 +35,8 @@ pub struct Spec {
     pub scale: Scale,
 }
 
-impl Spec {
-    /// A spec from its parts.
+impl CellSpec {
+    /// A cell spec from its parts.
     pub const fn new(min: f64, max: f64, default: f64, step: f64, decimals: usize) -> Self {
         Self {
             min,
@@ -85,9 +86,9 @@ impl Spec {
     }
 }
 
-/// One row of the table.
+/// One cell of a tutor, a row of the table.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Row {
+pub struct TutorCell {
     /// `lightmaterial.c` or `lightposition.c`.
     pub file: String,
     /// The C array (or scalar) name, e.g. `light_pos`.
@@ -95,24 +96,24 @@ pub struct Row {
     /// Index in the array; `None` for scalars.
     pub index: Option<usize>,
     /// The numbers.
-    pub spec: Spec,
+    pub spec: CellSpec,
 }
 
-/// Every row of the shipped table.
-pub fn rows() -> &'static [Row] {
-    static ROWS: OnceLock<Vec<Row>> = OnceLock::new();
+/// Every cell of the shipped table.
+pub fn tutor_cells() -> &'static [TutorCell] {
+    static ROWS: OnceLock<Vec<TutorCell>> = OnceLock::new();
     ROWS.get_or_init(|| parse(TABLE))
 }
 
-/// The spec of `array[index]` in `file`, if the table has it.
-pub fn find(file: &str, array: &str, index: Option<usize>) -> Option<Spec> {
-    rows()
+/// The spec of the cell `array[index]` in `file`, if the table has it.
+pub fn find(file: &str, array: &str, index: Option<usize>) -> Option<CellSpec> {
+    tutor_cells()
         .iter()
         .find(|r| r.file == file && r.array == array && r.index == index)
         .map(|r| r.spec)
 }
 
-fn parse(text: &str) -> Vec<Row> {
+fn parse(text: &str) -> Vec<TutorCell> {
     let mut out = Vec::new();
     for line in text.lines() {
         if line.starts_with('#') || line.starts_with("file\t") || line.trim().is_empty() {
@@ -133,11 +134,11 @@ fn parse(text: &str) -> Vec<Row> {
             .parse()
             .unwrap_or(2);
         let index = f[2].trim().parse().ok();
-        out.push(Row {
+        out.push(TutorCell {
             file: f[0].to_string(),
             array: f[1].to_string(),
             index,
-            spec: Spec::new(min, max, default, step, decimals),
+            spec: CellSpec::new(min, max, default, step, decimals),
         });
     }
     out
@@ -149,7 +150,7 @@ mod tests {
 
     #[test]
     fn table_is_read() {
-        assert!(rows().len() >= 60, "{}", rows().len());
+        assert!(tutor_cells().len() >= 60, "{}", tutor_cells().len());
         let s = find("lightmaterial.c", "spot_cutoff", None).expect("spot_cutoff row");
         assert_eq!((s.min, s.max, s.default, s.step, s.decimals), (0.0, 91.0, 91.0, 1.0, 0));
         let p = find("lightmaterial.c", "light_pos", Some(0)).expect("light_pos[0]");

@@ -1,7 +1,6 @@
-//! Scene fields named by path (`material.diffuse`, `light[0].position`): the one table that
-//! maps an exercise's field names onto a [`Scene`]'s values. The paths are the scene file's
-//! own keys (`[material] diffuse`, the first `[[light]]`'s `position`), so a teacher writes
-//! what they would write in a scene file.
+//! Scene fields named by path (`material.diffuse`, `light[0].position`), mapped onto a
+//! [`Scene`]'s values. The paths are the scene file's own keys (`[material] diffuse`, the
+//! first `[[light]]`'s `position`), so a teacher writes what they would write in a scene file.
 //!
 //! An exercise lets the student change some fields; every other one is locked. Locks are
 //! enforced by value, whatever changed them: [`locked_changes`] names what a scene changed
