@@ -361,7 +361,7 @@ fn bench(scene: Scene, tab: InstrumentTab) -> Bench {
     let mut inst = Instruments::default();
     inst.state.open = true;
     inst.state.tab = tab;
-    inst.set_grid(instruments::grid::Grid {
+    inst.set_grid(instruments::render_cache::Grid {
         scene: scene.clone(),
         all_lights: scene.clone(),
         size: GRID,

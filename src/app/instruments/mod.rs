@@ -13,15 +13,15 @@
 //! mark the pinned point ([`Instruments::paint_world_marker`]).
 //!
 //! Every number and image is made by the f64 reference renderer on the screen view's own
-//! pixel grid ([`grid`]): the inspector, the term strip and the over-range view read the same
+//! pixel grid ([`render_cache`]): the inspector, the term strip and the over-range view read the same
 //! unclamped values, so they agree to the digit. Images are cached: nothing is recomputed, and
 //! nothing repaints, while the scene and the view's size stay the same.
 
 pub mod compare;
-pub mod grid;
 pub mod inspector;
 pub mod over_range;
 pub mod plots;
+pub mod render_cache;
 pub mod split;
 pub mod terms;
 
@@ -161,7 +161,7 @@ impl InstrumentsState {
 pub struct Instruments {
     /// Persistent settings.
     pub state: InstrumentsState,
-    grid: grid::GridRenders,
+    renders: render_cache::RenderCache,
     /// Where the dock or the presentation panel was drawn last (`None` while neither is).
     panel_rect: Option<Rect>,
     /// The parts of the open tab that Export PNG saves, as drawn this frame.
@@ -340,14 +340,14 @@ impl Instruments {
             }
             InstrumentTab::Terms => {
                 let strip = terms::Strip {
-                    grid: &mut self.grid,
+                    renders: &mut self.renders,
                     cache: &mut self.terms_cache,
                 };
                 terms::show(ui, inputs, &mut self.state.terms, strip, term, format)
             }
             InstrumentTab::OverRange => {
-                let s = inputs.mesh.and_then(|m| self.grid.stats(m));
-                let size = self.grid.grid().map(|g| g.size);
+                let s = inputs.mesh.and_then(|m| self.renders.stats(m));
+                let size = self.renders.grid().map(|g| g.size);
                 over_range::show(ui, &mut self.state.over_range, s, size, format)
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
@@ -373,16 +373,16 @@ impl Instruments {
     /// Hands over the screen view's pixel grid without drawing over it (the screen view does
     /// this through [`Instruments::screen_overlay`]; a test showing an instrument on its own
     /// gives it a grid this way). Returns whether it differs from the one held.
-    pub fn set_grid(&mut self, grid: grid::Grid) -> bool {
-        self.grid.set_grid(grid)
+    pub fn set_grid(&mut self, grid: render_cache::Grid) -> bool {
+        self.renders.set_grid(grid)
     }
 
     /// What the inspector reads from the screen view's grid: the brightest pixel as a pin and
     /// the grid's values at the pinned pixel.
     fn grid_facts(&mut self, mesh: Option<&Mesh>) -> Option<inspector::GridFacts> {
         let mesh = mesh?;
-        let stats = self.grid.stats(mesh)?;
-        let g = self.grid.grid()?.clone();
+        let stats = self.renders.stats(mesh)?;
+        let g = self.renders.grid()?.clone();
         let brightest = stats
             .max_pixel
             .and_then(|[x, y]| pick(&g.scene, mesh, g.size[0], g.size[1], x, y));
@@ -391,7 +391,7 @@ impl Instruments {
             let [x, y] = p.pixel;
             pick(&g.scene, mesh, g.size[0], g.size[1], x, y).is_some_and(|q| (q.position - p.position).length() < 1e-9)
         });
-        let img = self.grid.shown(mesh, Term::Full)?;
+        let img = self.renders.shown(mesh, Term::Full)?;
         let at_pin = on_grid.and_then(|p| {
             let [x, y] = p.pixel;
             let i = (y as usize) * img.width as usize + x as usize;
@@ -437,7 +437,7 @@ impl Instruments {
         ui: &egui::Ui,
         response: &egui::Response,
         rect: Rect,
-        grid: grid::Grid,
+        grid: render_cache::Grid,
         mesh: &Mesh,
         encoding: Encoding,
     ) -> Option<String> {
@@ -445,20 +445,20 @@ impl Instruments {
             return None;
         }
         let size = grid.size;
-        if self.grid.set_grid(grid) {
+        if self.renders.set_grid(grid) {
             // The dock drew from last frame's grid: draw it again from this one.
             ui.ctx().request_repaint();
         }
-        let g = self.grid.grid().cloned()?;
+        let g = self.renders.grid().cloned()?;
         let shown = &g.scene;
         let painter = ui.painter_at(rect);
-        let generation = self.grid.generation();
+        let generation = self.renders.generation();
         match self.state.tab {
             InstrumentTab::OverRange if self.state.over_range.mark => {
-                let made = self.grid.shown(mesh, Term::Full).is_some();
-                let key = (self.grid.generation(), encoding);
+                let made = self.renders.shown(mesh, Term::Full).is_some();
+                let key = (self.renders.generation(), encoding);
                 if made
-                    && let Some(img) = self.grid.shown(mesh, Term::Full)
+                    && let Some(img) = self.renders.shown(mesh, Term::Full)
                     && let Some(t) = self.over_cache.stripes(ui.ctx(), key, img, encoding)
                 {
                     painter.image(t, rect, unit_uv(), Color32::WHITE);
@@ -477,7 +477,7 @@ impl Instruments {
             }
             _ => {}
         }
-        if self.grid.generation() != generation {
+        if self.renders.generation() != generation {
             ui.ctx().request_repaint();
         }
         let mut status = None;

@@ -1,7 +1,7 @@
 //! The over-range view: the pixels whose unclamped intensity exceeds 1 in some channel
 //! (where clamping hides how bright the model says the surface is) are striped in magenta,
 //! in the screen view itself, and the largest unclamped value is given. Uses the f64 reference
-//! renderer's `Image.unclamped` on the screen view's own pixel grid ([`super::grid`]).
+//! renderer's `Image.unclamped` on the screen view's own pixel grid ([`super::render_cache`]).
 
 use egui::{Color32, RichText, TextureHandle, Ui};
 use serde::{Deserialize, Serialize};

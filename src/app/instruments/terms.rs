@@ -3,7 +3,7 @@
 //! full`), for the whole scene or for one light. Clicking a thumbnail (or the row of buttons)
 //! makes the screen view show that term (the GPU renderer's `DrawOptions.term`).
 //!
-//! The images are the screen view's own ([`super::grid`]): same pixel grid, same scene, so
+//! The images are the screen view's own ([`super::render_cache`]): same pixel grid, same scene, so
 //! the strip's maxima are the over-range view's and the inspector's numbers. A term much
 //! dimmer than the others (ambient, emission) can be shown normalised: each image scaled so
 //! that its brightest pixel is white, with the factor written under it.
@@ -11,7 +11,7 @@
 use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
-use super::grid::{GridRenders, max_of};
+use super::render_cache::{RenderCache, max_of};
 use super::{Inputs, caption, color_image, note, set_texture, solo};
 use crate::cpu::Image;
 use crate::mesh::Mesh;
@@ -54,7 +54,7 @@ pub struct TermsCache {
 /// Where the strip's images come from and where their textures are kept.
 pub struct Strip<'a> {
     /// The screen view's grid and the images made on it.
-    pub grid: &'a mut GridRenders,
+    pub renders: &'a mut RenderCache,
     /// The textures.
     pub cache: &'a mut TermsCache,
 }
@@ -131,17 +131,17 @@ pub fn show(
         note(ui, "The object has no mesh.");
         return;
     };
-    let Strip { grid, cache } = strip;
-    let Some(g) = grid.grid().cloned() else {
+    let Strip { renders, cache } = strip;
+    let Some(g) = renders.grid().cloned() else {
         note(ui, "Switch the screen view on: the strip shows its image term by term.");
         return;
     };
     let shown = solo(&g.all_lights, state.solo);
     let key = (shown.clone(), g.size, inputs.encoding, state.normalise);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
-        grid.strip_all(mesh, &shown);
+        renders.strip_all(mesh, &shown);
         for (k, t) in STRIP.iter().enumerate() {
-            let Some(img) = grid.strip(mesh, &shown, *t) else {
+            let Some(img) = renders.strip(mesh, &shown, *t) else {
                 return;
             };
             let max = max_of(img);

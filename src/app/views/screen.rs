@@ -298,7 +298,7 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
         painter.galley(at, galley, Color32::from_gray(190));
     }
     let mesh = meshes.full(&shown.object).ok()?;
-    let grid = crate::app::instruments::grid::Grid {
+    let grid = crate::app::instruments::render_cache::Grid {
         scene: shown,
         all_lights,
         size,

@@ -31,7 +31,7 @@ pub struct InspectorState {
     pub light: usize,
 }
 
-/// What the inspector reads from the screen view's own image ([`super::grid`]).
+/// What the inspector reads from the screen view's own image ([`super::render_cache`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GridFacts {
     /// The image's size in pixels (width, height).

@@ -1,10 +1,10 @@
-//! The screen view's own pixel grid, as the instruments read it: the scene exactly as the
+//! The instruments' render cache: the screen view's own pixel grid, as the instruments read it: the scene exactly as the
 //! screen view drew it and the size of its image in pixels, rendered by the f64 reference
 //! renderer term by term (unclamped). The inspector, the term strip and the over-range view
 //! all read the same images, so that they quote the same numbers for the same pixel, and a
 //! pixel's coordinates mean the same thing in each of them.
 //!
-//! The screen view hands its grid over each frame ([`GridRenders::set_grid`]); images are made
+//! The screen view hands its grid over each frame ([`RenderCache::set_grid`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
 
 use crate::cpu::{Image, RenderOptions, render_into, render_terms_into};
@@ -96,7 +96,7 @@ impl Renders {
 
 /// The grid last handed over and the images made on it.
 #[derive(Default)]
-pub struct GridRenders {
+pub struct RenderCache {
     grid: Option<Grid>,
     /// The screen view's scene.
     shown: Renders,
@@ -106,7 +106,7 @@ pub struct GridRenders {
     generation: u64,
 }
 
-impl GridRenders {
+impl RenderCache {
     /// The screen view's grid this frame. Returns whether it differs from last frame's.
     pub fn set_grid(&mut self, grid: Grid) -> bool {
         if self.grid.as_ref() == Some(&grid) {
