@@ -36,7 +36,7 @@ pub struct Setting {
 impl Setting {
     /// The scene's own setting: the GPU, its shading and mesh, the specialised pipeline, full
     /// size, one sample per pixel.
-    pub fn own(scene: &Scene) -> Setting {
+    pub fn of_scene(scene: &Scene) -> Setting {
         Setting {
             backend: Backend::Gpu,
             shading: scene.shading,
@@ -108,7 +108,7 @@ impl Default for Config {
 
 /// The settings measured for `scene`: its own, then one knob at a time.
 pub fn settings_for(scene: &Scene, cfg: &Config) -> Vec<Setting> {
-    let base = Setting::own(scene);
+    let base = Setting::of_scene(scene);
     let mut v = vec![base];
     let other = if scene.shading == Shading::Pixel {
         Shading::Vertex

@@ -304,7 +304,7 @@ fn run_own_setting(a: &BenchArgs, paths: &[PathBuf]) -> anyhow::Result<ExitCode>
     let (w, h) = (a.size.width, a.size.height);
     let mut rows = Vec::with_capacity(scenes.len());
     for (name, scene) in &scenes {
-        let t = bench::time_own_setting(&mut gpu, scene, w, h, a.frames)
+        let t = bench::time_scene_setting(&mut gpu, scene, w, h, a.frames)
             .with_context(|| format!("{name}: the benchmark failed"))?;
         rows.push(OwnRow {
             scene: name.clone(),
@@ -332,7 +332,7 @@ fn run_own_setting(a: &BenchArgs, paths: &[PathBuf]) -> anyhow::Result<ExitCode>
             "adapter: {}; device start-up {device_ms:.1} ms; {} timed frames after {} untimed",
             gpu.adapter_description(),
             a.frames,
-            bench::OWN_SETTING_WARMUP + 1
+            bench::SCENE_SETTING_WARMUP + 1
         )?;
     }
     Ok(ExitCode::SUCCESS)

@@ -13,13 +13,13 @@ use crate::mesh;
 use crate::scene::Scene;
 
 /// Frames drawn, untimed, after the first and before the timed ones.
-pub const OWN_SETTING_WARMUP: usize = 5;
+pub const SCENE_SETTING_WARMUP: usize = 5;
 
 /// The frame times of one scene drawn as it stands (its shading and mesh, the specialised
 /// pipeline, one sample per pixel, linear encoding). A frame is recording and submitting the
 /// pass, waiting for it and reading the RGB8 image back.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct OwnTiming {
+pub struct SceneSettingTiming {
     /// Triangles in the scene's mesh.
     pub triangles: usize,
     /// The first frame, milliseconds: it also builds the pipeline and uploads the mesh.
@@ -30,21 +30,21 @@ pub struct OwnTiming {
     pub min_ms: f64,
 }
 
-/// Times `scene`'s own setting at `width`×`height`: one first frame, [`OWN_SETTING_WARMUP`]
+/// Times `scene`'s own setting at `width`×`height`: one first frame, [`SCENE_SETTING_WARMUP`]
 /// untimed frames, then `frames` (at least 1) timed ones.
-pub fn time_own_setting(
+pub fn time_scene_setting(
     gpu: &mut Headless,
     scene: &Scene,
     width: u32,
     height: u32,
     frames: usize,
-) -> Result<OwnTiming, BenchError> {
+) -> Result<SceneSettingTiming, BenchError> {
     let mesh = mesh::build(&scene.object)?;
-    let setting = Setting::own(scene);
+    let setting = Setting::of_scene(scene);
     let t0 = Instant::now();
     frame(Some(&mut *gpu), scene, &mesh, &setting, width, height)?;
     let first_ms = t0.elapsed().as_secs_f64() * 1e3;
-    for _ in 0..OWN_SETTING_WARMUP {
+    for _ in 0..SCENE_SETTING_WARMUP {
         frame(Some(&mut *gpu), scene, &mesh, &setting, width, height)?;
     }
     let mut times = Vec::with_capacity(frames.max(1));
@@ -54,7 +54,7 @@ pub fn time_own_setting(
         times.push(t.elapsed().as_secs_f64() * 1e3);
     }
     let min_ms = times.iter().copied().fold(f64::INFINITY, f64::min);
-    Ok(OwnTiming {
+    Ok(SceneSettingTiming {
         triangles: mesh.triangle_count(),
         first_ms,
         median_ms: median(times),
