@@ -95,6 +95,13 @@ pub enum Action {
     NextTerm,
     /// Say this on the status line.
     Status(String),
+    /// In an exercise step: save the scene as a submission (the scene with a header naming the
+    /// lesson's fingerprint, the step and the student), through the Save dialog in a real
+    /// window.
+    HandIn {
+        /// The student's name as typed (may be empty).
+        student: String,
+    },
 }
 
 /// A scene that an operation wants shown.

@@ -148,6 +148,10 @@ impl App {
                 return Ok(());
             }
             Action::Status(s) => Outcome::Done(s),
+            Action::HandIn { student } => match self.hand_in_to(&student) {
+                Some(o) => o,
+                None => return Ok(()),
+            },
         };
         let r = self.take(outcome);
         self.state.lesson = self.lesson.place();
@@ -209,6 +213,56 @@ impl App {
             "Not saved: {why}. Save again to keep your copy in {}, or use Save as…",
             copy.display()
         );
+    }
+
+    /// Hand in: the submission's header for the step shown, and where it goes (the Save
+    /// dialog in a real window, else the user's own folder). `None` when the dialog was
+    /// cancelled.
+    fn hand_in_to(&mut self, student: &str) -> Option<Outcome> {
+        let Some(s) = self.lesson.session.as_ref() else {
+            return Some(Outcome::Failed("Hand in works in a lesson's exercise step".into()));
+        };
+        let Some(step) = s.lesson.step(s.index).filter(|st| st.exercise.is_some()) else {
+            return Some(Outcome::Failed(
+                "Hand in works in an exercise step; this step has no exercise".into(),
+            ));
+        };
+        let header = crate::grade::submission::Header {
+            lesson: s.lesson.title.clone(),
+            fingerprint: s.lesson.fingerprint.clone(),
+            step: s.index as u32 + 1,
+            student: Some(student.trim().to_string()).filter(|n| !n.is_empty()),
+            lightlab: crate::grade::submission::VERSION.to_string(),
+        };
+        let folder = s
+            .lesson
+            .file
+            .parent()
+            .and_then(|d| d.file_name())
+            .map(|n| n.to_string_lossy().into_owned());
+        let mut to = files::hand_in_path(&self.run.own_dir, folder.as_deref(), s.index, &step.title, student);
+        let lesson_dir = self.lesson_dir();
+        if self.run.real_window {
+            let mut d = rfd::FileDialog::new()
+                .add_filter("lightlab submission", &["toml"])
+                .set_title("Hand in: save your submission");
+            if let Some(dir) = to.parent() {
+                let _ = std::fs::create_dir_all(dir);
+                d = d.set_directory(dir);
+            }
+            if let Some(name) = to.file_name() {
+                d = d.set_file_name(name.to_string_lossy());
+            }
+            to = d.save_file()?;
+        } else if let Some(dir) = to.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        if let Some(why) = files::read_only_reason(&to, lesson_dir.as_deref()) {
+            return Some(Outcome::Failed(format!(
+                "Not handed in: {why}; save the submission in a folder of your own"
+            )));
+        }
+        Some(files::hand_in(&self.state.scene, &header, &to))
     }
 
     /// Applies what an operation came to.

@@ -52,6 +52,8 @@ const OVER: Color32 = Color32::from_rgb(235, 130, 90);
 #[derive(Default)]
 pub struct ExerciseView {
     active: Option<Active>,
+    /// The student's name typed in the step panel, written into a submission by Hand in.
+    pub student: String,
 }
 
 /// An exercise being worked on.
@@ -96,7 +98,7 @@ impl ExerciseView {
         {
             return false;
         }
-        let target = grade::render(&exercise.target, exercise.size, "target").map_err(|e| e.to_string());
+        let target = grade::target_image(exercise).map_err(|e| e.to_string());
         self.active = Some(Active {
             key: (file.to_path_buf(), index),
             exercise: exercise.clone(),
@@ -157,7 +159,7 @@ impl ExerciseView {
             Err(e) => (RgbImage::new(size[0], size[1]), Err(e.to_string())),
         };
         let hints = match &grade {
-            Ok(g) if !g.passed() => grade::hints(&a.exercise.target, scene, &a.exercise.fields),
+            Ok(g) if !g.passed() => grade::exercise_hints(&a.exercise, scene),
             _ => Vec::new(),
         };
         a.scored = Some(Scored {
@@ -234,6 +236,7 @@ impl ExerciseView {
     }
 
     fn score_part(&mut self, ui: &mut Ui, scale: f32, has_next: bool) -> Option<Action> {
+        let student = &mut self.student;
         let a = self.active.as_mut()?;
         let mut action = None;
         if let Some(s) = &a.scored {
@@ -279,6 +282,27 @@ impl ExerciseView {
         {
             action = Some(Action::Reset);
         }
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("Your name").size(13.0 * scale))
+                .on_hover_text("Written into the submission Hand in saves (optional)");
+            ui.add(
+                egui::TextEdit::singleline(student)
+                    .hint_text("optional")
+                    .char_limit(crate::grade::submission::MAX_NAME_CHARS)
+                    .desired_width(150.0 * scale),
+            );
+            if ui
+                .button(RichText::new("Hand in…").size(14.0 * scale))
+                .on_hover_text(
+                    "Save your scene as a submission for your teacher: the scene, this step, the lesson's fingerprint and your name",
+                )
+                .clicked()
+            {
+                action = Some(Action::HandIn {
+                    student: student.clone(),
+                });
+            }
+        });
         ui.separator();
         action
     }

@@ -102,6 +102,44 @@ pub fn save(scene: &Scene, path: &Path) -> Outcome {
     }
 }
 
+/// Saves `scene` as a submission to `path` (atomically): the header, then the scene (see
+/// [`crate::grade::submission`]).
+pub fn hand_in(scene: &Scene, header: &crate::grade::submission::Header, path: &Path) -> Outcome {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let text = crate::grade::submission::to_text(header, scene, Some(&dir));
+    let written = crate::output::write_atomically(path, ".toml", |out| {
+        use std::io::Write as _;
+        out.write_all(text.as_bytes()).map_err(|e| e.to_string())
+    });
+    match written {
+        Ok(()) => Outcome::Done(format!(
+            "Handed in step {} as {}: give this file to your teacher",
+            header.step,
+            path.display()
+        )),
+        Err(e) => Outcome::Failed(format!("Not handed in: {e}")),
+    }
+}
+
+/// Where Hand in offers to save a submission: `handed-in/NN-STEP[-NAME].toml` in the user's
+/// own folder for the lesson (see [`own_copy`]).
+pub fn hand_in_path(own: &Path, lesson: Option<&str>, step: usize, title: &str, student: &str) -> PathBuf {
+    let head = title.split(':').next().unwrap_or(title);
+    let mut name = crate::lesson::numbered_stem(step, step + 1, head);
+    let who = crate::lesson::slug(student);
+    if !who.is_empty() {
+        name = format!("{name}-{who}");
+    }
+    let base = match lesson.filter(|l| !l.is_empty()) {
+        Some(l) => own.join(l),
+        None => own.to_path_buf(),
+    };
+    base.join("handed-in").join(format!("{name}.toml"))
+}
+
 /// Renders `scene` as the screen view does (`options`) at `width`×`height` with the viewport's
 /// renderer and writes it to `path` as PNG (atomically).
 pub fn export_png(

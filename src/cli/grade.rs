@@ -1,5 +1,6 @@
 //! `lightlab grade`: a submitted scene against an exercise's target (or a target scene), on
-//! the f64 CPU reference, with exit status 0 (passed) or 2 (failed).
+//! the f64 CPU reference, with exit status 0 (passed) or 2 (failed); several submissions or a
+//! folder of them at once as a class table (see [`super::class`]).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -7,7 +8,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::Args;
 use lightlab::compare::Thresholds;
-use lightlab::grade::{self, Grade};
+use lightlab::grade::{self, Grade, submission};
 use lightlab::lesson::{self, exercise};
 use lightlab::scene::Scene;
 
@@ -19,16 +20,21 @@ const SCHEMA: &str = "lightlab-grade/1";
 #[derive(Args, Debug)]
 #[command(
     after_help = "Both scenes are rendered on the f64 CPU reference, so the verdict does not depend on a GPU. \
-Exit status: 0 passed, 2 failed, 1 not graded (a file that does not load, a locked field changed). \
-With --target and no rule options the rule is --max-flip-mean 0.02 --max-diff 8."
+Exit status: 0 passed, 2 failed, 1 not graded (a file that does not load, a locked field changed, a submission \
+handed in for another step, lesson or version of the lesson). \
+With --target and no rule options the rule is --max-flip-mean 0.02 --max-diff 8.\n\n\
+A class at once: give several submissions or a folder of them (its .toml files) with --exercise; each is graded \
+for the step its header names (or --step), and the result is a table (--csv, --json, --html REPORT.html). \
+Exit status then: 0 all passed, 2 any failed, 1 any not graded."
 )]
 pub struct GradeArgs {
-    /// The submitted scene file (TOML).
-    pub submission: PathBuf,
-    /// Grade against an exercise of this lesson (a shipped lesson's name, or a lesson folder or its lesson.toml); needs --step.
-    #[arg(long, value_name = "NAME|DIR", requires = "step", conflicts_with = "target")]
+    /// The submitted scene files (TOML), or folders of them; several, or a folder, grade a class.
+    #[arg(required = true, value_name = "SUBMISSION|DIR")]
+    pub submissions: Vec<PathBuf>,
+    /// Grade against an exercise of this lesson (a shipped lesson's name, a lesson folder or its lesson.toml, or a student pack).
+    #[arg(long, value_name = "NAME|DIR", conflicts_with = "target")]
     pub exercise: Option<PathBuf>,
-    /// The exercise's step, 1-based as the explorer shows it ("Step 3 of 5").
+    /// The exercise's step, 1-based as the explorer shows it ("Step 3 of 5"); without it, the step each submission's header names.
     #[arg(long, value_name = "N", requires = "exercise", value_parser = clap::value_parser!(u32).range(1..))]
     pub step: Option<u32>,
     /// Grade against this target scene file instead of an exercise.
@@ -38,9 +44,15 @@ pub struct GradeArgs {
     #[arg(long, value_parser = parse_size, conflicts_with = "exercise")]
     pub size: Option<Size>,
     /// Print the result as JSON (keys sorted; `schema` names the format).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "csv")]
     pub json: bool,
-    /// Write the FLIP error heat map here (PNG).
+    /// A class: print the table as CSV (one row per submission).
+    #[arg(long, requires = "exercise")]
+    pub csv: bool,
+    /// A class: also write a self-contained, printable HTML report here.
+    #[arg(long, value_name = "REPORT.html", requires = "exercise")]
+    pub html: Option<PathBuf>,
+    /// Write the FLIP error heat map here (PNG; one submission only).
     #[arg(long)]
     pub diff: Option<PathBuf>,
     /// --target: fail when any channel differs by more than this many 8-bit steps.
@@ -66,9 +78,29 @@ pub struct GradeArgs {
     pub max_flip_p99: Option<f64>,
 }
 
+impl GradeArgs {
+    /// Whether this is a class: several submissions, a folder, or a class output asked for.
+    fn is_class(&self) -> bool {
+        self.submissions.len() > 1 || self.submissions.iter().any(|p| p.is_dir()) || self.csv || self.html.is_some()
+    }
+
+    /// The one submission of a single grade.
+    fn submission(&self) -> &Path {
+        &self.submissions[0]
+    }
+}
+
+/// What a single grade compares with.
+enum TaskTarget {
+    /// An exercise's target (a scene, or a pack's image).
+    Exercise(lesson::Exercise),
+    /// A target scene file (`--target`).
+    Scene(Scene),
+}
+
 /// What is graded against what.
 struct Task {
-    target: Scene,
+    target: TaskTarget,
     target_path: PathBuf,
     pass: Thresholds,
     size: [u32; 2],
@@ -78,9 +110,8 @@ struct Task {
     inputs: Vec<PathBuf>,
 }
 
-/// The exercise's task and the submission as graded (see [`grade::check_locks`]).
-fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> anyhow::Result<(Task, Scene)> {
-    let l = lesson::open(dir)?;
+/// Which steps of `l` are exercises, in words ("the exercises are steps 2, 4").
+pub fn exercise_steps(l: &lesson::Lesson) -> String {
     let exercises: Vec<String> = l
         .steps
         .iter()
@@ -88,11 +119,48 @@ fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> 
         .filter(|(_, s)| s.exercise.is_some())
         .map(|(i, _)| (i + 1).to_string())
         .collect();
-    let which = if exercises.is_empty() {
+    if exercises.is_empty() {
         "this lesson has no exercises".to_string()
     } else {
         format!("the exercises are steps {}", exercises.join(", "))
-    };
+    }
+}
+
+/// The step a submission is graded as: `--step` when given (the header, if any, must agree),
+/// else its header's; the header must name `l` and its version ([`submission::check`]). A
+/// bare scene file (no header) needs `--step` and is graded with a warning, the second value.
+pub fn step_of(
+    l: &lesson::Lesson,
+    given: Option<u32>,
+    header: Option<&submission::Header>,
+) -> Result<(u32, Option<String>), String> {
+    match (header, given) {
+        (Some(h), _) => {
+            let step = given.unwrap_or(h.step);
+            submission::check(h, l, step).map_err(|m| m.to_string())?;
+            Ok((step, None))
+        }
+        (None, Some(step)) => Ok((
+            step,
+            Some(format!(
+                "a bare scene file (no submission header): graded as step {step} without checking which lesson or version of it it was made for"
+            )),
+        )),
+        (None, None) => {
+            Err("a bare scene file (no submission header) says no step: give --step N to grade it".to_string())
+        }
+    }
+}
+
+/// The exercise's task and the submission as graded (see [`grade::check_locks`]).
+fn exercise_task(
+    l: &lesson::Lesson,
+    dir: &Path,
+    step: u32,
+    submission: &Scene,
+    sub_path: &Path,
+) -> anyhow::Result<(Task, Scene)> {
+    let which = exercise_steps(l);
     let Some(s) = l.step(step as usize - 1) else {
         anyhow::bail!(
             "{}: --step {step} is out of range; the lesson has {} steps ({which})",
@@ -109,12 +177,12 @@ fn exercise_task(dir: &Path, step: u32, submission: &Scene, sub_path: &Path) -> 
     };
     let admitted = grade::check_locks(ex, &s.scene, submission).with_context(|| format!("{}", sub_path.display()))?;
     let task = Task {
-        target: ex.target.clone(),
+        target: TaskTarget::Exercise(ex.clone()),
         target_path: ex.target_path.clone(),
         pass: ex.pass,
         size: ex.size,
         exercise: Some((dir.to_path_buf(), step, s.title.clone(), ex.fields.clone())),
-        inputs: super::lesson_inputs(&l),
+        inputs: super::lesson_inputs(l),
     };
     Ok((task, admitted))
 }
@@ -154,7 +222,7 @@ fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
         );
     }
     Ok(Task {
-        target: scene,
+        target: TaskTarget::Scene(scene),
         target_path: target.to_path_buf(),
         pass,
         size,
@@ -164,27 +232,65 @@ fn target_task(a: &GradeArgs, target: &Path) -> anyhow::Result<Task> {
 }
 
 pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
-    let submitted = lightlab::scene::load(&a.submission)?;
-    let (task, submission) = match (&a.exercise, a.step, &a.target) {
-        (Some(dir), Some(step), _) => exercise_task(dir, step, &submitted, &a.submission)?,
-        (None, _, Some(t)) => {
+    if a.is_class() {
+        if a.diff.is_some() {
+            anyhow::bail!("--diff writes one heat map: give it with one submission, not a class");
+        }
+        return super::class::run(
+            &a.submissions,
+            a.exercise.as_deref(),
+            a.step,
+            a.json,
+            a.csv,
+            a.html.as_deref(),
+        );
+    }
+    let sub_path = a.submission().to_path_buf();
+    let (task, submission) = match (&a.exercise, &a.target) {
+        (Some(dir), _) => {
+            let loaded = submission::load(&sub_path)?;
+            let l = lesson::open(dir)?;
+            let (step, warning) = step_of(&l, a.step, loaded.header.as_ref())
+                .map_err(|m| anyhow::anyhow!("{}: {m}", lightlab::files::shown(&sub_path)))?;
+            if let Some(w) = warning {
+                eprintln!("lightlab: warning: {}: {w}", lightlab::text::path(&sub_path));
+            }
+            exercise_task(&l, dir, step, &loaded.scene, &sub_path)?
+        }
+        (None, Some(t)) => {
+            let submitted = lightlab::scene::load(&sub_path)?;
             let task = target_task(&a, t)?;
-            let admitted = grade::admit_object(&task.target.object, &submitted)
-                .with_context(|| format!("{}", a.submission.display()))?;
+            let TaskTarget::Scene(target) = &task.target else {
+                unreachable!("a --target task holds a scene")
+            };
+            let admitted =
+                grade::admit_object(&target.object, &submitted).with_context(|| format!("{}", sub_path.display()))?;
             (task, admitted)
         }
-        _ => anyhow::bail!("give --exercise NAME|DIR --step N, or --target TARGET.toml"),
+        _ => anyhow::bail!("give --exercise NAME|DIR [--step N], or --target TARGET.toml"),
     };
     if let Some(d) = &a.diff {
-        let mut inputs = super::scene_inputs(&a.submission, &submission);
-        inputs.extend(super::scene_inputs(&task.target_path, &task.target));
+        let mut inputs = super::scene_inputs(&sub_path, &submission);
+        match &task.target {
+            TaskTarget::Scene(t) => inputs.extend(super::scene_inputs(&task.target_path, t)),
+            TaskTarget::Exercise(_) => inputs.push(task.target_path.clone()),
+        }
         inputs.extend(task.inputs.iter().cloned());
         super::check_output(d, &inputs)?;
     }
-    let g = grade::grade(&task.target, &submission, &task.pass, task.size)?;
-    let hints = match &task.exercise {
-        Some((_, _, _, fields)) if !g.passed() => grade::hints(&task.target, &submission, fields),
-        _ => Vec::new(),
+    let (g, hints) = match &task.target {
+        TaskTarget::Scene(t) => (grade::grade(t, &submission, &task.pass, task.size)?, Vec::new()),
+        TaskTarget::Exercise(ex) => {
+            let target = grade::target_image(ex)?;
+            let s = grade::render(&submission, task.size, "submitted")?;
+            let g = grade::grade_images(&target, &s, &task.pass)?;
+            let hints = if g.passed() {
+                Vec::new()
+            } else {
+                grade::exercise_hints(ex, &submission)
+            };
+            (g, hints)
+        }
     };
     if let Some(d) = &a.diff {
         let img = g.comparison.diff_image();
@@ -222,7 +328,7 @@ fn json(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> serde_json::
     });
     serde_json::json!({
         "schema": SCHEMA,
-        "submission": a.submission.display().to_string(),
+        "submission": a.submission().display().to_string(),
         "target": task.target_path.display().to_string(),
         "exercise": exercise,
         "renderer": "cpu-f64",
@@ -243,7 +349,7 @@ fn print_text(a: &GradeArgs, task: &Task, g: &Grade, hints: &[String]) -> std::i
     // Paths and titles come from others (a submission's file name, a lesson's step title):
     // escaped, so that none of them can move the cursor or recolour the verdict below.
     use lightlab::text::{escape, path};
-    outln!("submission    {}", path(&a.submission))?;
+    outln!("submission    {}", path(a.submission()))?;
     match &task.exercise {
         Some((dir, step, title, fields)) => {
             outln!("exercise      {} step {step}: {}", path(dir), escape(title))?;

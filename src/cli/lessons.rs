@@ -1,5 +1,6 @@
-//! `lightlab lessons`: the lessons shipped inside the binary, and `lessons copy NAME DIR`,
-//! which writes one out as the start of a teacher's own.
+//! `lightlab lessons`: the lessons shipped inside the binary, `lessons copy NAME DIR`, which
+//! writes one out as the start of a teacher's own, and `lessons pack DIR -o PACK/`, which
+//! writes the student pack of a teacher's lesson (see [`super::pack`]).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -30,12 +31,21 @@ pub enum LessonsCommand {
         /// The folder to write; created if missing, refused if it exists and is not empty.
         dir: PathBuf,
     },
+    /// Write the student pack of a lesson: every exercise's target scene replaced by its image as grading renders it, with the lesson's fingerprint (no answers in it).
+    Pack {
+        /// The teacher's lesson (a shipped lesson's name, a lesson folder or its lesson.toml).
+        lesson: PathBuf,
+        /// The folder to write; created if missing, refused if it exists and is not empty.
+        #[arg(short, long, value_name = "PACK")]
+        out: PathBuf,
+    },
 }
 
 pub fn run(a: LessonsArgs) -> anyhow::Result<ExitCode> {
     match a.command {
         None => list(),
         Some(LessonsCommand::Copy { name, dir }) => copy(&name, &dir),
+        Some(LessonsCommand::Pack { lesson, out }) => super::pack::run(&lesson, &out),
     }
 }
 
@@ -69,6 +79,29 @@ fn copy(name: &str, dir: &Path) -> anyhow::Result<ExitCode> {
     let source = lesson::shipped_dir().join(name);
     // What is copied loads: the shipped lesson is checked before anything is written.
     lesson::load(&source)?;
+    let list = files::shipped::files_under(&source);
+    let written = write_folder(dir, |staging| {
+        for (rel, bytes) in &list {
+            let to = staging.join(rel);
+            if let Some(p) = to.parent() {
+                std::fs::create_dir_all(p).with_context(|| format!("{}: cannot create the folder", files::shown(p)))?;
+            }
+            std::fs::write(&to, bytes).with_context(|| format!("{}: cannot write", files::shown(&dir.join(rel))))?;
+        }
+        Ok(list.len())
+    })?;
+    eprintln!(
+        "lightlab: wrote the lesson {name} ({written} files) into {}; open it with --lesson {}",
+        files::shown(dir),
+        files::shown(dir)
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Writes a new folder `dir` (missing, or empty) whole: `fill` writes its files into a hidden
+/// staging folder beside it, which is then renamed into place, so that a failure leaves
+/// nothing half-written. Returns what `fill` returns.
+pub fn write_folder<T>(dir: &Path, fill: impl FnOnce(&Path) -> anyhow::Result<T>) -> anyhow::Result<T> {
     let exists = match std::fs::symlink_metadata(dir) {
         Ok(m) if m.is_dir() => {
             let mut entries = std::fs::read_dir(dir).with_context(|| format!("{}: cannot read", files::shown(dir)))?;
@@ -92,14 +125,7 @@ fn copy(name: &str, dir: &Path) -> anyhow::Result<ExitCode> {
         .prefix(".lightlab-lesson-")
         .tempdir_in(&parent)
         .with_context(|| format!("{}: cannot write there", files::shown(&parent)))?;
-    let list = files::shipped::files_under(&source);
-    for (rel, bytes) in &list {
-        let to = staging.path().join(rel);
-        if let Some(p) = to.parent() {
-            std::fs::create_dir_all(p).with_context(|| format!("{}: cannot create the folder", files::shown(p)))?;
-        }
-        std::fs::write(&to, bytes).with_context(|| format!("{}: cannot write", files::shown(&dir.join(rel))))?;
-    }
+    let value = fill(staging.path())?;
     if exists {
         std::fs::remove_dir(dir).with_context(|| format!("{}: cannot replace the empty folder", files::shown(dir)))?;
     }
@@ -108,11 +134,5 @@ fn copy(name: &str, dir: &Path) -> anyhow::Result<ExitCode> {
         let _ = std::fs::remove_dir_all(&staged);
         return Err(e).with_context(|| format!("{}: cannot move the lesson into place", files::shown(dir)));
     }
-    eprintln!(
-        "lightlab: wrote the lesson {name} ({} files) into {}; open it with --lesson {}",
-        list.len(),
-        files::shown(dir),
-        files::shown(dir)
-    );
-    Ok(ExitCode::SUCCESS)
+    Ok(value)
 }

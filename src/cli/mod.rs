@@ -28,6 +28,8 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
 
 #[cfg(feature = "gpu")]
 mod bench;
+mod class;
+mod class_report;
 mod code;
 mod compare;
 mod eval;
@@ -35,6 +37,7 @@ mod generate;
 mod grade;
 mod handout;
 mod lessons;
+mod pack;
 mod render;
 
 use std::process::ExitCode;
@@ -230,7 +233,10 @@ pub fn lesson_inputs(l: &lightlab::lesson::Lesson) -> Vec<std::path::PathBuf> {
         v.extend(scene_inputs(&s.scene_path, &s.scene));
         v.push(s.text_path.clone());
         if let Some(ex) = &s.exercise {
-            v.extend(scene_inputs(&ex.target_path, &ex.target));
+            match ex.target_scene() {
+                Some(t) => v.extend(scene_inputs(&ex.target_path, t)),
+                None => v.push(ex.target_path.clone()),
+            }
         }
     }
     v

@@ -4,6 +4,7 @@
 //! and the explorer's live score agree.
 
 mod hints;
+pub mod submission;
 
 use std::path::{Path, PathBuf};
 
@@ -11,7 +12,7 @@ use image::RgbImage;
 
 use crate::compare::{Check, CompareError, Comparison, Thresholds, compare};
 use crate::cpu::{RenderOptions, render_rgb8};
-use crate::lesson::{Exercise, FieldPath, field_path};
+use crate::lesson::{Exercise, FieldPath, Target, field_path};
 use crate::output::Encoding;
 use crate::scene::{Object, Scene};
 use crate::shading::Term;
@@ -112,13 +113,33 @@ pub fn grade(target: &Scene, submitted: &Scene, pass: &Thresholds, size: [u32; 2
     grade_images(&t, &s, pass)
 }
 
+/// The exercise's target image at its size: its target scene rendered as [`render`] renders it
+/// (a teacher's lesson), or the image a student pack holds, which is that same render.
+pub fn target_image(exercise: &Exercise) -> Result<RgbImage, GradeError> {
+    match &exercise.target {
+        Target::Scene(s) => render(s, exercise.size, "target"),
+        Target::Image(img) => Ok(img.clone()),
+    }
+}
+
 /// Grades a submission to an exercise whose student starts from `start`: refused
 /// ([`GradeError::Locked`], [`GradeError::ForeignObj`]) when it changes a field the exercise
 /// locks or names another OBJ file, else rendered and compared with the exercise's target
-/// under its rule.
+/// image ([`target_image`]) under its rule.
 pub fn grade_exercise(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Grade, GradeError> {
     let admitted = check_locks(exercise, start, submitted)?;
-    grade(&exercise.target, &admitted, &exercise.pass, exercise.size)
+    let target = target_image(exercise)?;
+    let s = render(&admitted, exercise.size, "submitted")?;
+    grade_images(&target, &s, &exercise.pass)
+}
+
+/// The direction-only hints for `submitted` in `exercise` ([`hints`]): from the target scene's
+/// values; none from a student pack, which holds the target's image only.
+pub fn exercise_hints(exercise: &Exercise, submitted: &Scene) -> Vec<String> {
+    match exercise.target_scene() {
+        Some(t) => hints(t, submitted, &exercise.fields),
+        None => Vec::new(),
+    }
 }
 
 /// The submission as it is graded, when it changes nothing but the exercise's free fields

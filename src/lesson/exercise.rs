@@ -14,8 +14,28 @@
 //! steps, whole number 0 to 255), `rmse` (8-bit steps), `share_over_1`, `share_over_4`
 //! (shares 0 to 1), `flip_mean`, `flip_p95`, `flip_p99` (FLIP, 0 to 1). A submission passes
 //! when every figure named is at most its limit.
+//!
+//! A student pack (`lightlab lessons pack`, see `docs/class.md`) holds no target scene: its
+//! exercise names the target's image instead, rendered as grading renders it, and the lesson
+//! carries the teacher's lesson's fingerprint in a `[pack]` table:
+//!
+//! ```toml
+//! [pack]
+//! fingerprint = "sha256:…"            # the teacher's lesson (see [`super::fingerprint`])
+//! lightlab = "0.1.0"                  # the lightlab that made the pack
+//!
+//! [[step]]
+//! # ...
+//! [step.exercise]
+//! target_image = "01-find-kd-target.png"   # RGB, 8 bits a channel, exactly `size`
+//! fields = ["material.diffuse"]
+//! size = [160, 160]
+//! pass = { flip_mean = 0.05, max_diff = 12 }
+//! ```
 
 use std::path::PathBuf;
+
+use image::RgbImage;
 
 use super::field_path::FieldPath;
 use crate::compare::Thresholds;
@@ -28,12 +48,25 @@ pub const MIN_SIZE: u32 = 16;
 /// Largest side of the graded image, pixels (the explorer renders it on every edit).
 pub const MAX_SIZE: u32 = 1024;
 
+/// Largest target image file a pack may hold, bytes (a 1024x1024 RGB image stored without
+/// compression is about 3 MiB).
+pub const MAX_IMAGE_BYTES: u64 = 8 * 1024 * 1024;
+
+/// What the student's image is compared with.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Target {
+    /// The teacher's target scene, rendered when graded (a teacher's lesson).
+    Scene(Scene),
+    /// The target's image as grading renders it, `size` pixels (a student pack).
+    Image(RgbImage),
+}
+
 /// A lesson step's exercise, loaded and validated.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Exercise {
-    /// The scene whose image the student is to match.
-    pub target: Scene,
-    /// Where the target was loaded from.
+    /// The target the student is to match: a scene, or in a pack its image.
+    pub target: Target,
+    /// Where the target (scene or image) was loaded from.
     pub target_path: PathBuf,
     /// The fields the student may change (never empty; each one [`FieldPath::can_be_free`]
     /// and present in both the start and the target scene).
@@ -48,6 +81,14 @@ impl Exercise {
     /// Whether the student may change `field`.
     pub fn is_free(&self, field: FieldPath) -> bool {
         self.fields.contains(&field)
+    }
+
+    /// The target scene, in a teacher's lesson; `None` in a pack, which holds only its image.
+    pub fn target_scene(&self) -> Option<&Scene> {
+        match &self.target {
+            Target::Scene(s) => Some(s),
+            Target::Image(_) => None,
+        }
     }
 }
 

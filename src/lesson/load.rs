@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::exercise::{self, Exercise};
+use super::exercise::{self, Exercise, Target};
 use super::field_path::{self, FieldPath};
 use super::{Lesson, LessonError, LessonProblem, Step};
 use crate::files::{self, ReadProblem};
@@ -25,8 +25,17 @@ pub const MAX_STEPS: usize = 200;
 #[serde(deny_unknown_fields)]
 struct RawLesson {
     title: Option<Spanned<String>>,
+    pack: Option<Spanned<RawPack>>,
     #[serde(default)]
     step: Vec<Spanned<RawStep>>,
+}
+
+/// A student pack's `[pack]` table.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPack {
+    fingerprint: Option<Spanned<String>>,
+    lightlab: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -44,6 +53,7 @@ struct RawStep {
 #[serde(deny_unknown_fields)]
 struct RawExercise {
     target: Option<Spanned<String>>,
+    target_image: Option<Spanned<String>>,
     fields: Option<Spanned<Vec<Spanned<String>>>>,
     size: Option<Spanned<Vec<Spanned<i64>>>>,
     pass: Option<Spanned<std::collections::BTreeMap<String, Spanned<f64>>>>,
@@ -110,11 +120,23 @@ pub fn parse(text: &str, path: &Path, dir: &Path) -> Result<Lesson, LessonError>
         diagnostics: Diagnostics::new(text),
         scene_errors: Vec::new(),
         root,
+        pack: false,
     };
     let lesson = cx
         .diagnostics
         .parse_toml::<RawLesson>()
         .map(|raw| cx.lesson(raw, path, dir));
+    // A teacher's lesson's fingerprint is its files' (a pack carries the one it was made from).
+    let lesson = match lesson {
+        Some(mut l) if cx.diagnostics.problems.is_empty() && l.pack.is_none() => {
+            l.fingerprint = super::fingerprint::of(&l).map_err(|e| LessonError::Read {
+                path: e.path.clone(),
+                reason: std::io::Error::other(e.to_string()),
+            })?;
+            Some(l)
+        }
+        other => other,
+    };
     // TOML's own error (if any) carries no scene error.
     cx.scene_errors.resize_with(cx.diagnostics.problems.len(), || None);
     match lesson {
@@ -145,6 +167,8 @@ struct LessonDiagnostics<'a> {
     scene_errors: Vec<Option<scene::SceneError>>,
     /// The lesson folder, which every file the lesson names must lie in.
     root: files::Root,
+    /// Whether the lesson is a student pack (`[pack]`): its exercises name target images.
+    pack: bool,
 }
 
 impl LessonDiagnostics<'_> {
@@ -209,6 +233,8 @@ impl LessonDiagnostics<'_> {
             }
             Some(t) => t.get_ref().trim().to_string(),
         };
+        let pack = raw.pack.as_ref().and_then(|p| self.pack(p));
+        self.pack = raw.pack.is_some();
         if raw.step.is_empty() {
             self.push(
                 0..0,
@@ -232,12 +258,52 @@ impl LessonDiagnostics<'_> {
                 steps.push(step);
             }
         }
+        let fingerprint = pack.as_ref().map(|(f, _)| f.clone()).unwrap_or_default();
         Lesson {
             title,
             dir: dir.to_path_buf(),
             file: path.to_path_buf(),
             steps,
+            fingerprint,
+            pack: pack.map(|(_, lightlab)| super::Pack { lightlab }),
         }
+    }
+
+    /// A pack's `[pack]` table: the teacher's lesson's fingerprint and the lightlab that made
+    /// it.
+    fn pack(&mut self, raw: &Spanned<RawPack>) -> Option<(String, String)> {
+        let r = raw.get_ref();
+        let fingerprint = match &r.fingerprint {
+            None => {
+                self.push(
+                    raw.span(),
+                    "pack.fingerprint",
+                    "missing: a student pack names the fingerprint of the teacher's lesson it was made from (`lightlab lessons pack` writes it)".into(),
+                    None,
+                );
+                None
+            }
+            Some(f) if !super::fingerprint::is_well_formed(f.get_ref()) => {
+                self.push(
+                    f.span(),
+                    "pack.fingerprint",
+                    format!(
+                        "`{}` is not a fingerprint: it is `{}` and 64 lower-case hex digits",
+                        f.get_ref(),
+                        super::fingerprint::PREFIX
+                    ),
+                    None,
+                );
+                None
+            }
+            Some(f) => Some(f.get_ref().clone()),
+        };
+        let lightlab = r
+            .lightlab
+            .as_ref()
+            .map(|v| v.get_ref().trim().to_string())
+            .unwrap_or_default();
+        fingerprint.map(|f| (f, lightlab))
     }
 
     fn step(&mut self, i: usize, raw: &Spanned<RawStep>, dir: &Path) -> Option<Step> {
@@ -336,6 +402,35 @@ impl LessonDiagnostics<'_> {
         })
     }
 
+    /// An exercise's `size`: the graded image's width and height (default
+    /// [`exercise::DEFAULT_SIZE`] a side); `None`, with the problem recorded, when out of range.
+    fn exercise_size(&mut self, i: usize, r: &RawExercise) -> Option<[u32; 2]> {
+        let key = |k: &str| format!("step[{i}].exercise.{k}");
+        let mut size = [exercise::DEFAULT_SIZE; 2];
+        if let Some(v) = &r.size {
+            let ok = v.get_ref().len() == 2
+                && v.get_ref()
+                    .iter()
+                    .all(|n| (i64::from(exercise::MIN_SIZE)..=i64::from(exercise::MAX_SIZE)).contains(n.get_ref()));
+            if ok {
+                size = [0, 1].map(|k| *v.get_ref()[k].get_ref() as u32);
+            } else {
+                self.push(
+                    v.span(),
+                    &key("size"),
+                    format!(
+                        "must be [width, height] in pixels, each {} to {}",
+                        exercise::MIN_SIZE,
+                        exercise::MAX_SIZE
+                    ),
+                    None,
+                );
+                return None;
+            }
+        }
+        Some(size)
+    }
+
     /// A step's `[step.exercise]`: its target scene, free fields, pass rule and size, checked
     /// against the step's scene (where the student starts).
     fn exercise(&mut self, i: usize, raw: &Spanned<RawExercise>, start: &scene::Scene, dir: &Path) -> Option<Exercise> {
@@ -343,7 +438,32 @@ impl LessonDiagnostics<'_> {
         let r = raw.get_ref();
         let key = |k: &str| format!("step[{i}].exercise.{k}");
         let before = self.diagnostics.problems.len();
-        let target_name = match r.target.as_ref() {
+        // A teacher's lesson names target scenes; a student pack names target images only.
+        let (wanted, refused) = if self.pack {
+            (&r.target_image, &r.target)
+        } else {
+            (&r.target, &r.target_image)
+        };
+        if let Some(v) = refused {
+            let message = if self.pack {
+                "a student pack holds no target scene (its answers): name the target's image with `target_image`"
+            } else {
+                "`target_image` is for student packs (a lesson with a `[pack]` table); a teacher's lesson names its target scene with `target`"
+            };
+            let k = if self.pack { "target" } else { "target_image" };
+            self.push(v.span(), &key(k), message.into(), None);
+        }
+        let target_name = match wanted.as_ref() {
+            None if self.pack => {
+                self.push(
+                    at.clone(),
+                    &key("target_image"),
+                    "missing: an exercise of a student pack needs its target's image (target_image = \"NAME.png\")"
+                        .into(),
+                    None,
+                );
+                None
+            }
             None => {
                 self.push(
                     at.clone(),
@@ -355,10 +475,23 @@ impl LessonDiagnostics<'_> {
             }
             Some(t) => self.required(Some(t), at.clone(), &key("target"), "a target"),
         };
-        let target = target_name.zip(r.target.as_ref()).and_then(|(name, v)| {
+        let size = self.exercise_size(i, r);
+        let target = target_name.zip(wanted.as_ref()).and_then(|(name, v)| {
+            if self.pack {
+                let k = key("target_image");
+                let p = self.confined(v.span(), &k, "target image", dir, &name)?;
+                return match read_target_image(&p, size) {
+                    Ok(img) => Some((Target::Image(img), p)),
+                    Err(why) => {
+                        let shown = files::shown(Path::new(&name));
+                        self.push(v.span(), &k, format!("target image {shown} {why}"), None);
+                        None
+                    }
+                };
+            }
             let p = self.confined(v.span(), &key("target"), "target scene", dir, &name)?;
             match scene::load_in(&p, &self.root) {
-                Ok(s) => Some((s, p)),
+                Ok(s) => Some((Target::Scene(s), p)),
                 Err(e) => {
                     let shown = files::shown(Path::new(&name));
                     let msg = if files::is_file(&p) {
@@ -415,28 +548,6 @@ impl LessonDiagnostics<'_> {
             }
         }
 
-        let mut size = [exercise::DEFAULT_SIZE; 2];
-        if let Some(v) = &r.size {
-            let ok = v.get_ref().len() == 2
-                && v.get_ref()
-                    .iter()
-                    .all(|n| (i64::from(exercise::MIN_SIZE)..=i64::from(exercise::MAX_SIZE)).contains(n.get_ref()));
-            if ok {
-                size = [0, 1].map(|k| *v.get_ref()[k].get_ref() as u32);
-            } else {
-                self.push(
-                    v.span(),
-                    &key("size"),
-                    format!(
-                        "must be [width, height] in pixels, each {} to {}",
-                        exercise::MIN_SIZE,
-                        exercise::MAX_SIZE
-                    ),
-                    None,
-                );
-            }
-        }
-
         let mut pass = crate::compare::Thresholds::default();
         match &r.pass {
             None => self.push(
@@ -463,12 +574,16 @@ impl LessonDiagnostics<'_> {
         }
 
         let (target, target_path) = target?;
+        let size = size?;
         if self.diagnostics.problems.len() > before {
             return None;
         }
         // The exercise must be solvable within its fields: the target may differ from the
-        // start only there.
-        let locked = field_path::locked_changes(start, &target, &fields);
+        // start only there (a pack's target is an image: the pack was checked when made).
+        let locked = match &target {
+            Target::Scene(t) => field_path::locked_changes(start, t, &fields),
+            Target::Image(_) => Vec::new(),
+        };
         if !locked.is_empty() {
             let names: Vec<String> = locked.iter().map(|p| format!("`{p}`")).collect();
             self.push(
@@ -490,6 +605,35 @@ impl LessonDiagnostics<'_> {
             size,
         })
     }
+}
+
+/// Reads a pack's target image: a PNG of exactly `size` pixels (RGB, 8 bits a channel; other
+/// PNG colour types are read as RGB), or says why not (completing "target image NAME ...").
+fn read_target_image(p: &Path, size: Option<[u32; 2]>) -> Result<image::RgbImage, String> {
+    let bytes = files::read(p, exercise::MAX_IMAGE_BYTES, "target image").map_err(|e| match e.problem {
+        ReadProblem::Io(reason) => format!("cannot be read: {reason} (looked for {})", files::shown(p)),
+        other => format!("cannot be read: {other}"),
+    })?;
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes[..]), image::ImageFormat::Png);
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(exercise::MAX_SIZE);
+    limits.max_image_height = Some(exercise::MAX_SIZE);
+    limits.max_alloc = Some(64 * 1024 * 1024);
+    reader.limits(limits);
+    let img = reader
+        .decode()
+        .map_err(|e| format!("is not a PNG image of at most {0}x{0} pixels: {e}", exercise::MAX_SIZE))?
+        .to_rgb8();
+    if let Some([w, h]) = size
+        && img.dimensions() != (w, h)
+    {
+        return Err(format!(
+            "is {}x{} pixels; the exercise grades at {w}x{h} (`size`)",
+            img.width(),
+            img.height()
+        ));
+    }
+    Ok(img)
 }
 
 /// Reads a step's Markdown text, or says why not (completing "text file NAME ...").

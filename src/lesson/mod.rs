@@ -33,6 +33,7 @@
 mod error;
 pub mod exercise;
 pub mod field_path;
+pub mod fingerprint;
 mod load;
 
 use std::path::{Path, PathBuf};
@@ -41,7 +42,7 @@ use crate::files;
 use crate::scene::Scene;
 
 pub use error::{LessonError, LessonProblem};
-pub use exercise::Exercise;
+pub use exercise::{Exercise, Target};
 pub use field_path::FieldPath;
 pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
@@ -57,6 +58,19 @@ pub struct Lesson {
     pub file: PathBuf,
     /// The steps, in order; never empty.
     pub steps: Vec<Step>,
+    /// The fingerprint of the teacher's lesson (see [`fingerprint`]): of this lesson's files,
+    /// or, for a student pack, the one of the lesson it was made from.
+    pub fingerprint: String,
+    /// For a student pack (`[pack]` in `lesson.toml`), what it says of itself; `None` for a
+    /// teacher's lesson.
+    pub pack: Option<Pack>,
+}
+
+/// What a student pack says of itself (its `[pack]` table besides the fingerprint).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Pack {
+    /// The version of lightlab that made the pack (empty when not written).
+    pub lightlab: String,
 }
 
 /// One step of a lesson: a scene to look at, a text to read and things to try.

@@ -240,7 +240,10 @@ fn an_exercise_step_loads_with_its_target_fields_rule_and_size() {
     assert_eq!(e.pass.max_diff, Some(8));
     assert_eq!(e.pass.rmse, None);
     assert_eq!(e.size, [exercise::DEFAULT_SIZE; 2]);
-    assert_eq!(e.target.material.diffuse.to_array(), [0.7, 0.3, 0.2]);
+    assert_eq!(
+        e.target_scene().expect("a scene").material.diffuse.to_array(),
+        [0.7, 0.3, 0.2]
+    );
     let sized = format!("{GOOD_EXERCISE}size = [64, 48]\n");
     let d = folder(&exercise_lesson(&sized), &exercise_files());
     assert_eq!(

@@ -2,6 +2,7 @@
 
 #[cfg(feature = "gpu")]
 mod bench_own;
+mod class;
 mod commands;
 mod confinement;
 mod grade;

@@ -232,3 +232,31 @@ fn leaving_an_exercise_and_coming_back_resumes_the_attempt() {
     h.run();
     assert_eq!(h.state().state.scene.material.shininess, 8.0);
 }
+
+#[test]
+fn hand_in_saves_a_submission_with_its_header_that_grades_for_its_step() {
+    let mut h = at_exercise(1); // Exercise 2: ns.
+    let own = tempfile::tempdir().expect("own folder");
+    h.state_mut().run.own_dir = own.path().to_path_buf();
+    h.state_mut().exercise.student = "Ada <b>\u{1b}[31m".into();
+    h.state_mut().state.scene.material.shininess = 60.0; // the target's ns
+    h.run();
+    h.get_by_label("Hand in…").click();
+    h.run();
+    let file = own
+        .path()
+        .join("illumination-exercises/handed-in/02-exercise-2-ada-b-31m.toml");
+    let status = h.state().status.clone();
+    assert!(status.contains("Handed in step 2"), "{status}");
+    let sub = lightlab::grade::submission::load(&file).unwrap_or_else(|e| panic!("{e} ({status})"));
+    let l = lesson::open(std::path::Path::new("illumination-exercises")).expect("the lesson");
+    let header = sub.header.expect("a header");
+    assert_eq!(header.step, 2);
+    assert_eq!(header.fingerprint, l.fingerprint);
+    assert_eq!(header.lesson, l.title);
+    assert_eq!(header.student.as_deref(), Some("Ada <b>\u{1b}[31m"));
+    assert_eq!(header.lightlab, env!("CARGO_PKG_VERSION"));
+    let step = &l.steps[1];
+    let g = lightlab::grade::grade_exercise(step.exercise.as_ref().unwrap(), &step.scene, &sub.scene).expect("graded");
+    assert!(g.passed(), "the handed-in answer passes");
+}
