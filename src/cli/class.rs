@@ -10,10 +10,12 @@ use std::process::ExitCode;
 use anyhow::Context;
 use image::RgbImage;
 use lightlab::compare::Comparison;
-use lightlab::grade::{self, Grade, submission};
+use lightlab::grade::{self, submission};
 use lightlab::lesson::{self, Lesson};
 use lightlab::text::escape;
 use rayon::prelude::*;
+
+use super::class_table::{Row, StepTarget, Verdict, summary};
 
 /// The most submissions graded at once: a folder with more is refused before any is read
 /// (each row keeps its figures and, for the report, its image as PNG: about 30 KB).
@@ -23,62 +25,6 @@ pub const MAX_FOLDER_ENTRIES: usize = 20_000;
 
 /// What the class JSON's `schema` says.
 const SCHEMA: &str = "lightlab-class/1";
-
-/// A row's verdict.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Verdict {
-    /// Every limit of the rule holds.
-    Passed,
-    /// Graded, and some limit does not hold.
-    Failed,
-    /// Not graded: the file does not load, or answers something else (the reason says what).
-    NotGraded,
-}
-
-impl Verdict {
-    /// The word in the table.
-    pub fn word(self) -> &'static str {
-        match self {
-            Verdict::Passed => "passed",
-            Verdict::Failed => "failed",
-            Verdict::NotGraded => "not graded",
-        }
-    }
-}
-
-/// One submission's row.
-pub struct Row {
-    /// The file as found (given, or joined to its folder).
-    pub file: PathBuf,
-    /// The student's name from the header (hostile text).
-    pub student: Option<String>,
-    /// The step graded (1-based), when one could be told.
-    pub step: Option<u32>,
-    /// The verdict.
-    pub verdict: Verdict,
-    /// Why it was not graded.
-    pub reason: Option<String>,
-    /// A warning (a bare scene file).
-    pub warning: Option<String>,
-    /// The grade, when graded.
-    pub grade: Option<Grade>,
-    /// Direction-only hints, when failed.
-    pub hints: Vec<String>,
-    /// The student's image as PNG (for the report), when graded and a report is written.
-    pub png: Option<Vec<u8>>,
-}
-
-/// An exercise step's target, made once for the class.
-pub struct StepTarget {
-    /// The step, 1-based.
-    pub step: u32,
-    /// Its title.
-    pub title: String,
-    /// The target's image (or why it could not be made).
-    pub image: Result<RgbImage, String>,
-    /// The target's image as PNG, for the report.
-    pub png: Option<Vec<u8>>,
-}
 
 /// The submissions that `args` names: files as given, and the `.toml` files of each folder
 /// (hidden files left out), sorted by name; refused past [`MAX_SUBMISSIONS`].
@@ -188,7 +134,7 @@ fn grade_one(l: &Lesson, targets: &[StepTarget], given: Option<u32>, file: &Path
         row.student = h.student.clone();
         row.step = Some(given.unwrap_or(h.step));
     }
-    let (step, warning) = match super::grade::step_of(l, given, loaded.header.as_ref()) {
+    let (step, warning) = match super::submission_step::step_of(l, given, loaded.header.as_ref()) {
         Ok(s) => s,
         Err(m) => {
             row.reason = Some(m);
@@ -200,14 +146,14 @@ fn grade_one(l: &Lesson, targets: &[StepTarget], given: Option<u32>, file: &Path
         row.reason = Some(format!(
             "step {step} is out of range; the lesson has {} steps ({})",
             l.len(),
-            super::grade::exercise_steps(l)
+            super::submission_step::exercise_steps(l)
         ));
         return row;
     };
     let Some(ex) = &s.exercise else {
         row.reason = Some(format!(
             "step {step} is not an exercise; {}",
-            super::grade::exercise_steps(l)
+            super::submission_step::exercise_steps(l)
         ));
         return row;
     };
@@ -243,28 +189,6 @@ fn grade_one(l: &Lesson, targets: &[StepTarget], given: Option<u32>, file: &Path
     row
 }
 
-/// Passed, failed and not graded per step (rows whose step is unknown under `None`).
-pub fn summary(rows: &[Row]) -> Vec<(Option<u32>, [usize; 3])> {
-    let mut out: Vec<(Option<u32>, [usize; 3])> = Vec::new();
-    for r in rows {
-        let k = match r.verdict {
-            Verdict::Passed => 0,
-            Verdict::Failed => 1,
-            Verdict::NotGraded => 2,
-        };
-        match out.iter_mut().find(|(s, _)| *s == r.step) {
-            Some((_, c)) => c[k] += 1,
-            None => {
-                let mut c = [0; 3];
-                c[k] = 1;
-                out.push((r.step, c));
-            }
-        }
-    }
-    out.sort_by_key(|(s, _)| s.map_or(u32::MAX, |s| s));
-    out
-}
-
 /// The class's exit status: 1 when any is not graded, else 2 when any failed, else 0.
 fn status(rows: &[Row]) -> ExitCode {
     if rows.iter().any(|r| r.verdict == Verdict::NotGraded) {
@@ -293,7 +217,7 @@ pub fn run(
         anyhow::bail!(
             "{}: {}",
             lightlab::files::shown(&l.file),
-            super::grade::exercise_steps(&l)
+            super::submission_step::exercise_steps(&l)
         );
     }
     if let Some(n) = step {
@@ -302,7 +226,7 @@ pub fn run(
             _ => anyhow::bail!(
                 "{}: --step {n} is not an exercise of the lesson; {}",
                 lightlab::files::shown(&l.file),
-                super::grade::exercise_steps(&l)
+                super::submission_step::exercise_steps(&l)
             ),
         }
     }

@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use lightlab::lesson::{Lesson, fingerprint};
 use lightlab::text::html as esc;
 
-use super::class::{Row, StepTarget, Verdict, summary};
+use super::class_table::{Row, StepTarget, Verdict, summary};
 use super::handout::base64;
 
 const STYLE: &str = r#"

@@ -110,48 +110,6 @@ struct Task {
     inputs: Vec<PathBuf>,
 }
 
-/// Which steps of `l` are exercises, in words ("the exercises are steps 2, 4").
-pub fn exercise_steps(l: &lesson::Lesson) -> String {
-    let exercises: Vec<String> = l
-        .steps
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| s.exercise.is_some())
-        .map(|(i, _)| (i + 1).to_string())
-        .collect();
-    if exercises.is_empty() {
-        "this lesson has no exercises".to_string()
-    } else {
-        format!("the exercises are steps {}", exercises.join(", "))
-    }
-}
-
-/// The step a submission is graded as: `--step` when given (the header, if any, must agree),
-/// else its header's; the header must name `l` and its version ([`submission::check`]). A
-/// bare scene file (no header) needs `--step` and is graded with a warning, the second value.
-pub fn step_of(
-    l: &lesson::Lesson,
-    given: Option<u32>,
-    header: Option<&submission::Header>,
-) -> Result<(u32, Option<String>), String> {
-    match (header, given) {
-        (Some(h), _) => {
-            let step = given.unwrap_or(h.step);
-            submission::check(h, l, step).map_err(|m| m.to_string())?;
-            Ok((step, None))
-        }
-        (None, Some(step)) => Ok((
-            step,
-            Some(format!(
-                "a bare scene file (no submission header): graded as step {step} without checking which lesson or version of it it was made for"
-            )),
-        )),
-        (None, None) => {
-            Err("a bare scene file (no submission header) says no step: give --step N to grade it".to_string())
-        }
-    }
-}
-
 /// The exercise's task and the submission as graded (see [`grade::check_locks`]).
 fn exercise_task(
     l: &lesson::Lesson,
@@ -160,7 +118,7 @@ fn exercise_task(
     submission: &Scene,
     sub_path: &Path,
 ) -> anyhow::Result<(Task, Scene)> {
-    let which = exercise_steps(l);
+    let which = super::submission_step::exercise_steps(l);
     let Some(s) = l.step(step as usize - 1) else {
         anyhow::bail!(
             "{}: --step {step} is out of range; the lesson has {} steps ({which})",
@@ -250,7 +208,7 @@ pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
         (Some(dir), _) => {
             let loaded = submission::load(&sub_path)?;
             let l = lesson::open(dir)?;
-            let (step, warning) = step_of(&l, a.step, loaded.header.as_ref())
+            let (step, warning) = super::submission_step::step_of(&l, a.step, loaded.header.as_ref())
                 .map_err(|m| anyhow::anyhow!("{}: {m}", lightlab::files::shown(&sub_path)))?;
             if let Some(w) = warning {
                 eprintln!("lightlab: warning: {}: {w}", lightlab::text::path(&sub_path));

@@ -30,6 +30,7 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
 mod bench;
 mod class;
 mod class_report;
+mod class_table;
 mod code;
 mod compare;
 mod eval;
@@ -37,8 +38,10 @@ mod generate;
 mod grade;
 mod handout;
 mod lessons;
+mod new_folder;
 mod pack;
 mod render;
+mod submission_step;
 
 use std::process::ExitCode;
 

@@ -172,7 +172,7 @@ pub fn run(arg: &Path, out: &Path) -> anyhow::Result<ExitCode> {
         })
         .collect();
     let count = copies.len() + rendered.len() + 1;
-    super::lessons::write_folder(out, |staging| {
+    super::new_folder::write_folder(out, |staging| {
         let write = |rel: &str, bytes: &[u8]| -> anyhow::Result<()> {
             let to = staging.join(rel);
             if let Some(p) = to.parent() {

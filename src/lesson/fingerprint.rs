@@ -28,6 +28,9 @@ use crate::scene::{Object, Scene};
 pub const PREFIX: &str = "sha256:";
 /// The most bytes read of a scene or text file of the lesson (as a scene file is loaded).
 const TEXT_LIMIT: u64 = 4 * 1024 * 1024;
+/// The most bytes read of an OBJ file the lesson names (as an OBJ file is loaded: the mesh
+/// module's limit, which this layer does not reach).
+const OBJ_LIMIT: u64 = 256 * 1024 * 1024;
 /// The first line hashed, naming this way of hashing.
 const VERSION_LINE: &[u8] = b"lightlab-lesson-fingerprint/1\n";
 
@@ -116,7 +119,7 @@ pub fn of(lesson: &Lesson) -> Result<String, files::ReadError> {
     h.update(VERSION_LINE);
     for f in files_in_order(lesson) {
         let limit = if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")) {
-            crate::mesh::MAX_OBJ_BYTES
+            OBJ_LIMIT
         } else {
             TEXT_LIMIT
         };

@@ -163,8 +163,9 @@ fn generated_man_pages_cover_every_subcommand() {
     let subs = subcommands();
     let mut want: Vec<String> = subs.iter().map(|n| format!("lightlab-{n}.1")).collect();
     want.push("lightlab.1".into());
-    // The one nested subcommand, `lessons copy`, has a page of its own.
+    // The nested subcommands, `lessons copy` and `lessons pack`, have pages of their own.
     want.push("lightlab-lessons-copy.1".into());
+    want.push("lightlab-lessons-pack.1".into());
     want.sort();
     let mut have: Vec<String> = std::fs::read_dir(&out)
         .unwrap()

@@ -27,7 +27,8 @@ fn exercises() -> Vec<(String, Scene, Exercise)> {
 
 /// Grades `scene` against the exercise's target by the images alone (no lock check).
 fn passes(e: &Exercise, scene: &Scene) -> (bool, String) {
-    let g = grade::grade(&e.target, scene, &e.pass, e.size).unwrap_or_else(|err| panic!("{err}"));
+    let g = grade::grade(e.target_scene().expect("a target scene"), scene, &e.pass, e.size)
+        .unwrap_or_else(|err| panic!("{err}"));
     let c = &g.comparison;
     (
         g.passed(),
@@ -41,9 +42,9 @@ fn passes(e: &Exercise, scene: &Scene) -> (bool, String) {
 /// `scene` with `field` set to the target's value scaled by `k` (each number of it).
 fn scaled(scene: &Scene, e: &Exercise, field: FieldPath, k: f64) -> Scene {
     let mut s = scene.clone();
-    field.copy(&e.target, &mut s);
-    let mut t = e.target.clone();
-    match field.get(&e.target) {
+    field.copy(e.target_scene().expect("a target scene"), &mut s);
+    let mut t = e.target_scene().expect("a target scene").clone();
+    match field.get(e.target_scene().expect("a target scene")) {
         Some(FieldValue::Number(_)) | Some(FieldValue::Triple(_)) => scale_field(&mut t, field, k),
         _ => {}
     }
@@ -99,11 +100,11 @@ fn every_exercise_is_solved_by_its_target_and_a_little_off_it() {
         // The target's values, set in the start scene field by field, are the target.
         let mut solved = start.clone();
         for f in &e.fields {
-            f.copy(&e.target, &mut solved);
+            f.copy(e.target_scene().expect("a target scene"), &mut solved);
         }
         assert_eq!(
             solved,
-            lesson::field_path::with_locks(&start, &e.target, &e.fields),
+            lesson::field_path::with_locks(&start, e.target_scene().expect("a target scene"), &e.fields),
             "{what}"
         );
         let g = grade::grade_exercise(&e, &start, &solved).unwrap_or_else(|err| panic!("{what}: {err}"));
@@ -127,7 +128,7 @@ fn no_exercise_is_passed_at_its_start() {
         let g = grade::grade_exercise(&e, &start, &start).unwrap_or_else(|err| panic!("{what}: {err}"));
         assert!(!g.passed(), "{what}: passed at its start: {:?}", g.checks);
         assert!(
-            !grade::hints(&e.target, &start, &e.fields).is_empty(),
+            !grade::hints(e.target_scene().expect("a target scene"), &start, &e.fields).is_empty(),
             "{what}: no hint at the start"
         );
     }
@@ -138,7 +139,7 @@ fn no_exercise_is_passed_by_a_trivially_different_scene() {
     for (what, start, e) in exercises() {
         let mut solved = start.clone();
         for f in &e.fields {
-            f.copy(&e.target, &mut solved);
+            f.copy(e.target_scene().expect("a target scene"), &mut solved);
         }
         let mut variants: Vec<(String, Scene)> = Vec::new();
         let mut off = solved.clone();
@@ -160,7 +161,7 @@ fn no_exercise_is_passed_by_a_trivially_different_scene() {
             if e.fields.len() > 1 {
                 // Only this field right, the others as they started.
                 let mut one = start.clone();
-                f.copy(&e.target, &mut one);
+                f.copy(e.target_scene().expect("a target scene"), &mut one);
                 variants.push((format!("only {f} right"), one));
             }
         }
@@ -176,7 +177,7 @@ fn a_solution_that_changes_a_locked_field_is_refused_naming_it() {
     for (what, start, e) in exercises() {
         let mut s = start.clone();
         for f in &e.fields {
-            f.copy(&e.target, &mut s);
+            f.copy(e.target_scene().expect("a target scene"), &mut s);
         }
         s.lights[0].enabled = false;
         s.camera.fov_y += 1.0;
