@@ -30,10 +30,10 @@ thead { display: table-header-group; }
 .imgs { display: flex; gap: 2mm; }
 .imgs figure { margin: 0; text-align: center; font-size: 7.5pt; }
 .imgs img { width: 28mm; height: auto; display: block; border: 1px solid #444; image-rendering: pixelated; }
-.passed { color: #176b2c; font-weight: bold; }
-.failed { color: #a33a12; font-weight: bold; }
-.notgraded { color: #555; font-weight: bold; }
-table.figs td { border: none; padding: 0 1.5mm 0 0; font-family: "DejaVu Sans Mono", monospace; font-size: 7.5pt; }
+td.passed { color: #176b2c; font-weight: bold; }
+td.failed { color: #a33a12; font-weight: bold; }
+td.notgraded { color: #555; font-weight: bold; }
+table.figs td { border: none; padding: 0 1.5mm 0 0; font-family: "DejaVu Sans Mono", monospace; font-size: 7.5pt; white-space: nowrap; }
 td.over { color: #a33a12; }
 ul.hints { margin: 0; padding-left: 4mm; }
 .file { color: #555; font-size: 7.5pt; word-break: break-all; }

@@ -56,7 +56,7 @@ pub const MAX_IMAGE_BYTES: u64 = 8 * 1024 * 1024;
 #[derive(Clone, Debug, PartialEq)]
 pub enum Target {
     /// The teacher's target scene, rendered when graded (a teacher's lesson).
-    Scene(Scene),
+    Scene(Box<Scene>),
     /// The target's image as grading renders it, `size` pixels (a student pack).
     Image(RgbImage),
 }
@@ -86,7 +86,7 @@ impl Exercise {
     /// The target scene, in a teacher's lesson; `None` in a pack, which holds only its image.
     pub fn target_scene(&self) -> Option<&Scene> {
         match &self.target {
-            Target::Scene(s) => Some(s),
+            Target::Scene(s) => Some(s.as_ref()),
             Target::Image(_) => None,
         }
     }

@@ -491,7 +491,7 @@ impl LessonDiagnostics<'_> {
             }
             let p = self.confined(v.span(), &key("target"), "target scene", dir, &name)?;
             match scene::load_in(&p, &self.root) {
-                Ok(s) => Some((Target::Scene(s), p)),
+                Ok(s) => Some((Target::Scene(Box::new(s)), p)),
                 Err(e) => {
                     let shown = files::shown(Path::new(&name));
                     let msg = if files::is_file(&p) {

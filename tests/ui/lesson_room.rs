@@ -555,7 +555,8 @@ fn a_solved_exercise_marks_its_step_and_offers_the_next_and_every_figure_is_expl
         .exercise
         .as_ref()
         .expect("step 2 is an exercise")
-        .target
+        .target_scene()
+        .expect("a target scene")
         .clone();
     let mut h = common::explorer(1280.0, 800.0);
     h.run();
