@@ -12,7 +12,8 @@ use image::RgbImage;
 
 use crate::compare::{Check, CompareError, Comparison, Thresholds, compare};
 use crate::cpu::{RenderOptions, render_rgb8};
-use crate::lesson::{Exercise, FieldPath, Target, field_path};
+use crate::fields::{self, FieldPath};
+use crate::lesson::{Exercise, Target};
 use crate::output::Encoding;
 use crate::scene::{Object, Scene};
 use crate::shading::Term;
@@ -147,7 +148,7 @@ pub fn exercise_hints(exercise: &Exercise, submitted: &Scene) -> Vec<String> {
 /// is checked first with [`admit_object`].
 pub fn check_locks(exercise: &Exercise, start: &Scene, submitted: &Scene) -> Result<Scene, GradeError> {
     let admitted = admit_object(&start.object, submitted)?;
-    let locked = field_path::locked_changes(start, &admitted, &exercise.fields);
+    let locked = fields::locked_changes(start, &admitted, &exercise.fields);
     if locked.is_empty() {
         Ok(admitted)
     } else {

@@ -37,8 +37,8 @@ use std::path::PathBuf;
 
 use image::RgbImage;
 
-use super::field_path::FieldPath;
 use crate::compare::Thresholds;
+use crate::fields::FieldPath;
 use crate::scene::Scene;
 
 /// Default side of the graded image, pixels.

@@ -8,8 +8,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::exercise::{self, Exercise, Target};
-use super::field_path::{self, FieldPath};
 use super::{Lesson, LessonError, LessonProblem, Step};
+use crate::fields::{self, FieldPath};
 use crate::files::{self, ReadProblem};
 use crate::scene;
 use crate::scene::diagnostics::Diagnostics;
@@ -581,7 +581,7 @@ impl LessonDiagnostics<'_> {
         // The exercise must be solvable within its fields: the target may differ from the
         // start only there (a pack's target is an image: the pack was checked when made).
         let locked = match &target {
-            Target::Scene(t) => field_path::locked_changes(start, t, &fields),
+            Target::Scene(t) => fields::locked_changes(start, t, &fields),
             Target::Image(_) => Vec::new(),
         };
         if !locked.is_empty() {

@@ -32,7 +32,6 @@
 
 mod error;
 pub mod exercise;
-pub mod field_path;
 pub mod fingerprint;
 mod load;
 
@@ -41,9 +40,9 @@ use std::path::{Path, PathBuf};
 use crate::files;
 use crate::scene::Scene;
 
+pub use crate::fields::FieldPath;
 pub use error::{LessonError, LessonProblem};
 pub use exercise::{Exercise, Target};
-pub use field_path::FieldPath;
 pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
 /// A loaded, validated lesson.

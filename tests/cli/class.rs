@@ -488,7 +488,7 @@ fn numbers(text: &str) -> Vec<(String, f64)> {
 
 /// Each free field's target values of the teacher's exercises (1-based step, field, values).
 fn target_values(l: &Lesson) -> Vec<(usize, String, Vec<f64>)> {
-    use lightlab::lesson::field_path::FieldValue;
+    use lightlab::fields::FieldValue;
     let mut out = Vec::new();
     for (i, st) in l.steps.iter().enumerate() {
         let Some(ex) = &st.exercise else { continue };
