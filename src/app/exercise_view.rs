@@ -283,14 +283,16 @@ impl ExerciseView {
             action = Some(Action::Reset);
         }
         ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("Your name").size(13.0 * scale))
+            let label = ui
+                .label(RichText::new("Your name").size(13.0 * scale))
                 .on_hover_text("Written into the submission Hand in saves (optional)");
             ui.add(
                 egui::TextEdit::singleline(student)
                     .hint_text("optional")
                     .char_limit(crate::grade::submission::MAX_NAME_CHARS)
                     .desired_width(150.0 * scale),
-            );
+            )
+            .labelled_by(label.id);
             if ui
                 .button(RichText::new("Hand in…").size(14.0 * scale))
                 .on_hover_text(
