@@ -260,3 +260,50 @@ fn hand_in_saves_a_submission_with_its_header_that_grades_for_its_step() {
     let g = lightlab::grade::grade_exercise(step.exercise.as_ref().unwrap(), &step.scene, &sub.scene).expect("graded");
     assert!(g.passed(), "the handed-in answer passes");
 }
+
+#[test]
+fn a_student_pack_scores_live_against_its_stored_image_as_the_teachers_lesson_does() {
+    // A pack of exercise 2 alone, written by hand: the step's scene and text, the target's
+    // image as grading renders it, and the teacher's fingerprint; no target scene.
+    let teacher = lesson::open(std::path::Path::new("illumination-exercises")).expect("the lesson");
+    let step = &teacher.steps[1];
+    let ex = step.exercise.as_ref().expect("an exercise");
+    let tmp = tempfile::tempdir().expect("temp");
+    let dir = tmp.path().join("pack");
+    std::fs::create_dir(&dir).expect("mkdir");
+    std::fs::write(dir.join("start.toml"), lightlab::scene::to_toml(&step.scene, None)).expect("write");
+    std::fs::write(dir.join("text.md"), &step.text).expect("write");
+    let img = lightlab::grade::target_image(ex).expect("the target");
+    lightlab::output::write_png_rgb8(&dir.join("target.png"), img.width(), img.height(), img.as_raw()).expect("write");
+    std::fs::write(
+        dir.join("lesson.toml"),
+        format!(
+            "title = \"{}\"\n[pack]\nfingerprint = \"{}\"\n[[step]]\ntitle = \"{}\"\nscene = \"start.toml\"\ntext = \"text.md\"\n\
+             [step.exercise]\ntarget_image = \"target.png\"\nfields = [\"material.shininess\"]\nsize = [{}, {}]\npass = {{ flip_mean = 0.02, max_diff = 8 }}\n",
+            teacher.title, teacher.fingerprint, step.title, ex.size[0], ex.size[1]
+        ),
+    )
+    .expect("write");
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1920.0, 1080.0))
+        .wgpu()
+        .build_eframe(|cc| App::new(cc));
+    h.run();
+    h.state_mut().open_lesson(&dir).expect("the pack opens");
+    h.run();
+    let start = flip_shown(&h);
+    assert!(!h.state().exercise.solved(), "solved at the start");
+    h.state_mut().state.scene.material.shininess = 60.0; // the target's ns
+    h.run();
+    assert!(
+        h.state().exercise.solved(),
+        "the target's ns does not solve it from the pack"
+    );
+    h.get_by_label("Solved");
+    // The same figures as the teacher's lesson gives.
+    let mut t = at_exercise(1);
+    assert_eq!(flip_shown(&t), start);
+    t.state_mut().state.scene.material.shininess = 60.0;
+    t.run();
+    assert_eq!(flip_shown(&t), flip_shown(&h));
+}
