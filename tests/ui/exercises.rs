@@ -1,7 +1,9 @@
 //! The exercise part driven through the explorer (egui_kittest, wgpu): a drag of ns that
 //! reaches the target's highlight turns "Solved" on, the score on screen follows the value
 //! while it is dragged, and a locked field does not move (dragged in the command view, or
-//! changed behind the widgets' back); Reset goes back to the exercise's start.
+//! changed behind the widgets' back); Reset goes back to the exercise's start. Hand in saves a
+//! submission whose header names the lesson's fingerprint, the step and the student, and a
+//! student pack scores against its stored image as the teacher's lesson does.
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
