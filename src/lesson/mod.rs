@@ -32,6 +32,7 @@
 
 mod error;
 pub mod exercise;
+pub mod fingerprint;
 mod load;
 
 use std::path::{Path, PathBuf};
@@ -41,7 +42,7 @@ use crate::scene::Scene;
 
 pub use crate::fields::FieldPath;
 pub use error::{LessonError, LessonProblem};
-pub use exercise::Exercise;
+pub use exercise::{Exercise, Target};
 pub use load::{LESSON_FILE, MAX_FILE_BYTES, MAX_STEPS, load, parse};
 
 /// A loaded, validated lesson.
@@ -56,6 +57,19 @@ pub struct Lesson {
     pub file: PathBuf,
     /// The steps, in order; never empty.
     pub steps: Vec<Step>,
+    /// The fingerprint of the teacher's lesson (see [`fingerprint`]): of this lesson's files,
+    /// or, for a student pack, the one of the lesson it was made from.
+    pub fingerprint: String,
+    /// For a student pack (`[pack]` in `lesson.toml`), what it says of itself; `None` for a
+    /// teacher's lesson.
+    pub pack: Option<Pack>,
+}
+
+/// What a student pack says of itself (its `[pack]` table besides the fingerprint).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Pack {
+    /// The version of lightlab that made the pack (empty when not written).
+    pub lightlab: String,
 }
 
 /// One step of a lesson: a scene to look at, a text to read and things to try.
