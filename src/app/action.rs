@@ -93,6 +93,9 @@ pub enum Action {
     SwitchShading,
     /// The next term in the screen view (key t).
     NextTerm,
+    /// Add a white point light where the world view shows it clear of the camera, and select
+    /// it.
+    AddLight,
     /// Say this on the status line.
     Status(String),
 }

@@ -147,11 +147,39 @@ impl App {
                 self.state.next_term();
                 return Ok(());
             }
+            Action::AddLight => {
+                self.add_light();
+                return Ok(());
+            }
             Action::Status(s) => Outcome::Done(s),
         };
         let r = self.take(outcome);
         self.state.lesson = self.lesson.place();
         r
+    }
+
+    /// Adds a white point light where the world view shows it, clear of the camera (its last
+    /// layout; a view of 600×380 points while it is hidden), and selects it; not beyond
+    /// [`super::panels::lights::MAX_UI_LIGHTS`].
+    fn add_light(&mut self) {
+        let n = self.state.scene.lights.len();
+        if n >= super::panels::lights::MAX_UI_LIGHTS {
+            return;
+        }
+        let rect = self
+            .world
+            .rect
+            .unwrap_or_else(|| egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(600.0, 380.0)));
+        let proj = super::world_camera::Projector::new(&self.state.world_camera, rect);
+        let position = super::views::light_handles::new_light_position(&self.state.scene, &proj);
+        self.state
+            .scene
+            .lights
+            .push(crate::shading::Light::white(crate::shading::LightKind::Point {
+                position,
+                attenuation: crate::shading::Attenuation::default(),
+            }));
+        self.state.selected_light = n;
     }
 
     /// A lesson that opened shows its step in the left column's Step tab.

@@ -33,6 +33,7 @@ pub struct Projector {
     /// The outside camera.
     pub camera: Camera,
     view_projection: DMat4,
+    inverse: DMat4,
     right: DVec3,
     up: DVec3,
     rect: Rect,
@@ -60,6 +61,7 @@ impl Projector {
         Self {
             camera: cam,
             view_projection: frame.view_projection,
+            inverse: frame.view_projection.inverse(),
             right,
             up,
             rect,
@@ -79,6 +81,35 @@ impl Projector {
             self.rect.top() + ((1.0 - y) * 0.5) as f32 * self.rect.height(),
         );
         Some((pos, c.w))
+    }
+
+    /// The view's rectangle, points.
+    pub fn rect(&self) -> Rect {
+        self.rect
+    }
+
+    /// The ray through the view point `p`: from the outside camera's eye, its unit direction.
+    /// `None` where the projection cannot be inverted.
+    pub fn ray(&self, p: Pos2) -> Option<(DVec3, DVec3)> {
+        let x = (p.x - self.rect.left()) as f64 / self.rect.width().max(1.0) as f64 * 2.0 - 1.0;
+        let y = 1.0 - (p.y - self.rect.top()) as f64 / self.rect.height().max(1.0) as f64 * 2.0;
+        let at = |z: f64| {
+            let q: DVec4 = self.inverse * DVec4::new(x, y, z, 1.0);
+            q.truncate() / q.w
+        };
+        let dir = (at(1.0) - at(0.0)).try_normalize()?;
+        Some((self.camera.eye, dir))
+    }
+
+    /// The point where the ray through the view point `p` crosses the plane through `at`
+    /// facing the view (perpendicular to the outside camera's line of sight); `None` where
+    /// that plane is behind the camera.
+    pub fn on_view_plane(&self, p: Pos2, at: DVec3) -> Option<DVec3> {
+        let (origin, dir) = self.ray(p)?;
+        let forward = (self.camera.target - self.camera.eye).try_normalize()?;
+        let along = dir.dot(forward);
+        let t = (at - origin).dot(forward) / along;
+        (along > 1e-9 && t > 0.0 && t.is_finite()).then(|| origin + dir * t)
     }
 
     /// The world displacement along the view direction at `at` of a pointer moved `dy` points

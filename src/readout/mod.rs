@@ -10,7 +10,7 @@ use crate::scene::Scene;
 use crate::shading::{Evaluation, LightKind, Model, evaluate};
 
 pub use format::{DEFAULT_DIGITS, MAX_DIGITS, NumberFormat, fmt_deg, fmt_sig};
-pub use pick::{Pin, pick};
+pub use pick::{Pin, pick, ray_hit};
 
 /// One number the inspector shows, with where `lightlab eval` prints the same number.
 #[derive(Clone, Debug, PartialEq)]

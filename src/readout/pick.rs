@@ -53,37 +53,7 @@ pub fn pick(scene: &Scene, mesh: &Mesh, width: u32, height: u32, px: u32, py: u3
     if !dir.is_finite() || dir.length_squared() == 0.0 {
         return None;
     }
-    let mut best: Option<(f64, usize, DVec3)> = None;
-    for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
-        let get = |i: u32| mesh.positions.get(i as usize).copied();
-        let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else {
-            continue;
-        };
-        // Möller–Trumbore, with the segment near → far as the ray (s in [0, 1]).
-        let (e1, e2) = (b - a, c - a);
-        let p = dir.cross(e2);
-        let det = e1.dot(p);
-        if det == 0.0 || !det.is_finite() {
-            continue;
-        }
-        let inv_det = 1.0 / det;
-        let s0 = near - a;
-        let u = s0.dot(p) * inv_det;
-        if !(0.0..=1.0).contains(&u) {
-            continue;
-        }
-        let q = s0.cross(e1);
-        let v = dir.dot(q) * inv_det;
-        if v < 0.0 || u + v > 1.0 {
-            continue;
-        }
-        let s = e2.dot(q) * inv_det;
-        if !(0.0..=1.0).contains(&s) || best.is_some_and(|(bs, _, _)| s >= bs) {
-            continue;
-        }
-        best = Some((s, t, DVec3::new(1.0 - u - v, u, v)));
-    }
-    let (_, t, bary) = best?;
+    let (_, t, bary) = nearest_hit(mesh, near, dir, 1.0)?;
     let tri = &mesh.indices[3 * t..3 * t + 3];
     let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
     let position = mesh.positions[i0] * bary.x + mesh.positions[i1] * bary.y + mesh.positions[i2] * bary.z;
@@ -98,4 +68,49 @@ pub fn pick(scene: &Scene, mesh: &Mesh, width: u32, height: u32, px: u32, py: u3
         normal,
         front,
     })
+}
+
+/// The nearest point where the ray from `origin` along `dir` (world space, any length) meets
+/// `mesh`'s triangles, either side; `None` where it meets none.
+pub fn ray_hit(mesh: &Mesh, origin: DVec3, dir: DVec3) -> Option<DVec3> {
+    if !(origin.is_finite() && dir.is_finite()) || dir.length_squared() == 0.0 {
+        return None;
+    }
+    let (s, _, _) = nearest_hit(mesh, origin, dir, f64::INFINITY)?;
+    Some(origin + dir * s)
+}
+
+/// The nearest triangle the ray `origin + s·dir` (0 ≤ s ≤ `max_s`) hits: `s`, the triangle's
+/// index and the barycentric weights there (Möller–Trumbore).
+fn nearest_hit(mesh: &Mesh, origin: DVec3, dir: DVec3, max_s: f64) -> Option<(f64, usize, DVec3)> {
+    let mut best: Option<(f64, usize, DVec3)> = None;
+    for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
+        let get = |i: u32| mesh.positions.get(i as usize).copied();
+        let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else {
+            continue;
+        };
+        let (e1, e2) = (b - a, c - a);
+        let p = dir.cross(e2);
+        let det = e1.dot(p);
+        if det == 0.0 || !det.is_finite() {
+            continue;
+        }
+        let inv_det = 1.0 / det;
+        let s0 = origin - a;
+        let u = s0.dot(p) * inv_det;
+        if !(0.0..=1.0).contains(&u) {
+            continue;
+        }
+        let q = s0.cross(e1);
+        let v = dir.dot(q) * inv_det;
+        if v < 0.0 || u + v > 1.0 {
+            continue;
+        }
+        let s = e2.dot(q) * inv_det;
+        if !(0.0..=max_s).contains(&s) || best.is_some_and(|(bs, _, _)| s >= bs) {
+            continue;
+        }
+        best = Some((s, t, DVec3::new(1.0 - u - v, u, v)));
+    }
+    best
 }

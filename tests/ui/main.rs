@@ -10,6 +10,7 @@ mod explorer;
 mod instruments;
 mod lesson_room;
 mod lessons;
+mod lights_tab;
 mod quality;
 mod scale;
 mod shading_overlays;

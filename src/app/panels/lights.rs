@@ -3,6 +3,7 @@
 
 use egui::{Color32, DragValue, RichText, Ui};
 
+use crate::app::action::Action;
 use crate::app::locks::Locks;
 use crate::lesson::FieldPath;
 use crate::lesson::field_path::LightField as LF;
@@ -59,7 +60,9 @@ pub fn kind_choices(kind: &LightKind) -> [LightKind; 3] {
     [directional, point, spot]
 }
 
-/// A new light for slot `i`: white point lights around the object, in turn.
+/// A white point light for slot `i`, around the object in turn, wherever the views are (the
+/// benches' lights; the tab's Add light asks the shell, which places one in the world view's
+/// sight).
 pub fn new_light(i: usize) -> Light {
     let a = i as f64 * 2.3 + 0.6;
     Light::white(LightKind::Point {
@@ -69,7 +72,9 @@ pub fn new_light(i: usize) -> Light {
 }
 
 /// Draws the tab: the light list of `scene` and the light `selected` (an index into it).
-pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks) {
+/// Returns [`Action::AddLight`] when Add light is pressed (the shell places the light).
+pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks) -> Option<Action> {
+    let mut action = None;
     let n = scene.lights.len();
     heading(ui, &format!("Lights ({n})"));
     locks.whole(ui, |ui| {
@@ -77,11 +82,10 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
             let can_add = n < MAX_UI_LIGHTS;
             if ui
                 .add_enabled(can_add, egui::Button::new("Add light"))
-                .on_hover_text("Add a white point light (up to 8)")
+                .on_hover_text("Add a white point light (up to 8), placed in the World view's sight")
                 .clicked()
             {
-                scene.lights.push(new_light(n));
-                *selected = n;
+                action = Some(Action::AddLight);
             }
             if ui
                 .add_enabled(n > 0, egui::Button::new("Remove"))
@@ -138,9 +142,14 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
     }
     let model = scene.model;
     let sel = *selected;
-    let Some(light) = scene.lights.get_mut(sel) else {
+    // The selected light in each space, where it is now (what the World / Eye switch gives).
+    let in_space = scene.lights.get(sel).map(|l| {
+        let world = scene.light_in_world(l);
+        [LightSpace::World, LightSpace::Eye].map(|space| scene.light_from_world(&world, space))
+    });
+    let (Some(light), Some(in_space)) = (scene.lights.get_mut(sel), in_space) else {
         note(ui, "No lights: only ambient and emission remain.");
-        return;
+        return action;
     };
     ui.separator();
     ui.label(RichText::new(format!("Light L{sel}")).strong().size(17.0));
@@ -165,7 +174,9 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
             }
         })
     });
-    locks.ui(ui, FieldPath::Light(sel, LF::Space), |ui| space_row(ui, light));
+    locks.ui(ui, FieldPath::Light(sel, LF::Space), |ui| {
+        space_row(ui, sel, light, &in_space)
+    });
     match &mut light.kind {
         LightKind::Directional { direction } => locks.ui(ui, FieldPath::Light(sel, LF::Direction), |ui| {
             vec3_row(
@@ -332,12 +343,13 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
     }
     ui.add_space(6.0);
     note(ui, "Drag the light's gizmo in the World view to move it.");
+    action
 }
 
 /// The light's world / eye switch: what its position and direction are relative to. The
-/// numbers stay; what they mean changes (as moving `glLightfv(GL_POSITION)` across
-/// `gluLookAt` does in a GL program).
-fn space_row(ui: &mut Ui, light: &mut Light) {
+/// light stays where it is: its numbers become that space's (`in_space`: the light given in
+/// world and in eye coordinates, in that order).
+fn space_row(ui: &mut Ui, index: usize, light: &mut Light, in_space: &[Light; 2]) {
     ui.horizontal(|ui| {
         ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Fixed to").strong()))
             .on_hover_text("What the light moves with: where a GL program sets its GL_POSITION");
@@ -353,8 +365,17 @@ fn space_row(ui: &mut Ui, light: &mut Light) {
                 "Eye coordinates (GL_POSITION set before gluLookAt, under an identity modelview): x right, y up, looking down −z; the light moves with the camera",
             ),
         ];
-        for (space, name, tip) in tips {
-            ui.selectable_value(&mut light.space, space, name).on_hover_text(tip);
+        for ((space, name, tip), there) in tips.into_iter().zip(in_space) {
+            let tip = format!("{tip}. The light stays where it is: its numbers are converted.");
+            if ui
+                .selectable_label(light.space == space, name)
+                .accessible_name(format!("L{index} fixed to {name}"))
+                .on_hover_text(tip)
+                .clicked()
+                && light.space != space
+            {
+                *light = *there;
+            }
         }
     });
 }

@@ -109,10 +109,7 @@ impl Panels {
                 material::show(ui, &mut state.scene, &self.locks);
                 None
             }
-            Tab::Lights => {
-                lights::show(ui, &mut state.scene, &mut state.selected_light, &self.locks);
-                None
-            }
+            Tab::Lights => lights::show(ui, &mut state.scene, &mut state.selected_light, &self.locks),
             Tab::LightModel => {
                 let display = light_model::Display {
                     term: &mut state.term,

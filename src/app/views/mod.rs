@@ -153,6 +153,7 @@ impl Central<'_> {
             encoding: self.state.encoding,
             screen_aspect: self.screen.aspect,
             instruments: &*self.instruments,
+            locks: &self.command.locks,
         };
         self.world
             .show(ui, rect, &mut self.state.scene, edits, reads, &mut *self.meshes);

@@ -2,15 +2,16 @@
 //! scene's own lighting, as the scene camera sees it), the scene camera as a frustum, the xyz
 //! axes and every light as a gizmo in its own colour. Dragging a light moves it in the view
 //! plane, with Shift in depth; a spotlight's axis tip and cone rim drag its aim and its cutoff
-//! (see [`super::light_handles`]); dragging elsewhere orbits this outside camera; scrolling
-//! zooms. What the object
-//! hides (see [`super::occlusion`]) is drawn faintly.
+//! (see [`super::light_handles`]); a light the open exercise locks stays put and says so where
+//! it is dragged; dragging elsewhere orbits this outside camera; scrolling zooms. What the
+//! object hides (see [`super::occlusion`]) is drawn faintly.
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::DVec3;
 
-use super::light_handles::{self, Grab, Part, handle};
+use super::light_handles::{self, Grab, Part, Pointer, handle};
 use crate::app::instruments::Instruments;
+use crate::app::locks::Locks;
 use crate::app::meshes::MeshCache;
 use crate::app::occlusion::{self, Occlusion, faint};
 use crate::app::theme::light_color;
@@ -19,8 +20,11 @@ use crate::output::{Encoding, encode_channel};
 use crate::scene::Scene;
 use crate::shading::{Facing, Light, LightKind, LightSpace, Rgb, SurfacePoint, evaluate_with};
 
-/// How close (points) the pointer must be to grab a light.
-const GRAB_RADIUS: f32 = 16.0;
+/// How close (points) the pointer must be to grab a light: more than twice the drawn disc's
+/// radius ([`DISC_RADIUS`]).
+pub const GRAB_RADIUS: f32 = 16.0;
+/// The radius of a light's drawn disc, points.
+pub const DISC_RADIUS: f32 = 7.0;
 
 /// The world view's own state: the light being dragged and where the view was drawn.
 #[derive(Default)]
@@ -29,6 +33,9 @@ pub struct WorldView {
     pub drag: Option<Grab>,
     /// Where the view was drawn last.
     pub rect: Option<Rect>,
+    /// What the view says beside the part being dragged (its number, or that it is locked),
+    /// as drawn last.
+    pub label: Option<String>,
 }
 
 /// What the world view edits besides the scene.
@@ -47,6 +54,8 @@ pub struct Reads<'a> {
     pub screen_aspect: f64,
     /// The instruments (they mark the pinned point).
     pub instruments: &'a Instruments,
+    /// What the open exercise lets change (a locked light is not moved by a drag).
+    pub locks: &'a Locks,
 }
 
 impl WorldView {
@@ -78,7 +87,7 @@ impl WorldView {
         meshes: &mut MeshCache,
     ) {
         self.rect = Some(rect);
-        show(ui, rect, &mut self.drag, scene, edits, reads, meshes);
+        self.label = show(ui, rect, &mut self.drag, scene, edits, reads, meshes);
     }
 }
 
@@ -91,7 +100,7 @@ fn show(
     edits: Edits<'_>,
     reads: Reads<'_>,
     meshes: &mut MeshCache,
-) {
+) -> Option<String> {
     let Edits { camera, selected_light } = edits;
     let id = ui.scope_id().with("world-view");
     let response = super::tip_unless_dragging(
@@ -100,6 +109,7 @@ fn show(
         "The scene from outside.\nDrag a light to move it (Shift: in depth) · a spot's tip: aim · its rim: cutoff\nDrag elsewhere: orbit · Scroll: zoom · Double-click: reset this view",
     );
     let proj = Projector::new(camera, rect);
+    let mesh = meshes.coarse(&scene.object);
     if response.drag_started() {
         *drag = None;
         // Where the button went down, not where the drag was recognised (some points on):
@@ -112,7 +122,8 @@ fn show(
                     if let Some((s, _)) = proj.project(at) {
                         let d = s.distance(p);
                         if d < best.0 {
-                            best = (d, Some(Grab { light: i, part }));
+                            let locked = !reads.locks.allows(part.field(i, &l.kind));
+                            best = (d, Some(Grab { light: i, part, locked }));
                         }
                     }
                 }
@@ -124,14 +135,29 @@ fn show(
         }
     }
     if response.dragged() {
-        let d = response.drag_delta();
+        // A grab's first move counts from where the button went down: the part follows the
+        // pointer by all of it.
+        let d = match (
+            response.drag_started(),
+            ui.input(|i| i.pointer.press_origin()),
+            response.interact_pointer_pos(),
+        ) {
+            (true, Some(from), Some(to)) if drag.is_some() => to - from,
+            _ => response.drag_delta(),
+        };
         match *drag {
-            Some(Grab { light: i, part }) => {
-                if let Some(l) = scene.lights.get(i).copied() {
+            Some(Grab { locked: true, .. }) => {}
+            Some(Grab { light: i, part, .. }) => {
+                if let (Some(l), Some(at)) = (scene.lights.get(i).copied(), response.interact_pointer_pos()) {
                     // Moved in the world, written back in the light's own space.
                     let mut w = scene.light_in_world(&l);
-                    let depth = ui.input(|i| i.modifiers.shift);
-                    light_handles::drag(&mut w, part, &proj, d, depth);
+                    let pointer = Pointer {
+                        at,
+                        delta: d,
+                        depth: ui.input(|i| i.modifiers.shift),
+                        object: mesh.as_deref(),
+                    };
+                    light_handles::drag(&mut w, part, &proj, &pointer);
                     scene.lights[i] = scene.light_from_world(&w, l.space);
                 }
             }
@@ -166,10 +192,10 @@ fn show(
         ui.visuals().widgets.noninteractive.bg_stroke,
         egui::StrokeKind::Inside,
     );
-    let eye_fixed: Vec<LightSpace> = scene.lights.iter().map(|l| l.space).collect();
+    let own: Vec<Light> = scene.lights.clone();
     let scene = &*scene.in_world();
     let mut occ: Option<std::sync::Arc<Occlusion>> = None;
-    if let Some(mesh) = meshes.coarse(&scene.object) {
+    if let Some(mesh) = mesh {
         // Closed objects hide their back faces; the plane is seen from both sides.
         let cull = !matches!(
             scene.object,
@@ -196,13 +222,14 @@ fn show(
     draw_grid(&painter, &proj, occ);
     draw_axes(&painter, &proj, occ);
     draw_camera(&painter, &proj, occ, scene, reads.screen_aspect);
-    for (i, l) in scene.lights.iter().enumerate() {
-        let grabbed = drag.filter(|g| g.light == i).map(|g| g.part);
+    let mut label = None;
+    for (i, (l, own)) in scene.lights.iter().zip(&own).enumerate() {
+        let grabbed = drag.filter(|g| g.light == i);
         draw_light(&painter, &proj, occ, i, l, grabbed.is_some() || *selected_light == i);
-        draw_spot_handles(&painter, &proj, l, grabbed);
+        label = draw_spot_handles(&painter, &proj, l, grabbed, own).or(label);
     }
-    for (l, space) in scene.lights.iter().zip(eye_fixed) {
-        if space == LightSpace::Eye {
+    for (l, own) in scene.lights.iter().zip(&own) {
+        if own.space == LightSpace::Eye {
             draw_attachment(&painter, &proj, scene, l);
         }
     }
@@ -223,6 +250,7 @@ fn show(
     // The pinned point over everything else, clipped to the view.
     let marker = ui.ctx().layer_painter(egui::LayerId::background()).with_clip_rect(rect);
     reads.instruments.paint_world_marker(&marker, &proj, scene);
+    label
 }
 
 /// A world line, faint where the object hides it.
@@ -497,9 +525,9 @@ fn draw_light(
     // Behind the object the handle is drawn faintly, but stays grabbable.
     let color = seen(occ, h, hp, color);
     if light.enabled {
-        painter.circle_filled(hp, 7.0, color);
+        painter.circle_filled(hp, DISC_RADIUS, color);
     } else {
-        painter.circle_stroke(hp, 7.0, Stroke::new(2.0, color));
+        painter.circle_stroke(hp, DISC_RADIUS, Stroke::new(2.0, color));
     }
     if selected {
         painter.circle_stroke(hp, 11.0, Stroke::new(1.5, seen(occ, h, hp, Color32::WHITE)));
@@ -513,41 +541,75 @@ fn draw_light(
     );
 }
 
-/// A spotlight's aim (axis tip) and cone (rim) handles, small rings; the part being dragged
-/// filled, with its number beside it (the direction, the cutoff in degrees, the position).
-fn draw_spot_handles(painter: &egui::Painter, proj: &Projector, light: &Light, grabbed: Option<Part>) {
+/// A spotlight's aim (axis tip) and cone (rim) handles, small rings (`light` in world
+/// coordinates); the part being dragged (`grabbed`) filled, with its number beside it: the
+/// cutoff in degrees, or the direction or position as the Lights tab shows it, in the space
+/// the light is fixed to (`own`: the light as the scene holds it) and named so. A locked part
+/// says so instead. Returns what it wrote beside the dragged part.
+fn draw_spot_handles(
+    painter: &egui::Painter,
+    proj: &Projector,
+    light: &Light,
+    grabbed: Option<Grab>,
+    own: &Light,
+) -> Option<String> {
+    let mut said = None;
     let color = light_color(light);
+    let space = match own.space {
+        LightSpace::World => "World",
+        LightSpace::Eye => "Eye",
+    };
     for (part, at) in light_handles::handles(light) {
         let Some((p, _)) = proj.project(at) else { continue };
+        let this = grabbed.filter(|g| g.part == part);
         if part != Part::Position {
-            if grabbed == Some(part) {
+            if this.is_some() {
                 painter.circle_filled(p, 5.0, color);
             } else {
                 painter.circle_stroke(p, 5.0, Stroke::new(1.5, color));
             }
         }
-        if grabbed != Some(part) {
-            continue;
-        }
-        let text = match (part, light.kind) {
+        let Some(grab) = this else { continue };
+        let text = match (part, own.kind) {
             (Part::Cone, LightKind::Spot { cutoff, .. }) => format!("cutoff {cutoff:.1}°"),
-            (Part::Aim, LightKind::Spot { direction: d, .. }) => {
-                format!("direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
-            }
-            (Part::Position, LightKind::Directional { direction: d }) => {
-                format!("direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
+            (Part::Aim, LightKind::Spot { direction: d, .. })
+            | (Part::Position, LightKind::Directional { direction: d }) => {
+                format!("{space} direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
             }
             (_, LightKind::Point { position: q, .. } | LightKind::Spot { position: q, .. }) => {
-                format!("position ({:.2}, {:.2}, {:.2})", q.x, q.y, q.z)
+                format!("{space} position ({:.2}, {:.2}, {:.2})", q.x, q.y, q.z)
             }
             _ => continue,
+        };
+        let (text, text_color) = if grab.locked {
+            (
+                format!(
+                    "Locked: this exercise keeps L{}'s {}",
+                    grab.light,
+                    what_part(part, &own.kind)
+                ),
+                crate::app::theme::ACCENT,
+            )
+        } else {
+            (text, Color32::WHITE)
         };
         painter.text(
             p + egui::vec2(16.0, 12.0),
             Align2::LEFT_TOP,
-            text,
+            &text,
             FontId::proportional(13.0),
-            Color32::WHITE,
+            text_color,
         );
+        said = Some(text);
+    }
+    said
+}
+
+/// What a drag of `part` of a light of kind `kind` changes, in words.
+fn what_part(part: Part, kind: &LightKind) -> &'static str {
+    match (part, kind) {
+        (Part::Cone, _) => "cutoff",
+        (Part::Aim, _) | (Part::Position, LightKind::Directional { .. }) => "direction",
+        (Part::Position, _) => "position",
     }
 }
