@@ -11,6 +11,7 @@ mod instruments;
 mod lesson_room;
 mod lessons;
 mod lights_tab;
+mod narrow_dock;
 mod quality;
 mod scale;
 mod shading_overlays;

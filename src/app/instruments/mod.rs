@@ -309,6 +309,9 @@ impl Instruments {
             self.state.extra_digits = d.saturating_sub(DEFAULT_DIGITS);
             });
         ui.separator();
+        // What is taller than the dock scrolls inside it, with a solid bar that shows there is
+        // more (egui's floating bar shows only under the pointer); the tabs fit their width.
+        ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| self.tab_ui(ui, inputs, term));

@@ -316,13 +316,14 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: Numb
         });
         legend_row(ui, &legend);
     };
-    // Wide (a dock below the views): the three plots side by side.
+    // Wide (a dock below the views, the lesson room's included): the three plots side by
+    // side, each at least 280 points wide, so that none waits below the dock's edge.
     let mut parts = Vec::new();
     let mut part = |ui: &mut Ui, name: &str, f: &dyn Fn(&mut Ui)| {
         let r = ui.scope(|ui| f(ui)).response.rect;
         parts.push((name.to_string(), r));
     };
-    if ui.available_width() >= 980.0 {
+    if ui.available_width() >= 840.0 {
         ui.columns(3, |c| {
             part(&mut c[0], "plot-radial", &radial);
             part(&mut c[1], "plot-angular", &angular);

@@ -73,6 +73,9 @@ pub fn scaled(img: &Image, scale: f64) -> Image {
     out
 }
 
+/// The narrowest a thumbnail of the strip is drawn, points (its caption and maximum fit).
+pub const THUMB_MIN: f32 = 96.0;
+
 /// The strip's order: the four terms, then their sum.
 pub const STRIP: [Term; 5] = [Term::Emission, Term::Ambient, Term::Diffuse, Term::Specular, Term::Full];
 
@@ -163,56 +166,69 @@ pub fn show(
     let aspect = g.size[1] as f32 / g.size[0].max(1) as f32;
     ui.add_space(6.0);
     let gap = 22.0;
-    let side = ((ui.available_width() - 4.0 * gap) / 5.0).clamp(60.0, 480.0);
-    ui.horizontal(|ui| {
-        ui.spacing_mut().item_spacing.x = 0.0;
-        for (k, t) in STRIP.iter().enumerate() {
-            ui.vertical(|ui| {
-                ui.set_width(side);
-                caption(ui, title(*t));
-                let Some(tex) = &cache.textures[k] else { return };
-                let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::click());
-                ui.painter().image(
-                    tex.id(),
-                    rect,
-                    egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                    Color32::WHITE,
-                );
-                let selected = *term == *t;
-                let stroke = if selected {
-                    Stroke::new(3.0, super::super::theme::ACCENT)
-                } else {
-                    Stroke::new(1.0, Color32::from_gray(70))
-                };
-                ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
-                if resp
-                    .on_hover_text(format!("Show the {} term in the screen view", t.name()))
-                    .clicked()
-                {
-                    *term = *t;
-                }
-                let max = format.num(cache.max[k]);
-                ui.label(RichText::new(format!("max {max}")).monospace().size(15.0));
-                if state.normalise {
-                    let s = format.num(normalising_scale(cache.max[k]));
-                    ui.label(
-                        RichText::new(format!("shown ×{s}"))
-                            .size(14.0)
-                            .color(super::super::theme::ACCENT),
-                    );
-                }
-            });
-            if k < 4 {
+    // As many thumbnails a row as fit at THUMB_MIN or wider, each followed by its + or =:
+    // a narrow dock wraps the strip onto more rows rather than cutting it off.
+    let avail = ui.available_width();
+    let per_row = (((avail + gap) / (THUMB_MIN + gap)).floor() as usize).clamp(1, STRIP.len());
+    // A row that wraps ends with its operator; the whole strip in one row does not.
+    let operators = if per_row == STRIP.len() { per_row - 1 } else { per_row };
+    let side = ((avail - operators as f32 * gap) / per_row as f32).clamp(THUMB_MIN.min(avail), 480.0);
+    let max_size = if side < 110.0 { 13.0 } else { 15.0 };
+    for row in (0..STRIP.len()).collect::<Vec<_>>().chunks(per_row) {
+        ui.horizontal(|ui| {
+            ui.spacing_mut().item_spacing.x = 0.0;
+            for &k in row {
+                let t = &STRIP[k];
                 ui.vertical(|ui| {
-                    ui.set_width(gap);
-                    ui.add_space(side * aspect * 0.5 + 10.0);
-                    ui.vertical_centered(|ui| {
-                        ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
-                    });
+                    ui.set_width(side);
+                    caption(ui, title(*t));
+                    let Some(tex) = &cache.textures[k] else { return };
+                    let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::click());
+                    ui.painter().image(
+                        tex.id(),
+                        rect,
+                        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                        Color32::WHITE,
+                    );
+                    let selected = *term == *t;
+                    let stroke = if selected {
+                        Stroke::new(3.0, super::super::theme::ACCENT)
+                    } else {
+                        Stroke::new(1.0, Color32::from_gray(70))
+                    };
+                    ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
+                    if resp
+                        .on_hover_text(format!("Show the {} term in the screen view", t.name()))
+                        .clicked()
+                    {
+                        *term = *t;
+                    }
+                    let max = format.num(cache.max[k]);
+                    ui.label(RichText::new(format!("max {max}")).monospace().size(max_size));
+                    if state.normalise {
+                        let s = format.num(normalising_scale(cache.max[k]));
+                        ui.label(
+                            RichText::new(format!("shown ×{s}"))
+                                .size(14.0)
+                                .color(super::super::theme::ACCENT),
+                        );
+                    }
                 });
+                if k + 1 < STRIP.len() {
+                    ui.vertical(|ui| {
+                        ui.set_width(gap);
+                        ui.add_space(side * aspect * 0.5 + 10.0);
+                        ui.vertical_centered(|ui| {
+                            ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
+                        });
+                    });
+                }
             }
+        });
+        if per_row < STRIP.len() {
+            ui.add_space(4.0);
         }
-    });
+    }
     ui.add_space(6.0);
     note(
         ui,

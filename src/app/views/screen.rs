@@ -265,13 +265,19 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             "linear"
         },
     );
-    let caption = painter.text(
-        rect.right_top() + egui::vec2(-8.0, 6.0),
-        Align2::RIGHT_TOP,
+    // Right-aligned; on a view too narrow for one line it wraps rather than running off the
+    // view's left edge.
+    let galley = painter.layout(
         label,
         FontId::proportional(13.0),
         Color32::from_gray(150),
+        (rect.width() - 16.0).max(40.0),
     );
+    let caption = egui::Rect::from_min_size(
+        rect.right_top() + egui::vec2(-8.0 - galley.size().x, 6.0),
+        galley.size(),
+    );
+    painter.galley(caption.min, galley, Color32::from_gray(150));
     // The view's name only where the caption leaves room for it.
     if caption.left() - rect.left() > 80.0 {
         painter.text(

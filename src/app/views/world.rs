@@ -240,13 +240,15 @@ fn show(
         FontId::proportional(13.0),
         Color32::from_gray(150),
     );
-    painter.text(
-        rect.left_bottom() + egui::vec2(8.0, -6.0),
-        Align2::LEFT_BOTTOM,
-        "drag a light (Shift: depth), a spot's tip or rim · elsewhere: orbit",
+    // Wrapped on a view too narrow for one line.
+    let footer = painter.layout(
+        "drag a light (Shift: depth), a spot's tip or rim · elsewhere: orbit".into(),
         FontId::proportional(13.0),
         Color32::from_gray(130),
+        (rect.width() - 16.0).max(40.0),
     );
+    let at = rect.left_bottom() + egui::vec2(8.0, -6.0 - footer.size().y);
+    painter.galley(at, footer, Color32::from_gray(130));
     // The pinned point over everything else, clipped to the view.
     let marker = ui.ctx().layer_painter(egui::LayerId::background()).with_clip_rect(rect);
     reads.instruments.paint_world_marker(&marker, &proj, scene);
