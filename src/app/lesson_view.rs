@@ -49,6 +49,11 @@ pub struct LessonView {
     pub text_rect: Option<egui::Rect>,
     /// The steps (0-based) of the open lesson whose exercise has been solved.
     pub solved: std::collections::BTreeSet<usize>,
+    /// Whether the step's text went on below the bottom of its scrolled part last frame (a
+    /// "More below" button then sits over its bottom edge).
+    pub more_below: bool,
+    /// Where the text is scrolled to next frame (points from its top), after "More below".
+    scroll_to: Option<f32>,
 }
 
 impl LessonView {
@@ -262,27 +267,51 @@ impl LessonView {
         // A solid bar, drawn whenever the text goes on below the fold (a projector's large
         // type): egui's floating bar shows only under the pointer.
         ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
-        let text = egui::ScrollArea::vertical()
+        let mut area = egui::ScrollArea::vertical()
+            .id_salt(("lesson-text", s.index))
             .auto_shrink([false, false])
-            .max_height((ui.available_height() - nav_h - 12.0).max(80.0))
-            .show(ui, |ui| {
-                if let Some(a) = exercise(ui, scale, ExercisePart::Score, has_next) {
-                    action = Some(a);
-                }
-                markdown(ui, cache, &step.text, 15.0 * scale);
-                if !step.try_this.is_empty() {
-                    ui.add_space(10.0 * scale);
-                    ui.label(
-                        RichText::new("Try this")
-                            .size(17.0 * scale)
-                            .strong()
-                            .color(theme::ACCENT),
-                    );
-                    let list: String = step.try_this.iter().map(|t| format!("- {t}\n")).collect();
-                    markdown(ui, cache, &list, 15.0 * scale);
-                }
-            });
+            .max_height((ui.available_height() - nav_h - 12.0).max(80.0));
+        if let Some(y) = self.scroll_to.take() {
+            area = area.vertical_scroll_offset(y);
+        }
+        let text = area.show(ui, |ui| {
+            if let Some(a) = exercise(ui, scale, ExercisePart::Score, has_next) {
+                action = Some(a);
+            }
+            markdown(ui, cache, &step.text, 15.0 * scale);
+            if !step.try_this.is_empty() {
+                ui.add_space(10.0 * scale);
+                ui.label(
+                    RichText::new("Try this")
+                        .size(17.0 * scale)
+                        .strong()
+                        .color(theme::ACCENT),
+                );
+                let list: String = step.try_this.iter().map(|t| format!("- {t}\n")).collect();
+                markdown(ui, cache, &list, 15.0 * scale);
+            }
+        });
         self.text_rect = Some(text.inner_rect);
+        // Text that goes on below the fold says so over its bottom edge; the button scrolls
+        // a page (for a room that cannot see the scroll bar).
+        let view = text.inner_rect;
+        self.more_below = text.state.offset().y + view.height() < text.content_size.y - 1.0;
+        if self.more_below {
+            let size = egui::vec2(140.0, 28.0) * scale.min(1.4);
+            let at = egui::Rect::from_min_size(view.right_bottom() - size - egui::vec2(18.0, 4.0), size);
+            let more = egui::Button::new(
+                RichText::new("More below ↓")
+                    .size(14.0 * scale.min(1.4))
+                    .color(theme::ACCENT),
+            )
+            .fill(ui.visuals().panel_fill)
+            .stroke(egui::Stroke::new(1.0, theme::ACCENT));
+            if ui.put(at, more).on_hover_text("Scroll the text down a page").clicked() {
+                let last = (text.content_size.y - view.height()).max(0.0);
+                self.scroll_to = Some((text.state.offset().y + view.height() * 0.8).min(last));
+                ui.ctx().request_repaint();
+            }
+        }
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             let b = |t: &str| egui::Button::new(RichText::new(t).size(15.0 * scale));

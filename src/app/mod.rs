@@ -290,6 +290,7 @@ impl App {
         }
         self.run.frames += 1;
         self.lesson.text_rect = None;
+        self.lesson.more_below = false;
         let z = ctx.zoom_factor();
         if (z - self.run.applied_scale).abs() > 1e-4 {
             self.state.ui_scale = z;

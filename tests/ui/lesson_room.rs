@@ -683,3 +683,64 @@ fn a_quick_drag_that_starts_on_a_lights_disc_moves_the_light_not_the_view() {
     assert_eq!(after.1, before.1, "the world view orbited");
     assert_ne!(after.0, before.0, "the light did not move");
 }
+
+#[test]
+fn in_presentation_at_1280_by_800_try_this_is_on_screen_or_more_below_scrolls_to_it() {
+    let mut h = room(Vec2::new(1280.0, 800.0), 1.0, UiState::default());
+    let mut scrolled = 0;
+    for dir in lesson::shipped() {
+        h.state_mut().open_lesson(&dir).expect("the shipped lesson opens");
+        h.key_press(Key::F5);
+        h.run();
+        assert!(h.state().lesson.presenting);
+        let steps = lesson::load(&dir).expect("loads").steps;
+        for (i, step) in steps.iter().enumerate() {
+            h.state_mut().lesson_go(i);
+            h.run();
+            let at = format!("{} step {}", dir.display(), i + 1);
+            if step.try_this.is_empty() {
+                continue;
+            }
+            let seen = |h: &Harness<'_, App>| {
+                let text = h.state().lesson.text_rect.expect("the text is drawn");
+                let heading = h
+                    .query_all_by_label("Try this")
+                    .last()
+                    .unwrap_or_else(|| panic!("{at}: no \"Try this\""))
+                    .rect();
+                text.contains_rect(heading)
+            };
+            let mut presses = 0;
+            while !seen(&h) {
+                assert!(
+                    h.state().lesson.more_below,
+                    "{at}: \"Try this\" is below the fold and nothing says there is more"
+                );
+                let button = h.get_by_label("More below ↓");
+                assert!(
+                    h.ctx.content_rect().contains_rect(button.rect()),
+                    "{at}: the button is off screen"
+                );
+                button.click();
+                h.run();
+                presses += 1;
+                assert!(presses <= 12, "{at}: More below never reached \"Try this\"");
+            }
+            scrolled += usize::from(presses > 0);
+            // Scrolled to the end, the button goes.
+            while h.state().lesson.more_below {
+                h.get_by_label("More below ↓").click();
+                h.run();
+                presses += 1;
+                assert!(presses <= 24, "{at}: More below never reached the end");
+            }
+            assert!(
+                h.query_by_label("More below ↓").is_none(),
+                "{at}: More below at the end"
+            );
+        }
+        h.key_press(Key::Escape);
+        h.run();
+    }
+    assert!(scrolled > 0, "no step needed scrolling: the test shows nothing");
+}
