@@ -304,7 +304,7 @@ impl LessonView {
                     .size(14.0 * scale.min(1.4))
                     .color(theme::ACCENT),
             )
-            .fill(ui.visuals().panel_fill)
+            .fill(theme::PANEL)
             .stroke(egui::Stroke::new(1.0, theme::ACCENT));
             if ui.put(at, more).on_hover_text("Scroll the text down a page").clicked() {
                 let last = (text.content_size.y - view.height()).max(0.0);
