@@ -86,3 +86,16 @@ fn the_term_strip_wraps_in_a_narrow_dock_and_keeps_every_image_and_maximum_insid
         }
     }
 }
+
+#[test]
+fn the_inspectors_factors_stand_in_a_column_per_light_in_a_narrow_dock_with_every_heading_inside_it() {
+    for width in [360.0, 460.0, 900.0] {
+        let h = dock(InstrumentTab::Inspector, width);
+        for heading in ["N·L", "θ", "V·R", "φ", "f_rad", "f_ang"] {
+            inside(&h, heading, 1, width);
+        }
+        for light in ["light 0", "light 1", "light 2"] {
+            inside(&h, light, 1, width);
+        }
+    }
+}

@@ -172,15 +172,26 @@ pub fn show(
                 equation(ui, state);
             });
         });
-    } else {
+    } else if ui.available_width() - side >= NUMBERS_BESIDE {
         ui.horizontal_top(|ui| {
             left(ui, state);
             ui.vertical(|ui| numbers(ui, state));
         });
         ui.add_space(6.0);
         equation(ui, state);
+    } else {
+        // A narrow dock: the numbers below the diagram, at the dock's whole width.
+        left(ui, state);
+        ui.add_space(6.0);
+        numbers(ui, state);
+        ui.add_space(6.0);
+        equation(ui, state);
     }
 }
+
+/// The least width the numbers get beside the diagram, points; a narrower dock puts them
+/// below it.
+const NUMBERS_BESIDE: f32 = 300.0;
 
 /// The colours of the equations of the red, green and blue channels.
 const CHANNEL_COLORS: [Color32; 3] = [

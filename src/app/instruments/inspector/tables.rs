@@ -48,41 +48,114 @@ pub(super) fn result(ui: &mut Ui, e: &Evaluation, encoding: crate::output::Encod
     });
 }
 
+/// The factors of each light at the pin: a row per light where the width allows, otherwise
+/// (a narrow dock) a column per light and a row per factor; where even that is too wide, it
+/// scrolls sideways inside its own strip rather than being cut off.
 pub(super) fn factor_grid(ui: &mut Ui, scene: &Scene, e: &Evaluation, format: NumberFormat) {
     let gl = scene.model == Model::OpenGl;
-    egui::Grid::new("inspector-factors")
-        .striped(true)
-        .spacing([14.0, 4.0])
-        .show(ui, |ui| {
-            for h in [
-                "",
-                "N·L",
-                "θ",
-                if gl { "N·H" } else { "V·R" },
-                "φ",
-                "d",
-                "f_rad",
-                "f_ang",
-            ] {
-                ui.label(RichText::new(h).strong());
-            }
-            ui.end_row();
-            for t in &e.lights {
-                ui.label(
-                    RichText::new(format!("light {}", t.index))
-                        .strong()
-                        .color(light_color(scene, t.index)),
-                );
-                ui.monospace(format.num(t.n_dot_l));
-                ui.monospace(fmt_deg(t.n_dot_l));
-                ui.monospace(format.num(t.spec_cos));
-                ui.monospace(fmt_deg(t.spec_cos));
-                ui.monospace(t.distance.map(|d| format.num(d)).unwrap_or_else(|| "∞".into()));
-                ui.monospace(format.num(t.f_rad));
-                ui.monospace(format.num(t.f_ang));
+    let names = ["N·L", "θ", if gl { "N·H" } else { "V·R" }, "φ", "d", "f_rad", "f_ang"];
+    let rows: Vec<(usize, [String; 7])> = e
+        .lights
+        .iter()
+        .map(|t| {
+            (
+                t.index,
+                [
+                    format.num(t.n_dot_l),
+                    fmt_deg(t.n_dot_l),
+                    format.num(t.spec_cos),
+                    fmt_deg(t.spec_cos),
+                    t.distance.map(|d| format.num(d)).unwrap_or_else(|| "∞".into()),
+                    format.num(t.f_rad),
+                    format.num(t.f_ang),
+                ],
+            )
+        })
+        .collect();
+    // Each column's width as drawn (its widest cell), for the two layouts' widths.
+    let (gap, painter) = (14.0, ui.painter().clone());
+    let width_of = |text: &str, style: egui::TextStyle| {
+        painter
+            .layout_no_wrap(text.to_owned(), style.resolve(ui.style()), Color32::WHITE)
+            .size()
+            .x
+    };
+    let mono = |v: &String| width_of(v, egui::TextStyle::Monospace);
+    let name = rows
+        .iter()
+        .map(|(i, _)| width_of(&format!("light {i}"), egui::TextStyle::Body))
+        .fold(0.0, f32::max);
+    let across = name
+        + (0..names.len())
+            .map(|k| {
+                let widest = rows.iter().map(|(_, v)| mono(&v[k])).fold(0.0, f32::max);
+                widest.max(width_of(names[k], egui::TextStyle::Body)) + gap
+            })
+            .sum::<f32>();
+    let down_width = names
+        .iter()
+        .map(|n| width_of(n, egui::TextStyle::Body))
+        .fold(0.0, f32::max)
+        + rows
+            .iter()
+            .map(|(i, v)| {
+                v.iter()
+                    .map(mono)
+                    .fold(width_of(&format!("light {i}"), egui::TextStyle::Body), f32::max)
+                    + gap
+            })
+            .sum::<f32>();
+    let light_label = |i: usize| {
+        RichText::new(format!("light {i}"))
+            .strong()
+            .color(light_color(scene, i))
+    };
+    if ui.available_width() >= across {
+        egui::Grid::new("inspector-factors")
+            .striped(true)
+            .spacing([gap, 4.0])
+            .show(ui, |ui| {
+                ui.label("");
+                for h in names {
+                    ui.label(RichText::new(h).strong());
+                }
                 ui.end_row();
-            }
-        });
+                for (i, values) in &rows {
+                    ui.label(light_label(*i));
+                    for v in values {
+                        ui.monospace(v);
+                    }
+                    ui.end_row();
+                }
+            });
+        return;
+    }
+    let down = |ui: &mut Ui| {
+        egui::Grid::new("inspector-factors")
+            .striped(true)
+            .spacing([gap, 4.0])
+            .show(ui, |ui| {
+                ui.label("");
+                for (i, _) in &rows {
+                    ui.label(light_label(*i));
+                }
+                ui.end_row();
+                for (k, h) in names.iter().enumerate() {
+                    ui.label(RichText::new(*h).strong());
+                    for (_, values) in &rows {
+                        ui.monospace(&values[k]);
+                    }
+                    ui.end_row();
+                }
+            });
+    };
+    if ui.available_width() >= down_width {
+        down(ui);
+    } else {
+        egui::ScrollArea::horizontal()
+            .id_salt("inspector-factors-scroll")
+            .show(ui, down);
+    }
 }
 
 /// The terms, R G B: every light's parts for the light `expanded`, one line (its sum) for each
