@@ -17,11 +17,11 @@ shot() { xdotool mousemove 1279 799; sleep 0.8; import -window root "docs/instru
 click 661 17          # the top bar's Instruments toggle: the dock opens below the views
 click 560 130 2.5     # pin a point on the lit side of the sphere (the screen view, above the dock)
 shot inspector
-click 487 490 2.5     # Plots (the dock's tab bar)
+click 487 460 2.5     # Plots (the dock's tab bar)
 shot plots
-click 550 490 3       # Terms
+click 550 460 3       # Terms
 shot terms
-click 636 490 3       # Over-range: the stripes are in the screen view
+click 636 460 3       # Over-range: the stripes are in the screen view
 shot over-range
-click 733 490 3       # Compare: the split is across the screen view
+click 733 460 3       # Compare: the split is across the screen view
 shot compare

@@ -214,7 +214,8 @@ pub const NEW_LIGHT_CLEAR: f32 = 70.0;
 /// on the side the camera sees (so that it lights what the screen view shows), drawn at least
 /// [`NEW_LIGHT_MARGIN`] points inside the view and [`NEW_LIGHT_CLEAR`] points from the scene
 /// camera's eye, its label and its frustum and from every other light's handles. The first
-/// candidate (upper right of the camera's line of sight, then around) that is that clear;
+/// candidate (2 units up, 45° round the target from the camera's side, then others round it)
+/// that is that clear;
 /// where none is, the clearest one inside the view; where none is inside the view, the first.
 /// `scene`'s lights are read in world coordinates.
 pub fn new_light_position(scene: &crate::scene::Scene, proj: &Projector) -> DVec3 {
