@@ -295,7 +295,7 @@ impl LessonView {
         // Text that goes on below the fold says so over its bottom edge; the button scrolls
         // a page (for a room that cannot see the scroll bar).
         let view = text.inner_rect;
-        self.more_below = text.state.offset().y + view.height() < text.content_size.y - 1.0;
+        self.more_below = text.state.clamped_offset().y + view.height() < text.content_size.y - 1.0;
         if self.more_below {
             let size = egui::vec2(140.0, 28.0) * scale.min(1.4);
             let at = egui::Rect::from_min_size(view.right_bottom() - size - egui::vec2(18.0, 4.0), size);
@@ -308,7 +308,7 @@ impl LessonView {
             .stroke(egui::Stroke::new(1.0, theme::ACCENT));
             if ui.put(at, more).on_hover_text("Scroll the text down a page").clicked() {
                 let last = (text.content_size.y - view.height()).max(0.0);
-                self.scroll_to = Some((text.state.offset().y + view.height() * 0.8).min(last));
+                self.scroll_to = Some((text.state.clamped_offset().y + view.height() * 0.8).min(last));
                 ui.ctx().request_repaint();
             }
         }
