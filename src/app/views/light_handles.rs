@@ -7,8 +7,8 @@ use egui::{Pos2, Vec2};
 use glam::DVec3;
 
 use crate::app::world_camera::Projector;
-use crate::lesson::FieldPath;
-use crate::lesson::field_path::LightField;
+use crate::fields::FieldPath;
+use crate::fields::LightField;
 use crate::mesh::Mesh;
 use crate::shading::{Light, LightKind};
 
