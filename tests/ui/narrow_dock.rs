@@ -27,7 +27,7 @@ fn dock(tab: InstrumentTab, width: f32) -> Harness<'static, Dock> {
     let mut inst = Instruments::default();
     inst.state.open = true;
     inst.state.tab = tab;
-    inst.set_grid(instruments::grid::Grid {
+    inst.set_grid(instruments::render_cache::Grid {
         scene: scene.clone(),
         all_lights: scene.clone(),
         size: [400, 300],
