@@ -3,9 +3,12 @@
 //! whose result does not depend on scheduling).
 
 mod image;
+mod naive;
 mod raster;
 
 pub use image::Image;
+#[doc(hidden)]
+pub use naive::render_naive;
 pub use raster::{Coverage, Fragment, rasterize, scene_frame};
 
 use glam::DVec3;
@@ -13,9 +16,7 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{
-    Facing, Lighting, Material, PointTerms, Rgb, SurfacePoint, Term, Viewer, evaluate_with_view, view_vector,
-};
+use crate::shading::{Facing, Material, PointTerms, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector};
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -54,8 +55,9 @@ impl ViewOf {
 }
 
 /// The model at one point, every term (unclamped).
+#[inline(always)]
 fn evaluate_point(
-    lighting: &Lighting,
+    lighting: &PreparedLighting,
     viewer: &ViewOf,
     material: &Material,
     p: DVec3,
@@ -72,7 +74,7 @@ fn evaluate_point(
         Some(v) => v,
         None => view_vector(&viewer.viewer, p),
     };
-    evaluate_with_view(lighting, material, &point, view, |_| {})
+    lighting.evaluate(material, &point, view)
 }
 
 /// A term's (unclamped, clamped) colour.
@@ -225,7 +227,7 @@ enum Prelit {
 /// What shading a fragment needs: the scene, its mesh, the term, the analytic shape (for the
 /// reference) and, for Gouraud and flat shading, the lit vertices or triangles.
 struct FragmentShader<'a> {
-    lighting: Lighting<'a>,
+    lighting: PreparedLighting<'a>,
     viewer: ViewOf,
     material: &'a Material,
     mesh: &'a Mesh,
@@ -240,7 +242,11 @@ impl<'a> FragmentShader<'a> {
             (crate::scene::Object::Shape { shape, .. }, true) => Some(*shape),
             _ => None,
         };
-        let (lighting, viewer, material) = (scene.lighting(), ViewOf::new(scene.viewer()), &scene.material);
+        let (lighting, viewer, material) = (
+            PreparedLighting::new(&scene.lighting()),
+            ViewOf::new(scene.viewer()),
+            &scene.material,
+        );
         // Lights `count` points (position and normal of point `i` from `at`), front and back.
         let light_all = |count: usize, at: &(dyn Fn(usize) -> (DVec3, DVec3) + Sync)| {
             let shade_all = |facing: Facing| -> VertexColours {

@@ -49,9 +49,38 @@ fn lerp(a: ClipVertex, b: ClipVertex, t: f64) -> ClipVertex {
     }
 }
 
-/// Sutherland–Hodgman against one plane `d(v) ≥ 0`.
-fn clip_plane(poly: &[ClipVertex], d: impl Fn(DVec4) -> f64) -> Vec<ClipVertex> {
-    let mut out = Vec::with_capacity(poly.len() + 2);
+/// The most vertices a triangle has after clipping to the near and far planes: a plane cuts a
+/// convex polygon into one of at most one vertex more (3, then 4, then 5), but rounding can
+/// leave a sliver whose four vertices lie in and out of the second plane by turns, which
+/// gives 2 kept + 4 crossings.
+const CLIPPED_MAX: usize = 6;
+
+/// A convex polygon of at most [`CLIPPED_MAX`] vertices, held without allocating.
+#[derive(Clone, Copy)]
+struct Polygon {
+    v: [ClipVertex; CLIPPED_MAX],
+    len: usize,
+}
+
+impl Polygon {
+    fn push(&mut self, v: ClipVertex) {
+        self.v[self.len] = v;
+        self.len += 1;
+    }
+
+    fn vertices(&self) -> &[ClipVertex] {
+        &self.v[..self.len]
+    }
+}
+
+/// Sutherland–Hodgman against one plane `d(v) ≥ 0`; `poly` is a triangle or the first
+/// plane's result (at most 4 vertices, see [`CLIPPED_MAX`]).
+fn clip_plane(poly: &Polygon, d: impl Fn(DVec4) -> f64) -> Polygon {
+    let poly = poly.vertices();
+    let mut out = Polygon {
+        v: [poly[0]; CLIPPED_MAX],
+        len: 0,
+    };
     for i in 0..poly.len() {
         let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
         let (da, db) = (d(a.clip), d(b.clip));
@@ -99,43 +128,40 @@ struct Setup {
 
 /// Clips triangle `t` to the near and far planes and sets up its screen triangles.
 fn setup_triangle(t: usize, tri: &[u32], clip: &[DVec4], wf: f64, hf: f64, out: &mut Vec<Setup>) {
-    let poly = [
-        ClipVertex {
-            clip: clip[tri[0] as usize],
-            weights: DVec3::X,
-        },
-        ClipVertex {
-            clip: clip[tri[1] as usize],
-            weights: DVec3::Y,
-        },
-        ClipVertex {
-            clip: clip[tri[2] as usize],
-            weights: DVec3::Z,
-        },
-    ];
+    let corner = |k: usize, weights| ClipVertex {
+        clip: clip[tri[k] as usize],
+        weights,
+    };
+    let mut poly = Polygon {
+        v: [corner(0, DVec3::X); CLIPPED_MAX],
+        len: 3,
+    };
+    (poly.v[1], poly.v[2]) = (corner(1, DVec3::Y), corner(2, DVec3::Z));
     let inside = |v: &ClipVertex| v.clip.z >= 0.0 && v.clip.z <= v.clip.w;
-    let clipped: Vec<ClipVertex> = if poly.iter().all(inside) {
-        poly.to_vec()
+    let clipped = if poly.vertices().iter().all(inside) {
+        poly
     } else {
         let p = clip_plane(&poly, |c| c.z);
+        if p.len == 0 {
+            return;
+        }
         clip_plane(&p, |c| c.w - c.z)
     };
+    let clipped = clipped.vertices();
     if clipped.len() < 3 {
         return;
     }
     // Screen positions, depth and 1/w of the clipped polygon.
-    let scr: Vec<(DVec2, f64, f64)> = clipped
-        .iter()
-        .map(|v| {
-            let inv_w = 1.0 / v.clip.w;
-            let ndc = v.clip.truncate() * inv_w;
-            (
-                DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf),
-                ndc.z,
-                inv_w,
-            )
-        })
-        .collect();
+    let mut scr = [(DVec2::ZERO, 0.0, 0.0); CLIPPED_MAX];
+    for (s, v) in scr.iter_mut().zip(clipped) {
+        let inv_w = 1.0 / v.clip.w;
+        let ndc = v.clip.truncate() * inv_w;
+        *s = (
+            DVec2::new((ndc.x + 1.0) * 0.5 * wf, (1.0 - ndc.y) * 0.5 * hf),
+            ndc.z,
+            inv_w,
+        );
+    }
     for k in 1..clipped.len() - 1 {
         let mut ids = [0, k, k + 1];
         let area = edge(scr[0].0, scr[k].0, scr[k + 1].0);
@@ -198,17 +224,21 @@ fn bin(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Binned {
         .map(|p| frame.view_projection * p.extend(1.0))
         .collect();
     let (wf, hf) = (width as f64, height as f64);
-    let per_triangle: Vec<Vec<Setup>> = mesh
+    // Chunks of triangles set up in parallel, each into one list, joined in mesh order.
+    const CHUNK: usize = 1024;
+    let per_chunk: Vec<Vec<Setup>> = mesh
         .indices
-        .par_chunks_exact(3)
+        .par_chunks(3 * CHUNK)
         .enumerate()
-        .map(|(t, tri)| {
-            let mut out = Vec::new();
-            setup_triangle(t, tri, &clip, wf, hf, &mut out);
+        .map(|(c, tris)| {
+            let mut out = Vec::with_capacity(tris.len() / 3);
+            for (k, tri) in tris.chunks_exact(3).enumerate() {
+                setup_triangle(c * CHUNK + k, tri, &clip, wf, hf, &mut out);
+            }
             out
         })
         .collect();
-    let setups: Vec<Setup> = per_triangle.into_iter().flatten().collect();
+    let setups: Vec<Setup> = per_chunk.into_iter().flatten().collect();
     let mut bands = vec![Vec::new(); (height as usize).div_ceil(BAND_ROWS)];
     for (i, s) in setups.iter().enumerate() {
         for band in &mut bands[s.y0 / BAND_ROWS..=s.y1 / BAND_ROWS] {
@@ -248,18 +278,42 @@ fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     (lo as usize, hi as usize)
 }
 
+/// The nearest fragment so far at one pixel of a band: its depth, screen-space weights and
+/// screen triangle ([`NO_HIT`] while none has passed).
+#[derive(Clone, Copy)]
+struct Hit {
+    z: f64,
+    l: [f64; 3],
+    setup: u32,
+}
+
+/// [`Hit::setup`] of a pixel no fragment has reached.
+const NO_HIT: u32 = u32::MAX;
+
+impl Default for Hit {
+    fn default() -> Self {
+        Hit {
+            z: f64::INFINITY,
+            l: [0.0; 3],
+            setup: NO_HIT,
+        }
+    }
+}
+
 /// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
-/// with `depth` as scratch of the same length.
-fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], depth: &mut [f64]) {
+/// with `hits` as scratch of the same length. The depth test keeps each pixel's nearest
+/// fragment's weights; the perspective-correct barycentrics are worked out once per pixel,
+/// for that fragment alone, from the same numbers (so the same bits as at the test).
+fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut [Hit]) {
     let rows = fragments.len() / w;
     let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
-    fragments.fill(None);
-    depth.fill(f64::INFINITY);
+    hits.fill(Hit::default());
     for &i in &binned.bands[band] {
         let s = &binned.setups[i as usize];
         let [a, b, c] = s.pts;
         for py in s.y0.max(ys)..=s.y1.min(ye) {
             let (xa, xb) = row_span(s, py as f64 + 0.5);
+            let row = &mut hits[(py - ys) * w..(py - ys + 1) * w];
             for px in xa..=xb {
                 let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
                 let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
@@ -268,24 +322,29 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
                 }
                 let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
                 let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
-                let idx = (py - ys) * w + px;
-                if !(0.0..=1.0).contains(&z) || z >= depth[idx] {
+                let hit = &mut row[px];
+                if !(0.0..=1.0).contains(&z) || z >= hit.z {
                     continue;
                 }
-                // Perspective-correct weights over the clipped vertices, then over the
-                // original triangle.
-                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
-                let sum = q[0] + q[1] + q[2];
-                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-                depth[idx] = z;
-                fragments[idx] = Some(Fragment {
-                    triangle: s.triangle,
-                    bary,
-                    facing: s.facing,
-                    depth: z,
-                });
+                *hit = Hit { z, l, setup: i };
             }
         }
+    }
+    for (out, hit) in fragments.iter_mut().zip(hits.iter()) {
+        *out = (hit.setup != NO_HIT).then(|| {
+            let (s, l) = (&binned.setups[hit.setup as usize], hit.l);
+            // Perspective-correct weights over the clipped vertices, then over the original
+            // triangle.
+            let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+            let sum = q[0] + q[1] + q[2];
+            let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
+            Fragment {
+                triangle: s.triangle,
+                bary,
+                facing: s.facing,
+                depth: hit.z,
+            }
+        });
     }
 }
 
@@ -328,14 +387,14 @@ pub(crate) fn for_each_band<T: Send>(
     let next = std::sync::Mutex::new(outputs.iter_mut().enumerate());
     // One worker per thread; a thread busy elsewhere just leaves its share to the others.
     (0..rayon::current_num_threads()).into_par_iter().for_each(|_| {
-        let (mut frags, mut depth) = (Vec::new(), Vec::new());
+        let (mut frags, mut hits) = (Vec::new(), Vec::new());
         loop {
             let taken = next.lock().map(|mut it| it.next());
             let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
             frags.resize(rows * w, None);
-            depth.resize(rows * w, f64::INFINITY);
-            scan_band(&binned, band, w, &mut frags, &mut depth);
+            hits.resize(rows * w, Hit::default());
+            scan_band(&binned, band, w, &mut frags, &mut hits);
             f(band, &frags, out);
         }
     });

@@ -202,115 +202,269 @@ pub fn evaluate_with_view(
     v: DVec3,
     mut sink: impl FnMut(&LightTerms),
 ) -> PointTerms {
-    let mut n = safe_normalize(point.normal);
-    if lighting.two_sided && point.facing == Facing::Back {
-        n = -n;
-    }
-
-    let emission = material.emission;
-    let mut ambient = material.ambient * lighting.ambient;
-    let mut diffuse = Rgb::ZERO;
-    let mut specular = Rgb::ZERO;
-
+    let n = surface_normal(lighting.two_sided, point);
+    let mut sums = Sums::new(material, lighting.ambient);
     for (index, light) in lighting.lights.iter().enumerate() {
         if !light.enabled {
             continue;
         }
-        let mut t = LightTerms {
-            index,
-            f_rad: 1.0,
-            f_ang: 1.0,
-            ..Default::default()
-        };
-        match light.kind {
-            LightKind::Directional { direction } => {
-                t.l = safe_normalize(-direction);
-            }
-            LightKind::Point { position, attenuation } => {
-                let (d, l) = length_and_unit(position - point.position);
-                t.l = l;
-                t.distance = Some(d);
-                t.f_rad = radial_attenuation(attenuation.0, d);
-            }
+        let t = light_terms(
+            lighting.model,
+            &PreparedLight::new(lighting.model, index, light),
+            material,
+            n,
+            v,
+            point.position,
+        );
+        sums.add(&t);
+        sink(&t);
+    }
+    sums.totals(n, v)
+}
+
+/// The lights of a [`Lighting`] with what each needs at every point worked out once (a
+/// directional light's `L`, a spotlight's unit axis and cone), for a renderer that evaluates
+/// many points: [`PreparedLighting::evaluate`] gives [`evaluate_with_view`]'s totals bit for
+/// bit, the same operations in the same order.
+#[derive(Clone, Debug)]
+pub struct PreparedLighting<'a> {
+    model: Model,
+    ambient: Rgb,
+    two_sided: bool,
+    /// The enabled lights, in the scene's order.
+    lights: Vec<PreparedLight<'a>>,
+}
+
+impl<'a> PreparedLighting<'a> {
+    /// Prepares `lighting`'s enabled lights.
+    pub fn new(lighting: &Lighting<'a>) -> Self {
+        let lights = lighting
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.enabled)
+            .map(|(index, light)| PreparedLight::new(lighting.model, index, light))
+            .collect();
+        Self {
+            model: lighting.model,
+            ambient: lighting.ambient,
+            two_sided: lighting.two_sided,
+            lights,
+        }
+    }
+
+    /// The totals at `point` with view vector `v` ([`view_vector`] at `point.position`):
+    /// [`evaluate_with_view`]'s, without the per-light terms.
+    #[inline]
+    pub fn evaluate(&self, material: &Material, point: &SurfacePoint, v: DVec3) -> PointTerms {
+        let n = surface_normal(self.two_sided, point);
+        let mut sums = Sums::new(material, self.ambient);
+        for pl in &self.lights {
+            sums.add(&light_terms(self.model, pl, material, n, v, point.position));
+        }
+        sums.totals(n, v)
+    }
+}
+
+/// One enabled light and its values that are the same at every point.
+#[derive(Clone, Copy, Debug)]
+struct PreparedLight<'a> {
+    index: usize,
+    light: &'a Light,
+    at: LightAt,
+}
+
+/// A light's geometry as [`light_terms`] reads it.
+#[derive(Clone, Copy, Debug)]
+enum LightAt {
+    /// `L`, the same at every point.
+    Directional {
+        l: DVec3,
+    },
+    Point {
+        position: DVec3,
+        attenuation: [f64; 3],
+    },
+    Spot {
+        position: DVec3,
+        attenuation: [f64; 3],
+        /// The unit axis.
+        axis: DVec3,
+        /// [`spot_cone`] of the cutoff.
+        cone: Option<f64>,
+        exponent: f64,
+    },
+}
+
+impl<'a> PreparedLight<'a> {
+    #[inline]
+    fn new(model: Model, index: usize, light: &'a Light) -> Self {
+        let at = match light.kind {
+            LightKind::Directional { direction } => LightAt::Directional {
+                l: safe_normalize(-direction),
+            },
+            LightKind::Point { position, attenuation } => LightAt::Point {
+                position,
+                attenuation: attenuation.0,
+            },
             LightKind::Spot {
                 position,
                 direction,
                 cutoff,
                 exponent,
                 attenuation,
-            } => {
-                let (d, l) = length_and_unit(position - point.position);
-                t.l = l;
-                t.distance = Some(d);
-                t.f_rad = radial_attenuation(attenuation.0, d);
-                let (to_point, axis) = (-t.l, safe_normalize(direction));
-                t.spot_cos = Some(to_point.dot(axis).clamp(-1.0, 1.0));
-                t.f_ang = spot_factor(lighting.model, versine(to_point, axis), cutoff, exponent);
+            } => LightAt::Spot {
+                position,
+                attenuation: attenuation.0,
+                axis: safe_normalize(direction),
+                cone: spot_cone(model, cutoff),
+                exponent,
+            },
+        };
+        Self { index, light, at }
+    }
+}
+
+/// The unit normal the model uses at `point`: flipped for a two-sided back face, zero if
+/// degenerate.
+#[inline(always)]
+fn surface_normal(two_sided: bool, point: &SurfacePoint) -> DVec3 {
+    let n = safe_normalize(point.normal);
+    if two_sided && point.facing == Facing::Back {
+        -n
+    } else {
+        n
+    }
+}
+
+/// The running sums of a point's terms, light by light in the scene's order.
+struct Sums {
+    emission: Rgb,
+    ambient: Rgb,
+    diffuse: Rgb,
+    specular: Rgb,
+}
+
+impl Sums {
+    #[inline(always)]
+    fn new(material: &Material, scene_ambient: Rgb) -> Self {
+        Sums {
+            emission: material.emission,
+            ambient: material.ambient * scene_ambient,
+            diffuse: Rgb::ZERO,
+            specular: Rgb::ZERO,
+        }
+    }
+
+    #[inline(always)]
+    fn add(&mut self, t: &LightTerms) {
+        self.ambient += t.ambient;
+        self.diffuse += t.diffuse;
+        self.specular += t.specular;
+    }
+
+    #[inline(always)]
+    fn totals(self, normal: DVec3, view: DVec3) -> PointTerms {
+        let unclamped = self.emission + self.ambient + self.diffuse + self.specular;
+        PointTerms {
+            normal,
+            view,
+            emission: self.emission,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            unclamped,
+            color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
+        }
+    }
+}
+
+/// One light's terms at the point `p` with unit normal `n` and view vector `v`.
+#[inline(always)]
+fn light_terms(model: Model, pl: &PreparedLight, material: &Material, n: DVec3, v: DVec3, p: DVec3) -> LightTerms {
+    let light = pl.light;
+    let mut t = LightTerms {
+        index: pl.index,
+        f_rad: 1.0,
+        f_ang: 1.0,
+        ..Default::default()
+    };
+    match pl.at {
+        LightAt::Directional { l } => {
+            t.l = l;
+        }
+        LightAt::Point { position, attenuation } => {
+            let (d, l) = length_and_unit(position - p);
+            t.l = l;
+            t.distance = Some(d);
+            t.f_rad = radial_attenuation(attenuation, d);
+        }
+        LightAt::Spot {
+            position,
+            attenuation,
+            axis,
+            cone,
+            exponent,
+        } => {
+            let (d, l) = length_and_unit(position - p);
+            t.l = l;
+            t.distance = Some(d);
+            t.f_rad = radial_attenuation(attenuation, d);
+            let to_point = -t.l;
+            t.spot_cos = Some(to_point.dot(axis).clamp(-1.0, 1.0));
+            t.f_ang = match cone {
+                None => 1.0,
+                Some(versin_cutoff) => angular_attenuation(versine(to_point, axis), versin_cutoff, exponent),
+            };
+        }
+    }
+    t.n_dot_l = n.dot(t.l);
+    let scale = t.f_rad * t.f_ang;
+    match model {
+        Model::Textbook => {
+            t.r_or_h = 2.0 * t.n_dot_l * n - t.l;
+            t.spec_cos = v.dot(t.r_or_h);
+            if t.n_dot_l > 0.0 && scale > 0.0 {
+                t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
+                // No view vector (the eye at the point): no specular term.
+                let p = if v == DVec3::ZERO {
+                    0.0
+                } else {
+                    cos_power(v, t.r_or_h, material.shininess)
+                };
+                if p > 0.0 {
+                    t.specular = scale * p * material.specular * light.specular;
+                }
             }
         }
-        t.n_dot_l = n.dot(t.l);
-        let scale = t.f_rad * t.f_ang;
-        match lighting.model {
-            Model::Textbook => {
-                t.r_or_h = 2.0 * t.n_dot_l * n - t.l;
-                t.spec_cos = v.dot(t.r_or_h);
-                if t.n_dot_l > 0.0 && scale > 0.0 {
+        Model::OpenGl => {
+            // L ≈ −V: L + V is zero or rounding noise and gives no half vector, so no
+            // specular term (H = 0, N·H = 0 reported).
+            let (length, h) = length_and_unit(t.l + v);
+            let h_defined = length >= HALF_VECTOR_MIN;
+            t.r_or_h = if h_defined { h } else { DVec3::ZERO };
+            t.spec_cos = n.dot(t.r_or_h);
+            if scale > 0.0 {
+                t.ambient = scale * material.ambient * light.ambient;
+                if t.n_dot_l > 0.0 {
                     t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
-                    // No view vector (the eye at the point): no specular term.
-                    let p = if v == DVec3::ZERO {
+                    // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights the whole N·L > 0
+                    // side, as the spec and Mesa do, also where N·H ≤ 0.
+                    let p = if !h_defined {
                         0.0
+                    } else if material.shininess == 0.0 {
+                        1.0
                     } else {
-                        cos_power(v, t.r_or_h, material.shininess)
+                        cos_power(n, t.r_or_h, material.shininess)
                     };
                     if p > 0.0 {
                         t.specular = scale * p * material.specular * light.specular;
                     }
                 }
             }
-            Model::OpenGl => {
-                // L ≈ −V: L + V is zero or rounding noise and gives no half vector, so no
-                // specular term (H = 0, N·H = 0 reported).
-                let (length, h) = length_and_unit(t.l + v);
-                let h_defined = length >= HALF_VECTOR_MIN;
-                t.r_or_h = if h_defined { h } else { DVec3::ZERO };
-                t.spec_cos = n.dot(t.r_or_h);
-                if scale > 0.0 {
-                    t.ambient = scale * material.ambient * light.ambient;
-                    if t.n_dot_l > 0.0 {
-                        t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
-                        // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights the whole N·L > 0
-                        // side, as the spec and Mesa do, also where N·H ≤ 0.
-                        let p = if !h_defined {
-                            0.0
-                        } else if material.shininess == 0.0 {
-                            1.0
-                        } else {
-                            cos_power(n, t.r_or_h, material.shininess)
-                        };
-                        if p > 0.0 {
-                            t.specular = scale * p * material.specular * light.specular;
-                        }
-                    }
-                }
-            }
         }
-        ambient += t.ambient;
-        diffuse += t.diffuse;
-        specular += t.specular;
-        sink(&t);
     }
-
-    let unclamped = emission + ambient + diffuse + specular;
-    PointTerms {
-        normal: n,
-        view: v,
-        emission,
-        ambient,
-        diffuse,
-        specular,
-        unclamped,
-        color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
-    }
+    t
 }
 
 /// The cone of a spotlight with cutoff `θ` (degrees, 0 to 180) in `model`, as both renderers

@@ -14,8 +14,8 @@ mod maths;
 mod term;
 
 pub use eval::{
-    Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, SurfacePoint, Viewer, evaluate, evaluate_with,
-    evaluate_with_view, spot_cone, spot_factor, view_vector,
+    Evaluation, Facing, LightTerms, Lighting, Model, PointTerms, PreparedLighting, SurfacePoint, Viewer, evaluate,
+    evaluate_with, evaluate_with_view, spot_cone, spot_factor, view_vector,
 };
 pub use light::{Attenuation, Light, LightKind, LightSpace};
 pub use material::Material;
