@@ -3,7 +3,8 @@
 //! (`cpu::render_naive`: `shading::evaluate_with` at every covered pixel, one thread): every
 //! shipped scene, every lesson step's scene and every exercise's target, at three sizes (one
 //! with a partial last band of rows), for the one-term image and the RGB8 the command line
-//! writes, and for all terms at once at the two smaller sizes. The threshold is zero: one differing bit fails.
+//! writes, and for all terms at once at the two smaller sizes. The threshold is zero: one
+//! differing bit fails.
 
 use lightlab::cpu::{Image, RenderOptions, render, render_naive, render_rgb8, render_terms};
 use lightlab::output::Encoding;
