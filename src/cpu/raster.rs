@@ -248,6 +248,34 @@ fn bin(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Binned {
     Binned { frame, setups, bands }
 }
 
+/// Below this magnitude an f64 may have a fraction; from it on every f64 is whole.
+const WHOLE_FROM: f64 = 4_503_599_627_370_496.0; // 2^52
+
+/// `x.floor()` without the library call that `floor` is on baseline x86-64 (no SSE4.1): the
+/// cast truncates exactly below 2^52, and from there on (and for infinities and NaN) `x` is its
+/// own floor. Differs from `floor` only in giving +0 for −0, which [`row_span`] cannot tell
+/// apart (it compares and casts).
+#[inline]
+fn floor_whole(x: f64) -> f64 {
+    if x.abs() < WHOLE_FROM {
+        let t = x as i64 as f64;
+        if t > x { t - 1.0 } else { t }
+    } else {
+        x
+    }
+}
+
+/// `x.ceil()` as [`floor_whole`] gives `floor` (−0 for `−1 < x < 0` becomes +0).
+#[inline]
+fn ceil_whole(x: f64) -> f64 {
+    if x.abs() < WHOLE_FROM {
+        let t = x as i64 as f64;
+        if t < x { t + 1.0 } else { t }
+    } else {
+        x
+    }
+}
+
 /// The columns of row `y` (pixel-centre ordinate) worth testing against `s`: its box's columns
 /// less those more than a pixel outside one of its edges. Only a shortcut: every pixel in the
 /// span is still tested exactly, and none outside it can pass (an edge function's rounding is
@@ -267,9 +295,9 @@ fn row_span(s: &Setup, y: f64) -> (usize, usize) {
         }
         if dy > 0.0 {
             // Inside where the pixel centre is left of the crossing.
-            hi = hi.min((cross + 1.0).floor());
+            hi = hi.min(floor_whole(cross + 1.0));
         } else {
-            lo = lo.max((cross - 1.0).ceil());
+            lo = lo.max(ceil_whole(cross - 1.0));
         }
     }
     if lo > hi {
@@ -399,4 +427,40 @@ pub(crate) fn for_each_band<T: Send>(
         }
     });
     binned.frame
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ceil_whole, floor_whole};
+
+    /// The cast-based floor and ceil equal the library's on fractions, whole numbers and their
+    /// neighbours, around 2^52 and 2^63, and on huge, infinite and NaN input (−0 and +0 compare
+    /// equal, the one difference).
+    #[test]
+    fn whole_floor_and_ceil_equal_the_library_ones() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+        ];
+        for k in -40..=40 {
+            let x = k as f64 * 0.25;
+            xs.extend([x, x.next_up(), x.next_down()]);
+        }
+        for big in [2f64.powi(52), 2f64.powi(53), 2f64.powi(63), 2f64.powi(64)] {
+            for x in [big, -big] {
+                xs.extend([x, x.next_up(), x.next_down(), x + 0.5, x - 0.5]);
+            }
+        }
+        for x in xs {
+            assert_eq!(floor_whole(x), x.floor(), "floor {x:e}");
+            assert_eq!(ceil_whole(x), x.ceil(), "ceil {x:e}");
+        }
+        assert!(floor_whole(f64::NAN).is_nan() && ceil_whole(f64::NAN).is_nan());
+    }
 }
