@@ -292,6 +292,7 @@ impl<'a> FragmentShader<'a> {
     }
 
     /// The vertex indices of a fragment's triangle.
+    #[inline(always)]
     fn corners(&self, f: &Fragment) -> [usize; 3] {
         let t = f.triangle as usize;
         let tri = &self.mesh.indices[3 * t..3 * t + 3];
@@ -299,6 +300,7 @@ impl<'a> FragmentShader<'a> {
     }
 
     /// The interpolated position and normal of a fragment (per-pixel shading).
+    #[inline(always)]
     fn surface(&self, f: &Fragment) -> (DVec3, DVec3) {
         let mesh = self.mesh;
         let [i0, i1, i2] = self.corners(f);
@@ -312,6 +314,7 @@ impl<'a> FragmentShader<'a> {
     }
 
     /// The (clamped, unclamped) colour of a fragment.
+    #[inline(always)]
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
         let [i0, i1, i2] = self.corners(f);
         let t = f.triangle as usize;

@@ -254,8 +254,9 @@ impl<'a> PreparedLighting<'a> {
     }
 
     /// The totals at `point` with view vector `v` ([`view_vector`] at `point.position`):
-    /// [`evaluate_with_view`]'s, without the per-light terms.
-    #[inline]
+    /// [`evaluate_with_view`]'s, without the per-light terms. Inlined, so that a caller reading
+    /// one term leaves the others' stores out.
+    #[inline(always)]
     pub fn evaluate(&self, material: &Material, point: &SurfacePoint, v: DVec3) -> PointTerms {
         let n = surface_normal(self.two_sided, point);
         let mut sums = Sums::new(material, self.ambient);
