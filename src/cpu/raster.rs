@@ -342,7 +342,7 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
         for py in s.y0.max(ys)..=s.y1.min(ye) {
             let (xa, xb) = row_span(s, py as f64 + 0.5);
             let row = &mut hits[(py - ys) * w..(py - ys + 1) * w];
-            for px in xa..=xb {
+            for (px, hit) in row.iter_mut().enumerate().take(xb + 1).skip(xa) {
                 let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
                 let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
                 if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {
@@ -350,7 +350,6 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
                 }
                 let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
                 let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
-                let hit = &mut row[px];
                 if !(0.0..=1.0).contains(&z) || z >= hit.z {
                     continue;
                 }
