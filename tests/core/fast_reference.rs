@@ -32,7 +32,8 @@ fn shipped_scenes() -> Vec<(String, scene::Scene)> {
         for (i, step) in lesson.steps.iter().enumerate() {
             let name = format!("{} step {}", dir.display(), i + 1);
             if let Some(ex) = &step.exercise {
-                out.push((format!("{name} target"), ex.target.clone()));
+                let target = ex.target_scene().expect("a shipped exercise names its target scene");
+                out.push((format!("{name} target"), target.clone()));
             }
             out.push((name, step.scene.clone()));
         }
