@@ -6,7 +6,7 @@
 
 use crate::fields::Field;
 use crate::scene::{Scene, Shading};
-use crate::shading::{LightKind, LightSpace};
+use crate::shading::{LightKind, LightSpace, SpecularNormalisation, specular_factor};
 
 /// How a piece of the listing is coloured.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -260,6 +260,17 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         &format!("{face}, GL_SHININESS, material_Se"),
         Style::Code,
     );
+    if scene.specular_normalisation == SpecularNormalisation::Energy {
+        let factor = specular_factor(scene.model, scene.specular_normalisation, scene.material.shininess);
+        o.text(
+            "/* specular_normalisation = \"energy\": OpenGL 1.x has no such factor; */",
+            Style::Comment,
+        );
+        o.text(
+            &format!("/* lightlab multiplies the specular term by {factor:?}: Ks times it draws the same */"),
+            Style::Comment,
+        );
+    }
     o.gap();
     o.text("/* light model */", Style::Comment);
     let mut toks = vec![plain("GLfloat lmodel_Ka[] = ", Style::Code)];
@@ -375,5 +386,17 @@ mod tests {
             text.contains("GLfloat light1_pos[] = { 0.00, 0.00, 0.00, 1.00 };"),
             "{text}"
         );
+    }
+
+    /// A normalised scene's listing says OpenGL 1.x has no such factor and gives it (textbook
+    /// ns = 32: (32+2)/2 = 17); a plain scene's says nothing of it.
+    #[test]
+    fn a_normalised_scene_says_gl_has_no_such_factor() {
+        let mut s = Scene::default();
+        assert!(!to_text(&s, "").contains("specular_normalisation"));
+        s.specular_normalisation = SpecularNormalisation::Energy;
+        let text = to_text(&s, "");
+        assert!(text.contains("OpenGL 1.x has no such factor"), "{text}");
+        assert!(text.contains("multiplies the specular term by 17.0"), "{text}");
     }
 }

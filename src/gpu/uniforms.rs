@@ -3,7 +3,8 @@
 //! `shaders/lighting.wgsl`; `tests/gpu/shader_layout.rs` checks that the sizes agree.
 //!
 //! Everything the shader can take ready-made is computed here in f64 and then cast to f32:
-//! the products `ka·Ia`, `kd·Ld`, `ks·Ls`, `ka·La`, the unit `L` of a directional light, the
+//! the products `ka·Ia`, `kd·Ld`, `ks·Ls` (times the specular normalisation's factor where the
+//! scene has one), `ka·La`, the unit `L` of a directional light, the
 //! unit spot axis, `1 − cos θ` of the cutoff and the infinite viewer's unit `V`.
 
 use bytemuck::{Pod, Zeroable};
@@ -11,7 +12,9 @@ use glam::{DMat4, DVec3};
 
 use crate::output::Encoding;
 use crate::scene::{MAX_LIGHTS, Scene};
-use crate::shading::{LightKind, Material, Model, Rgb, Term, safe_normalize, spot_cone};
+use crate::shading::{
+    LightKind, Material, Model, Rgb, SpecularNormalisation, Term, safe_normalize, specular_factor, spot_cone,
+};
 
 // The codes below are the WGSL constants of the same names in `shaders/lighting.wgsl`
 // (`tests/gpu/shader_constants.rs` reads them there with naga and compares).
@@ -189,6 +192,20 @@ impl LightUniform {
     }
 }
 
+/// The scene's material as the lights' products take it: `ks` times the normalisation's
+/// [`specular_factor`] (in f64) where the scene asks for one, else the material as it is, so
+/// that a scene without `specular_normalisation` uploads the same bytes to the same pipeline.
+fn lit_material(scene: &Scene) -> Material {
+    match scene.specular_normalisation {
+        SpecularNormalisation::None => scene.material,
+        SpecularNormalisation::Energy => Material {
+            specular: scene.material.specular
+                * specular_factor(scene.model, scene.specular_normalisation, scene.material.shininess),
+            ..scene.material
+        },
+    }
+}
+
 impl LightsUniform {
     /// Packs the scene's enabled lights, grouped by kind (see [`LightsUniform::items`]);
     /// returns the block and the number packed. Lights past [`MAX_LIGHTS`] are not packed (the
@@ -196,9 +213,10 @@ impl LightsUniform {
     pub fn from_scene(scene: &Scene) -> (Self, u32) {
         let mut block = LightsUniform::zeroed();
         let mut n = 0;
+        let material = lit_material(scene);
         for kind in [KIND_DIRECTIONAL, KIND_POINT, KIND_SPOT] {
             for light in scene.lights.iter().filter(|l| l.enabled) {
-                let u = LightUniform::new(scene.model, &scene.material, light);
+                let u = LightUniform::new(scene.model, &material, light);
                 if u.kind == kind && n < MAX_LIGHTS {
                     block.items[n] = u;
                     n += 1;

@@ -7,7 +7,7 @@ mod format;
 mod pick;
 
 use crate::scene::Scene;
-use crate::shading::{Evaluation, LightKind, Model, evaluate};
+use crate::shading::{Evaluation, LightKind, Model, SpecularNormalisation, evaluate, specular_factor};
 
 pub use format::{DEFAULT_DIGITS, MAX_DIGITS, NumberFormat, fmt_deg, fmt_sig};
 pub use pick::{Pin, pick};
@@ -113,10 +113,14 @@ pub fn readout(scene: &Scene, pin: &Pin, format: NumberFormat) -> Readout {
         push(format!("/unclamped/{k}"), format!("I {ch} unclamped"), pt.unclamped[k]);
         push(format!("/color/{k}"), format!("I {ch} shown"), pt.color[k]);
     }
-    let symbolic = if gl {
-        "I = ke + ka·Ia + Σ att·spot·( ka·La + kd·Ld·(N·L) + ks·Ls·(N·H)^s )".to_string()
-    } else {
-        "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )".to_string()
+    let normalised = scene.specular_normalisation == SpecularNormalisation::Energy;
+    let symbolic = match (gl, normalised) {
+        (true, false) => "I = ke + ka·Ia + Σ att·spot·( ka·La + kd·Ld·(N·L) + ks·Ls·(N·H)^s )".to_string(),
+        (true, true) => "I = ke + ka·Ia + Σ att·spot·( ka·La + kd·Ld·(N·L) + ks·Ls·n(s)·(N·H)^s ),  \
+                         n(s) = π / ∫(N·H)^s cos θo dω at normal incidence"
+            .to_string(),
+        (false, false) => "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )".to_string(),
+        (false, true) => "I = ke + ka·Ia + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(ns+2)/2·(V·R)^ns )".to_string(),
     };
     let equations = [0, 1, 2].map(|c| equation(scene, &e, c, format));
     Readout {
@@ -139,6 +143,14 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize, format: NumberFormat) -> St
         f(m.ambient[c]),
         f(scene.ambient[c])
     );
+    // The normalisation's factor, written between ks·Il and the power where the scene has one.
+    let factor = match scene.specular_normalisation {
+        SpecularNormalisation::None => String::new(),
+        SpecularNormalisation::Energy => format!(
+            "{}·",
+            f(specular_factor(scene.model, scene.specular_normalisation, m.shininess))
+        ),
+    };
     for t in &e.lights {
         let Some(light) = scene.lights.get(t.index) else {
             continue;
@@ -152,7 +164,7 @@ fn equation(scene: &Scene, e: &Evaluation, c: usize, format: NumberFormat) -> St
         };
         let specular = if spec_on {
             format!(
-                "{}·{}·({}^{} = {})",
+                "{}·{}·{factor}({}^{} = {})",
                 f(m.specular[c]),
                 f(light.specular[c]),
                 f(t.spec_cos),
@@ -222,4 +234,46 @@ pub fn equations_shown(r: &Readout) -> Vec<(String, String)> {
     (0..3)
         .map(|c| (format!("I_{} = ", CHANNELS[c]), bodies[c].clone()))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::*;
+    use crate::shading::{Light, Rgb};
+
+    /// Head-on (N = L = V = z, one directional light): V·R = 1, so the specular part is
+    /// ks·Il·factor·(1^ns = 1): with ns = 10 and ks = 0.5 the textbook factor is (10+2)/2 = 6
+    /// and the equation reads `0.5·1·6·(1^10 = 1)` and sums to 0.8·1 + 3 = 3.8; the plain scene
+    /// has no factor written and sums to 0.8 + 0.5 = 1.3.
+    #[test]
+    fn the_equation_shows_the_normalisation_factor() {
+        let mut scene = Scene {
+            ambient: Rgb::ZERO,
+            lights: vec![Light::white(LightKind::Directional {
+                direction: DVec3::NEG_Z,
+            })],
+            ..Scene::default()
+        };
+        scene.camera.eye = DVec3::new(0.0, 0.0, 5.0);
+        scene.camera.target = DVec3::ZERO;
+        scene.camera.local_viewer = false;
+        scene.material.specular = Rgb::splat(0.5);
+        scene.material.shininess = 10.0;
+        let pin = Pin {
+            pixel: [0, 0],
+            position: DVec3::new(0.0, 0.0, 1.0),
+            normal: DVec3::Z,
+            front: true,
+        };
+        let plain = readout(&scene, &pin, NumberFormat::default());
+        assert!(plain.equations[0].contains("0.5·1·(1^10 = 1)"), "{}", plain.equations[0]);
+        assert!(plain.equations[0].ends_with("= 1.3"), "{}", plain.equations[0]);
+        scene.specular_normalisation = SpecularNormalisation::Energy;
+        let norm = readout(&scene, &pin, NumberFormat::default());
+        assert!(norm.equations[0].contains("0.5·1·6·(1^10 = 1)"), "{}", norm.equations[0]);
+        assert!(norm.equations[0].ends_with("= 3.8"), "{}", norm.equations[0]);
+        assert!(norm.symbolic.contains("(ns+2)/2"), "{}", norm.symbolic);
+    }
 }

@@ -23,7 +23,7 @@ pub use error::{Problem, SceneError};
 pub use load::{load, load_in, parse, parse_in};
 pub use write::{save_atomic, to_toml};
 
-use crate::shading::{Light, LightKind, LightSpace, Lighting, Material, Model, Rgb, Viewer};
+use crate::shading::{Light, LightKind, LightSpace, Lighting, Material, Model, Rgb, SpecularNormalisation, Viewer};
 
 /// Per-pixel (Phong shading: the normal is interpolated and renormalised, the model is
 /// evaluated at each pixel), per-vertex (Gouraud: evaluated at the vertices, clamped, and
@@ -127,6 +127,10 @@ impl Default for Object {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Scene {
     pub model: Model,
+    /// Whether the specular term is normalised (`specular_normalisation`, default `"none"`:
+    /// the lecture's term as it stands); see [`crate::shading::specular_factor`].
+    #[serde(default)]
+    pub specular_normalisation: SpecularNormalisation,
     pub shading: Shading,
     /// Back faces lit with the reversed normal (OpenGL's `GL_LIGHT_MODEL_TWO_SIDE`).
     pub two_sided: bool,
@@ -176,6 +180,7 @@ impl Default for Scene {
     fn default() -> Self {
         Self {
             model: Model::Textbook,
+            specular_normalisation: SpecularNormalisation::None,
             shading: Shading::Pixel,
             two_sided: false,
             background: Rgb::ZERO,
@@ -240,6 +245,7 @@ impl Scene {
     pub fn lighting(&self) -> Lighting<'_> {
         Lighting {
             model: self.model,
+            specular_normalisation: self.specular_normalisation,
             ambient: self.ambient,
             two_sided: self.two_sided,
             lights: &self.lights,

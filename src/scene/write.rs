@@ -47,6 +47,11 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
     let mut o = String::new();
     let _ = writeln!(o, "# lightlab scene (format: docs/scene-files.md)");
     let _ = writeln!(o, "model = {}", quote(scene.model.name()));
+    let _ = writeln!(
+        o,
+        "specular_normalisation = {}",
+        quote(scene.specular_normalisation.name())
+    );
     let _ = writeln!(o, "shading = {}", quote(scene.shading.name()));
     let _ = writeln!(o, "two_sided = {}", scene.two_sided);
     let _ = writeln!(o, "background = {}", v3(scene.background));

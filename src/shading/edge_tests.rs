@@ -8,6 +8,7 @@ use super::*;
 fn eval_at(model: Model, lights: &[Light], m: &Material, p: DVec3, n: DVec3, viewer: Viewer) -> Evaluation {
     let lighting = Lighting {
         model,
+        specular_normalisation: Default::default(),
         ambient: Rgb::ZERO,
         two_sided: false,
         lights,

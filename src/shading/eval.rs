@@ -6,31 +6,9 @@ use serde::{Deserialize, Serialize};
 use super::maths::{
     HALF_VECTOR_MIN, angular_attenuation, lobe_of_versine, radial_attenuation, safe_normalize, versine, versine_deg,
 };
+use super::model::Model;
+use super::normalisation::{SpecularNormalisation, specular_factor};
 use super::{Light, LightKind, Material, Rgb};
-
-/// Which illumination model to evaluate.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Model {
-    /// The lecture's model (Hearn & Baker): `I = ke + ka·Ia + Σ f_rad·f_ang·(kd·Il·(N·L) +
-    /// ks·Il·(V·R)^ns)` with the Phong reflection vector `R = 2(N·L)N − L`.
-    #[default]
-    Textbook,
-    /// OpenGL 1.x fixed-function lighting: `ke + ka·Ia + Σ att·spot·(Ka·La + (N·L)·Kd·Ld +
-    /// f·(N·H)^s·Ks·Ls)`, Blinn half vector `H = normalize(L + V)`, per-light ambient.
-    #[serde(rename = "opengl")]
-    OpenGl,
-}
-
-impl Model {
-    /// The scene-file spelling: `"textbook"` or `"opengl"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Textbook => "textbook",
-            Model::OpenGl => "opengl",
-        }
-    }
-}
 
 /// Which side of a surface is seen. Renderers take it from the triangle's winding on screen
 /// (counter-clockwise = front), as OpenGL does; [`crate`]'s `eval` CLI takes it from the sign
@@ -45,6 +23,9 @@ pub enum Facing {
 #[derive(Clone, Copy, Debug)]
 pub struct Lighting<'a> {
     pub model: Model,
+    /// Whether the specular term is scaled by [`super::specular_factor`] (scene key
+    /// `specular_normalisation`).
+    pub specular_normalisation: SpecularNormalisation,
     /// Scene ambient intensity `Ia` (OpenGL's `GL_LIGHT_MODEL_AMBIENT`), linear RGB.
     pub ambient: Rgb,
     /// Two-sided lighting: back faces are lit with the reversed normal `−N`.
@@ -208,6 +189,7 @@ pub fn evaluate_with_view(
     }
 
     let emission = material.emission;
+    let ks = material.specular * specular_factor(lighting.model, lighting.specular_normalisation, material.shininess);
     let mut ambient = material.ambient * lighting.ambient;
     let mut diffuse = Rgb::ZERO;
     let mut specular = Rgb::ZERO;
@@ -263,7 +245,7 @@ pub fn evaluate_with_view(
                         cos_power(v, t.r_or_h, material.shininess)
                     };
                     if p > 0.0 {
-                        t.specular = scale * p * material.specular * light.specular;
+                        t.specular = scale * p * ks * light.specular;
                     }
                 }
             }
@@ -288,7 +270,7 @@ pub fn evaluate_with_view(
                             cos_power(n, t.r_or_h, material.shininess)
                         };
                         if p > 0.0 {
-                            t.specular = scale * p * material.specular * light.specular;
+                            t.specular = scale * p * ks * light.specular;
                         }
                     }
                 }

@@ -40,6 +40,7 @@ fn eye_z(local: bool) -> Viewer {
 fn eval1(model: Model, ia: f64, lights: &[Light], m: &Material, p: SurfacePoint, v: Viewer) -> Evaluation {
     let lighting = Lighting {
         model,
+        specular_normalisation: Default::default(),
         ambient: Rgb::splat(ia),
         two_sided: false,
         lights,
@@ -375,6 +376,7 @@ fn two_sided_flips_the_normal_of_back_faces() {
     for (two_sided, expect) in [(false, 0.0), (true, 0.5)] {
         let lighting = Lighting {
             model: Model::OpenGl,
+            specular_normalisation: Default::default(),
             ambient: Rgb::ZERO,
             two_sided,
             lights: &lights,

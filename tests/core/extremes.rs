@@ -10,6 +10,7 @@ use lightlab::shading::*;
 fn head_on(model: Model, material: Material, lights: &[Light], p: DVec3, n: DVec3) -> Evaluation {
     let lighting = Lighting {
         model,
+        specular_normalisation: Default::default(),
         ambient: Rgb::splat(0.1),
         two_sided: false,
         lights,

@@ -5,6 +5,7 @@ mod cpu_render;
 mod doc_links;
 mod exercises;
 mod extremes;
+mod falloff;
 mod flat_shading;
 mod fuzz_inputs;
 mod layers;

@@ -131,6 +131,7 @@ fn view_dir(c: &Case) -> DVec3 {
 fn run(c: &Case) -> Evaluation {
     let lighting = Lighting {
         model: c.model,
+        specular_normalisation: Default::default(),
         ambient: c.ia,
         two_sided: c.two_sided,
         lights: &c.lights,

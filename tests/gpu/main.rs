@@ -6,6 +6,7 @@ mod culling;
 mod degenerate;
 mod extremes;
 mod msaa;
+mod normalised;
 mod random_scenes;
 mod shader_constants;
 mod shader_functions;

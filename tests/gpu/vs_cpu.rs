@@ -887,3 +887,44 @@ fn eye_fixed_lights_match() {
         }
     }
 }
+
+/// Normalised specular (`specular_normalisation = "energy"`, the factor taken into the lights'
+/// `ks·Ls` in f64 before the cast) keeps the bound of every other scene, in both models and
+/// every shading mode; the normalised image is not the plain one.
+#[test]
+fn normalised_specular_matches() {
+    let mut gpu = gpu();
+    for (model, ks) in [(Model::Textbook, 0.04), (Model::OpenGl, 0.15)] {
+        for shading in Shading::ALL {
+            let mut s = Scene {
+                model,
+                shading,
+                specular_normalisation: lightlab::shading::SpecularNormalisation::Energy,
+                ..Scene::default()
+            };
+            s.material.specular = Rgb::splat(ks);
+            s.material.shininess = 30.0;
+            s.lights.push(Light::white(LightKind::Directional {
+                direction: DVec3::new(-0.3, -0.2, -1.0),
+            }));
+            let mesh = mesh::build(&s.object).unwrap();
+            let label = format!("normalised / {} / {}", model.name(), shading.name());
+            run_case(&mut gpu, &label, &s, &mesh, Term::Full, Encoding::Linear, true).check(&label);
+            run_case(&mut gpu, &label, &s, &mesh, Term::Specular, Encoding::Linear, false).check(&label);
+            let plain = Scene {
+                specular_normalisation: Default::default(),
+                ..s.clone()
+            };
+            let opts = RenderOptions {
+                width: 64,
+                height: 64,
+                term: Term::Specular,
+            };
+            assert_ne!(
+                cpu::render(&s, &mesh, &opts).color,
+                cpu::render(&plain, &mesh, &opts).color,
+                "{label}"
+            );
+        }
+    }
+}

@@ -1,5 +1,5 @@
 //! Compare: one image split in two halves with different settings (textbook vs OpenGL,
-//! per-pixel vs per-vertex, the current material vs a preset, the current scene vs a saved
+//! per-pixel vs per-vertex, the specular term as it stands vs normalised, the current material vs a preset, the current scene vs a saved
 //! snapshot), and the FLIP difference heat map with [`crate::compare::compare`]'s figures.
 //! The split is drawn across the screen view itself, on its own pixel grid (see
 //! [`super::split`]); the dock holds the settings and the figures.
@@ -13,7 +13,7 @@ use crate::cpu::{RenderOptions, render};
 use crate::mesh::Mesh;
 use crate::output::Encoding;
 use crate::scene::{Scene, Shading, presets};
-use crate::shading::{Model, Term};
+use crate::shading::{Model, SpecularNormalisation, Term};
 
 /// What the two halves differ in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -27,13 +27,16 @@ pub enum CompareMode {
     Material,
     /// The current scene on the left, the saved snapshot on the right.
     Snapshot,
+    /// The specular term as it stands on the left, normalised on the right.
+    Normalisation,
 }
 
 impl CompareMode {
     /// Every mode in display order.
-    pub const ALL: [CompareMode; 4] = [
+    pub const ALL: [CompareMode; 5] = [
         CompareMode::Model,
         CompareMode::Shading,
+        CompareMode::Normalisation,
         CompareMode::Material,
         CompareMode::Snapshot,
     ];
@@ -45,6 +48,7 @@ impl CompareMode {
             CompareMode::Shading => "per-pixel | per-vertex",
             CompareMode::Material => "material | preset",
             CompareMode::Snapshot => "current | snapshot",
+            CompareMode::Normalisation => "specular | normalised",
         }
     }
 }
@@ -91,6 +95,11 @@ pub fn sides(scene: &Scene, state: &CompareState) -> ((String, Scene), (String, 
             a.shading = Shading::Pixel;
             b.shading = Shading::Vertex;
             (("per-pixel".into(), a), ("per-vertex".into(), b))
+        }
+        CompareMode::Normalisation => {
+            a.specular_normalisation = SpecularNormalisation::None;
+            b.specular_normalisation = SpecularNormalisation::Energy;
+            (("specular as it stands".into(), a), ("normalised specular".into(), b))
         }
         CompareMode::Material => {
             let name = match presets::find(&state.preset) {

@@ -1,6 +1,6 @@
 //! Teaching instruments: a pixel inspector that writes the lecture's equation with the
-//! numbers put in, live plots of the attenuation functions and the specular lobe, the
-//! term-by-term views, an over-range view and a split-screen comparison.
+//! numbers put in, live plots of the attenuation functions and the specular lobe, the share
+//! of a beam each term sends back (energy), the term-by-term views, an over-range view and a split-screen comparison.
 //!
 //! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
 //! serde state of its own ([`InstrumentsState`]); nothing here knows the explorer. The
@@ -18,6 +18,7 @@
 //! nothing repaints, while the scene and the view's size stay the same.
 
 pub mod compare;
+pub mod energy;
 pub mod grid;
 pub mod inspector;
 pub mod over_range;
@@ -53,13 +54,16 @@ pub enum InstrumentTab {
     OverRange,
     /// Two settings side by side, with a difference image.
     Compare,
+    /// The share of a beam each term sends back, against θi and against ns.
+    Energy,
 }
 
 impl InstrumentTab {
     /// Every tab, in display order.
-    pub const ALL: [InstrumentTab; 5] = [
+    pub const ALL: [InstrumentTab; 6] = [
         InstrumentTab::Inspector,
         InstrumentTab::Plots,
+        InstrumentTab::Energy,
         InstrumentTab::Terms,
         InstrumentTab::OverRange,
         InstrumentTab::Compare,
@@ -73,6 +77,7 @@ impl InstrumentTab {
             InstrumentTab::Terms => "Terms",
             InstrumentTab::OverRange => "Over-range",
             InstrumentTab::Compare => "Compare",
+            InstrumentTab::Energy => "Energy",
         }
     }
 }
@@ -132,6 +137,8 @@ pub struct InstrumentsState {
     pub over_range: over_range::OverRangeState,
     /// The comparison's settings (and saved snapshot).
     pub compare: compare::CompareState,
+    /// The energy instrument's settings.
+    pub energy: energy::EnergyState,
 }
 
 impl InstrumentsState {
@@ -171,6 +178,7 @@ pub struct Instruments {
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
+    energy_cache: energy::EnergyCache,
 }
 
 /// What the instruments look at.
@@ -292,7 +300,10 @@ impl Instruments {
                 ui.checkbox(&mut self.state.in_presentation, "in F5")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
-            if matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots)
+            if matches!(
+                self.state.tab,
+                InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
+            )
                 && ui
                     .button("Export PNG")
                     .on_hover_text("Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG")
@@ -351,6 +362,19 @@ impl Instruments {
                 over_range::show(ui, &mut self.state.over_range, s, size, format)
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
+            InstrumentTab::Energy => {
+                let parts = energy::show(
+                    ui,
+                    inputs.scene,
+                    &self.state.inspector,
+                    &mut self.state.energy,
+                    &mut self.energy_cache,
+                    format,
+                );
+                let clip = ui.clip_rect();
+                self.shot_parts
+                    .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
+            }
         }
     }
 
@@ -497,7 +521,12 @@ impl Instruments {
                     None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
                 });
                 self.state.inspector.pin = pin;
-                if pin.is_some() && !matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots) {
+                if pin.is_some()
+                    && !matches!(
+                        self.state.tab,
+                        InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
+                    )
+                {
                     self.state.tab = InstrumentTab::Inspector;
                 }
             }

@@ -1,4 +1,4 @@
-//! The light-model tab: textbook or OpenGL, per-pixel, per-vertex or flat, Ia, local viewer,
+//! The light-model tab: textbook or OpenGL, the specular term as it stands or normalised, per-pixel, per-vertex or flat, Ia, local viewer,
 //! two-sided lighting, and what the screen view shows (term, encoding, background, the
 //! wireframe and normals overlays).
 
@@ -8,7 +8,7 @@ use super::{heading, note, rgb_row};
 use crate::app::mesh_overlay::MeshOverlay;
 use crate::output::Encoding;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Model, Term};
+use crate::shading::{Model, SpecularNormalisation, Term};
 
 /// How the screen view draws, as the tab edits it.
 pub struct Display<'a> {
@@ -37,6 +37,17 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts:
         if m != scene.model {
             scene.set_model(m);
         }
+    });
+    ui.horizontal(|ui| {
+        ui.label("Specular");
+        let n = &mut scene.specular_normalisation;
+        ui.selectable_value(n, SpecularNormalisation::None, "as it stands")
+            .on_hover_text("The model's specular term ks·Il·cos^ns as the lecture and OpenGL write it");
+        ui.selectable_value(n, SpecularNormalisation::Energy, "normalised")
+            .on_hover_text(
+                "Times the factor that makes it send back π·ks at normal incidence, as Lambert sends back π·kd: \
+                 (ns+2)/2 for Phong (docs/energy.md)",
+            );
     });
     ui.horizontal(|ui| {
         ui.selectable_value(&mut scene.shading, Shading::Pixel, "Per-pixel")
