@@ -245,8 +245,8 @@ mod tests {
 
     /// Head-on (N = L = V = z, one directional light): V·R = 1, so the specular part is
     /// ks·Il·factor·(1^ns = 1): with ns = 10 and ks = 0.5 the textbook factor is (10+2)/2 = 6
-    /// and the equation reads `0.5·1·6·(1^10 = 1)` and sums to 0.8·1 + 3 = 3.8; the plain scene
-    /// has no factor written and sums to 0.8 + 0.5 = 1.3.
+    /// and the equation reads `0.500·1.00·6.00·(1.00^10 = 1.00)` (three digits) and sums to
+    /// 0.8·1 + 3 = 3.8; the plain scene has no factor written and sums to 0.8 + 0.5 = 1.3.
     #[test]
     fn the_equation_shows_the_normalisation_factor() {
         let mut scene = Scene {
@@ -268,12 +268,12 @@ mod tests {
             front: true,
         };
         let plain = readout(&scene, &pin, NumberFormat::default());
-        assert!(plain.equations[0].contains("0.5·1·(1^10 = 1)"), "{}", plain.equations[0]);
-        assert!(plain.equations[0].ends_with("= 1.3"), "{}", plain.equations[0]);
+        assert!(plain.equations[0].contains("+ 0.500·1.00·(1.00^10 = 1.00))"), "{}", plain.equations[0]);
+        assert!(plain.equations[0].contains("= 1.30  → shown as 1.00"), "{}", plain.equations[0]);
         scene.specular_normalisation = SpecularNormalisation::Energy;
         let norm = readout(&scene, &pin, NumberFormat::default());
-        assert!(norm.equations[0].contains("0.5·1·6·(1^10 = 1)"), "{}", norm.equations[0]);
-        assert!(norm.equations[0].ends_with("= 3.8"), "{}", norm.equations[0]);
+        assert!(norm.equations[0].contains("+ 0.500·1.00·6.00·(1.00^10 = 1.00))"), "{}", norm.equations[0]);
+        assert!(norm.equations[0].contains("= 3.80  → shown as 1.00"), "{}", norm.equations[0]);
         assert!(norm.symbolic.contains("(ns+2)/2"), "{}", norm.symbolic);
     }
 }

@@ -12,7 +12,7 @@ use super::diagnostics::Diagnostics;
 use super::ranges::{self, COLOR_MAX, COORD_MAX};
 use super::{Camera, MAX_LIGHTS, Object, Problem, Scene, SceneError, Shading, Shape, presets};
 use crate::files::{self, ReadProblem, Root};
-use crate::shading::{Attenuation, Light, LightKind, LightSpace, Material, Model, Rgb};
+use crate::shading::{Attenuation, Light, LightKind, LightSpace, Material, Model, Rgb, SpecularNormalisation};
 
 /// Largest scene file read, bytes (a scene is a few hundred bytes; this only stops mistakes).
 pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
@@ -21,6 +21,7 @@ pub const MAX_FILE_BYTES: u64 = 4 * 1024 * 1024;
 #[serde(deny_unknown_fields)]
 struct RawScene {
     model: Option<Spanned<String>>,
+    specular_normalisation: Option<Spanned<String>>,
     shading: Option<Spanned<String>>,
     two_sided: Option<Spanned<bool>>,
     background: Option<Spanned<[f64; 3]>>,
@@ -250,6 +251,12 @@ impl Diagnostics<'_> {
         if let Some(m) = &raw.model {
             scene.model = self
                 .choice(m, "model", &[("textbook", Model::Textbook), ("opengl", Model::OpenGl)])
+                .unwrap_or_default();
+        }
+        if let Some(n) = &raw.specular_normalisation {
+            let allowed = SpecularNormalisation::ALL.map(|n| (n.name(), n));
+            scene.specular_normalisation = self
+                .choice(n, "specular_normalisation", &allowed)
                 .unwrap_or_default();
         }
         let model = scene.model;

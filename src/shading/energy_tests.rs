@@ -61,11 +61,11 @@ fn phong_with_ns_zero_is_the_overlap_of_two_hemispheres() {
     // ns = 0: the lobe is 1 wherever V·R > 0, so ∫ cos θo over the hemispheres about N and R
     // (at θi apart) = π(1 + cos θi)/2 (half the disc plus half the ellipse the R-hemisphere's
     // rim projects to); over cos θi: θi = 60° → π·1.5/2/0.5 = 1.5π = 4.712388…,
-    // θi = 30° → π(1 + 0.866025)/2/0.866025 = 3.384694…
+    // θi = 30° → π(1 + 0.866025)/2/0.866025 = 3.384596…
     within(phong_albedo(0.0, deg(60.0)), 1.5 * PI, 0.0, deg(60.0));
     let c = deg(30.0).cos();
     within(phong_albedo(0.0, deg(30.0)), PI * (1.0 + c) / 2.0 / c, 0.0, deg(30.0));
-    assert!((PI * (1.0 + c) / 2.0 / c - 3.384_694_3).abs() < 1e-6);
+    assert!((PI * (1.0 + c) / 2.0 / c - 3.384_595_7).abs() < 1e-6);
 }
 
 #[test]
@@ -224,11 +224,12 @@ fn the_normalised_term_is_the_plain_one_times_the_factor() {
 #[test]
 fn phong_grows_without_bound_towards_grazing_and_blinn_with_it() {
     // Near 90° the lobe about R (close to the horizon) keeps about half its cos θo-weighted
-    // integral while the beam's footprint cos θi goes to 0: both exceed their normal values
-    // many times over at 89°, and neither sends anything back from 90° on.
+    // integral while the beam's footprint cos θi goes to 0: at 89° (1/cos θi = 57) both send
+    // back more than 5 times their normal-incidence share (Phong, ns = 10: 3.96 against
+    // π/6 = 0.52), and neither sends anything back from 90° on.
     for model in [Model::Textbook, Model::OpenGl] {
         let grazing = lobe_albedo(model, 10.0, deg(89.0)).value;
-        assert!(grazing > 10.0 * lobe_albedo(model, 10.0, 0.0).value, "{model:?}: {grazing}");
+        assert!(grazing > 5.0 * lobe_albedo(model, 10.0, 0.0).value, "{model:?}: {grazing}");
         assert_eq!(lobe_albedo(model, 10.0, FRAC_PI_2).value, 0.0);
     }
 }

@@ -1,7 +1,7 @@
 //! Evaluation of one surface point: the colour and every term of the model.
 
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::maths::{
     HALF_VECTOR_MIN, angular_attenuation, lobe_of_versine, radial_attenuation, safe_normalize, versine, versine_deg,

@@ -693,3 +693,74 @@ fn one_light_term_view_applies_to_the_screen_view() {
     h.run();
     assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, closed);
 }
+
+// ---- The energy instrument ----------------------------------------------------------------
+
+/// Its curves are the shading core's directional albedo at every sample (the mean of R, G, B),
+/// against θi from 0 to 85° and against ns from 0.
+#[test]
+fn energy_curves_are_the_core_albedo() {
+    use instruments::energy;
+    use lightlab::shading::{SpecularNormalisation, directional_albedo};
+    let s = scene("lecture-point-light");
+    let mean = |v: lightlab::shading::Rgb| (v.x + v.y + v.z) / 3.0;
+    for model in [Model::Textbook, Model::OpenGl] {
+        for norm in SpecularNormalisation::ALL {
+            let [d, sp, t] = energy::theta_curves(model, norm, &s.material, energy::SAMPLES);
+            assert_eq!(d.len(), energy::SAMPLES);
+            assert_eq!(d[d.len() - 1][0], energy::THETA_MAX_DEG);
+            for i in 0..d.len() {
+                let a = directional_albedo(model, norm, &s.material, d[i][0].to_radians());
+                assert_eq!([d[i][1], sp[i][1], t[i][1]], [mean(a.diffuse), mean(a.specular), mean(a.total())]);
+            }
+            let c = energy::ns_curve(model, norm, &s.material, 30.0, 250.0, 51);
+            assert_eq!((c[0][0], c[50][0]), (0.0, 250.0));
+            for [ns, y] in c {
+                let m = lightlab::shading::Material { shininess: ns, ..s.material };
+                assert_eq!(y, mean(directional_albedo(model, norm, &m, 30f64.to_radians()).specular));
+            }
+        }
+    }
+}
+
+/// The Energy tab opens with both plots, the current θi (the pinned point's) and the
+/// material's ns named under them, and the share at that θi written out.
+#[test]
+fn the_energy_tab_shows_both_plots() {
+    let b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(760.0, 760.0))
+        .build_ui_state(
+            |ui, b: &mut Bench| {
+                let inputs = Inputs {
+                    scene: &b.scene,
+                    mesh: Some(&b.mesh),
+                    encoding: Encoding::Linear,
+                };
+                b.inst.ui(ui, inputs, &mut b.term, false);
+            },
+            b,
+        );
+    h.run();
+    for label in [
+        "Share of a collimated beam sent back against θi",
+        "The specular term's share against ns",
+        "material ns = ",
+        "ns = 200",
+    ] {
+        assert!(
+            h.query_by_label_contains(label).is_some(),
+            "the Energy tab does not show {label:?}"
+        );
+    }
+    assert!(h.query_by_label_contains("of what arrives").is_some());
+}
+
+#[test]
+fn snapshot_energy() {
+    snapshot(
+        "energy",
+        bench(scene("lecture-point-light"), InstrumentTab::Energy),
+        egui::vec2(760.0, 820.0),
+    );
+}
