@@ -11,6 +11,7 @@ mod fuzz_inputs;
 mod layers;
 mod lessons;
 mod light_space;
+mod normalisation_key;
 mod properties;
 mod set_model;
 mod source_graph;

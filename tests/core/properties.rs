@@ -305,9 +305,10 @@ proptest! {
     }
 
     #[test]
-    fn scene_files_round_trip(c in case(), shading in 0..3usize, bg in rgb(1.0)) {
+    fn scene_files_round_trip(c in case(), shading in 0..3usize, bg in rgb(1.0), energy in any::<bool>()) {
         let mut s = Scene {
             model: c.model,
+            specular_normalisation: if energy { SpecularNormalisation::Energy } else { SpecularNormalisation::None },
             shading: scene::Shading::ALL[shading],
             two_sided: c.two_sided,
             background: bg,
