@@ -214,6 +214,14 @@ impl App {
         self.world
             .light_handle(&self.state.world_camera, &self.state.scene, i, part)
     }
+
+    /// Where light `i`'s attenuation sphere is grabbed in the world view (the last layout), at
+    /// the level the Plots tab sets; `None` where it has none.
+    pub fn world_falloff_handle(&self, i: usize) -> Option<egui::Pos2> {
+        let level = self.instruments.state.falloff.level;
+        self.world
+            .falloff_handle(&self.state.world_camera, &self.state.scene, i, level)
+    }
 }
 
 impl eframe::App for App {

@@ -67,6 +67,11 @@ impl Projector {
         }
     }
 
+    /// The view's unit right vector, world space.
+    pub fn right(&self) -> DVec3 {
+        self.right
+    }
+
     /// Screen position and view depth of `p`, `None` behind the camera.
     pub fn project(&self, p: DVec3) -> Option<(Pos2, f64)> {
         let c: DVec4 = self.view_projection * p.extend(1.0);

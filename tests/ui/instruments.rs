@@ -727,6 +727,7 @@ fn energy_curves_are_the_core_albedo() {
 /// material's ns named under them, and the share at that θi written out.
 #[test]
 fn the_energy_tab_shows_both_plots() {
+    use egui_kittest::kittest::Queryable;
     let b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
     let mut h = Harness::builder()
         .with_size(egui::vec2(760.0, 760.0))

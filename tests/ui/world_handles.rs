@@ -128,3 +128,48 @@ fn shift_drags_the_light_in_depth() {
         .expect("light on screen");
     assert!(now.distance(at) < 12.0, "{at:?} → {now:?}");
 }
+
+/// With the attenuation spheres on (Plots tab), a point light's sphere is where f_rad = ½
+/// (a = [1, 0.5, 0]: d = 2); dragging its outline outwards solves for a1 only (the sphere grows,
+/// so a1 falls), a0 and a2 kept bit for bit, and the new sphere is where f_rad = ½ again.
+/// Without the spheres there is nothing to grab there.
+#[test]
+fn dragging_the_attenuation_sphere_solves_for_a1_and_keeps_the_others() {
+    use lightlab::shading::{falloff_radius, radial_attenuation};
+    let mut h = harness();
+    h.state_mut().state.scene.lights = vec![Light::white(LightKind::Point {
+        position: DVec3::new(-1.0, 1.0, 1.0),
+        attenuation: Attenuation([1.0, 0.5, 0.0]),
+    })];
+    h.run();
+    assert!(h.state().world_falloff_handle(0).is_some(), "the handle's place is known");
+    let a = |h: &Harness<'_, App>| match h.state().state.scene.lights[0].kind {
+        LightKind::Point { attenuation, .. } => attenuation.0,
+        _ => panic!("still a point light"),
+    };
+    let pull = |h: &mut Harness<'_, App>| {
+        let at = h.state().world_falloff_handle(0).expect("handle");
+        h.hover_at(at);
+        h.step();
+        h.drag_at(at);
+        h.step();
+        for k in 1..=5 {
+            h.hover_at(at + egui::vec2(8.0 * k as f32, 0.0));
+            h.step();
+        }
+        h.drop_at(at + egui::vec2(40.0, 0.0));
+        h.run();
+    };
+    // Off: the drag orbits the outside camera and leaves the light alone.
+    pull(&mut h);
+    assert_eq!(a(&h), [1.0, 0.5, 0.0]);
+    h.state_mut().instruments.state.falloff.show = true;
+    h.run();
+    assert_eq!(falloff_radius(a(&h), 0.5), Some(2.0));
+    pull(&mut h);
+    let b = a(&h);
+    assert_eq!((b[0].to_bits(), b[2].to_bits()), (1f64.to_bits(), 0f64.to_bits()), "{b:?}");
+    assert!(b[1] < 0.5 && b[1] > 0.0, "a1 solved for a larger sphere: {b:?}");
+    let r = falloff_radius(b, 0.5).expect("a sphere");
+    assert!(r > 2.0 && (radial_attenuation(b, r) / 0.5 - 1.0).abs() < 1e-12, "{b:?}: r = {r}");
+}

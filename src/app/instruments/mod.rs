@@ -139,6 +139,8 @@ pub struct InstrumentsState {
     pub compare: compare::CompareState,
     /// The energy instrument's settings.
     pub energy: energy::EnergyState,
+    /// The world view's attenuation spheres (set in the Plots tab).
+    pub falloff: plots::FalloffGizmo,
 }
 
 impl InstrumentsState {
@@ -152,6 +154,9 @@ impl InstrumentsState {
             self.inspector.pin = None;
         }
         self.extra_digits = self.extra_digits.min(MAX_DIGITS - DEFAULT_DIGITS);
+        if !plots::FALLOFF_LEVELS.contains(&self.falloff.level) {
+            self.falloff.level = crate::shading::FALLOFF_LEVEL_DEFAULT;
+        }
         if !(0.0..=1.0).contains(&self.compare.split) {
             self.compare.split = 0.5;
         }
@@ -344,7 +349,7 @@ impl Instruments {
                 self.shot_parts.push(("inspector".into(), r.intersect(ui.clip_rect())));
             }
             InstrumentTab::Plots => {
-                let parts = plots::show(ui, inputs.scene, &self.state.inspector, format);
+                let parts = plots::show(ui, inputs.scene, &self.state.inspector, &mut self.state.falloff, format);
                 let clip = ui.clip_rect();
                 self.shot_parts
                     .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));

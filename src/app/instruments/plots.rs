@@ -12,8 +12,10 @@ use super::{caption, light_color, note};
 use crate::readout::NumberFormat;
 use crate::scene::Scene;
 use crate::shading::{
-    Evaluation, LightKind, Model, evaluate, radial_attenuation, specular_lobe, spot_factor, versine_deg,
+    Evaluation, FALLOFF_LEVEL_DEFAULT, FalloffSolve, LightKind, Model, evaluate, falloff_radius, radial_attenuation,
+    specular_lobe, spot_factor, versine_deg,
 };
+use serde::{Deserialize, Serialize};
 
 /// The reference exponents' colours (sky blue, bluish green, reddish purple, light grey):
 /// apart from each other, from the material's curve (the accent) and from the lights.
@@ -42,6 +44,44 @@ fn legend_row(ui: &mut Ui, legend: &Legend) {
 
 /// Samples per curve.
 pub const SAMPLES: usize = 241;
+
+/// The world view's attenuation spheres (set under the f_rad plot): each positional light's
+/// sphere on which `f_rad` is `level`, and what dragging one solves for.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FalloffGizmo {
+    /// Draw the spheres in the world view.
+    pub show: bool,
+    /// The level of `f_rad` the sphere marks, 0.01 to 0.99 (½ by default).
+    pub level: f64,
+    /// The coefficient a drag of the sphere solves for; the other two are kept.
+    pub solve: FalloffSolve,
+}
+
+impl Default for FalloffGizmo {
+    fn default() -> Self {
+        Self {
+            show: false,
+            level: FALLOFF_LEVEL_DEFAULT,
+            solve: FalloffSolve::Linear,
+        }
+    }
+}
+
+/// The allowed levels of the attenuation sphere.
+pub const FALLOFF_LEVELS: std::ops::RangeInclusive<f64> = 0.01..=0.99;
+
+/// The attenuation sphere's controls: shown or not, its level, what a drag solves for.
+fn falloff_controls(ui: &mut Ui, gizmo: &mut FalloffGizmo) {
+    ui.horizontal_wrapped(|ui| {
+        ui.checkbox(&mut gizmo.show, "Sphere in the world view where f_rad =")
+            .on_hover_text("Each point light's and spotlight's sphere on which f_rad falls to this level; drag its outline to move it");
+        ui.add(egui::DragValue::new(&mut gizmo.level).range(FALLOFF_LEVELS).speed(0.005));
+        ui.label("· a drag solves for");
+        ui.selectable_value(&mut gizmo.solve, FalloffSolve::Linear, "a1");
+        ui.selectable_value(&mut gizmo.solve, FalloffSolve::Quadratic, "a2");
+    });
+}
 
 /// The reference exponents drawn beside the material's, as in the lecture's graph.
 pub const REFERENCE_NS: [f64; 4] = [1.0, 10.0, 50.0, 200.0];
@@ -118,7 +158,13 @@ fn plot(id: &str, x_label: &str, y_label: &str) -> Plot<'static> {
 
 /// Draws the three plots. Returns where each was drawn (with its caption and legend), named
 /// `plot-radial`, `plot-angular`, `plot-lobe`.
-pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: NumberFormat) -> Vec<(String, egui::Rect)> {
+pub fn show(
+    ui: &mut Ui,
+    scene: &Scene,
+    inspector: &InspectorState,
+    gizmo: &mut FalloffGizmo,
+    format: NumberFormat,
+) -> Vec<(String, egui::Rect)> {
     let scene = &*scene.in_world();
     let e = inspector
         .pin
@@ -131,7 +177,10 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: Numb
         );
     }
 
+    // The plots are drawn through `Fn` closures: the sphere's settings go in and out by a cell.
+    let gizmo_cell = std::cell::Cell::new(*gizmo);
     let radial = |ui: &mut Ui| {
+        let mut gizmo = gizmo_cell.get();
         let mut legend = Legend::new();
         // Radial attenuation.
         caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
@@ -166,6 +215,13 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: Numb
                                 .color(col)
                                 .width(2.5),
                         );
+                        if gizmo.show
+                            && let Some(r) = falloff_radius(a.0, gizmo.level)
+                        {
+                            let name = format!("light {i}: f_rad = {} at d = {}", format.num(gizmo.level), format.num(r));
+                            legend.push((name.clone(), col, true));
+                            pu.points(Points::new(name, vec![[r, gizmo.level]]).color(col).radius(4.0).filled(false));
+                        }
                         if let Some(t) = pinned(i)
                             && let Some(d) = t.distance
                         {
@@ -186,6 +242,10 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: Numb
         }
 
         legend_row(ui, &legend);
+        if !positional.is_empty() {
+            falloff_controls(ui, &mut gizmo);
+            gizmo_cell.set(gizmo);
+        }
     };
     let angular = |ui: &mut Ui| {
         let mut legend = Legend::new();
@@ -333,6 +393,7 @@ pub fn show(ui: &mut Ui, scene: &Scene, inspector: &InspectorState, format: Numb
         part(ui, "plot-angular", &angular);
         part(ui, "plot-lobe", &lobe_plot);
     }
+    *gizmo = gizmo_cell.get();
     ui.label(
         RichText::new("Curves are sampled from the shading core itself; nothing here is a separate formula.")
             .small()

@@ -5,7 +5,7 @@
 use glam::DVec3;
 
 use crate::app::world_camera::Projector;
-use crate::shading::{Light, LightKind};
+use crate::shading::{FalloffSolve, Light, LightKind, falloff_radius, solve_falloff};
 
 /// Distance from the origin at which a directional light's gizmo is drawn.
 pub const DIRECTIONAL_HANDLE: f64 = 3.0;
@@ -53,6 +53,9 @@ pub enum Part {
     Aim,
     /// A point on the rim of a spotlight's cone: a drag widens or narrows the cutoff.
     Cone,
+    /// The outline of a positional light's attenuation sphere (where `f_rad` is the chosen
+    /// level): a drag solves for `a1` or `a2` so that the level lies at the dragged distance.
+    Falloff,
 }
 
 /// The light being dragged and by which part.
@@ -132,6 +135,43 @@ pub fn drag(light: &mut Light, part: Part, proj: &Projector, d: egui::Vec2, dept
                 }
             }
         }
+        // The sphere's drag needs its level and what it solves for: see drag_falloff.
+        Part::Falloff => {}
+    }
+}
+
+/// A positional light's attenuation sphere at `level`: its centre and radius (world units),
+/// where [`crate::shading::radial_attenuation`] equals `level` ([`falloff_radius`]); `None` for
+/// a directional light and where `f_rad` never falls to `level`.
+pub fn falloff_sphere(light: &Light, level: f64) -> Option<(DVec3, f64)> {
+    let position = light.kind.position()?;
+    let a = light.kind.attenuation()?;
+    Some((position, falloff_radius(a.0, level)?))
+}
+
+/// Where the attenuation sphere is grabbed: on its outline, `right` (the view's unit right
+/// vector) of its centre.
+pub fn falloff_handle(light: &Light, level: f64, right: DVec3) -> Option<DVec3> {
+    let (c, r) = falloff_sphere(light, level)?;
+    Some(c + right * r)
+}
+
+/// A pointer move `d` (points) of the attenuation sphere's handle, seen through `proj`: the
+/// sphere's new radius is the distance from the light to the moved handle, and `solve`'s
+/// coefficient is solved for it ([`solve_falloff`], at most `max`), the other two kept. Nothing
+/// changes where no coefficient in range gives that radius.
+pub fn drag_falloff(light: &mut Light, level: f64, solve: FalloffSolve, proj: &Projector, d: egui::Vec2, max: f64) {
+    let Some(at) = falloff_handle(light, level, proj.right()) else {
+        return;
+    };
+    let Some(position) = light.kind.position() else {
+        return;
+    };
+    let r = (at + proj.unproject_delta(at, d) - position).length();
+    if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind
+        && let Some(a) = solve_falloff(attenuation.0, level, r, solve, max)
+    {
+        attenuation.0 = a;
     }
 }
 

@@ -2,7 +2,9 @@
 //! scene's own lighting, as the scene camera sees it), the scene camera as a frustum, the xyz
 //! axes and every light as a gizmo in its own colour. Dragging a light moves it in the view
 //! plane, with Shift in depth; a spotlight's axis tip and cone rim drag its aim and its cutoff
-//! (see [`super::light_handles`]); dragging elsewhere orbits this outside camera; scrolling
+//! (see [`super::light_handles`]); with the Plots tab's attenuation spheres on, a positional
+//! light's sphere where `f_rad` is the chosen level is drawn (its outline as seen from here) and
+//! dragging it solves for a1 or a2; dragging elsewhere orbits this outside camera; scrolling
 //! zooms. What the object
 //! hides (see [`super::occlusion`]) is drawn faintly.
 
@@ -11,6 +13,7 @@ use glam::DVec3;
 
 use super::light_handles::{self, Grab, Part, handle};
 use crate::app::instruments::Instruments;
+use crate::app::instruments::plots::FalloffGizmo;
 use crate::app::meshes::MeshCache;
 use crate::app::occlusion::{self, Occlusion, faint};
 use crate::app::theme::light_color;
@@ -66,6 +69,15 @@ impl WorldView {
         Projector::new(camera, self.rect?).project(at).map(|(p, _)| p)
     }
 
+    /// Where the attenuation sphere of `scene`'s light `i` at `level` is grabbed (the last
+    /// layout), seen by `camera`; `None` where it has none or it is off screen.
+    pub fn falloff_handle(&self, camera: &WorldCamera, scene: &Scene, i: usize, level: f64) -> Option<Pos2> {
+        let light = scene.light_in_world(scene.lights.get(i)?);
+        let proj = Projector::new(camera, self.rect?);
+        let at = light_handles::falloff_handle(&light, level, proj.right())?;
+        proj.project(at).map(|(p, _)| p)
+    }
+
     /// Draws the view of `scene` into `rect` and handles its input: drag a light to move it,
     /// drag elsewhere to orbit, scroll to zoom, double-click to reset the outside camera.
     pub fn show(
@@ -93,6 +105,7 @@ fn show(
     meshes: &mut MeshCache,
 ) {
     let Edits { camera, selected_light } = edits;
+    let gizmo = reads.instruments.state.falloff;
     let id = ui.scope_id().with("world-view");
     let response = super::tip_unless_dragging(
         ui,
@@ -108,7 +121,12 @@ fn show(
         if let Some(p) = pressed.or(response.interact_pointer_pos()) {
             let mut best = (GRAB_RADIUS, None);
             for (i, l) in scene.lights.iter().enumerate() {
-                for (part, at) in light_handles::handles(&scene.light_in_world(l)) {
+                let w = scene.light_in_world(l);
+                let sphere = (gizmo.show && l.enabled)
+                    .then(|| light_handles::falloff_handle(&w, gizmo.level, proj.right()))
+                    .flatten()
+                    .map(|at| (Part::Falloff, at));
+                for (part, at) in light_handles::handles(&w).into_iter().chain(sphere) {
                     if let Some((s, _)) = proj.project(at) {
                         let d = s.distance(p);
                         if d < best.0 {
@@ -131,7 +149,12 @@ fn show(
                     // Moved in the world, written back in the light's own space.
                     let mut w = scene.light_in_world(&l);
                     let depth = ui.input(|i| i.modifiers.shift);
-                    light_handles::drag(&mut w, part, &proj, d, depth);
+                    if part == Part::Falloff {
+                        let max = crate::scene::ranges::ATTENUATION_MAX;
+                        light_handles::drag_falloff(&mut w, gizmo.level, gizmo.solve, &proj, d, max);
+                    } else {
+                        light_handles::drag(&mut w, part, &proj, d, depth);
+                    }
                     scene.lights[i] = scene.light_from_world(&w, l.space);
                 }
             }
@@ -200,6 +223,9 @@ fn show(
         let grabbed = drag.filter(|g| g.light == i).map(|g| g.part);
         draw_light(&painter, &proj, occ, i, l, grabbed.is_some() || *selected_light == i);
         draw_spot_handles(&painter, &proj, l, grabbed);
+        if gizmo.show && l.enabled {
+            draw_falloff(&painter, &proj, l, &gizmo, grabbed == Some(Part::Falloff));
+        }
     }
     for (l, space) in scene.lights.iter().zip(eye_fixed) {
         if space == LightSpace::Eye {
@@ -511,6 +537,39 @@ fn draw_light(
         FontId::proportional(14.0),
         color,
     );
+}
+
+/// A positional light's attenuation sphere (where `f_rad` is the gizmo's level) as its outline
+/// seen by the outside camera, with its handle on the right and, while dragged, its radius and
+/// coefficients.
+fn draw_falloff(painter: &egui::Painter, proj: &Projector, light: &Light, gizmo: &FalloffGizmo, grabbed: bool) {
+    let Some((centre, r)) = light_handles::falloff_sphere(light, gizmo.level) else {
+        return;
+    };
+    let Some(at) = light_handles::falloff_handle(light, gizmo.level, proj.right()) else {
+        return;
+    };
+    let (Some((c, _)), Some((h, _))) = (proj.project(centre), proj.project(at)) else {
+        return;
+    };
+    let color = light_color(light);
+    let radius = c.distance(h);
+    if radius.is_finite() && radius < 1e5 {
+        painter.circle_stroke(c, radius, Stroke::new(1.5, color.gamma_multiply(0.8)));
+    }
+    if grabbed {
+        painter.circle_filled(h, 5.0, color);
+        let a = light.kind.attenuation().map(|a| a.0).unwrap_or([1.0, 0.0, 0.0]);
+        painter.text(
+            h + egui::vec2(8.0, 0.0),
+            Align2::LEFT_CENTER,
+            format!("f_rad = {} at d = {r:.3} · a = [{}, {}, {}]", gizmo.level, a[0], a[1], a[2]),
+            FontId::proportional(13.0),
+            color,
+        );
+    } else {
+        painter.circle_stroke(h, 5.0, Stroke::new(1.5, color));
+    }
 }
 
 /// A spotlight's aim (axis tip) and cone (rim) handles, small rings; the part being dragged
