@@ -724,7 +724,8 @@ fn energy_curves_are_the_core_albedo() {
 }
 
 /// The Energy tab opens with both plots, the current θi (the pinned point's) and the
-/// material's ns named under them, and the share at that θi written out.
+/// material's ns named under them, the share at that θi written out, and the pinned point's
+/// plane of incidence with the viewer's direction named.
 #[test]
 fn the_energy_tab_shows_both_plots() {
     use egui_kittest::kittest::Queryable;
@@ -748,6 +749,9 @@ fn the_energy_tab_shows_both_plots() {
         "The specular term's share against ns",
         "material ns = ",
         "ns = 200",
+        "The plane of incidence",
+        "from N (projected)",
+        "log scale",
     ] {
         assert!(
             h.query_by_label_contains(label).is_some(),
@@ -764,4 +768,27 @@ fn snapshot_energy() {
         bench(scene("lecture-point-light"), InstrumentTab::Energy),
         egui::vec2(760.0, 820.0),
     );
+}
+
+/// The plane-of-incidence plot's samples: in the textbook model the specular lobe peaks at the
+/// mirror direction θo = θi (within one 0.5° sample), the diffuse term is the same towards
+/// every direction (Lambert), and the light lies at −θi (its side): the plane is N and L's.
+#[test]
+fn the_plane_of_incidence_peaks_at_the_mirror_direction() {
+    use instruments::incidence;
+    use lightlab::shading::SpecularNormalisation;
+    let s = scene("lecture-point-light");
+    let m = mesh_of(&s);
+    let mut st = instruments::inspector::InspectorState::default();
+    st.pin = pick_some(&s, &m);
+    let plane = incidence::plane(&s, &st).expect("a lit pin");
+    let pts = incidence::samples(&s, &st, &plane, Model::Textbook, SpecularNormalisation::None);
+    assert_eq!(pts.len(), incidence::SAMPLES);
+    let peak = pts.iter().max_by(|a, b| a[3].total_cmp(&b[3])).expect("samples");
+    assert!((peak[0] - plane.theta_i_deg).abs() <= 0.5, "peak at {} for θi {}", peak[0], plane.theta_i_deg);
+    assert!(pts.iter().all(|p| (p[2] - pts[0][2]).abs() < 1e-12 && p[2] > 0.0));
+    let scene = s.in_world();
+    let e = lightlab::readout::evaluate_at(&scene, &st.pin.unwrap());
+    let l = e.lights.iter().find(|t| t.index == plane.light).unwrap().l;
+    assert!((incidence::direction(&plane, -plane.theta_i_deg) - l).length() < 1e-9);
 }

@@ -1,7 +1,7 @@
 //! The energy instrument: the share of a collimated white beam each term sends back into the
 //! hemisphere (its directional albedo, `docs/energy.md`), against the angle of incidence θi
 //! with the current θi marked, and against ns at the current θi with the lecture's reference
-//! exponents marked. Every value comes from the shading core's
+//! exponents marked; below them the plane-of-incidence plot ([`super::incidence`]). Every value comes from the shading core's
 //! [`crate::shading::directional_albedo`]; a colour's share is the mean of its R, G and B.
 
 use egui::{Color32, RichText, Ui};
@@ -38,6 +38,8 @@ pub struct EnergyState {
     /// Overlay the other lobes (textbook Phong, OpenGL Blinn, each plain and normalised), per
     /// unit ks, on the plot against θi.
     pub overlay: bool,
+    /// The plane-of-incidence plot's settings (drawn below the two plots).
+    pub incidence: super::incidence::IncidenceState,
 }
 
 impl Default for EnergyState {
@@ -46,6 +48,7 @@ impl Default for EnergyState {
             theta_deg: 30.0,
             from_pin: true,
             overlay: false,
+            incidence: Default::default(),
         }
     }
 }
@@ -192,7 +195,8 @@ fn legend(ui: &mut Ui, items: &[(String, Color32, bool)]) {
     });
 }
 
-/// Draws the instrument. Returns where each plot was drawn (`energy-theta`, `energy-ns`).
+/// Draws the instrument. Returns where each plot was drawn (`energy-theta`, `energy-ns`,
+/// `incidence`).
 pub fn show(
     ui: &mut Ui,
     scene: &Scene,
@@ -301,6 +305,9 @@ pub fn show(
     } else {
         part(ui, "energy-theta", &theta_plot);
         part(ui, "energy-ns", &ns_plot);
+    }
+    if let Some(r) = super::incidence::show(ui, scene, inspector, &mut state.incidence, format) {
+        parts.push(("incidence".to_string(), r));
     }
     let a = directional_albedo(
         scene.model,

@@ -20,6 +20,7 @@
 pub mod compare;
 pub mod energy;
 pub mod grid;
+pub mod incidence;
 pub mod inspector;
 pub mod over_range;
 pub mod plots;
