@@ -731,7 +731,8 @@ fn the_energy_tab_shows_both_plots() {
     use egui_kittest::kittest::Queryable;
     let b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
     let mut h = Harness::builder()
-        .with_size(egui::vec2(760.0, 760.0))
+        .with_size(egui::vec2(760.0, 1200.0))
+        .with_context_setup(instruments::apply_theme)
         .build_ui_state(
             |ui, b: &mut Bench| {
                 let inputs = Inputs {
@@ -766,7 +767,7 @@ fn snapshot_energy() {
     snapshot(
         "energy",
         bench(scene("lecture-point-light"), InstrumentTab::Energy),
-        egui::vec2(760.0, 820.0),
+        egui::vec2(760.0, 1150.0),
     );
 }
 

@@ -155,6 +155,8 @@ pub fn show(
         ui.checkbox(&mut state.overlay, "Phong, Blinn and normalised")
             .on_hover_text("Overlay the textbook Phong and OpenGL Blinn specular lobes, and the current model's normalised one");
     });
+    let state = *state;
+    let state = &state;
     let pts = samples(scene, inspector, &plane, scene.model, scene.specular_normalisation);
     let mut overlays: Vec<(String, Vec<[f64; 4]>)> = Vec::new();
     if state.overlay {

@@ -74,9 +74,12 @@ pub const FALLOFF_LEVELS: std::ops::RangeInclusive<f64> = 0.01..=0.99;
 /// The attenuation sphere's controls: shown or not, its level, what a drag solves for.
 fn falloff_controls(ui: &mut Ui, gizmo: &mut FalloffGizmo) {
     ui.horizontal_wrapped(|ui| {
-        ui.checkbox(&mut gizmo.show, "Sphere in the world view where f_rad =")
+        let shown = ui
+            .checkbox(&mut gizmo.show, "Sphere in the world view where f_rad =")
             .on_hover_text("Each point light's and spotlight's sphere on which f_rad falls to this level; drag its outline to move it");
-        ui.add(egui::DragValue::new(&mut gizmo.level).range(FALLOFF_LEVELS).speed(0.005));
+        ui.add(egui::DragValue::new(&mut gizmo.level).range(FALLOFF_LEVELS).speed(0.005))
+            .on_hover_text("The level of f_rad the spheres mark (½ unless you choose another)")
+            .labelled_by(shown.id);
         ui.label("· a drag solves for");
         ui.selectable_value(&mut gizmo.solve, FalloffSolve::Linear, "a1");
         ui.selectable_value(&mut gizmo.solve, FalloffSolve::Quadratic, "a2");
