@@ -74,6 +74,8 @@ pub enum CameraField {
 pub enum FieldPath {
     /// `model`: textbook or opengl.
     Model,
+    /// `specular_normalisation`: none or energy.
+    SpecularNormalisation,
     /// `shading`: pixel or vertex.
     Shading,
     /// `two_sided`.
@@ -129,7 +131,7 @@ const MAX_LIGHT_INDEX: usize = crate::scene::MAX_LIGHTS - 1;
 
 /// What the free-field list accepts, in words (for error messages and docs/lesson-files.md).
 pub const FREE_FIELDS_TEXT: &str = "material.ambient, material.diffuse, material.specular, material.emission, \
-material.shininess, ambient.color, background, model, shading, two_sided, camera.eye, camera.target, camera.up, \
+material.shininess, ambient.color, background, model, specular_normalisation, shading, two_sided, camera.eye, camera.target, camera.up, \
 camera.fov_y, camera.local_viewer, light[i].enabled, light[i].space, light[i].ambient, light[i].diffuse, light[i].specular, \
 light[i].position, light[i].direction, light[i].cutoff, light[i].exponent, light[i].attenuation (i from 0)";
 
@@ -152,6 +154,7 @@ impl FieldPath {
         let unknown = || format!("`{s}` is not a scene field; the fields are {FREE_FIELDS_TEXT}, object and light");
         let simple = match s {
             "model" => Some(FieldPath::Model),
+            "specular_normalisation" => Some(FieldPath::SpecularNormalisation),
             "shading" => Some(FieldPath::Shading),
             "two_sided" => Some(FieldPath::TwoSided),
             "background" => Some(FieldPath::Background),
@@ -236,6 +239,7 @@ impl FieldPath {
         let t = |v: Rgb| Triple(v.to_array());
         Some(match self {
             FieldPath::Model => Other(format!("{:?}", scene.model)),
+            FieldPath::SpecularNormalisation => Other(scene.specular_normalisation.name().into()),
             FieldPath::Shading => Other(scene.shading.name().into()),
             FieldPath::TwoSided => Other(scene.two_sided.to_string()),
             FieldPath::Background => t(scene.background),
@@ -289,6 +293,7 @@ impl FieldPath {
     pub fn copy(self, from: &Scene, to: &mut Scene) -> bool {
         match self {
             FieldPath::Model => to.model = from.model,
+            FieldPath::SpecularNormalisation => to.specular_normalisation = from.specular_normalisation,
             FieldPath::Shading => to.shading = from.shading,
             FieldPath::TwoSided => to.two_sided = from.two_sided,
             FieldPath::Background => to.background = from.background,
@@ -370,6 +375,7 @@ impl fmt::Display for FieldPath {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             FieldPath::Model => f.write_str("model"),
+            FieldPath::SpecularNormalisation => f.write_str("specular_normalisation"),
             FieldPath::Shading => f.write_str("shading"),
             FieldPath::TwoSided => f.write_str("two_sided"),
             FieldPath::Background => f.write_str("background"),
@@ -387,6 +393,7 @@ impl fmt::Display for FieldPath {
 pub fn all(lights: usize) -> Vec<FieldPath> {
     let mut v = vec![
         FieldPath::Model,
+        FieldPath::SpecularNormalisation,
         FieldPath::Shading,
         FieldPath::TwoSided,
         FieldPath::Background,

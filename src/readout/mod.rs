@@ -268,12 +268,28 @@ mod tests {
             front: true,
         };
         let plain = readout(&scene, &pin, NumberFormat::default());
-        assert!(plain.equations[0].contains("+ 0.500·1.00·(1.00^10 = 1.00))"), "{}", plain.equations[0]);
-        assert!(plain.equations[0].contains("= 1.30  → shown as 1.00"), "{}", plain.equations[0]);
+        assert!(
+            plain.equations[0].contains("+ 0.500·1.00·(1.00^10 = 1.00))"),
+            "{}",
+            plain.equations[0]
+        );
+        assert!(
+            plain.equations[0].contains("= 1.30  → shown as 1.00"),
+            "{}",
+            plain.equations[0]
+        );
         scene.specular_normalisation = SpecularNormalisation::Energy;
         let norm = readout(&scene, &pin, NumberFormat::default());
-        assert!(norm.equations[0].contains("+ 0.500·1.00·6.00·(1.00^10 = 1.00))"), "{}", norm.equations[0]);
-        assert!(norm.equations[0].contains("= 3.80  → shown as 1.00"), "{}", norm.equations[0]);
+        assert!(
+            norm.equations[0].contains("+ 0.500·1.00·6.00·(1.00^10 = 1.00))"),
+            "{}",
+            norm.equations[0]
+        );
+        assert!(
+            norm.equations[0].contains("= 3.80  → shown as 1.00"),
+            "{}",
+            norm.equations[0]
+        );
         assert!(norm.symbolic.contains("(ns+2)/2"), "{}", norm.symbolic);
     }
 }

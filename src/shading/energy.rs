@@ -74,7 +74,10 @@ pub fn phong_albedo(ns: f64, theta_i: f64) -> Quadrature {
     let closed = 2.0 * PI * (1.0 - si.powf(ns + 2.0)) / (ns + 2.0);
     let start = FRAC_PI_2 - theta_i;
     if si == 0.0 {
-        return Quadrature { value: closed, error: 0.0 };
+        return Quadrature {
+            value: closed,
+            error: 0.0,
+        };
     }
     let f = |alpha: f64| {
         let (sa, ca) = alpha.sin_cos();

@@ -16,7 +16,10 @@ fn deg(x: f64) -> f64 {
 /// (`ALBEDO_TOLERANCE · 2π/(ns+2) / cos θi`).
 fn within(q: Quadrature, want: f64, ns: f64, theta_i: f64) {
     let err = (q.value - want).abs();
-    assert!(err <= q.error + 4.0 * f64::EPSILON * want, "{q:?} against {want}: off by {err}");
+    assert!(
+        err <= q.error + 4.0 * f64::EPSILON * want,
+        "{q:?} against {want}: off by {err}"
+    );
     let allowed = ALBEDO_TOLERANCE * phong_albedo_normal(ns) / theta_i.cos();
     assert!(q.error <= allowed, "error {} above {allowed}", q.error);
 }
@@ -72,7 +75,12 @@ fn phong_with_ns_zero_is_the_overlap_of_two_hemispheres() {
 fn blinn_at_normal_incidence_is_its_closed_form() {
     // L = N: N·H = cos(θo/2). s = 2: 8π[2(1 − 1/8)/6 − (1 − 1/4)/4] = 8π(7/24 − 3/16) = 5π/6;
     // s = 4: 8π(15/64 − 7/48) = 17π/24; s = 8: 8π(63/384 − 31/320) = 129π/240; s = 0: π.
-    for (s, want) in [(0.0, PI), (2.0, 5.0 * PI / 6.0), (4.0, 17.0 * PI / 24.0), (8.0, 129.0 * PI / 240.0)] {
+    for (s, want) in [
+        (0.0, PI),
+        (2.0, 5.0 * PI / 6.0),
+        (4.0, 17.0 * PI / 24.0),
+        (8.0, 129.0 * PI / 240.0),
+    ] {
         assert!((blinn_albedo_normal(s) - want).abs() < 1e-14, "s {s}");
         within(blinn_albedo(s, 0.0), want, s, 0.0);
     }
@@ -178,7 +186,10 @@ fn the_quadratures_agree_with_the_model_integrated_by_brute_force() {
     for (model, ns, t) in cases {
         let want = brute_force(model, SpecularNormalisation::None, ns, deg(t), true);
         let got = lobe_albedo(model, ns, deg(t)).value;
-        assert!((got / want - 1.0).abs() < 5e-4, "{model:?} ns {ns} θi {t}: {got} against {want}");
+        assert!(
+            (got / want - 1.0).abs() < 5e-4,
+            "{model:?} ns {ns} θi {t}: {got} against {want}"
+        );
     }
     // The diffuse term: π.
     let d = brute_force(Model::OpenGl, SpecularNormalisation::None, 1.0, deg(50.0), false);
@@ -229,7 +240,10 @@ fn phong_grows_without_bound_towards_grazing_and_blinn_with_it() {
     // π/6 = 0.52), and neither sends anything back from 90° on.
     for model in [Model::Textbook, Model::OpenGl] {
         let grazing = lobe_albedo(model, 10.0, deg(89.0)).value;
-        assert!(grazing > 5.0 * lobe_albedo(model, 10.0, 0.0).value, "{model:?}: {grazing}");
+        assert!(
+            grazing > 5.0 * lobe_albedo(model, 10.0, 0.0).value,
+            "{model:?}: {grazing}"
+        );
         assert_eq!(lobe_albedo(model, 10.0, FRAC_PI_2).value, 0.0);
     }
 }

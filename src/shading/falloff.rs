@@ -89,8 +89,14 @@ mod tests {
         let a = [1.0, 0.5, 0.25];
         assert_eq!(solve_falloff(a, 0.5, 4.0, FalloffSolve::Linear, 1e30), None);
         assert_eq!(solve_falloff(a, 0.5, 4.0, FalloffSolve::Quadratic, 1e30), None);
-        assert_eq!(solve_falloff(a, 0.5, 1.0, FalloffSolve::Linear, 1e30), Some([1.0, 0.75, 0.25]));
-        assert_eq!(solve_falloff(a, 0.5, 1.0, FalloffSolve::Quadratic, 1e30), Some([1.0, 0.5, 0.5]));
+        assert_eq!(
+            solve_falloff(a, 0.5, 1.0, FalloffSolve::Linear, 1e30),
+            Some([1.0, 0.75, 0.25])
+        );
+        assert_eq!(
+            solve_falloff(a, 0.5, 1.0, FalloffSolve::Quadratic, 1e30),
+            Some([1.0, 0.5, 0.5])
+        );
         assert_eq!(solve_falloff(a, 0.5, 1.0, FalloffSolve::Linear, 0.5), None);
         assert_eq!(solve_falloff(a, 0.5, 0.0, FalloffSolve::Linear, 1e30), None);
     }

@@ -17,7 +17,10 @@ fn the_key_is_read_defaulted_and_written_back() {
     let none = parse("specular_normalisation = \"none\"\n").expect("none");
     assert_eq!(none.specular_normalisation, SpecularNormalisation::None);
     // Absent: the lecture's term, as before the key existed.
-    assert_eq!(parse("model = \"textbook\"\n").expect("plain").specular_normalisation, SpecularNormalisation::None);
+    assert_eq!(
+        parse("model = \"textbook\"\n").expect("plain").specular_normalisation,
+        SpecularNormalisation::None
+    );
     assert_eq!(Scene::default().specular_normalisation, SpecularNormalisation::None);
     let text = scene::to_toml(&energy, None);
     assert!(text.contains("\nspecular_normalisation = \"energy\"\n"), "{text}");

@@ -711,13 +711,22 @@ fn energy_curves_are_the_core_albedo() {
             assert_eq!(d[d.len() - 1][0], energy::THETA_MAX_DEG);
             for i in 0..d.len() {
                 let a = directional_albedo(model, norm, &s.material, d[i][0].to_radians());
-                assert_eq!([d[i][1], sp[i][1], t[i][1]], [mean(a.diffuse), mean(a.specular), mean(a.total())]);
+                assert_eq!(
+                    [d[i][1], sp[i][1], t[i][1]],
+                    [mean(a.diffuse), mean(a.specular), mean(a.total())]
+                );
             }
             let c = energy::ns_curve(model, norm, &s.material, 30.0, 250.0, 51);
             assert_eq!((c[0][0], c[50][0]), (0.0, 250.0));
             for [ns, y] in c {
-                let m = lightlab::shading::Material { shininess: ns, ..s.material };
-                assert_eq!(y, mean(directional_albedo(model, norm, &m, 30f64.to_radians()).specular));
+                let m = lightlab::shading::Material {
+                    shininess: ns,
+                    ..s.material
+                };
+                assert_eq!(
+                    y,
+                    mean(directional_albedo(model, norm, &m, 30f64.to_radians()).specular)
+                );
             }
         }
     }
@@ -786,7 +795,12 @@ fn the_plane_of_incidence_peaks_at_the_mirror_direction() {
     let pts = incidence::samples(&s, &st, &plane, Model::Textbook, SpecularNormalisation::None);
     assert_eq!(pts.len(), incidence::SAMPLES);
     let peak = pts.iter().max_by(|a, b| a[3].total_cmp(&b[3])).expect("samples");
-    assert!((peak[0] - plane.theta_i_deg).abs() <= 0.5, "peak at {} for θi {}", peak[0], plane.theta_i_deg);
+    assert!(
+        (peak[0] - plane.theta_i_deg).abs() <= 0.5,
+        "peak at {} for θi {}",
+        peak[0],
+        plane.theta_i_deg
+    );
     assert!(pts.iter().all(|p| (p[2] - pts[0][2]).abs() < 1e-12 && p[2] > 0.0));
     let scene = s.in_world();
     let e = lightlab::readout::evaluate_at(&scene, &st.pin.unwrap());

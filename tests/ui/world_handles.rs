@@ -142,7 +142,10 @@ fn dragging_the_attenuation_sphere_solves_for_a1_and_keeps_the_others() {
         attenuation: Attenuation([1.0, 0.5, 0.0]),
     })];
     h.run();
-    assert!(h.state().world_falloff_handle(0).is_some(), "the handle's place is known");
+    assert!(
+        h.state().world_falloff_handle(0).is_some(),
+        "the handle's place is known"
+    );
     let a = |h: &Harness<'_, App>| match h.state().state.scene.lights[0].kind {
         LightKind::Point { attenuation, .. } => attenuation.0,
         _ => panic!("still a point light"),
@@ -168,8 +171,15 @@ fn dragging_the_attenuation_sphere_solves_for_a1_and_keeps_the_others() {
     assert_eq!(falloff_radius(a(&h), 0.5), Some(2.0));
     pull(&mut h);
     let b = a(&h);
-    assert_eq!((b[0].to_bits(), b[2].to_bits()), (1f64.to_bits(), 0f64.to_bits()), "{b:?}");
+    assert_eq!(
+        (b[0].to_bits(), b[2].to_bits()),
+        (1f64.to_bits(), 0f64.to_bits()),
+        "{b:?}"
+    );
     assert!(b[1] < 0.5 && b[1] > 0.0, "a1 solved for a larger sphere: {b:?}");
     let r = falloff_radius(b, 0.5).expect("a sphere");
-    assert!(r > 2.0 && (radial_attenuation(b, r) / 0.5 - 1.0).abs() < 1e-12, "{b:?}: r = {r}");
+    assert!(
+        r > 2.0 && (radial_attenuation(b, r) / 0.5 - 1.0).abs() < 1e-12,
+        "{b:?}: r = {r}"
+    );
 }

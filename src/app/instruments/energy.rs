@@ -20,10 +20,10 @@ pub const THETA_MAX_DEG: f64 = 85.0;
 /// Samples per curve.
 pub const SAMPLES: usize = 86;
 
-/// The diffuse curve's colour (the accent is the total's).
-const DIFFUSE: Color32 = Color32::from_rgb(230, 159, 0);
+/// The diffuse curve's colour (the accent is the sum's).
+pub const DIFFUSE: Color32 = Color32::from_rgb(240, 228, 66);
 /// The specular curve's colour.
-const SPECULAR: Color32 = Color32::from_rgb(86, 180, 233);
+pub const SPECULAR: Color32 = Color32::from_rgb(86, 180, 233);
 /// The current θi's and ns's line.
 const CURRENT: Color32 = Color32::from_rgb(255, 110, 110);
 
@@ -96,7 +96,10 @@ pub fn ns_curve(
                 shininess: ns,
                 ..*material
             };
-            [ns, mean(directional_albedo(model, normalisation, &m, theta_deg.to_radians()).specular)]
+            [
+                ns,
+                mean(directional_albedo(model, normalisation, &m, theta_deg.to_radians()).specular),
+            ]
         })
         .collect()
 }
@@ -106,7 +109,12 @@ pub fn ns_curve(
 pub fn pinned_theta(scene: &Scene, inspector: &InspectorState) -> Option<f64> {
     let scene = &*scene.in_world();
     let pin = inspector.pin?;
-    let e = evaluate(&scene.lighting(), &scene.material, &pin.surface_point(), &scene.viewer());
+    let e = evaluate(
+        &scene.lighting(),
+        &scene.material,
+        &pin.surface_point(),
+        &scene.viewer(),
+    );
     e.lights
         .iter()
         .find(|t| t.n_dot_l > 0.0)
@@ -161,9 +169,14 @@ impl EnergyCache {
                     let name = format!(
                         "{}{} per unit ks",
                         if model == Model::OpenGl { "Blinn" } else { "Phong" },
-                        if n == SpecularNormalisation::Energy { ", normalised" } else { "" }
+                        if n == SpecularNormalisation::Energy {
+                            ", normalised"
+                        } else {
+                            ""
+                        }
                     );
-                    self.overlay.push((name, theta_curves(model, n, &unit, SAMPLES)[1].clone()));
+                    self.overlay
+                        .push((name, theta_curves(model, n, &unit, SAMPLES)[1].clone()));
                 }
             }
         }

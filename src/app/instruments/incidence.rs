@@ -55,7 +55,12 @@ pub fn direction(plane: &Plane, theta_deg: f64) -> DVec3 {
 pub fn plane(scene: &Scene, inspector: &InspectorState) -> Option<Plane> {
     let scene = &*scene.in_world();
     let pin = inspector.pin?;
-    let e = evaluate(&scene.lighting(), &scene.material, &pin.surface_point(), &scene.viewer());
+    let e = evaluate(
+        &scene.lighting(),
+        &scene.material,
+        &pin.surface_point(),
+        &scene.viewer(),
+    );
     let t = e.lights.iter().find(|t| t.n_dot_l > 0.0)?;
     let n = e.point.normal;
     let along = t.l - n * t.n_dot_l;
@@ -64,7 +69,11 @@ pub fn plane(scene: &Scene, inspector: &InspectorState) -> Option<Plane> {
     } else {
         // L along N: any direction across N (the viewer's side where it has one).
         let v = e.point.view - n * e.point.view.dot(n);
-        if v.length() > 1e-9 { safe_normalize(v) } else { n.any_orthonormal_vector() }
+        if v.length() > 1e-9 {
+            safe_normalize(v)
+        } else {
+            n.any_orthonormal_vector()
+        }
     };
     Some(Plane {
         n,
@@ -99,7 +108,13 @@ pub fn samples(
     (0..SAMPLES)
         .map(|i| {
             let th = -90.0 + 180.0 * i as f64 / (SAMPLES - 1) as f64;
-            let p = evaluate_with_view(&lighting, &scene.material, &pin.surface_point(), direction(plane, th), |_| {});
+            let p = evaluate_with_view(
+                &lighting,
+                &scene.material,
+                &pin.surface_point(),
+                direction(plane, th),
+                |_| {},
+            );
             [th, mean(p.ambient), mean(p.diffuse), mean(p.specular)]
         })
         .collect()
@@ -108,10 +123,18 @@ pub fn samples(
 /// The radius drawn for intensity `i` at `theta_deg` under `state`, `top` the largest value
 /// drawn (for the log scale).
 pub fn radius(state: &IncidenceState, i: f64, theta_deg: f64, top: f64) -> f64 {
-    let v = if state.times_cos { i * theta_deg.to_radians().cos() } else { i };
+    let v = if state.times_cos {
+        i * theta_deg.to_radians().cos()
+    } else {
+        i
+    };
     if state.log {
         let floor = top * 10f64.powf(-LOG_DECADES);
-        if v <= floor { 0.0 } else { (v / floor).log10() / LOG_DECADES }
+        if v <= floor {
+            0.0
+        } else {
+            (v / floor).log10() / LOG_DECADES
+        }
     } else {
         v
     }
@@ -127,11 +150,14 @@ fn polar(state: &IncidenceState, pts: &[[f64; 4]], k: usize, top: f64) -> Vec<[f
         .collect()
 }
 
+/// Ambient, diffuse and specular: the energy plots' colours.
 const TERM_COLORS: [Color32; 3] = [
     Color32::from_rgb(150, 150, 150),
-    Color32::from_rgb(230, 159, 0),
-    Color32::from_rgb(86, 180, 233),
+    super::energy::DIFFUSE,
+    super::energy::SPECULAR,
 ];
+/// The light's direction.
+const LIGHT: Color32 = Color32::from_rgb(230, 159, 0);
 
 /// Draws the plot. Returns where it was drawn (`incidence`).
 pub fn show(
@@ -142,18 +168,28 @@ pub fn show(
     format: NumberFormat,
 ) -> Option<egui::Rect> {
     ui.add_space(8.0);
-    caption(ui, "The plane of incidence: intensity towards each outgoing direction in the plane of N and L");
+    caption(
+        ui,
+        "The plane of incidence: intensity towards each outgoing direction in the plane of N and L",
+    );
     let Some(plane) = plane(scene, inspector) else {
-        note(ui, "Pin a point that a light reaches (click the object) to see its plane of incidence.");
+        note(
+            ui,
+            "Pin a point that a light reaches (click the object) to see its plane of incidence.",
+        );
         return None;
     };
     ui.horizontal_wrapped(|ui| {
-        ui.checkbox(&mut state.log, "log scale")
-            .on_hover_text(format!("The radius is log10 of the value, over the top {LOG_DECADES} decades"));
-        ui.checkbox(&mut state.times_cos, "× cos θo")
-            .on_hover_text("The radius is the intensity times cos θo: what leaves per unit area, as the energy plots sum it");
+        ui.checkbox(&mut state.log, "log scale").on_hover_text(format!(
+            "The radius is log10 of the value, over the top {LOG_DECADES} decades"
+        ));
+        ui.checkbox(&mut state.times_cos, "× cos θo").on_hover_text(
+            "The radius is the intensity times cos θo: what leaves per unit area, as the energy plots sum it",
+        );
         ui.checkbox(&mut state.overlay, "Phong, Blinn and normalised")
-            .on_hover_text("Overlay the textbook Phong and OpenGL Blinn specular lobes, and the current model's normalised one");
+            .on_hover_text(
+                "Overlay the textbook Phong and OpenGL Blinn specular lobes, and the current model's normalised one",
+            );
     });
     let state = *state;
     let state = &state;
@@ -169,7 +205,11 @@ pub fn show(
             ("Phong", Model::Textbook, SpecularNormalisation::None),
             ("Blinn", Model::OpenGl, SpecularNormalisation::None),
             (
-                if other == SpecularNormalisation::Energy { "normalised" } else { "as it stands" },
+                if other == SpecularNormalisation::Energy {
+                    "normalised"
+                } else {
+                    "as it stands"
+                },
                 scene.model,
                 other,
             ),
@@ -223,10 +263,14 @@ pub fn show(
                 let (s, c) = deg.to_radians().sin_cos();
                 vec![[0.0, 0.0], [len * s, len * c]]
             };
-            pu.line(Line::new("N", ray(0.0, r_max * 1.05)).color(Color32::from_gray(200)).width(1.0));
+            pu.line(
+                Line::new("N", ray(0.0, r_max * 1.05))
+                    .color(Color32::from_gray(200))
+                    .width(1.0),
+            );
             pu.line(
                 Line::new("L", ray(-plane.theta_i_deg, r_max * 1.05))
-                    .color(Color32::from_rgb(255, 220, 90))
+                    .color(LIGHT)
                     .width(1.5),
             );
             if theta_v.abs() <= 90.0 {
@@ -243,7 +287,7 @@ pub fn show(
     for (j, (name, _)) in overlays.iter().enumerate() {
         legend.push((format!("{name} specular"), REFERENCE_COLORS[j], true));
     }
-    legend.push(("L".into(), Color32::from_rgb(255, 220, 90), false));
+    legend.push(("L".into(), LIGHT, false));
     legend.push((
         format!("V at {}° from N (projected)", format.num(theta_v)),
         Color32::from_rgb(255, 110, 110),

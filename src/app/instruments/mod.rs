@@ -302,18 +302,21 @@ impl Instruments {
                         }
                     })
                     .response
-                    .on_hover_text("Where the instruments are: docked below or right of the views, or in a window of their own");
+                    .on_hover_text(
+                        "Where the instruments are: docked below or right of the views, or in a window of their own",
+                    );
                 ui.checkbox(&mut self.state.in_presentation, "in F5")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
             if matches!(
                 self.state.tab,
                 InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
-            )
-                && ui
-                    .button("Export PNG")
-                    .on_hover_text("Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG")
-                    .clicked()
+            ) && ui
+                .button("Export PNG")
+                .on_hover_text(
+                    "Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG",
+                )
+                .clicked()
             {
                 self.export_asked = true;
             }
@@ -324,7 +327,7 @@ impl Instruments {
                 .on_hover_text("Significant digits of every number (3 unless you ask for more)")
                 .labelled_by(label.id);
             self.state.extra_digits = d.saturating_sub(DEFAULT_DIGITS);
-            });
+        });
         ui.separator();
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])

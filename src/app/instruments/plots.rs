@@ -221,9 +221,18 @@ pub fn show(
                         if gizmo.show
                             && let Some(r) = falloff_radius(a.0, gizmo.level)
                         {
-                            let name = format!("light {i}: f_rad = {} at d = {}", format.num(gizmo.level), format.num(r));
+                            let name = format!(
+                                "light {i}: f_rad = {} at d = {}",
+                                format.num(gizmo.level),
+                                format.num(r)
+                            );
                             legend.push((name.clone(), col, true));
-                            pu.points(Points::new(name, vec![[r, gizmo.level]]).color(col).radius(4.0).filled(false));
+                            pu.points(
+                                Points::new(name, vec![[r, gizmo.level]])
+                                    .color(col)
+                                    .radius(4.0)
+                                    .filled(false),
+                            );
                         }
                         if let Some(t) = pinned(i)
                             && let Some(d) = t.distance

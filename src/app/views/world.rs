@@ -563,7 +563,10 @@ fn draw_falloff(painter: &egui::Painter, proj: &Projector, light: &Light, gizmo:
         painter.text(
             h + egui::vec2(8.0, 0.0),
             Align2::LEFT_CENTER,
-            format!("f_rad = {} at d = {r:.3} · a = [{}, {}, {}]", gizmo.level, a[0], a[1], a[2]),
+            format!(
+                "f_rad = {} at d = {r:.3} · a = [{}, {}, {}]",
+                gizmo.level, a[0], a[1], a[2]
+            ),
             FontId::proportional(13.0),
             color,
         );

@@ -19,9 +19,7 @@ impl Diagnostics<'_> {
         }
         if let Some(n) = &raw.specular_normalisation {
             let allowed = SpecularNormalisation::ALL.map(|n| (n.name(), n));
-            scene.specular_normalisation = self
-                .choice(n, "specular_normalisation", &allowed)
-                .unwrap_or_default();
+            scene.specular_normalisation = self.choice(n, "specular_normalisation", &allowed).unwrap_or_default();
         }
         let model = scene.model;
         if let Some(s) = &raw.shading {
