@@ -789,8 +789,10 @@ fn the_plane_of_incidence_peaks_at_the_mirror_direction() {
     use lightlab::shading::SpecularNormalisation;
     let s = scene("lecture-point-light");
     let m = mesh_of(&s);
-    let mut st = instruments::inspector::InspectorState::default();
-    st.pin = pick_some(&s, &m);
+    let st = instruments::inspector::InspectorState {
+        pin: pick_some(&s, &m),
+        ..Default::default()
+    };
     let plane = incidence::plane(&s, &st).expect("a lit pin");
     let pts = incidence::samples(&s, &st, &plane, Model::Textbook, SpecularNormalisation::None);
     assert_eq!(pts.len(), incidence::SAMPLES);
