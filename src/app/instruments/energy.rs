@@ -8,6 +8,7 @@ use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, Plot, VLine};
 use serde::{Deserialize, Serialize};
 
+use super::incidence::{DIFFUSE, SPECULAR};
 use super::inspector::InspectorState;
 use super::plots::{REFERENCE_COLORS, REFERENCE_NS};
 use super::{caption, note};
@@ -20,10 +21,6 @@ pub const THETA_MAX_DEG: f64 = 85.0;
 /// Samples per curve.
 pub const SAMPLES: usize = 86;
 
-/// The diffuse curve's colour (the accent is the sum's).
-pub const DIFFUSE: Color32 = Color32::from_rgb(240, 228, 66);
-/// The specular curve's colour.
-pub const SPECULAR: Color32 = Color32::from_rgb(86, 180, 233);
 /// The current θi's and ns's line.
 const CURRENT: Color32 = Color32::from_rgb(255, 110, 110);
 

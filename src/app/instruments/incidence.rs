@@ -150,12 +150,12 @@ fn polar(state: &IncidenceState, pts: &[[f64; 4]], k: usize, top: f64) -> Vec<[f
         .collect()
 }
 
-/// Ambient, diffuse and specular: the energy plots' colours.
-const TERM_COLORS: [Color32; 3] = [
-    Color32::from_rgb(150, 150, 150),
-    super::energy::DIFFUSE,
-    super::energy::SPECULAR,
-];
+/// The diffuse term's colour here and in the energy plots (the accent is their sum's).
+pub const DIFFUSE: Color32 = Color32::from_rgb(240, 228, 66);
+/// The specular term's colour here and in the energy plots.
+pub const SPECULAR: Color32 = Color32::from_rgb(86, 180, 233);
+/// Ambient, diffuse and specular.
+const TERM_COLORS: [Color32; 3] = [Color32::from_rgb(150, 150, 150), DIFFUSE, SPECULAR];
 /// The light's direction.
 const LIGHT: Color32 = Color32::from_rgb(230, 159, 0);
 
