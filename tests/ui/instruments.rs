@@ -738,7 +738,8 @@ fn energy_curves_are_the_core_albedo() {
 #[test]
 fn the_energy_tab_shows_both_plots() {
     use egui_kittest::kittest::Queryable;
-    let b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
+    let mut b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
+    b.inst.state.inspector.pin = pick_some(&b.scene, &b.mesh);
     let mut h = Harness::builder()
         .with_size(egui::vec2(760.0, 1200.0))
         .with_context_setup(instruments::apply_theme)
