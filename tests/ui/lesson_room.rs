@@ -474,20 +474,20 @@ fn the_start_up_options_open_the_lesson_at_its_step_in_presentation() {
 
 #[test]
 fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_in() {
-    use lightlab::fields::Field;
+    use lightlab::fields::Cell;
     let mut h = common::explorer(1280.0, 800.0);
     h.run();
     h.state_mut().state.scene.material.shininess = 40.0;
     h.run();
     let mut presses = 0;
-    while h.state().command.focused != Some(Field::Shininess) {
+    while h.state().command.focused != Some(Cell::Shininess) {
         h.key_press(Key::Tab);
         h.run();
         presses += 1;
         assert!(presses < 400, "Tab never reached ns");
     }
     let step = |from: f64, n: f64| {
-        let s = Field::Shininess.spec(lightlab::shading::Model::Textbook);
+        let s = Cell::Shininess.spec(lightlab::shading::Model::Textbook);
         let p = 10f64.powi(s.decimals as i32 + 2);
         (s.dragged(from, n) * p).round() / p
     };
@@ -505,7 +505,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     );
     assert_eq!(
         h.state().command.focused,
-        Some(Field::Shininess),
+        Some(Cell::Shininess),
         "the arrows kept the focus"
     );
     // Enter, then a value typed in and Enter.
@@ -521,7 +521,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     assert_eq!(h.state().state.scene.material.shininess, 12.5);
     assert_eq!(
         h.state().command.focused,
-        Some(Field::Shininess),
+        Some(Cell::Shininess),
         "the focus is back on ns"
     );
     // Out of range: clamped to the number's range.
@@ -532,7 +532,7 @@ fn a_command_view_number_is_reached_with_tab_stepped_with_the_arrows_and_typed_i
     h.key_press(Key::Enter);
     h.run();
     h.run();
-    let min = Field::Shininess.spec(lightlab::shading::Model::Textbook).min;
+    let min = Cell::Shininess.spec(lightlab::shading::Model::Textbook).min;
     assert_eq!(h.state().state.scene.material.shininess, min);
     // The keys are in the help.
     assert!(
@@ -555,7 +555,8 @@ fn a_solved_exercise_marks_its_step_and_offers_the_next_and_every_figure_is_expl
         .exercise
         .as_ref()
         .expect("step 2 is an exercise")
-        .target
+        .target_scene()
+        .expect("a target scene")
         .clone();
     let mut h = common::explorer(1280.0, 800.0);
     h.run();
@@ -682,4 +683,65 @@ fn a_quick_drag_that_starts_on_a_lights_disc_moves_the_light_not_the_view() {
     let after = (h.state().state.scene.lights[0], h.state().state.world_camera);
     assert_eq!(after.1, before.1, "the world view orbited");
     assert_ne!(after.0, before.0, "the light did not move");
+}
+
+#[test]
+fn in_presentation_at_1280_by_800_try_this_is_on_screen_or_more_below_scrolls_to_it() {
+    let mut h = room(Vec2::new(1280.0, 800.0), 1.0, UiState::default());
+    let mut scrolled = 0;
+    for dir in lesson::shipped() {
+        h.state_mut().open_lesson(&dir).expect("the shipped lesson opens");
+        h.key_press(Key::F5);
+        h.run();
+        assert!(h.state().lesson.presenting);
+        let steps = lesson::load(&dir).expect("loads").steps;
+        for (i, step) in steps.iter().enumerate() {
+            h.state_mut().lesson_go(i);
+            h.run();
+            let at = format!("{} step {}", dir.display(), i + 1);
+            if step.try_this.is_empty() {
+                continue;
+            }
+            let seen = |h: &Harness<'_, App>| {
+                let text = h.state().lesson.text_rect.expect("the text is drawn");
+                let heading = h
+                    .query_all_by_label("Try this")
+                    .last()
+                    .unwrap_or_else(|| panic!("{at}: no \"Try this\""))
+                    .rect();
+                text.contains_rect(heading)
+            };
+            let mut presses = 0;
+            while !seen(&h) {
+                assert!(
+                    h.state().lesson.more_below,
+                    "{at}: \"Try this\" is below the fold and nothing says there is more"
+                );
+                let button = h.get_by_label("More below ↓");
+                assert!(
+                    h.ctx.content_rect().contains_rect(button.rect()),
+                    "{at}: the button is off screen"
+                );
+                button.click();
+                h.run();
+                presses += 1;
+                assert!(presses <= 12, "{at}: More below never reached \"Try this\"");
+            }
+            scrolled += usize::from(presses > 0);
+            // Scrolled to the end, the button goes.
+            while h.state().lesson.more_below {
+                h.get_by_label("More below ↓").click();
+                h.run();
+                presses += 1;
+                assert!(presses <= 24, "{at}: More below never reached the end");
+            }
+            assert!(
+                h.query_by_label("More below ↓").is_none(),
+                "{at}: More below at the end"
+            );
+        }
+        h.key_press(Key::Escape);
+        h.run();
+    }
+    assert!(scrolled > 0, "no step needed scrolling: the test shows nothing");
 }

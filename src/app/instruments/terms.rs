@@ -3,7 +3,7 @@
 //! full`), for the whole scene or for one light. Clicking a thumbnail (or the row of buttons)
 //! makes the screen view show that term (the GPU renderer's `DrawOptions.term`).
 //!
-//! The images are the screen view's own ([`super::grid`]): same pixel grid, same scene, so
+//! The images are the screen view's own ([`super::render_cache`]): same pixel grid, same scene, so
 //! the strip's maxima are the over-range view's and the inspector's numbers. A term much
 //! dimmer than the others (ambient, emission) can be shown normalised: each image scaled so
 //! that its brightest pixel is white, with the factor written under it.
@@ -11,7 +11,7 @@
 use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
-use super::grid::{GridRenders, max_of};
+use super::render_cache::{RenderCache, max_of};
 use super::{Inputs, caption, color_image, note, set_texture, solo};
 use crate::cpu::Image;
 use crate::mesh::Mesh;
@@ -54,7 +54,7 @@ pub struct TermsCache {
 /// Where the strip's images come from and where their textures are kept.
 pub struct Strip<'a> {
     /// The screen view's grid and the images made on it.
-    pub grid: &'a mut GridRenders,
+    pub renders: &'a mut RenderCache,
     /// The textures.
     pub cache: &'a mut TermsCache,
 }
@@ -72,6 +72,9 @@ pub fn scaled(img: &Image, scale: f64) -> Image {
     }
     out
 }
+
+/// The narrowest a thumbnail of the strip is drawn, points (its caption and maximum fit).
+pub const THUMB_MIN: f32 = 96.0;
 
 /// The strip's order: the four terms, then their sum.
 pub const STRIP: [Term; 5] = [Term::Emission, Term::Ambient, Term::Diffuse, Term::Specular, Term::Full];
@@ -131,17 +134,17 @@ pub fn show(
         note(ui, "The object has no mesh.");
         return;
     };
-    let Strip { grid, cache } = strip;
-    let Some(g) = grid.grid().cloned() else {
+    let Strip { renders, cache } = strip;
+    let Some(g) = renders.grid().cloned() else {
         note(ui, "Switch the screen view on: the strip shows its image term by term.");
         return;
     };
     let shown = solo(&g.all_lights, state.solo);
     let key = (shown.clone(), g.size, inputs.encoding, state.normalise);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
-        grid.strip_all(mesh, &shown);
+        renders.strip_all(mesh, &shown);
         for (k, t) in STRIP.iter().enumerate() {
-            let Some(img) = grid.strip(mesh, &shown, *t) else {
+            let Some(img) = renders.strip(mesh, &shown, *t) else {
                 return;
             };
             let max = max_of(img);
@@ -163,56 +166,69 @@ pub fn show(
     let aspect = g.size[1] as f32 / g.size[0].max(1) as f32;
     ui.add_space(6.0);
     let gap = 22.0;
-    let side = ((ui.available_width() - 4.0 * gap) / 5.0).clamp(60.0, 480.0);
-    ui.horizontal(|ui| {
-        ui.spacing_mut().item_spacing.x = 0.0;
-        for (k, t) in STRIP.iter().enumerate() {
-            ui.vertical(|ui| {
-                ui.set_width(side);
-                caption(ui, title(*t));
-                let Some(tex) = &cache.textures[k] else { return };
-                let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::click());
-                ui.painter().image(
-                    tex.id(),
-                    rect,
-                    egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                    Color32::WHITE,
-                );
-                let selected = *term == *t;
-                let stroke = if selected {
-                    Stroke::new(3.0, super::super::theme::ACCENT)
-                } else {
-                    Stroke::new(1.0, Color32::from_gray(70))
-                };
-                ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
-                if resp
-                    .on_hover_text(format!("Show the {} term in the screen view", t.name()))
-                    .clicked()
-                {
-                    *term = *t;
-                }
-                let max = format.num(cache.max[k]);
-                ui.label(RichText::new(format!("max {max}")).monospace().size(15.0));
-                if state.normalise {
-                    let s = format.num(normalising_scale(cache.max[k]));
-                    ui.label(
-                        RichText::new(format!("shown ×{s}"))
-                            .size(14.0)
-                            .color(super::super::theme::ACCENT),
-                    );
-                }
-            });
-            if k < 4 {
+    // As many thumbnails a row as fit at THUMB_MIN or wider, each followed by its + or =:
+    // a narrow dock wraps the strip onto more rows rather than cutting it off.
+    let avail = ui.available_width();
+    let per_row = (((avail + gap) / (THUMB_MIN + gap)).floor() as usize).clamp(1, STRIP.len());
+    // A row that wraps ends with its operator; the whole strip in one row does not.
+    let operators = if per_row == STRIP.len() { per_row - 1 } else { per_row };
+    let side = ((avail - operators as f32 * gap) / per_row as f32).clamp(THUMB_MIN.min(avail), 480.0);
+    let max_size = if side < 110.0 { 13.0 } else { 15.0 };
+    for row in (0..STRIP.len()).collect::<Vec<_>>().chunks(per_row) {
+        ui.horizontal(|ui| {
+            ui.spacing_mut().item_spacing.x = 0.0;
+            for &k in row {
+                let t = &STRIP[k];
                 ui.vertical(|ui| {
-                    ui.set_width(gap);
-                    ui.add_space(side * aspect * 0.5 + 10.0);
-                    ui.vertical_centered(|ui| {
-                        ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
-                    });
+                    ui.set_width(side);
+                    caption(ui, title(*t));
+                    let Some(tex) = &cache.textures[k] else { return };
+                    let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::click());
+                    ui.painter().image(
+                        tex.id(),
+                        rect,
+                        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+                        Color32::WHITE,
+                    );
+                    let selected = *term == *t;
+                    let stroke = if selected {
+                        Stroke::new(3.0, super::super::theme::ACCENT)
+                    } else {
+                        Stroke::new(1.0, Color32::from_gray(70))
+                    };
+                    ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
+                    if resp
+                        .on_hover_text(format!("Show the {} term in the screen view", t.name()))
+                        .clicked()
+                    {
+                        *term = *t;
+                    }
+                    let max = format.num(cache.max[k]);
+                    ui.label(RichText::new(format!("max {max}")).monospace().size(max_size));
+                    if state.normalise {
+                        let s = format.num(normalising_scale(cache.max[k]));
+                        ui.label(
+                            RichText::new(format!("shown ×{s}"))
+                                .size(14.0)
+                                .color(super::super::theme::ACCENT),
+                        );
+                    }
                 });
+                if k + 1 < STRIP.len() {
+                    ui.vertical(|ui| {
+                        ui.set_width(gap);
+                        ui.add_space(side * aspect * 0.5 + 10.0);
+                        ui.vertical_centered(|ui| {
+                            ui.label(RichText::new(if k == 3 { "=" } else { "+" }).size(22.0).strong())
+                        });
+                    });
+                }
             }
+        });
+        if per_row < STRIP.len() {
+            ui.add_space(4.0);
         }
-    });
+    }
     ui.add_space(6.0);
     note(
         ui,

@@ -13,7 +13,7 @@ use egui::{DragValue, RichText, Ui};
 use glam::DVec3;
 
 use super::action::Action;
-use super::locks::Locks;
+use super::locks::{LockedUi, Locks};
 use super::state::{Tab, UiState};
 use crate::scene::ranges;
 use crate::shading::{Model, Rgb};
@@ -109,10 +109,7 @@ impl Panels {
                 material::show(ui, &mut state.scene, &self.locks);
                 None
             }
-            Tab::Lights => {
-                lights::show(ui, &mut state.scene, &mut state.selected_light, &self.locks);
-                None
-            }
+            Tab::Lights => lights::show(ui, &mut state.scene, &mut state.selected_light, &self.locks),
             Tab::LightModel => {
                 let display = light_model::Display {
                     term: &mut state.term,
