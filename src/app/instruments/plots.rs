@@ -180,10 +180,10 @@ pub fn show(
         );
     }
 
-    // The plots are drawn through `Fn` closures: the sphere's settings go in and out by a cell.
+    // The plots are drawn through `Fn` closures: they read the sphere's settings from a cell.
     let gizmo_cell = std::cell::Cell::new(*gizmo);
     let radial = |ui: &mut Ui| {
-        let mut gizmo = gizmo_cell.get();
+        let gizmo = gizmo_cell.get();
         let mut legend = Legend::new();
         // Radial attenuation.
         caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
@@ -254,10 +254,6 @@ pub fn show(
         }
 
         legend_row(ui, &legend);
-        if !positional.is_empty() {
-            falloff_controls(ui, &mut gizmo);
-            gizmo_cell.set(gizmo);
-        }
     };
     let angular = |ui: &mut Ui| {
         let mut legend = Legend::new();
@@ -406,7 +402,9 @@ pub fn show(
         part(ui, "plot-angular", &angular);
         part(ui, "plot-lobe", &lobe_plot);
     }
-    *gizmo = gizmo_cell.get();
+    if scene.lights.iter().any(|l| l.enabled && l.kind.position().is_some()) {
+        falloff_controls(ui, gizmo);
+    }
     ui.label(
         RichText::new("Curves are sampled from the shading core itself; nothing here is a separate formula.")
             .small()
