@@ -1,36 +1,14 @@
 //! Evaluation of one surface point: the colour and every term of the model.
 
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::maths::{
     HALF_VECTOR_MIN, angular_attenuation, lobe_of_versine, radial_attenuation, safe_normalize, versine, versine_deg,
 };
+use super::model::Model;
+use super::normalisation::{SpecularNormalisation, specular_factor};
 use super::{Light, LightKind, Material, Rgb};
-
-/// Which illumination model to evaluate.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Model {
-    /// The lecture's model (Hearn & Baker): `I = ke + ka·Ia + Σ f_rad·f_ang·(kd·Il·(N·L) +
-    /// ks·Il·(V·R)^ns)` with the Phong reflection vector `R = 2(N·L)N − L`.
-    #[default]
-    Textbook,
-    /// OpenGL 1.x fixed-function lighting: `ke + ka·Ia + Σ att·spot·(Ka·La + (N·L)·Kd·Ld +
-    /// f·(N·H)^s·Ks·Ls)`, Blinn half vector `H = normalize(L + V)`, per-light ambient.
-    #[serde(rename = "opengl")]
-    OpenGl,
-}
-
-impl Model {
-    /// The scene-file spelling: `"textbook"` or `"opengl"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Textbook => "textbook",
-            Model::OpenGl => "opengl",
-        }
-    }
-}
 
 /// Which side of a surface is seen. Renderers take it from the triangle's winding on screen
 /// (counter-clockwise = front), as OpenGL does; [`crate`]'s `eval` CLI takes it from the sign
@@ -45,6 +23,9 @@ pub enum Facing {
 #[derive(Clone, Copy, Debug)]
 pub struct Lighting<'a> {
     pub model: Model,
+    /// Whether the specular term is scaled by [`super::specular_factor`] (scene key
+    /// `specular_normalisation`).
+    pub specular_normalisation: SpecularNormalisation,
     /// Scene ambient intensity `Ia` (OpenGL's `GL_LIGHT_MODEL_AMBIENT`), linear RGB.
     pub ambient: Rgb,
     /// Two-sided lighting: back faces are lit with the reversed normal `−N`.
@@ -202,6 +183,7 @@ pub fn evaluate_with_view(
     v: DVec3,
     mut sink: impl FnMut(&LightTerms),
 ) -> PointTerms {
+    let material = &normalised(lighting.model, lighting.specular_normalisation, material);
     let n = surface_normal(lighting.two_sided, point);
     let mut sums = Sums::new(material, lighting.ambient);
     for (index, light) in lighting.lights.iter().enumerate() {
@@ -229,6 +211,7 @@ pub fn evaluate_with_view(
 #[derive(Clone, Debug)]
 pub struct PreparedLighting<'a> {
     model: Model,
+    specular_normalisation: SpecularNormalisation,
     ambient: Rgb,
     two_sided: bool,
     /// The enabled lights, in the scene's order.
@@ -247,6 +230,7 @@ impl<'a> PreparedLighting<'a> {
             .collect();
         Self {
             model: lighting.model,
+            specular_normalisation: lighting.specular_normalisation,
             ambient: lighting.ambient,
             two_sided: lighting.two_sided,
             lights,
@@ -258,6 +242,7 @@ impl<'a> PreparedLighting<'a> {
     /// one term leaves the others' stores out.
     #[inline(always)]
     pub fn evaluate(&self, material: &Material, point: &SurfacePoint, v: DVec3) -> PointTerms {
+        let material = &normalised(self.model, self.specular_normalisation, material);
         let n = surface_normal(self.two_sided, point);
         let mut sums = Sums::new(material, self.ambient);
         for pl in &self.lights {
@@ -323,6 +308,19 @@ impl<'a> PreparedLight<'a> {
             },
         };
         Self { index, light, at }
+    }
+}
+
+/// `material` with its specular coefficient scaled by [`specular_factor`]: `material` itself
+/// (bit for bit) without normalisation.
+#[inline(always)]
+fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Material) -> Material {
+    match normalisation {
+        SpecularNormalisation::None => *material,
+        SpecularNormalisation::Energy => Material {
+            specular: material.specular * specular_factor(model, normalisation, material.shininess),
+            ..*material
+        },
     }
 }
 

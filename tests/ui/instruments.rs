@@ -693,3 +693,120 @@ fn one_light_term_view_applies_to_the_screen_view() {
     h.run();
     assert_eq!(h.state().viewport.read_rgb8().expect("GPU viewport").2, closed);
 }
+
+// ---- The energy instrument ----------------------------------------------------------------
+
+/// Its curves are the shading core's directional albedo at every sample (the mean of R, G, B),
+/// against θi from 0 to 85° and against ns from 0.
+#[test]
+fn energy_curves_are_the_core_albedo() {
+    use instruments::energy;
+    use lightlab::shading::{SpecularNormalisation, directional_albedo};
+    let s = scene("lecture-point-light");
+    let mean = |v: lightlab::shading::Rgb| (v.x + v.y + v.z) / 3.0;
+    for model in [Model::Textbook, Model::OpenGl] {
+        for norm in SpecularNormalisation::ALL {
+            let [d, sp, t] = energy::theta_curves(model, norm, &s.material, energy::SAMPLES);
+            assert_eq!(d.len(), energy::SAMPLES);
+            assert_eq!(d[d.len() - 1][0], energy::THETA_MAX_DEG);
+            for i in 0..d.len() {
+                let a = directional_albedo(model, norm, &s.material, d[i][0].to_radians());
+                assert_eq!(
+                    [d[i][1], sp[i][1], t[i][1]],
+                    [mean(a.diffuse), mean(a.specular), mean(a.total())]
+                );
+            }
+            let c = energy::ns_curve(model, norm, &s.material, 30.0, 250.0, 51);
+            assert_eq!((c[0][0], c[50][0]), (0.0, 250.0));
+            for [ns, y] in c {
+                let m = lightlab::shading::Material {
+                    shininess: ns,
+                    ..s.material
+                };
+                assert_eq!(
+                    y,
+                    mean(directional_albedo(model, norm, &m, 30f64.to_radians()).specular)
+                );
+            }
+        }
+    }
+}
+
+/// The Energy tab opens with both plots, the current θi (the pinned point's) and the
+/// material's ns named under them, the share at that θi written out, and the pinned point's
+/// plane of incidence with the viewer's direction named.
+#[test]
+fn the_energy_tab_shows_both_plots() {
+    use egui_kittest::kittest::Queryable;
+    let mut b = bench(scene("lecture-point-light"), InstrumentTab::Energy);
+    b.inst.state.inspector.pin = pick_some(&b.scene, &b.mesh);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(760.0, 1200.0))
+        .with_context_setup(instruments::apply_theme)
+        .build_ui_state(
+            |ui, b: &mut Bench| {
+                let inputs = Inputs {
+                    scene: &b.scene,
+                    mesh: Some(&b.mesh),
+                    encoding: Encoding::Linear,
+                };
+                b.inst.ui(ui, inputs, &mut b.term, false);
+            },
+            b,
+        );
+    h.run();
+    for label in [
+        "Share of a collimated beam sent back against θi",
+        "The specular term's share against ns",
+        "material ns = ",
+        "ns = 200",
+        "The plane of incidence",
+        "from N (projected)",
+        "log scale",
+    ] {
+        assert!(
+            h.query_by_label_contains(label).is_some(),
+            "the Energy tab does not show {label:?}"
+        );
+    }
+    assert!(h.query_by_label_contains("of what arrives").is_some());
+}
+
+#[test]
+fn snapshot_energy() {
+    snapshot(
+        "energy",
+        bench(scene("lecture-point-light"), InstrumentTab::Energy),
+        egui::vec2(760.0, 1150.0),
+    );
+}
+
+/// The plane-of-incidence plot's samples: in the textbook model the specular lobe peaks at the
+/// mirror direction θo = θi (within one 0.5° sample), the diffuse term is the same towards
+/// every direction (Lambert), and the light lies at −θi (its side): the plane is N and L's.
+#[test]
+fn the_plane_of_incidence_peaks_at_the_mirror_direction() {
+    use instruments::incidence;
+    use lightlab::shading::SpecularNormalisation;
+    let s = scene("lecture-point-light");
+    let m = mesh_of(&s);
+    let st = instruments::inspector::InspectorState {
+        pin: pick_some(&s, &m),
+        ..Default::default()
+    };
+    let plane = incidence::plane(&s, &st).expect("a lit pin");
+    let pts = incidence::samples(&s, &st, &plane, Model::Textbook, SpecularNormalisation::None);
+    assert_eq!(pts.len(), incidence::SAMPLES);
+    let peak = pts.iter().max_by(|a, b| a[3].total_cmp(&b[3])).expect("samples");
+    assert!(
+        (peak[0] - plane.theta_i_deg).abs() <= 0.5,
+        "peak at {} for θi {}",
+        peak[0],
+        plane.theta_i_deg
+    );
+    assert!(pts.iter().all(|p| (p[2] - pts[0][2]).abs() < 1e-12 && p[2] > 0.0));
+    let scene = s.in_world();
+    let e = lightlab::readout::evaluate_at(&scene, &st.pin.unwrap());
+    let l = e.lights.iter().find(|t| t.index == plane.light).unwrap().l;
+    assert!((incidence::direction(&plane, -plane.theta_i_deg) - l).length() < 1e-9);
+}

@@ -1,6 +1,6 @@
 //! Teaching instruments: a pixel inspector that writes the lecture's equation with the
-//! numbers put in, live plots of the attenuation functions and the specular lobe, the
-//! term-by-term views, an over-range view and a split-screen comparison.
+//! numbers put in, live plots of the attenuation functions and the specular lobe, the share
+//! of a beam each term sends back (energy), the term-by-term views, an over-range view and a split-screen comparison.
 //!
 //! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
 //! serde state of its own ([`InstrumentsState`]); nothing here knows the explorer. The
@@ -18,6 +18,8 @@
 //! nothing repaints, while the scene and the view's size stay the same.
 
 pub mod compare;
+pub mod energy;
+pub mod incidence;
 pub mod inspector;
 pub mod over_range;
 pub mod plots;
@@ -53,13 +55,16 @@ pub enum InstrumentTab {
     OverRange,
     /// Two settings side by side, with a difference image.
     Compare,
+    /// The share of a beam each term sends back, against θi and against ns.
+    Energy,
 }
 
 impl InstrumentTab {
     /// Every tab, in display order.
-    pub const ALL: [InstrumentTab; 5] = [
+    pub const ALL: [InstrumentTab; 6] = [
         InstrumentTab::Inspector,
         InstrumentTab::Plots,
+        InstrumentTab::Energy,
         InstrumentTab::Terms,
         InstrumentTab::OverRange,
         InstrumentTab::Compare,
@@ -73,6 +78,7 @@ impl InstrumentTab {
             InstrumentTab::Terms => "Terms",
             InstrumentTab::OverRange => "Over-range",
             InstrumentTab::Compare => "Compare",
+            InstrumentTab::Energy => "Energy",
         }
     }
 }
@@ -132,6 +138,10 @@ pub struct InstrumentsState {
     pub over_range: over_range::OverRangeState,
     /// The comparison's settings (and saved snapshot).
     pub compare: compare::CompareState,
+    /// The energy instrument's settings.
+    pub energy: energy::EnergyState,
+    /// The world view's attenuation spheres (set in the Plots tab).
+    pub falloff: plots::FalloffGizmo,
 }
 
 impl InstrumentsState {
@@ -145,6 +155,9 @@ impl InstrumentsState {
             self.inspector.pin = None;
         }
         self.extra_digits = self.extra_digits.min(MAX_DIGITS - DEFAULT_DIGITS);
+        if !plots::FALLOFF_LEVELS.contains(&self.falloff.level) {
+            self.falloff.level = crate::shading::FALLOFF_LEVEL_DEFAULT;
+        }
         if !(0.0..=1.0).contains(&self.compare.split) {
             self.compare.split = 0.5;
         }
@@ -171,6 +184,7 @@ pub struct Instruments {
     terms_cache: terms::TermsCache,
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
+    energy_cache: energy::EnergyCache,
 }
 
 /// What the instruments look at.
@@ -288,15 +302,21 @@ impl Instruments {
                         }
                     })
                     .response
-                    .on_hover_text("Where the instruments are: docked below or right of the views, or in a window of their own");
+                    .on_hover_text(
+                        "Where the instruments are: docked below or right of the views, or in a window of their own",
+                    );
                 ui.checkbox(&mut self.state.in_presentation, "in F5")
                     .on_hover_text("Presentation mode (F5) shows this tab large beside the object");
             }
-            if matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots)
-                && ui
-                    .button("Export PNG")
-                    .on_hover_text("Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG")
-                    .clicked()
+            if matches!(
+                self.state.tab,
+                InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
+            ) && ui
+                .button("Export PNG")
+                .on_hover_text(
+                    "Save this tab as shown (the diagram with its equation; each plot) beside the screen view's PNG",
+                )
+                .clicked()
             {
                 self.export_asked = true;
             }
@@ -307,7 +327,7 @@ impl Instruments {
                 .on_hover_text("Significant digits of every number (3 unless you ask for more)")
                 .labelled_by(label.id);
             self.state.extra_digits = d.saturating_sub(DEFAULT_DIGITS);
-            });
+        });
         ui.separator();
         // What is taller than the dock scrolls inside it, with a solid bar that shows there is
         // more (egui's floating bar shows only under the pointer); the tabs fit their width.
@@ -336,7 +356,7 @@ impl Instruments {
                 self.shot_parts.push(("inspector".into(), r.intersect(ui.clip_rect())));
             }
             InstrumentTab::Plots => {
-                let parts = plots::show(ui, inputs.scene, &self.state.inspector, format);
+                let parts = plots::show(ui, inputs.scene, &self.state.inspector, &mut self.state.falloff, format);
                 let clip = ui.clip_rect();
                 self.shot_parts
                     .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
@@ -354,6 +374,19 @@ impl Instruments {
                 over_range::show(ui, &mut self.state.over_range, s, size, format)
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
+            InstrumentTab::Energy => {
+                let parts = energy::show(
+                    ui,
+                    inputs.scene,
+                    &self.state.inspector,
+                    &mut self.state.energy,
+                    &mut self.energy_cache,
+                    format,
+                );
+                let clip = ui.clip_rect();
+                self.shot_parts
+                    .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
+            }
         }
     }
 
@@ -500,7 +533,12 @@ impl Instruments {
                     None => format!("Pixel ({px}, {py}) shows the background: nothing pinned"),
                 });
                 self.state.inspector.pin = pin;
-                if pin.is_some() && !matches!(self.state.tab, InstrumentTab::Inspector | InstrumentTab::Plots) {
+                if pin.is_some()
+                    && !matches!(
+                        self.state.tab,
+                        InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
+                    )
+                {
                     self.state.tab = InstrumentTab::Inspector;
                 }
             }

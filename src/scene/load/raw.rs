@@ -8,6 +8,7 @@ use toml::Spanned;
 #[serde(deny_unknown_fields)]
 pub(super) struct RawScene {
     pub(super) model: Option<Spanned<String>>,
+    pub(super) specular_normalisation: Option<Spanned<String>>,
     pub(super) shading: Option<Spanned<String>>,
     pub(super) two_sided: Option<Spanned<bool>>,
     pub(super) background: Option<Spanned<[f64; 3]>>,

@@ -1,4 +1,4 @@
-//! The scene file's top level: `model`, `shading`, `two_sided`, `background`, `ambient`, and
+//! The scene file's top level: `model`, `specular_normalisation`, `shading`, `two_sided`, `background`, `ambient`, and
 //! the tables in turn.
 
 use std::path::Path;
@@ -7,7 +7,7 @@ use super::raw::RawScene;
 use crate::files::Root;
 use crate::scene::diagnostics::Diagnostics;
 use crate::scene::{MAX_LIGHTS, Scene, Shading};
-use crate::shading::{Model, Rgb};
+use crate::shading::{Model, Rgb, SpecularNormalisation};
 
 impl Diagnostics<'_> {
     pub(super) fn scene(&mut self, raw: RawScene, base_dir: Option<&Path>, root: &Root) -> Scene {
@@ -16,6 +16,10 @@ impl Diagnostics<'_> {
             scene.model = self
                 .choice(m, "model", &[("textbook", Model::Textbook), ("opengl", Model::OpenGl)])
                 .unwrap_or_default();
+        }
+        if let Some(n) = &raw.specular_normalisation {
+            let allowed = SpecularNormalisation::ALL.map(|n| (n.name(), n));
+            scene.specular_normalisation = self.choice(n, "specular_normalisation", &allowed).unwrap_or_default();
         }
         let model = scene.model;
         if let Some(s) = &raw.shading {
