@@ -183,7 +183,8 @@ pub fn evaluate_with_view(
     v: DVec3,
     mut sink: impl FnMut(&LightTerms),
 ) -> PointTerms {
-    let material = &normalised(lighting.model, lighting.specular_normalisation, material);
+    let scaled = normalised(lighting.model, lighting.specular_normalisation, material);
+    let material = scaled.as_ref().unwrap_or(material);
     let n = surface_normal(lighting.two_sided, point);
     let mut sums = Sums::new(material, lighting.ambient);
     for (index, light) in lighting.lights.iter().enumerate() {
@@ -242,7 +243,8 @@ impl<'a> PreparedLighting<'a> {
     /// one term leaves the others' stores out.
     #[inline(always)]
     pub fn evaluate(&self, material: &Material, point: &SurfacePoint, v: DVec3) -> PointTerms {
-        let material = &normalised(self.model, self.specular_normalisation, material);
+        let scaled = normalised(self.model, self.specular_normalisation, material);
+        let material = scaled.as_ref().unwrap_or(material);
         let n = surface_normal(self.two_sided, point);
         let mut sums = Sums::new(material, self.ambient);
         for pl in &self.lights {
@@ -311,16 +313,16 @@ impl<'a> PreparedLight<'a> {
     }
 }
 
-/// `material` with its specular coefficient scaled by [`specular_factor`]: `material` itself
-/// (bit for bit) without normalisation.
+/// `material` with its specular coefficient scaled by [`specular_factor`], or `None` without
+/// normalisation, so that the lecture's model reads `material` itself and copies nothing.
 #[inline(always)]
-fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Material) -> Material {
+fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Material) -> Option<Material> {
     match normalisation {
-        SpecularNormalisation::None => *material,
-        SpecularNormalisation::Energy => Material {
+        SpecularNormalisation::None => None,
+        SpecularNormalisation::Energy => Some(Material {
             specular: material.specular * specular_factor(model, normalisation, material.shininess),
             ..*material
-        },
+        }),
     }
 }
 
