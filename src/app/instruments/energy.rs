@@ -14,7 +14,7 @@ use super::plots::{REFERENCE_COLORS, REFERENCE_NS};
 use super::{caption, note};
 use crate::readout::NumberFormat;
 use crate::scene::Scene;
-use crate::shading::{Material, Model, Rgb, SpecularNormalisation, directional_albedo, evaluate};
+use crate::shading::{Material, Model, Rgb, SpecularNormalisation, directional_albedo};
 
 /// The largest θi plotted, degrees: the lecture's lobes grow like 1/cos θi towards 90°.
 pub const THETA_MAX_DEG: f64 = 85.0;
@@ -104,18 +104,7 @@ pub fn ns_curve(
 /// The angle of incidence at the pinned point, degrees: that of the first enabled light that
 /// reaches it (`N·L > 0`), `None` without a pin or such a light.
 pub fn pinned_theta(scene: &Scene, inspector: &InspectorState) -> Option<f64> {
-    let scene = &*scene.in_world();
-    let pin = inspector.pin?;
-    let e = evaluate(
-        &scene.lighting(),
-        &scene.material,
-        &pin.surface_point(),
-        &scene.viewer(),
-    );
-    e.lights
-        .iter()
-        .find(|t| t.n_dot_l > 0.0)
-        .map(|t| t.n_dot_l.clamp(-1.0, 1.0).acos().to_degrees())
+    super::incidence::plane(scene, inspector).map(|p| p.theta_i_deg)
 }
 
 /// The θi the plots mark: the pinned point's where asked and available, else the state's.
