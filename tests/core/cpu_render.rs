@@ -64,7 +64,7 @@ fn images_equal_the_serial_renderers_byte_for_byte() {
 }
 
 /// Whether two images hold the same bits in every plane.
-fn same_image(a: &Image, b: &Image) -> bool {
+pub(crate) fn same_image(a: &Image, b: &Image) -> bool {
     let bits = |v: &[glam::DVec3]| {
         v.iter()
             .flat_map(|c| c.to_array().map(f64::to_bits))

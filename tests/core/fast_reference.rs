@@ -6,10 +6,12 @@
 //! writes, and for all terms at once at the two smaller sizes. The threshold is zero: one
 //! differing bit fails.
 
-use lightlab::cpu::{Image, RenderOptions, render, render_naive, render_rgb8, render_terms};
+use lightlab::cpu::{RenderOptions, render, render_naive, render_rgb8, render_terms};
 use lightlab::output::Encoding;
 use lightlab::shading::Term;
 use lightlab::{mesh, scene};
+
+use crate::cpu_render::same_image;
 
 /// Every shipped scene: `assets/scenes`, the lessons' step scenes and exercise targets.
 fn shipped_scenes() -> Vec<(String, scene::Scene)> {
@@ -41,18 +43,6 @@ fn shipped_scenes() -> Vec<(String, scene::Scene)> {
     out
 }
 
-/// Whether two images hold the same bits in every plane.
-fn same_bits(a: &Image, b: &Image) -> bool {
-    let bits = |v: &[glam::DVec3]| {
-        v.iter()
-            .flat_map(|c| c.to_array().map(f64::to_bits))
-            .collect::<Vec<_>>()
-    };
-    (a.width, a.height, &a.covered) == (b.width, b.height, &b.covered)
-        && bits(&a.color) == bits(&b.color)
-        && bits(&a.unclamped) == bits(&b.unclamped)
-}
-
 #[test]
 fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() {
     let scenes = shipped_scenes();
@@ -71,7 +61,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
                 want.covered.iter().any(|&c| c) || w == 1,
                 "{name} {w}x{h}: nothing covered"
             );
-            assert!(same_bits(&render(s, &m, &opts), &want), "{name} {w}x{h}: render");
+            assert!(same_image(&render(s, &m, &opts), &want), "{name} {w}x{h}: render");
             let rgb = render_rgb8(s, &m, &opts, s.background, Encoding::Linear);
             assert!(
                 rgb == want.to_rgb8(s.background, Encoding::Linear),
@@ -85,7 +75,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
             }
             for (term, img) in Term::ALL.into_iter().zip(render_terms(s, &m, w, h)) {
                 let want = render_naive(s, &m, &RenderOptions { term, ..opts });
-                assert!(same_bits(&img, &want), "{name} {w}x{h}: {term:?} of all terms");
+                assert!(same_image(&img, &want), "{name} {w}x{h}: {term:?} of all terms");
             }
             checked += 1;
         }
