@@ -16,7 +16,9 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Facing, Material, PointTerms, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector};
+use crate::shading::{
+    BATCH, Facing, Material, PointTerms, Points, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector,
+};
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -313,6 +315,37 @@ impl<'a> FragmentShader<'a> {
         (p, nn)
     }
 
+    /// Per-pixel shading of a band: the model's terms at each covered fragment of `fragments`,
+    /// handed to `put(index, terms)` in order, [`BATCH`] points to an evaluation
+    /// ([`PreparedLighting::evaluate_batch`]); the same bits as [`evaluate_point`] at each.
+    #[inline(always)]
+    fn each_evaluated(&self, fragments: &[Option<Fragment>], mut put: impl FnMut(usize, &PointTerms)) {
+        let mut at = [0usize; BATCH];
+        let mut points = Points::default();
+        let covered = fragments
+            .iter()
+            .enumerate()
+            .filter_map(|(i, f)| f.as_ref().map(|f| (i, f)));
+        for (i, f) in covered {
+            let (position, normal) = self.surface(f);
+            at[points.len()] = i;
+            points.push(&SurfacePoint {
+                position,
+                normal,
+                facing: f.facing,
+            });
+            if points.is_full() {
+                let viewer = &self.viewer.viewer;
+                self.lighting
+                    .evaluate_batch(self.material, &points, viewer, |k, t| put(at[k], t));
+                points.clear();
+            }
+        }
+        let viewer = &self.viewer.viewer;
+        self.lighting
+            .evaluate_batch(self.material, &points, viewer, |k, t| put(at[k], t));
+    }
+
     /// The (clamped, unclamped) colour of a fragment.
     #[inline(always)]
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
@@ -394,7 +427,8 @@ pub fn render_rgb8_banded(
     );
 }
 
-/// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`.
+/// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`. With AVX2
+/// the model's lanes run four abreast ([`crate::shading::Points`]); the bytes are the same.
 fn shade_rgb8(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
@@ -402,12 +436,61 @@ fn shade_rgb8(
     fragments: &[Option<Fragment>],
     rgb: &mut [u8],
 ) {
-    for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
-        px.copy_from_slice(&match f {
-            Some(f) => crate::output::encode_rgb(shader.shade(f).0, encoding),
-            None => bg,
-        });
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
+        return unsafe { shade_rgb8_avx2(shader, encoding, bg, fragments, rgb) };
     }
+    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+}
+
+/// [`shade_rgb8_lanes`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn shade_rgb8_avx2(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    fragments: &[Option<Fragment>],
+    rgb: &mut [u8],
+) {
+    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+}
+
+/// What [`shade_rgb8`] does.
+#[inline(always)]
+fn shade_rgb8_lanes(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    fragments: &[Option<Fragment>],
+    rgb: &mut [u8],
+) {
+    if !matches!(shader.prelit, Prelit::None) {
+        for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
+            px.copy_from_slice(&match f {
+                Some(f) => crate::output::encode_rgb(shader.shade(f).0, encoding),
+                None => bg,
+            });
+        }
+        return;
+    }
+    for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
+        if f.is_none() {
+            px.copy_from_slice(&bg);
+        }
+    }
+    shader.each_evaluated(fragments, |i, t| {
+        let (cl, _) = clamped_term(t, shader.term);
+        rgb[3 * i..3 * i + 3].copy_from_slice(&crate::output::encode_rgb(cl, encoding));
+    });
+}
+
+/// A point's term `term`, (clamped, unclamped), as [`FragmentShader::shade`] gives it.
+#[inline(always)]
+fn clamped_term(t: &PointTerms, term: Term) -> (Rgb, Rgb) {
+    let (un, cl) = with_clamped(t.term(term));
+    (cl, un)
 }
 
 fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {

@@ -255,7 +255,7 @@ const WHOLE_FROM: f64 = 4_503_599_627_370_496.0; // 2^52
 /// cast truncates exactly below 2^52, and from there on (and for infinities and NaN) `x` is its
 /// own floor. Differs from `floor` only in giving +0 for −0, which [`row_span`] cannot tell
 /// apart (it compares and casts).
-#[inline]
+#[inline(always)]
 fn floor_whole(x: f64) -> f64 {
     if x.abs() < WHOLE_FROM {
         let t = x as i64 as f64;
@@ -266,7 +266,7 @@ fn floor_whole(x: f64) -> f64 {
 }
 
 /// `x.ceil()` as [`floor_whole`] gives `floor` (−0 for `−1 < x < 0` becomes +0).
-#[inline]
+#[inline(always)]
 fn ceil_whole(x: f64) -> f64 {
     if x.abs() < WHOLE_FROM {
         let t = x as i64 as f64;
@@ -280,6 +280,7 @@ fn ceil_whole(x: f64) -> f64 {
 /// less those more than a pixel outside one of its edges. Only a shortcut: every pixel in the
 /// span is still tested exactly, and none outside it can pass (an edge function's rounding is
 /// many orders of magnitude below a pixel). An empty span has `start > end`.
+#[inline(always)]
 fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     let (mut lo, mut hi) = (s.x0 as f64, s.x1 as f64);
     let [a, b, c] = s.pts;
@@ -306,72 +307,133 @@ fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     (lo as usize, hi as usize)
 }
 
-/// The nearest fragment so far at one pixel of a band: its depth, screen-space weights and
-/// screen triangle ([`NO_HIT`] while none has passed).
-#[derive(Clone, Copy)]
-struct Hit {
-    z: f64,
-    l: [f64; 3],
-    setup: u32,
+/// The nearest fragment so far at each pixel of a band, a plane per field: its depth,
+/// screen-space weights and screen triangle ([`NO_HIT`] while none has passed). Each plane has
+/// [`LANES`] entries more than the band has pixels, so that a row's last lanes can be read
+/// and written back unchanged past its end.
+#[derive(Default)]
+pub(crate) struct Hits {
+    z: Vec<f64>,
+    l: [Vec<f64>; 3],
+    setup: Vec<u32>,
 }
 
-/// [`Hit::setup`] of a pixel no fragment has reached.
-const NO_HIT: u32 = u32::MAX;
-
-impl Default for Hit {
-    fn default() -> Self {
-        Hit {
-            z: f64::INFINITY,
-            l: [0.0; 3],
-            setup: NO_HIT,
+impl Hits {
+    /// Made ready for `pixels` pixels, none reached yet.
+    fn reset(&mut self, pixels: usize) {
+        let n = pixels + LANES;
+        self.z.clear();
+        self.z.resize(n, f64::INFINITY);
+        for l in &mut self.l {
+            l.clear();
+            l.resize(n, 0.0);
         }
+        self.setup.clear();
+        self.setup.resize(n, NO_HIT);
     }
 }
 
+/// [`Hits::setup`] of a pixel no fragment has reached.
+const NO_HIT: u32 = u32::MAX;
+
+/// Pixels of a row tested at once, in lanes: each lane's arithmetic is the scalar test's, the
+/// same operations in the same order, so that the compiler can run the lanes side by side.
+const LANES: usize = 4;
+
 /// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
-/// with `hits` as scratch of the same length. The depth test keeps each pixel's nearest
-/// fragment's weights; the perspective-correct barycentrics are worked out once per pixel,
-/// for that fragment alone, from the same numbers (so the same bits as at the test).
-fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut [Hit]) {
+/// with `hits` as scratch. The depth test keeps each pixel's nearest fragment's weights; the
+/// perspective-correct barycentrics are worked out once per pixel, for that fragment alone,
+/// from the same numbers (so the same bits as at the test). With AVX2 the lanes run four
+/// abreast in one register; the numbers are the same either way.
+fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
+        return unsafe { scan_band_avx2(binned, band, w, fragments, hits) };
+    }
+    scan_band_lanes(binned, band, w, fragments, hits)
+}
+
+/// [`scan_band_lanes`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn scan_band_avx2(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+    scan_band_lanes(binned, band, w, fragments, hits)
+}
+
+/// What [`scan_band`] does, [`LANES`] pixels of a row at a time. Per pixel and triangle, in
+/// this order: the three edge functions `edge(b, c, p)`, `edge(c, a, p)`, `edge(a, b, p)`
+/// (each `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)`, the first product the same along the
+/// row), the inside test with the top-left rule, the weights `e/area`, the depth
+/// `l0·z0 + l1·z1 + l2·z2`, and the depth test (`0 ≤ z ≤ 1`, nearer than the pixel's hit).
+#[inline(always)]
+fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
     let rows = fragments.len() / w;
     let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
-    hits.fill(Hit::default());
+    hits.reset(rows * w);
+    let Hits {
+        z: hz,
+        l: [h0, h1, h2],
+        setup: hs,
+    } = hits;
     for &i in &binned.bands[band] {
         let s = &binned.setups[i as usize];
         let [a, b, c] = s.pts;
+        // Edge k runs from p[k] to q[k]: (b, c), (c, a), (a, b).
+        let (p, q) = ([b, c, a], [c, a, b]);
+        let dy = [0, 1, 2].map(|k| q[k].y - p[k].y);
+        let tl = s.top_left;
         for py in s.y0.max(ys)..=s.y1.min(ye) {
-            let (xa, xb) = row_span(s, py as f64 + 0.5);
-            let row = &mut hits[(py - ys) * w..(py - ys + 1) * w];
-            for (px, hit) in row.iter_mut().enumerate().take(xb + 1).skip(xa) {
-                let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
-                let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
-                if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {
-                    continue;
-                }
-                let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
-                let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
-                if !(0.0..=1.0).contains(&z) || z >= hit.z {
-                    continue;
-                }
-                *hit = Hit { z, l, setup: i };
+            let y = py as f64 + 0.5;
+            let (xa, xb) = row_span(s, y);
+            if xa > xb {
+                continue;
+            }
+            let along = [0, 1, 2].map(|k| (q[k].x - p[k].x) * (y - p[k].y));
+            let span = (py - ys) * w + xa..=(py - ys) * w + xb;
+            let planes = hz[span.clone()]
+                .iter_mut()
+                .zip(&mut h0[span.clone()])
+                .zip(&mut h1[span.clone()])
+                .zip(&mut h2[span.clone()])
+                .zip(&mut hs[span]);
+            for (((((hz, h0), h1), h2), hs), x) in planes.zip(xa as i32..) {
+                // The pixel centre: a whole number plus a half, exact.
+                let cx = x as f64 + 0.5;
+                let e0 = along[0] - dy[0] * (cx - p[0].x);
+                let e1 = along[1] - dy[1] * (cx - p[1].x);
+                let e2 = along[2] - dy[2] * (cx - p[2].x);
+                let inside = (e0 > 0.0 || (e0 == 0.0 && tl[0]))
+                    & (e1 > 0.0 || (e1 == 0.0 && tl[1]))
+                    & (e2 > 0.0 || (e2 == 0.0 && tl[2]));
+                let (l0, l1, l2) = (e0 / s.area, e1 / s.area, e2 / s.area);
+                let z = l0 * s.z[0] + l1 * s.z[1] + l2 * s.z[2];
+                let pass = inside & (0.0 <= z) & (z <= 1.0) & !(z >= *hz);
+                *hz = if pass { z } else { *hz };
+                *h0 = if pass { l0 } else { *h0 };
+                *h1 = if pass { l1 } else { *h1 };
+                *h2 = if pass { l2 } else { *h2 };
+                *hs = if pass { i } else { *hs };
             }
         }
     }
-    for (out, hit) in fragments.iter_mut().zip(hits.iter()) {
-        *out = (hit.setup != NO_HIT).then(|| {
-            let (s, l) = (&binned.setups[hit.setup as usize], hit.l);
+    for (k, out) in fragments.iter_mut().enumerate() {
+        *out = if hs[k] == NO_HIT {
+            None
+        } else {
+            let (s, l) = (&binned.setups[hs[k] as usize], [h0[k], h1[k], h2[k]]);
             // Perspective-correct weights over the clipped vertices, then over the original
             // triangle.
             let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
             let sum = q[0] + q[1] + q[2];
             let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-            Fragment {
+            Some(Fragment {
                 triangle: s.triangle,
                 bary,
                 facing: s.facing,
-                depth: hit.z,
-            }
-        });
+                depth: hz[k],
+            })
+        };
     }
 }
 
@@ -414,13 +476,12 @@ pub(crate) fn for_each_band<T: Send>(
     let next = std::sync::Mutex::new(outputs.iter_mut().enumerate());
     // One worker per thread; a thread busy elsewhere just leaves its share to the others.
     (0..rayon::current_num_threads()).into_par_iter().for_each(|_| {
-        let (mut frags, mut hits) = (Vec::new(), Vec::new());
+        let (mut frags, mut hits) = (Vec::new(), Hits::default());
         loop {
             let taken = next.lock().map(|mut it| it.next());
             let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
             frags.resize(rows * w, None);
-            hits.resize(rows * w, Hit::default());
             scan_band(&binned, band, w, &mut frags, &mut hits);
             f(band, &frags, out);
         }

@@ -127,13 +127,6 @@ pub fn evaluate(lighting: &Lighting, material: &Material, point: &SurfacePoint, 
     Evaluation { point: totals, lights }
 }
 
-/// `cos^e` of the angle between unit vectors `a` and `b`, or 0 where `a·b ≤ 0`: the lobe of
-/// the [`versine`] `1 − cos φ`, which keeps full relative precision when the angle is tiny, as
-/// `exp(e·ln_1p(−(1 − cos φ)))`, so exponents up to `1e30` stay accurate.
-fn cos_power(a: DVec3, b: DVec3, e: f64) -> f64 {
-    lobe_of_versine(versine(a, b), e)
-}
-
 /// The distance `|v|` without overflow for huge coordinates (`f64::MAX` for an infinite
 /// vector, 0 for a zero or NaN one), and [`safe_normalize`]`(v)` bit for bit, sharing the
 /// scaling and the square root.
@@ -211,12 +204,12 @@ pub fn evaluate_with_view(
 /// bit, the same operations in the same order.
 #[derive(Clone, Debug)]
 pub struct PreparedLighting<'a> {
-    model: Model,
-    specular_normalisation: SpecularNormalisation,
-    ambient: Rgb,
-    two_sided: bool,
+    pub(super) model: Model,
+    pub(super) specular_normalisation: SpecularNormalisation,
+    pub(super) ambient: Rgb,
+    pub(super) two_sided: bool,
     /// The enabled lights, in the scene's order.
-    lights: Vec<PreparedLight<'a>>,
+    pub(super) lights: Vec<PreparedLight<'a>>,
 }
 
 impl<'a> PreparedLighting<'a> {
@@ -256,15 +249,15 @@ impl<'a> PreparedLighting<'a> {
 
 /// One enabled light and its values that are the same at every point.
 #[derive(Clone, Copy, Debug)]
-struct PreparedLight<'a> {
+pub(super) struct PreparedLight<'a> {
     index: usize,
-    light: &'a Light,
-    at: LightAt,
+    pub(super) light: &'a Light,
+    pub(super) at: LightAt,
 }
 
 /// A light's geometry as [`light_terms`] reads it.
 #[derive(Clone, Copy, Debug)]
-enum LightAt {
+pub(super) enum LightAt {
     /// `L`, the same at every point.
     Directional {
         l: DVec3,
@@ -316,7 +309,7 @@ impl<'a> PreparedLight<'a> {
 /// `material` with its specular coefficient scaled by [`specular_factor`], or `None` without
 /// normalisation, so that the lecture's model reads `material` itself and copies nothing.
 #[inline(always)]
-fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Material) -> Option<Material> {
+pub(super) fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Material) -> Option<Material> {
     match normalisation {
         SpecularNormalisation::None => None,
         SpecularNormalisation::Energy => Some(Material {
@@ -329,7 +322,7 @@ fn normalised(model: Model, normalisation: SpecularNormalisation, material: &Mat
 /// The unit normal the model uses at `point`: flipped for a two-sided back face, zero if
 /// degenerate.
 #[inline(always)]
-fn surface_normal(two_sided: bool, point: &SurfacePoint) -> DVec3 {
+pub(super) fn surface_normal(two_sided: bool, point: &SurfacePoint) -> DVec3 {
     let n = safe_normalize(point.normal);
     if two_sided && point.facing == Facing::Back {
         -n
@@ -339,7 +332,8 @@ fn surface_normal(two_sided: bool, point: &SurfacePoint) -> DVec3 {
 }
 
 /// The running sums of a point's terms, light by light in the scene's order.
-struct Sums {
+#[derive(Clone, Copy)]
+pub(super) struct Sums {
     emission: Rgb,
     ambient: Rgb,
     diffuse: Rgb,
@@ -348,7 +342,7 @@ struct Sums {
 
 impl Sums {
     #[inline(always)]
-    fn new(material: &Material, scene_ambient: Rgb) -> Self {
+    pub(super) fn new(material: &Material, scene_ambient: Rgb) -> Self {
         Sums {
             emission: material.emission,
             ambient: material.ambient * scene_ambient,
@@ -359,13 +353,19 @@ impl Sums {
 
     #[inline(always)]
     fn add(&mut self, t: &LightTerms) {
-        self.ambient += t.ambient;
-        self.diffuse += t.diffuse;
-        self.specular += t.specular;
+        self.add_terms(t.ambient, t.diffuse, t.specular);
+    }
+
+    /// One light's ambient, diffuse and specular terms added, in that order.
+    #[inline(always)]
+    pub(super) fn add_terms(&mut self, ambient: Rgb, diffuse: Rgb, specular: Rgb) {
+        self.ambient += ambient;
+        self.diffuse += diffuse;
+        self.specular += specular;
     }
 
     #[inline(always)]
-    fn totals(self, normal: DVec3, view: DVec3) -> PointTerms {
+    pub(super) fn totals(self, normal: DVec3, view: DVec3) -> PointTerms {
         let unclamped = self.emission + self.ambient + self.diffuse + self.specular;
         PointTerms {
             normal,
@@ -380,25 +380,60 @@ impl Sums {
     }
 }
 
-/// One light's terms at the point `p` with unit normal `n` and view vector `v`.
+/// One light's terms at the point `p` with unit normal `n` and view vector `v`: its
+/// [`light_geometry`], then [`light_surface`], the specular power ([`Lobe::value`]) and
+/// [`specular_term`], the parts [`super::batch`] runs stage by stage over many points.
 #[inline(always)]
 fn light_terms(model: Model, pl: &PreparedLight, material: &Material, n: DVec3, v: DVec3, p: DVec3) -> LightTerms {
-    let light = pl.light;
-    let mut t = LightTerms {
+    let g = light_geometry(&pl.at, p);
+    let scale = g.f_rad * g.f_ang;
+    let s = light_surface(model, pl.light, material, n, v, g.l, scale);
+    LightTerms {
         index: pl.index,
+        l: g.l,
+        n_dot_l: s.n_dot_l,
+        r_or_h: s.r_or_h,
+        spec_cos: s.spec_cos,
+        distance: g.distance,
+        f_rad: g.f_rad,
+        f_ang: g.f_ang,
+        spot_cos: g.spot_cos,
+        ambient: s.ambient,
+        diffuse: s.diffuse,
+        specular: specular_term(scale, s.lobe.value(material.shininess), material, pl.light),
+    }
+}
+
+/// Where a light is seen from a point: `L`, the distance, and the radial and angular
+/// attenuation factors (see [`LightTerms`]).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Geometry {
+    pub(super) l: DVec3,
+    pub(super) distance: Option<f64>,
+    pub(super) f_rad: f64,
+    pub(super) f_ang: f64,
+    pub(super) spot_cos: Option<f64>,
+}
+
+/// A light's [`Geometry`] at the point `p`.
+#[inline(always)]
+pub(super) fn light_geometry(at: &LightAt, p: DVec3) -> Geometry {
+    let mut g = Geometry {
+        l: DVec3::ZERO,
+        distance: None,
         f_rad: 1.0,
         f_ang: 1.0,
-        ..Default::default()
+        spot_cos: None,
     };
-    match pl.at {
+    match *at {
         LightAt::Directional { l } => {
-            t.l = l;
+            g.l = l;
         }
         LightAt::Point { position, attenuation } => {
             let (d, l) = length_and_unit(position - p);
-            t.l = l;
-            t.distance = Some(d);
-            t.f_rad = radial_attenuation(attenuation, d);
+            g.l = l;
+            g.distance = Some(d);
+            g.f_rad = radial_attenuation(attenuation, d);
         }
         LightAt::Spot {
             position,
@@ -408,64 +443,123 @@ fn light_terms(model: Model, pl: &PreparedLight, material: &Material, n: DVec3, 
             exponent,
         } => {
             let (d, l) = length_and_unit(position - p);
-            t.l = l;
-            t.distance = Some(d);
-            t.f_rad = radial_attenuation(attenuation, d);
-            let to_point = -t.l;
-            t.spot_cos = Some(to_point.dot(axis).clamp(-1.0, 1.0));
-            t.f_ang = match cone {
+            g.l = l;
+            g.distance = Some(d);
+            g.f_rad = radial_attenuation(attenuation, d);
+            let to_point = -g.l;
+            g.spot_cos = Some(to_point.dot(axis).clamp(-1.0, 1.0));
+            g.f_ang = match cone {
                 None => 1.0,
                 Some(versin_cutoff) => angular_attenuation(versine(to_point, axis), versin_cutoff, exponent),
             };
         }
     }
-    t.n_dot_l = n.dot(t.l);
-    let scale = t.f_rad * t.f_ang;
+    g
+}
+
+/// The specular power a light's term still needs once its angles are known.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Lobe {
+    /// No specular term (the light does not reach the point's lit side, no view vector or no
+    /// half vector).
+    Zero,
+    /// Power 1 (OpenGL's shininess 0).
+    One,
+    /// [`lobe_of_versine`] of this versine and the shininess.
+    Versine(f64),
+}
+
+impl Lobe {
+    /// The power `p` of the specular term: `scale·p·ks·Is` where `p > 0`.
+    #[inline(always)]
+    pub(super) fn value(self, shininess: f64) -> f64 {
+        match self {
+            Lobe::Zero => 0.0,
+            Lobe::One => 1.0,
+            Lobe::Versine(x) => lobe_of_versine(x, shininess),
+        }
+    }
+}
+
+/// A light's terms at a point but the specular one, which waits for its [`Lobe`]'s power.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Surface {
+    pub(super) n_dot_l: f64,
+    pub(super) r_or_h: DVec3,
+    pub(super) spec_cos: f64,
+    pub(super) ambient: Rgb,
+    pub(super) diffuse: Rgb,
+    pub(super) lobe: Lobe,
+}
+
+/// A light's [`Surface`] terms at a point with unit normal `n` and view vector `v`, from its
+/// `L` and attenuation `scale = f_rad·f_ang`.
+#[inline(always)]
+pub(super) fn light_surface(
+    model: Model,
+    light: &Light,
+    material: &Material,
+    n: DVec3,
+    v: DVec3,
+    l: DVec3,
+    scale: f64,
+) -> Surface {
+    let n_dot_l = n.dot(l);
+    let mut s = Surface {
+        n_dot_l,
+        r_or_h: DVec3::ZERO,
+        spec_cos: 0.0,
+        ambient: Rgb::ZERO,
+        diffuse: Rgb::ZERO,
+        lobe: Lobe::Zero,
+    };
     match model {
         Model::Textbook => {
-            t.r_or_h = 2.0 * t.n_dot_l * n - t.l;
-            t.spec_cos = v.dot(t.r_or_h);
-            if t.n_dot_l > 0.0 && scale > 0.0 {
-                t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
+            s.r_or_h = 2.0 * n_dot_l * n - l;
+            s.spec_cos = v.dot(s.r_or_h);
+            if n_dot_l > 0.0 && scale > 0.0 {
+                s.diffuse = scale * n_dot_l * material.diffuse * light.diffuse;
                 // No view vector (the eye at the point): no specular term.
-                let p = if v == DVec3::ZERO {
-                    0.0
-                } else {
-                    cos_power(v, t.r_or_h, material.shininess)
-                };
-                if p > 0.0 {
-                    t.specular = scale * p * material.specular * light.specular;
+                if v != DVec3::ZERO {
+                    s.lobe = Lobe::Versine(versine(v, s.r_or_h));
                 }
             }
         }
         Model::OpenGl => {
             // L ≈ −V: L + V is zero or rounding noise and gives no half vector, so no
             // specular term (H = 0, N·H = 0 reported).
-            let (length, h) = length_and_unit(t.l + v);
+            let (length, h) = length_and_unit(l + v);
             let h_defined = length >= HALF_VECTOR_MIN;
-            t.r_or_h = if h_defined { h } else { DVec3::ZERO };
-            t.spec_cos = n.dot(t.r_or_h);
+            s.r_or_h = if h_defined { h } else { DVec3::ZERO };
+            s.spec_cos = n.dot(s.r_or_h);
             if scale > 0.0 {
-                t.ambient = scale * material.ambient * light.ambient;
-                if t.n_dot_l > 0.0 {
-                    t.diffuse = scale * t.n_dot_l * material.diffuse * light.diffuse;
+                s.ambient = scale * material.ambient * light.ambient;
+                if n_dot_l > 0.0 {
+                    s.diffuse = scale * n_dot_l * material.diffuse * light.diffuse;
                     // (max(N·H, 0))^s with 0^0 = 1: shininess 0 lights the whole N·L > 0
                     // side, as the spec and Mesa do, also where N·H ≤ 0.
-                    let p = if !h_defined {
-                        0.0
+                    s.lobe = if !h_defined {
+                        Lobe::Zero
                     } else if material.shininess == 0.0 {
-                        1.0
+                        Lobe::One
                     } else {
-                        cos_power(n, t.r_or_h, material.shininess)
+                        Lobe::Versine(versine(n, s.r_or_h))
                     };
-                    if p > 0.0 {
-                        t.specular = scale * p * material.specular * light.specular;
-                    }
                 }
             }
         }
     }
-    t
+    s
+}
+
+/// The specular term `scale·p·ks·Is` for the power `p` ([`Lobe::value`]), zero where `p ≤ 0`.
+#[inline(always)]
+pub(super) fn specular_term(scale: f64, p: f64, material: &Material, light: &Light) -> Rgb {
+    if p > 0.0 {
+        scale * p * material.specular * light.specular
+    } else {
+        Rgb::ZERO
+    }
 }
 
 /// The cone of a spotlight with cutoff `θ` (degrees, 0 to 180) in `model`, as both renderers

@@ -7,6 +7,7 @@
 //! Colour space: every colour and intensity here is *linear* RGB, each channel a plain
 //! number (0 = black, 1 = the display's full intensity). Nothing is gamma-encoded.
 
+mod batch;
 mod energy;
 mod eval;
 mod falloff;
@@ -18,6 +19,7 @@ mod normalisation;
 mod quadrature;
 mod term;
 
+pub use batch::{BATCH, Points};
 pub use energy::{
     ALBEDO_TOLERANCE, Albedo, blinn_albedo, directional_albedo, lambert_albedo, lobe_albedo, phong_albedo,
 };
