@@ -319,7 +319,7 @@ impl<'a> FragmentShader<'a> {
     /// handed to `put(index, terms)` in order, [`BATCH`] points to an evaluation
     /// ([`PreparedLighting::evaluate_batch`]); the same bits as [`evaluate_point`] at each.
     #[inline(always)]
-    fn each_evaluated(&self, fragments: &[Option<Fragment>], mut put: impl FnMut(usize, &PointTerms)) {
+    fn each_evaluated(&self, fragments: &[Option<Fragment>], mut put: impl FnMut(usize, &PointTerms, Rgb)) {
         let mut at = [0usize; BATCH];
         let mut points = Points::default();
         let covered = fragments
@@ -337,13 +337,13 @@ impl<'a> FragmentShader<'a> {
             if points.is_full() {
                 let viewer = &self.viewer.viewer;
                 self.lighting
-                    .evaluate_batch(self.material, &points, viewer, |k, t| put(at[k], t));
+                    .evaluate_batch(self.material, &points, viewer, self.term, |k, t, v| put(at[k], t, v));
                 points.clear();
             }
         }
         let viewer = &self.viewer.viewer;
         self.lighting
-            .evaluate_batch(self.material, &points, viewer, |k, t| put(at[k], t));
+            .evaluate_batch(self.material, &points, viewer, self.term, |k, t, v| put(at[k], t, v));
     }
 
     /// The (clamped, unclamped) colour of a fragment.
@@ -480,17 +480,10 @@ fn shade_rgb8_lanes(
             px.copy_from_slice(&bg);
         }
     }
-    shader.each_evaluated(fragments, |i, t| {
-        let (cl, _) = clamped_term(t, shader.term);
+    shader.each_evaluated(fragments, |i, _, v| {
+        let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
         rgb[3 * i..3 * i + 3].copy_from_slice(&crate::output::encode_rgb(cl, encoding));
     });
-}
-
-/// A point's term `term`, (clamped, unclamped), as [`FragmentShader::shade`] gives it.
-#[inline(always)]
-fn clamped_term(t: &PointTerms, term: Term) -> (Rgb, Rgb) {
-    let (un, cl) = with_clamped(t.term(term));
-    (cl, un)
 }
 
 fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {

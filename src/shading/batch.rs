@@ -13,7 +13,7 @@ use glam::DVec3;
 
 use super::eval::{LightAt, PreparedLight, light_geometry, normalised};
 use super::maths::{HALF_VECTOR_MIN, RADIAL_DENOMINATOR_MIN, lobe_of_versine};
-use super::{Facing, Material, Model, PointTerms, PreparedLighting, Rgb, SurfacePoint, Viewer};
+use super::{Facing, Material, Model, PointTerms, PreparedLighting, Rgb, SurfacePoint, Term, Viewer};
 
 /// The most points one [`PreparedLighting::evaluate_batch`] takes.
 pub const BATCH: usize = 64;
@@ -167,17 +167,19 @@ impl Points {
 
 impl PreparedLighting<'_> {
     /// [`PreparedLighting::evaluate`] at each of `points`, with the view vector
-    /// [`super::view_vector`]`(viewer, position)`, handed to `put(i, terms)` in order: `terms` is
-    /// `self.evaluate(material, &point_i, view_vector(viewer, position_i))` bit for bit.
-    /// Inlined, so that a caller reading one term leaves the others' stores out, and so that
-    /// it is compiled for the caller's vector width.
+    /// [`super::view_vector`]`(viewer, position)`, handed to `put(i, terms, value)` in order:
+    /// `terms` is `self.evaluate(material, &point_i, view_vector(viewer, position_i))` bit for
+    /// bit and `value` its `terms.term(term)`, chosen as a value (a caller that reads only it
+    /// does not read the terms back from memory). Inlined, so that a caller reading one term
+    /// leaves the others' stores out, and so that it is compiled for the caller's vector width.
     #[inline(always)]
     pub fn evaluate_batch(
         &self,
         material: &Material,
         points: &Points,
         viewer: &Viewer,
-        mut put: impl FnMut(usize, &PointTerms),
+        term: Term,
+        mut put: impl FnMut(usize, &PointTerms, Rgb),
     ) {
         let n = points.len;
         let scaled = normalised(self.model, self.specular_normalisation, material);
@@ -227,6 +229,13 @@ impl PreparedLighting<'_> {
         for i in 0..n {
             let (e, a, d, s) = (emission.get(i), ambient.get(i), diffuse.get(i), specular.get(i));
             let unclamped = e + a + d + s;
+            let value = match term {
+                Term::Full => unclamped,
+                Term::Emission => e,
+                Term::Ambient => a,
+                Term::Diffuse => d,
+                Term::Specular => s,
+            };
             put(
                 i,
                 &PointTerms {
@@ -239,6 +248,7 @@ impl PreparedLighting<'_> {
                     unclamped,
                     color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
                 },
+                value,
             );
         }
     }
