@@ -307,14 +307,13 @@ fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     (lo as usize, hi as usize)
 }
 
-/// The nearest fragment so far at each pixel of a band, a plane per field: its depth,
-/// screen-space weights and screen triangle ([`NO_HIT`] while none has passed). Each plane has
-/// [`LANES`] entries more than the band has pixels, so that a row's last lanes can be read
-/// and written back unchanged past its end.
+/// The nearest fragment so far at each pixel of a band, a plane per field: its depth and
+/// screen triangle ([`NO_HIT`] while none has passed). Each plane has [`LANES`] entries more
+/// than the band has pixels, so that a row's last lanes can be read and written back
+/// unchanged past its end.
 #[derive(Default)]
 pub(crate) struct Hits {
     z: Vec<f64>,
-    l: [Vec<f64>; 3],
     setup: Vec<u32>,
 }
 
@@ -324,12 +323,27 @@ impl Hits {
         let n = pixels + LANES;
         self.z.clear();
         self.z.resize(n, f64::INFINITY);
-        for l in &mut self.l {
-            l.clear();
-            l.resize(n, 0.0);
-        }
         self.setup.clear();
         self.setup.resize(n, NO_HIT);
+    }
+}
+
+/// Edge `k` of a screen triangle `[a, b, c]` runs from `EDGE_FROM[k]` to `EDGE_TO[k]`: (b, c),
+/// (c, a), (a, b), the edge functions whose weights are a, b and c's.
+const EDGE_FROM: [usize; 3] = [1, 2, 0];
+const EDGE_TO: [usize; 3] = [2, 0, 1];
+
+impl Setup {
+    /// The screen-space weights `e/area` at the pixel centre `(x, y)`: the edge functions
+    /// `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)` of edges (b, c), (c, a), (a, b), as the
+    /// scan computes them.
+    #[inline(always)]
+    fn weights_at(&self, x: f64, y: f64) -> [f64; 3] {
+        let e = |k: usize| {
+            let (p, q) = (self.pts[EDGE_FROM[k]], self.pts[EDGE_TO[k]]);
+            (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)
+        };
+        [e(0) / self.area, e(1) / self.area, e(2) / self.area]
     }
 }
 
@@ -371,16 +385,10 @@ fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Opti
     let rows = fragments.len() / w;
     let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
     hits.reset(rows * w);
-    let Hits {
-        z: hz,
-        l: [h0, h1, h2],
-        setup: hs,
-    } = hits;
+    let Hits { z: hz, setup: hs } = hits;
     for &i in &binned.bands[band] {
         let s = &binned.setups[i as usize];
-        let [a, b, c] = s.pts;
-        // Edge k runs from p[k] to q[k]: (b, c), (c, a), (a, b).
-        let (p, q) = ([b, c, a], [c, a, b]);
+        let (p, q) = (EDGE_FROM.map(|k| s.pts[k]), EDGE_TO.map(|k| s.pts[k]));
         let dy = [0, 1, 2].map(|k| q[k].y - p[k].y);
         let tl = s.top_left;
         for py in s.y0.max(ys)..=s.y1.min(ye) {
@@ -391,13 +399,8 @@ fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Opti
             }
             let along = [0, 1, 2].map(|k| (q[k].x - p[k].x) * (y - p[k].y));
             let span = (py - ys) * w + xa..=(py - ys) * w + xb;
-            let planes = hz[span.clone()]
-                .iter_mut()
-                .zip(&mut h0[span.clone()])
-                .zip(&mut h1[span.clone()])
-                .zip(&mut h2[span.clone()])
-                .zip(&mut hs[span]);
-            for (((((hz, h0), h1), h2), hs), x) in planes.zip(xa as i32..) {
+            let planes = hz[span.clone()].iter_mut().zip(&mut hs[span]);
+            for ((hz, hs), x) in planes.zip(xa as i32..) {
                 // The pixel centre: a whole number plus a half, exact.
                 let cx = x as f64 + 0.5;
                 let e0 = along[0] - dy[0] * (cx - p[0].x);
@@ -410,30 +413,32 @@ fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Opti
                 let z = l0 * s.z[0] + l1 * s.z[1] + l2 * s.z[2];
                 let pass = inside & (0.0 <= z) & (z <= 1.0) & !(z >= *hz);
                 *hz = if pass { z } else { *hz };
-                *h0 = if pass { l0 } else { *h0 };
-                *h1 = if pass { l1 } else { *h1 };
-                *h2 = if pass { l2 } else { *h2 };
                 *hs = if pass { i } else { *hs };
             }
         }
     }
-    for (k, out) in fragments.iter_mut().enumerate() {
-        *out = if hs[k] == NO_HIT {
-            None
-        } else {
-            let (s, l) = (&binned.setups[hs[k] as usize], [h0[k], h1[k], h2[k]]);
-            // Perspective-correct weights over the clipped vertices, then over the original
-            // triangle.
-            let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
-            let sum = q[0] + q[1] + q[2];
-            let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-            Some(Fragment {
-                triangle: s.triangle,
-                bary,
-                facing: s.facing,
-                depth: hz[k],
-            })
-        };
+    // The winners' weights again, from the same numbers: the same bits as at the test.
+    for (r, (out, (hz, hs))) in fragments.chunks_mut(w).zip(hz.chunks(w).zip(hs.chunks(w))).enumerate() {
+        let y = (ys + r) as f64 + 0.5;
+        for (x, (out, (&z, &hit))) in out.iter_mut().zip(hz.iter().zip(hs)).enumerate() {
+            *out = if hit == NO_HIT {
+                None
+            } else {
+                let s = &binned.setups[hit as usize];
+                let l = s.weights_at(x as f64 + 0.5, y);
+                // Perspective-correct weights over the clipped vertices, then over the
+                // original triangle.
+                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+                let sum = q[0] + q[1] + q[2];
+                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
+                Some(Fragment {
+                    triangle: s.triangle,
+                    bary,
+                    facing: s.facing,
+                    depth: z,
+                })
+            };
+        }
     }
 }
 
