@@ -212,18 +212,14 @@ impl PreparedLighting<'_> {
         let mut ambient = Planes::splat(material.ambient * self.ambient);
         let (mut diffuse, mut specular) = (Planes::ZERO, Planes::ZERO);
         for pl in &self.lights {
-            let t = self.light_batch(pl, material, points, &normal, &view);
-            for i in 0..BATCH {
-                ambient.x[i] += t.ambient.x[i];
-                ambient.y[i] += t.ambient.y[i];
-                ambient.z[i] += t.ambient.z[i];
-                diffuse.x[i] += t.diffuse.x[i];
-                diffuse.y[i] += t.diffuse.y[i];
-                diffuse.z[i] += t.diffuse.z[i];
-                specular.x[i] += t.specular.x[i];
-                specular.y[i] += t.specular.y[i];
-                specular.z[i] += t.specular.z[i];
-            }
+            self.light_batch(
+                pl,
+                material,
+                points,
+                &normal,
+                &view,
+                [&mut ambient, &mut diffuse, &mut specular],
+            );
         }
         // The totals (Sums::totals).
         for i in 0..n {
@@ -253,7 +249,8 @@ impl PreparedLighting<'_> {
         }
     }
 
-    /// One light's ambient, diffuse and specular terms at every lane (`light_terms`).
+    /// One light's ambient, diffuse and specular terms at every lane (`light_terms`), added to
+    /// the sums `[ambient, diffuse, specular]` (`Sums::add_terms`).
     #[inline(always)]
     fn light_batch(
         &self,
@@ -262,7 +259,8 @@ impl PreparedLighting<'_> {
         points: &Points,
         normal: &Planes,
         view: &Planes,
-    ) -> LightBatch {
+        [ambient, diffuse, specular]: [&mut Planes; 3],
+    ) {
         let (pos, light) = (&points.position, pl.light);
         // L and the attenuation's product f_rad·f_ang (light_geometry).
         let (mut l, mut scale) = (Planes::ZERO, [0.0; BATCH]);
@@ -288,12 +286,7 @@ impl PreparedLighting<'_> {
                 }
             }
         }
-        // The terms but the specular power (light_surface).
-        let mut t = LightBatch {
-            ambient: Planes::ZERO,
-            diffuse: Planes::ZERO,
-            specular: Planes::ZERO,
-        };
+        // The terms but the specular power (light_surface), the ambient and diffuse ones added.
         let (mut lobe, mut versine_of) = ([LOBE_ZERO; BATCH], [0.0; BATCH]);
         let (kd, ld) = (material.diffuse, light.diffuse);
         let shininess_zero = material.shininess == 0.0;
@@ -308,9 +301,13 @@ impl PreparedLighting<'_> {
                     let r = (k * nx - lx, k * ny - ly, k * nz - lz);
                     let lit = (n_dot_l > 0.0) & (scale[i] > 0.0);
                     let f = scale[i] * n_dot_l;
-                    t.diffuse.x[i] = if lit { f * kd.x * ld.x } else { 0.0 };
-                    t.diffuse.y[i] = if lit { f * kd.y * ld.y } else { 0.0 };
-                    t.diffuse.z[i] = if lit { f * kd.z * ld.z } else { 0.0 };
+                    // The textbook model has no ambient term per light: + 0.
+                    ambient.x[i] += 0.0;
+                    ambient.y[i] += 0.0;
+                    ambient.z[i] += 0.0;
+                    diffuse.x[i] += if lit { f * kd.x * ld.x } else { 0.0 };
+                    diffuse.y[i] += if lit { f * kd.y * ld.y } else { 0.0 };
+                    diffuse.z[i] += if lit { f * kd.z * ld.z } else { 0.0 };
                     // No view vector (the eye at the point): no specular term.
                     let seen = (vx != 0.0) | (vy != 0.0) | (vz != 0.0);
                     versine_of[i] = versine((vx, vy, vz), r);
@@ -328,14 +325,14 @@ impl PreparedLighting<'_> {
                     let h = if h_defined { (hx, hy, hz) } else { (0.0, 0.0, 0.0) };
                     let reached = scale[i] > 0.0;
                     let s = scale[i];
-                    t.ambient.x[i] = if reached { s * ka.x * la.x } else { 0.0 };
-                    t.ambient.y[i] = if reached { s * ka.y * la.y } else { 0.0 };
-                    t.ambient.z[i] = if reached { s * ka.z * la.z } else { 0.0 };
+                    ambient.x[i] += if reached { s * ka.x * la.x } else { 0.0 };
+                    ambient.y[i] += if reached { s * ka.y * la.y } else { 0.0 };
+                    ambient.z[i] += if reached { s * ka.z * la.z } else { 0.0 };
                     let lit = reached & (n_dot_l > 0.0);
                     let f = s * n_dot_l;
-                    t.diffuse.x[i] = if lit { f * kd.x * ld.x } else { 0.0 };
-                    t.diffuse.y[i] = if lit { f * kd.y * ld.y } else { 0.0 };
-                    t.diffuse.z[i] = if lit { f * kd.z * ld.z } else { 0.0 };
+                    diffuse.x[i] += if lit { f * kd.x * ld.x } else { 0.0 };
+                    diffuse.y[i] += if lit { f * kd.y * ld.y } else { 0.0 };
+                    diffuse.z[i] += if lit { f * kd.z * ld.z } else { 0.0 };
                     versine_of[i] = versine((nx, ny, nz), h);
                     lobe[i] = if !lit | !h_defined {
                         LOBE_ZERO
@@ -361,17 +358,9 @@ impl PreparedLighting<'_> {
         for i in 0..BATCH {
             let on = power[i] > 0.0;
             let f = scale[i] * power[i];
-            t.specular.x[i] = if on { f * ks.x * ls.x } else { 0.0 };
-            t.specular.y[i] = if on { f * ks.y * ls.y } else { 0.0 };
-            t.specular.z[i] = if on { f * ks.z * ls.z } else { 0.0 };
+            specular.x[i] += if on { f * ks.x * ls.x } else { 0.0 };
+            specular.y[i] += if on { f * ks.y * ls.y } else { 0.0 };
+            specular.z[i] += if on { f * ks.z * ls.z } else { 0.0 };
         }
-        t
     }
-}
-
-/// One light's terms at every lane of a batch.
-struct LightBatch {
-    ambient: Planes,
-    diffuse: Planes,
-    specular: Planes,
 }
