@@ -113,19 +113,7 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
     }
     let scene = &*scene.in_world();
     let shaders = Term::ALL.map(|term| FragmentShader::new(scene, mesh, term, false));
-    let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] {
-        let s = &shaders[0];
-        if matches!(s.prelit, Prelit::None) {
-            let (p, n) = s.surface(f);
-            let all = evaluate_point(&s.lighting, &s.viewer, s.material, p, n, f.facing);
-            Term::ALL.map(|term| {
-                let (un, cl) = with_clamped(all.term(term));
-                (cl, un)
-            })
-        } else {
-            shaders.each_ref().map(|s| s.shade(f))
-        }
-    };
+    let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] { shaders.each_ref().map(|s| s.shade(f)) };
     // Each band of rows is scanned once and shaded straight into its rows of the five images.
     let band = width as usize * raster::BAND_ROWS;
     type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
@@ -140,6 +128,21 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
         }
     }
     raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, out| {
+        if matches!(shaders[0].prelit, Prelit::None) {
+            for (i, f) in fragments.iter().enumerate() {
+                for (color, unclamped, covered) in out.iter_mut() {
+                    covered[i] = f.is_some();
+                    (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+                }
+            }
+            // One evaluation per pixel for all five terms, BATCH pixels at a time.
+            shaders[0].each_evaluated(fragments, |i, all, _| {
+                for (term, (color, unclamped, _)) in Term::ALL.into_iter().zip(out.iter_mut()) {
+                    (unclamped[i], color[i]) = with_clamped(all.term(term));
+                }
+            });
+            return;
+        }
         for (i, f) in fragments.iter().enumerate() {
             // Every pixel is written: the background as zero, not covered.
             let values = f.as_ref().map(shade);
@@ -480,10 +483,46 @@ fn shade_rgb8_lanes(
             px.copy_from_slice(&bg);
         }
     }
-    shader.each_evaluated(fragments, |i, _, v| {
-        let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
-        rgb[3 * i..3 * i + 3].copy_from_slice(&crate::output::encode_rgb(cl, encoding));
-    });
+    // [`BATCH`] covered pixels to an evaluation ([`PreparedLighting::evaluate_batch`]: the same
+    // bits as `shade` at each), their clamped colours a plane per channel, encoded lane by lane.
+    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[0.0; BATCH]; 3]);
+    let viewer = &shader.viewer.viewer;
+    let mut next = 0;
+    while next < fragments.len() {
+        points.clear();
+        while next < fragments.len() && !points.is_full() {
+            if let Some(f) = &fragments[next] {
+                let (position, normal) = shader.surface(f);
+                at[points.len()] = next;
+                points.push(&SurfacePoint {
+                    position,
+                    normal,
+                    facing: f.facing,
+                });
+            }
+            next += 1;
+        }
+        let (material, term) = (shader.material, shader.term);
+        shader
+            .lighting
+            .evaluate_batch(material, &points, viewer, term, |k, _, v| {
+                let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
+                (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
+            });
+        put_rgb8(&planes, encoding, &at[..points.len()], rgb);
+    }
+}
+
+/// Encodes the channel planes' first `at.len()` lanes and puts lane `k` at pixel `at[k]` of
+/// `rgb`.
+#[inline(always)]
+fn put_rgb8(planes: &[[f64; BATCH]; 3], encoding: crate::output::Encoding, at: &[usize], rgb: &mut [u8]) {
+    let r = crate::output::encode_channels(planes[0], encoding);
+    let g = crate::output::encode_channels(planes[1], encoding);
+    let b = crate::output::encode_channels(planes[2], encoding);
+    for (k, &i) in at.iter().enumerate() {
+        rgb[3 * i..3 * i + 3].copy_from_slice(&[r[k], g[k], b[k]]);
+    }
 }
 
 fn render_with(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: bool) -> Image {
@@ -522,6 +561,14 @@ fn render_with_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: 
         opts.height,
         &mut rows,
         |_, fragments, (color, unclamped, covered)| {
+            if matches!(shader.prelit, Prelit::None) {
+                for (i, f) in fragments.iter().enumerate() {
+                    covered[i] = f.is_some();
+                    (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+                }
+                shader.each_evaluated(fragments, |i, _, v| (unclamped[i], color[i]) = with_clamped(v));
+                return;
+            }
             for (i, f) in fragments.iter().enumerate() {
                 let (cl, un) = f.as_ref().map_or((Rgb::ZERO, Rgb::ZERO), |f| shader.shade(f));
                 covered[i] = f.is_some();

@@ -49,6 +49,35 @@ pub fn encode_rgb(c: crate::shading::Rgb, enc: Encoding) -> [u8; 3] {
     }
 }
 
+/// [`encode_channel`] of each of `values`, bit for bit, lane by lane (inlined, so that a
+/// caller compiled for wider vectors encodes several values at once).
+#[inline(always)]
+pub fn encode_channels<const N: usize>(values: [f64; N], enc: Encoding) -> [u8; N] {
+    let mut out = [0u8; N];
+    match enc {
+        Encoding::Linear => {
+            for k in 0..N {
+                // byte_of with `floor` for the cast's truncation (the same on 0 ≤ x ≤ 255), and
+                // the whole number r in 0..=255 read from the low bits of r + 2^52, whose last
+                // place is 1: arithmetic a vector register holds, with no float-to-integer cast.
+                let x = 255.0 * clamp_unit(values[k]);
+                let t = x.floor();
+                let r = if x - t >= 0.5 { t + 1.0 } else { t };
+                out[k] = ((r + WHOLE_FROM).to_bits() & 0xff) as u8;
+            }
+        }
+        Encoding::Srgb => {
+            for k in 0..N {
+                out[k] = encode_channel(values[k], enc);
+            }
+        }
+    }
+    out
+}
+
+/// 2^52: from here on the spacing of f64 is 1.
+const WHOLE_FROM: f64 = 4_503_599_627_370_496.0;
+
 /// `c` clamped to `[0, 1]`, NaN to 0 (`max` returns the other argument for NaN; `clamp` would
 /// keep the NaN, hence not `clamp`).
 #[inline]
@@ -147,6 +176,41 @@ mod tests {
             for w in values.windows(3) {
                 let c = crate::shading::Rgb::new(w[0], w[1], w[2]);
                 assert_eq!(encode_rgb(c, enc), [w[0], w[1], w[2]].map(|v| encode_channel(v, enc)));
+            }
+        }
+    }
+
+    /// encode_channels gives encode_channel's byte for every value the lanes are handed:
+    /// NaN, ±0, ±inf, out of range, subnormals, and each byte's rounding halves and their
+    /// neighbours, in both encodings.
+    #[test]
+    fn encode_channels_is_encode_channel_lane_by_lane() {
+        let mut values = vec![
+            f64::NAN,
+            0.0,
+            -0.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            2.0,
+            1e-310,
+            1.0,
+            1.0f64.next_down(),
+            1.0f64.next_up(),
+        ];
+        for k in 0..=510 {
+            let v = k as f64 / 510.0;
+            values.extend([v, v.next_up(), v.next_down()]);
+        }
+        values.extend((0..100_000).map(|k| k as f64 / 99_999.0));
+        for enc in [Encoding::Linear, Encoding::Srgb] {
+            for chunk in values.chunks(8) {
+                let mut lanes = [0.0; 8];
+                lanes[..chunk.len()].copy_from_slice(chunk);
+                let got = encode_channels(lanes, enc);
+                for (k, &v) in lanes.iter().enumerate() {
+                    assert_eq!(got[k], encode_channel(v, enc), "{v:e} {enc:?}");
+                }
             }
         }
     }
