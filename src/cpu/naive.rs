@@ -1,13 +1,16 @@
-//! The straightforward evaluation the fast renderer is checked against: the coverage of
-//! [`super::rasterize`], then one [`crate::shading::evaluate_with`] per covered pixel (per-pixel
-//! shading), per vertex or per triangle (Gouraud, flat), on one thread, with nothing prepared
-//! ahead but those lit vertices. Slow; for tests.
+//! The straightforward evaluation the fast renderer is checked against: the coverage found one
+//! pixel at a time over each triangle's box (`raster::fragments_straightforward`: the same
+//! clipping and triangle set-up as the renderer, none of its row spans, lanes or planes), then
+//! one [`crate::shading::evaluate_with`] per covered pixel (per-pixel shading), per vertex or
+//! per triangle (Gouraud, flat), on one thread, with nothing prepared ahead but those lit
+//! vertices. Slow; for tests.
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
 use crate::shading::{Facing, Rgb, SurfacePoint, evaluate_with};
 
-use super::{Image, RenderOptions, rasterize};
+use super::raster::fragments_straightforward;
+use super::{Image, RenderOptions};
 
 /// [`super::render`]'s image made the straightforward way (see the module's head): what the
 /// renderer must equal bit for bit.
@@ -45,9 +48,9 @@ pub fn render_naive(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
         }),
         _ => [Vec::new(), Vec::new()],
     };
-    let coverage = rasterize(scene, mesh, opts.width, opts.height);
+    let fragments = fragments_straightforward(scene, mesh, opts.width, opts.height);
     let mut img = Image::new(opts.width, opts.height);
-    for (k, f) in coverage.fragments.iter().enumerate() {
+    for (k, f) in fragments.iter().enumerate() {
         let Some(f) = f else { continue };
         let t = f.triangle as usize;
         let [i0, i1, i2] = [0, 1, 2].map(|c| mesh.indices[3 * t + c] as usize);
