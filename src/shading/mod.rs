@@ -43,6 +43,8 @@ pub use term::Term;
 pub type Rgb = glam::DVec3;
 
 #[cfg(test)]
+mod batch_tests;
+#[cfg(test)]
 mod edge_tests;
 #[cfg(test)]
 mod energy_tests;
