@@ -380,6 +380,9 @@ fn scan_band_avx2(binned: &Binned, band: usize, w: usize, fragments: &mut [Optio
 /// (each `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)`, the first product the same along the
 /// row), the inside test with the top-left rule, the weights `e/area`, the depth
 /// `l0·z0 + l1·z1 + l2·z2`, and the depth test (`0 ≤ z ≤ 1`, nearer than the pixel's hit).
+// The tests are the scalar scan's, written with `&` (not `&&`) so that the lanes do not branch,
+// and with its NaN behaviour (`!(z >= near)`, not `z < near`).
+#[allow(clippy::manual_range_contains, clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
     let rows = fragments.len() / w;

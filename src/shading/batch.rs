@@ -9,6 +9,10 @@
 //! Spotlights' cone and every specular power (`exp`, `ln_1p`) are taken lane by lane with
 //! the scalar functions themselves.
 
+// A lane `i` indexes many planes at once; a loop over `0..BATCH` is the form the compiler
+// turns into vector code.
+#![allow(clippy::needless_range_loop)]
+
 use glam::DVec3;
 
 use super::eval::{LightAt, PreparedLight, light_geometry, normalised};
@@ -59,6 +63,8 @@ fn greater(a: f64, b: f64) -> f64 {
 
 /// [`super::safe_normalize`] of `(x, y, z)` and, as `length_and_unit` gives them, the scaled
 /// length `m·|s|` (`f64::MAX` for an infinite vector, 0 for a zero or NaN one).
+// `!(m <= 0.0)`: the scalar test, NaN included (a NaN `m` is not finite either).
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 fn length_and_unit(x: f64, y: f64, z: f64) -> (f64, f64, f64, f64) {
     let m = greater(greater(x.abs(), y.abs()), z.abs());

@@ -35,7 +35,7 @@ impl Numbers {
             0.5,
         ];
         let r = self.next();
-        if r % 8 == 0 {
+        if r.is_multiple_of(8) {
             SPECIAL[(r >> 8) as usize % SPECIAL.len()]
         } else {
             (((r >> 11) as f64) / (1u64 << 53) as f64) * 6.0 - 3.0
@@ -137,7 +137,7 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
                                 _ => numbers.vector(),
                             },
                             normal: numbers.vector(),
-                            facing: if numbers.next() % 2 == 0 {
+                            facing: if numbers.next().is_multiple_of(2) {
                                 Facing::Front
                             } else {
                                 Facing::Back
