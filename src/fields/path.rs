@@ -134,14 +134,16 @@ material.shininess, ambient.color, background, model, specular_normalisation, sh
 camera.fov_y, camera.local_viewer, light[i].enabled, light[i].space, light[i].ambient, light[i].diffuse, light[i].specular, \
 light[i].position, light[i].direction, light[i].cutoff, light[i].exponent, light[i].attenuation (i from 0)";
 
-/// A value of a field, for comparing and for hints.
+/// A value of a field: what [`FieldPath::get`] reads and `FieldPath::set` writes, compared
+/// for the locks and the hints.
 #[derive(Clone, Debug, PartialEq)]
 pub enum FieldValue {
     /// One number.
     Number(f64),
     /// Three numbers (a colour, a point, a direction, attenuation coefficients).
     Triple([f64; 3]),
-    /// Anything else, compared as a whole (on/off, model, object, light type, light count).
+    /// A name as a scene file spells it (`"opengl"`, `"true"`, a light's type or space), or
+    /// anything else compared as a whole (the object, the light count).
     Other(String),
 }
 
@@ -237,7 +239,7 @@ impl FieldPath {
         use FieldValue::{Number, Other, Triple};
         let t = |v: Rgb| Triple(v.to_array());
         Some(match self {
-            FieldPath::Model => Other(format!("{:?}", scene.model)),
+            FieldPath::Model => Other(scene.model.name().into()),
             FieldPath::SpecularNormalisation => Other(scene.specular_normalisation.name().into()),
             FieldPath::Shading => Other(scene.shading.name().into()),
             FieldPath::TwoSided => Other(scene.two_sided.to_string()),
@@ -270,7 +272,7 @@ impl FieldPath {
                 match (f, &l.kind) {
                     (LightField::Type, k) => Other(k.name().into()),
                     (LightField::Enabled, _) => Other(l.enabled.to_string()),
-                    (LightField::Space, _) => Other(format!("{:?}", l.space)),
+                    (LightField::Space, _) => Other(l.space.name().into()),
                     (LightField::Ambient, _) => t(l.ambient),
                     (LightField::Diffuse, _) => t(l.diffuse),
                     (LightField::Specular, _) => t(l.specular),
@@ -338,13 +340,13 @@ impl FieldPath {
     }
 }
 
-/// Copies a position, direction, cutoff, exponent or attenuation between two light kinds that
-/// both have it.
 /// The name `v` has in `table`.
 fn name_in<T: PartialEq>(table: &[(&'static str, T)], v: T) -> &'static str {
     table.iter().find(|(_, x)| *x == v).map(|(n, _)| *n).unwrap_or("?")
 }
 
+/// Copies a position, direction, cutoff, exponent or attenuation between two light kinds that
+/// both have it.
 fn copy_light_kind_field(f: LightField, from: &LightKind, to: &mut LightKind) -> bool {
     use LightKind::{Directional, Point, Spot};
     match (f, from, to) {

@@ -1,6 +1,7 @@
 //! The scene: everything one image depends on. This plain data is at once the scene file
 //! format (TOML, see docs/scene-files.md), the explorer's editable state and the renderers' input.
 
+pub mod allowed;
 mod camera;
 pub(crate) mod diagnostics;
 mod error;
@@ -18,6 +19,7 @@ use std::path::PathBuf;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
+pub use allowed::Allowed;
 pub use camera::{Camera, Frame};
 pub use error::{Problem, SceneError};
 pub use load::{load, load_in, parse, parse_in};

@@ -7,6 +7,7 @@ mod exercises;
 mod extremes;
 mod falloff;
 mod fast_reference;
+mod field_table;
 mod flat_shading;
 mod fuzz_inputs;
 mod layers;

@@ -4,11 +4,13 @@
 
 use egui::Ui;
 
-use super::{heading, note, rgb_row};
+use super::field_row::{choice_row, field_checkbox, field_row};
+use super::{heading, note};
 use crate::app::mesh_overlay::MeshOverlay;
+use crate::fields::{CameraField, FieldPath, Locks};
 use crate::output::Encoding;
-use crate::scene::{Scene, Shading};
-use crate::shading::{Model, SpecularNormalisation, Term};
+use crate::scene::Scene;
+use crate::shading::Term;
 
 /// How the screen view draws, as the tab edits it.
 pub struct Display<'a> {
@@ -25,42 +27,13 @@ pub struct Display<'a> {
 }
 
 /// Draws the tab (the speed-and-accuracy control goes below it, see
-/// [`super::quality::QualityPanel`]). `sample_counts` are the multisample counts offered.
-pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts: &[u32]) {
+/// [`super::quality::QualityPanel`]): the scene's fields through the table's widgets, drawn
+/// disabled where `locks` lock them. `sample_counts` are the multisample counts offered.
+pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks, display: Display<'_>, sample_counts: &[u32]) {
     heading(ui, "Light model");
-    ui.horizontal(|ui| {
-        let mut m = scene.model;
-        ui.selectable_value(&mut m, Model::Textbook, "Textbook")
-            .on_hover_text("The lecture's model: Phong reflection vector R, local viewer by default, Il per light");
-        ui.selectable_value(&mut m, Model::OpenGl, "OpenGL 1.x")
-            .on_hover_text("Fixed-function OpenGL: Blinn half vector H, per-light ambient, limits of 128 and 90°");
-        if m != scene.model {
-            scene.set_model(m);
-        }
-    });
-    ui.horizontal(|ui| {
-        ui.label("Specular");
-        let n = &mut scene.specular_normalisation;
-        ui.selectable_value(n, SpecularNormalisation::None, "as it stands")
-            .on_hover_text("The model's specular term ks·Il·cos^ns as the lecture and OpenGL write it");
-        ui.selectable_value(n, SpecularNormalisation::Energy, "normalised")
-            .on_hover_text(
-                "Times the factor that makes it send back π·ks at normal incidence, as Lambert sends back π·kd: \
-                 (ns+2)/2 for Phong (docs/energy.md)",
-            );
-    });
-    ui.horizontal(|ui| {
-        ui.selectable_value(&mut scene.shading, Shading::Pixel, "Per-pixel")
-            .on_hover_text("Phong shading: the normal is interpolated and the model evaluated at every pixel");
-        ui.selectable_value(&mut scene.shading, Shading::Vertex, "Per-vertex")
-            .on_hover_text(
-                "Gouraud shading: the model is evaluated at the vertices and the colours interpolated (as GL 1.x)",
-            );
-        ui.selectable_value(&mut scene.shading, Shading::Flat, "Flat")
-            .on_hover_text(
-                "Flat shading: the model is evaluated once per triangle, at its centroid with its face normal",
-            );
-    });
+    choice_row(ui, scene, locks, FieldPath::Model, false);
+    choice_row(ui, scene, locks, FieldPath::SpecularNormalisation, true);
+    choice_row(ui, scene, locks, FieldPath::Shading, false);
     ui.horizontal(|ui| {
         ui.label("Show");
         ui.checkbox(&mut display.overlay.wireframe, "Wireframe")
@@ -69,18 +42,17 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts:
             .on_hover_text("The vertex normals over the screen view: the points per-vertex shading lights");
     });
     ui.add_space(4.0);
-    rgb_row(
+    field_row(ui, scene, locks, FieldPath::Ambient);
+    let local_viewer = FieldPath::Camera(CameraField::LocalViewer);
+    field_checkbox(ui, scene, locks, local_viewer, local_viewer.widget_label(scene), None);
+    field_checkbox(
         ui,
-        "ia",
-        "Ia",
-        "Scene ambient intensity (GL_LIGHT_MODEL_AMBIENT)",
-        &mut scene.ambient,
-        10.0,
+        scene,
+        locks,
+        FieldPath::TwoSided,
+        FieldPath::TwoSided.widget_label(scene),
+        None,
     );
-    ui.checkbox(&mut scene.camera.local_viewer, "Local viewer")
-        .on_hover_text("On: V runs from each point to the eye. Off: V is the same everywhere (eye infinitely far), OpenGL's default");
-    ui.checkbox(&mut scene.two_sided, "Two-sided lighting")
-        .on_hover_text("Back faces are lit with the reversed normal (GL_LIGHT_MODEL_TWO_SIDE)");
     ui.add_space(8.0);
     heading(ui, "Display");
     ui.horizontal_wrapped(|ui| {
@@ -124,10 +96,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, display: Display<'_>, sample_counts:
             );
         }
     });
-    let mut bg = scene.background;
-    if rgb_row(ui, "bg", "Back", "Background colour", &mut bg, 1.0) {
-        scene.background = bg.clamp(glam::DVec3::ZERO, glam::DVec3::ONE);
-    }
+    field_row(ui, scene, locks, FieldPath::Background);
     ui.add_space(6.0);
     note(ui, "Keys 1 2 3 toggle the screen, world and command views.");
 }

@@ -1,17 +1,17 @@
 //! The lights tab: add, remove, enable, and edit the selected light (kind, position,
 //! direction, colours, attenuation, cone).
 
-use egui::{Color32, DragValue, RichText, Ui};
-
-use crate::app::action::Action;
-use crate::app::locks::{LockedUi, Locks};
-use crate::fields::FieldPath;
-use crate::fields::LightField as LF;
+use egui::{Color32, RichText, Ui};
 use glam::DVec3;
 
-use super::{exponent_row, heading, note, rgb_row, vec3_row};
+use super::field_row::{field_checkbox, field_row, shared_row};
+use super::{heading, note};
+use crate::app::action::Action;
+use crate::app::locks::{LockedUi, Locks};
 use crate::app::theme::light_color;
-use crate::scene::{Scene, ranges};
+use crate::fields::LightField as LF;
+use crate::fields::{Choice, FieldPath, FieldValue, IL_LABEL, IL_TIP};
+use crate::scene::Scene;
 use crate::shading::{Attenuation, Light, LightKind, LightSpace, Model, Rgb};
 
 /// Most lights the tab lets one add (OpenGL 1.x guarantees eight); scene files may hold more.
@@ -100,15 +100,18 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
     });
     ui.add_space(4.0);
     let mut remove = None;
-    for (i, l) in scene.lights.iter_mut().enumerate() {
+    for i in 0..scene.lights.len() {
         ui.horizontal(|ui| {
             ui.push_id(("light-row", i), |ui| {
-                locks
-                    .ui(ui, FieldPath::Light(i, LF::Enabled), |ui| {
-                        ui.checkbox(&mut l.enabled, "")
-                            .accessible_name(format!("Light L{i} on"))
-                    })
-                    .on_hover_text("On / off");
+                field_checkbox(
+                    ui,
+                    scene,
+                    locks,
+                    FieldPath::Light(i, LF::Enabled),
+                    "",
+                    Some(format!("Light L{i} on")),
+                );
+                let l = &scene.lights[i];
                 let (rect, _) = ui.allocate_exact_size(egui::vec2(14.0, 14.0), egui::Sense::hover());
                 ui.painter().circle_filled(
                     rect.center(),
@@ -174,222 +177,92 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
             }
         })
     });
-    locks.ui(ui, FieldPath::Light(sel, LF::Space), |ui| {
-        space_row(ui, sel, light, &in_space)
-    });
-    match &mut light.kind {
-        LightKind::Directional { direction } => locks.ui(ui, FieldPath::Light(sel, LF::Direction), |ui| {
-            vec3_row(
-                ui,
-                "dir",
-                "Direction",
-                "Where its light travels: L = −normalize(direction)",
-                direction,
-                100.0,
-                0.01,
-                true,
-            );
-        }),
-        LightKind::Point { position, .. } => {
-            locks.ui(ui, FieldPath::Light(sel, LF::Position), |ui| position_row(ui, position))
+    // The switch writes the space and the light's numbers in it: each of them must be free.
+    let field = |f: LF| FieldPath::Light(sel, f);
+    let place = [field(LF::Space), field(LF::Position), field(LF::Direction)];
+    let (label, tip) = (place[0].widget_label(scene), place[0].tip(scene));
+    let free = place.iter().all(|f| locks.allows(*f));
+    let current = scene.lights[sel].space;
+    let chosen = ui
+        .add_enabled_ui(free, |ui| space_row(ui, sel, current, label, tip, place[0].choices()))
+        .inner;
+    if let Some(there) = chosen.and_then(|i| in_space.get(i)).filter(|_| free) {
+        let mut with = scene.clone();
+        with.lights[sel] = *there;
+        // The same light in the other space: its space, position and direction, written.
+        let mut next = scene.clone();
+        let written = place
+            .iter()
+            .filter_map(|f| Some((*f, f.get(&with)?)))
+            .all(|(f, v)| f.set(&mut next, v).is_ok());
+        if written {
+            *scene = next;
         }
-        LightKind::Spot {
-            position, direction, ..
-        } => {
-            locks.ui(ui, FieldPath::Light(sel, LF::Position), |ui| position_row(ui, position));
-            locks.ui(ui, FieldPath::Light(sel, LF::Direction), |ui| {
-                vec3_row(
-                    ui,
-                    "axis",
-                    "Axis",
-                    "The cone's axis: where the spotlight points",
-                    direction,
-                    100.0,
-                    0.01,
-                    true,
-                )
-            });
+    }
+    // A field the light's kind does not have draws nothing.
+    field_row(ui, scene, locks, field(LF::Position));
+    field_row(ui, scene, locks, field(LF::Direction));
+    ui.add_space(4.0);
+    let both = [field(LF::Diffuse), field(LF::Specular)];
+    let light = &scene.lights[sel];
+    if model == Model::Textbook && light.diffuse == light.specular {
+        shared_row(ui, scene, locks, &both, IL_LABEL, IL_TIP);
+        let free = both.iter().all(|f| locks.allows(*f));
+        if ui
+            .add_enabled(free, egui::Button::new("separate diffuse / specular").small())
+            .clicked()
+        {
+            let separate = (scene.lights[sel].specular * 0.999).max(Rgb::ZERO);
+            // A colour 0.999 of an allowed one is allowed.
+            let _ = field(LF::Specular).set(scene, FieldValue::Triple(separate.to_array()));
         }
+    } else {
+        field_row(ui, scene, locks, field(LF::Diffuse));
+        field_row(ui, scene, locks, field(LF::Specular));
+    }
+    if model == Model::OpenGl {
+        field_row(ui, scene, locks, field(LF::Ambient));
     }
     ui.add_space(4.0);
-    let (diffuse_free, specular_free) = (
-        locks.allows(FieldPath::Light(sel, LF::Diffuse)),
-        locks.allows(FieldPath::Light(sel, LF::Specular)),
-    );
-    ui.add_enabled_ui(diffuse_free && specular_free, |ui| {
-        if model == Model::Textbook && light.diffuse == light.specular {
-            let mut c = light.diffuse;
-            if rgb_row(
-                ui,
-                "il",
-                "Il",
-                "Il: the light's intensity (diffuse and specular terms)",
-                &mut c,
-                ranges::COLOR_MAX,
-            ) {
-                light.diffuse = c;
-                light.specular = c;
-            }
-            if ui.small_button("separate diffuse / specular").clicked() {
-                light.specular = (light.specular * 0.999).max(Rgb::ZERO);
-            }
-        } else {
-            ui.add_enabled_ui(diffuse_free, |ui| {
-                rgb_row(
-                    ui,
-                    "ld",
-                    "Ld",
-                    "GL_DIFFUSE: Il of the diffuse term",
-                    &mut light.diffuse,
-                    ranges::COLOR_MAX,
-                )
-            });
-            ui.add_enabled_ui(specular_free, |ui| {
-                rgb_row(
-                    ui,
-                    "ls",
-                    "Ls",
-                    "GL_SPECULAR: Il of the specular term",
-                    &mut light.specular,
-                    ranges::COLOR_MAX,
-                )
-            });
-        }
-    });
-    if model == Model::OpenGl {
-        locks.ui(ui, FieldPath::Light(sel, LF::Ambient), |ui| {
-            rgb_row(
-                ui,
-                "la",
-                "La",
-                "GL_AMBIENT: ambient light this light adds wherever it reaches",
-                &mut light.ambient,
-                ranges::COLOR_MAX,
-            )
-        });
-    }
-    if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut light.kind {
-        ui.add_space(4.0);
-        locks.ui(ui, FieldPath::Light(sel, LF::Attenuation), |ui| {
-            ui.horizontal(|ui| {
-                ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("f_rad").strong()))
-                    .on_hover_text("Radial attenuation 1/(a0 + a1·d + a2·d²)");
-                for (k, name) in ["a0", "a1", "a2"].iter().enumerate() {
-                    ui.add(
-                        DragValue::new(&mut attenuation.0[k])
-                            .range(0.0..=100.0)
-                            .speed(0.01)
-                            .fixed_decimals(2)
-                            .prefix(format!("{name} ")),
-                    )
-                    .accessible_name(format!("attenuation {name}"))
-                    .on_hover_text(["constant", "linear (× d)", "quadratic (× d²)"][k]);
-                }
-            })
-        });
-        if attenuation.0.iter().all(|a| *a < 1e-9) {
-            attenuation.0[0] = 1e-3;
-        }
-    }
-    if let LightKind::Spot { cutoff, exponent, .. } = &mut light.kind {
-        locks.ui(ui, FieldPath::Light(sel, LF::Cutoff), |ui| {
-            ui.horizontal(|ui| {
-                let label = ui
-                    .add_sized([70.0, 20.0], egui::Label::new(RichText::new("Cutoff").strong()))
-                    .on_hover_text("θl: the cone's half-angle in degrees; 180 = no cone");
-                let max = ranges::cutoff_max(model);
-                let mut c = if *cutoff > max { max } else { *cutoff };
-                let no_cone = *cutoff == ranges::CUTOFF_NONE;
-                if ui
-                    .add_enabled(
-                        !no_cone,
-                        egui::Slider::new(&mut c, 0.0..=max).suffix("°").fixed_decimals(0),
-                    )
-                    .labelled_by(label.id)
-                    .changed()
-                {
-                    *cutoff = c;
-                }
-                let mut nc = no_cone;
-                if ui
-                    .checkbox(&mut nc, "180 (none)")
-                    .on_hover_text("Cutoff 180: not a spotlight")
-                    .changed()
-                {
-                    *cutoff = if nc { ranges::CUTOFF_NONE } else { 45.0f64.min(max) };
-                }
-            })
-        });
-        if model == Model::OpenGl && !ranges::cutoff_allowed(model, *cutoff) {
-            ui.label(
-                RichText::new(format!(
-                    "{}° is beyond OpenGL's 0 to 90 (or 180): {}.",
-                    *cutoff,
-                    ranges::OPENGL_REJECTS
-                ))
-                .small()
-                .color(Color32::from_rgb(255, 120, 120)),
-            );
-        }
-        locks.ui(ui, FieldPath::Light(sel, LF::Exponent), |ui| {
-            exponent_row(
-                ui,
-                "Exponent",
-                "al of f_ang = cos^al φ: concentration towards the axis",
-                exponent,
-                model,
-            )
-        });
-    }
+    field_row(ui, scene, locks, field(LF::Attenuation));
+    field_row(ui, scene, locks, field(LF::Cutoff));
+    field_row(ui, scene, locks, field(LF::Exponent));
     ui.add_space(6.0);
     note(ui, "Drag the light's gizmo in the World view to move it.");
     action
 }
 
-/// The light's world / eye switch: what its position and direction are relative to. The
-/// light stays where it is: its numbers become that space's (`in_space`: the light given in
-/// world and in eye coordinates, in that order).
-fn space_row(ui: &mut Ui, index: usize, light: &mut Light, in_space: &[Light; 2]) {
+/// The light's world / eye switch: what its position and direction are relative to, now
+/// `current`; the choices' words are the table's. Returns the index of a choice clicked that
+/// is not `current` (the light stays where it is: its numbers become that space's).
+fn space_row(
+    ui: &mut Ui,
+    index: usize,
+    current: LightSpace,
+    label: &str,
+    tip: &str,
+    choices: &[Choice],
+) -> Option<usize> {
+    let mut chosen = None;
     ui.horizontal(|ui| {
-        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new("Fixed to").strong()))
-            .on_hover_text("What the light moves with: where a GL program sets its GL_POSITION");
-        let tips = [
-            (
-                LightSpace::World,
-                "World",
-                "World coordinates (GL_POSITION set after gluLookAt): the light stays put when the camera moves",
-            ),
-            (
-                LightSpace::Eye,
-                "Eye",
-                "Eye coordinates (GL_POSITION set before gluLookAt, under an identity modelview): x right, y up, looking down −z; the light moves with the camera",
-            ),
-        ];
-        for ((space, name, tip), there) in tips.into_iter().zip(in_space) {
-            let tip = format!("{tip}. The light stays where it is: its numbers are converted.");
+        ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong()))
+            .on_hover_text(tip);
+        let spaces = [LightSpace::World, LightSpace::Eye];
+        for (i, (space, choice)) in spaces.into_iter().zip(choices).enumerate() {
+            let tip = format!(
+                "{}. The light stays where it is: its numbers are converted.",
+                choice.tip
+            );
             if ui
-                .selectable_label(light.space == space, name)
-                .accessible_name(format!("L{index} fixed to {name}"))
+                .selectable_label(current == space, choice.text)
+                .accessible_name(format!("L{index} fixed to {}", choice.text))
                 .on_hover_text(tip)
                 .clicked()
-                && light.space != space
+                && current != space
             {
-                *light = *there;
+                chosen = Some(i);
             }
         }
     });
-}
-
-/// A point or spot light's position row.
-fn position_row(ui: &mut Ui, position: &mut glam::DVec3) {
-    vec3_row(
-        ui,
-        "pos",
-        "Position",
-        "Where the light is, in the coordinates it is fixed to (world or eye)",
-        position,
-        100.0,
-        0.02,
-        false,
-    );
+    chosen
 }

@@ -1,8 +1,10 @@
-//! The material tab: ka, kd, ks, ke, ns and the classic presets.
+//! The material tab: ka, kd, ks, ke, ns (each the table of fields' widget) and the classic
+//! presets.
 
 use egui::Ui;
 
-use super::{exponent_row, heading, note, rgb_row};
+use super::field_row::field_row;
+use super::{heading, note};
 use crate::app::locks::{LockedUi, Locks};
 use crate::fields::FieldPath;
 use crate::fields::MaterialField as M;
@@ -42,43 +44,10 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
         "The classic OpenGL materials (Nate Robins' tutors and the Red Book).",
     );
     ui.add_space(6.0);
-    let m = &mut scene.material;
     let mut changed = false;
-    let (a, d, s, e) = if gl {
-        (
-            "GL_AMBIENT: fraction of ambient light reflected (ka)",
-            "GL_DIFFUSE: fraction scattered equally in all directions (kd)",
-            "GL_SPECULAR: fraction reflected as the highlight (ks)",
-            "GL_EMISSION: light the surface gives off itself (ke)",
-        )
-    } else {
-        (
-            "ka: ambient reflectance",
-            "kd: diffuse (Lambert) reflectance",
-            "ks: specular (Phong) reflectance",
-            "ke: emission, added unlit",
-        )
-    };
-    changed |= locks.ui(ui, FieldPath::Material(M::Ambient), |ui| {
-        rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Diffuse), |ui| {
-        rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Specular), |ui| {
-        rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Emission), |ui| {
-        rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0)
-    });
-    let tip = if gl {
-        "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
-    } else {
-        "ns: the Phong exponent of (V·R)^ns; the slider is logarithmic (0 to 1e5), the number goes to 1e30"
-    };
-    changed |= locks.ui(ui, FieldPath::Material(M::Shininess), |ui| {
-        exponent_row(ui, "ns", tip, &mut m.shininess, scene.model)
-    });
+    for m in [M::Ambient, M::Diffuse, M::Specular, M::Emission, M::Shininess] {
+        changed |= field_row(ui, scene, locks, FieldPath::Material(m));
+    }
     if changed {
         scene.material_preset = None;
     }

@@ -2,6 +2,7 @@
 //! draws from what it edits (the scene, mostly); the few that need the shell return an
 //! [`Action`].
 
+pub mod field_row;
 pub mod files;
 pub mod light_model;
 pub mod lights;
@@ -118,7 +119,7 @@ impl Panels {
                     samples: &mut state.samples,
                     overlay: &mut state.overlay,
                 };
-                light_model::show(ui, &mut state.scene, display, sample_counts);
+                light_model::show(ui, &mut state.scene, &self.locks, display, sample_counts);
                 self.quality.show(ui, &state.scene, state.samples)
             }
             Tab::Object => {

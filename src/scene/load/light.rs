@@ -7,10 +7,9 @@ use glam::DVec3;
 use toml::Spanned;
 
 use super::raw::RawLight;
-use super::values::{exponent_range_text, fmt_num};
+use crate::scene::allowed::Allowed;
 use crate::scene::diagnostics::Diagnostics;
-use crate::scene::ranges;
-use crate::shading::{Attenuation, Light, LightKind, LightSpace, Model, Rgb};
+use crate::shading::{Attenuation, Light, LightKind, LightSpace, Rgb};
 
 impl Diagnostics<'_> {
     /// One `[[light]]` table, in its steps: kind, colours, keys the kind does not use, position
@@ -143,7 +142,7 @@ impl Diagnostics<'_> {
                 if r.direction.is_some() {
                     self.push(s, &k("position"), "give `direction` or `position` = [x, y, z, 0], not both".into());
                 } else {
-                    from_gl = Some(-self.coords(c, s, &k("position"), true));
+                    from_gl = Some(-self.coords(c, s, &k("position"), Allowed::Direction));
                 }
             }
             Some((Some(_), s)) if directional => self.push(
@@ -158,7 +157,7 @@ impl Diagnostics<'_> {
             ),
             Some((Some((c, w)), s)) => {
                 let w = w.unwrap_or(1.0);
-                position = self.coords(c.map(|x| x / w), s, &k("position"), false);
+                position = self.coords(c.map(|x| x / w), s, &k("position"), Allowed::Point);
             }
             None if directional => {}
             None => self.missing(
@@ -171,7 +170,7 @@ impl Diagnostics<'_> {
         if !matches!(kind, LightKind::Point { .. }) {
             match (&r.direction, from_gl) {
                 (_, Some(d)) => direction = d,
-                (Some(d), None) => direction = self.vector(d, &k("direction"), true),
+                (Some(d), None) => direction = self.vector(d, &k("direction"), Allowed::Direction),
                 (None, None) if directional && r.position.is_some() => {} // its position was reported
                 (None, None) => self.missing(
                     span,
@@ -189,17 +188,8 @@ impl Diagnostics<'_> {
             return Attenuation::default();
         };
         let c = *a.get_ref();
-        if c.iter()
-            .any(|x| !x.is_finite() || *x < 0.0 || *x > ranges::ATTENUATION_MAX)
-        {
-            self.push(
-                a.span(),
-                &k("attenuation"),
-                format!(
-                    "{c:?}: each of [a0, a1, a2] must be a finite number from 0 to {:e} (OpenGL rejects negative attenuation)",
-                    ranges::ATTENUATION_MAX
-                ),
-            );
+        if let Err(message) = Allowed::Attenuation.check_triple(c) {
+            self.push(a.span(), &k("attenuation"), message);
             return Attenuation::default();
         }
         Attenuation(c)
@@ -208,24 +198,13 @@ impl Diagnostics<'_> {
     /// A spotlight's `cutoff` (required; 45 after a problem) and `exponent` (default 0).
     pub(super) fn light_cone(&mut self, r: &RawLight, span: Range<usize>, k: &dyn Fn(&str) -> String) -> (f64, f64) {
         let cutoff = match &r.cutoff {
-            Some(c) => {
-                let x = *c.get_ref();
-                if !x.is_finite() || !ranges::cutoff_allowed(Model::Textbook, x) {
-                    self.push(
-                        c.span(),
-                        &k("cutoff"),
-                        format!(
-                            "{} is out of range; allowed: {} (OpenGL itself takes {})",
-                            fmt_num(x),
-                            ranges::cutoff_range_text(Model::Textbook),
-                            ranges::cutoff_range_text(Model::OpenGl)
-                        ),
-                    );
+            Some(c) => match Allowed::Cutoff.check_number(*c.get_ref()) {
+                Ok(()) => *c.get_ref(),
+                Err(message) => {
+                    self.push(c.span(), &k("cutoff"), message);
                     45.0
-                } else {
-                    x
                 }
-            }
+            },
             None => {
                 self.missing(
                     span,
@@ -236,13 +215,7 @@ impl Diagnostics<'_> {
             }
         };
         let exponent = match &r.exponent {
-            Some(e) => self.number(
-                e,
-                &k("exponent"),
-                0.0,
-                ranges::EXPONENT_MAX_TEXTBOOK,
-                &exponent_range_text(),
-            ),
+            Some(e) => self.number(e, &k("exponent"), Allowed::Exponent),
             None => 0.0,
         };
         (cutoff, exponent)

@@ -3,9 +3,9 @@
 use toml::Spanned;
 
 use super::raw::RawMaterial;
-use super::values::exponent_range_text;
+use crate::scene::allowed::Allowed;
 use crate::scene::diagnostics::Diagnostics;
-use crate::scene::{presets, ranges};
+use crate::scene::presets;
 use crate::shading::Material;
 
 impl Diagnostics<'_> {
@@ -45,8 +45,7 @@ impl Diagnostics<'_> {
         }
         if let Some(v) = &r.shininess {
             // OpenGL's 128 is not enforced: a scene keeps what it had in the textbook model.
-            let max = ranges::EXPONENT_MAX_TEXTBOOK;
-            m.shininess = self.number(v, "material.shininess", 0.0, max, &exponent_range_text());
+            m.shininess = self.number(v, "material.shininess", Allowed::Exponent);
         }
         (m, preset)
     }

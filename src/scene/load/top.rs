@@ -5,6 +5,7 @@ use std::path::Path;
 
 use super::raw::RawScene;
 use crate::files::Root;
+use crate::scene::allowed;
 use crate::scene::diagnostics::Diagnostics;
 use crate::scene::{MAX_LIGHTS, Scene, Shading};
 use crate::shading::{Model, Rgb, SpecularNormalisation};
@@ -37,13 +38,7 @@ impl Diagnostics<'_> {
         }
         scene.two_sided = raw.two_sided.map(|b| b.into_inner()).unwrap_or(false);
         scene.background = match &raw.background {
-            Some(b) => {
-                let c = self.rgb(b, "background");
-                if c.max_element() > 1.0 {
-                    self.push(b.span(), "background", "each channel must be in 0 to 1".into());
-                }
-                c
-            }
+            Some(b) => self.colour(b, "background", allowed::BACKGROUND),
             None => Rgb::ZERO,
         };
         scene.camera = self.camera(raw.camera.as_ref(), model);
