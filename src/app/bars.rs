@@ -67,7 +67,7 @@ pub fn top_bar(
                 }
                 _ => {
                     ui.toggle_value(&mut v.command, "Command")
-                        .on_hover_text("The settings as code; drag the numbers (key 3)");
+                        .on_hover_text("The settings as code; drag the cells (key 3)");
                 }
             }
             ui.toggle_value(instruments_open, "Instruments")

@@ -33,11 +33,11 @@ pub const SHORTCUTS: [(&str, &str); 17] = [
     ),
     (
         "Command view",
-        "press a number and drag up/down to change it · double-click: its default",
+        "press a cell and drag up/down to change it · double-click: its default",
     ),
     (
         "Tab  ↑ ↓  Enter",
-        "command view: Tab to a number, ↑ ↓ by Nate's steps, Enter: type it in",
+        "command view: Tab to a cell, ↑ ↓ by Nate's steps, Enter: type it in",
     ),
     (
         "Right/PageDown  Left/PageUp",

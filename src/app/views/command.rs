@@ -314,7 +314,7 @@ fn typed(ui: &mut Ui, vs: &mut ViewAndScene<'_>, cell: Cell) {
             .font(egui::TextStyle::Monospace)
             .desired_width(width),
     );
-    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::TextInput, true, "Type the number, then Enter"));
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::TextInput, true, "Type the cell's value, then Enter"));
     vs.view.cell_rects.insert(cell, resp.rect);
     vs.view.hover = Some(cell);
     if !resp.has_focus() && !resp.lost_focus() {
@@ -627,7 +627,10 @@ fn show(ui: &mut Ui, vs: &mut ViewAndScene<'_>, rect: egui::Rect) {
             format!("{b}: {}.", crate::scene::ranges::OPENGL_REJECTS)
         }
         Some(f) => f.explain(vs.scene.model),
-        None => "Press a number and drag up or down to change it; double-click it for its default.".into(),
+        None => {
+            "Each number here is a cell: press one and drag up or down to change it; double-click it for its default."
+                .into()
+        }
     };
     let bar = egui::Rect::from_min_max(egui::pos2(rect.min.x, rect.max.y - explain_h), rect.max);
     ui.painter().rect_filled(bar, 0.0, Color32::from_rgb(34, 37, 46));
