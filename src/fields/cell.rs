@@ -147,23 +147,52 @@ impl Cell {
         }
     }
 
+    /// The field whose allowed values bound this cell, whatever the light's kind: a
+    /// coordinate of `GL_POSITION` is bounded as a position (a direction's coordinates have
+    /// the same range), its `w` by the light's type, a spot cell by the spotlight's field.
+    pub fn field(&self) -> FieldPath {
+        use FieldPath::{Camera, Light, Material};
+        match *self {
+            Cell::LightPos(l, 3) => Light(l, LightField::Type),
+            Cell::LightPos(l, _) => Light(l, LightField::Position),
+            Cell::LightAmbient(l, _) => Light(l, LightField::Ambient),
+            Cell::LightDiffuse(l, _) | Cell::LightColor(l, _) => Light(l, LightField::Diffuse),
+            Cell::LightSpecular(l, _) => Light(l, LightField::Specular),
+            Cell::SpotDir(l, _) => Light(l, LightField::Direction),
+            Cell::SpotExponent(l) => Light(l, LightField::Exponent),
+            Cell::SpotCutoff(l) => Light(l, LightField::Cutoff),
+            Cell::Atten(l, _) => Light(l, LightField::Attenuation),
+            Cell::MatAmbient(_) => Material(MaterialField::Ambient),
+            Cell::MatDiffuse(_) => Material(MaterialField::Diffuse),
+            Cell::MatSpecular(_) => Material(MaterialField::Specular),
+            Cell::MatEmission(_) => Material(MaterialField::Emission),
+            Cell::Shininess => Material(MaterialField::Shininess),
+            Cell::ModelAmbient(_) => FieldPath::Ambient,
+            Cell::LocalViewer => Camera(CameraField::LocalViewer),
+            Cell::TwoSided => FieldPath::TwoSided,
+            Cell::Eye(_) => Camera(CameraField::Eye),
+            Cell::Target(_) => Camera(CameraField::Target),
+            Cell::Up(_) => Camera(CameraField::Up),
+            Cell::Fov => Camera(CameraField::FovY),
+        }
+    }
+
     /// Range, default, step and decimals in `model`: Nate's range and step where OpenGL limits
-    /// the value (in the OpenGL model: shininess, spot exponent and cutoff), the model's own
-    /// limits elsewhere ([`ranges`]) with Nate's step and decimals. Exponents in the textbook
-    /// model drag on a logarithmic scale, from 0 to its limit (1e30).
+    /// the value (in the OpenGL model: shininess, spot exponent and cutoff), the range of its
+    /// field in the table elsewhere ([`Cell::field`], [`FieldPath::allowed`]: the scene
+    /// loader's) with Nate's step and decimals. Exponents in the textbook model drag on a
+    /// logarithmic scale, from 0 to their limit (1e30).
     pub fn spec(&self, model: Model) -> CellSpec {
         let t = |file: &str, array: &str, index: Option<usize>, fallback: CellSpec| {
             tutor_cells::find(file, array, index).unwrap_or(fallback)
         };
         let gl = model == Model::OpenGl;
-        let color = |s: CellSpec| s.within(0.0, ranges::COLOR_MAX);
-        let coord = |s: CellSpec| s.within(-ranges::COORD_MAX, ranges::COORD_MAX);
+        // The field's own range: what a scene file may hold.
+        let (lo, hi) = self.field().allowed().range().unwrap_or((0.0, 1.0));
+        let color = |s: CellSpec| s.within(lo, hi);
+        let coord = |s: CellSpec| s.within(lo, hi);
         let exponent = |nate: CellSpec| {
-            if gl {
-                nate
-            } else {
-                nate.within(0.0, ranges::EXPONENT_MAX_TEXTBOOK).log(LOG_STEP)
-            }
+            if gl { nate } else { nate.within(lo, hi).log(LOG_STEP) }
         };
         let rgb = CellSpec::new(0.0, 1.0, 1.0, 0.01, 2);
         match *self {
@@ -202,12 +231,11 @@ impl Cell {
                     None,
                     CellSpec::new(0.0, 91.0, 91.0, 1.0, 0),
                 ),
-                Model::Textbook => CellSpec::new(0.0, 180.0, 180.0, 1.0, 0),
+                Model::Textbook => CellSpec::new(lo, hi, ranges::CUTOFF_NONE, 1.0, 0),
             },
             Cell::Atten(_, k) => {
                 let name = ["Kc", "Kl", "Kq"].get(k).copied().unwrap_or("Kc");
-                t(LIGHTMATERIAL_C, name, None, CellSpec::new(0.0, 5.0, 0.0, 0.01, 2))
-                    .within(0.0, ranges::ATTENUATION_MAX)
+                t(LIGHTMATERIAL_C, name, None, CellSpec::new(0.0, 5.0, 0.0, 0.01, 2)).within(lo, hi)
             }
             Cell::MatAmbient(i) => color(t(LIGHTMATERIAL_C, "material_Ka", Some(i), rgb)),
             Cell::MatDiffuse(i) => color(t(LIGHTMATERIAL_C, "material_Kd", Some(i), rgb)),
@@ -240,7 +268,7 @@ impl Cell {
                 Some(i + 6),
                 CellSpec::new(-2.0, 2.0, 0.0, 0.1, 2),
             )),
-            Cell::Fov => CellSpec::new(ranges::FOV_MIN, ranges::FOV_MAX, 40.0, 1.0, 0),
+            Cell::Fov => CellSpec::new(lo, hi, 40.0, 1.0, 0),
         }
     }
 
@@ -613,6 +641,31 @@ mod tests {
         assert!(Cell::Shininess.beyond_opengl(&s).is_some());
         s.set_model(Model::Textbook);
         assert_eq!(s.material.shininess, 150.0);
+    }
+
+    #[test]
+    fn a_cells_range_in_the_textbook_model_is_its_fields_range_in_the_table() {
+        let cells = [
+            Cell::LightPos(0, 1),
+            Cell::LightAmbient(0, 0),
+            Cell::LightColor(0, 2),
+            Cell::SpotDir(0, 0),
+            Cell::SpotExponent(0),
+            Cell::SpotCutoff(0),
+            Cell::Atten(0, 2),
+            Cell::MatEmission(1),
+            Cell::Shininess,
+            Cell::ModelAmbient(0),
+            Cell::Eye(0),
+            Cell::Up(2),
+            Cell::Fov,
+        ];
+        for c in cells {
+            let spec = c.spec(Model::Textbook);
+            assert_eq!(c.field().allowed().range(), Some((spec.min, spec.max)), "{c:?}");
+        }
+        // Where OpenGL limits the value, its own model keeps Nate's range.
+        assert_eq!(Cell::Shininess.spec(Model::OpenGl).max, ranges::EXPONENT_MAX_OPENGL);
     }
 
     #[test]
