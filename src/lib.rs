@@ -5,9 +5,10 @@
 //! Layers, each using only those below it (`tests/core/layers.rs` checks them, and
 //! `docs/architecture.md` draws them): `app` (the explorer) → `bench` → `gpu`, `grade`,
 //! `readout` → `cpu`, `gl_code` → `mesh`, `lesson` → `fields` (the one table of the scene's
-//! fields, cells and locks) → `scene` → `output`, `compare` → `files` (other people's files
-//! read with limits, and the shipped content) → `shading` (the model) and `text` (what a file
-//! holds, made safe to print). The `lightlab` command (`main.rs`, `cli`) stands on top.
+//! fields, read and written with the scene loader's ranges; cells and locks) → `scene` →
+//! `output`, `compare` → `files` (other people's files read with limits, and the shipped
+//! content) → `shading` (the model) and `text` (what a file holds, made safe to print). The
+//! `lightlab` command (`main.rs`, `cli`) stands on top.
 
 #[cfg(feature = "app")]
 pub mod app;

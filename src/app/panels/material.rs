@@ -30,8 +30,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
                             .on_hover_text(format!("from {}", p.source))
                             .clicked()
                         {
-                            scene.material = p.material;
-                            scene.material_preset = Some(p.name.clone());
+                            choose_preset(scene, p);
                         }
                     }
                 })
@@ -45,7 +44,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
     );
     ui.add_space(6.0);
     let mut changed = false;
-    for m in [M::Ambient, M::Diffuse, M::Specular, M::Emission, M::Shininess] {
+    for m in MATERIAL_FIELDS {
         changed |= field_row(ui, scene, locks, FieldPath::Material(m));
     }
     if changed {
@@ -60,4 +59,25 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
             "Textbook: I = ke + ka·Ia + Σ f_rad·f_ang·(kd·Il·(N·L) + ks·Il·(V·R)^ns)"
         },
     );
+}
+
+/// The material's fields, in the tab's order.
+const MATERIAL_FIELDS: [M; 5] = [M::Ambient, M::Diffuse, M::Specular, M::Emission, M::Shininess];
+
+/// Writes the preset's values into the material's fields through the table, and names the
+/// preset (a preset's values are all allowed; were one not, nothing is written).
+fn choose_preset(scene: &mut Scene, preset: &presets::Preset) {
+    let from = Scene {
+        material: preset.material,
+        ..scene.clone()
+    };
+    let mut next = scene.clone();
+    let written = MATERIAL_FIELDS
+        .into_iter()
+        .map(FieldPath::Material)
+        .all(|f| f.get(&from).is_some_and(|v| f.set(&mut next, v).is_ok()));
+    if written {
+        next.material_preset = Some(preset.name.clone());
+        *scene = next;
+    }
 }
