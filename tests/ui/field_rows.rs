@@ -2,7 +2,8 @@
 //! locks let them: dragged, a free field's widget changes that field alone and a locked one's
 //! changes nothing, in the Material tab on its own (no shell to put a locked field back) and
 //! in the explorer with an exercise open (where no locked write is even attempted: the shell
-//! reports any it has to put back). A colour the loader takes above 1 is shown, not clamped.
+//! reports any it has to put back). A colour the loader takes above 1 is shown, not clamped,
+//! and a preset chosen writes every one of its values.
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -107,4 +108,19 @@ fn a_colour_above_one_is_shown_as_it_is_not_clamped_by_its_widget() {
     h.run();
     assert_eq!(h.state().scene.material.diffuse, Rgb::new(2.0, 0.5, 0.5));
     h.get_by_label("kd R");
+}
+
+#[test]
+fn a_preset_chosen_in_the_material_tab_writes_its_every_value_and_its_name() {
+    let mut h = material_tab(Vec::new());
+    h.state_mut().locks = Locks::default();
+    h.run();
+    h.get_by_role(Role::ComboBox).click();
+    h.run();
+    let preset = lightlab::scene::presets::find("brass").expect("brass is a preset");
+    h.get_by_label("brass").click();
+    h.run();
+    let s = &h.state().scene;
+    assert_eq!(s.material, preset.material, "the preset's values were not all written");
+    assert_eq!(s.material_preset.as_deref(), Some("brass"));
 }
