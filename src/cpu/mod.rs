@@ -2,10 +2,12 @@
 //! measured against. Deterministic (a serial visibility pass, then a parallel shading pass
 //! whose result does not depend on scheduling).
 
+mod factors;
 mod image;
 mod naive;
 mod raster;
 
+pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
 #[doc(hidden)]
 pub use naive::render_naive;

@@ -252,6 +252,26 @@ impl<'a> PreparedLighting<'a> {
         }
         sums.totals(n, v)
     }
+
+    /// Each enabled light's terms at `point` with view vector `v`, handed to `sink` in the
+    /// scene's order: the terms [`PreparedLighting::evaluate`] sums there, bit for bit (the
+    /// same [`light_terms`] of the same inputs). Returns the unit normal they were computed
+    /// with (flipped for a two-sided back face; zero where the normal is degenerate).
+    pub fn each_light(
+        &self,
+        material: &Material,
+        point: &SurfacePoint,
+        v: DVec3,
+        mut sink: impl FnMut(&LightTerms),
+    ) -> DVec3 {
+        let scaled = normalised(self.model, self.specular_normalisation, material);
+        let material = scaled.as_ref().unwrap_or(material);
+        let n = surface_normal(self.two_sided, point);
+        for pl in &self.lights {
+            sink(&light_terms(self.model, pl, material, n, v, point.position));
+        }
+        n
+    }
 }
 
 /// One enabled light and its values that are the same at every point.

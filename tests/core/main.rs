@@ -5,6 +5,7 @@ mod cpu_render;
 mod doc_links;
 mod exercises;
 mod extremes;
+mod factor_maps;
 mod falloff;
 mod fast_reference;
 mod flat_shading;
