@@ -17,8 +17,10 @@
 //! unclamped values, so they agree to the digit. Images are cached: nothing is recomputed, and
 //! nothing repaints, while the scene and the view's size stay the same.
 
+pub mod colour_map;
 pub mod compare;
 pub mod energy;
+pub mod factors;
 pub mod incidence;
 pub mod inspector;
 pub mod over_range;
@@ -57,15 +59,19 @@ pub enum InstrumentTab {
     Compare,
     /// The share of a beam each term sends back, against θi and against ns.
     Energy,
+    /// One factor of one light (N·L, V·R or N·H, φ, d, f_rad, f_ang) over the object in false
+    /// colour, with its colour bar and the value under the pointer.
+    Factors,
 }
 
 impl InstrumentTab {
     /// Every tab, in display order.
-    pub const ALL: [InstrumentTab; 6] = [
+    pub const ALL: [InstrumentTab; 7] = [
         InstrumentTab::Inspector,
         InstrumentTab::Plots,
         InstrumentTab::Energy,
         InstrumentTab::Terms,
+        InstrumentTab::Factors,
         InstrumentTab::OverRange,
         InstrumentTab::Compare,
     ];
@@ -79,6 +85,7 @@ impl InstrumentTab {
             InstrumentTab::OverRange => "Over-range",
             InstrumentTab::Compare => "Compare",
             InstrumentTab::Energy => "Energy",
+            InstrumentTab::Factors => "Factors",
         }
     }
 }
@@ -140,6 +147,8 @@ pub struct InstrumentsState {
     pub compare: compare::CompareState,
     /// The energy instrument's settings.
     pub energy: energy::EnergyState,
+    /// The factor maps' settings.
+    pub factors: factors::FactorsState,
     /// The world view's attenuation spheres (set in the Plots tab).
     pub falloff: plots::FalloffGizmo,
 }
@@ -185,6 +194,7 @@ pub struct Instruments {
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
     energy_cache: energy::EnergyCache,
+    factors_cache: factors::FactorsCache,
 }
 
 /// What the instruments look at.
@@ -387,6 +397,14 @@ impl Instruments {
                 self.shot_parts
                     .extend(parts.into_iter().map(|(n, r)| (n, r.intersect(clip))));
             }
+            InstrumentTab::Factors => factors::show(
+                ui,
+                inputs,
+                &mut self.state.factors,
+                &self.renders,
+                &mut self.factors_cache,
+                format,
+            ),
         }
     }
 
@@ -511,6 +529,21 @@ impl Instruments {
                     }
                 }
             }
+            InstrumentTab::Factors => {
+                let (state, format) = (&self.state.factors, self.number_format());
+                if factors::screen_overlay(
+                    &painter,
+                    response,
+                    rect,
+                    shown,
+                    size,
+                    state,
+                    &mut self.factors_cache,
+                    format,
+                ) {
+                    ui.ctx().request_repaint();
+                }
+            }
             _ => {}
         }
         if self.renders.generation() != generation {
@@ -536,7 +569,10 @@ impl Instruments {
                 if pin.is_some()
                     && !matches!(
                         self.state.tab,
-                        InstrumentTab::Inspector | InstrumentTab::Plots | InstrumentTab::Energy
+                        InstrumentTab::Inspector
+                            | InstrumentTab::Plots
+                            | InstrumentTab::Energy
+                            | InstrumentTab::Factors
                     )
                 {
                     self.state.tab = InstrumentTab::Inspector;
