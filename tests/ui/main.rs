@@ -7,6 +7,7 @@ mod dock;
 mod editing;
 mod exercises;
 mod explorer;
+mod factors;
 mod instruments;
 mod lesson_room;
 mod lessons;

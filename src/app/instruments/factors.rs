@@ -342,7 +342,6 @@ pub fn show(
             ui.set_width(side);
             caption(ui, &format!("{name} of {light_name}"));
             let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::hover());
-            let resp = resp.on_hover_text(format!("The value of {name} at each pixel; hover to read it"));
             resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "factor map"));
             ui.painter().image(tex.id(), rect, unit_uv(), Color32::WHITE);
             ui.painter()
@@ -399,7 +398,14 @@ fn colour_bar(
     ui.label(RichText::new(format!("Colour bar: {name}")).strong());
     let width = ui.available_width().clamp(120.0, 360.0);
     let (rect, resp) = ui.allocate_exact_size(Vec2::new(width, 20.0), Sense::hover());
-    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "colour bar"));
+    let (lo, hi) = (format.num(bar.lo), format.num(bar.hi));
+    resp.widget_info(|| {
+        egui::WidgetInfo::labeled(
+            egui::Role::Image,
+            true,
+            format!("colour bar from {lo}{unit} to {hi}{unit}"),
+        )
+    });
     let painter = ui.painter();
     painter.image(texture, rect, unit_uv(), Color32::WHITE);
     painter.rect_stroke(
