@@ -127,8 +127,11 @@ mod tests {
     }
 
     #[test]
-    fn lightness_of_black_and_white() {
+    fn lightness_of_black_mid_grey_and_white() {
         assert!(lightness(Color32::BLACK).abs() < 1e-9);
         assert!((lightness(Color32::WHITE) - 100.0).abs() < 1e-6);
+        // sRGB 119 is CIE L* 50.0 (its linear value 0.1845 is 18.4 % of white).
+        let grey = lightness(Color32::from_gray(119));
+        assert!((grey - 50.0).abs() < 0.3, "{grey}");
     }
 }
