@@ -14,14 +14,19 @@ LIGHTLAB_DISPLAY="${LIGHTLAB_DISPLAY:-98}"
 . scripts/xvfb-app.sh
 click() { xdotool mousemove "$1" "$2" click 1; sleep "${3:-1.5}"; }
 shot() { xdotool mousemove 1279 799; sleep 0.8; import -window root "docs/instruments-$1.png"; echo "wrote docs/instruments-$1.png"; }
+# As shot, with the pointer left where it is (a tab that reads the pixel under it).
+shot_here() { sleep 1.5; import -window root "docs/instruments-$1.png"; echo "wrote docs/instruments-$1.png"; }
 click 661 17          # the top bar's Instruments toggle: the dock opens below the views
 click 560 130 2.5     # pin a point on the lit side of the sphere (the screen view, above the dock)
 shot inspector
 click 487 460 2.5     # Plots (the dock's tab bar)
 shot plots
-click 550 460 3       # Terms
+click 623 460 3       # Terms
 shot terms
-click 636 460 3       # Over-range: the stripes are in the screen view
+click 695 460 3       # Factors: N·L of the light over the sphere
+xdotool mousemove 560 670   # the pointer on the map: its N·L written out and marked on the bar
+shot_here factors
+click 785 460 3       # Over-range: the stripes are in the screen view
 shot over-range
-click 733 460 3       # Compare: the split is across the screen view
+click 881 460 3       # Compare: the split is across the screen view
 shot compare

@@ -1,6 +1,7 @@
 //! Teaching instruments: a pixel inspector that writes the lecture's equation with the
 //! numbers put in, live plots of the attenuation functions and the specular lobe, the share
-//! of a beam each term sends back (energy), the term-by-term views, an over-range view and a split-screen comparison.
+//! of a beam each term sends back (energy), the term-by-term views, maps of one factor at a
+//! time (factors), an over-range view and a split-screen comparison.
 //!
 //! Every instrument is a self-contained widget taking the scene (plus its mesh) and a small
 //! serde state of its own ([`InstrumentsState`]); nothing here knows the explorer. The
