@@ -484,7 +484,7 @@ pub fn screen_overlay(
         let ppp = size[0] as f32 / rect.width().max(1.0);
         let local = (pos - rect.min) * ppp;
         let (x, y) = (local.x.floor(), local.y.floor());
-        (x >= 0.0 && y >= 0.0 && (x as u32) < size[0] && (y as u32) < size[1]).then(|| ([x as u32, y as u32], pos))
+        (x >= 0.0 && y >= 0.0 && (x as u32) < size[0] && (y as u32) < size[1]).then_some(([x as u32, y as u32], pos))
     });
     let changed = cache.screen_hover != pixel.map(|(p, _)| p);
     cache.screen_hover = pixel.map(|(p, _)| p);
