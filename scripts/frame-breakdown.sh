@@ -2,7 +2,11 @@
 # Where the explorer's frame goes: the release binary in a real window (Xvfb 1280x800, the
 # software adapter unless the machine has a GPU), N orbiting frames per row, each row showing
 # only some views or keeping the camera still. Prints the app's own median frame time and the
-# process's CPU seconds per frame (user + sys over all threads, start-up included).
+# process's CPU seconds per frame (user + sys over all threads, start-up included). The last
+# row runs with lavapipe's fragment shading switched off (Mesa's LP_PERF=no_shade: the window
+# shows nothing useful, and other drivers ignore it): what is left is the CPU work outside the
+# fragment shaders, so the difference to the still row is what llvmpipe spends shading egui's
+# pass.
 #   bash scripts/frame-breakdown.sh [FRAMES] [LIGHTS]      (needs xvfb; builds --release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,12 +20,13 @@ if [ -z "${DISPLAY:-}" ]; then
 fi
 echo "| views | camera | median frame ms | CPU ms per frame |"
 echo "|---|---|---|---|"
-row() { # VIEWS STILL
+row() { # VIEWS STILL [LP_PERF]
   local out cpu
-  out=$( { /usr/bin/time -f "cpu %U %S" env LIGHTLAB_FRESH=1 LIGHTLAB_BENCH_FRAMES=$FRAMES LIGHTLAB_BENCH_LIGHTS=$LIGHTS \
+  out=$( { /usr/bin/time -f "cpu %U %S" env ${3:+LP_PERF=$3} LIGHTLAB_FRESH=1 LIGHTLAB_BENCH_FRAMES=$FRAMES LIGHTLAB_BENCH_LIGHTS=$LIGHTS \
       LIGHTLAB_BENCH_VIEWS="$1" ${2:+LIGHTLAB_BENCH_STILL=1} "$BIN"; } 2>&1 )
   cpu=$(echo "$out" | awk '/^cpu /{printf "%.1f", ($2 + $3) * 1000 / '"$FRAMES"'}')
   local camera=orbiting; [ -n "$2" ] && camera=still
+  [ -n "${3:-}" ] && camera="$camera, LP_PERF=$3"
   echo "| $1 | $camera | $(echo "$out" | grep -oE 'median [0-9.]+' | cut -d' ' -f2) | $cpu |"
 }
 row screen,world,command ""
@@ -29,3 +34,4 @@ row screen,world,command 1
 row screen ""
 row world ""
 row command ""
+row screen,world,command 1 no_shade
