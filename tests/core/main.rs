@@ -8,6 +8,7 @@ mod extremes;
 mod factor_maps;
 mod falloff;
 mod fast_reference;
+mod field_table;
 mod flat_shading;
 mod fuzz_inputs;
 mod layers;

@@ -8,6 +8,7 @@ mod editing;
 mod exercises;
 mod explorer;
 mod factors;
+mod field_rows;
 mod instruments;
 mod lesson_room;
 mod lessons;
