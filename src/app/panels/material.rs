@@ -1,8 +1,10 @@
-//! The material tab: ka, kd, ks, ke, ns and the classic presets.
+//! The material tab: ka, kd, ks, ke, ns (each the table of fields' widget) and the classic
+//! presets.
 
 use egui::Ui;
 
-use super::{exponent_row, heading, note, rgb_row};
+use super::field_row::field_row;
+use super::{heading, note};
 use crate::app::locks::{LockedUi, Locks};
 use crate::fields::FieldPath;
 use crate::fields::MaterialField as M;
@@ -28,8 +30,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
                             .on_hover_text(format!("from {}", p.source))
                             .clicked()
                         {
-                            scene.material = p.material;
-                            scene.material_preset = Some(p.name.clone());
+                            choose_preset(scene, p);
                         }
                     }
                 })
@@ -42,43 +43,10 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
         "The classic OpenGL materials (Nate Robins' tutors and the Red Book).",
     );
     ui.add_space(6.0);
-    let m = &mut scene.material;
     let mut changed = false;
-    let (a, d, s, e) = if gl {
-        (
-            "GL_AMBIENT: fraction of ambient light reflected (ka)",
-            "GL_DIFFUSE: fraction scattered equally in all directions (kd)",
-            "GL_SPECULAR: fraction reflected as the highlight (ks)",
-            "GL_EMISSION: light the surface gives off itself (ke)",
-        )
-    } else {
-        (
-            "ka: ambient reflectance",
-            "kd: diffuse (Lambert) reflectance",
-            "ks: specular (Phong) reflectance",
-            "ke: emission, added unlit",
-        )
-    };
-    changed |= locks.ui(ui, FieldPath::Material(M::Ambient), |ui| {
-        rgb_row(ui, "mat-ka", "ka", a, &mut m.ambient, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Diffuse), |ui| {
-        rgb_row(ui, "mat-kd", "kd", d, &mut m.diffuse, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Specular), |ui| {
-        rgb_row(ui, "mat-ks", "ks", s, &mut m.specular, 1.0)
-    });
-    changed |= locks.ui(ui, FieldPath::Material(M::Emission), |ui| {
-        rgb_row(ui, "mat-ke", "ke", e, &mut m.emission, 1.0)
-    });
-    let tip = if gl {
-        "GL_SHININESS, 0 to 128: higher = smaller, sharper highlight"
-    } else {
-        "ns: the Phong exponent of (V·R)^ns; the slider is logarithmic (0 to 1e5), the number goes to 1e30"
-    };
-    changed |= locks.ui(ui, FieldPath::Material(M::Shininess), |ui| {
-        exponent_row(ui, "ns", tip, &mut m.shininess, scene.model)
-    });
+    for m in MATERIAL_FIELDS {
+        changed |= field_row(ui, scene, locks, FieldPath::Material(m));
+    }
     if changed {
         scene.material_preset = None;
     }
@@ -91,4 +59,25 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, locks: &Locks) {
             "Textbook: I = ke + ka·Ia + Σ f_rad·f_ang·(kd·Il·(N·L) + ks·Il·(V·R)^ns)"
         },
     );
+}
+
+/// The material's fields, in the tab's order.
+const MATERIAL_FIELDS: [M; 5] = [M::Ambient, M::Diffuse, M::Specular, M::Emission, M::Shininess];
+
+/// Writes the preset's values into the material's fields through the table, and names the
+/// preset (a preset's values are all allowed; were one not, nothing is written).
+fn choose_preset(scene: &mut Scene, preset: &presets::Preset) {
+    let from = Scene {
+        material: preset.material,
+        ..scene.clone()
+    };
+    let mut next = scene.clone();
+    let written = MATERIAL_FIELDS
+        .into_iter()
+        .map(FieldPath::Material)
+        .all(|f| f.get(&from).is_some_and(|v| f.set(&mut next, v).is_ok()));
+    if written {
+        next.material_preset = Some(preset.name.clone());
+        *scene = next;
+    }
 }
