@@ -18,7 +18,9 @@ use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::scene::{Scene, Shading};
-use crate::shading::{Facing, Material, PointTerms, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector};
+use crate::shading::{
+    BATCH, Facing, Material, PointTerms, Points, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector,
+};
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
 type VertexColours = Vec<(Rgb, Rgb)>;
@@ -113,19 +115,7 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
     }
     let scene = &*scene.in_world();
     let shaders = Term::ALL.map(|term| FragmentShader::new(scene, mesh, term, false));
-    let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] {
-        let s = &shaders[0];
-        if matches!(s.prelit, Prelit::None) {
-            let (p, n) = s.surface(f);
-            let all = evaluate_point(&s.lighting, &s.viewer, s.material, p, n, f.facing);
-            Term::ALL.map(|term| {
-                let (un, cl) = with_clamped(all.term(term));
-                (cl, un)
-            })
-        } else {
-            shaders.each_ref().map(|s| s.shade(f))
-        }
-    };
+    let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] { shaders.each_ref().map(|s| s.shade(f)) };
     // Each band of rows is scanned once and shaded straight into its rows of the five images.
     let band = width as usize * raster::BAND_ROWS;
     type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
@@ -140,6 +130,21 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
         }
     }
     raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, out| {
+        if matches!(shaders[0].prelit, Prelit::None) {
+            for (i, f) in fragments.iter().enumerate() {
+                for (color, unclamped, covered) in out.iter_mut() {
+                    covered[i] = f.is_some();
+                    (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+                }
+            }
+            // One evaluation per pixel for all five terms, BATCH pixels at a time.
+            shaders[0].each_evaluated(fragments, |i, all, _| {
+                for (term, (color, unclamped, _)) in Term::ALL.into_iter().zip(out.iter_mut()) {
+                    (unclamped[i], color[i]) = with_clamped(all.term(term));
+                }
+            });
+            return;
+        }
         for (i, f) in fragments.iter().enumerate() {
             // Every pixel is written: the background as zero, not covered.
             let values = f.as_ref().map(shade);
@@ -315,6 +320,37 @@ impl<'a> FragmentShader<'a> {
         (p, nn)
     }
 
+    /// Per-pixel shading of a band: the model's terms at each covered fragment of `fragments`,
+    /// handed to `put(index, terms)` in order, [`BATCH`] points to an evaluation
+    /// ([`PreparedLighting::evaluate_batch`]); the same bits as [`evaluate_point`] at each.
+    #[inline(always)]
+    fn each_evaluated(&self, fragments: &[Option<Fragment>], mut put: impl FnMut(usize, &PointTerms, Rgb)) {
+        let mut at = [0usize; BATCH];
+        let mut points = Points::default();
+        let covered = fragments
+            .iter()
+            .enumerate()
+            .filter_map(|(i, f)| f.as_ref().map(|f| (i, f)));
+        for (i, f) in covered {
+            let (position, normal) = self.surface(f);
+            at[points.len()] = i;
+            points.push(&SurfacePoint {
+                position,
+                normal,
+                facing: f.facing,
+            });
+            if points.is_full() {
+                let viewer = &self.viewer.viewer;
+                self.lighting
+                    .evaluate_batch(self.material, &points, viewer, self.term, |k, t, v| put(at[k], t, v));
+                points.clear();
+            }
+        }
+        let viewer = &self.viewer.viewer;
+        self.lighting
+            .evaluate_batch(self.material, &points, viewer, self.term, |k, t, v| put(at[k], t, v));
+    }
+
     /// The (clamped, unclamped) colour of a fragment.
     #[inline(always)]
     fn shade(&self, f: &Fragment) -> (Rgb, Rgb) {
@@ -396,7 +432,8 @@ pub fn render_rgb8_banded(
     );
 }
 
-/// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`.
+/// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`. With AVX2
+/// the model's lanes run four abreast ([`crate::shading::Points`]); the bytes are the same.
 fn shade_rgb8(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
@@ -404,11 +441,89 @@ fn shade_rgb8(
     fragments: &[Option<Fragment>],
     rgb: &mut [u8],
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
+        return unsafe { shade_rgb8_avx2(shader, encoding, bg, fragments, rgb) };
+    }
+    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+}
+
+/// [`shade_rgb8_lanes`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn shade_rgb8_avx2(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    fragments: &[Option<Fragment>],
+    rgb: &mut [u8],
+) {
+    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+}
+
+/// What [`shade_rgb8`] does.
+#[inline(always)]
+fn shade_rgb8_lanes(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    fragments: &[Option<Fragment>],
+    rgb: &mut [u8],
+) {
+    if !matches!(shader.prelit, Prelit::None) {
+        for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
+            px.copy_from_slice(&match f {
+                Some(f) => crate::output::encode_rgb(shader.shade(f).0, encoding),
+                None => bg,
+            });
+        }
+        return;
+    }
     for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
-        px.copy_from_slice(&match f {
-            Some(f) => crate::output::encode_rgb(shader.shade(f).0, encoding),
-            None => bg,
-        });
+        if f.is_none() {
+            px.copy_from_slice(&bg);
+        }
+    }
+    // [`BATCH`] covered pixels to an evaluation ([`PreparedLighting::evaluate_batch`]: the same
+    // bits as `shade` at each), their clamped colours a plane per channel, encoded lane by lane.
+    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[0.0; BATCH]; 3]);
+    let viewer = &shader.viewer.viewer;
+    let mut next = 0;
+    while next < fragments.len() {
+        points.clear();
+        while next < fragments.len() && !points.is_full() {
+            if let Some(f) = &fragments[next] {
+                let (position, normal) = shader.surface(f);
+                at[points.len()] = next;
+                points.push(&SurfacePoint {
+                    position,
+                    normal,
+                    facing: f.facing,
+                });
+            }
+            next += 1;
+        }
+        let (material, term) = (shader.material, shader.term);
+        shader
+            .lighting
+            .evaluate_batch(material, &points, viewer, term, |k, _, v| {
+                let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
+                (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
+            });
+        put_rgb8(&planes, encoding, &at[..points.len()], rgb);
+    }
+}
+
+/// Encodes the channel planes' first `at.len()` lanes and puts lane `k` at pixel `at[k]` of
+/// `rgb`.
+#[inline(always)]
+fn put_rgb8(planes: &[[f64; BATCH]; 3], encoding: crate::output::Encoding, at: &[usize], rgb: &mut [u8]) {
+    let r = crate::output::encode_channels(planes[0], encoding);
+    let g = crate::output::encode_channels(planes[1], encoding);
+    let b = crate::output::encode_channels(planes[2], encoding);
+    for (k, &i) in at.iter().enumerate() {
+        rgb[3 * i..3 * i + 3].copy_from_slice(&[r[k], g[k], b[k]]);
     }
 }
 
@@ -448,6 +563,14 @@ fn render_with_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: 
         opts.height,
         &mut rows,
         |_, fragments, (color, unclamped, covered)| {
+            if matches!(shader.prelit, Prelit::None) {
+                for (i, f) in fragments.iter().enumerate() {
+                    covered[i] = f.is_some();
+                    (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+                }
+                shader.each_evaluated(fragments, |i, _, v| (unclamped[i], color[i]) = with_clamped(v));
+                return;
+            }
             for (i, f) in fragments.iter().enumerate() {
                 let (cl, un) = f.as_ref().map_or((Rgb::ZERO, Rgb::ZERO), |f| shader.shade(f));
                 covered[i] = f.is_some();

@@ -255,7 +255,7 @@ const WHOLE_FROM: f64 = 4_503_599_627_370_496.0; // 2^52
 /// cast truncates exactly below 2^52, and from there on (and for infinities and NaN) `x` is its
 /// own floor. Differs from `floor` only in giving +0 for −0, which [`row_span`] cannot tell
 /// apart (it compares and casts).
-#[inline]
+#[inline(always)]
 fn floor_whole(x: f64) -> f64 {
     if x.abs() < WHOLE_FROM {
         let t = x as i64 as f64;
@@ -266,7 +266,7 @@ fn floor_whole(x: f64) -> f64 {
 }
 
 /// `x.ceil()` as [`floor_whole`] gives `floor` (−0 for `−1 < x < 0` becomes +0).
-#[inline]
+#[inline(always)]
 fn ceil_whole(x: f64) -> f64 {
     if x.abs() < WHOLE_FROM {
         let t = x as i64 as f64;
@@ -280,6 +280,7 @@ fn ceil_whole(x: f64) -> f64 {
 /// less those more than a pixel outside one of its edges. Only a shortcut: every pixel in the
 /// span is still tested exactly, and none outside it can pass (an edge function's rounding is
 /// many orders of magnitude below a pixel). An empty span has `start > end`.
+#[inline(always)]
 fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     let (mut lo, mut hi) = (s.x0 as f64, s.x1 as f64);
     let [a, b, c] = s.pts;
@@ -306,43 +307,157 @@ fn row_span(s: &Setup, y: f64) -> (usize, usize) {
     (lo as usize, hi as usize)
 }
 
-/// The nearest fragment so far at one pixel of a band: its depth, screen-space weights and
-/// screen triangle ([`NO_HIT`] while none has passed).
-#[derive(Clone, Copy)]
-struct Hit {
-    z: f64,
-    l: [f64; 3],
-    setup: u32,
+/// The nearest fragment so far at each pixel of a band, a plane per field: its depth and
+/// screen triangle ([`NO_HIT`] while none has passed). Each plane has [`LANES`] entries more
+/// than the band has pixels, so that a row's last lanes can be read and written back
+/// unchanged past its end.
+#[derive(Default)]
+pub(crate) struct Hits {
+    z: Vec<f64>,
+    setup: Vec<u32>,
 }
 
-/// [`Hit::setup`] of a pixel no fragment has reached.
+impl Hits {
+    /// Made ready for `pixels` pixels, none reached yet.
+    fn reset(&mut self, pixels: usize) {
+        let n = pixels + LANES;
+        self.z.clear();
+        self.z.resize(n, f64::INFINITY);
+        self.setup.clear();
+        self.setup.resize(n, NO_HIT);
+    }
+}
+
+/// Edge `k` of a screen triangle `[a, b, c]` runs from `EDGE_FROM[k]` to `EDGE_TO[k]`: (b, c),
+/// (c, a), (a, b), the edge functions whose weights are a, b and c's.
+const EDGE_FROM: [usize; 3] = [1, 2, 0];
+const EDGE_TO: [usize; 3] = [2, 0, 1];
+
+impl Setup {
+    /// The screen-space weights `e/area` at the pixel centre `(x, y)`: the edge functions
+    /// `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)` of edges (b, c), (c, a), (a, b), as the
+    /// scan computes them.
+    #[inline(always)]
+    fn weights_at(&self, x: f64, y: f64) -> [f64; 3] {
+        let e = |k: usize| {
+            let (p, q) = (self.pts[EDGE_FROM[k]], self.pts[EDGE_TO[k]]);
+            (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)
+        };
+        [e(0) / self.area, e(1) / self.area, e(2) / self.area]
+    }
+}
+
+/// [`Hits::setup`] of a pixel no fragment has reached.
 const NO_HIT: u32 = u32::MAX;
 
-impl Default for Hit {
-    fn default() -> Self {
-        Hit {
-            z: f64::INFINITY,
-            l: [0.0; 3],
-            setup: NO_HIT,
+/// Pixels of a row tested at once, in lanes: each lane's arithmetic is the scalar test's, the
+/// same operations in the same order, so that the compiler can run the lanes side by side.
+const LANES: usize = 4;
+
+/// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
+/// with `hits` as scratch. The depth test keeps each pixel's nearest fragment's weights; the
+/// perspective-correct barycentrics are worked out once per pixel, for that fragment alone,
+/// from the same numbers (so the same bits as at the test). With AVX2 the lanes run four
+/// abreast in one register; the numbers are the same either way.
+fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
+        return unsafe { scan_band_avx2(binned, band, w, fragments, hits) };
+    }
+    scan_band_lanes(binned, band, w, fragments, hits)
+}
+
+/// [`scan_band_lanes`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn scan_band_avx2(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+    scan_band_lanes(binned, band, w, fragments, hits)
+}
+
+/// What [`scan_band`] does, [`LANES`] pixels of a row at a time. Per pixel and triangle, in
+/// this order: the three edge functions `edge(b, c, p)`, `edge(c, a, p)`, `edge(a, b, p)`
+/// (each `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)`, the first product the same along the
+/// row), the inside test with the top-left rule, the weights `e/area`, the depth
+/// `l0·z0 + l1·z1 + l2·z2`, and the depth test (`0 ≤ z ≤ 1`, nearer than the pixel's hit).
+// The tests are the scalar scan's, written with `&` (not `&&`) so that the lanes do not branch,
+// and with its NaN behaviour (`!(z >= near)`, not `z < near`).
+#[allow(clippy::manual_range_contains, clippy::neg_cmp_op_on_partial_ord)]
+#[inline(always)]
+fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+    let rows = fragments.len() / w;
+    let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
+    hits.reset(rows * w);
+    let Hits { z: hz, setup: hs } = hits;
+    for &i in &binned.bands[band] {
+        let s = &binned.setups[i as usize];
+        let (p, q) = (EDGE_FROM.map(|k| s.pts[k]), EDGE_TO.map(|k| s.pts[k]));
+        let dy = [0, 1, 2].map(|k| q[k].y - p[k].y);
+        let tl = s.top_left;
+        for py in s.y0.max(ys)..=s.y1.min(ye) {
+            let y = py as f64 + 0.5;
+            let (xa, xb) = row_span(s, y);
+            if xa > xb {
+                continue;
+            }
+            let along = [0, 1, 2].map(|k| (q[k].x - p[k].x) * (y - p[k].y));
+            let span = (py - ys) * w + xa..=(py - ys) * w + xb;
+            let planes = hz[span.clone()].iter_mut().zip(&mut hs[span]);
+            for ((hz, hs), x) in planes.zip(xa as i32..) {
+                // The pixel centre: a whole number plus a half, exact.
+                let cx = x as f64 + 0.5;
+                let e0 = along[0] - dy[0] * (cx - p[0].x);
+                let e1 = along[1] - dy[1] * (cx - p[1].x);
+                let e2 = along[2] - dy[2] * (cx - p[2].x);
+                let inside = (e0 > 0.0 || (e0 == 0.0 && tl[0]))
+                    & (e1 > 0.0 || (e1 == 0.0 && tl[1]))
+                    & (e2 > 0.0 || (e2 == 0.0 && tl[2]));
+                let (l0, l1, l2) = (e0 / s.area, e1 / s.area, e2 / s.area);
+                let z = l0 * s.z[0] + l1 * s.z[1] + l2 * s.z[2];
+                let pass = inside & (0.0 <= z) & (z <= 1.0) & !(z >= *hz);
+                *hz = if pass { z } else { *hz };
+                *hs = if pass { i } else { *hs };
+            }
+        }
+    }
+    // The winners' weights again, from the same numbers: the same bits as at the test.
+    for (r, (out, (hz, hs))) in fragments.chunks_mut(w).zip(hz.chunks(w).zip(hs.chunks(w))).enumerate() {
+        let y = (ys + r) as f64 + 0.5;
+        for (x, (out, (&z, &hit))) in out.iter_mut().zip(hz.iter().zip(hs)).enumerate() {
+            *out = if hit == NO_HIT {
+                None
+            } else {
+                let s = &binned.setups[hit as usize];
+                let l = s.weights_at(x as f64 + 0.5, y);
+                // Perspective-correct weights over the clipped vertices, then over the
+                // original triangle.
+                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+                let sum = q[0] + q[1] + q[2];
+                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
+                Some(Fragment {
+                    triangle: s.triangle,
+                    bary,
+                    facing: s.facing,
+                    depth: z,
+                })
+            };
         }
     }
 }
 
-/// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
-/// with `hits` as scratch of the same length. The depth test keeps each pixel's nearest
-/// fragment's weights; the perspective-correct barycentrics are worked out once per pixel,
-/// for that fragment alone, from the same numbers (so the same bits as at the test).
-fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut [Hit]) {
-    let rows = fragments.len() / w;
-    let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
-    hits.fill(Hit::default());
-    for &i in &binned.bands[band] {
-        let s = &binned.setups[i as usize];
+/// [`rasterize`]'s fragments found the straightforward way, for tests: the triangles in mesh
+/// order, one pixel at a time over each one's whole box (no row spans, no lanes), each pixel's
+/// edge functions `edge(b, c, p)`, `edge(c, a, p)`, `edge(a, b, p)`, the top-left rule, the
+/// weights, the depth and the depth test, and the winner's barycentrics; row-major, top row
+/// first.
+pub(crate) fn fragments_straightforward(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Vec<Option<Fragment>> {
+    let w = width as usize;
+    let binned = bin(scene, mesh, width, height);
+    let mut best: Vec<Option<(f64, [f64; 3], &Setup)>> = vec![None; w * height as usize];
+    for s in &binned.setups {
         let [a, b, c] = s.pts;
-        for py in s.y0.max(ys)..=s.y1.min(ye) {
-            let (xa, xb) = row_span(s, py as f64 + 0.5);
-            let row = &mut hits[(py - ys) * w..(py - ys + 1) * w];
-            for (px, hit) in row.iter_mut().enumerate().take(xb + 1).skip(xa) {
+        for py in s.y0..=s.y1 {
+            for px in s.x0..=s.x1 {
                 let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
                 let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
                 if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {
@@ -350,29 +465,29 @@ fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fra
                 }
                 let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
                 let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
-                if !(0.0..=1.0).contains(&z) || z >= hit.z {
+                let hit = &mut best[py * w + px];
+                if !(0.0..=1.0).contains(&z) || hit.is_some_and(|(near, _, _)| z >= near) {
                     continue;
                 }
-                *hit = Hit { z, l, setup: i };
+                *hit = Some((z, l, s));
             }
         }
     }
-    for (out, hit) in fragments.iter_mut().zip(hits.iter()) {
-        *out = (hit.setup != NO_HIT).then(|| {
-            let (s, l) = (&binned.setups[hit.setup as usize], hit.l);
-            // Perspective-correct weights over the clipped vertices, then over the original
-            // triangle.
-            let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
-            let sum = q[0] + q[1] + q[2];
-            let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-            Fragment {
-                triangle: s.triangle,
-                bary,
-                facing: s.facing,
-                depth: hit.z,
-            }
-        });
-    }
+    best.into_iter()
+        .map(|hit| {
+            hit.map(|(z, l, s)| {
+                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+                let sum = q[0] + q[1] + q[2];
+                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
+                Fragment {
+                    triangle: s.triangle,
+                    bary,
+                    facing: s.facing,
+                    depth: z,
+                }
+            })
+        })
+        .collect()
 }
 
 /// Finds the visible triangle at every pixel centre.
@@ -414,13 +529,12 @@ pub(crate) fn for_each_band<T: Send>(
     let next = std::sync::Mutex::new(outputs.iter_mut().enumerate());
     // One worker per thread; a thread busy elsewhere just leaves its share to the others.
     (0..rayon::current_num_threads()).into_par_iter().for_each(|_| {
-        let (mut frags, mut hits) = (Vec::new(), Vec::new());
+        let (mut frags, mut hits) = (Vec::new(), Hits::default());
         loop {
             let taken = next.lock().map(|mut it| it.next());
             let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
             frags.resize(rows * w, None);
-            hits.resize(rows * w, Hit::default());
             scan_band(&binned, band, w, &mut frags, &mut hits);
             f(band, &frags, out);
         }
