@@ -12,6 +12,7 @@ mod lesson_room;
 mod lessons;
 mod lights_tab;
 mod narrow_dock;
+mod preview;
 mod quality;
 mod scale;
 mod shading_overlays;

@@ -2,13 +2,16 @@
 //! per-pixel vs per-vertex, the specular term as it stands vs normalised, the current material vs a preset, the current scene vs a saved
 //! snapshot), and the FLIP difference heat map with [`crate::compare::compare`]'s figures.
 //! The split is drawn across the screen view itself, on its own pixel grid (see
-//! [`super::split`]); the dock holds the settings and the figures.
+//! [`super::split`]); the dock holds the settings and the figures. While the scene moves both
+//! halves and the figures are those of the preview ([`super::render_cache::Quality`]), at rest
+//! those of the f64 images on the screen view's grid.
 
 use egui::{Color32, RichText, TextureHandle, Ui};
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
-use super::{Inputs, note, set_texture};
+use super::render_cache::Quality;
+use super::{Inputs, note, quality_label, set_texture};
 use crate::cpu::{RenderOptions, render};
 use crate::mesh::Mesh;
 use crate::output::Encoding;
@@ -153,12 +156,16 @@ pub struct CompareCache {
     right: Option<TextureHandle>,
     diff: Option<TextureHandle>,
     figures: Option<Result<crate::compare::Comparison, String>>,
+    /// Which images the textures and figures are of.
+    quality: Quality,
 }
 
 impl CompareCache {
-    /// The two sides of `shown` (the scene as the screen view drew it, `size` pixels) as
-    /// textures for the split: left, and right (or the difference image, as `state` says).
-    /// Made again only when the sides or the size change.
+    /// The two sides of `shown` (the scene as the screen view drew it) rendered at `size`
+    /// pixels (the screen view's grid, or its preview's, as `quality` says) as textures for
+    /// the split: left, and right (or the difference image, as `state` says). Made again only
+    /// when the sides or the size change.
+    #[allow(clippy::too_many_arguments)]
     pub fn update(
         &mut self,
         ctx: &egui::Context,
@@ -167,6 +174,7 @@ impl CompareCache {
         size: [u32; 2],
         state: &CompareState,
         encoding: Encoding,
+        quality: Quality,
     ) -> Option<(egui::TextureId, egui::TextureId)> {
         let ((_, a), (_, b)) = sides(shown, state);
         let key = (a.clone(), b.clone(), size, encoding);
@@ -191,6 +199,7 @@ impl CompareCache {
                 );
             }
             self.figures = Some(cmp);
+            self.quality = quality;
             self.key = Some(key);
         }
         let right = if state.show_diff {
@@ -204,6 +213,11 @@ impl CompareCache {
     /// The figures of the last comparison drawn.
     pub fn figures(&self) -> Option<&Result<crate::compare::Comparison, String>> {
         self.figures.as_ref()
+    }
+
+    /// Which images the last comparison drawn was of.
+    pub fn quality(&self) -> Quality {
+        self.quality
     }
 }
 
@@ -261,6 +275,15 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &C
         ))
         .size(16.0),
     );
+    if cache.figures().is_some() {
+        ui.horizontal_wrapped(|ui| {
+            ui.label("images");
+            quality_label(ui, cache.quality());
+            if cache.quality() == Quality::Preview {
+                note(ui, "the figures are the preview's while the view moves; f64 at rest");
+            }
+        });
+    }
     match cache.figures() {
         Some(Ok(c)) => {
             ui.label(

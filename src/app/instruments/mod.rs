@@ -15,7 +15,9 @@
 //! Every number and image is made by the f64 reference renderer on the screen view's own
 //! pixel grid ([`render_cache`]): the inspector, the term strip and the over-range view read the same
 //! unclamped values, so they agree to the digit. Images are cached: nothing is recomputed, and
-//! nothing repaints, while the scene and the view's size stay the same.
+//! nothing repaints, while the scene and the view's size stay the same. While the scene moves
+//! they are previews on a coarser grid, labelled so on the image, and 0.15 s after the last
+//! change they are the f64 image again ([`render_cache::Quality`]).
 
 pub mod compare;
 pub mod energy;
@@ -185,6 +187,8 @@ pub struct Instruments {
     over_cache: over_range::OverRangeCache,
     compare_cache: compare::CompareCache,
     energy_cache: energy::EnergyCache,
+    /// egui's time at the last frame the instruments saw, seconds.
+    now: f64,
 }
 
 /// What the instruments look at.
@@ -342,9 +346,25 @@ impl Instruments {
         NumberFormat::new(DEFAULT_DIGITS + self.state.extra_digits)
     }
 
+    /// At this frame's time: refines a preview whose scene has stayed still long enough, and
+    /// while the images are a preview asks egui for the frame that will find it still (so that
+    /// an idle explorer still gets its f64 images).
+    fn settle(&mut self, ctx: &egui::Context) {
+        self.now = ctx.input(|i| i.time);
+        if let Some(wait) = self.renders.settle(self.now) {
+            ctx.request_repaint_after(wait);
+        }
+    }
+
+    /// Which images the instruments read now: f64, or a preview while the scene moves.
+    pub fn quality(&self) -> render_cache::Quality {
+        self.renders.quality()
+    }
+
     /// The open tab's contents.
     fn tab_ui(&mut self, ui: &mut egui::Ui, inputs: Inputs<'_>, term: &mut Term) {
         self.shot_parts.clear();
+        self.settle(ui.ctx());
         let format = self.number_format();
         match self.state.tab {
             InstrumentTab::Inspector => {
@@ -370,8 +390,14 @@ impl Instruments {
             }
             InstrumentTab::OverRange => {
                 let s = inputs.mesh.and_then(|m| self.renders.stats(m));
-                let size = self.renders.grid().map(|g| g.size);
-                over_range::show(ui, &mut self.state.over_range, s, size, format)
+                let figures = s.map(|s| over_range::Figures {
+                    stats: s,
+                    size: self.renders.grid().map_or([0, 0], |g| g.size),
+                    image_size: self.renders.image_size().unwrap_or([0, 0]),
+                    brightest: s.max_pixel.map(|p| self.renders.grid_pixel(p)),
+                    quality: self.renders.quality(),
+                });
+                over_range::show(ui, &mut self.state.over_range, figures, format)
             }
             InstrumentTab::Compare => compare::show(ui, inputs, &mut self.state.compare, &self.compare_cache),
             InstrumentTab::Energy => {
@@ -408,9 +434,18 @@ impl Instruments {
 
     /// Hands over the screen view's pixel grid without drawing over it (the screen view does
     /// this through [`Instruments::screen_overlay`]; a test showing an instrument on its own
-    /// gives it a grid this way). Returns whether it differs from the one held.
+    /// gives it a grid this way), at the time of the last frame the instruments saw. Returns
+    /// whether it differs from the one held.
     pub fn set_grid(&mut self, grid: render_cache::Grid) -> bool {
-        self.renders.set_grid(grid)
+        self.renders.set_grid_at(grid, self.now)
+    }
+
+    /// [`Instruments::set_grid`] at `now` (egui's time, seconds): a scene handed over again
+    /// within [`render_cache::REST_SECONDS`] of its last change is moving, and the instruments
+    /// show previews until it rests.
+    pub fn set_grid_at(&mut self, grid: render_cache::Grid, now: f64) -> bool {
+        self.now = now;
+        self.renders.set_grid_at(grid, now)
     }
 
     /// What the inspector reads from the screen view's grid: the brightest pixel as a pin and
@@ -421,15 +456,18 @@ impl Instruments {
         let g = self.renders.grid()?.clone();
         let brightest = stats
             .max_pixel
+            .map(|p| self.renders.grid_pixel(p))
             .and_then(|[x, y]| pick(&g.scene, mesh, g.size[0], g.size[1], x, y));
+        let quality = self.renders.quality();
+        let image_pixel = |p: [u32; 2]| self.renders.image_pixel(p);
         // The pin's pixel is this grid's only if picking it here finds the same point.
         let on_grid = self.state.inspector.pin.filter(|p| {
             let [x, y] = p.pixel;
             pick(&g.scene, mesh, g.size[0], g.size[1], x, y).is_some_and(|q| (q.position - p.position).length() < 1e-9)
         });
+        let at = on_grid.map(|p| image_pixel(p.pixel));
         let img = self.renders.shown(mesh, Term::Full)?;
-        let at_pin = on_grid.and_then(|p| {
-            let [x, y] = p.pixel;
+        let at_pin = at.and_then(|[x, y]| {
             let i = (y as usize) * img.width as usize + x as usize;
             img.covered.get(i).copied().unwrap_or(false).then(|| img.unclamped[i])
         });
@@ -438,6 +476,7 @@ impl Instruments {
             max: stats.max.max_element(),
             brightest,
             at_pin,
+            quality,
         })
     }
 }
@@ -481,10 +520,13 @@ impl Instruments {
             return None;
         }
         let size = grid.size;
-        if self.renders.set_grid(grid) {
+        let now = ui.ctx().input(|i| i.time);
+        if self.set_grid_at(grid, now) {
             // The dock drew from last frame's grid: draw it again from this one.
             ui.ctx().request_repaint();
         }
+        self.settle(ui.ctx());
+        let quality = self.renders.quality();
         let g = self.renders.grid().cloned()?;
         let shown = &g.scene;
         let painter = ui.painter_at(rect);
@@ -495,17 +537,23 @@ impl Instruments {
                 let key = (self.renders.generation(), encoding);
                 if made
                     && let Some(img) = self.renders.shown(mesh, Term::Full)
-                    && let Some(t) = self.over_cache.stripes(ui.ctx(), key, img, encoding)
+                    && let Some(t) = self.over_cache.stripes(ui.ctx(), key, img, encoding, quality)
                 {
                     painter.image(t, rect, unit_uv(), Color32::WHITE);
+                    paint_quality_tag(&painter, rect, quality);
                 }
             }
             InstrumentTab::Compare => {
                 let c = &mut self.state.compare;
-                if let Some((l, r)) = self.compare_cache.update(ui.ctx(), shown, mesh, size, c, encoding) {
+                let render_size = self.renders.image_size().unwrap_or(size);
+                if let Some((l, r)) =
+                    self.compare_cache
+                        .update(ui.ctx(), shown, mesh, render_size, c, encoding, quality)
+                {
                     let ((la, _), (lb, _)) = compare::sides(shown, c);
                     let lb = if c.show_diff { "FLIP difference".to_string() } else { lb };
                     split::paint_split(&painter, rect, l, r, c.split, [&la, &lb]);
+                    paint_quality_tag(&painter, rect, quality);
                     if split::drag_split(ui, rect, ui.scope_id().with("compare-split"), &mut c.split) {
                         ui.ctx().request_repaint();
                     }
@@ -562,6 +610,35 @@ impl Instruments {
         }
         status
     }
+}
+
+/// The label saying which image is shown (`f64` or `preview ¼ res`), painted in the top right
+/// corner of `rect` on a dark ground.
+pub fn paint_quality_tag(painter: &egui::Painter, rect: Rect, quality: render_cache::Quality) {
+    let text = quality.label();
+    let color = match quality {
+        render_cache::Quality::Full => Color32::from_gray(225),
+        render_cache::Quality::Preview => Color32::from_rgb(255, 200, 90),
+    };
+    let galley = painter.layout_no_wrap(text.to_string(), egui::FontId::proportional(12.0), color);
+    let at = egui::pos2(rect.right() - galley.size().x - 6.0, rect.top() + 4.0);
+    painter.rect_filled(
+        Rect::from_min_size(at, galley.size()).expand2(egui::vec2(3.0, 1.0)),
+        3.0,
+        Color32::from_black_alpha(180),
+    );
+    painter.galley(at, galley, color);
+}
+
+/// A label widget saying which image the instrument reads, with the bound between a preview
+/// and the f64 image on hover.
+fn quality_label(ui: &mut egui::Ui, quality: render_cache::Quality) -> egui::Response {
+    let text = RichText::new(quality.label()).monospace().size(13.0);
+    let text = match quality {
+        render_cache::Quality::Full => text,
+        render_cache::Quality::Preview => text.color(Color32::from_rgb(255, 200, 90)),
+    };
+    ui.label(text).on_hover_text(quality.help())
 }
 
 /// The whole of a texture.

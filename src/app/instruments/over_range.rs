@@ -1,12 +1,14 @@
 //! The over-range view: the pixels whose unclamped intensity exceeds 1 in some channel
 //! (where clamping hides how bright the model says the surface is) are striped in magenta,
 //! in the screen view itself, and the largest unclamped value is given. Uses the f64 reference
-//! renderer's `Image.unclamped` on the screen view's own pixel grid ([`super::render_cache`]).
+//! renderer's `Image.unclamped` on the screen view's own pixel grid ([`super::render_cache`]):
+//! while the scene moves, on its preview (labelled so); at rest, the f64 image's figures.
 
 use egui::{Color32, RichText, TextureHandle, Ui};
 use serde::{Deserialize, Serialize};
 
-use super::{color_image, note, set_texture, to_u8};
+use super::render_cache::{PREVIEW_STEP, Quality};
+use super::{color_image, note, quality_label, set_texture, to_u8};
 use crate::cpu::Image;
 use crate::output::Encoding;
 use crate::readout::NumberFormat;
@@ -88,13 +90,18 @@ fn on_stripe(x: usize, y: usize) -> bool {
 }
 
 /// The stripes alone, over a transparent image of `img`'s size: magenta and a dark magenta,
-/// on the over-range pixels only (drawn over the screen view's own image).
-pub fn stripes_image(img: &Image, encoding: Encoding) -> egui::ColorImage {
+/// on the over-range pixels only (drawn over the screen view's own image). A preview's
+/// stripes are as wide on the screen as the f64 image's.
+pub fn stripes_image(img: &Image, encoding: Encoding, quality: Quality) -> egui::ColorImage {
     let w = img.width as usize;
+    let step = match quality {
+        Quality::Full => 1,
+        Quality::Preview => PREVIEW_STEP as usize,
+    };
     let dark = Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding));
     let pixels = (0..img.covered.len())
         .map(|i| match is_over(img, i) {
-            true if on_stripe(i % w, i / w) => Color32::from_rgb(255, 0, 220),
+            true if on_stripe(i % w * step, i / w * step) => Color32::from_rgb(255, 0, 220),
             true => dark,
             false => Color32::TRANSPARENT,
         })
@@ -118,13 +125,14 @@ impl OverRangeCache {
         key: (u64, Encoding),
         img: &Image,
         encoding: Encoding,
+        quality: Quality,
     ) -> Option<egui::TextureId> {
         if self.key != Some(key) || self.texture.is_none() {
             set_texture(
                 ctx,
                 &mut self.texture,
                 "lightlab-over-range",
-                stripes_image(img, encoding),
+                stripes_image(img, encoding, quality),
             );
             self.key = Some(key);
         }
@@ -132,26 +140,43 @@ impl OverRangeCache {
     }
 }
 
-/// Draws the view's figures: `stats` of the screen view's image, whose size is `size`
-/// (`None` before the screen view has been drawn).
-pub fn show(
-    ui: &mut Ui,
-    state: &mut OverRangeState,
-    stats: Option<OverRange>,
-    size: Option<[u32; 2]>,
-    format: NumberFormat,
-) {
+/// What the view shows of the screen view's image.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Figures {
+    /// The image's figures (pixel counts and the brightest pixel in the image's own pixels).
+    pub stats: OverRange,
+    /// The screen view's grid, pixels (width, height).
+    pub size: [u32; 2],
+    /// The image's size, pixels: the grid's, or its preview's.
+    pub image_size: [u32; 2],
+    /// The brightest pixel on the screen view's grid (column, row).
+    pub brightest: Option<[u32; 2]>,
+    /// Which image the figures are of.
+    pub quality: Quality,
+}
+
+/// Draws the view's figures (`None` before the screen view has been drawn).
+pub fn show(ui: &mut Ui, state: &mut OverRangeState, figures: Option<Figures>, format: NumberFormat) {
     ui.checkbox(
         &mut state.mark,
         "Stripe the pixels whose unclamped intensity exceeds 1 (in the screen view)",
     );
-    let (Some(s), Some([w, h])) = (stats, size) else {
+    let Some(fig) = figures else {
         note(
             ui,
             "Switch the screen view on: the over-range figures are those of its image.",
         );
         return;
     };
+    let (s, [w, h]) = (fig.stats, fig.size);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("image");
+        quality_label(ui, fig.quality);
+        if fig.quality == Quality::Preview {
+            let [pw, ph] = fig.image_size;
+            note(ui, &format!("{pw}×{ph} pixels while the view moves; f64 at rest"));
+        }
+    });
     let f = |x: f64| format.num(x);
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("Unclamped maximum").strong().size(18.0));
@@ -172,7 +197,7 @@ pub fn show(
                 .strong()
                 .size(18.0),
         );
-        if let Some([x, y]) = s.max_pixel {
+        if let Some([x, y]) = fig.brightest {
             ui.label(format!("brightest at pixel ({x}, {y}) of the screen view's {w}×{h}"));
         }
     });
@@ -183,8 +208,14 @@ pub fn show(
     };
     ui.label(
         RichText::new(format!(
-            "{} of {} object pixels over 1 ({share:.1} %)",
-            s.over, s.covered
+            "{} of {} object pixels{} over 1 ({share:.1} %)",
+            s.over,
+            s.covered,
+            if fig.quality == Quality::Preview {
+                " of the preview"
+            } else {
+                ""
+            }
         ))
         .strong(),
     );

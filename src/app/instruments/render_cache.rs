@@ -4,8 +4,19 @@
 //! all read the same images, so that they quote the same numbers for the same pixel, and a
 //! pixel's coordinates mean the same thing in each of them.
 //!
-//! The screen view hands its grid over each frame ([`RenderCache::set_grid`]); images are made
+//! The screen view hands its grid over each frame ([`RenderCache::set_grid_at`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
+//!
+//! While the scene moves (the camera orbits, a value is dragged: the scene changed within
+//! [`REST_SECONDS`] of its last change) the images are a preview, [`Quality::Preview`]: the
+//! f64 reference on a grid half as wide and half as high ([`preview_size`], a quarter of the
+//! pixels), each of its pixels exactly what the f64 reference gives at that pixel's centre.
+//! Once the scene has stayed still for [`REST_SECONDS`] they are made again on the screen
+//! view's own grid ([`Quality::Full`]); [`RenderCache::settle`] says when to look again, so
+//! that an idle explorer asks egui for that frame itself. A single change (a click, a
+//! typed value) is drawn in f64 at once.
+
+use std::time::Duration;
 
 use crate::cpu::{Image, RenderOptions, render_into, render_terms_into};
 use crate::mesh::Mesh;
@@ -94,10 +105,70 @@ impl Renders {
     }
 }
 
+/// How long the scene stays still before a preview is refined to the f64 image, seconds.
+pub const REST_SECONDS: f64 = 0.15;
+
+/// A preview's grid is this many times coarser than the screen view's in each direction.
+pub const PREVIEW_STEP: u32 = 2;
+
+/// Which image the instruments read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Quality {
+    /// The f64 reference on the screen view's own grid.
+    #[default]
+    Full,
+    /// While the scene moves: the f64 reference on a grid [`PREVIEW_STEP`] times coarser in
+    /// each direction ([`preview_size`]).
+    Preview,
+}
+
+impl Quality {
+    /// The label on an image of this quality.
+    pub fn label(self) -> &'static str {
+        match self {
+            Quality::Full => "f64",
+            Quality::Preview => "preview ¼ res",
+        }
+    }
+
+    /// What the label means, and the bound between a preview and the f64 image (hover text and
+    /// help).
+    pub fn help(self) -> &'static str {
+        match self {
+            Quality::Full => PREVIEW_BOUND_FULL,
+            Quality::Preview => PREVIEW_BOUND,
+        }
+    }
+}
+
+/// The help of an f64 image (see [`Quality::help`]).
+pub const PREVIEW_BOUND_FULL: &str = "f64: the f64 reference on the screen view's own pixel grid, one value per screen pixel. \
+While the view moves the instruments show a preview on a grid of a quarter of the pixels, and come back to this \
+image 0.15 s after the last change.";
+
+/// The bound between a preview and the f64 image (see [`Quality::help`]).
+pub const PREVIEW_BOUND: &str = "preview ¼ res: while the view or a value moves, the f64 reference on a grid half as wide \
+and half as high (a quarter of the pixels). Each preview pixel is exactly the f64 value at its own centre, bit for \
+bit; a screen pixel shows the nearest preview pixel, whose centre is at most one screen pixel away, so what differs \
+is sampling: edges, highlights and pixel counts. On the shipped scenes the over-range share stays within 1 \
+percentage point and the brightest value within 5 % of the f64 image's (checked by a test). 0.15 s after the last \
+change the f64 image on the screen view's own grid replaces it, and every number is the f64 answer again.";
+
+/// The size of the preview of a grid of `size` pixels: each side divided by [`PREVIEW_STEP`],
+/// rounded up.
+pub fn preview_size(size: [u32; 2]) -> [u32; 2] {
+    size.map(|s| s.div_ceil(PREVIEW_STEP).max(1))
+}
+
 /// The grid last handed over and the images made on it.
 #[derive(Default)]
 pub struct RenderCache {
     grid: Option<Grid>,
+    /// The images' quality now.
+    quality: Quality,
+    /// When the scene last changed (egui's time, seconds), once it has changed after the first
+    /// grid.
+    last_move: Option<f64>,
     /// The screen view's scene.
     shown: Renders,
     /// The term strip's scene when it differs from the screen view's.
@@ -107,14 +178,88 @@ pub struct RenderCache {
 }
 
 impl RenderCache {
-    /// The screen view's grid this frame. Returns whether it differs from last frame's.
-    pub fn set_grid(&mut self, grid: Grid) -> bool {
+    /// The screen view's grid this frame, handed over at `now` (egui's time, seconds). Returns
+    /// whether it differs from last frame's. A scene that changes again within
+    /// [`REST_SECONDS`] of its last change is moving: the images become previews until
+    /// [`RenderCache::settle`] finds it still; a change of size alone keeps the quality.
+    pub fn set_grid_at(&mut self, grid: Grid, now: f64) -> bool {
         if self.grid.as_ref() == Some(&grid) {
             return false;
         }
-        self.shown.for_scene(&grid.scene, grid.size);
+        let moved = self
+            .grid
+            .as_ref()
+            .is_some_and(|g| g.scene != grid.scene || g.all_lights != grid.all_lights);
+        if moved {
+            let again = self.last_move.is_some_and(|t| (now - t).abs() < REST_SECONDS);
+            self.quality = if again { Quality::Preview } else { Quality::Full };
+            self.last_move = Some(now);
+        }
         self.grid = Some(grid);
+        self.reshape();
         true
+    }
+
+    /// At `now` (egui's time, seconds): refines a preview to the f64 image once the scene has
+    /// stayed still for [`REST_SECONDS`]. Returns how long to wait before asking again while
+    /// the images are a preview (the caller asks egui for a frame then), `None` once they are
+    /// f64.
+    pub fn settle(&mut self, now: f64) -> Option<Duration> {
+        if self.quality != Quality::Preview {
+            return None;
+        }
+        let still = self.last_move.map_or(REST_SECONDS, |t| (now - t).abs());
+        if still >= REST_SECONDS {
+            self.quality = Quality::Full;
+            self.reshape();
+            return None;
+        }
+        // A millisecond more, so that the frame asked for finds the scene still.
+        Some(Duration::from_secs_f64(REST_SECONDS - still + 1e-3))
+    }
+
+    /// The screen view's images made for the grid and the quality now.
+    fn reshape(&mut self) {
+        if let Some(g) = &self.grid {
+            let size = self.image_size_of(g.size);
+            self.shown.for_scene(&g.scene, size);
+        }
+    }
+
+    /// The quality of the images made now.
+    pub fn quality(&self) -> Quality {
+        self.quality
+    }
+
+    /// The size of the images made now for a grid of `size` pixels.
+    fn image_size_of(&self, size: [u32; 2]) -> [u32; 2] {
+        match self.quality {
+            Quality::Full => size,
+            Quality::Preview => preview_size(size),
+        }
+    }
+
+    /// The size of the images made now, pixels (`None` until the screen view has been drawn).
+    pub fn image_size(&self) -> Option<[u32; 2]> {
+        self.grid.as_ref().map(|g| self.image_size_of(g.size))
+    }
+
+    /// The image pixel holding the grid's pixel `p` (column, row).
+    pub fn image_pixel(&self, p: [u32; 2]) -> [u32; 2] {
+        match self.quality {
+            Quality::Full => p,
+            Quality::Preview => p.map(|v| v / PREVIEW_STEP),
+        }
+    }
+
+    /// The grid's pixel at the top left of image pixel `p` (column, row), inside the grid.
+    pub fn grid_pixel(&self, p: [u32; 2]) -> [u32; 2] {
+        let size = self.grid.as_ref().map_or([1, 1], |g| g.size);
+        let step = match self.quality {
+            Quality::Full => 1,
+            Quality::Preview => PREVIEW_STEP,
+        };
+        [0, 1].map(|k| (p[k] * step).min(size[k].saturating_sub(1)))
     }
 
     /// The grid last handed over (`None` until the screen view has been drawn).
@@ -127,7 +272,7 @@ impl RenderCache {
         self.generation
     }
 
-    /// The screen view's image of `term` on the grid (made now if needed).
+    /// The screen view's image of `term` on the grid, at the quality now (made now if needed).
     pub fn shown(&mut self, mesh: &Mesh, term: Term) -> Option<&Image> {
         let k = term.index() as usize;
         if self.shown.images[k].is_none() && self.shown.scene.is_some() {
@@ -148,7 +293,7 @@ impl RenderCache {
     /// Makes every term's image of the strip's `scene` on the grid at once (one scan and, per
     /// pixel, one evaluation for all five), before the strip asks for them one by one.
     pub fn strip_all(&mut self, mesh: &Mesh, scene: &Scene) {
-        let Some(size) = self.grid.as_ref().map(|g| g.size) else {
+        let Some(size) = self.image_size() else {
             return;
         };
         let renders = if self.shown.scene.as_ref() == Some(scene) {
@@ -165,7 +310,7 @@ impl RenderCache {
     /// The term strip's image of `term` for `scene` on the grid: the screen view's own image
     /// when `scene` is the one it drew.
     pub fn strip(&mut self, mesh: &Mesh, scene: &Scene, term: Term) -> Option<&Image> {
-        let size = self.grid.as_ref()?.size;
+        let size = self.image_size()?;
         if self.shown.scene.as_ref() == Some(scene) {
             return self.shown(mesh, term);
         }
@@ -186,4 +331,69 @@ pub fn max_of(img: &Image) -> f64 {
         .filter(|(_, c)| **c)
         .map(|(v, _)| v.max_element())
         .fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(yaw: f64, size: [u32; 2]) -> Grid {
+        let mut scene = Scene::default();
+        scene.camera.eye.x += yaw;
+        Grid {
+            scene: scene.clone(),
+            all_lights: scene,
+            size,
+        }
+    }
+
+    #[test]
+    fn a_scene_that_changes_again_within_the_rest_time_is_previewed_until_it_rests() {
+        let mut c = RenderCache::default();
+        assert!(c.set_grid_at(grid(0.0, [400, 300]), 10.0));
+        assert_eq!(c.quality(), Quality::Full, "the first grid");
+        // One change alone (a click, a typed value) is drawn in f64 at once.
+        c.set_grid_at(grid(0.1, [400, 300]), 11.0);
+        assert_eq!(c.quality(), Quality::Full);
+        assert_eq!(c.settle(11.0), None);
+        // A second change 0.05 s later: moving.
+        c.set_grid_at(grid(0.2, [400, 300]), 11.05);
+        assert_eq!(c.quality(), Quality::Preview);
+        assert_eq!(c.image_size(), Some([200, 150]));
+        // 0.1 s after it, still a preview, and the wait until 0.15 s (plus 1 ms) is asked for.
+        let wait = c.settle(11.15).expect("a preview asks for a frame at rest");
+        assert!((wait.as_secs_f64() - 0.051).abs() < 1e-9, "{wait:?}");
+        assert_eq!(c.quality(), Quality::Preview);
+        // 0.2 s after the last change: f64 on the screen view's grid.
+        assert_eq!(c.settle(11.25), None);
+        assert_eq!(c.quality(), Quality::Full);
+        assert_eq!(c.image_size(), Some([400, 300]));
+        // A change long after the last one is a single change again.
+        c.set_grid_at(grid(0.3, [400, 300]), 12.0);
+        assert_eq!(c.quality(), Quality::Full);
+    }
+
+    #[test]
+    fn a_change_of_size_alone_is_not_a_move() {
+        let mut c = RenderCache::default();
+        c.set_grid_at(grid(0.0, [400, 300]), 0.0);
+        c.set_grid_at(grid(0.0, [401, 300]), 0.01);
+        c.set_grid_at(grid(0.0, [402, 300]), 0.02);
+        assert_eq!(c.quality(), Quality::Full);
+    }
+
+    #[test]
+    fn preview_pixels_map_to_the_grid_and_back() {
+        assert_eq!(preview_size([401, 300]), [201, 150]);
+        assert_eq!(preview_size([1, 1]), [1, 1]);
+        let mut c = RenderCache::default();
+        c.set_grid_at(grid(0.0, [401, 301]), 0.0);
+        c.set_grid_at(grid(0.1, [401, 301]), 0.01);
+        c.set_grid_at(grid(0.2, [401, 301]), 0.02);
+        assert_eq!(c.quality(), Quality::Preview);
+        assert_eq!(c.image_pixel([400, 300]), [200, 150]);
+        assert_eq!(c.image_pixel([7, 6]), [3, 3]);
+        assert_eq!(c.grid_pixel([3, 3]), [6, 6]);
+        assert_eq!(c.grid_pixel([200, 150]), [400, 300]);
+    }
 }

@@ -6,13 +6,15 @@
 //! The images are the screen view's own ([`super::render_cache`]): same pixel grid, same scene, so
 //! the strip's maxima are the over-range view's and the inspector's numbers. A term much
 //! dimmer than the others (ambient, emission) can be shown normalised: each image scaled so
-//! that its brightest pixel is white, with the factor written under it.
+//! that its brightest pixel is white, with the factor written under it. While the scene moves
+//! the five are previews on a coarser grid, labelled on each image, and f64 again at rest
+//! ([`super::render_cache::Quality`]).
 
 use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
-use super::render_cache::{RenderCache, max_of};
-use super::{Inputs, caption, color_image, note, set_texture, solo};
+use super::render_cache::{Quality, RenderCache, max_of};
+use super::{Inputs, caption, color_image, note, paint_quality_tag, quality_label, set_texture, solo};
 use crate::cpu::Image;
 use crate::mesh::Mesh;
 use crate::output::Encoding;
@@ -46,7 +48,7 @@ impl Default for TermsState {
 /// The term textures last made.
 #[derive(Default)]
 pub struct TermsCache {
-    key: Option<(Scene, [u32; 2], Encoding, bool)>,
+    key: Option<(Scene, [u32; 2], Encoding, bool, Quality)>,
     textures: [Option<TextureHandle>; 5],
     max: [f64; 5],
 }
@@ -140,7 +142,8 @@ pub fn show(
         return;
     };
     let shown = solo(&g.all_lights, state.solo);
-    let key = (shown.clone(), g.size, inputs.encoding, state.normalise);
+    let quality = renders.quality();
+    let key = (shown.clone(), g.size, inputs.encoding, state.normalise, quality);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
         renders.strip_all(mesh, &shown);
         for (k, t) in STRIP.iter().enumerate() {
@@ -197,6 +200,7 @@ pub fn show(
                         Stroke::new(1.0, Color32::from_gray(70))
                     };
                     ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
+                    paint_quality_tag(ui.painter(), rect, quality);
                     if resp
                         .on_hover_text(format!("Show the {} term in the screen view", t.name()))
                         .clicked()
@@ -230,6 +234,13 @@ pub fn show(
         }
     }
     ui.add_space(6.0);
+    ui.horizontal_wrapped(|ui| {
+        ui.label("images");
+        quality_label(ui, quality);
+        if quality == Quality::Preview {
+            note(ui, "while the view moves: the maxima are the preview's; f64 at rest");
+        }
+    });
     note(
         ui,
         match state.solo {

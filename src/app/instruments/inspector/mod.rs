@@ -42,6 +42,9 @@ pub struct GridFacts {
     pub brightest: Option<Pin>,
     /// The image's unclamped value at the pinned pixel, where the pin lies on this grid.
     pub at_pin: Option<crate::shading::Rgb>,
+    /// Which image the figures are read from: the f64 image, or its preview while the scene
+    /// moves (the pinned point's own numbers below are always evaluated in f64 at the point).
+    pub quality: super::render_cache::Quality,
 }
 
 /// Draws the inspector.
@@ -65,6 +68,7 @@ pub fn show(
             }
             let [w, h] = f.size;
             ui.label(format!("screen view {w}×{h} px · brightest I = {}", format.num(f.max)));
+            super::quality_label(ui, f.quality);
         });
     }
     let Some(pin) = state.pin else {
