@@ -4,6 +4,10 @@
 //! Each frame orbits the camera, so the GPU renderer draws the scene anew, and the whole window
 //! is rendered and read back. `cargo bench --bench ui_frame`.
 //!
+//! `cargo bench --bench ui_frame -- instruments` measures each instrument tab instead (8
+//! lights, all views, the dock below them), frames 1/30 s apart in egui's time so that the
+//! instruments read their preview while the camera orbits, as in a real window.
+//!
 //! `cargo bench --bench ui_frame -- coverage` prints instead which pixels egui's own pass
 //! covers in the default window, to see where a software rasteriser's time goes.
 
@@ -11,12 +15,24 @@ use std::time::Instant;
 
 use egui_kittest::Harness;
 use lightlab::app::App;
+use lightlab::app::instruments::InstrumentTab;
 
-fn measure(lights: usize, frames: usize, views: lightlab::app::Views, render_scale: f32) -> (f64, f64, f64) {
+fn measure(
+    lights: usize,
+    frames: usize,
+    views: lightlab::app::Views,
+    render_scale: f32,
+    tab: Option<InstrumentTab>,
+) -> (f64, f64, f64) {
     let mut h: Harness<'static, App> = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
+        .with_step_dt(1.0 / 30.0)
         .wgpu()
         .build_eframe(|cc| App::new(cc));
+    if let Some(tab) = tab {
+        h.state_mut().instruments.state.open = true;
+        h.state_mut().instruments.state.tab = tab;
+    }
     if lights > 1 {
         h.state_mut().state.scene.lights = (0..lights).map(lightlab::app::panels::lights::new_light).collect();
     }
@@ -58,7 +74,7 @@ fn frame_time_1280x800() {
         (1, screen_only, 1.0, "screen only"),
         (8, screen_only, 1.0, "screen only"),
     ] {
-        let (mean, median, step) = measure(lights, 40, views, scale);
+        let (mean, median, step) = measure(lights, 40, views, scale, None);
         println!(
             "ui_bench: {lights} light(s), {name}: frame (ui pass + GPU scene + egui paint + readback) mean {mean:.1} ms, median {median:.1} ms; ui pass alone {step:.1} ms"
         );
@@ -112,10 +128,24 @@ fn egui_coverage_1280x800() {
     println!("triangles {tris}; solid {font_solid:.0} px, glyphs {font_glyph:.0} px, images {user:.0} px");
 }
 
+/// Each instrument tab open in the dock, 8 lights, all views, orbiting.
+fn instruments_1280x800() {
+    for tab in [None].into_iter().chain(InstrumentTab::ALL.map(Some)) {
+        let (mean, median, step) = measure(8, 40, lightlab::app::Views::default(), 1.0, tab);
+        let name = tab.map_or("closed", |t| t.title());
+        println!(
+            "ui_bench: 8 lights, instruments {name}: frame mean {mean:.1} ms, median {median:.1} ms; ui pass alone {step:.1} ms"
+        );
+    }
+}
+
 fn main() {
-    // `cargo bench` passes `--bench`; the one argument of this bench's own is `coverage`.
+    // `cargo bench` passes `--bench`; this bench's own arguments are `coverage` and
+    // `instruments`.
     if std::env::args().skip(1).any(|a| a == "coverage") {
         egui_coverage_1280x800();
+    } else if std::env::args().skip(1).any(|a| a == "instruments") {
+        instruments_1280x800();
     } else {
         frame_time_1280x800();
     }

@@ -74,9 +74,17 @@ impl FrameBench {
             }
         });
         let instruments = std::env::var("LIGHTLAB_BENCH_INSTRUMENTS").ok().and_then(|t| {
-            InstrumentTab::ALL
+            let tab = InstrumentTab::ALL
                 .into_iter()
-                .find(|tab| tab.title().eq_ignore_ascii_case(t.trim()))
+                .find(|tab| tab.title().eq_ignore_ascii_case(t.trim()));
+            if tab.is_none() {
+                let titles: Vec<&str> = InstrumentTab::ALL.iter().map(|t| t.title()).collect();
+                eprintln!(
+                    "lightlab bench: LIGHTLAB_BENCH_INSTRUMENTS names no tab (one of {}): measuring with the instruments closed",
+                    titles.join(", ")
+                );
+            }
+            tab
         });
         Some(Self {
             frames,
@@ -106,10 +114,12 @@ impl FrameBench {
                     .unwrap_or(0.0)
             };
             eprintln!(
-                "lightlab bench: {} frames, {} lights, {} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
+                "lightlab bench: {} frames, {} lights, {}{} — frame time mean {:.2} ms, median {:.2} ms, p95 {:.2} ms (render CPU side {:.2} ms)",
                 t.len(),
                 about.lights,
                 about.backend,
+                self.instruments
+                    .map_or(String::new(), |t| format!(", instruments {}", t.title())),
                 mean,
                 pick(0.5),
                 pick(0.95),
