@@ -3,7 +3,8 @@
 # (Xvfb 1280x800, the software adapter unless the machine has a GPU): the frame benchmark
 # (LIGHTLAB_BENCH_FRAMES, LIGHTLAB_BENCH_LIGHTS, LIGHTLAB_BENCH_INSTRUMENTS) run PAIRS times a
 # tab. With a second binary (BASE) the two are run in turn, A B A B, and each pair's ratio
-# (this build / BASE) is printed beside the two medians.
+# (this build / BASE) is printed beside the two medians, and likewise the process's CPU time per
+# frame (user + sys over all threads, start-up included: less sensitive to a loaded machine).
 #   bash scripts/frame-instruments.sh [PAIRS] [BASE]      (needs xvfb; builds --release)
 #   LIGHTLAB_BIN=path  to measure that binary instead of building one
 #   LIGHTLAB_TABS="Terms Compare"  to measure only those (closed is "none")
@@ -19,30 +20,32 @@ if [ -z "${DISPLAY:-}" ]; then
   Xvfb :97 -screen 0 1280x800x24 -nolisten tcp >/dev/null 2>&1 & XVFB=$!
   trap 'kill $XVFB' EXIT; export DISPLAY=:97; sleep 1
 fi
-median() { # BIN TAB -> the run's median frame, ms
-  local tab=$2
+median() { # BIN TAB -> "median-frame-ms cpu-ms-per-frame"
+  local tab=$2 out
   [ "$tab" = none ] && tab=
-  env LIGHTLAB_FRESH=1 LIGHTLAB_BENCH_FRAMES="$FRAMES" LIGHTLAB_BENCH_LIGHTS="$LIGHTS" \
-    ${tab:+LIGHTLAB_BENCH_INSTRUMENTS=$tab} timeout 300 "$1" 2>&1 |
-    grep -oE 'median [0-9.]+' | tail -1 | cut -d' ' -f2
+  out=$( { /usr/bin/time -f "cpu %U %S" env LIGHTLAB_FRESH=1 LIGHTLAB_BENCH_FRAMES="$FRAMES" \
+      LIGHTLAB_BENCH_LIGHTS="$LIGHTS" ${tab:+LIGHTLAB_BENCH_INSTRUMENTS=$tab} timeout 300 "$1"; } 2>&1 )
+  echo "$(echo "$out" | grep -oE 'median [0-9.]+' | tail -1 | cut -d' ' -f2)" \
+    "$(echo "$out" | awk '/^cpu /{printf "%.1f", ($2 + $3) * 1000 / '"$FRAMES"'}')"
 }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", a / b }'; }
 echo "load: $(uptime | sed 's/.*load average/load average/')"
 if [ -n "$BASE" ]; then
-  echo "| tab | pair | this build ms | base ms | ratio |"
-  echo "|---|---|---|---|---|"
+  echo "| tab | pair | median ms | base median ms | ratio | CPU ms/frame | base CPU ms/frame | CPU ratio |"
+  echo "|---|---|---|---|---|---|---|---|"
 else
-  echo "| tab | run | median frame ms |"
-  echo "|---|---|---|"
+  echo "| tab | run | median frame ms | CPU ms per frame |"
+  echo "|---|---|---|---|"
 fi
 for tab in $TABS; do
   name=$tab; [ "$tab" = none ] && name=closed
   for k in $(seq "$PAIRS"); do
-    a=$(median "$BIN" "$tab")
+    read -r a ac <<<"$(median "$BIN" "$tab")"
     if [ -n "$BASE" ]; then
-      b=$(median "$BASE" "$tab")
-      echo "| $name | $k | $a | $b | $(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f", a / b }') |"
+      read -r b bc <<<"$(median "$BASE" "$tab")"
+      echo "| $name | $k | $a | $b | $(ratio "$a" "$b") | $ac | $bc | $(ratio "$ac" "$bc") |"
     else
-      echo "| $name | $k | $a |"
+      echo "| $name | $k | $a | $ac |"
     fi
   done
 done

@@ -161,7 +161,9 @@ fn after_the_refine_the_figures_are_the_f64_images() {
         let mesh = mesh::build(&scene.object).expect("mesh");
         let mut cache = moving_cache(&scene, size);
         let preview = cache.stats(&mesh).expect("stats");
-        assert!(cache.settle(2.0 / 60.0 + REST_SECONDS / 2.0).is_some());
+        // The next frame hands the same grid over.
+        cache.set_grid_at(grid(&scene, size), 3.0 / 60.0);
+        assert!(cache.settle(3.0 / 60.0 + REST_SECONDS / 2.0).is_some());
         assert_eq!(cache.settle(2.0 / 60.0 + 2.0 * REST_SECONDS), None, "{name}: refined");
         assert_eq!(cache.quality(), Quality::Full);
         let full = render_term(&scene, &mesh, size, Term::Full);

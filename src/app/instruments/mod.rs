@@ -351,8 +351,12 @@ impl Instruments {
     /// an idle explorer still gets its f64 images).
     fn settle(&mut self, ctx: &egui::Context) {
         self.now = ctx.input(|i| i.time);
-        if let Some(wait) = self.renders.settle(self.now) {
-            ctx.request_repaint_after(wait);
+        let before = self.renders.quality();
+        match self.renders.settle(self.now) {
+            Some(wait) => ctx.request_repaint_after(wait),
+            // Refined now: what was drawn this frame from the preview is drawn again.
+            None if before != self.renders.quality() => ctx.request_repaint(),
+            None => {}
         }
     }
 

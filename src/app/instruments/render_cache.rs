@@ -7,11 +7,12 @@
 //! The screen view hands its grid over each frame ([`RenderCache::set_grid_at`]); images are made
 //! only when an instrument asks for them and kept while the scene and the size stay the same.
 //!
-//! While the scene moves (the camera orbits, a value is dragged: the scene changed within
-//! [`REST_SECONDS`] of its last change) the images are a preview, [`Quality::Preview`]: the
+//! While the scene moves (the camera orbits, a value is dragged: the scene changed in the frame
+//! before too, or within [`REST_SECONDS`] of its last change) the images are a preview, [`Quality::Preview`]: the
 //! f64 reference on a grid half as wide and half as high ([`preview_size`], a quarter of the
 //! pixels), each of its pixels exactly what the f64 reference gives at that pixel's centre.
-//! Once the scene has stayed still for [`REST_SECONDS`] they are made again on the screen
+//! Once the scene has stayed still for [`REST_SECONDS`] and a frame has handed it over
+//! unchanged, they are made again on the screen
 //! view's own grid ([`Quality::Full`]); [`RenderCache::settle`] says when to look again, so
 //! that an idle explorer asks egui for that frame itself. A single change (a click, a
 //! typed value) is drawn in f64 at once.
@@ -169,6 +170,10 @@ pub struct RenderCache {
     /// When the scene last changed (egui's time, seconds), once it has changed after the first
     /// grid.
     last_move: Option<f64>,
+    /// Whether the grid handed over last changed the scene (the rest is seen only once a
+    /// frame hands it over unchanged: on a slow machine frames are further apart than
+    /// [`REST_SECONDS`]).
+    last_moved: bool,
     /// The screen view's scene.
     shown: Renders,
     /// The term strip's scene when it differs from the screen view's.
@@ -184,14 +189,16 @@ impl RenderCache {
     /// [`RenderCache::settle`] finds it still; a change of size alone keeps the quality.
     pub fn set_grid_at(&mut self, grid: Grid, now: f64) -> bool {
         if self.grid.as_ref() == Some(&grid) {
+            self.last_moved = false;
             return false;
         }
         let moved = self
             .grid
             .as_ref()
             .is_some_and(|g| g.scene != grid.scene || g.all_lights != grid.all_lights);
+        let before = std::mem::replace(&mut self.last_moved, moved);
         if moved {
-            let again = self.last_move.is_some_and(|t| (now - t).abs() < REST_SECONDS);
+            let again = before || self.last_move.is_some_and(|t| (now - t).abs() < REST_SECONDS);
             self.quality = if again { Quality::Preview } else { Quality::Full };
             self.last_move = Some(now);
         }
@@ -201,7 +208,7 @@ impl RenderCache {
     }
 
     /// At `now` (egui's time, seconds): refines a preview to the f64 image once the scene has
-    /// stayed still for [`REST_SECONDS`]. Returns how long to wait before asking again while
+    /// stayed still for [`REST_SECONDS`] and the last grid handed over was unchanged. Returns how long to wait before asking again while
     /// the images are a preview (the caller asks egui for a frame then), `None` once they are
     /// f64.
     pub fn settle(&mut self, now: f64) -> Option<Duration> {
@@ -209,13 +216,13 @@ impl RenderCache {
             return None;
         }
         let still = self.last_move.map_or(REST_SECONDS, |t| (now - t).abs());
-        if still >= REST_SECONDS {
+        if still >= REST_SECONDS && !self.last_moved {
             self.quality = Quality::Full;
             self.reshape();
             return None;
         }
         // A millisecond more, so that the frame asked for finds the scene still.
-        Some(Duration::from_secs_f64(REST_SECONDS - still + 1e-3))
+        Some(Duration::from_secs_f64((REST_SECONDS - still).max(0.0) + 1e-3))
     }
 
     /// The screen view's images made for the grid and the quality now.
@@ -364,12 +371,33 @@ mod tests {
         let wait = c.settle(11.15).expect("a preview asks for a frame at rest");
         assert!((wait.as_secs_f64() - 0.051).abs() < 1e-9, "{wait:?}");
         assert_eq!(c.quality(), Quality::Preview);
+        // The next frame hands the same grid over.
+        assert!(!c.set_grid_at(grid(0.2, [400, 300]), 11.16));
+        assert!(c.settle(11.16).is_some());
         // 0.2 s after the last change: f64 on the screen view's grid.
         assert_eq!(c.settle(11.25), None);
         assert_eq!(c.quality(), Quality::Full);
         assert_eq!(c.image_size(), Some([400, 300]));
         // A change long after the last one is a single change again.
         c.set_grid_at(grid(0.3, [400, 300]), 12.0);
+        assert_eq!(c.quality(), Quality::Full);
+    }
+
+    #[test]
+    fn a_scene_that_changes_every_frame_is_previewed_however_slow_the_frames() {
+        let mut c = RenderCache::default();
+        c.set_grid_at(grid(0.0, [400, 300]), 0.0);
+        c.set_grid_at(grid(0.1, [400, 300]), 1.0);
+        c.set_grid_at(grid(0.2, [400, 300]), 1.3);
+        assert_eq!(c.quality(), Quality::Preview);
+        // The next frame, 0.3 s later, before it hands its grid over: not yet seen at rest.
+        assert!(c.settle(1.6).is_some());
+        assert_eq!(c.quality(), Quality::Preview);
+        c.set_grid_at(grid(0.3, [400, 300]), 1.6);
+        assert_eq!(c.quality(), Quality::Preview);
+        // A frame hands it over unchanged, 0.3 s after the last change: f64.
+        c.set_grid_at(grid(0.3, [400, 300]), 1.9);
+        assert_eq!(c.settle(1.9), None);
         assert_eq!(c.quality(), Quality::Full);
     }
 
