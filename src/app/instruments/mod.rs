@@ -25,6 +25,7 @@ pub mod incidence;
 pub mod inspector;
 pub mod over_range;
 pub mod plots;
+pub mod quality;
 pub mod render_cache;
 pub mod split;
 pub mod terms;

@@ -7,7 +7,7 @@
 use egui::{Color32, RichText, TextureHandle, Ui};
 use serde::{Deserialize, Serialize};
 
-use super::render_cache::{PREVIEW_STEP, Quality};
+use super::quality::{PREVIEW_STEP, Quality};
 use super::{color_image, note, quality_label, set_texture, to_u8};
 use crate::cpu::Image;
 use crate::output::Encoding;
