@@ -302,6 +302,32 @@ fn the_term_strip_says_preview_while_a_value_moves_and_f64_once_it_rests() {
 }
 
 #[test]
+fn the_factor_map_says_preview_while_a_value_moves_and_f64_once_it_rests() {
+    let mut h = bench_harness(scene("three-lights"), InstrumentTab::Factors, false);
+    let mut t = 0.0;
+    h.run();
+    h.get_by_label(Quality::Full.label());
+    h.state_mut().moving = true;
+    for _ in 0..4 {
+        frame(&mut h, &mut t);
+    }
+    assert_eq!(h.state().inst.quality(), Quality::Preview);
+    h.get_by_label(Quality::Preview.label());
+    assert!(
+        h.query_by_label(Quality::Full.label()).is_none(),
+        "the factor map says f64 while moving"
+    );
+    h.state_mut().moving = false;
+    let frames = idle(&mut h, &mut t, 20);
+    assert!(frames <= 6, "the refine took {frames} frames");
+    h.get_by_label(Quality::Full.label());
+    assert!(
+        h.query_by_label(Quality::Preview.label()).is_none(),
+        "the factor map is still a preview at rest"
+    );
+}
+
+#[test]
 fn the_inspector_shows_the_f64_digits_once_the_scene_rests() {
     let s = scene("three-lights");
     let mut h = bench_harness(s, InstrumentTab::Inspector, true);

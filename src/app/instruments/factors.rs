@@ -302,7 +302,9 @@ pub fn show(
         note(ui, "Switch the screen view on: the map is made on its pixel grid.");
         return;
     };
-    let (scene, size) = (&g.scene, g.size);
+    // The map is made on the grid the other instruments read now: the preview's while the
+    // scene moves, the screen view's own at rest.
+    let (scene, size) = (&g.scene, renders.image_size().unwrap_or(g.size));
     cache.map_for(scene, mesh, size, state.light, state.factor);
     let Some(map) = cache.map.as_ref() else {
         return;
@@ -340,7 +342,10 @@ pub fn show(
         let side = (avail * 0.5).clamp(120.0_f32.min(avail), 420.0);
         ui.vertical(|ui| {
             ui.set_width(side);
-            caption(ui, &format!("{name} of {light_name}"));
+            ui.horizontal(|ui| {
+                caption(ui, &format!("{name} of {light_name}"));
+                super::quality_label(ui, renders.quality());
+            });
             let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::hover());
             resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "factor map"));
             ui.painter().image(tex.id(), rect, unit_uv(), Color32::WHITE);
@@ -357,7 +362,7 @@ pub fn show(
         });
         ui.add_space(12.0);
         ui.vertical(|ui| {
-            let pixel = hovered.or(cache.screen_hover);
+            let pixel = hovered.or(cache.screen_hover.map(|p| renders.image_pixel(p)));
             colour_bar(ui, &bar, bar_tex.id(), map, pixel, name, state.factor.unit(), format);
             ui.add_space(6.0);
             let text = match pixel {
@@ -478,6 +483,7 @@ pub fn screen_overlay(
     size: [u32; 2],
     state: &FactorsState,
     cache: &mut FactorsCache,
+    renders: &RenderCache,
     format: NumberFormat,
 ) -> bool {
     let pixel = response.hover_pos().and_then(|pos| {
@@ -488,13 +494,15 @@ pub fn screen_overlay(
     });
     let changed = cache.screen_hover != pixel.map(|(p, _)| p);
     cache.screen_hover = pixel.map(|(p, _)| p);
-    if let (Some((p, pos)), Some(map)) = (pixel, cache.map_of(scene, size))
+    let map_size = renders.image_size().unwrap_or(size);
+    if let (Some((p, pos)), Some(map)) = (pixel, cache.map_of(scene, map_size))
         && map.light == state.light
         && map.factor == state.factor
     {
         let bar = Bar::for_map(map, state.range);
         let name = map.factor.name(scene.model);
-        let (text, swatch) = match map.at(p[0], p[1]) {
+        let q = renders.image_pixel(p);
+        let (text, swatch) = match map.at(q[0], q[1]) {
             None => return changed,
             Some(FactorValue::Defined(v)) => (
                 format!("{name} = {}{}", format.num(v), map.factor.unit()),

@@ -593,6 +593,7 @@ impl Instruments {
                     size,
                     state,
                     &mut self.factors_cache,
+                    &self.renders,
                     format,
                 ) {
                     ui.ctx().request_repaint();
