@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PAIRS=${1:-3}; BASE=${2:-}
 FRAMES=${LIGHTLAB_BENCH_FRAMES:-60}; LIGHTS=${LIGHTLAB_BENCH_LIGHTS:-8}
-TABS=${LIGHTLAB_TABS:-none Inspector Plots Energy Terms Over-range Compare}
+TABS=${LIGHTLAB_TABS:-none Inspector Plots Energy Terms Factors Over-range Compare}
 [ -n "${LIGHTLAB_BIN:-}" ] || cargo build --release --locked --quiet
 BIN=${LIGHTLAB_BIN:-${CARGO_TARGET_DIR:-target}/release/lightlab}
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp/lightlab-xdg}; mkdir -p "$XDG_RUNTIME_DIR"; chmod 700 "$XDG_RUNTIME_DIR"
