@@ -273,9 +273,10 @@ fn scene(name: &str) -> Scene {
     lightlab::scene::load(&p).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
-#[test]
-fn the_term_strip_says_preview_while_a_value_moves_and_f64_once_it_rests() {
-    let mut h = bench_harness(scene("three-lights"), InstrumentTab::Terms, false);
+/// A tab's images say "preview" (and not "f64") while a value moves, and "f64" (and not
+/// "preview") within a few idle frames once it rests.
+fn says_preview_while_moving_and_f64_at_rest(tab: InstrumentTab) {
+    let mut h = bench_harness(scene("three-lights"), tab, false);
     let mut t = 0.0;
     h.run();
     h.get_by_label(Quality::Full.label());
@@ -288,43 +289,27 @@ fn the_term_strip_says_preview_while_a_value_moves_and_f64_once_it_rests() {
     h.get_by_label(Quality::Preview.label());
     assert!(
         h.query_by_label(Quality::Full.label()).is_none(),
-        "f64 still shown while moving"
+        "{tab:?}: f64 still shown while moving"
     );
     h.state_mut().moving = false;
     let frames = idle(&mut h, &mut t, 20);
-    assert!(frames <= 6, "the refine took {frames} frames");
+    assert!(frames <= 6, "{tab:?}: the refine took {frames} frames");
     assert_eq!(h.state().inst.quality(), Quality::Full);
     h.get_by_label(Quality::Full.label());
     assert!(
         h.query_by_label(Quality::Preview.label()).is_none(),
-        "still a preview at rest"
+        "{tab:?}: still a preview at rest"
     );
 }
 
 #[test]
+fn the_term_strip_says_preview_while_a_value_moves_and_f64_once_it_rests() {
+    says_preview_while_moving_and_f64_at_rest(InstrumentTab::Terms);
+}
+
+#[test]
 fn the_factor_map_says_preview_while_a_value_moves_and_f64_once_it_rests() {
-    let mut h = bench_harness(scene("three-lights"), InstrumentTab::Factors, false);
-    let mut t = 0.0;
-    h.run();
-    h.get_by_label(Quality::Full.label());
-    h.state_mut().moving = true;
-    for _ in 0..4 {
-        frame(&mut h, &mut t);
-    }
-    assert_eq!(h.state().inst.quality(), Quality::Preview);
-    h.get_by_label(Quality::Preview.label());
-    assert!(
-        h.query_by_label(Quality::Full.label()).is_none(),
-        "the factor map says f64 while moving"
-    );
-    h.state_mut().moving = false;
-    let frames = idle(&mut h, &mut t, 20);
-    assert!(frames <= 6, "the refine took {frames} frames");
-    h.get_by_label(Quality::Full.label());
-    assert!(
-        h.query_by_label(Quality::Preview.label()).is_none(),
-        "the factor map is still a preview at rest"
-    );
+    says_preview_while_moving_and_f64_at_rest(InstrumentTab::Factors);
 }
 
 #[test]
