@@ -126,16 +126,6 @@ fn draw(ui: &mut Ui, field: FieldPath, scene: &Scene, label: &str, tip: &str, va
         (Allowed::Attenuation, FieldValue::Triple(c)) => attenuation_row(ui, label, tip, c, (lo, hi)),
         (Allowed::Exponent, FieldValue::Number(x)) => exponent_row(ui, label, tip, x, scene.model),
         (Allowed::Cutoff, FieldValue::Number(x)) => cutoff_row(ui, field, label, tip, x, scene.model),
-        (Allowed::FieldOfView, FieldValue::Number(x)) => {
-            ui.horizontal(|ui| {
-                let l = ui.add_sized([70.0, 20.0], egui::Label::new(RichText::new(label).strong()));
-                ui.add(DragValue::new(x).range(lo..=hi).suffix(field.unit()).speed(0.5))
-                    .labelled_by(l.id)
-                    .on_hover_text(tip)
-                    .changed()
-            })
-            .inner
-        }
         _ => false,
     }
 }
