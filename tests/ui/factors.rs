@@ -132,6 +132,31 @@ fn the_factors_tab_shows_the_map_its_colour_bar_and_the_value_under_the_pointer(
 }
 
 #[test]
+fn with_no_pointer_the_tab_reads_the_inspectors_pinned_pixel() {
+    let s = scene("spotlight-attenuation");
+    let m = mesh::build(&s.object).unwrap();
+    let [x, y] = [200, 170];
+    let mut b = bench(s.clone(), Factor::NDotL);
+    b.inst.state.inspector.pin = lightlab::readout::pick(&s, &m, GRID[0], GRID[1], x, y);
+    assert!(b.inst.state.inspector.pin.is_some(), "no surface at ({x}, {y})");
+    let mut h = harness(b, egui::vec2(900.0, 560.0));
+    h.run();
+    let map = factor_map(&s, &m, GRID[0], GRID[1], 0, Factor::NDotL).unwrap();
+    let Some(FactorValue::Defined(v)) = map.at(x, y) else {
+        panic!("no N·L at the pinned pixel ({x}, {y})");
+    };
+    let want = format!(
+        "pixel ({x}, {y}): N·L = {} (the pinned pixel)",
+        NumberFormat::default().num(v)
+    );
+    assert!(
+        h.query_by_label_contains(&want).is_some(),
+        "the tab does not say {want:?}"
+    );
+    assert!(h.query_by_label_contains("Hover the map").is_none());
+}
+
+#[test]
 fn where_a_light_has_no_such_factor_the_map_says_why() {
     // gouraud-coarse's only light is directional: no d.
     let s = scene("gouraud-coarse");

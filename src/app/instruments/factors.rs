@@ -255,6 +255,7 @@ pub fn show(
     state: &mut FactorsState,
     renders: &RenderCache,
     cache: &mut FactorsCache,
+    pin: Option<[u32; 2]>,
     format: NumberFormat,
 ) {
     let model = inputs.scene.model;
@@ -362,10 +363,16 @@ pub fn show(
         });
         ui.add_space(12.0);
         ui.vertical(|ui| {
-            let pixel = hovered.or(cache.screen_hover.map(|p| renders.image_pixel(p)));
+            // The pointer's pixel, in the map or the screen view; else the Inspector's pin.
+            let pointed = hovered.or(cache.screen_hover.map(|p| renders.image_pixel(p)));
+            let pinned = pin.filter(|_| pointed.is_none()).map(|p| renders.image_pixel(p));
+            let pixel = pointed.or(pinned);
             colour_bar(ui, &bar, bar_tex.id(), map, pixel, name, state.factor.unit(), format);
             ui.add_space(6.0);
             let text = match pixel {
+                Some(p) if pinned.is_some() => {
+                    format!("{} (the pinned pixel)", describe(map, &bar, state.range, model, p, format))
+                }
                 Some(p) => describe(map, &bar, state.range, model, p, format),
                 None => "Hover the map or the screen view to read the value under the pointer.".into(),
             };

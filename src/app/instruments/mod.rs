@@ -435,6 +435,7 @@ impl Instruments {
                 &mut self.state.factors,
                 &self.renders,
                 &mut self.factors_cache,
+                self.state.inspector.pin.map(|p| p.pixel),
                 format,
             ),
         }
