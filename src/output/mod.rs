@@ -151,40 +151,9 @@ mod tests {
         if x - t as f64 >= 0.5 { t + 1 } else { t }
     }
 
-    /// encode_channel and encode_rgb store the bytes the earlier clamp did, for every value:
-    /// NaN, ±0, ±inf, negatives, values above 1, subnormals and each byte's rounding halves.
-    #[test]
-    fn encode_rgb_is_encode_channel_and_the_earlier_bytes() {
-        let mut values = vec![
-            f64::NAN,
-            0.0,
-            -0.0,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            -1.0,
-            2.0,
-            1e-310,
-            1.0,
-        ];
-        values.extend((0..=510).map(|k| k as f64 / 510.0));
-        values.extend((0..=510).map(|k| (k as f64 / 510.0).next_up()));
-        values.extend((1..=510).map(|k| (k as f64 / 510.0).next_down()));
-        for enc in [Encoding::Linear, Encoding::Srgb] {
-            for &v in &values {
-                assert_eq!(encode_channel(v, enc), old_byte(v, enc), "{v:e} {enc:?}");
-            }
-            for w in values.windows(3) {
-                let c = crate::shading::Rgb::new(w[0], w[1], w[2]);
-                assert_eq!(encode_rgb(c, enc), [w[0], w[1], w[2]].map(|v| encode_channel(v, enc)));
-            }
-        }
-    }
-
-    /// encode_channels gives encode_channel's byte for every value the lanes are handed:
-    /// NaN, ±0, ±inf, out of range, subnormals, and each byte's rounding halves and their
-    /// neighbours, in both encodings.
-    #[test]
-    fn encode_channels_is_encode_channel_lane_by_lane() {
+    /// NaN, ±0, ±inf, out of range, subnormals, 1 and its neighbours, and each byte's rounding
+    /// halves k/510 with their neighbours.
+    fn awkward_values() -> Vec<f64> {
         let mut values = vec![
             f64::NAN,
             0.0,
@@ -202,6 +171,31 @@ mod tests {
             let v = k as f64 / 510.0;
             values.extend([v, v.next_up(), v.next_down()]);
         }
+        values
+    }
+
+    /// encode_channel and encode_rgb store the bytes the earlier clamp did, for every value:
+    /// NaN, ±0, ±inf, negatives, values above 1, subnormals and each byte's rounding halves.
+    #[test]
+    fn encode_rgb_is_encode_channel_and_the_earlier_bytes() {
+        let values = awkward_values();
+        for enc in [Encoding::Linear, Encoding::Srgb] {
+            for &v in &values {
+                assert_eq!(encode_channel(v, enc), old_byte(v, enc), "{v:e} {enc:?}");
+            }
+            for w in values.windows(3) {
+                let c = crate::shading::Rgb::new(w[0], w[1], w[2]);
+                assert_eq!(encode_rgb(c, enc), [w[0], w[1], w[2]].map(|v| encode_channel(v, enc)));
+            }
+        }
+    }
+
+    /// encode_channels gives encode_channel's byte for every value the lanes are handed:
+    /// NaN, ±0, ±inf, out of range, subnormals, and each byte's rounding halves and their
+    /// neighbours, in both encodings.
+    #[test]
+    fn encode_channels_is_encode_channel_lane_by_lane() {
+        let mut values = awkward_values();
         values.extend((0..100_000).map(|k| k as f64 / 99_999.0));
         for enc in [Encoding::Linear, Encoding::Srgb] {
             for chunk in values.chunks(8) {

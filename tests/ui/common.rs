@@ -30,3 +30,24 @@ impl eframe::Storage for MemoryStorage {
     }
     fn flush(&mut self) {}
 }
+
+/// The explorer started from the default state at 1280×800 with only the screen view and the
+/// instruments shown, the dock open on `tab`.
+pub fn screen_and_instruments(tab: lightlab::app::instruments::InstrumentTab) -> Harness<'static, App> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(|cc| {
+            App::with_state(
+                &cc.egui_ctx,
+                cc.wgpu_render_state.as_ref(),
+                lightlab::app::UiState::default(),
+            )
+        });
+    let app = h.state_mut();
+    app.state.views.command = false;
+    app.state.views.world = false;
+    app.instruments.state.open = true;
+    app.instruments.state.tab = tab;
+    h
+}

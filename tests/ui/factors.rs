@@ -8,7 +8,6 @@ use std::path::Path;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments};
-use lightlab::app::{App, UiState};
 use lightlab::cpu::{Factor, FactorValue, factor_map};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
@@ -193,17 +192,7 @@ fn snapshot_factors() {
 
 #[test]
 fn hovering_the_screen_view_reads_the_factor_there() {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
-    {
-        let app = h.state_mut();
-        app.state.views.command = false;
-        app.state.views.world = false;
-        app.instruments.state.open = true;
-        app.instruments.state.tab = InstrumentTab::Factors;
-    }
+    let mut h = crate::common::screen_and_instruments(InstrumentTab::Factors);
     h.run();
     let rect = h.state().screen.rect.expect("the screen view was drawn");
     h.hover_at(rect.center());

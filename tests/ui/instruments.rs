@@ -567,16 +567,7 @@ fn click_screen_view(h: &mut Harness<'_, App>, fraction: f32) {
 
 #[test]
 fn clicking_the_screen_view_pins_a_point() {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
-    {
-        let app = h.state_mut();
-        app.state.views.command = false;
-        app.state.views.world = false;
-        app.instruments.state.open = true;
-    }
+    let mut h = crate::common::screen_and_instruments(InstrumentTab::Inspector);
     h.run();
     // Left of the middle of the sphere (the dock below makes the view wide and low).
     click_screen_view(&mut h, 0.42);

@@ -15,7 +15,6 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use lightlab::app::instruments::render_cache::{Grid, PREVIEW_STEP, Quality, REST_SECONDS, RenderCache, preview_size};
 use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments, over_range};
-use lightlab::app::{App, UiState};
 use lightlab::cpu::{Image, RenderOptions, render};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
@@ -342,17 +341,7 @@ fn the_inspector_shows_the_f64_digits_once_the_scene_rests() {
 
 #[test]
 fn an_idle_explorer_refines_the_over_range_preview_without_further_input() {
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(|cc| App::with_state(&cc.egui_ctx, cc.wgpu_render_state.as_ref(), UiState::default()));
-    {
-        let app = h.state_mut();
-        app.state.views.command = false;
-        app.state.views.world = false;
-        app.instruments.state.open = true;
-        app.instruments.state.tab = InstrumentTab::OverRange;
-    }
+    let mut h = crate::common::screen_and_instruments(InstrumentTab::OverRange);
     let mut t = 0.0;
     h.input_mut().time = Some(t);
     h.run();
