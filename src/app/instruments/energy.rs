@@ -292,19 +292,12 @@ pub fn show(
         items.push((format!("material ns = {}", format.num(ns)), CURRENT, false));
         legend(ui, &items);
     };
-    let mut part = |ui: &mut Ui, name: &str, f: &dyn Fn(&mut Ui)| {
-        let r = ui.scope(|ui| f(ui)).response.rect;
-        parts.push((name.to_string(), r));
-    };
-    if ui.available_width() >= 900.0 {
-        ui.columns(2, |c| {
-            part(&mut c[0], "energy-theta", &theta_plot);
-            part(&mut c[1], "energy-ns", &ns_plot);
-        });
-    } else {
-        part(ui, "energy-theta", &theta_plot);
-        part(ui, "energy-ns", &ns_plot);
-    }
+    super::side_by_side(
+        ui,
+        900.0,
+        &[("energy-theta", &theta_plot), ("energy-ns", &ns_plot)],
+        &mut parts,
+    );
     if let Some(r) = super::incidence::show(ui, scene, inspector, &mut state.incidence, format) {
         parts.push(("incidence".to_string(), r));
     }

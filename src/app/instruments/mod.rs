@@ -747,3 +747,27 @@ fn light_color(scene: &Scene, i: usize) -> Color32 {
         .map(super::theme::light_color)
         .unwrap_or(Color32::LIGHT_GRAY)
 }
+
+/// A named part of a tab, drawn by a function (a plot and its legend).
+type Part<'a> = (&'static str, &'a dyn Fn(&mut egui::Ui));
+
+/// Draws `parts` side by side in equal columns when the width available is at least
+/// `min_width` points, else one below the other; appends each part's name and the rect it
+/// took (what Export PNG saves) to `out`.
+fn side_by_side(ui: &mut egui::Ui, min_width: f32, parts: &[Part<'_>], out: &mut Vec<(String, Rect)>) {
+    let mut draw = |ui: &mut egui::Ui, (name, f): &Part<'_>| {
+        let r = ui.scope(|ui| f(ui)).response.rect;
+        out.push((name.to_string(), r));
+    };
+    if ui.available_width() >= min_width {
+        ui.columns(parts.len(), |c| {
+            for (col, part) in c.iter_mut().zip(parts) {
+                draw(col, part);
+            }
+        });
+    } else {
+        for part in parts {
+            draw(ui, part);
+        }
+    }
+}

@@ -387,21 +387,16 @@ pub fn show(
     // Wide (a dock below the views, the lesson room's included): the three plots side by
     // side, each at least 280 points wide, so that none waits below the dock's edge.
     let mut parts = Vec::new();
-    let mut part = |ui: &mut Ui, name: &str, f: &dyn Fn(&mut Ui)| {
-        let r = ui.scope(|ui| f(ui)).response.rect;
-        parts.push((name.to_string(), r));
-    };
-    if ui.available_width() >= 840.0 {
-        ui.columns(3, |c| {
-            part(&mut c[0], "plot-radial", &radial);
-            part(&mut c[1], "plot-angular", &angular);
-            part(&mut c[2], "plot-lobe", &lobe_plot);
-        });
-    } else {
-        part(ui, "plot-radial", &radial);
-        part(ui, "plot-angular", &angular);
-        part(ui, "plot-lobe", &lobe_plot);
-    }
+    super::side_by_side(
+        ui,
+        840.0,
+        &[
+            ("plot-radial", &radial),
+            ("plot-angular", &angular),
+            ("plot-lobe", &lobe_plot),
+        ],
+        &mut parts,
+    );
     if scene.lights.iter().any(|l| l.enabled && l.kind.position().is_some()) {
         falloff_controls(ui, gizmo);
     }
