@@ -51,3 +51,57 @@ pub fn screen_and_instruments(tab: lightlab::app::instruments::InstrumentTab) ->
     app.instruments.state.tab = tab;
     h
 }
+
+/// The instruments dock alone, open on a tab, with the scene, mesh and grid it reads.
+pub struct DockBench {
+    pub inst: lightlab::app::instruments::Instruments,
+    pub scene: lightlab::scene::Scene,
+    pub mesh: lightlab::mesh::Mesh,
+    pub term: lightlab::shading::Term,
+}
+
+/// The grid a dock bench's instruments read, as a 400×300 screen view would hand it over.
+pub const DOCK_GRID: [u32; 2] = [400, 300];
+
+/// A dock bench for `scene` open on `tab`, its grid [`DOCK_GRID`].
+pub fn dock_bench(scene: lightlab::scene::Scene, tab: lightlab::app::instruments::InstrumentTab) -> DockBench {
+    use lightlab::app::instruments::{self, Instruments};
+    let mesh = lightlab::mesh::build(&scene.object).expect("mesh");
+    let mut inst = Instruments::default();
+    inst.state.open = true;
+    inst.state.tab = tab;
+    inst.set_grid(instruments::render_cache::Grid {
+        scene: scene.clone(),
+        all_lights: scene.clone(),
+        size: DOCK_GRID,
+    });
+    DockBench {
+        inst,
+        scene,
+        mesh,
+        term: lightlab::shading::Term::Full,
+    }
+}
+
+/// A `size` window drawing the bench's dock on wgpu, with the instruments' theme.
+pub fn dock_harness(b: DockBench, size: egui::Vec2) -> Harness<'static, DockBench> {
+    use lightlab::app::instruments::{self, Inputs};
+    Harness::builder()
+        .with_size(size)
+        .wgpu()
+        .with_context_setup(instruments::apply_theme)
+        .build_ui_state(
+            |ui, b: &mut DockBench| {
+                egui::Frame::central_panel(ui.style()).show(ui, |ui| {
+                    ui.set_min_size(ui.available_size());
+                    let inputs = Inputs {
+                        scene: &b.scene,
+                        mesh: Some(&b.mesh),
+                        encoding: lightlab::output::Encoding::Linear,
+                    };
+                    b.inst.ui(ui, inputs, &mut b.term, false);
+                });
+            },
+            b,
+        )
+}

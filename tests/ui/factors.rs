@@ -7,13 +7,11 @@ use std::path::Path;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments};
+use lightlab::app::instruments::InstrumentTab;
 use lightlab::cpu::{Factor, FactorValue, factor_map};
-use lightlab::mesh::{self, Mesh};
-use lightlab::output::Encoding;
+use lightlab::mesh;
 use lightlab::readout::NumberFormat;
 use lightlab::scene::Scene;
-use lightlab::shading::Term;
 
 fn scene(name: &str) -> Scene {
     let p = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -22,54 +20,12 @@ fn scene(name: &str) -> Scene {
     lightlab::scene::load(&p).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
-/// The grid the tab reads, as a 400×300 screen view would hand it over.
-const GRID: [u32; 2] = [400, 300];
-
-struct Bench {
-    inst: Instruments,
-    scene: Scene,
-    mesh: Mesh,
-    term: Term,
-}
+use crate::common::{DOCK_GRID as GRID, DockBench as Bench, dock_harness as harness};
 
 fn bench(scene: Scene, factor: Factor) -> Bench {
-    let mesh = mesh::build(&scene.object).expect("mesh");
-    let mut inst = Instruments::default();
-    inst.state.open = true;
-    inst.state.tab = InstrumentTab::Factors;
-    inst.state.factors.factor = factor;
-    inst.set_grid(instruments::render_cache::Grid {
-        scene: scene.clone(),
-        all_lights: scene.clone(),
-        size: GRID,
-    });
-    Bench {
-        inst,
-        scene,
-        mesh,
-        term: Term::Full,
-    }
-}
-
-fn harness(b: Bench, size: egui::Vec2) -> Harness<'static, Bench> {
-    Harness::builder()
-        .with_size(size)
-        .wgpu()
-        .with_context_setup(instruments::apply_theme)
-        .build_ui_state(
-            |ui, b: &mut Bench| {
-                egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-                    ui.set_min_size(ui.available_size());
-                    let inputs = Inputs {
-                        scene: &b.scene,
-                        mesh: Some(&b.mesh),
-                        encoding: Encoding::Linear,
-                    };
-                    b.inst.ui(ui, inputs, &mut b.term, false);
-                });
-            },
-            b,
-        )
+    let mut b = crate::common::dock_bench(scene, InstrumentTab::Factors);
+    b.inst.state.factors.factor = factor;
+    b
 }
 
 /// Hovers the map at `fraction` (of its width, of its height); returns the grid pixel there.

@@ -13,7 +13,7 @@ use std::path::Path;
 use std::process::Command;
 
 use egui_kittest::Harness;
-use lightlab::app::instruments::{self, Inputs, InstrumentTab, Instruments, Pin, plots, terms};
+use lightlab::app::instruments::{self, Inputs, InstrumentTab, Pin, plots, terms};
 use lightlab::app::{App, UiState};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
@@ -346,59 +346,13 @@ fn over_range_finds_the_saturated_highlight() {
 
 // ---- Snapshots of each instrument on its own ----------------------------------------------
 
-struct Bench {
-    inst: Instruments,
-    scene: Scene,
-    mesh: Mesh,
-    term: Term,
-}
-
-/// The grid the benches' instruments read, as a 400×300 screen view would hand it over.
-const GRID: [u32; 2] = [400, 300];
-
-fn bench(scene: Scene, tab: InstrumentTab) -> Bench {
-    let mesh = mesh_of(&scene);
-    let mut inst = Instruments::default();
-    inst.state.open = true;
-    inst.state.tab = tab;
-    inst.set_grid(instruments::render_cache::Grid {
-        scene: scene.clone(),
-        all_lights: scene.clone(),
-        size: GRID,
-    });
-    Bench {
-        inst,
-        scene,
-        mesh,
-        term: Term::Full,
-    }
-}
+use crate::common::{DockBench as Bench, dock_bench as bench};
 
 fn snapshot(name: &str, b: Bench, size: egui::Vec2) {
-    let mut h = Harness::builder()
-        .with_size(size)
-        .wgpu()
-        .with_context_setup(instruments::apply_theme)
-        .build_ui_state(
-            |ui, b: &mut Bench| {
-                egui::Frame::central_panel(ui.style()).show(ui, |ui| {
-                    ui.set_min_size(ui.available_size());
-                    let inputs = Inputs {
-                        scene: &b.scene,
-                        mesh: Some(&b.mesh),
-                        encoding: Encoding::Linear,
-                    };
-                    b.inst.ui(ui, inputs, &mut b.term, false);
-                });
-            },
-            {
-                let mut b = b;
-                // Pin the centre-left of the object as the explorer would.
-                let p = pick_some(&b.scene, &b.mesh);
-                b.inst.state.inspector.pin = p;
-                b
-            },
-        );
+    let mut b = b;
+    // Pin the centre-left of the object as the explorer would.
+    b.inst.state.inspector.pin = pick_some(&b.scene, &b.mesh);
+    let mut h = common::dock_harness(b, size);
     h.run();
     h.snapshot(format!("ui/instruments/{name}"));
     let steps = h.run();
