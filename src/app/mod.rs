@@ -31,6 +31,7 @@ pub mod panels;
 mod shots;
 pub mod state;
 pub mod theme;
+pub mod ui_paint;
 pub mod view_blit;
 pub mod viewport;
 pub mod views;
@@ -148,6 +149,9 @@ impl App {
     pub fn with_state(ctx: &egui::Context, render_state: Option<&egui_wgpu::RenderState>, mut state: UiState) -> Self {
         theme::apply(ctx);
         ctx.set_zoom_factor(state.ui_scale);
+        if let Some(s) = render_state {
+            ui_paint::install(ctx, s);
+        }
         let viewport = Viewport::new(render_state);
         let status = match &viewport.error {
             Some(e) => e.clone(),

@@ -39,9 +39,9 @@ fn every_shader_file_parses_and_validates() {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
-        // lighting.wgsl and view_blit.wgsl (the explorer's blit) stand alone; every other file is
-        // appended to lighting.wgsl (WGSL has no #include).
-        let source = if name == "lighting.wgsl" || name == "view_blit.wgsl" {
+        // lighting.wgsl, view_blit.wgsl (the explorer's blit) and ui_paint.wgsl (its window)
+        // stand alone; every other file is appended to lighting.wgsl (WGSL has no #include).
+        let source = if ["lighting.wgsl", "view_blit.wgsl", "ui_paint.wgsl"].contains(&name.as_str()) {
             text
         } else {
             format!("{lighting}\n{text}")
@@ -140,4 +140,44 @@ fn uniform_structs_match_rust() {
         ),
         (0, 12, 24)
     );
+}
+
+/// The explorer window's shader (`app::ui_paint`): what the app compiles is the file, its
+/// uniform matches the Rust mirror, and its vertex input is egui's vertex (position and
+/// texture coordinates as two vec2<f32>, the colour as one u32: 20 bytes).
+#[cfg(feature = "app")]
+#[test]
+fn the_ui_paint_shader_matches_its_rust_mirrors() {
+    use lightlab::app::ui_paint::{ScreenUniform, UI_PAINT_WGSL};
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let file = std::fs::read_to_string(dir.join("ui_paint.wgsl")).expect("ui_paint.wgsl");
+    assert_eq!(UI_PAINT_WGSL, file);
+    let module = validate("ui_paint.wgsl", UI_PAINT_WGSL);
+    check(
+        &module,
+        "ScreenUniform",
+        size_of::<ScreenUniform>(),
+        &[
+            ("size_in_points", offset_of!(ScreenUniform, size_in_points)),
+            ("pad", offset_of!(ScreenUniform, pad)),
+        ],
+    );
+    assert_eq!(
+        (
+            offset_of!(egui::epaint::Vertex, pos),
+            offset_of!(egui::epaint::Vertex, uv),
+            offset_of!(egui::epaint::Vertex, color),
+            size_of::<egui::epaint::Vertex>()
+        ),
+        (0, 8, 16, 20)
+    );
+    let vs = module.entry_points.iter().find(|e| e.name == "vs_ui").expect("vs_ui");
+    let inputs: Vec<String> = vs
+        .function
+        .arguments
+        .iter()
+        .map(|a| format!("{:?}", module.types[a.ty].inner))
+        .collect();
+    assert_eq!(inputs.len(), 3, "vs_ui takes position, uv and colour: {inputs:?}");
+    assert!(inputs[2].contains("Uint"), "the colour is one u32: {inputs:?}");
 }

@@ -18,5 +18,6 @@ mod preview;
 mod quality;
 mod scale;
 mod shading_overlays;
+mod ui_paint;
 mod undo;
 mod world_handles;
