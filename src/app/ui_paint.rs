@@ -3,7 +3,7 @@
 //! them, and the meshes are handed to egui-wgpu as paint callbacks that draw them, in order,
 //! with the same vertex arithmetic, texture filtering and premultiplied-alpha blending as
 //! egui-wgpu's own pipeline with dithering off (the explorer's setting). egui's textures (the
-//! font atlas, the instruments' images) are kept here too, from the frame's texture changes.
+//! font atlas, the instruments' images) are kept here, from the frames' texture changes.
 //! Meshes on textures registered with egui-wgpu directly (`TextureId::User`) and other paint
 //! callbacks pass through to egui-wgpu unchanged, in their place in the drawing order.
 //!
@@ -80,14 +80,17 @@ impl egui::Plugin for UiPaint {
     }
 
     fn output_hook(&mut self, ctx: &egui::Context, output: &mut egui::FullOutput) {
-        // egui-wgpu gets the changes too (the images are shared, not copied): whatever is
-        // added to the output after this hook (egui_kittest's pointer) it can still draw.
+        // egui-wgpu keeps the font atlas's changes too (the image is shared, not copied), so
+        // that what is added to the output after this hook (egui_kittest's pointer) is still
+        // drawn; every other image (the instruments' change while the view moves) is uploaded
+        // once, here.
         {
-            let delta = &output.textures_delta;
+            let delta = &mut output.textures_delta;
             let mut pending = lock(&self.pending);
             for (id, deltas) in &delta.set {
                 pending.sets.extend(deltas.iter().map(|d| (*id, d.clone())));
             }
+            delta.set.retain(|id, _| *id == TextureId::default());
             pending.frees.extend(delta.free.iter().copied());
         }
         let primitives = ctx.tessellate(std::mem::take(&mut output.shapes), output.pixels_per_point);
