@@ -123,8 +123,27 @@ pub struct Thresholds {
     pub flip_p99: Option<f64>,
 }
 
-/// Compares `reference` with `test`.
-pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, CompareError> {
+/// The figures of a comparison that need no FLIP: the largest difference, the RMSE and the
+/// shares of pixels off by more than 1, 2 and 4 steps (the same numbers as [`compare`]'s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelFigures {
+    pub width: u32,
+    pub height: u32,
+    /// Largest absolute difference of any channel of any pixel, in 8-bit steps.
+    pub max_diff: u8,
+    /// Root-mean-square difference over all channels, in 8-bit steps.
+    pub rmse: f64,
+    /// Share of pixels (0..1) with some channel more than 1 step off.
+    pub share_over_1: f64,
+    /// Share of pixels (0..1) with some channel more than 2 steps off.
+    pub share_over_2: f64,
+    /// Share of pixels (0..1) with some channel more than 4 steps off.
+    pub share_over_4: f64,
+}
+
+/// [`PixelFigures`] of `test` against `reference` (RGB8, the same size, not empty): one pass
+/// over the bytes, no FLIP.
+pub fn pixel_figures(reference: &RgbImage, test: &RgbImage) -> Result<PixelFigures, CompareError> {
     let (w, h) = reference.dimensions();
     if test.dimensions() != (w, h) {
         let (tw, th) = test.dimensions();
@@ -150,13 +169,7 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
         over4 += (m > 4) as usize;
     }
     let n = (w as usize * h as usize) as f64;
-    let flip = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(w, h, a),
-        nv_flip::FlipImageRgb8::with_data(w, h, b),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    let mut pool = nv_flip::FlipPool::from_image(&flip);
-    Ok(Comparison {
+    Ok(PixelFigures {
         width: w,
         height: h,
         max_diff,
@@ -164,6 +177,27 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
         share_over_1: over1 as f64 / n,
         share_over_2: over2 as f64 / n,
         share_over_4: over4 as f64 / n,
+    })
+}
+
+/// Compares `reference` with `test`.
+pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, CompareError> {
+    let p = pixel_figures(reference, test)?;
+    let (w, h) = (p.width, p.height);
+    let flip = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(w, h, reference.as_raw()),
+        nv_flip::FlipImageRgb8::with_data(w, h, test.as_raw()),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    let mut pool = nv_flip::FlipPool::from_image(&flip);
+    Ok(Comparison {
+        width: w,
+        height: h,
+        max_diff: p.max_diff,
+        rmse: p.rmse,
+        share_over_1: p.share_over_1,
+        share_over_2: p.share_over_2,
+        share_over_4: p.share_over_4,
         flip_mean: pool.mean() as f64,
         flip_p95: pool.get_percentile(0.95, false) as f64,
         flip_p99: pool.get_percentile(0.99, false) as f64,
@@ -181,6 +215,46 @@ mod tests {
 
     fn gradient(w: u32, h: u32) -> RgbImage {
         RgbImage::from_fn(w, h, |x, y| image::Rgb([(x * 4) as u8, (y * 4) as u8, 128]))
+    }
+
+    #[test]
+    fn pixel_figures_are_the_figures_compare_gives() {
+        let a = gradient(48, 32);
+        let mut b = a.clone();
+        for (i, p) in b.pixels_mut().enumerate() {
+            p.0[i % 3] = p.0[i % 3].saturating_add((i % 7) as u8);
+        }
+        let c = compare(&a, &b).unwrap();
+        let p = pixel_figures(&a, &b).unwrap();
+        assert_eq!(
+            (
+                p.width,
+                p.height,
+                p.max_diff,
+                p.rmse,
+                p.share_over_1,
+                p.share_over_2,
+                p.share_over_4
+            ),
+            (
+                c.width,
+                c.height,
+                c.max_diff,
+                c.rmse,
+                c.share_over_1,
+                c.share_over_2,
+                c.share_over_4
+            )
+        );
+        assert_eq!(p.max_diff, 6);
+        assert!(matches!(
+            pixel_figures(&a, &gradient(4, 4)),
+            Err(CompareError::SizeMismatch(48, 32, 4, 4))
+        ));
+        assert!(matches!(
+            pixel_figures(&grey(0, 0, 1), &grey(0, 0, 1)),
+            Err(CompareError::Empty)
+        ));
     }
 
     #[test]

@@ -363,3 +363,45 @@ fn an_idle_explorer_refines_the_over_range_preview_without_further_input() {
     h.get_by_label(Quality::Full.label());
     assert!(frames <= 6, "kept repainting: {frames} frames");
 }
+
+/// The Compare tab's figures line: whether it gives a FLIP mean (digits) or says "at rest".
+fn compare_flip<S>(h: &Harness<'_, S>) -> String {
+    use egui_kittest::kittest::NodeT;
+    let node = h.get(egui_kittest::kittest::by().label_contains("FLIP mean"));
+    let a = node.accesskit_node();
+    let text = a.value().or(a.label()).unwrap_or_default();
+    text.rsplit("FLIP mean ").next().unwrap_or_default().to_string()
+}
+
+#[test]
+fn the_compare_tab_runs_flip_at_rest_and_while_moving_only_with_the_difference_image_shown() {
+    let mut h = crate::common::screen_and_instruments(InstrumentTab::Compare);
+    let mut t = 0.0;
+    h.input_mut().time = Some(t);
+    h.run();
+    let digits = |s: &str| s.parse::<f64>().is_ok();
+    assert!(digits(&compare_flip(&h)), "at rest: {:?}", compare_flip(&h));
+    let orbit = |h: &mut Harness<'_, lightlab::app::App>, t: &mut f64| {
+        for _ in 0..4 {
+            lightlab::app::views::screen::orbit(&mut h.state_mut().state.scene.camera, egui::vec2(2.0, 0.0));
+            frame(h, t);
+        }
+    };
+    orbit(&mut h, &mut t);
+    assert_eq!(h.state().instruments.quality(), Quality::Preview);
+    assert_eq!(compare_flip(&h), "at rest", "moving with the difference image hidden");
+    h.state_mut().instruments.state.compare.show_diff = true;
+    orbit(&mut h, &mut t);
+    assert_eq!(h.state().instruments.quality(), Quality::Preview);
+    assert!(
+        digits(&compare_flip(&h)),
+        "moving with the difference image shown: {:?}",
+        compare_flip(&h)
+    );
+    h.state_mut().instruments.state.compare.show_diff = false;
+    orbit(&mut h, &mut t);
+    assert_eq!(compare_flip(&h), "at rest");
+    idle(&mut h, &mut t, 20);
+    assert_eq!(h.state().instruments.quality(), Quality::Full);
+    assert!(digits(&compare_flip(&h)), "refined: {:?}", compare_flip(&h));
+}

@@ -148,14 +148,25 @@ fn to_color_image(img: &RgbImage) -> egui::ColorImage {
     egui::ColorImage::from_rgb([img.width() as usize, img.height() as usize], img.as_raw())
 }
 
+/// The figures of the last comparison: all of them, or, while the view moves with the
+/// difference image hidden, those that need no FLIP (FLIP is most of a comparison's cost).
+#[derive(Clone, Debug)]
+pub enum CompareFigures {
+    /// Every figure, FLIP included.
+    Full(crate::compare::Comparison),
+    /// The pixel differences alone.
+    Pixels(crate::compare::PixelFigures),
+}
+
 /// The images and figures last made.
 #[derive(Default)]
 pub struct CompareCache {
-    key: Option<(Scene, Scene, [u32; 2], Encoding)>,
+    /// The sides, the size, the encoding and whether FLIP was run.
+    key: Option<(Scene, Scene, [u32; 2], Encoding, bool)>,
     left: Option<TextureHandle>,
     right: Option<TextureHandle>,
     diff: Option<TextureHandle>,
-    figures: Option<Result<crate::compare::Comparison, String>>,
+    figures: Option<Result<CompareFigures, String>>,
     /// Which images the textures and figures are of.
     quality: Quality,
 }
@@ -164,7 +175,8 @@ impl CompareCache {
     /// The two sides of `shown` (the scene as the screen view drew it) rendered at `size`
     /// pixels (the screen view's grid, or its preview's, as `quality` says) as textures for
     /// the split: left, and right (or the difference image, as `state` says). Made again only
-    /// when the sides or the size change.
+    /// when the sides or the size change. FLIP is run at rest, and while the view moves only
+    /// when the difference image is shown.
     #[allow(clippy::too_many_arguments)]
     pub fn update(
         &mut self,
@@ -177,7 +189,8 @@ impl CompareCache {
         quality: Quality,
     ) -> Option<(egui::TextureId, egui::TextureId)> {
         let ((_, a), (_, b)) = sides(shown, state);
-        let key = (a.clone(), b.clone(), size, encoding);
+        let flip = quality == Quality::Full || state.show_diff;
+        let key = (a.clone(), b.clone(), size, encoding, flip);
         if self.key.as_ref() != Some(&key) || self.left.is_none() || self.right.is_none() {
             // The snapshot may hold another object.
             let other = if b.object != shown.object {
@@ -189,16 +202,21 @@ impl CompareCache {
             let (ia, ib) = render_sides(&a, &b, mesh, mesh_b, size, encoding);
             set_texture(ctx, &mut self.left, "lightlab-compare-left", to_color_image(&ia));
             set_texture(ctx, &mut self.right, "lightlab-compare-right", to_color_image(&ib));
-            let cmp = crate::compare::compare(&ia, &ib).map_err(|e| e.to_string());
-            if let Ok(c) = &cmp {
-                set_texture(
-                    ctx,
-                    &mut self.diff,
-                    "lightlab-compare-diff",
-                    to_color_image(&c.diff_image()),
-                );
-            }
-            self.figures = Some(cmp);
+            let figures = if flip {
+                let cmp = crate::compare::compare(&ia, &ib);
+                if let Ok(c) = &cmp {
+                    set_texture(
+                        ctx,
+                        &mut self.diff,
+                        "lightlab-compare-diff",
+                        to_color_image(&c.diff_image()),
+                    );
+                }
+                cmp.map(CompareFigures::Full)
+            } else {
+                crate::compare::pixel_figures(&ia, &ib).map(CompareFigures::Pixels)
+            };
+            self.figures = Some(figures.map_err(|e| e.to_string()));
             self.quality = quality;
             self.key = Some(key);
         }
@@ -211,7 +229,7 @@ impl CompareCache {
     }
 
     /// The figures of the last comparison drawn.
-    pub fn figures(&self) -> Option<&Result<crate::compare::Comparison, String>> {
+    pub fn figures(&self) -> Option<&Result<CompareFigures, String>> {
         self.figures.as_ref()
     }
 
@@ -280,19 +298,23 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &C
             ui.label("images");
             quality_label(ui, cache.quality());
             if cache.quality() == Quality::Preview {
-                note(ui, "the figures are the preview's while the view moves; f64 at rest");
+                note(
+                    ui,
+                    "the figures are the preview's while the view moves (FLIP only with the difference image shown); f64 at rest",
+                );
             }
         });
     }
     match cache.figures() {
-        Some(Ok(c)) => {
+        Some(Ok(f)) => {
+            let (max_diff, rmse, share_over_1, flip) = match f {
+                CompareFigures::Full(c) => (c.max_diff, c.rmse, c.share_over_1, format!("{:.4}", c.flip_mean)),
+                CompareFigures::Pixels(p) => (p.max_diff, p.rmse, p.share_over_1, "at rest".to_string()),
+            };
             ui.label(
                 RichText::new(format!(
-                    "max difference {} steps · RMSE {:.2} steps · {:.1} % of pixels more than 1 step off · FLIP mean {:.4}",
-                    c.max_diff,
-                    c.rmse,
-                    100.0 * c.share_over_1,
-                    c.flip_mean
+                    "max difference {max_diff} steps · RMSE {rmse:.2} steps · {:.1} % of pixels more than 1 step off · FLIP mean {flip}",
+                    100.0 * share_over_1,
                 ))
                 .strong(),
             );
