@@ -71,6 +71,11 @@ struct UiPaint {
     pending: Arc<Mutex<Pending>>,
 }
 
+/// The rect of the callbacks, points: larger than any window, so that it covers the whole of
+/// whichever viewport the pass is for (egui-wgpu keeps a callback's viewport and scissor inside
+/// the target).
+const COVER: egui::Rect = egui::Rect::from_min_max(egui::Pos2::ZERO, egui::pos2(1.0e5, 1.0e5));
+
 /// Each frame's number, so that a paint never draws another frame's meshes.
 static FRAMES: AtomicU64 = AtomicU64::new(1);
 
@@ -94,7 +99,7 @@ impl egui::Plugin for UiPaint {
             pending.frees.extend(delta.free.iter().copied());
         }
         let primitives = ctx.tessellate(std::mem::take(&mut output.shapes), output.pixels_per_point);
-        output.shapes = regroup(primitives, ctx.viewport_rect(), &self.pending);
+        output.shapes = regroup(primitives, COVER, &self.pending);
     }
 }
 
@@ -106,7 +111,7 @@ struct Frame {
 }
 
 /// The shapes handed to eframe for `primitives`: each run of meshes on egui's own textures
-/// becomes one callback drawing them, over `screen` (the window, points); anything else keeps
+/// becomes one callback drawing them, over `screen` (points, covering the window); anything else keeps
 /// its place between them. The first callback, always there, applies the texture changes and
 /// uploads every batch.
 fn regroup(primitives: Vec<ClippedPrimitive>, screen: egui::Rect, pending: &Arc<Mutex<Pending>>) -> Vec<ClippedShape> {
