@@ -264,7 +264,11 @@ impl Instruments {
             .with_inner_size([720.0, 640.0]);
         let id = egui::ViewportId::from_hash_of("lightlab-instruments");
         ctx.show_viewport_immediate(id, builder, |ui, _class| {
-            egui::CentralPanel::default().show(ui, |ui| self.ui(ui, inputs, term, true));
+            // A window of its own is not cleared to the panels' colour: the panel fills itself.
+            let frame = egui::Frame::central_panel(ui.style()).fill(super::theme::PANEL);
+            egui::CentralPanel::default()
+                .frame(frame)
+                .show(ui, |ui| self.ui(ui, inputs, term, true));
             if ui.input(|i| i.viewport().close_requested()) {
                 self.state.placement = Placement::Bottom;
             }
