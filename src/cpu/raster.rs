@@ -333,20 +333,6 @@ impl Hits {
 const EDGE_FROM: [usize; 3] = [1, 2, 0];
 const EDGE_TO: [usize; 3] = [2, 0, 1];
 
-impl Setup {
-    /// The screen-space weights `e/area` at the pixel centre `(x, y)`: the edge functions
-    /// `(q.x − p.x)(y − p.y) − (q.y − p.y)(x − p.x)` of edges (b, c), (c, a), (a, b), as the
-    /// scan computes them.
-    #[inline(always)]
-    fn weights_at(&self, x: f64, y: f64) -> [f64; 3] {
-        let e = |k: usize| {
-            let (p, q) = (self.pts[EDGE_FROM[k]], self.pts[EDGE_TO[k]]);
-            (q.x - p.x) * (y - p.y) - (q.y - p.y) * (x - p.x)
-        };
-        [e(0) / self.area, e(1) / self.area, e(2) / self.area]
-    }
-}
-
 /// [`Hits::setup`] of a pixel no fragment has reached.
 const NO_HIT: u32 = u32::MAX;
 
@@ -421,27 +407,59 @@ fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Opti
         }
     }
     // The winners' weights again, from the same numbers: the same bits as at the test.
-    for (r, (out, (hz, hs))) in fragments.chunks_mut(w).zip(hz.chunks(w).zip(hs.chunks(w))).enumerate() {
+    let mut bary = [[0.0; RUN]; 3];
+    for (r, out) in fragments.chunks_mut(w).enumerate() {
         let y = (ys + r) as f64 + 0.5;
-        for (x, (out, (&z, &hit))) in out.iter_mut().zip(hz.iter().zip(hs)).enumerate() {
-            *out = if hit == NO_HIT {
-                None
+        let (zs, ss) = (&hz[r * w..(r + 1) * w], &hs[r * w..(r + 1) * w]);
+        let mut x = 0;
+        while x < w {
+            let hit = ss[x];
+            // The run of pixels from `x` on that the same screen triangle won (at most RUN).
+            let end = x + ss[x..w.min(x + RUN)].iter().take_while(|&&h| h == hit).count();
+            if hit == NO_HIT {
+                out[x..end].fill(None);
             } else {
                 let s = &binned.setups[hit as usize];
-                let l = s.weights_at(x as f64 + 0.5, y);
-                // Perspective-correct weights over the clipped vertices, then over the
-                // original triangle.
-                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
-                let sum = q[0] + q[1] + q[2];
-                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-                Some(Fragment {
-                    triangle: s.triangle,
-                    bary,
-                    facing: s.facing,
-                    depth: z,
-                })
-            };
+                run_weights(s, x, y, &mut bary, end - x);
+                for (j, (out, &z)) in out[x..end].iter_mut().zip(&zs[x..end]).enumerate() {
+                    *out = Some(Fragment {
+                        triangle: s.triangle,
+                        bary: DVec3::new(bary[0][j], bary[1][j], bary[2][j]),
+                        facing: s.facing,
+                        depth: z,
+                    });
+                }
+            }
+            x = end;
         }
+    }
+}
+
+/// The longest run of a row's pixels whose weights [`run_weights`] works out at once.
+const RUN: usize = 64;
+
+/// The perspective-correct weights of `s`'s original triangle at the `n` pixels of row `y`
+/// (pixel-centre ordinate) from column `x` on, `bary[coordinate][j]` for pixel `x + j`: the
+/// screen-space weights `e/area` from the edge functions `(q.x − p.x)(y − p.y) − (q.y − p.y)(x −
+/// p.x)` of edges (b, c), (c, a), (a, b) as the scan computes them, then the weights over the
+/// clipped vertices and over the original triangle, pixel beside pixel.
+#[inline(always)]
+fn run_weights(s: &Setup, x: usize, y: f64, bary: &mut [[f64; RUN]; 3], n: usize) {
+    let (p, q) = (EDGE_FROM.map(|k| s.pts[k]), EDGE_TO.map(|k| s.pts[k]));
+    let along = [0, 1, 2].map(|k| (q[k].x - p[k].x) * (y - p[k].y));
+    let dy = [0, 1, 2].map(|k| q[k].y - p[k].y);
+    let [w0, w1, w2] = s.weights;
+    let [bx, by, bz] = bary;
+    for j in 0..n.min(RUN) {
+        // The pixel centre: a whole number plus a half, exact.
+        let cx = (x + j) as f64 + 0.5;
+        let e = [0, 1, 2].map(|k| along[k] - dy[k] * (cx - p[k].x));
+        let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
+        let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
+        let sum = q[0] + q[1] + q[2];
+        bx[j] = (w0.x * q[0] + w1.x * q[1] + w2.x * q[2]) / sum;
+        by[j] = (w0.y * q[0] + w1.y * q[1] + w2.y * q[2]) / sum;
+        bz[j] = (w0.z * q[0] + w1.z * q[1] + w2.z * q[2]) / sum;
     }
 }
 
