@@ -12,6 +12,7 @@ pub use image::Image;
 #[doc(hidden)]
 pub use naive::render_naive;
 pub use raster::{Coverage, Fragment, rasterize, scene_frame};
+use raster::RUN;
 
 use glam::DVec3;
 use rayon::prelude::*;
@@ -298,6 +299,12 @@ impl<'a> FragmentShader<'a> {
         }
     }
 
+    /// Whether bands are shaded from the scan's runs ([`shade_rgb8_runs`]): per-pixel shading
+    /// with the interpolated normal.
+    fn runs(&self) -> bool {
+        matches!(self.prelit, Prelit::None) && self.analytic_shape.is_none()
+    }
+
     /// The vertex indices of a fragment's triangle.
     #[inline(always)]
     fn corners(&self, f: &Fragment) -> [usize; 3] {
@@ -318,6 +325,33 @@ impl<'a> FragmentShader<'a> {
             nn = exact;
         }
         (p, nn)
+    }
+
+    /// [`FragmentShader::surface`] at pixels of triangle `triangle` from their weights `bary`
+    /// (`bary[c][j]`, coordinate `c` of pixel `j`, as [`raster::BandHits::weights`] gives
+    /// them): `position[c][j]` and `normal[c][j]` for as many pixels as `position[0]` is long;
+    /// the same operations as `surface`, pixel beside pixel.
+    #[inline(always)]
+    fn surface_lanes(&self, triangle: u32, bary: [&[f64]; 3], position: [&mut [f64]; 3], normal: [&mut [f64]; 3]) {
+        let mesh = self.mesh;
+        let t = triangle as usize;
+        let tri = &mesh.indices[3 * t..3 * t + 3];
+        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+        let [bx, by, bz] = bary;
+        let [px, py, pz] = position;
+        let corners = |v: &[DVec3]| [v[i0], v[i1], v[i2]];
+        for (to, [v0, v1, v2]) in [
+            ([px, py, pz], corners(&mesh.positions)),
+            (normal, corners(&mesh.normals)),
+        ] {
+            for (c, to) in to.into_iter().enumerate() {
+                let (a, b, d) = (v0[c], v1[c], v2[c]);
+                for (j, to) in to.iter_mut().enumerate() {
+                    // `v0 * b.x + v1 * b.y + v2 * b.z`, one coordinate.
+                    *to = a * bx[j] + b * by[j] + d * bz[j];
+                }
+            }
+        }
     }
 
     /// Per-pixel shading of a band: the model's terms at each covered fragment of `fragments`,
@@ -395,9 +429,16 @@ pub fn render_rgb8(
     let mut out = vec![0u8; w * opts.height as usize * 3];
     let bg = crate::output::encode_rgb(background, encoding);
     let mut rows: Vec<&mut [u8]> = out.chunks_mut(w * raster::BAND_ROWS * 3).collect();
-    raster::for_each_band(scene, mesh, opts.width, opts.height, &mut rows, |_, fragments, rgb| {
-        shade_rgb8(&shader, encoding, bg, fragments, rgb)
-    });
+    let (width, height) = (opts.width, opts.height);
+    if shader.runs() {
+        raster::for_each_band_hits(scene, mesh, width, height, &mut rows, |_, hits, rgb| {
+            shade_rgb8(&shader, encoding, bg, Band::Hits(hits), rgb)
+        });
+    } else {
+        raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, rgb| {
+            shade_rgb8(&shader, encoding, bg, Band::Fragments(fragments), rgb)
+        });
+    }
     drop(rows);
     out
 }
@@ -418,18 +459,27 @@ pub fn render_rgb8_banded(
     let shader = FragmentShader::new(scene, mesh, opts.term, false);
     let bg = crate::output::encode_rgb(background, encoding);
     let mut bands = vec![(); (opts.height as usize).div_ceil(raster::BAND_ROWS)];
-    raster::for_each_band(
-        scene,
-        mesh,
-        opts.width,
-        opts.height,
-        &mut bands,
-        |band, fragments, _| {
-            let mut rgb = vec![0u8; fragments.len() * 3];
-            shade_rgb8(&shader, encoding, bg, fragments, &mut rgb);
+    let (width, height) = (opts.width, opts.height);
+    if shader.runs() {
+        raster::for_each_band_hits(scene, mesh, width, height, &mut bands, |band, hits, _| {
+            let mut rgb = vec![0u8; hits.len() * 3];
+            shade_rgb8(&shader, encoding, bg, Band::Hits(hits), &mut rgb);
             sink((band * raster::BAND_ROWS) as u32, rgb);
-        },
-    );
+        });
+    } else {
+        raster::for_each_band(scene, mesh, width, height, &mut bands, |band, fragments, _| {
+            let mut rgb = vec![0u8; fragments.len() * 3];
+            shade_rgb8(&shader, encoding, bg, Band::Fragments(fragments), &mut rgb);
+            sink((band * raster::BAND_ROWS) as u32, rgb);
+        });
+    }
+}
+
+/// A band of rows as a shading pass is handed it: fragments, or (per-pixel shading) the scan's
+/// hits, whose weights are worked out run by run.
+enum Band<'a> {
+    Fragments(&'a [Option<Fragment>]),
+    Hits(&'a raster::BandHits<'a>),
 }
 
 /// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`. With AVX2
@@ -438,15 +488,15 @@ fn shade_rgb8(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
     bg: [u8; 3],
-    fragments: &[Option<Fragment>],
+    band: Band,
     rgb: &mut [u8],
 ) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
-        return unsafe { shade_rgb8_avx2(shader, encoding, bg, fragments, rgb) };
+        return unsafe { shade_rgb8_avx2(shader, encoding, bg, band, rgb) };
     }
-    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+    shade_rgb8_lanes(shader, encoding, bg, band, rgb)
 }
 
 /// [`shade_rgb8_lanes`] compiled for AVX2.
@@ -456,10 +506,10 @@ fn shade_rgb8_avx2(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
     bg: [u8; 3],
-    fragments: &[Option<Fragment>],
+    band: Band,
     rgb: &mut [u8],
 ) {
-    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+    shade_rgb8_lanes(shader, encoding, bg, band, rgb)
 }
 
 /// What [`shade_rgb8`] does.
@@ -468,9 +518,13 @@ fn shade_rgb8_lanes(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
     bg: [u8; 3],
-    fragments: &[Option<Fragment>],
+    band: Band,
     rgb: &mut [u8],
 ) {
+    let fragments = match band {
+        Band::Fragments(fragments) => fragments,
+        Band::Hits(hits) => return shade_rgb8_runs(shader, encoding, bg, hits, rgb),
+    };
     if !matches!(shader.prelit, Prelit::None) {
         for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
             px.copy_from_slice(&match f {
@@ -512,6 +566,68 @@ fn shade_rgb8_lanes(
                 (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
             });
         put_rgb8(&planes, encoding, &at[..points.len()], rgb);
+    }
+}
+
+/// [`shade_rgb8_lanes`] from the scan's hits (per-pixel shading): each run's weights, then its
+/// positions and normals ([`FragmentShader::surface_lanes`]), pixel beside pixel, into batches of
+/// [`BATCH`] points; the same bits as from the band's fragments.
+#[inline(always)]
+fn shade_rgb8_runs(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    hits: &raster::BandHits,
+    rgb: &mut [u8],
+) {
+    for (i, px) in rgb.chunks_exact_mut(3).enumerate() {
+        if !hits.is_covered(i) {
+            px.copy_from_slice(&bg);
+        }
+    }
+    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[0.0; BATCH]; 3]);
+    let mut bary = [[0.0; RUN]; 3];
+    // A function, not a closure: a closure is not compiled for the caller's processor features.
+    #[inline(always)]
+    fn flush(
+        shader: &FragmentShader,
+        encoding: crate::output::Encoding,
+        points: &mut Points,
+        at: &[usize; BATCH],
+        planes: &mut [[f64; BATCH]; 3],
+        rgb: &mut [u8],
+    ) {
+        let (viewer, material, term) = (&shader.viewer.viewer, shader.material, shader.term);
+        shader
+            .lighting
+            .evaluate_batch(material, points, viewer, term, |k, _, v| {
+                let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
+                (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
+            });
+        put_rgb8(planes, encoding, &at[..points.len()], rgb);
+        points.clear();
+    }
+    for run in hits.runs() {
+        hits.weights(&run, &mut bary);
+        let mut done = 0;
+        while done < run.len {
+            let from = points.len();
+            let (position, normal) = points.push_lanes(run.len - done, run.facing);
+            let added = position[0].len();
+            let [bx, by, bz] = &bary;
+            let weights = [&bx[done..], &by[done..], &bz[done..]];
+            shader.surface_lanes(run.triangle, weights, position, normal);
+            for (j, at) in at[from..from + added].iter_mut().enumerate() {
+                *at = run.start + done + j;
+            }
+            done += added;
+            if points.is_full() {
+                flush(shader, encoding, &mut points, &at, &mut planes, rgb);
+            }
+        }
+    }
+    if !points.is_empty() {
+        flush(shader, encoding, &mut points, &at, &mut planes, rgb);
     }
 }
 

@@ -340,25 +340,32 @@ const NO_HIT: u32 = u32::MAX;
 /// same operations in the same order, so that the compiler can run the lanes side by side.
 const LANES: usize = 4;
 
-/// Scans band `band` (rows `band·BAND_ROWS ..`) into `fragments` (that band's rows, width `w`),
-/// with `hits` as scratch. The depth test keeps each pixel's nearest fragment's weights; the
-/// perspective-correct barycentrics are worked out once per pixel, for that fragment alone,
-/// from the same numbers (so the same bits as at the test). With AVX2 the lanes run four
-/// abreast in one register; the numbers are the same either way.
-fn scan_band(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
+/// Scans band `band` (rows `band·BAND_ROWS ..`, `rows` of them, width `w`) into `hits`, and,
+/// if asked, into `fragments` (that band's pixels). The depth test keeps each pixel's nearest
+/// depth and screen triangle; the perspective-correct barycentrics are worked out once per
+/// pixel, for that fragment alone, from the same numbers (so the same bits as at the test).
+/// With AVX2 the lanes run four abreast in one register; the numbers are the same either way.
+fn scan_band(binned: &Binned, band: usize, w: usize, rows: usize, hits: &mut Hits, fragments: Option<&mut [Option<Fragment>]>) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
-        return unsafe { scan_band_avx2(binned, band, w, fragments, hits) };
+        return unsafe { scan_band_avx2(binned, band, w, rows, hits, fragments) };
     }
-    scan_band_lanes(binned, band, w, fragments, hits)
+    scan_band_lanes(binned, band, w, rows, hits, fragments)
 }
 
 /// [`scan_band_lanes`] compiled for AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn scan_band_avx2(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
-    scan_band_lanes(binned, band, w, fragments, hits)
+fn scan_band_avx2(
+    binned: &Binned,
+    band: usize,
+    w: usize,
+    rows: usize,
+    hits: &mut Hits,
+    fragments: Option<&mut [Option<Fragment>]>,
+) {
+    scan_band_lanes(binned, band, w, rows, hits, fragments)
 }
 
 /// What [`scan_band`] does, [`LANES`] pixels of a row at a time. Per pixel and triangle, in
@@ -370,8 +377,14 @@ fn scan_band_avx2(binned: &Binned, band: usize, w: usize, fragments: &mut [Optio
 // and with its NaN behaviour (`!(z >= near)`, not `z < near`).
 #[allow(clippy::manual_range_contains, clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
-fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Option<Fragment>], hits: &mut Hits) {
-    let rows = fragments.len() / w;
+fn scan_band_lanes(
+    binned: &Binned,
+    band: usize,
+    w: usize,
+    rows: usize,
+    hits: &mut Hits,
+    fragments: Option<&mut [Option<Fragment>]>,
+) {
     let (ys, ye) = (band * BAND_ROWS, band * BAND_ROWS + rows - 1);
     hits.reset(rows * w);
     let Hits { z: hz, setup: hs } = hits;
@@ -407,36 +420,114 @@ fn scan_band_lanes(binned: &Binned, band: usize, w: usize, fragments: &mut [Opti
         }
     }
     // The winners' weights again, from the same numbers: the same bits as at the test.
-    let mut bary = [[0.0; RUN]; 3];
-    for (r, out) in fragments.chunks_mut(w).enumerate() {
-        let y = (ys + r) as f64 + 0.5;
-        let (zs, ss) = (&hz[r * w..(r + 1) * w], &hs[r * w..(r + 1) * w]);
-        let mut x = 0;
-        while x < w {
-            let hit = ss[x];
-            // The run of pixels from `x` on that the same screen triangle won (at most RUN).
-            let end = x + ss[x..w.min(x + RUN)].iter().take_while(|&&h| h == hit).count();
-            if hit == NO_HIT {
-                out[x..end].fill(None);
-            } else {
-                let s = &binned.setups[hit as usize];
-                run_weights(s, x, y, &mut bary, end - x);
-                for (j, (out, &z)) in out[x..end].iter_mut().zip(&zs[x..end]).enumerate() {
-                    *out = Some(Fragment {
+    if let Some(fragments) = fragments {
+        let band = BandHits {
+            setups: &binned.setups,
+            width: w,
+            first_row: ys,
+            z: &hz[..rows * w],
+            setup: &hs[..rows * w],
+        };
+        band.fragments_into(fragments);
+    }
+}
+
+/// One band of rows as the scan leaves it: at each pixel the nearest depth and the screen
+/// triangle that won it (row-major, the image's width).
+pub(crate) struct BandHits<'a> {
+    setups: &'a [Setup],
+    width: usize,
+    /// The image row of the band's first row.
+    first_row: usize,
+    z: &'a [f64],
+    setup: &'a [u32],
+}
+
+/// Pixels `start .. start + len` of a band (row-major; at most [`RUN`], within one row), all
+/// won by the same screen triangle.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Run {
+    /// The band's pixel index of the run's first pixel.
+    pub start: usize,
+    pub len: usize,
+    /// Index of the triangle in the mesh.
+    pub triangle: u32,
+    /// Which side of the triangle faces the camera.
+    pub facing: Facing,
+    setup: u32,
+}
+
+impl BandHits<'_> {
+    /// How many pixels the band has.
+    pub fn len(&self) -> usize {
+        self.setup.len()
+    }
+
+    /// Whether a fragment covers the band's pixel `i`.
+    #[inline(always)]
+    pub fn is_covered(&self, i: usize) -> bool {
+        self.setup[i] != NO_HIT
+    }
+
+    /// The covered pixels in runs, in order: a new run where the winning screen triangle
+    /// changes, at the end of a row, and after [`RUN`] pixels.
+    #[inline(always)]
+    pub fn runs(&self) -> impl Iterator<Item = Run> + '_ {
+        let mut i = 0;
+        std::iter::from_fn(move || {
+            while i < self.setup.len() {
+                let hit = self.setup[i];
+                let row_end = (i / self.width + 1) * self.width;
+                let limit = row_end.min(i + RUN);
+                let len = self.setup[i..limit].iter().take_while(|&&h| h == hit).count();
+                let start = i;
+                i += len;
+                if hit != NO_HIT {
+                    let s = &self.setups[hit as usize];
+                    return Some(Run {
+                        start,
+                        len,
                         triangle: s.triangle,
-                        bary: DVec3::new(bary[0][j], bary[1][j], bary[2][j]),
                         facing: s.facing,
-                        depth: z,
+                        setup: hit,
                     });
                 }
             }
-            x = end;
+            None
+        })
+    }
+
+    /// The perspective-correct weights of `run`'s triangle at each of its pixels,
+    /// `bary[coordinate][j]` for its pixel `j` ([`run_weights`]).
+    #[inline(always)]
+    pub fn weights(&self, run: &Run, bary: &mut [[f64; RUN]; 3]) {
+        let (row, x) = (run.start / self.width, run.start % self.width);
+        let y = (self.first_row + row) as f64 + 0.5;
+        run_weights(&self.setups[run.setup as usize], x, y, bary, run.len);
+    }
+
+    /// The band's fragments, each pixel's in `out` (as long as the band).
+    #[inline(always)]
+    fn fragments_into(&self, out: &mut [Option<Fragment>]) {
+        out.fill(None);
+        let mut bary = [[0.0; RUN]; 3];
+        for run in self.runs() {
+            self.weights(&run, &mut bary);
+            let span = run.start..run.start + run.len;
+            for (j, (out, &z)) in out[span.clone()].iter_mut().zip(&self.z[span]).enumerate() {
+                *out = Some(Fragment {
+                    triangle: run.triangle,
+                    bary: DVec3::new(bary[0][j], bary[1][j], bary[2][j]),
+                    facing: run.facing,
+                    depth: z,
+                });
+            }
         }
     }
 }
 
 /// The longest run of a row's pixels whose weights [`run_weights`] works out at once.
-const RUN: usize = 64;
+pub(crate) const RUN: usize = 64;
 
 /// The perspective-correct weights of `s`'s original triangle at the `n` pixels of row `y`
 /// (pixel-centre ordinate) from column `x` on, `bary[coordinate][j]` for pixel `x + j`: the
@@ -540,6 +631,38 @@ pub(crate) fn for_each_band<T: Send>(
     outputs: &mut [T],
     f: impl Fn(usize, &[Option<Fragment>], &mut T) + Sync,
 ) -> Frame {
+    each_band(scene, mesh, width, height, outputs, true, |band, _, fragments, out| {
+        f(band, fragments, out)
+    })
+}
+
+/// [`for_each_band`] handing `f` each band as the scan leaves it ([`BandHits`]: depths and
+/// winning triangles, the weights worked out run by run as the consumer asks), not as
+/// fragments.
+pub(crate) fn for_each_band_hits<T: Send>(
+    scene: &Scene,
+    mesh: &Mesh,
+    width: u32,
+    height: u32,
+    outputs: &mut [T],
+    f: impl Fn(usize, &BandHits, &mut T) + Sync,
+) -> Frame {
+    each_band(scene, mesh, width, height, outputs, false, |band, hits, _, out| {
+        f(band, hits, out)
+    })
+}
+
+/// What [`for_each_band`] and [`for_each_band_hits`] do; the fragments handed over are empty
+/// unless `fragments` is asked for.
+fn each_band<T: Send>(
+    scene: &Scene,
+    mesh: &Mesh,
+    width: u32,
+    height: u32,
+    outputs: &mut [T],
+    fragments: bool,
+    f: impl Fn(usize, &BandHits, &[Option<Fragment>], &mut T) + Sync,
+) -> Frame {
     let (w, h) = (width as usize, height as usize);
     let binned = bin(scene, mesh, width, height);
     // Bands are taken in order, one at a time, by whichever thread is free: they finish
@@ -552,9 +675,22 @@ pub(crate) fn for_each_band<T: Send>(
             let taken = next.lock().map(|mut it| it.next());
             let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
-            frags.resize(rows * w, None);
-            scan_band(&binned, band, w, &mut frags, &mut hits);
-            f(band, &frags, out);
+            let wanted = if fragments {
+                frags.resize(rows * w, None);
+                Some(&mut frags[..])
+            } else {
+                None
+            };
+            scan_band(&binned, band, w, rows, &mut hits, wanted);
+            let band_hits = BandHits {
+                setups: &binned.setups,
+                width: w,
+                first_row: band * BAND_ROWS,
+                z: &hits.z[..rows * w],
+                setup: &hits.setup[..rows * w],
+            };
+            let frags: &[Option<Fragment>] = if fragments { &frags } else { &[] };
+            f(band, &band_hits, frags, out);
         }
     });
     binned.frame

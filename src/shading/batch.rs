@@ -156,6 +156,23 @@ impl Points {
         self.len = 0;
     }
 
+    /// Room for up to `n` more points, all seen from side `facing`, as many as fit: their
+    /// positions' and normals' lanes, a slice per coordinate (each as long as the number of
+    /// points added), for the caller to fill. They are held from now on, point `j` as if
+    /// [`Points::push`]ed with `(position[..][j], normal[..][j])` once filled.
+    #[inline(always)]
+    pub fn push_lanes(&mut self, n: usize, facing: Facing) -> ([&mut [f64]; 3], [&mut [f64]; 3]) {
+        let at = self.len;
+        let n = n.min(BATCH - at);
+        self.back[at..at + n].fill(facing == Facing::Back);
+        self.len = at + n;
+        let (p, q) = (&mut self.position, &mut self.normal);
+        (
+            [&mut p.x[at..at + n], &mut p.y[at..at + n], &mut p.z[at..at + n]],
+            [&mut q.x[at..at + n], &mut q.y[at..at + n], &mut q.z[at..at + n]],
+        )
+    }
+
     /// Adds `point` (ignored once [`BATCH`] are held).
     #[inline(always)]
     pub fn push(&mut self, point: &SurfacePoint) {
