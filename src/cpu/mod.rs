@@ -11,8 +11,8 @@ pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
 #[doc(hidden)]
 pub use naive::render_naive;
-pub use raster::{Coverage, Fragment, rasterize, scene_frame};
 use raster::RUN;
+pub use raster::{Coverage, Fragment, rasterize, scene_frame};
 
 use glam::DVec3;
 use rayon::prelude::*;
@@ -346,9 +346,9 @@ impl<'a> FragmentShader<'a> {
         ] {
             for (c, to) in to.into_iter().enumerate() {
                 let (a, b, d) = (v0[c], v1[c], v2[c]);
-                for (j, to) in to.iter_mut().enumerate() {
+                for (to, ((&x, &y), &z)) in to.iter_mut().zip(bx.iter().zip(by).zip(bz)) {
                     // `v0 * b.x + v1 * b.y + v2 * b.z`, one coordinate.
-                    *to = a * bx[j] + b * by[j] + d * bz[j];
+                    *to = a * x + b * y + d * z;
                 }
             }
         }
@@ -484,13 +484,7 @@ enum Band<'a> {
 
 /// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`. With AVX2
 /// the model's lanes run four abreast ([`crate::shading::Points`]); the bytes are the same.
-fn shade_rgb8(
-    shader: &FragmentShader,
-    encoding: crate::output::Encoding,
-    bg: [u8; 3],
-    band: Band,
-    rgb: &mut [u8],
-) {
+fn shade_rgb8(shader: &FragmentShader, encoding: crate::output::Encoding, bg: [u8; 3], band: Band, rgb: &mut [u8]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
@@ -600,10 +594,14 @@ fn shade_rgb8_runs(
         let (viewer, material, term) = (&shader.viewer.viewer, shader.material, shader.term);
         shader
             .lighting
-            .evaluate_batch(material, points, viewer, term, |k, _, v| {
-                let cl = v.clamp(Rgb::ZERO, Rgb::ONE);
-                (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
-            });
+            .evaluate_batch_term(material, points, viewer, term, planes);
+        // `v.clamp(Rgb::ZERO, Rgb::ONE)`: glam's `max` then `min`, channel by channel.
+        for plane in planes.iter_mut() {
+            for v in plane.iter_mut() {
+                let low = if *v > 0.0 { *v } else { 0.0 };
+                *v = if low < 1.0 { low } else { 1.0 };
+            }
+        }
         put_rgb8(planes, encoding, &at[..points.len()], rgb);
         points.clear();
     }

@@ -345,7 +345,14 @@ const LANES: usize = 4;
 /// depth and screen triangle; the perspective-correct barycentrics are worked out once per
 /// pixel, for that fragment alone, from the same numbers (so the same bits as at the test).
 /// With AVX2 the lanes run four abreast in one register; the numbers are the same either way.
-fn scan_band(binned: &Binned, band: usize, w: usize, rows: usize, hits: &mut Hits, fragments: Option<&mut [Option<Fragment>]>) {
+fn scan_band(
+    binned: &Binned,
+    band: usize,
+    w: usize,
+    rows: usize,
+    hits: &mut Hits,
+    fragments: Option<&mut [Option<Fragment>]>,
+) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.

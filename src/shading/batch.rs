@@ -41,6 +41,7 @@ impl Planes {
     };
 
     /// Every lane `v`.
+    #[inline(always)]
     fn splat(v: DVec3) -> Planes {
         Planes {
             x: [v.x; BATCH],
@@ -49,10 +50,26 @@ impl Planes {
         }
     }
 
+    /// The planes of x, y and z.
+    #[inline(always)]
+    fn coordinates(&self) -> [&Plane; 3] {
+        [&self.x, &self.y, &self.z]
+    }
+
     #[inline(always)]
     fn get(&self, i: usize) -> DVec3 {
         DVec3::new(self.x[i], self.y[i], self.z[i])
     }
+}
+
+/// The unit normal, the view vector and the four sums at every lane of a batch.
+struct BatchSums<'a> {
+    normal: &'a Planes,
+    view: &'a Planes,
+    emission: &'a Planes,
+    ambient: &'a Planes,
+    diffuse: &'a Planes,
+    specular: &'a Planes,
 }
 
 /// glam's `max` of two numbers (`max_element`'s): `a` where `a > b`, else `b`.
@@ -164,7 +181,12 @@ impl Points {
     pub fn push_lanes(&mut self, n: usize, facing: Facing) -> ([&mut [f64]; 3], [&mut [f64]; 3]) {
         let at = self.len;
         let n = n.min(BATCH - at);
-        self.back[at..at + n].fill(facing == Facing::Back);
+        // Every lane from `at` on (those past the new points are written again by the next
+        // ones, or never read): a fixed-length select, not a call to fill a slice.
+        let back = facing == Facing::Back;
+        for (i, b) in self.back.iter_mut().enumerate() {
+            *b = if i >= at { back } else { *b };
+        }
         self.len = at + n;
         let (p, q) = (&mut self.position, &mut self.normal);
         (
@@ -204,19 +226,105 @@ impl PreparedLighting<'_> {
         term: Term,
         mut put: impl FnMut(usize, &PointTerms, Rgb),
     ) {
-        let n = points.len;
+        self.with_batch_sums(material, points, viewer, |sums| {
+            let BatchSums {
+                normal,
+                view,
+                emission,
+                ambient,
+                diffuse,
+                specular,
+            } = sums;
+            // The totals (Sums::totals).
+            for i in 0..points.len {
+                let (e, a, d, s) = (emission.get(i), ambient.get(i), diffuse.get(i), specular.get(i));
+                let unclamped = e + a + d + s;
+                let value = match term {
+                    Term::Full => unclamped,
+                    Term::Emission => e,
+                    Term::Ambient => a,
+                    Term::Diffuse => d,
+                    Term::Specular => s,
+                };
+                put(
+                    i,
+                    &PointTerms {
+                        normal: normal.get(i),
+                        view: view.get(i),
+                        emission: e,
+                        ambient: a,
+                        diffuse: d,
+                        specular: s,
+                        unclamped,
+                        color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
+                    },
+                    value,
+                );
+            }
+        })
+    }
+
+    /// [`PreparedLighting::evaluate_batch`]'s `value` at each of `points`, a plane per channel:
+    /// lane `i` of `out` for point `i` (the lanes past [`Points::len`] hold numbers of no
+    /// meaning), worked out lane beside lane. Inlined, as `evaluate_batch` is.
+    #[inline(always)]
+    pub fn evaluate_batch_term(
+        &self,
+        material: &Material,
+        points: &Points,
+        viewer: &Viewer,
+        term: Term,
+        out: &mut [[f64; BATCH]; 3],
+    ) {
+        self.with_batch_sums(material, points, viewer, |sums| {
+            let (e, a, d, s) = (sums.emission, sums.ambient, sums.diffuse, sums.specular);
+            let [ox, oy, oz] = out;
+            match term {
+                Term::Full => {
+                    // `e + a + d + s` (Sums::totals), coordinate by coordinate.
+                    let (e, a, d, s) = (e.coordinates(), a.coordinates(), d.coordinates(), s.coordinates());
+                    for (c, to) in [ox, oy, oz].into_iter().enumerate() {
+                        let (e, a, d, s) = (&e[c], &a[c], &d[c], &s[c]);
+                        for i in 0..BATCH {
+                            to[i] = e[i] + a[i] + d[i] + s[i];
+                        }
+                    }
+                }
+                Term::Emission | Term::Ambient | Term::Diffuse | Term::Specular => {
+                    let from = match term {
+                        Term::Emission => e,
+                        Term::Ambient => a,
+                        Term::Diffuse => d,
+                        _ => s,
+                    };
+                    (*ox, *oy, *oz) = (from.x, from.y, from.z);
+                }
+            }
+        })
+    }
+
+    /// The stages of [`PreparedLighting::evaluate_batch`] up to the sums: the unit normal and
+    /// view vector and the emission, ambient, diffuse and specular sums at every lane, handed
+    /// to `finish` (where they lie, not copied out).
+    #[inline(always)]
+    fn with_batch_sums<R>(
+        &self,
+        material: &Material,
+        points: &Points,
+        viewer: &Viewer,
+        finish: impl FnOnce(&BatchSums<'_>) -> R,
+    ) -> R {
         let scaled = normalised(self.model, self.specular_normalisation, material);
         let material = scaled.as_ref().unwrap_or(material);
         let (pos, nrm) = (&points.position, &points.normal);
+        let (mut normal, mut view) = (Planes::ZERO, Planes::ZERO);
         // The unit normal, flipped for a two-sided back face (surface_normal).
-        let mut normal = Planes::ZERO;
         for i in 0..BATCH {
             let (_, x, y, z) = length_and_unit(nrm.x[i], nrm.y[i], nrm.z[i]);
             let flip = self.two_sided & points.back[i];
             (normal.x[i], normal.y[i], normal.z[i]) = if flip { (-x, -y, -z) } else { (x, y, z) };
         }
         // The view vector (view_vector).
-        let mut view = Planes::ZERO;
         if viewer.local {
             for i in 0..BATCH {
                 let (ex, ey, ez) = (
@@ -235,41 +343,18 @@ impl PreparedLighting<'_> {
         let mut ambient = Planes::splat(material.ambient * self.ambient);
         let (mut diffuse, mut specular) = (Planes::ZERO, Planes::ZERO);
         for pl in &self.lights {
-            self.light_batch(
-                pl,
-                material,
-                points,
-                &normal,
-                &view,
-                [&mut ambient, &mut diffuse, &mut specular],
-            );
+            let sums = [&mut ambient, &mut diffuse, &mut specular];
+            self.light_batch(pl, material, points, &normal, &view, sums);
         }
-        // The totals (Sums::totals).
-        for i in 0..n {
-            let (e, a, d, s) = (emission.get(i), ambient.get(i), diffuse.get(i), specular.get(i));
-            let unclamped = e + a + d + s;
-            let value = match term {
-                Term::Full => unclamped,
-                Term::Emission => e,
-                Term::Ambient => a,
-                Term::Diffuse => d,
-                Term::Specular => s,
-            };
-            put(
-                i,
-                &PointTerms {
-                    normal: normal.get(i),
-                    view: view.get(i),
-                    emission: e,
-                    ambient: a,
-                    diffuse: d,
-                    specular: s,
-                    unclamped,
-                    color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
-                },
-                value,
-            );
-        }
+        // Handed over where they lie: a struct of the planes themselves would copy them.
+        finish(&BatchSums {
+            normal: &normal,
+            view: &view,
+            emission: &emission,
+            ambient: &ambient,
+            diffuse: &diffuse,
+            specular: &specular,
+        })
     }
 
     /// One light's ambient, diffuse and specular terms at every lane (`light_terms`), added to
