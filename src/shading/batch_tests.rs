@@ -126,7 +126,7 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
                     local,
                 };
                 for len in 0..=BATCH {
-                    let mut points = Points::default();
+                    let (mut points, mut lanes) = (Points::default(), Points::default());
                     let mut scalar = Vec::new();
                     for k in 0..len {
                         let point = SurfacePoint {
@@ -144,6 +144,13 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
                             },
                         };
                         points.push(&point);
+                        // The same points a lane at a time through push_lanes (runs of one side
+                        // are tried below).
+                        let (position, normal) = lanes.push_lanes(1, point.facing);
+                        for (c, (p, n)) in position.into_iter().zip(normal).enumerate() {
+                            p[0] = point.position[c];
+                            n[0] = point.normal[c];
+                        }
                         scalar.push(prepared.evaluate(&material, &point, view_vector(&viewer, point.position)));
                     }
                     for term in Term::ALL {
@@ -161,6 +168,16 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
                             seen += 1;
                         });
                         assert_eq!(seen, len);
+                        // The chosen term as planes, from either batch.
+                        for batch in [&points, &lanes] {
+                            let mut planes = [[f64::NAN; BATCH]; 3];
+                            prepared.evaluate_batch_term(&material, batch, &viewer, term, &mut planes);
+                            for (i, want) in scalar.iter().enumerate() {
+                                let want = want.term(term).to_array().map(f64::to_bits);
+                                let got = [planes[0][i], planes[1][i], planes[2][i]].map(f64::to_bits);
+                                assert_eq!(got, want, "{model:?} {normalisation:?} {term:?} lane {i}");
+                            }
+                        }
                     }
                     checked += len;
                 }
@@ -168,4 +185,71 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
         }
     }
     assert_eq!(checked, 12 * BATCH * (BATCH + 1) / 2);
+}
+
+/// `push_lanes` holds what `push` holds: runs of points seen from one side, pushed as planes,
+/// give the batch of the same points pushed one at a time, and a run longer than the room left
+/// is cut at [`BATCH`].
+#[test]
+fn pushing_lanes_holds_the_points_push_holds() {
+    let mut numbers = Numbers(0x2545_f491_4f6c_dd1d);
+    let (mut one, mut runs) = (Points::default(), Points::default());
+    while !runs.is_full() {
+        let facing = if numbers.next().is_multiple_of(2) {
+            Facing::Front
+        } else {
+            Facing::Back
+        };
+        let want = 1 + (numbers.next() % 9) as usize;
+        let points: Vec<SurfacePoint> = (0..want)
+            .map(|_| SurfacePoint {
+                position: numbers.vector(),
+                normal: numbers.vector(),
+                facing,
+            })
+            .collect();
+        let from = runs.len();
+        let (position, normal) = runs.push_lanes(want, facing);
+        let added = position[0].len();
+        assert_eq!(added, want.min(BATCH - from));
+        for (j, p) in points.iter().take(added).enumerate() {
+            for c in 0..3 {
+                (position[c][j], normal[c][j]) = (p.position[c], p.normal[c]);
+            }
+            one.push(p);
+        }
+        assert_eq!(runs.len(), one.len());
+    }
+    // The same numbers out of both, in every lane, for every term and both kinds of lighting.
+    let lights = lights();
+    for two_sided in [false, true] {
+        let lighting = Lighting {
+            model: Model::OpenGl,
+            specular_normalisation: SpecularNormalisation::None,
+            ambient: Rgb::new(0.2, 0.1, 0.3),
+            two_sided,
+            lights: &lights,
+        };
+        let prepared = PreparedLighting::new(&lighting);
+        let material = Material {
+            ambient: Rgb::new(0.3, 0.2, 0.1),
+            diffuse: Rgb::new(0.6, 0.5, 0.4),
+            specular: Rgb::new(0.5, 0.6, 0.7),
+            emission: Rgb::new(0.01, 0.0, 0.02),
+            shininess: 12.0,
+        };
+        let viewer = Viewer {
+            eye: DVec3::new(0.0, 0.0, 3.5),
+            direction: DVec3::new(0.1, 0.0, 1.0),
+            local: true,
+        };
+        for term in Term::ALL {
+            let planes = |p: &Points| {
+                let mut out = [[0.0; BATCH]; 3];
+                prepared.evaluate_batch_term(&material, p, &viewer, term, &mut out);
+                out.map(|q| q.map(f64::to_bits))
+            };
+            assert_eq!(planes(&runs), planes(&one), "two-sided {two_sided} {term:?}");
+        }
+    }
 }
