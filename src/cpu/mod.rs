@@ -337,20 +337,30 @@ impl<'a> FragmentShader<'a> {
         let t = triangle as usize;
         let tri = &mesh.indices[3 * t..3 * t + 3];
         let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
-        let [bx, by, bz] = bary;
         let [px, py, pz] = position;
-        let corners = |v: &[DVec3]| [v[i0], v[i1], v[i2]];
-        for (to, [v0, v1, v2]) in [
-            ([px, py, pz], corners(&mesh.positions)),
-            (normal, corners(&mesh.normals)),
-        ] {
-            for (c, to) in to.into_iter().enumerate() {
-                let (a, b, d) = (v0[c], v1[c], v2[c]);
-                for (to, ((&x, &y), &z)) in to.iter_mut().zip(bx.iter().zip(by).zip(bz)) {
-                    // `v0 * b.x + v1 * b.y + v2 * b.z`, one coordinate.
-                    *to = a * x + b * y + d * z;
-                }
-            }
+        let [nx, ny, nz] = normal;
+        let (p, n) = (&mesh.positions, &mesh.normals);
+        let (p0, p1, p2, n0, n1, n2) = (p[i0], p[i1], p[i2], n[i0], n[i1], n[i2]);
+        // Every plane cut to the same length, so that one loop runs without bounds checks.
+        let len = px.len();
+        let (px, py, pz, nx, ny, nz) = (
+            &mut px[..len],
+            &mut py[..len],
+            &mut pz[..len],
+            &mut nx[..len],
+            &mut ny[..len],
+            &mut nz[..len],
+        );
+        let (bx, by, bz) = (&bary[0][..len], &bary[1][..len], &bary[2][..len]);
+        for j in 0..len {
+            // `v0 * b.x + v1 * b.y + v2 * b.z`, coordinate by coordinate.
+            let (x, y, z) = (bx[j], by[j], bz[j]);
+            px[j] = p0.x * x + p1.x * y + p2.x * z;
+            py[j] = p0.y * x + p1.y * y + p2.y * z;
+            pz[j] = p0.z * x + p1.z * y + p2.z * z;
+            nx[j] = n0.x * x + n1.x * y + n2.x * z;
+            ny[j] = n0.y * x + n1.y * y + n2.y * z;
+            nz[j] = n0.z * x + n1.z * y + n2.z * z;
         }
     }
 

@@ -22,6 +22,9 @@ use super::{Facing, Material, Model, PointTerms, PreparedLighting, Rgb, SurfaceP
 /// The most points one [`PreparedLighting::evaluate_batch`] takes.
 pub const BATCH: usize = 64;
 
+// A batch's sides are the bits of a `u64`.
+const _: () = assert!(BATCH == 64);
+
 /// One number per lane.
 type Plane = [f64; BATCH];
 
@@ -138,7 +141,8 @@ pub struct Points {
     len: usize,
     position: Planes,
     normal: Planes,
-    back: [bool; BATCH],
+    /// Bit `i` set where point `i` is seen from the back ([`BATCH`] is 64).
+    back: u64,
 }
 
 impl Default for Points {
@@ -147,7 +151,7 @@ impl Default for Points {
             len: 0,
             position: Planes::ZERO,
             normal: Planes::ZERO,
-            back: [false; BATCH],
+            back: 0,
         }
     }
 }
@@ -182,11 +186,13 @@ impl Points {
         let at = self.len;
         let n = n.min(BATCH - at);
         // Every lane from `at` on (those past the new points are written again by the next
-        // ones, or never read): a fixed-length select, not a call to fill a slice.
-        let back = facing == Facing::Back;
-        for (i, b) in self.back.iter_mut().enumerate() {
-            *b = if i >= at { back } else { *b };
-        }
+        // ones, or never read).
+        let from_at = u64::MAX.checked_shl(at as u32).unwrap_or(0);
+        self.back = if facing == Facing::Back {
+            self.back | from_at
+        } else {
+            self.back & !from_at
+        };
         self.len = at + n;
         let (p, q) = (&mut self.position, &mut self.normal);
         (
@@ -205,7 +211,12 @@ impl Points {
         let (p, n) = (point.position, point.normal);
         (self.position.x[i], self.position.y[i], self.position.z[i]) = (p.x, p.y, p.z);
         (self.normal.x[i], self.normal.y[i], self.normal.z[i]) = (n.x, n.y, n.z);
-        self.back[i] = point.facing == Facing::Back;
+        let bit = 1u64 << i;
+        self.back = if point.facing == Facing::Back {
+            self.back | bit
+        } else {
+            self.back & !bit
+        };
         self.len = i + 1;
     }
 }
@@ -321,7 +332,7 @@ impl PreparedLighting<'_> {
         // The unit normal, flipped for a two-sided back face (surface_normal).
         for i in 0..BATCH {
             let (_, x, y, z) = length_and_unit(nrm.x[i], nrm.y[i], nrm.z[i]);
-            let flip = self.two_sided & points.back[i];
+            let flip = self.two_sided & ((points.back >> i) & 1 == 1);
             (normal.x[i], normal.y[i], normal.z[i]) = if flip { (-x, -y, -z) } else { (x, y, z) };
         }
         // The view vector (view_vector).
