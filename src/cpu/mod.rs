@@ -719,9 +719,9 @@ mod run_tests {
     /// last band is partial; and the runs cover exactly the covered pixels.
     #[test]
     fn runs_give_the_straightforward_fragments_weights_and_surface_points_bit_for_bit() {
-        let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         for file in ["lecture-point-light", "knot-model", "nate-lightmaterial"] {
-            let scene = crate::scene::load(&root.join(format!("assets/scenes/{file}.toml"))).expect("shipped scene");
+            let path = crate::files::shipped::path(&format!("scenes/{file}.toml"));
+            let scene = crate::scene::load(&path).expect("shipped scene");
             let mesh = crate::mesh::build(&scene.object).expect("shipped mesh");
             let scene = &*scene.in_world();
             let (w, h) = (203u32, 157u32);
