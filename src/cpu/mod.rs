@@ -11,6 +11,7 @@ pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
 #[doc(hidden)]
 pub use naive::render_naive;
+use raster::RUN;
 pub use raster::{Coverage, Fragment, rasterize, scene_frame};
 
 use glam::DVec3;
@@ -298,6 +299,12 @@ impl<'a> FragmentShader<'a> {
         }
     }
 
+    /// Whether bands are shaded from the scan's runs ([`shade_rgb8_runs`]): per-pixel shading
+    /// with the interpolated normal.
+    fn runs(&self) -> bool {
+        matches!(self.prelit, Prelit::None) && self.analytic_shape.is_none()
+    }
+
     /// The vertex indices of a fragment's triangle.
     #[inline(always)]
     fn corners(&self, f: &Fragment) -> [usize; 3] {
@@ -318,6 +325,43 @@ impl<'a> FragmentShader<'a> {
             nn = exact;
         }
         (p, nn)
+    }
+
+    /// [`FragmentShader::surface`] at pixels of triangle `triangle` from their weights `bary`
+    /// (`bary[c][j]`, coordinate `c` of pixel `j`, as [`raster::BandHits::weights`] gives
+    /// them): `position[c][j]` and `normal[c][j]` for as many pixels as `position[0]` is long;
+    /// the same operations as `surface`, pixel beside pixel.
+    #[inline(always)]
+    fn surface_lanes(&self, triangle: u32, bary: [&[f64]; 3], position: [&mut [f64]; 3], normal: [&mut [f64]; 3]) {
+        let mesh = self.mesh;
+        let t = triangle as usize;
+        let tri = &mesh.indices[3 * t..3 * t + 3];
+        let [i0, i1, i2] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+        let [px, py, pz] = position;
+        let [nx, ny, nz] = normal;
+        let (p, n) = (&mesh.positions, &mesh.normals);
+        let (p0, p1, p2, n0, n1, n2) = (p[i0], p[i1], p[i2], n[i0], n[i1], n[i2]);
+        // Every plane cut to the same length, so that one loop runs without bounds checks.
+        let len = px.len();
+        let (px, py, pz, nx, ny, nz) = (
+            &mut px[..len],
+            &mut py[..len],
+            &mut pz[..len],
+            &mut nx[..len],
+            &mut ny[..len],
+            &mut nz[..len],
+        );
+        let (bx, by, bz) = (&bary[0][..len], &bary[1][..len], &bary[2][..len]);
+        for j in 0..len {
+            // `v0 * b.x + v1 * b.y + v2 * b.z`, coordinate by coordinate.
+            let (x, y, z) = (bx[j], by[j], bz[j]);
+            px[j] = p0.x * x + p1.x * y + p2.x * z;
+            py[j] = p0.y * x + p1.y * y + p2.y * z;
+            pz[j] = p0.z * x + p1.z * y + p2.z * z;
+            nx[j] = n0.x * x + n1.x * y + n2.x * z;
+            ny[j] = n0.y * x + n1.y * y + n2.y * z;
+            nz[j] = n0.z * x + n1.z * y + n2.z * z;
+        }
     }
 
     /// Per-pixel shading of a band: the model's terms at each covered fragment of `fragments`,
@@ -395,9 +439,16 @@ pub fn render_rgb8(
     let mut out = vec![0u8; w * opts.height as usize * 3];
     let bg = crate::output::encode_rgb(background, encoding);
     let mut rows: Vec<&mut [u8]> = out.chunks_mut(w * raster::BAND_ROWS * 3).collect();
-    raster::for_each_band(scene, mesh, opts.width, opts.height, &mut rows, |_, fragments, rgb| {
-        shade_rgb8(&shader, encoding, bg, fragments, rgb)
-    });
+    let (width, height) = (opts.width, opts.height);
+    if shader.runs() {
+        raster::for_each_band_hits(scene, mesh, width, height, &mut rows, |_, hits, rgb| {
+            shade_rgb8(&shader, encoding, bg, Band::Hits(hits), rgb)
+        });
+    } else {
+        raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, rgb| {
+            shade_rgb8(&shader, encoding, bg, Band::Fragments(fragments), rgb)
+        });
+    }
     drop(rows);
     out
 }
@@ -418,35 +469,38 @@ pub fn render_rgb8_banded(
     let shader = FragmentShader::new(scene, mesh, opts.term, false);
     let bg = crate::output::encode_rgb(background, encoding);
     let mut bands = vec![(); (opts.height as usize).div_ceil(raster::BAND_ROWS)];
-    raster::for_each_band(
-        scene,
-        mesh,
-        opts.width,
-        opts.height,
-        &mut bands,
-        |band, fragments, _| {
-            let mut rgb = vec![0u8; fragments.len() * 3];
-            shade_rgb8(&shader, encoding, bg, fragments, &mut rgb);
+    let (width, height) = (opts.width, opts.height);
+    if shader.runs() {
+        raster::for_each_band_hits(scene, mesh, width, height, &mut bands, |band, hits, _| {
+            let mut rgb = vec![0u8; hits.len() * 3];
+            shade_rgb8(&shader, encoding, bg, Band::Hits(hits), &mut rgb);
             sink((band * raster::BAND_ROWS) as u32, rgb);
-        },
-    );
+        });
+    } else {
+        raster::for_each_band(scene, mesh, width, height, &mut bands, |band, fragments, _| {
+            let mut rgb = vec![0u8; fragments.len() * 3];
+            shade_rgb8(&shader, encoding, bg, Band::Fragments(fragments), &mut rgb);
+            sink((band * raster::BAND_ROWS) as u32, rgb);
+        });
+    }
+}
+
+/// A band of rows as a shading pass is handed it: fragments, or (per-pixel shading) the scan's
+/// hits, whose weights are worked out run by run.
+enum Band<'a> {
+    Fragments(&'a [Option<Fragment>]),
+    Hits(&'a raster::BandHits<'a>),
 }
 
 /// One band's pixels to RGB8: the shaded colour where a fragment covers, else `bg`. With AVX2
 /// the model's lanes run four abreast ([`crate::shading::Points`]); the bytes are the same.
-fn shade_rgb8(
-    shader: &FragmentShader,
-    encoding: crate::output::Encoding,
-    bg: [u8; 3],
-    fragments: &[Option<Fragment>],
-    rgb: &mut [u8],
-) {
+fn shade_rgb8(shader: &FragmentShader, encoding: crate::output::Encoding, bg: [u8; 3], band: Band, rgb: &mut [u8]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
-        return unsafe { shade_rgb8_avx2(shader, encoding, bg, fragments, rgb) };
+        return unsafe { shade_rgb8_avx2(shader, encoding, bg, band, rgb) };
     }
-    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+    shade_rgb8_lanes(shader, encoding, bg, band, rgb)
 }
 
 /// [`shade_rgb8_lanes`] compiled for AVX2.
@@ -456,10 +510,10 @@ fn shade_rgb8_avx2(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
     bg: [u8; 3],
-    fragments: &[Option<Fragment>],
+    band: Band,
     rgb: &mut [u8],
 ) {
-    shade_rgb8_lanes(shader, encoding, bg, fragments, rgb)
+    shade_rgb8_lanes(shader, encoding, bg, band, rgb)
 }
 
 /// What [`shade_rgb8`] does.
@@ -468,9 +522,13 @@ fn shade_rgb8_lanes(
     shader: &FragmentShader,
     encoding: crate::output::Encoding,
     bg: [u8; 3],
-    fragments: &[Option<Fragment>],
+    band: Band,
     rgb: &mut [u8],
 ) {
+    let fragments = match band {
+        Band::Fragments(fragments) => fragments,
+        Band::Hits(hits) => return shade_rgb8_runs(shader, encoding, bg, hits, rgb),
+    };
     if !matches!(shader.prelit, Prelit::None) {
         for (px, f) in rgb.chunks_exact_mut(3).zip(fragments) {
             px.copy_from_slice(&match f {
@@ -512,6 +570,72 @@ fn shade_rgb8_lanes(
                 (planes[0][k], planes[1][k], planes[2][k]) = (cl.x, cl.y, cl.z);
             });
         put_rgb8(&planes, encoding, &at[..points.len()], rgb);
+    }
+}
+
+/// [`shade_rgb8_lanes`] from the scan's hits (per-pixel shading): each run's weights, then its
+/// positions and normals ([`FragmentShader::surface_lanes`]), pixel beside pixel, into batches of
+/// [`BATCH`] points; the same bits as from the band's fragments.
+#[inline(always)]
+fn shade_rgb8_runs(
+    shader: &FragmentShader,
+    encoding: crate::output::Encoding,
+    bg: [u8; 3],
+    hits: &raster::BandHits,
+    rgb: &mut [u8],
+) {
+    for (i, px) in rgb.chunks_exact_mut(3).enumerate() {
+        if !hits.is_covered(i) {
+            px.copy_from_slice(&bg);
+        }
+    }
+    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[0.0; BATCH]; 3]);
+    let mut bary = [[0.0; RUN]; 3];
+    // A function, not a closure: a closure is not compiled for the caller's processor features.
+    #[inline(always)]
+    fn flush(
+        shader: &FragmentShader,
+        encoding: crate::output::Encoding,
+        points: &mut Points,
+        at: &[usize; BATCH],
+        planes: &mut [[f64; BATCH]; 3],
+        rgb: &mut [u8],
+    ) {
+        let (viewer, material, term) = (&shader.viewer.viewer, shader.material, shader.term);
+        shader
+            .lighting
+            .evaluate_batch_term(material, points, viewer, term, planes);
+        // `v.clamp(Rgb::ZERO, Rgb::ONE)`: glam's `max` then `min`, channel by channel.
+        for plane in planes.iter_mut() {
+            for v in plane.iter_mut() {
+                let low = if *v > 0.0 { *v } else { 0.0 };
+                *v = if low < 1.0 { low } else { 1.0 };
+            }
+        }
+        put_rgb8(planes, encoding, &at[..points.len()], rgb);
+        points.clear();
+    }
+    for run in hits.runs() {
+        hits.weights(&run, &mut bary);
+        let mut done = 0;
+        while done < run.len {
+            let from = points.len();
+            let (position, normal) = points.push_lanes(run.len - done, run.facing);
+            let added = position[0].len();
+            let [bx, by, bz] = &bary;
+            let weights = [&bx[done..], &by[done..], &bz[done..]];
+            shader.surface_lanes(run.triangle, weights, position, normal);
+            for (j, at) in at[from..from + added].iter_mut().enumerate() {
+                *at = run.start + done + j;
+            }
+            done += added;
+            if points.is_full() {
+                flush(shader, encoding, &mut points, &at, &mut planes, rgb);
+            }
+        }
+    }
+    if !points.is_empty() {
+        flush(shader, encoding, &mut points, &at, &mut planes, rgb);
     }
 }
 
@@ -580,4 +704,67 @@ fn render_with_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: 
         },
     );
     drop(rows);
+}
+
+#[cfg(test)]
+mod run_tests {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    use super::*;
+
+    /// Each run's weights ([`raster::BandHits::weights`]) and surface points
+    /// ([`FragmentShader::surface_lanes`]) are, bit for bit, the straightforward scan's
+    /// fragments' barycentrics and [`FragmentShader::surface`] at those fragments, at every
+    /// covered pixel of three shipped scenes (a sphere, a torus knot, a cube) at a size whose
+    /// last band is partial; and the runs cover exactly the covered pixels.
+    #[test]
+    fn runs_give_the_straightforward_fragments_weights_and_surface_points_bit_for_bit() {
+        for file in ["lecture-point-light", "knot-model", "nate-lightmaterial"] {
+            let path = crate::files::shipped::path(&format!("scenes/{file}.toml"));
+            let scene = crate::scene::load(&path).expect("shipped scene");
+            let mesh = crate::mesh::build(&scene.object).expect("shipped mesh");
+            let scene = &*scene.in_world();
+            let (w, h) = (203u32, 157u32);
+            let want = raster::fragments_straightforward(scene, &mesh, w, h);
+            let shader = FragmentShader::new(scene, &mesh, Term::Full, false);
+            let mut bands = vec![(); (h as usize).div_ceil(raster::BAND_ROWS)];
+            let seen = AtomicUsize::new(0);
+            raster::for_each_band_hits(scene, &mesh, w, h, &mut bands, |band, hits, _| {
+                let first = band * raster::BAND_ROWS * w as usize;
+                let (mut bary, mut position, mut normal) = ([[0.0; RUN]; 3], [[0.0; RUN]; 3], [[0.0; RUN]; 3]);
+                for run in hits.runs() {
+                    hits.weights(&run, &mut bary);
+                    let n = run.len;
+                    let [bx, by, bz] = &bary;
+                    let [px, py, pz] = &mut position;
+                    let [nx, ny, nz] = &mut normal;
+                    shader.surface_lanes(
+                        run.triangle,
+                        [&bx[..n], &by[..n], &bz[..n]],
+                        [&mut px[..n], &mut py[..n], &mut pz[..n]],
+                        [&mut nx[..n], &mut ny[..n], &mut nz[..n]],
+                    );
+                    for j in 0..n {
+                        let at = first + run.start + j;
+                        let f = want[at].unwrap_or_else(|| panic!("{file}: pixel {at} is in a run, not covered"));
+                        assert_eq!((f.triangle, f.facing), (run.triangle, run.facing), "{file} {at}");
+                        let got = [bary[0][j], bary[1][j], bary[2][j]].map(f64::to_bits);
+                        assert_eq!(got, f.bary.to_array().map(f64::to_bits), "{file} {at}: weights");
+                        let (p, nn) = shader.surface(&f);
+                        let lanes = |q: &[[f64; RUN]; 3]| [q[0][j], q[1][j], q[2][j]].map(f64::to_bits);
+                        assert_eq!(
+                            lanes(&position),
+                            p.to_array().map(f64::to_bits),
+                            "{file} {at}: position"
+                        );
+                        assert_eq!(lanes(&normal), nn.to_array().map(f64::to_bits), "{file} {at}: normal");
+                    }
+                    seen.fetch_add(n, Ordering::Relaxed);
+                }
+            });
+            let covered = want.iter().filter(|f| f.is_some()).count();
+            assert!(covered > 1000, "{file}: {covered} covered");
+            assert_eq!(seen.into_inner(), covered, "{file}");
+        }
+    }
 }

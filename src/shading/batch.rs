@@ -22,6 +22,9 @@ use super::{Facing, Material, Model, PointTerms, PreparedLighting, Rgb, SurfaceP
 /// The most points one [`PreparedLighting::evaluate_batch`] takes.
 pub const BATCH: usize = 64;
 
+// A batch's sides are the bits of a `u64`.
+const _: () = assert!(BATCH == 64);
+
 /// One number per lane.
 type Plane = [f64; BATCH];
 
@@ -41,6 +44,7 @@ impl Planes {
     };
 
     /// Every lane `v`.
+    #[inline(always)]
     fn splat(v: DVec3) -> Planes {
         Planes {
             x: [v.x; BATCH],
@@ -49,10 +53,26 @@ impl Planes {
         }
     }
 
+    /// The planes of x, y and z.
+    #[inline(always)]
+    fn coordinates(&self) -> [&Plane; 3] {
+        [&self.x, &self.y, &self.z]
+    }
+
     #[inline(always)]
     fn get(&self, i: usize) -> DVec3 {
         DVec3::new(self.x[i], self.y[i], self.z[i])
     }
+}
+
+/// The unit normal, the view vector and the four sums at every lane of a batch.
+struct BatchSums<'a> {
+    normal: &'a Planes,
+    view: &'a Planes,
+    emission: &'a Planes,
+    ambient: &'a Planes,
+    diffuse: &'a Planes,
+    specular: &'a Planes,
 }
 
 /// glam's `max` of two numbers (`max_element`'s): `a` where `a > b`, else `b`.
@@ -121,7 +141,8 @@ pub struct Points {
     len: usize,
     position: Planes,
     normal: Planes,
-    back: [bool; BATCH],
+    /// Bit `i` set where point `i` is seen from the back ([`BATCH`] is 64).
+    back: u64,
 }
 
 impl Default for Points {
@@ -130,7 +151,7 @@ impl Default for Points {
             len: 0,
             position: Planes::ZERO,
             normal: Planes::ZERO,
-            back: [false; BATCH],
+            back: 0,
         }
     }
 }
@@ -156,6 +177,30 @@ impl Points {
         self.len = 0;
     }
 
+    /// Room for up to `n` more points, all seen from side `facing`, as many as fit: their
+    /// positions' and normals' lanes, a slice per coordinate (each as long as the number of
+    /// points added), for the caller to fill. They are held from now on, point `j` as if
+    /// [`Points::push`]ed with `(position[..][j], normal[..][j])` once filled.
+    #[inline(always)]
+    pub fn push_lanes(&mut self, n: usize, facing: Facing) -> ([&mut [f64]; 3], [&mut [f64]; 3]) {
+        let at = self.len;
+        let n = n.min(BATCH - at);
+        // Every lane from `at` on (those past the new points are written again by the next
+        // ones, or never read).
+        let from_at = u64::MAX.checked_shl(at as u32).unwrap_or(0);
+        self.back = if facing == Facing::Back {
+            self.back | from_at
+        } else {
+            self.back & !from_at
+        };
+        self.len = at + n;
+        let (p, q) = (&mut self.position, &mut self.normal);
+        (
+            [&mut p.x[at..at + n], &mut p.y[at..at + n], &mut p.z[at..at + n]],
+            [&mut q.x[at..at + n], &mut q.y[at..at + n], &mut q.z[at..at + n]],
+        )
+    }
+
     /// Adds `point` (ignored once [`BATCH`] are held).
     #[inline(always)]
     pub fn push(&mut self, point: &SurfacePoint) {
@@ -166,7 +211,12 @@ impl Points {
         let (p, n) = (point.position, point.normal);
         (self.position.x[i], self.position.y[i], self.position.z[i]) = (p.x, p.y, p.z);
         (self.normal.x[i], self.normal.y[i], self.normal.z[i]) = (n.x, n.y, n.z);
-        self.back[i] = point.facing == Facing::Back;
+        let bit = 1u64 << i;
+        self.back = if point.facing == Facing::Back {
+            self.back | bit
+        } else {
+            self.back & !bit
+        };
         self.len = i + 1;
     }
 }
@@ -187,19 +237,105 @@ impl PreparedLighting<'_> {
         term: Term,
         mut put: impl FnMut(usize, &PointTerms, Rgb),
     ) {
-        let n = points.len;
+        self.with_batch_sums(material, points, viewer, |sums| {
+            let BatchSums {
+                normal,
+                view,
+                emission,
+                ambient,
+                diffuse,
+                specular,
+            } = sums;
+            // The totals (Sums::totals).
+            for i in 0..points.len {
+                let (e, a, d, s) = (emission.get(i), ambient.get(i), diffuse.get(i), specular.get(i));
+                let unclamped = e + a + d + s;
+                let value = match term {
+                    Term::Full => unclamped,
+                    Term::Emission => e,
+                    Term::Ambient => a,
+                    Term::Diffuse => d,
+                    Term::Specular => s,
+                };
+                put(
+                    i,
+                    &PointTerms {
+                        normal: normal.get(i),
+                        view: view.get(i),
+                        emission: e,
+                        ambient: a,
+                        diffuse: d,
+                        specular: s,
+                        unclamped,
+                        color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
+                    },
+                    value,
+                );
+            }
+        })
+    }
+
+    /// [`PreparedLighting::evaluate_batch`]'s `value` at each of `points`, a plane per channel:
+    /// lane `i` of `out` for point `i` (the lanes past [`Points::len`] hold numbers of no
+    /// meaning), worked out lane beside lane. Inlined, as `evaluate_batch` is.
+    #[inline(always)]
+    pub fn evaluate_batch_term(
+        &self,
+        material: &Material,
+        points: &Points,
+        viewer: &Viewer,
+        term: Term,
+        out: &mut [[f64; BATCH]; 3],
+    ) {
+        self.with_batch_sums(material, points, viewer, |sums| {
+            let (e, a, d, s) = (sums.emission, sums.ambient, sums.diffuse, sums.specular);
+            let [ox, oy, oz] = out;
+            match term {
+                Term::Full => {
+                    // `e + a + d + s` (Sums::totals), coordinate by coordinate.
+                    let (e, a, d, s) = (e.coordinates(), a.coordinates(), d.coordinates(), s.coordinates());
+                    for (c, to) in [ox, oy, oz].into_iter().enumerate() {
+                        let (e, a, d, s) = (&e[c], &a[c], &d[c], &s[c]);
+                        for i in 0..BATCH {
+                            to[i] = e[i] + a[i] + d[i] + s[i];
+                        }
+                    }
+                }
+                Term::Emission | Term::Ambient | Term::Diffuse | Term::Specular => {
+                    let from = match term {
+                        Term::Emission => e,
+                        Term::Ambient => a,
+                        Term::Diffuse => d,
+                        _ => s,
+                    };
+                    (*ox, *oy, *oz) = (from.x, from.y, from.z);
+                }
+            }
+        })
+    }
+
+    /// The stages of [`PreparedLighting::evaluate_batch`] up to the sums: the unit normal and
+    /// view vector and the emission, ambient, diffuse and specular sums at every lane, handed
+    /// to `finish` (where they lie, not copied out).
+    #[inline(always)]
+    fn with_batch_sums<R>(
+        &self,
+        material: &Material,
+        points: &Points,
+        viewer: &Viewer,
+        finish: impl FnOnce(&BatchSums<'_>) -> R,
+    ) -> R {
         let scaled = normalised(self.model, self.specular_normalisation, material);
         let material = scaled.as_ref().unwrap_or(material);
         let (pos, nrm) = (&points.position, &points.normal);
+        let (mut normal, mut view) = (Planes::ZERO, Planes::ZERO);
         // The unit normal, flipped for a two-sided back face (surface_normal).
-        let mut normal = Planes::ZERO;
         for i in 0..BATCH {
             let (_, x, y, z) = length_and_unit(nrm.x[i], nrm.y[i], nrm.z[i]);
-            let flip = self.two_sided & points.back[i];
+            let flip = self.two_sided & ((points.back >> i) & 1 == 1);
             (normal.x[i], normal.y[i], normal.z[i]) = if flip { (-x, -y, -z) } else { (x, y, z) };
         }
         // The view vector (view_vector).
-        let mut view = Planes::ZERO;
         if viewer.local {
             for i in 0..BATCH {
                 let (ex, ey, ez) = (
@@ -218,41 +354,18 @@ impl PreparedLighting<'_> {
         let mut ambient = Planes::splat(material.ambient * self.ambient);
         let (mut diffuse, mut specular) = (Planes::ZERO, Planes::ZERO);
         for pl in &self.lights {
-            self.light_batch(
-                pl,
-                material,
-                points,
-                &normal,
-                &view,
-                [&mut ambient, &mut diffuse, &mut specular],
-            );
+            let sums = [&mut ambient, &mut diffuse, &mut specular];
+            self.light_batch(pl, material, points, &normal, &view, sums);
         }
-        // The totals (Sums::totals).
-        for i in 0..n {
-            let (e, a, d, s) = (emission.get(i), ambient.get(i), diffuse.get(i), specular.get(i));
-            let unclamped = e + a + d + s;
-            let value = match term {
-                Term::Full => unclamped,
-                Term::Emission => e,
-                Term::Ambient => a,
-                Term::Diffuse => d,
-                Term::Specular => s,
-            };
-            put(
-                i,
-                &PointTerms {
-                    normal: normal.get(i),
-                    view: view.get(i),
-                    emission: e,
-                    ambient: a,
-                    diffuse: d,
-                    specular: s,
-                    unclamped,
-                    color: unclamped.clamp(Rgb::ZERO, Rgb::ONE),
-                },
-                value,
-            );
-        }
+        // Handed over where they lie: a struct of the planes themselves would copy them.
+        finish(&BatchSums {
+            normal: &normal,
+            view: &view,
+            emission: &emission,
+            ambient: &ambient,
+            diffuse: &diffuse,
+            specular: &specular,
+        })
     }
 
     /// One light's ambient, diffuse and specular terms at every lane (`light_terms`), added to
