@@ -23,6 +23,8 @@ use egui::epaint::textures::{TextureFilter, TextureOptions, TextureWrapMode};
 use egui::epaint::{ClippedPrimitive, ClippedShape, ImageData, ImageDelta, Mesh, Primitive, TextureId, Vertex};
 use egui_wgpu::{CallbackResources, CallbackTrait, ScreenDescriptor};
 
+use super::view_blit::{image_group, image_layout};
+
 /// The window's WGSL (`shaders/ui_paint.wgsl`).
 pub const UI_PAINT_WGSL: &str = include_str!("../../shaders/ui_paint.wgsl");
 
@@ -210,27 +212,7 @@ impl UiPaintResources {
                 count: None,
             }],
         });
-        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("lightlab ui paint texture"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
+        let texture_layout = image_layout(device, "lightlab ui paint texture");
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("lightlab ui paint"),
             bind_group_layouts: &[Some(&screen_layout), Some(&texture_layout)],
@@ -422,20 +404,7 @@ impl UiPaintResources {
     fn bind(&mut self, device: &wgpu::Device, texture: &wgpu::Texture, options: TextureOptions) -> wgpu::BindGroup {
         let sampler = self.samplers.entry(options).or_insert_with(|| sampler(device, options));
         let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-        device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("lightlab ui texture"),
-            layout: &self.texture_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(sampler),
-                },
-            ],
-        })
+        image_group(device, "lightlab ui texture", &self.texture_layout, &view, sampler)
     }
 
     /// Uploads every batch of `frame` into one vertex and one index buffer and records the
@@ -498,22 +467,22 @@ impl UiPaintResources {
     }
 }
 
-fn vertex_buffer(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
+/// A buffer of `size` bytes for `usage` (vertices or indices) that the queue writes.
+fn buffer(device: &wgpu::Device, label: &str, usage: wgpu::BufferUsages, size: u64) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("lightlab ui vertices"),
+        label: Some(label),
         size,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
 }
 
+fn vertex_buffer(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
+    buffer(device, "lightlab ui vertices", wgpu::BufferUsages::VERTEX, size)
+}
+
 fn index_buffer(device: &wgpu::Device, size: u64) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("lightlab ui indices"),
-        size,
-        usage: wgpu::BufferUsages::INDEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
+    buffer(device, "lightlab ui indices", wgpu::BufferUsages::INDEX, size)
 }
 
 /// The sampler egui's `options` ask for (egui's textures have no mipmaps).

@@ -16,21 +16,12 @@ pub enum CompareError {
     Empty,
 }
 
-/// Every figure of one comparison.
+/// Every figure of one comparison: the pixel differences ([`PixelFigures`], read through
+/// `Deref`: `c.max_diff`) and FLIP's.
 #[derive(Clone, Debug)]
 pub struct Comparison {
-    pub width: u32,
-    pub height: u32,
-    /// Largest absolute difference of any channel of any pixel, in 8-bit steps.
-    pub max_diff: u8,
-    /// Root-mean-square difference over all channels, in 8-bit steps.
-    pub rmse: f64,
-    /// Share of pixels (0..1) with some channel more than 1 step off.
-    pub share_over_1: f64,
-    /// Share of pixels (0..1) with some channel more than 2 steps off.
-    pub share_over_2: f64,
-    /// Share of pixels (0..1) with some channel more than 4 steps off.
-    pub share_over_4: f64,
+    /// The figures that need no FLIP.
+    pub pixels: PixelFigures,
     /// Mean FLIP error (0 = identical, 1 = as different as can be).
     pub flip_mean: f64,
     /// 95th percentile of the per-pixel FLIP error.
@@ -38,6 +29,14 @@ pub struct Comparison {
     /// 99th percentile of the per-pixel FLIP error.
     pub flip_p99: f64,
     flip_map: Vec<f32>,
+}
+
+impl std::ops::Deref for Comparison {
+    type Target = PixelFigures;
+
+    fn deref(&self) -> &PixelFigures {
+        &self.pixels
+    }
 }
 
 impl Comparison {
@@ -191,13 +190,7 @@ pub fn compare(reference: &RgbImage, test: &RgbImage) -> Result<Comparison, Comp
     );
     let mut pool = nv_flip::FlipPool::from_image(&flip);
     Ok(Comparison {
-        width: w,
-        height: h,
-        max_diff: p.max_diff,
-        rmse: p.rmse,
-        share_over_1: p.share_over_1,
-        share_over_2: p.share_over_2,
-        share_over_4: p.share_over_4,
+        pixels: p,
         flip_mean: pool.mean() as f64,
         flip_p95: pool.get_percentile(0.95, false) as f64,
         flip_p99: pool.get_percentile(0.99, false) as f64,
