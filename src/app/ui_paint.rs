@@ -338,15 +338,7 @@ impl UiPaintResources {
                     usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
                     view_formats: &[],
                 });
-                let group = self.bind(device, &texture, delta.options);
-                self.textures.insert(
-                    id,
-                    UiTexture {
-                        texture,
-                        options: delta.options,
-                        group,
-                    },
-                );
+                self.keep(device, id, texture, delta.options);
                 wgpu::Origin3d::ZERO
             }
             Some([x, y]) => {
@@ -363,15 +355,7 @@ impl UiPaintResources {
                 }
                 if t.options != delta.options {
                     let texture = t.texture.clone();
-                    let group = self.bind(device, &texture, delta.options);
-                    self.textures.insert(
-                        id,
-                        UiTexture {
-                            texture,
-                            options: delta.options,
-                            group,
-                        },
-                    );
+                    self.keep(device, id, texture, delta.options);
                 }
                 wgpu::Origin3d { x, y, z: 0 }
             }
@@ -396,6 +380,19 @@ impl UiPaintResources {
                 width: w,
                 height: h,
                 depth_or_array_layers: 1,
+            },
+        );
+    }
+
+    /// Keeps `texture` as `id`'s, sampled as `options` say.
+    fn keep(&mut self, device: &wgpu::Device, id: TextureId, texture: wgpu::Texture, options: TextureOptions) {
+        let group = self.bind(device, &texture, options);
+        self.textures.insert(
+            id,
+            UiTexture {
+                texture,
+                options,
+                group,
             },
         );
     }
