@@ -119,7 +119,6 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
     let shade = |f: &Fragment| -> [(Rgb, Rgb); 5] { shaders.each_ref().map(|s| s.shade(f)) };
     // Each band of rows is scanned once and shaded straight into its rows of the five images.
     let band = width as usize * raster::BAND_ROWS;
-    type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
     let mut rows: Vec<Vec<Rows<'_>>> = Vec::new();
     for img in images.iter_mut() {
         let planes = img.color.chunks_mut(band).zip(img.unclamped.chunks_mut(band));
@@ -130,22 +129,14 @@ pub fn render_terms_into(scene: &Scene, mesh: &Mesh, width: u32, height: u32, im
             rows[b].push((c, u, v));
         }
     }
+    if shaders[0].runs() {
+        // One evaluation per pixel for all five terms, from the scan's runs.
+        raster::for_each_band_hits(scene, mesh, width, height, &mut rows, |_, hits, out| {
+            shade_f64(&shaders[0], hits, F64Rows::All(out))
+        });
+        return;
+    }
     raster::for_each_band(scene, mesh, width, height, &mut rows, |_, fragments, out| {
-        if matches!(shaders[0].prelit, Prelit::None) {
-            for (i, f) in fragments.iter().enumerate() {
-                for (color, unclamped, covered) in out.iter_mut() {
-                    covered[i] = f.is_some();
-                    (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
-                }
-            }
-            // One evaluation per pixel for all five terms, BATCH pixels at a time.
-            shaders[0].each_evaluated(fragments, |i, all, _| {
-                for (term, (color, unclamped, _)) in Term::ALL.into_iter().zip(out.iter_mut()) {
-                    (unclamped[i], color[i]) = with_clamped(all.term(term));
-                }
-            });
-            return;
-        }
         for (i, f) in fragments.iter().enumerate() {
             // Every pixel is written: the background as zero, not covered.
             let values = f.as_ref().map(shade);
@@ -639,6 +630,119 @@ fn shade_rgb8_runs(
     }
 }
 
+/// A band's rows of one f64 image: clamped colour, unclamped colour, coverage.
+type Rows<'a> = (&'a mut [Rgb], &'a mut [Rgb], &'a mut [bool]);
+
+/// Where a band's f64 values go.
+enum F64Rows<'a, 'b> {
+    /// One image, of the shader's term.
+    One(&'a mut Rows<'b>),
+    /// Five images, one per term in [`Term::ALL`] order.
+    All(&'a mut [Rows<'b>]),
+}
+
+/// One band's pixels of the f64 image (or images) from the scan's hits (per-pixel shading with
+/// the interpolated normal): every pixel written, the background as zero and not covered. With
+/// AVX2 the model's lanes run four abreast; the values are the same bits either way, and the
+/// same as shading the band's fragments one by one.
+fn shade_f64(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked on the line above), all the function needs.
+        return unsafe { shade_f64_avx2(shader, hits, out) };
+    }
+    shade_f64_runs(shader, hits, out)
+}
+
+/// [`shade_f64_runs`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn shade_f64_avx2(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows) {
+    shade_f64_runs(shader, hits, out)
+}
+
+/// What [`shade_f64`] does: each run's weights, then its positions and normals
+/// ([`FragmentShader::surface_lanes`]), pixel beside pixel, into batches of [`BATCH`] points,
+/// as [`shade_rgb8_runs`] does; the batch's terms handed back as planes.
+#[inline(always)]
+fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, mut out: F64Rows) {
+    let images: &mut [Rows] = match &mut out {
+        F64Rows::One(rows) => std::slice::from_mut(&mut **rows),
+        F64Rows::All(rows) => rows,
+    };
+    for (color, unclamped, covered) in images.iter_mut() {
+        for i in 0..hits.len() {
+            let hit = hits.is_covered(i);
+            covered[i] = hit;
+            if !hit {
+                (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+            }
+        }
+    }
+    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[[0.0; BATCH]; 3]; 5]);
+    let mut bary = [[0.0; RUN]; 3];
+    // A function, not a closure: a closure is not compiled for the caller's processor features.
+    #[inline(always)]
+    fn flush(
+        shader: &FragmentShader,
+        points: &mut Points,
+        at: &[usize; BATCH],
+        planes: &mut [[[f64; BATCH]; 3]; 5],
+        out: &mut F64Rows,
+    ) {
+        let (viewer, material, term) = (&shader.viewer.viewer, shader.material, shader.term);
+        let at = &at[..points.len()];
+        match out {
+            F64Rows::One(rows) => {
+                let planes = &mut planes[0];
+                shader
+                    .lighting
+                    .evaluate_batch_term(material, points, viewer, term, planes);
+                put_f64(planes, at, rows);
+            }
+            F64Rows::All(images) => {
+                shader.lighting.evaluate_batch_terms(material, points, viewer, planes);
+                for (planes, rows) in planes.iter().zip(images.iter_mut()) {
+                    put_f64(planes, at, rows);
+                }
+            }
+        }
+        points.clear();
+    }
+    for run in hits.runs() {
+        hits.weights(&run, &mut bary);
+        let mut done = 0;
+        while done < run.len {
+            let from = points.len();
+            let (position, normal) = points.push_lanes(run.len - done, run.facing);
+            let added = position[0].len();
+            let [bx, by, bz] = &bary;
+            let weights = [&bx[done..], &by[done..], &bz[done..]];
+            shader.surface_lanes(run.triangle, weights, position, normal);
+            for (j, at) in at[from..from + added].iter_mut().enumerate() {
+                *at = run.start + done + j;
+            }
+            done += added;
+            if points.is_full() {
+                flush(shader, &mut points, &at, &mut planes, &mut out);
+            }
+        }
+    }
+    if !points.is_empty() {
+        flush(shader, &mut points, &at, &mut planes, &mut out);
+    }
+}
+
+/// Lane `k` of the channel planes, unclamped and clamped ([`with_clamped`]), at pixel `at[k]`
+/// of `rows`.
+#[inline(always)]
+fn put_f64(planes: &[[f64; BATCH]; 3], at: &[usize], (color, unclamped, _): &mut Rows) {
+    for (k, &i) in at.iter().enumerate() {
+        let v = Rgb::new(planes[0][k], planes[1][k], planes[2][k]);
+        (unclamped[i], color[i]) = with_clamped(v);
+    }
+}
+
 /// Encodes the channel planes' first `at.len()` lanes and puts lane `k` at pixel `at[k]` of
 /// `rgb`.
 #[inline(always)]
@@ -680,6 +784,12 @@ fn render_with_into(scene: &Scene, mesh: &Mesh, opts: &RenderOptions, analytic: 
         .map(|((c, u), v)| (c, u, v))
         .collect();
     debug_assert_eq!(rows.len(), h.div_ceil(raster::BAND_ROWS));
+    if shader.runs() {
+        raster::for_each_band_hits(scene, mesh, opts.width, opts.height, &mut rows, |_, hits, out| {
+            shade_f64(&shader, hits, F64Rows::One(out))
+        });
+        return;
+    }
     raster::for_each_band(
         scene,
         mesh,

@@ -314,6 +314,40 @@ impl PreparedLighting<'_> {
         })
     }
 
+    /// Every term of [`PreparedLighting::evaluate_batch`] at each of `points`, in
+    /// [`Term::ALL`] order, a plane per channel: `out[k][c][i]` is channel `c` of
+    /// `terms.term(Term::ALL[k])` at point `i`, bit for bit (the lanes past [`Points::len`]
+    /// hold numbers of no meaning), worked out lane beside lane. Inlined, as
+    /// `evaluate_batch` is.
+    #[inline(always)]
+    pub fn evaluate_batch_terms(
+        &self,
+        material: &Material,
+        points: &Points,
+        viewer: &Viewer,
+        out: &mut [[[f64; BATCH]; 3]; 5],
+    ) {
+        const _: () = assert!(matches!(
+            Term::ALL,
+            [Term::Full, Term::Emission, Term::Ambient, Term::Diffuse, Term::Specular]
+        ));
+        self.with_batch_sums(material, points, viewer, |sums| {
+            let [full, emission, ambient, diffuse, specular] = out;
+            let (e, a, d, s) = (sums.emission, sums.ambient, sums.diffuse, sums.specular);
+            // `e + a + d + s` (Sums::totals), coordinate by coordinate.
+            let (ec, ac, dc, sc) = (e.coordinates(), a.coordinates(), d.coordinates(), s.coordinates());
+            for (c, to) in full.iter_mut().enumerate() {
+                let (e, a, d, s) = (&ec[c], &ac[c], &dc[c], &sc[c]);
+                for i in 0..BATCH {
+                    to[i] = e[i] + a[i] + d[i] + s[i];
+                }
+            }
+            for (to, from) in [emission, ambient, diffuse, specular].into_iter().zip([e, a, d, s]) {
+                *to = [from.x, from.y, from.z];
+            }
+        })
+    }
+
     /// The stages of [`PreparedLighting::evaluate_batch`] up to the sums: the unit normal and
     /// view vector and the emission, ambient, diffuse and specular sums at every lane, handed
     /// to `finish` (where they lie, not copied out).

@@ -3,10 +3,12 @@
 //! (`cpu::render_naive`: `shading::evaluate_with` at every covered pixel, one thread): every
 //! shipped scene, every lesson step's scene and every exercise's target, at three sizes (one
 //! with a partial last band of rows), for the one-term image and the RGB8 the command line
-//! writes, and for all terms at once at the two smaller sizes. The threshold is zero: one
-//! differing bit fails.
+//! writes, and for all terms at once (`cpu::render_terms_into`, into images reused from the
+//! last scene and size) at the two smaller sizes; the f64 values compared bit for bit, every
+//! channel of the clamped and the unclamped colour, and the coverage. The threshold is zero:
+//! one differing bit fails.
 
-use lightlab::cpu::{RenderOptions, render, render_naive, render_rgb8, render_terms};
+use lightlab::cpu::{Image, RenderOptions, render, render_naive, render_rgb8, render_terms_into};
 use lightlab::output::Encoding;
 use lightlab::shading::Term;
 use lightlab::{mesh, scene};
@@ -48,6 +50,8 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
     let scenes = shipped_scenes();
     assert!(scenes.len() >= 20, "{} scenes", scenes.len());
     let mut checked = 0;
+    // Reused from scene to scene and size to size, as the explorer's cache reuses them.
+    let mut images = dirty_images();
     for (name, s) in &scenes {
         let m = mesh::build(&s.object).expect("shipped mesh builds");
         for (w, h) in [(1, 1), (61, 37), (203, 157)] {
@@ -73,14 +77,27 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
                 checked += 1;
                 continue;
             }
-            for (term, img) in Term::ALL.into_iter().zip(render_terms(s, &m, w, h)) {
+            render_terms_into(s, &m, w, h, &mut images);
+            for (term, img) in Term::ALL.into_iter().zip(&images) {
                 let want = render_naive(s, &m, &RenderOptions { term, ..opts });
-                assert!(same_image(&img, &want), "{name} {w}x{h}: {term:?} of all terms");
+                assert!(same_image(img, &want), "{name} {w}x{h}: {term:?} of all terms");
             }
             checked += 1;
         }
     }
     assert_eq!(checked, scenes.len() * 3);
+}
+
+/// Five images holding what no renderer writes (NaN colours, every pixel covered, another
+/// size), for `render_terms_into` to reuse: what it gives must not depend on what they held.
+fn dirty_images() -> [Image; 5] {
+    Term::ALL.map(|_| Image {
+        width: 7,
+        height: 5,
+        color: vec![glam::DVec3::NAN; 35],
+        unclamped: vec![glam::DVec3::NAN; 35],
+        covered: vec![true; 35],
+    })
 }
 
 /// A small deterministic generator (xorshift64*), so that a failure names a repeatable case.
@@ -157,6 +174,7 @@ fn awkward_mesh(seed: u64) -> mesh::Mesh {
 fn fast_renderer_equals_the_straightforward_evaluation_on_awkward_meshes() {
     let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut checked = 0;
+    let mut images = dirty_images();
     // A point light (textbook model), a spotlight, and the OpenGL model; back faces lit as
     // their own side in two of them.
     for (file, two_sided) in [
@@ -169,7 +187,9 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_awkward_meshes() {
         for seed in [1, 2] {
             let m = awkward_mesh(0x9e37_79b9_7f4a_7c15 ^ seed);
             for (w, h) in [(61, 37), (203, 157)] {
-                for term in Term::ALL {
+                // All five terms at once into reused images, each against its own image.
+                render_terms_into(&s, &m, w, h, &mut images);
+                for (term, img) in Term::ALL.into_iter().zip(&images) {
                     let opts = RenderOptions {
                         width: w,
                         height: h,
@@ -180,6 +200,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_awkward_meshes() {
                         want.covered.iter().any(|&c| c),
                         "{file} {seed} {w}x{h}: nothing covered"
                     );
+                    assert!(same_image(img, &want), "{file} {seed} {w}x{h} {term:?}: of all terms");
                     assert!(
                         same_image(&render(&s, &m, &opts), &want),
                         "{file} {seed} {w}x{h} {term:?}: render"
