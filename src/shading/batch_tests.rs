@@ -179,6 +179,18 @@ fn a_batch_gives_the_scalar_evaluation_bit_for_bit_at_every_point() {
                             }
                         }
                     }
+                    // Every term as planes, from either batch.
+                    for batch in [&points, &lanes] {
+                        let mut planes = [[[f64::NAN; BATCH]; 3]; 5];
+                        prepared.evaluate_batch_terms(&material, batch, &viewer, &mut planes);
+                        for (term, planes) in Term::ALL.into_iter().zip(&planes) {
+                            for (i, want) in scalar.iter().enumerate() {
+                                let want = want.term(term).to_array().map(f64::to_bits);
+                                let got = [planes[0][i], planes[1][i], planes[2][i]].map(f64::to_bits);
+                                assert_eq!(got, want, "{model:?} {normalisation:?} {term:?} lane {i}: all terms");
+                            }
+                        }
+                    }
                     checked += len;
                 }
             }
