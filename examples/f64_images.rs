@@ -10,7 +10,8 @@
 //! `full` (`cpu::render_into`, the one image the Inspector and Over-range read), the size
 //! `WxH`, the number of frames, and optionally a scene file (the lecture scene by default).
 //! The images' memory is reused from frame to frame, as the explorer's cache does. It prints
-//! a checksum of every value's bits, so that two builds' images can be compared.
+//! the covered pixels and a checksum of every value's bits, so that two builds' images can be
+//! compared.
 
 use std::path::PathBuf;
 
@@ -84,5 +85,6 @@ fn main() {
             add(k as u64);
         }
     }
-    println!("{what} {w}x{h} x{frames}: checksum {sum:016x}");
+    let covered = images[0].covered.iter().filter(|&&c| c).count();
+    println!("{what} {w}x{h} x{frames}: {covered} covered pixels, checksum {sum:016x}");
 }
