@@ -663,14 +663,22 @@ fn shade_f64_avx2(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows
 
 /// What [`shade_f64`] does: each run's weights, then its positions and normals
 /// ([`FragmentShader::surface_lanes`]), pixel beside pixel, into batches of [`BATCH`] points,
-/// as [`shade_rgb8_runs`] does; the batch's terms handed back as planes. The pixels between
-/// runs are the background.
+/// as [`shade_rgb8_runs`] does; the batch's terms handed back as planes.
 #[inline(always)]
-fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows) {
-    let (images, all): (&mut [Rows], bool) = match out {
-        F64Rows::One(rows) => (std::slice::from_mut(rows), false),
-        F64Rows::All(rows) => (rows, true),
+fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, mut out: F64Rows) {
+    let images: &mut [Rows] = match &mut out {
+        F64Rows::One(rows) => std::slice::from_mut(&mut **rows),
+        F64Rows::All(rows) => rows,
     };
+    for (color, unclamped, covered) in images.iter_mut() {
+        for i in 0..hits.len() {
+            let hit = hits.is_covered(i);
+            covered[i] = hit;
+            if !hit {
+                (color[i], unclamped[i]) = (Rgb::ZERO, Rgb::ZERO);
+            }
+        }
+    }
     let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[[0.0; BATCH]; 3]; 5]);
     let mut bary = [[0.0; RUN]; 3];
     // A function, not a closure: a closure is not compiled for the caller's processor features.
@@ -680,40 +688,28 @@ fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows
         points: &mut Points,
         at: &[usize; BATCH],
         planes: &mut [[[f64; BATCH]; 3]; 5],
-        images: &mut [Rows],
-        all: bool,
+        out: &mut F64Rows,
     ) {
         let (viewer, material, term) = (&shader.viewer.viewer, shader.material, shader.term);
         let at = &at[..points.len()];
-        if all {
-            shader.lighting.evaluate_batch_terms(material, points, viewer, planes);
-        } else {
-            let planes = &mut planes[0];
-            shader
-                .lighting
-                .evaluate_batch_term(material, points, viewer, term, planes);
-        }
-        for (planes, rows) in planes.iter().zip(images.iter_mut()) {
-            put_f64(planes, at, rows);
+        match out {
+            F64Rows::One(rows) => {
+                let planes = &mut planes[0];
+                shader
+                    .lighting
+                    .evaluate_batch_term(material, points, viewer, term, planes);
+                put_f64(planes, at, rows);
+            }
+            F64Rows::All(images) => {
+                shader.lighting.evaluate_batch_terms(material, points, viewer, planes);
+                for (planes, rows) in planes.iter().zip(images.iter_mut()) {
+                    put_f64(planes, at, rows);
+                }
+            }
         }
         points.clear();
     }
-    // Pixels `span` of every image: the background (zero, not covered) or covered.
-    #[inline(always)]
-    fn mark(images: &mut [Rows], span: std::ops::Range<usize>, hit: bool) {
-        for (color, unclamped, covered) in images.iter_mut() {
-            covered[span.clone()].fill(hit);
-            if !hit {
-                color[span.clone()].fill(Rgb::ZERO);
-                unclamped[span.clone()].fill(Rgb::ZERO);
-            }
-        }
-    }
-    let mut next = 0;
     for run in hits.runs() {
-        mark(images, next..run.start, false);
-        mark(images, run.start..run.start + run.len, true);
-        next = run.start + run.len;
         hits.weights(&run, &mut bary);
         let mut done = 0;
         while done < run.len {
@@ -728,31 +724,22 @@ fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, out: F64Rows
             }
             done += added;
             if points.is_full() {
-                flush(shader, &mut points, &at, &mut planes, images, all);
+                flush(shader, &mut points, &at, &mut planes, &mut out);
             }
         }
     }
-    mark(images, next..hits.len(), false);
     if !points.is_empty() {
-        flush(shader, &mut points, &at, &mut planes, images, all);
+        flush(shader, &mut points, &at, &mut planes, &mut out);
     }
 }
 
-/// Lane `k` of the channel planes, unclamped and clamped ([`with_clamped`], lane beside lane),
-/// at pixel `at[k]` of `rows`.
+/// Lane `k` of the channel planes, unclamped and clamped ([`with_clamped`]), at pixel `at[k]`
+/// of `rows`.
 #[inline(always)]
 fn put_f64(planes: &[[f64; BATCH]; 3], at: &[usize], (color, unclamped, _): &mut Rows) {
-    // `v.clamp(Rgb::ZERO, Rgb::ONE)`: glam's `max` then `min`, channel by channel.
-    let mut clamped = *planes;
-    for plane in clamped.iter_mut() {
-        for v in plane.iter_mut() {
-            let low = if *v > 0.0 { *v } else { 0.0 };
-            *v = if low < 1.0 { low } else { 1.0 };
-        }
-    }
     for (k, &i) in at.iter().enumerate() {
-        unclamped[i] = Rgb::new(planes[0][k], planes[1][k], planes[2][k]);
-        color[i] = Rgb::new(clamped[0][k], clamped[1][k], clamped[2][k]);
+        let v = Rgb::new(planes[0][k], planes[1][k], planes[2][k]);
+        (unclamped[i], color[i]) = with_clamped(v);
     }
 }
 
