@@ -557,6 +557,9 @@ impl CallbackTrait for UiBatch {
             return;
         };
         let [w, h] = info.screen_size_px;
+        if w == 0 || h == 0 {
+            return;
+        }
         render_pass.set_viewport(0.0, 0.0, w as f32, h as f32, 0.0, 1.0);
         render_pass.set_pipeline(&r.pipeline);
         render_pass.set_bind_group(0, &r.screen_group, &[]);
