@@ -564,6 +564,43 @@ fn shade_rgb8_lanes(
     }
 }
 
+/// Where [`shade_runs`] hands each full batch of surface points (and the last one): the RGB8
+/// bands or the f64 images. It shades them, writes the pixels `at` names and clears `points`.
+trait BatchSink {
+    fn flush(&mut self, shader: &FragmentShader, points: &mut Points, at: &[usize; BATCH]);
+}
+
+/// Every run of `hits` as surface points, pixel beside pixel, handed to `sink` a batch at a
+/// time (its pixel indices in `at`). Generic and inlined, not a closure, so that it is compiled
+/// for the caller's processor features.
+#[inline(always)]
+fn shade_runs(shader: &FragmentShader, hits: &raster::BandHits, sink: &mut impl BatchSink) {
+    let (mut at, mut points) = ([0usize; BATCH], Points::default());
+    let mut bary = [[0.0; RUN]; 3];
+    for run in hits.runs() {
+        hits.weights(&run, &mut bary);
+        let mut done = 0;
+        while done < run.len {
+            let from = points.len();
+            let (position, normal) = points.push_lanes(run.len - done, run.facing);
+            let added = position[0].len();
+            let [bx, by, bz] = &bary;
+            let weights = [&bx[done..], &by[done..], &bz[done..]];
+            shader.surface_lanes(run.triangle, weights, position, normal);
+            for (j, at) in at[from..from + added].iter_mut().enumerate() {
+                *at = run.start + done + j;
+            }
+            done += added;
+            if points.is_full() {
+                sink.flush(shader, &mut points, &at);
+            }
+        }
+    }
+    if !points.is_empty() {
+        sink.flush(shader, &mut points, &at);
+    }
+}
+
 /// [`shade_rgb8_lanes`] from the scan's hits (per-pixel shading): each run's weights, then its
 /// positions and normals ([`FragmentShader::surface_lanes`]), pixel beside pixel, into batches of
 /// [`BATCH`] points; the same bits as from the band's fragments.
@@ -580,8 +617,6 @@ fn shade_rgb8_runs(
             px.copy_from_slice(&bg);
         }
     }
-    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[0.0; BATCH]; 3]);
-    let mut bary = [[0.0; RUN]; 3];
     // A function, not a closure: a closure is not compiled for the caller's processor features.
     #[inline(always)]
     fn flush(
@@ -606,28 +641,19 @@ fn shade_rgb8_runs(
         put_rgb8(planes, encoding, &at[..points.len()], rgb);
         points.clear();
     }
-    for run in hits.runs() {
-        hits.weights(&run, &mut bary);
-        let mut done = 0;
-        while done < run.len {
-            let from = points.len();
-            let (position, normal) = points.push_lanes(run.len - done, run.facing);
-            let added = position[0].len();
-            let [bx, by, bz] = &bary;
-            let weights = [&bx[done..], &by[done..], &bz[done..]];
-            shader.surface_lanes(run.triangle, weights, position, normal);
-            for (j, at) in at[from..from + added].iter_mut().enumerate() {
-                *at = run.start + done + j;
-            }
-            done += added;
-            if points.is_full() {
-                flush(shader, encoding, &mut points, &at, &mut planes, rgb);
-            }
+    struct Sink<'a> {
+        encoding: crate::output::Encoding,
+        planes: [[f64; BATCH]; 3],
+        rgb: &'a mut [u8],
+    }
+    impl BatchSink for Sink<'_> {
+        #[inline(always)]
+        fn flush(&mut self, shader: &FragmentShader, points: &mut Points, at: &[usize; BATCH]) {
+            flush(shader, self.encoding, points, at, &mut self.planes, self.rgb);
         }
     }
-    if !points.is_empty() {
-        flush(shader, encoding, &mut points, &at, &mut planes, rgb);
-    }
+    let planes = [[0.0; BATCH]; 3];
+    shade_runs(shader, hits, &mut Sink { encoding, planes, rgb });
 }
 
 /// A band's rows of one f64 image: clamped colour, unclamped colour, coverage.
@@ -679,8 +705,6 @@ fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, mut out: F64
             }
         }
     }
-    let (mut at, mut points, mut planes) = ([0usize; BATCH], Points::default(), [[[0.0; BATCH]; 3]; 5]);
-    let mut bary = [[0.0; RUN]; 3];
     // A function, not a closure: a closure is not compiled for the caller's processor features.
     #[inline(always)]
     fn flush(
@@ -709,28 +733,18 @@ fn shade_f64_runs(shader: &FragmentShader, hits: &raster::BandHits, mut out: F64
         }
         points.clear();
     }
-    for run in hits.runs() {
-        hits.weights(&run, &mut bary);
-        let mut done = 0;
-        while done < run.len {
-            let from = points.len();
-            let (position, normal) = points.push_lanes(run.len - done, run.facing);
-            let added = position[0].len();
-            let [bx, by, bz] = &bary;
-            let weights = [&bx[done..], &by[done..], &bz[done..]];
-            shader.surface_lanes(run.triangle, weights, position, normal);
-            for (j, at) in at[from..from + added].iter_mut().enumerate() {
-                *at = run.start + done + j;
-            }
-            done += added;
-            if points.is_full() {
-                flush(shader, &mut points, &at, &mut planes, &mut out);
-            }
+    struct Sink<'a, 'b, 'c> {
+        planes: [[[f64; BATCH]; 3]; 5],
+        out: &'a mut F64Rows<'b, 'c>,
+    }
+    impl BatchSink for Sink<'_, '_, '_> {
+        #[inline(always)]
+        fn flush(&mut self, shader: &FragmentShader, points: &mut Points, at: &[usize; BATCH]) {
+            flush(shader, points, at, &mut self.planes, self.out);
         }
     }
-    if !points.is_empty() {
-        flush(shader, &mut points, &at, &mut planes, &mut out);
-    }
+    let planes = [[[0.0; BATCH]; 3]; 5];
+    shade_runs(shader, hits, &mut Sink { planes, out: &mut out });
 }
 
 /// Lane `k` of the channel planes, unclamped and clamped ([`with_clamped`]), at pixel `at[k]`
