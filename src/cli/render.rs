@@ -362,6 +362,9 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
             let name = format!("{}.png", job.stem);
             write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
                 .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
+            if names.is_empty() {
+                lightlab::output::test_hold::point(lightlab::output::test_hold::HANDOUT_STEP_WRITTEN);
+            }
             if a.verbose {
                 let line = format!(
                     "lightlab: {}: {} triangles, {:.1} ms",

@@ -178,6 +178,7 @@ pub mod temporary {
             if let Ok(mut l) = LISTED.lock() {
                 l.push(path.to_path_buf());
             }
+            crate::output::test_hold::point(crate::output::test_hold::TEMPORARY_LISTED);
             Listed(path.to_path_buf())
         }
     }

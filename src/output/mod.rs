@@ -4,6 +4,7 @@ pub mod atomic;
 #[cfg(any(feature = "cli", feature = "gpu"))]
 pub mod contact_sheet;
 mod png_file;
+pub mod test_hold;
 
 pub use atomic::{destination, install, refuse_inputs, write_atomically};
 pub use png_file::{write_png_rgb8, write_png_rgb8_banded};

@@ -651,9 +651,10 @@ fn a_folder_past_the_limit_is_refused_before_any_is_graded() {
     for i in 0..1001 {
         std::fs::write(tmp.path().join(format!("{i:04}.toml")), "").unwrap();
     }
-    let t0 = std::time::Instant::now();
     let o = run(&["grade", "--exercise", s(&teacher_dir()), s(tmp.path())]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).contains("more than 1000 submissions"), "{}", text(&o));
-    assert!(t0.elapsed().as_secs() < 30);
+    // Refused before any was read: no row, and no word of any file (each is an empty,
+    // invalid submission that grading would name).
+    assert!(!text(&o).contains(".toml"), "{}", text(&o));
 }

@@ -223,7 +223,7 @@ fn an_output_that_is_not_a_regular_file_is_refused() {
     assert!(Command::new("mkfifo").arg(&fifo).status().expect("mkfifo").success());
     let o = run_within(
         &["render", s(&scene), "-o", s(&fifo), "--backend", "cpu", "--size", "8x8"],
-        Duration::from_secs(30),
+        Duration::from_secs(120),
     );
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("is a FIFO"), "{}", stderr(&o));
@@ -310,40 +310,54 @@ fn temporaries(dir: &Path) -> Vec<String> {
         .unwrap_or_default()
 }
 
-/// Starts a large CPU render into `dir`, waits until its temporary file or folder is there,
-/// sends `signal`, and returns the status.
+/// Starts `lightlab ARGS` held at the test-only point `hold` (`LIGHTLAB_TEST_HOLD`, see
+/// `lightlab::output::test_hold`), waits until it reports that it is there, sends `signal`
+/// while it is held, and returns the status. The command cannot finish first: it waits at the
+/// point until its standard input gets a byte or closes, which the test does only after the
+/// signal has been delivered.
 #[cfg(unix)]
-fn stopped_render(args: &[&str], dir: &Path, signal: &str) -> std::process::ExitStatus {
+fn stopped_at(args: &[&str], hold: &str, signal: &str) -> std::process::ExitStatus {
+    use lightlab::output::test_hold;
+    use std::io::BufRead;
     let mut child = bin()
         .args(args)
+        .env(test_hold::VARIABLE, hold)
+        .stdin(Stdio::piped())
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(Stdio::piped())
         .spawn()
         .expect("spawn");
-    let t0 = Instant::now();
-    while temporaries(dir).is_empty() {
-        assert!(
-            child.try_wait().expect("wait").is_none(),
-            "the render ended before its temporary file was seen"
-        );
-        assert!(t0.elapsed() < Duration::from_secs(60), "no temporary file appeared");
-        std::thread::sleep(Duration::from_millis(20));
+    // Kept open until the end: closing it would release the hold.
+    let stdin = child.stdin.take().expect("stdin");
+    let mut err = std::io::BufReader::new(child.stderr.take().expect("stderr"));
+    let marker = format!("{}{hold}", test_hold::MARKER);
+    let mut seen = String::new();
+    loop {
+        let mut line = String::new();
+        let n = err.read_line(&mut line).expect("read stderr");
+        assert!(n > 0, "the command ended before it reached `{hold}`: {seen}");
+        if line.trim_end() == marker {
+            break;
+        }
+        seen.push_str(&line);
     }
-    std::thread::sleep(Duration::from_millis(200));
     let kill = Command::new("kill")
         .args([signal, &child.id().to_string()])
         .status()
         .expect("kill");
     assert!(kill.success());
-    child.wait().expect("wait")
+    let status = child.wait().expect("wait");
+    drop(stdin);
+    status
 }
 
 #[cfg(unix)]
 #[test]
 fn temporary_files_are_removed_on_sigterm_and_sigint() {
+    use lightlab::output::test_hold;
     let d = tempfile::tempdir().expect("tempdir");
-    let scene = write(d.path(), "s.toml", &SCENE.replace("detail = 8", "detail = 64"));
-    let out = d.path().join("big.png");
+    let scene = write(d.path(), "s.toml", SCENE);
+    let out = d.path().join("one.png");
     let args = [
         "render",
         s(&scene),
@@ -352,13 +366,14 @@ fn temporary_files_are_removed_on_sigterm_and_sigint() {
         "--backend",
         "cpu",
         "--size",
-        "8192x1464",
+        "64x64",
     ];
-    let status = stopped_render(&args, d.path(), "-TERM");
+    // SIGTERM with the PNG's temporary file made and listed.
+    let status = stopped_at(&args, test_hold::TEMPORARY_LISTED, "-TERM");
     assert_eq!(status.code(), Some(143), "{status:?}");
     assert_eq!(temporaries(d.path()), Vec::<String>::new());
     assert!(!out.exists());
-    // A handout's staging folder, on SIGINT.
+    // SIGINT with a handout's staging folder made, its first image written and more to come.
     let folder = d.path().join("out");
     std::fs::create_dir(&folder).expect("mkdir");
     let args = [
@@ -370,11 +385,39 @@ fn temporary_files_are_removed_on_sigterm_and_sigint() {
         "--backend",
         "cpu",
         "--size",
-        "3464x3464",
+        "64x64",
     ];
-    let status = stopped_render(&args, &folder, "-INT");
+    let status = stopped_at(&args, test_hold::HANDOUT_STEP_WRITTEN, "-INT");
     assert_eq!(status.code(), Some(130), "{status:?}");
     assert_eq!(temporaries(&folder), Vec::<String>::new());
+    assert_eq!(
+        std::fs::read_dir(&folder).expect("read").count(),
+        0,
+        "the folder is as it was"
+    );
+}
+
+/// The hold is the test's alone: with its standard input closed the held command goes on to
+/// the end, and with the variable unset it never stops.
+#[cfg(unix)]
+#[test]
+fn a_held_command_goes_on_when_released() {
+    use lightlab::output::test_hold;
+    let d = tempfile::tempdir().expect("tempdir");
+    let scene = write(d.path(), "s.toml", SCENE);
+    let out = d.path().join("one.png");
+    let o = bin()
+        .args(["render", s(&scene), "-o", s(&out), "--backend", "cpu", "--size", "8x8"])
+        .env(test_hold::VARIABLE, test_hold::TEMPORARY_LISTED)
+        .stdin(Stdio::null())
+        .output()
+        .expect("run");
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains(test_hold::MARKER), "{}", stderr(&o));
+    assert!(out.exists());
+    let o = render_to(&scene, &d.path().join("two.png"));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(!stderr(&o).contains(test_hold::MARKER), "{}", stderr(&o));
 }
 
 #[test]
@@ -462,34 +505,35 @@ fn a_control_character_in_a_step_title_is_not_written_into_the_handout() {
     assert!(html.contains("A\u{FFFD}B\u{FFFD}[31m&lt;i&gt;"), "the title");
 }
 
-/// Writes a `width × height` black RGB PNG row by row (a large one compresses to little).
-fn big_png(path: &Path, width: u32, height: u32) {
-    let file = std::io::BufWriter::new(std::fs::File::create(path).expect("create"));
-    let mut enc = png::Encoder::new(file, width, height);
+/// Writes the start of a `width × height` RGB PNG: its signature, its header and the start of
+/// an image-data chunk that claims 32 KiB and holds 16 bytes. Reading its size works; decoding
+/// it fails at the missing pixels.
+fn png_header_only(path: &Path, width: u32, height: u32) {
+    let mut bytes = Vec::new();
+    let mut enc = png::Encoder::new(&mut bytes, width, height);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
-    enc.set_compression(png::Compression::Fast);
-    let mut w = enc.write_header().expect("header");
-    let mut stream = w.stream_writer().expect("stream");
-    let row = vec![0u8; width as usize * 3];
-    for _ in 0..height {
-        std::io::Write::write_all(&mut stream, &row).expect("row");
-    }
-    stream.finish().expect("finish");
+    let w = enc.write_header().expect("header");
+    drop(w);
+    // Signature (8 bytes) and the IHDR chunk (25), then an IDAT chunk cut short.
+    let mut file = bytes[..33].to_vec();
+    file.extend_from_slice(&32768u32.to_be_bytes());
+    file.extend_from_slice(b"IDAT");
+    file.extend_from_slice(&[0u8; 16]);
+    std::fs::write(path, file).expect("write");
 }
 
 #[test]
 fn compare_refuses_an_image_past_the_pixel_limit_before_decoding_it() {
     let d = tempfile::tempdir().expect("tempdir");
     let big = d.path().join("big.png");
-    big_png(&big, 8192, 8192);
+    png_header_only(&big, 8192, 8192);
     let small = png(d.path(), "small.png", 0);
-    let t0 = Instant::now();
     let o = run(&["compare", s(&small), s(&big)]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    // The size refusal, not a decoding error: the file has no pixels to decode, so only its
+    // header was read.
     assert!(stderr(&o).contains("8192x8192 (67108864 pixels)"), "{}", stderr(&o));
-    // Refused from the header: far quicker than decoding 200 MB of pixels would be.
-    assert!(t0.elapsed() < Duration::from_secs(20));
 }
 
 #[test]

@@ -12,7 +12,7 @@ fn coefficient() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(crate::proptest_config(4000))]
 
     /// `radial_attenuation(falloff_radius(a, level)) = level` within 1e-12 relative wherever a
     /// radius exists, and one exists exactly where the factor starts above the level and falls.

@@ -109,7 +109,7 @@ fn check_scene_text(text: &str) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 3000, .. ProptestConfig::default() })]
+    #![proptest_config(crate::proptest_config(3000))]
 
     #[test]
     fn scene_parser_survives_mutations(which in 0..SHIPPED.len(), ops in prop::collection::vec((any::<usize>(), any::<usize>(), any::<u8>()), 1..12)) {

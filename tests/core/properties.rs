@@ -243,7 +243,7 @@ fn naive(c: &Case) -> Rgb {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 2000, .. ProptestConfig::default() })]
+    #![proptest_config(crate::proptest_config(2000))]
 
     #[test]
     fn every_term_is_finite_and_non_negative(c in case()) {

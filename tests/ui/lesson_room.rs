@@ -628,9 +628,10 @@ fn the_views_show_no_hover_tip_while_a_drag_is_under_way() {
     let tip = "The lit object as the scene camera sees it";
     // Resting on the screen view shows its tip.
     h.hover_at(screen.center());
+    // The harness's clock moves a quarter of a second a step (egui_kittest's step_dt), not
+    // with the wall clock: three steps are past egui's half-second tooltip delay.
     for _ in 0..3 {
         h.step();
-        std::thread::sleep(std::time::Duration::from_millis(600));
     }
     h.run();
     assert!(
@@ -648,7 +649,6 @@ fn the_views_show_no_hover_tip_while_a_drag_is_under_way() {
     for k in 1..=6 {
         h.hover_at(from.lerp(screen.center(), k as f32 / 6.0));
         h.step();
-        std::thread::sleep(std::time::Duration::from_millis(200));
     }
     h.run();
     assert!(

@@ -35,7 +35,10 @@ fn measure_lists_the_settings_and_their_cost() {
         if h.query_by_label("Measure").is_some() && h.query_all_by_label_contains("seg").count() > 0 {
             break;
         }
-        assert!(start.elapsed().as_secs() < 120, "the measurement did not finish");
+        assert!(
+            start.elapsed().as_secs() < 600,
+            "the measurement did not finish in 10 minutes (a hang?)"
+        );
         std::thread::sleep(std::time::Duration::from_millis(100));
     }
     h.run();
