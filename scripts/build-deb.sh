@@ -23,6 +23,10 @@ esac
 # cargo-deb reads these paths relative to the crate (Cargo.toml's assets), whatever CARGO_TARGET_DIR is.
 gen=target/packaging
 rm -rf "$gen"
+mkdir -p "$gen"
+# The licences' texts for the package's copyright file (license-file in Cargo.toml): lightlab is
+# MIT OR Apache-2.0, so the file carries both.
+{ cat LICENSE-MIT; printf '\n'; cat LICENSE-APACHE; } >"$gen/licenses.txt"
 "$bin" generate man "$gen/man" >/dev/null
 for shell in bash zsh fish; do
   "$bin" generate completions "$shell" "$gen/completions" >/dev/null

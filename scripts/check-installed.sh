@@ -3,7 +3,7 @@
 # from a fresh folder outside the checkout, with the checkout hidden (an empty folder mounted
 # over it in a private mount namespace, for those commands alone). Checks --version, the
 # shipped lessons, a lesson's handout, a render of a scene file, the installed man pages,
-# completions and icons, and validates the installed desktop entry and metainfo. The package
+# completions, icons and copyright file (both licences), and validates the installed desktop entry and metainfo. The package
 # is removed again at the end, pass or fail. CI runs it after the tests (see .ci/run).
 #
 #   scripts/check-installed.sh [PACKAGE.deb]
@@ -58,6 +58,9 @@ zcat /usr/share/man/man1/lightlab-render.1.gz | grep -q '^.TH lightlab-render 1 
 grep -q lightlab /usr/share/bash-completion/completions/lightlab
 grep -q lightlab /usr/share/zsh/vendor-completions/_lightlab
 grep -q lightlab /usr/share/fish/vendor_completions.d/lightlab.fish
+# The copyright file carries both licences' texts (LICENSE-MIT, LICENSE-APACHE).
+grep -q 'Permission is hereby granted, free of charge' /usr/share/doc/lightlab/copyright
+grep -q 'Apache License' /usr/share/doc/lightlab/copyright
 for n in 16 32 48 64 128 256 512; do test -s /usr/share/icons/hicolor/\${n}x\${n}/apps/lightlab.png; done
 CHECKS
 $SUDO unshare -m --propagation private sh -c \

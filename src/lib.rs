@@ -2,30 +2,19 @@
 //! attenuation, spotlights) and OpenGL 1.x fixed-function lighting, rendered exactly on the
 //! CPU in f64 and fast on the GPU with wgpu.
 //!
-//! Layers, each using only those below it (`tests/core/layers.rs` checks them, and
-//! `docs/architecture.md` draws them): `app` (the explorer) → `bench` → `gpu`, `grade`,
-//! `readout` → `cpu`, `gl_code` → `mesh`, `lesson` → `fields` (the one table of the scene's
-//! fields, read and written with the scene loader's ranges; cells and locks) → `scene` →
-//! `output`, `compare` → `files` (other people's files read with limits, and the shipped
-//! content) → `shading` (the model) and `text` (what a file holds, made safe to print). The
-//! `lightlab` command (`main.rs`, `cli`) stands on top.
+//! This library is the workspace's crates under one name, for the `lightlab` command, the
+//! tests and anyone embedding lightlab: `lightlab_model`, `lightlab_render`, `lightlab_teach`
+//! and, with feature `app`, `lightlab_app`. `docs/architecture.md` draws the crates and their
+//! arrows. The `lightlab` command (`main.rs`, `cli`) stands on top.
 
+pub use lightlab_model::{fields, files, mesh, scene, shading, text};
+#[cfg(feature = "gpu")]
+pub use lightlab_render::gpu;
+pub use lightlab_render::{compare, cpu, output};
+#[cfg(feature = "gpu")]
+pub use lightlab_teach::bench;
+pub use lightlab_teach::{gl_code, grade, lesson, readout};
+
+/// The explorer (eframe + egui).
 #[cfg(feature = "app")]
-pub mod app;
-#[cfg(feature = "gpu")]
-pub mod bench;
-pub mod compare;
-pub mod cpu;
-pub mod fields;
-pub mod files;
-pub mod gl_code;
-#[cfg(feature = "gpu")]
-pub mod gpu;
-pub mod grade;
-pub mod lesson;
-pub mod mesh;
-pub mod output;
-pub mod readout;
-pub mod scene;
-pub mod shading;
-pub mod text;
+pub use lightlab_app as app;

@@ -40,7 +40,7 @@ fn main() -> ExitCode {
 }
 
 /// On SIGINT or SIGTERM: remove the temporary files and folders a write has open (see
-/// `lightlab::output::atomic::temporary`), then exit with 128 + the signal's number, as a
+/// `lightlab::files::atomic::temporary`), then exit with 128 + the signal's number, as a
 /// program the signal stopped would.
 #[cfg(unix)]
 fn remove_temporaries_on_signals() {
@@ -50,7 +50,7 @@ fn remove_temporaries_on_signals() {
     };
     std::thread::spawn(move || {
         if let Some(signal) = signals.forever().next() {
-            lightlab::output::atomic::temporary::remove_all();
+            lightlab::files::atomic::temporary::remove_all();
             std::process::exit(128 + signal);
         }
     });

@@ -257,7 +257,7 @@ pub fn run(
     bar.finish_and_clear();
     if let Some(h) = html {
         let page = super::class_report::html(&l, &targets, &rows);
-        lightlab::output::atomic::write_atomically(h, ".html", |out| {
+        lightlab::files::atomic::write_atomically(h, ".html", |out| {
             use std::io::Write as _;
             out.write_all(page.as_bytes()).map_err(|e| e.to_string())
         })?;

@@ -212,10 +212,10 @@ pub fn parse_unit_limit(s: &str) -> Result<f64, String> {
 }
 
 /// Refuses `output` before any work starts when it may not be written (see
-/// [`lightlab::output::atomic`]) or is one of `inputs`.
+/// [`lightlab::files::atomic`]) or is one of `inputs`.
 pub fn check_output<P: AsRef<std::path::Path>>(output: &std::path::Path, inputs: &[P]) -> anyhow::Result<()> {
-    lightlab::output::destination(output)?;
-    lightlab::output::refuse_inputs(output, inputs)?;
+    lightlab::files::destination(output)?;
+    lightlab::files::refuse_inputs(output, inputs)?;
     Ok(())
 }
 

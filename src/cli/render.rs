@@ -343,7 +343,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
             .prefix(".lightlab-handout-")
             .tempdir_in(out)
             .with_context(|| format!("{}: cannot write into the output folder", out.display()))?;
-        let _listed = lightlab::output::atomic::temporary::Listed::new(staging.path());
+        let _listed = lightlab::files::atomic::temporary::Listed::new(staging.path());
         let bar = indicatif::ProgressBar::new(jobs.len() as u64 + 1);
         bar.set_style(
             indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
@@ -363,7 +363,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
             write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
                 .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
             if names.is_empty() {
-                lightlab::output::test_hold::point(lightlab::output::test_hold::HANDOUT_STEP_WRITTEN);
+                lightlab::files::test_hold::point(lightlab::files::test_hold::HANDOUT_STEP_WRITTEN);
             }
             if a.verbose {
                 let line = format!(
@@ -415,7 +415,7 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
             names.push(html_name);
         }
         for name in &names {
-            lightlab::output::install(&staging.path().join(name), &out.join(name))?;
+            lightlab::files::install(&staging.path().join(name), &out.join(name))?;
         }
         bar.finish_and_clear();
         Ok(names)

@@ -311,13 +311,13 @@ fn temporaries(dir: &Path) -> Vec<String> {
 }
 
 /// Starts `lightlab ARGS` held at the test-only point `hold` (`LIGHTLAB_TEST_HOLD`, see
-/// `lightlab::output::test_hold`), waits until it reports that it is there, sends `signal`
+/// `lightlab::files::test_hold`), waits until it reports that it is there, sends `signal`
 /// while it is held, and returns the status. The command cannot finish first: it waits at the
 /// point until its standard input gets a byte or closes, which the test does only after the
 /// signal has been delivered.
 #[cfg(unix)]
 fn stopped_at(args: &[&str], hold: &str, signal: &str) -> std::process::ExitStatus {
-    use lightlab::output::test_hold;
+    use lightlab::files::test_hold;
     use std::io::BufRead;
     let mut child = bin()
         .args(args)
@@ -354,7 +354,7 @@ fn stopped_at(args: &[&str], hold: &str, signal: &str) -> std::process::ExitStat
 #[cfg(unix)]
 #[test]
 fn temporary_files_are_removed_on_sigterm_and_sigint() {
-    use lightlab::output::test_hold;
+    use lightlab::files::test_hold;
     let d = tempfile::tempdir().expect("tempdir");
     let scene = write(d.path(), "s.toml", SCENE);
     let out = d.path().join("one.png");
@@ -402,7 +402,7 @@ fn temporary_files_are_removed_on_sigterm_and_sigint() {
 #[cfg(unix)]
 #[test]
 fn a_held_command_goes_on_when_released() {
-    use lightlab::output::test_hold;
+    use lightlab::files::test_hold;
     let d = tempfile::tempdir().expect("tempdir");
     let scene = write(d.path(), "s.toml", SCENE);
     let out = d.path().join("one.png");

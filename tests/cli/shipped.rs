@@ -1,6 +1,6 @@
 //! The content shipped inside the binary: `lightlab lessons` lists it, `lessons copy` writes a
 //! lesson out, `--lesson NAME` renders and grades a shipped lesson, all from a folder that is
-//! not the source tree; and nothing in `src/` finds files through the build's source folder.
+//! not the source tree; and nothing in the sources finds files through the build's source folder.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -166,11 +166,16 @@ fn lessons_copy_writes_a_lesson_that_loads_as_the_shipped_one_does() {
     assert!(left.is_empty(), "{left:?}");
 }
 
-/// `src/` names the source folder only at compile time (`include_dir!`'s
-/// `$CARGO_MANIFEST_DIR`), never as a path the program reads at run time.
+/// The sources (`src/` and every crate's `crates/*/src/`) name the source folder only at
+/// compile time (`include_dir!` through the model crate's build script), never as a path the
+/// program reads at run time.
 #[test]
 fn no_source_file_finds_files_through_the_build_folder() {
     let mut stack = vec![root().join("src")];
+    for e in std::fs::read_dir(root().join("crates")).unwrap() {
+        stack.push(e.unwrap().path().join("src"));
+    }
+    assert!(stack.len() >= 5, "{stack:?}");
     let mut offenders = Vec::new();
     while let Some(d) = stack.pop() {
         for e in std::fs::read_dir(&d).unwrap() {

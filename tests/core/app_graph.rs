@@ -1,10 +1,12 @@
-//! The explorer's module graph, read from its sources: the parts of `src/app` (its top-level
-//! modules) may depend on one another only without a cycle, none of them may reach up into
-//! the shell (`src/app/mod.rs` and `src/app/apply.rs`, where `App` lives), and nothing under
-//! `src/app/instruments` names `App` at all.
+//! The explorer's module graph, read from its sources: the parts of the `lightlab-app` crate
+//! (`crates/app/src`, its top-level modules) may depend on one another only without a cycle,
+//! none of them may reach up into the shell (`lib.rs` and `apply.rs`, where `App` lives), and
+//! nothing under `instruments/` names `App` at all. These are module layers inside one crate,
+//! which the compiler does not check; the layers between crates are the crates' own
+//! dependencies (`crate_graph.rs`).
 //!
 //! A reference is a path in code (comments, literals and test-only items left out) that starts
-//! with `crate::app::` or `super::`, also inside `use … {…}` groups; `super::` is resolved
+//! with `crate::` or `super::`, also inside `use … {…}` groups; `super::` is resolved
 //! from the file's own module. A name in the root that is not a module (an item of the shell
 //! or one of its re-exports) counts as the shell.
 
@@ -14,21 +16,21 @@ use std::path::{Path, PathBuf};
 use super::source_graph::{code_without_tests, find_cycle, ident_at, paths_from, rust_files};
 
 /// The files that make up the shell: they may name any part.
-const SHELL_FILES: [&str; 2] = ["mod.rs", "apply.rs"];
+const SHELL_FILES: [&str; 2] = ["lib.rs", "apply.rs"];
 const SHELL: &str = "(shell)";
 
-/// The module path of a file below `src/app` (`views/world.rs` → `[views, world]`,
-/// `views/mod.rs` → `[views]`, `mod.rs` → `[]`).
+/// The module path of a file below the crate's `src` (`views/world.rs` → `[views, world]`,
+/// `views/mod.rs` → `[views]`, `lib.rs` → `[]`).
 fn module_path(rel: &Path) -> Vec<String> {
     let mut parts: Vec<String> = rel.iter().map(|c| c.to_string_lossy().into_owned()).collect();
     let file = parts.pop().unwrap_or_default();
-    if file != "mod.rs" {
+    if file != "mod.rs" && !(parts.is_empty() && file == "lib.rs") {
         parts.push(file.trim_end_matches(".rs").to_string());
     }
     parts
 }
 
-/// Which part `target` (a module path from `src/app`'s root, its last segment possibly an
+/// Which part `target` (a module path from the crate's root, its last segment possibly an
 /// item) belongs to; `None` outside the explorer.
 fn part_of(target: &[String], parts: &BTreeSet<String>) -> Option<String> {
     let first = target.first()?;
@@ -45,7 +47,7 @@ fn part_of(target: &[String], parts: &BTreeSet<String>) -> Option<String> {
 /// The parts that `code` (of the file whose module path is `module`) refers to.
 fn references(code: &str, module: &[String], parts: &BTreeSet<String>) -> BTreeSet<String> {
     let mut out = BTreeSet::new();
-    for p in paths_from(code, "crate::app::") {
+    for p in paths_from(code, "crate::") {
         out.extend(part_of(&p, parts));
     }
     for p in paths_from(code, "super::") {
@@ -77,7 +79,7 @@ fn graph(app_dir: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
     let mut edges: BTreeMap<String, BTreeSet<String>> = parts.iter().map(|p| (p.clone(), BTreeSet::new())).collect();
     let mut naming_app = Vec::new();
     for f in &files {
-        let rel = f.strip_prefix(app_dir).expect("below src/app");
+        let rel = f.strip_prefix(app_dir).expect("below crates/app/src");
         let name = rel.to_string_lossy().replace('\\', "/");
         if SHELL_FILES.contains(&name.as_str()) {
             continue;
@@ -101,7 +103,7 @@ fn graph(app_dir: &Path) -> (BTreeMap<String, BTreeSet<String>>, Vec<String>) {
 }
 
 fn app_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join("app")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/app/src")
 }
 
 #[test]
@@ -111,11 +113,11 @@ fn the_explorers_parts_form_no_cycle_and_none_reaches_into_the_shell() {
         .iter()
         .map(|(p, to)| format!("{p} -> {}", to.iter().cloned().collect::<Vec<_>>().join(", ")))
         .collect();
-    eprintln!("src/app parts:\n{}", listing.join("\n"));
+    eprintln!("lightlab-app parts:\n{}", listing.join("\n"));
     assert!(edges.len() >= 10, "too few parts found: {listing:?}");
     let mut problems = Vec::new();
     if let Some(c) = find_cycle(&edges) {
-        problems.push(format!("a cycle among src/app's parts: {}", c.join(" -> ")));
+        problems.push(format!("a cycle among lightlab-app's parts: {}", c.join(" -> ")));
     }
     let up: Vec<&String> = edges
         .iter()
@@ -139,7 +141,7 @@ fn nothing_under_instruments_names_app() {
 fn the_reference_reader_resolves_super_and_groups() {
     let parts: BTreeSet<String> = ["views", "state", "theme"].iter().map(|s| s.to_string()).collect();
     let module = vec!["views".to_string(), "world".to_string()];
-    let code = "use super::occlusion;\nuse super::super::{state::Ui, theme};\nlet a = crate::app::App::new();";
+    let code = "use super::occlusion;\nuse super::super::{state::Ui, theme};\nlet a = crate::App::new();";
     let r = references(code, &module, &parts);
     let expect: BTreeSet<String> = ["views", "state", "theme", SHELL]
         .iter()

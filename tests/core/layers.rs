@@ -1,64 +1,87 @@
-//! The crate's layers, read from its sources (`src/**/*.rs`, test-only code left out): each
-//! top-level module sits in a layer of [`LAYERS`] and refers only to modules in layers below
-//! its own, so no arrow runs back up and the top-level modules form no cycle; and within a
-//! module, no files refer to one another in a circle (a file and the modules around it or
-//! inside it, `mod.rs` and its children, are not counted as a circle).
+//! The module layers inside each crate of the workspace, read from its sources
+//! (`crates/*/src/**/*.rs`, test-only code left out), which the compiler does not check: each
+//! top-level module of a crate sits in a layer of that crate's table in [`CRATES`] and refers
+//! only to modules in layers below its own, so no arrow runs back up within the crate and its
+//! top-level modules form no cycle; and within a module, no files refer to one another in a
+//! circle (a file and the modules around it or inside it, `mod.rs` and its children, are not
+//! counted as a circle).
 //!
-//! The binary (`main.rs` and `cli/`) is one module on top; it names the library as
-//! `lightlab::`. `docs/architecture.md` draws the same map.
+//! The arrows between crates are the crates' dependencies, which the compiler holds
+//! (`crate_graph.rs` checks them against `docs/architecture.md`). The explorer's parts have
+//! their own check (`app_graph.rs`).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use super::source_graph::{code_without_tests, find_cycle, paths_from, rust_files};
 
-/// The binary's module: `main.rs` and `src/cli`.
-const BIN: &str = "(main.rs, cli)";
-
-/// The layers from the top down, each with its top-level modules. A module may use the
+/// A crate's layers from the top down, each with its top-level modules. A module may use the
 /// modules of the layers below its own, none of its own layer or above.
-const LAYERS: &[(&str, &[&str])] = &[
-    ("the command line", &[BIN]),
-    ("the explorer", &["app"]),
-    ("the speed-for-accuracy benchmark", &["bench"]),
+type Layers = &'static [(&'static str, &'static [&'static str])];
+
+/// The crates whose modules are layered, by their folder under `crates/`, with their layers.
+const CRATES: &[(&str, Layers)] = &[
     (
-        "the GPU renderer, grading, the inspector's readout",
-        &["gpu", "grade", "readout"],
+        "model",
+        &[
+            ("meshes", &["mesh"]),
+            ("the scene's fields: paths, cells, locks", &["fields"]),
+            ("scenes", &["scene"]),
+            (
+                "other people's files read with limits, outputs written atomically, the shipped content",
+                &["files"],
+            ),
+            ("the illumination model, text made safe to print", &["shading", "text"]),
+        ],
     ),
-    ("the f64 reference renderer, the OpenGL listing", &["cpu", "gl_code"]),
-    ("meshes, lessons", &["mesh", "lesson"]),
-    ("the scene's fields: paths, cells, locks", &["fields"]),
-    ("scenes", &["scene"]),
-    ("pixels and PNG, image comparison", &["output", "compare"]),
-    ("other people's files read with limits, the shipped content", &["files"]),
-    ("the illumination model, text made safe to print", &["shading", "text"]),
+    (
+        "render",
+        &[
+            ("the GPU renderer", &["gpu"]),
+            ("the f64 reference renderer", &["cpu"]),
+            ("pixels and PNG, image comparison", &["output", "compare"]),
+        ],
+    ),
+    (
+        "teach",
+        &[
+            ("the speed-for-accuracy benchmark", &["bench"]),
+            ("grading, the inspector's readout", &["grade", "readout"]),
+            ("lessons, the OpenGL listing", &["lesson", "gl_code"]),
+        ],
+    ),
 ];
 
-/// The layer of a top-level module, 0 at the bottom; `None` for a module not in [`LAYERS`].
-fn layer_of(module: &str) -> Option<usize> {
-    LAYERS
-        .iter()
-        .position(|(_, modules)| modules.contains(&module))
-        .map(|i| LAYERS.len() - 1 - i)
+/// The layers of the crate under test; [`problems`] and the helpers read it through this.
+struct Crate {
+    layers: Layers,
 }
 
-/// The module path of a file, from its path below `src` (`app/views/world.rs` →
-/// `[app, views, world]`, `gpu/mod.rs` → `[gpu]`, `cli/render.rs` → `[BIN, cli, render]`);
-/// `None` for the library's root.
+impl Crate {
+    /// The layer of a top-level module, 0 at the bottom; `None` for a module not in the table.
+    fn layer_of(&self, module: &str) -> Option<usize> {
+        self.layers
+            .iter()
+            .position(|(_, modules)| modules.contains(&module))
+            .map(|i| self.layers.len() - 1 - i)
+    }
+
+    /// The name of layer `i` (0 at the bottom).
+    fn layer_name(&self, i: usize) -> &'static str {
+        self.layers[self.layers.len() - 1 - i].0
+    }
+}
+
+/// The module path of a file, from its path below the crate's `src` (`cpu/raster.rs` →
+/// `[cpu, raster]`, `gpu/mod.rs` → `[gpu]`); `None` for the crate's root.
 fn module_path(rel: &str) -> Option<Vec<String>> {
     let mut parts: Vec<String> = rel.split('/').map(str::to_string).collect();
     let file = parts.pop()?;
     if parts.is_empty() && file == "lib.rs" {
         return None;
     }
-    if parts.is_empty() && file == "main.rs" {
-        return Some(vec![BIN.to_string()]);
-    }
     if file != "mod.rs" {
         parts.push(file.trim_end_matches(".rs").to_string());
-    }
-    if parts[0] == "cli" {
-        parts.insert(0, BIN.to_string());
     }
     Some(parts)
 }
@@ -104,11 +127,8 @@ fn arrows(sources: &[(String, String)]) -> Vec<Arrow> {
     let mut out = Vec::new();
     for (module, rel) in &files {
         let code = &code_of[rel];
-        let in_bin = module[0] == BIN;
-        let mut named: Vec<Vec<String>> = paths_from(code, "lightlab::");
-        for p in paths_from(code, "crate::") {
-            named.push(if in_bin { [vec![BIN.to_string()], p].concat() } else { p });
-        }
+        // Paths into other crates (`lightlab_model::…`) are the compiler's to check.
+        let mut named: Vec<Vec<String>> = paths_from(code, "crate::");
         for p in paths_from(code, "self::") {
             named.push([module.clone(), p].concat());
         }
@@ -132,8 +152,8 @@ fn arrows(sources: &[(String, String)]) -> Vec<Arrow> {
 }
 
 /// What is wrong with the layers of `sources`: arrows up or within a layer, modules missing
-/// from [`LAYERS`], a cycle among the top-level modules, a circle of files within a module.
-fn problems(sources: &[(String, String)]) -> Vec<String> {
+/// from the crate's table, a cycle among the top-level modules, a circle of files within a module.
+fn problems(krate: &Crate, sources: &[(String, String)]) -> Vec<String> {
     let arrows = arrows(sources);
     let mut problems = BTreeSet::new();
     let mut tops: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
@@ -142,21 +162,21 @@ fn problems(sources: &[(String, String)]) -> Vec<String> {
         let (from, to) = (&a.from[0], &a.to[0]);
         if from != to {
             tops.entry(from.clone()).or_default().insert(to.clone());
-            match (layer_of(from), layer_of(to)) {
+            match (krate.layer_of(from), krate.layer_of(to)) {
                 (Some(f), Some(t)) if t >= f => {
                     problems.insert(format!(
                         "an arrow up: {from} → {to} ({}: {} → {}), but {to} is in layer \"{}\", {}",
                         a.file,
                         a.from.join("::"),
                         a.to.join("::"),
-                        LAYERS[LAYERS.len() - 1 - t].0,
+                        krate.layer_name(t),
                         if t == f { "the same layer" } else { "above" }
                     ));
                 }
                 (None, _) | (_, None) => {
-                    let missing = if layer_of(from).is_none() { from } else { to };
+                    let missing = if krate.layer_of(from).is_none() { from } else { to };
                     problems.insert(format!(
-                        "the module {missing} ({}) is in no layer of tests/core/layers.rs",
+                        "the module {missing} ({}) is in no layer of its crate in tests/core/layers.rs",
                         a.file
                     ));
                 }
@@ -185,9 +205,12 @@ fn problems(sources: &[(String, String)]) -> Vec<String> {
     problems.into_iter().collect()
 }
 
-/// Every file below `src`, as `(path below src with '/', text)`.
-fn crate_sources() -> Vec<(String, String)> {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+/// Every file below `crates/NAME/src`, as `(path below src with '/', text)`.
+fn crate_sources(name: &str) -> Vec<(String, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("crates")
+        .join(name)
+        .join("src");
     rust_files(&src)
         .into_iter()
         .map(|f| {
@@ -203,37 +226,39 @@ fn crate_sources() -> Vec<(String, String)> {
 }
 
 #[test]
-fn every_module_uses_only_the_layers_below_it_and_no_files_form_a_circle() {
-    let sources = crate_sources();
-    let arrows = arrows(&sources);
-    let mut tops: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
-    for a in &arrows {
-        if a.from[0] != a.to[0] {
-            tops.entry(&a.from[0]).or_default().insert(&a.to[0]);
+fn every_module_uses_only_the_layers_below_it_in_its_crate_and_no_files_form_a_circle() {
+    for (name, layers) in CRATES {
+        let krate = Crate { layers };
+        let sources = crate_sources(name);
+        let arrows = arrows(&sources);
+        let mut tops: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+        for a in &arrows {
+            if a.from[0] != a.to[0] {
+                tops.entry(&a.from[0]).or_default().insert(&a.to[0]);
+            }
         }
+        let listing: Vec<String> = tops
+            .iter()
+            .map(|(f, t)| format!("{f} → {}", t.iter().copied().collect::<Vec<_>>().join(", ")))
+            .collect();
+        // The reader finds the arrows that are there.
+        let expected = match *name {
+            "model" => ("scene", "shading"),
+            "render" => ("cpu", "output"),
+            _ => ("grade", "lesson"),
+        };
+        assert!(
+            tops.get(expected.0).is_some_and(|t| t.contains(expected.1)),
+            "{name}: {listing:#?}"
+        );
+        let problems = problems(&krate, &sources);
+        assert!(
+            problems.is_empty(),
+            "crates/{name}: {}\n\nthe arrows:\n{}",
+            problems.join("\n"),
+            listing.join("\n")
+        );
     }
-    let listing: Vec<String> = tops
-        .iter()
-        .map(|(f, t)| format!("{f} → {}", t.iter().copied().collect::<Vec<_>>().join(", ")))
-        .collect();
-    // The reader finds the arrows that are there: the explorer's, the command line's.
-    assert!(
-        tops.get("app")
-            .is_some_and(|t| t.contains("gpu") && t.contains("readout")),
-        "{listing:#?}"
-    );
-    assert!(
-        tops.get(BIN)
-            .is_some_and(|t| t.contains("gl_code") && t.contains("cpu")),
-        "{listing:#?}"
-    );
-    let problems = problems(&sources);
-    assert!(
-        problems.is_empty(),
-        "{}\n\nthe arrows:\n{}",
-        problems.join("\n"),
-        listing.join("\n")
-    );
 }
 
 fn sources(files: &[(&str, &str)]) -> Vec<(String, String)> {
@@ -242,24 +267,32 @@ fn sources(files: &[(&str, &str)]) -> Vec<(String, String)> {
 
 #[test]
 fn an_arrow_up_a_module_outside_the_layers_and_a_circle_of_files_are_found() {
+    const LAYERS: Layers = &[
+        ("top", &["cpu"]),
+        ("middle", &["gpu", "grade", "scene"]),
+        ("bottom", &["shading"]),
+    ];
+    let krate = Crate { layers: LAYERS };
     let ok = [
         ("shading/mod.rs", "pub fn f() {}"),
-        ("scene/mod.rs", "use crate::shading::f;"),
+        (
+            "scene/mod.rs",
+            "use crate::shading::f;\nuse lightlab_model::mesh::Mesh;",
+        ),
         ("cpu/mod.rs", "mod raster;\nuse crate::scene::Scene;"),
         (
             "cpu/raster.rs",
             "use super::super::shading;\n#[cfg(test)]\nmod t { use crate::app::App; }",
         ),
-        ("main.rs", "mod cli;\nuse lightlab::cpu;"),
-        (
-            "cli/mod.rs",
-            "use crate::cli::render;\nuse lightlab::{scene::Scene, app::run};",
-        ),
     ];
-    assert!(problems(&sources(&ok)).is_empty(), "{:?}", problems(&sources(&ok)));
+    assert!(
+        problems(&krate, &sources(&ok)).is_empty(),
+        "{:?}",
+        problems(&krate, &sources(&ok))
+    );
     let mut up = ok.to_vec();
     up.push(("shading/term.rs", "use crate::scene::Scene;"));
-    let found = problems(&sources(&up));
+    let found = problems(&krate, &sources(&up));
     assert!(
         found
             .iter()
@@ -275,7 +308,7 @@ fn an_arrow_up_a_module_outside_the_layers_and_a_circle_of_files_are_found() {
     let mut sideways = ok.to_vec();
     sideways.push(("gpu/mod.rs", "use crate::grade::x;"));
     sideways.push(("grade/mod.rs", ""));
-    let found = problems(&sources(&sideways));
+    let found = problems(&krate, &sources(&sideways));
     assert!(
         found
             .iter()
@@ -284,11 +317,55 @@ fn an_arrow_up_a_module_outside_the_layers_and_a_circle_of_files_are_found() {
     );
     let mut unknown = ok.to_vec();
     unknown.push(("extra/mod.rs", "use crate::shading::f;"));
-    let found = problems(&sources(&unknown));
+    let found = problems(&krate, &sources(&unknown));
     assert!(found.iter().any(|p| p.starts_with("the module extra")), "{found:?}");
     let mut circle = ok.to_vec();
     circle.push(("cpu/a.rs", "use super::b::X;"));
     circle.push(("cpu/b.rs", "use crate::cpu::{a::Y, raster};"));
-    let found = problems(&sources(&circle));
+    let found = problems(&krate, &sources(&circle));
     assert_eq!(found, ["a circle of files within cpu: cpu::a → cpu::b → cpu::a"]);
+}
+
+/// The modules `docs/architecture.md` draws for each crate under "The layers inside each
+/// crate": a line `lightlab-NAME` starts a crate (any other line at the margin ends it), and
+/// each line indented by two spaces names a module (`mesh/`, `gl_code.rs`) as its first word.
+fn drawn_layers(doc: &str) -> BTreeMap<String, Vec<String>> {
+    let section = doc
+        .split_once("\n## The layers inside each crate\n")
+        .expect("docs/architecture.md has the section")
+        .1;
+    let block = section.split_once("```\n").expect("a fenced block").1;
+    let block = block.split_once("```").expect("the block ends").0;
+    let mut out: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    let mut current = None;
+    for line in block.lines() {
+        if !line.starts_with(' ') && !line.is_empty() {
+            current = line.strip_prefix("lightlab-").map(|n| n.trim().to_string());
+        } else if let (Some(c), Some(rest)) = (&current, line.strip_prefix("  "))
+            && !rest.starts_with(' ')
+            && let Some(word) = rest.split_whitespace().next()
+        {
+            let module = word.trim_end_matches('/').trim_end_matches(".rs");
+            out.entry(c.clone()).or_default().push(module.to_string());
+        }
+    }
+    out
+}
+
+#[test]
+fn the_architecture_drawing_has_each_crates_layers_in_order() {
+    let doc = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/architecture.md"))
+        .expect("docs/architecture.md");
+    let drawn = drawn_layers(&doc);
+    for (name, layers) in CRATES {
+        let table: Vec<String> = layers
+            .iter()
+            .flat_map(|(_, modules)| modules.iter().map(|m| m.to_string()))
+            .collect();
+        assert_eq!(
+            drawn.get(*name),
+            Some(&table),
+            "docs/architecture.md draws lightlab-{name}'s modules (left) other than tests/core/layers.rs's table (right)"
+        );
+    }
 }

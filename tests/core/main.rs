@@ -2,6 +2,7 @@
 
 mod app_graph;
 mod cpu_render;
+mod crate_graph;
 mod doc_links;
 mod exercises;
 mod extremes;
