@@ -43,8 +43,8 @@ impl Mesh {
         self.solid() == Solid::Convex
     }
 
-    /// Both questions at once (one weld, one sort of the edges): 5 ms for the 20k-triangle
-    /// sphere, 81 ms for 262,144 triangles (release build, this project's 2-core VM).
+    /// Both questions at once: one weld of the vertices and one sort of the edges, so the cost
+    /// grows as n log n in the triangles.
     pub fn solid(&self) -> Solid {
         let Some(id) = self.welded() else { return Solid::Open };
         // Each edge of each remaining triangle, keyed by its two welded ends (lower first), with

@@ -185,8 +185,8 @@ impl Renderer {
     /// the uniforms always; the vertex and index buffers only when the mesh's content changed;
     /// a new pipeline only when the [`PipelineKey`] is new. Call after [`Renderer::resize`].
     ///
-    /// Finding out whether the mesh changed means hashing it (about 1 ms per 100,000
-    /// triangles); [`Renderer::prepare_shared`] skips that for a mesh held in an `Arc`.
+    /// Finding out whether the mesh changed means hashing it, in time linear in the triangles;
+    /// [`Renderer::prepare_shared`] skips that for a mesh held in an `Arc`.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
