@@ -4,6 +4,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::Args;
 use lightlab::compare::{Thresholds, compare};
+use lightlab::output::{CheckedPng, PngError, PngLimits, check_png};
 
 /// Compare two PNG images: max per-channel difference (8-bit steps), RMSE, share of pixels more
 /// than 1 and 4 steps off, FLIP mean / 95th / 99th percentile. Exits with status 2 when a
@@ -47,41 +48,42 @@ pub struct CompareArgs {
 /// compression, and room for its chunk headers.
 pub const MAX_PNG_BYTES: u64 = 4 * super::MAX_PIXELS + 16 * 1024 * 1024;
 
-/// An image file's bytes (a regular file of at most [`MAX_PNG_BYTES`]) and its width and
-/// height from its header, refused past `render`'s size limits ([`super::MAX_SIDE`] a side,
-/// [`super::MAX_PIXELS`] in all) before any pixel is decoded.
-fn checked(path: &Path) -> anyhow::Result<Vec<u8>> {
-    let bytes = lightlab::files::read_bounded(path, MAX_PNG_BYTES, "image")?;
-    let (w, h) = image::ImageReader::with_format(std::io::Cursor::new(&bytes), image::ImageFormat::Png)
-        .into_dimensions()
-        .with_context(|| format!("{}: cannot read the image", path.display()))?;
-    let pixels = w as u64 * h as u64;
-    if w > super::MAX_SIDE || h > super::MAX_SIDE || pixels > super::MAX_PIXELS {
-        anyhow::bail!(
-            "{}: the image is {w}x{h} ({pixels} pixels); compare takes at most {} a side and {} pixels in all",
+/// The size limits of an image compared: `render`'s ([`super::MAX_SIDE`] a side,
+/// [`super::MAX_PIXELS`] in all).
+const LIMITS: PngLimits = PngLimits {
+    max_side: super::MAX_SIDE,
+    max_pixels: super::MAX_PIXELS,
+};
+
+/// An image file's header, refused past [`LIMITS`] before any pixel is decoded.
+fn checked<'a>(path: &Path, bytes: &'a [u8]) -> anyhow::Result<CheckedPng<'a>> {
+    check_png(bytes, LIMITS).map_err(|e| match e {
+        PngError::TooLarge { .. } => anyhow::anyhow!(
+            "{}: {e}; compare takes at most {} a side and {} pixels in all",
             path.display(),
             super::MAX_SIDE,
             super::MAX_PIXELS
-        );
-    }
-    Ok(bytes)
+        ),
+        _ => anyhow::anyhow!("{}: cannot read the image: {e}", path.display()),
+    })
 }
 
-/// Decodes an image [`checked`] has read.
-fn decode(path: &Path, bytes: &[u8]) -> anyhow::Result<image::RgbImage> {
-    let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
-        .with_context(|| format!("{}: cannot read the image", path.display()))?;
-    Ok(img.to_rgb8())
+/// Decodes an image [`checked`] has passed.
+fn decode(path: &Path, png: &CheckedPng) -> anyhow::Result<image::RgbImage> {
+    png.decode_rgb8()
+        .map_err(|e| anyhow::anyhow!("{}: cannot read the image: {e}", path.display()))
 }
 
 pub fn run(a: CompareArgs) -> anyhow::Result<ExitCode> {
     // Both headers first: an image too large for the memory budget is refused before either
     // is decoded.
-    let (r_bytes, t_bytes) = (checked(&a.reference)?, checked(&a.test)?);
+    let read = |p: &Path| lightlab::files::read_bounded(p, MAX_PNG_BYTES, "image");
+    let (r_bytes, t_bytes) = (read(&a.reference)?, read(&a.test)?);
+    let (r_png, t_png) = (checked(&a.reference, &r_bytes)?, checked(&a.test, &t_bytes)?);
     if let Some(d) = &a.diff {
         super::check_output(d, &[&a.reference, &a.test])?;
     }
-    let (r, t) = (decode(&a.reference, &r_bytes)?, decode(&a.test, &t_bytes)?);
+    let (r, t) = (decode(&a.reference, &r_png)?, decode(&a.test, &t_png)?);
     drop((r_bytes, t_bytes));
     let c = compare(&r, &t)
         .with_context(|| format!("cannot compare {} with {}", a.reference.display(), a.test.display()))?;

@@ -1,11 +1,13 @@
-//! Turning linear intensities into stored pixels, and writing PNG files (atomically, by
-//! [`lightlab_model::files::write_atomically`]).
+//! Turning linear intensities into stored pixels, writing PNG files (atomically, by
+//! [`lightlab_model::files::write_atomically`]), and reading others' PNG files within limits.
 
 #[cfg(feature = "contact-sheet")]
 pub mod contact_sheet;
 mod png_file;
+mod png_read;
 
 pub use png_file::{write_png_rgb8, write_png_rgb8_banded};
+pub use png_read::{CheckedPng, PngError, PngLimits, check_png};
 
 use serde::{Deserialize, Serialize};
 

@@ -13,6 +13,7 @@ use lightlab_model::fields::{self, FieldPath};
 use lightlab_model::files::{self, ReadProblem};
 use lightlab_model::scene;
 use lightlab_model::scene::diagnostics::Diagnostics;
+use lightlab_render::output::{PngLimits, check_png};
 
 /// The name of the lesson file inside a lesson folder.
 pub const LESSON_FILE: &str = "lesson.toml";
@@ -614,16 +615,13 @@ fn read_target_image(p: &Path, size: Option<[u32; 2]>) -> Result<image::RgbImage
         ReadProblem::Io(reason) => format!("cannot be read: {reason} (looked for {})", files::shown(p)),
         other => format!("cannot be read: {other}"),
     })?;
-    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(&bytes[..]), image::ImageFormat::Png);
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(exercise::MAX_SIZE);
-    limits.max_image_height = Some(exercise::MAX_SIZE);
-    limits.max_alloc = Some(64 * 1024 * 1024);
-    reader.limits(limits);
-    let img = reader
-        .decode()
-        .map_err(|e| format!("is not a PNG image of at most {0}x{0} pixels: {e}", exercise::MAX_SIZE))?
-        .to_rgb8();
+    let limits = PngLimits {
+        max_side: exercise::MAX_SIZE,
+        max_pixels: exercise::MAX_SIZE as u64 * exercise::MAX_SIZE as u64,
+    };
+    let img = check_png(&bytes, limits)
+        .and_then(|png| png.decode_rgb8())
+        .map_err(|e| format!("is not a PNG image of at most {0}x{0} pixels: {e}", exercise::MAX_SIZE))?;
     if let Some([w, h]) = size
         && img.dimensions() != (w, h)
     {
