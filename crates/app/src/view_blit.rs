@@ -6,7 +6,7 @@
 //!
 //! Why: on a software rasteriser every egui-drawn pixel costs egui's full fragment path
 //! (filtered sample, tint, blend with what is below); the view's image is the largest thing in
-//! the window. Measured with `LIGHTLAB_BENCH_FRAMES` (docs/performance.md, The explorer).
+//! the window. Measured with `LIGHTLAB_BENCH_FRAMES` (docs/performance.md, the explorer's frame time).
 
 use egui_wgpu::{CallbackResources, CallbackTrait};
 
