@@ -129,6 +129,31 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
     };
     bar.finish_and_clear();
 
+    print_table(&gpu, &cfg, startup_ms, &rows, &scaling)?;
+    write_csv(&a.out.join("bench.csv"), &rows)?;
+    let json = serde_json::json!({
+        "adapter": gpu.adapter_description(),
+        "device_startup_ms": startup_ms,
+        "rows": rows,
+        "scaling": scaling,
+    });
+    std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?)
+        .context("cannot write bench.json")?;
+    outln!(
+        "\nwrote {}/bench.csv, bench.json and one plot per scene",
+        a.out.display()
+    )?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The table of every setting measured, and the scaling fits, on standard output.
+fn print_table(
+    gpu: &Headless,
+    cfg: &Config,
+    startup_ms: f64,
+    rows: &[Measurement],
+    scaling: &[bench::Scaling],
+) -> anyhow::Result<()> {
     outln!("adapter: {}", gpu.adapter_description())?;
     let missing: Vec<String> = cfg
         .msaa
@@ -167,7 +192,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         "f64>2",
         "pareto"
     )?;
-    for r in &rows {
+    for r in rows {
         outln!(
             "{:<22} {:<34} {:>9} {:>10.2} {:>10.3} {:>5} {:>8.3} {:>9.5} {:>7} {:>6}",
             r.scene,
@@ -184,7 +209,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
             if r.pareto { "*" } else { "" }
         )?;
     }
-    for s in &scaling {
+    for s in scaling {
         outln!(
             "\nscaling with {}: {:.6} ms per unit (+{:.3} ms), R² {:.3}; points {:?}",
             s.quantity,
@@ -197,7 +222,12 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
                 .collect::<Vec<_>>()
         )?;
     }
-    let mut w = csv::Writer::from_path(a.out.join("bench.csv")).context("cannot write bench.csv")?;
+    Ok(())
+}
+
+/// `bench.csv`: one row per setting measured.
+fn write_csv(path: &std::path::Path, rows: &[Measurement]) -> anyhow::Result<()> {
+    let mut w = csv::Writer::from_path(path).context("cannot write bench.csv")?;
     w.write_record([
         "scene",
         "setting",
@@ -221,7 +251,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         "f64_max_diff",
         "pareto",
     ])?;
-    for r in &rows {
+    for r in rows {
         let s = &r.setting;
         w.write_record([
             r.scene.clone(),
@@ -248,19 +278,7 @@ pub fn run(a: BenchArgs) -> anyhow::Result<ExitCode> {
         ])?;
     }
     w.flush()?;
-    let json = serde_json::json!({
-        "adapter": gpu.adapter_description(),
-        "device_startup_ms": startup_ms,
-        "rows": rows,
-        "scaling": scaling,
-    });
-    std::fs::write(a.out.join("bench.json"), serde_json::to_string_pretty(&json)?)
-        .context("cannot write bench.json")?;
-    outln!(
-        "\nwrote {}/bench.csv, bench.json and one plot per scene",
-        a.out.display()
-    )?;
-    Ok(ExitCode::SUCCESS)
+    Ok(())
 }
 
 /// What `--own-setting --json` prints.

@@ -296,6 +296,119 @@ fn jobs(a: &RenderArgs) -> anyhow::Result<(Vec<Job>, Option<String>, Vec<PathBuf
     Ok((jobs, None, inputs))
 }
 
+/// Renders every job into a staging folder inside `out`, then the contact sheet and (for a
+/// lesson) the handout, and moves them all into `out`; the names written, in order.
+fn write_handout(
+    a: &RenderArgs,
+    jobs: &[Job],
+    title: Option<&str>,
+    layout: &lightlab::output::contact_sheet::Layout,
+    columns: u32,
+    out: &Path,
+) -> anyhow::Result<Vec<String>> {
+    use lightlab::output::contact_sheet::{self, Tile};
+
+    let staging = tempfile::Builder::new()
+        .prefix(".lightlab-handout-")
+        .tempdir_in(out)
+        .with_context(|| format!("{}: cannot write into the output folder", out.display()))?;
+    let _listed = lightlab::files::atomic::temporary::Listed::new(staging.path());
+    let bar = indicatif::ProgressBar::new(jobs.len() as u64 + 1);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let mut gpu = None;
+    let mut tiles = Vec::with_capacity(jobs.len());
+    let mut names = Vec::with_capacity(jobs.len() + 2);
+    let mut pages = Vec::new();
+    for job in jobs {
+        bar.set_message(lightlab::text::escape(&job.stem));
+        let t0 = Instant::now();
+        let mesh =
+            lightlab::mesh::build(&job.scene.object).with_context(|| format!("{}: the scene's object", job.caption))?;
+        let rgb = render_rgb(&job.scene, &mesh, a, &mut gpu)?;
+        let name = format!("{}.png", job.stem);
+        write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
+            .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
+        if names.is_empty() {
+            lightlab::files::test_hold::point(lightlab::files::test_hold::HANDOUT_STEP_WRITTEN);
+        }
+        if a.verbose {
+            let line = format!(
+                "lightlab: {}: {} triangles, {:.1} ms",
+                lightlab::text::escape(&name),
+                mesh.triangle_count(),
+                t0.elapsed().as_secs_f64() * 1e3
+            );
+            if bar.is_hidden() {
+                eprintln!("{line}")
+            } else {
+                bar.println(line)
+            }
+        }
+        if let Some(text) = &job.text {
+            let size = [a.size.width, a.size.height];
+            let png = std::fs::read(staging.path().join(&name))
+                .with_context(|| format!("{}: the image was not read back", out.join(&name).display()))?;
+            pages.push(super::handout::Page {
+                title: job.caption.clone(),
+                text: text.clone(),
+                try_this: job.try_this.clone(),
+                png,
+                size,
+                params: super::handout::params(&job.scene, NumberFormat::default()),
+                marked: super::handout::mark(&job.scene, &mesh, &rgb, size, NumberFormat::default()),
+            });
+        }
+        let tile = Tile {
+            width: a.size.width,
+            height: a.size.height,
+            rgb,
+            caption: job.caption.clone(),
+        };
+        tiles.push(tile.scaled(layout.tile_w, layout.tile_h));
+        names.push(name);
+        bar.inc(1);
+    }
+    bar.set_message("contact-sheet.png");
+    let sheet_name = "contact-sheet.png".to_string();
+    contact_sheet::write(&staging.path().join(&sheet_name), &tiles, columns, title)
+        .with_context(|| format!("{}: the contact sheet was not written", out.join(&sheet_name).display()))?;
+    names.push(sheet_name);
+    if a.lesson.is_some() {
+        let html_name = "handout.html".to_string();
+        let html = super::handout::html(title.unwrap_or("Lesson"), &pages);
+        std::fs::write(staging.path().join(&html_name), html)
+            .with_context(|| format!("{}: the handout was not written", out.join(&html_name).display()))?;
+        names.push(html_name);
+    }
+    for name in &names {
+        lightlab::files::install(&staging.path().join(name), &out.join(name))?;
+    }
+    bar.finish_and_clear();
+    Ok(names)
+}
+
+/// The `--verbose` line of what a handout render wrote into `out`.
+fn report_written(names: &[String], out: &Path) {
+    let images = names.iter().filter(|n| n.ends_with(".png")).count();
+    let others: Vec<&str> = names
+        .iter()
+        .filter(|n| !n.ends_with(".png"))
+        .map(String::as_str)
+        .collect();
+    eprintln!(
+        "lightlab: wrote {images} images (contact-sheet.png among them){} into {}",
+        if others.is_empty() {
+            String::new()
+        } else {
+            format!(" and {}", others.join(", "))
+        },
+        lightlab::text::path(out)
+    );
+}
+
 /// The output folder, created if missing. Returns whether it was created (so that a failed
 /// run can remove it again).
 fn output_folder(out: &Path) -> anyhow::Result<bool> {
@@ -316,7 +429,7 @@ fn output_folder(out: &Path) -> anyhow::Result<bool> {
 /// is written to a hidden staging folder inside it first and moved into place at the end, so a
 /// failure leaves nothing half-done behind.
 fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
-    use lightlab::output::contact_sheet::{self, Layout, Tile};
+    use lightlab::output::contact_sheet::{self, Layout};
 
     let (jobs, title, inputs) = jobs(a)?;
     let columns = a.columns.unwrap_or_else(|| contact_sheet::default_columns(jobs.len()));
@@ -338,106 +451,11 @@ fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
         }
         return Err(e);
     }
-    let result = (|| -> anyhow::Result<Vec<String>> {
-        let staging = tempfile::Builder::new()
-            .prefix(".lightlab-handout-")
-            .tempdir_in(out)
-            .with_context(|| format!("{}: cannot write into the output folder", out.display()))?;
-        let _listed = lightlab::files::atomic::temporary::Listed::new(staging.path());
-        let bar = indicatif::ProgressBar::new(jobs.len() as u64 + 1);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        let mut gpu = None;
-        let mut tiles = Vec::with_capacity(jobs.len());
-        let mut names = Vec::with_capacity(jobs.len() + 2);
-        let mut pages = Vec::new();
-        for job in &jobs {
-            bar.set_message(lightlab::text::escape(&job.stem));
-            let t0 = Instant::now();
-            let mesh = lightlab::mesh::build(&job.scene.object)
-                .with_context(|| format!("{}: the scene's object", job.caption))?;
-            let rgb = render_rgb(&job.scene, &mesh, a, &mut gpu)?;
-            let name = format!("{}.png", job.stem);
-            write_png_rgb8(&staging.path().join(&name), a.size.width, a.size.height, &rgb)
-                .with_context(|| format!("{}: the image was not written", out.join(&name).display()))?;
-            if names.is_empty() {
-                lightlab::files::test_hold::point(lightlab::files::test_hold::HANDOUT_STEP_WRITTEN);
-            }
-            if a.verbose {
-                let line = format!(
-                    "lightlab: {}: {} triangles, {:.1} ms",
-                    lightlab::text::escape(&name),
-                    mesh.triangle_count(),
-                    t0.elapsed().as_secs_f64() * 1e3
-                );
-                if bar.is_hidden() {
-                    eprintln!("{line}")
-                } else {
-                    bar.println(line)
-                }
-            }
-            if let Some(text) = &job.text {
-                let size = [a.size.width, a.size.height];
-                let png = std::fs::read(staging.path().join(&name))
-                    .with_context(|| format!("{}: the image was not read back", out.join(&name).display()))?;
-                pages.push(super::handout::Page {
-                    title: job.caption.clone(),
-                    text: text.clone(),
-                    try_this: job.try_this.clone(),
-                    png,
-                    size,
-                    params: super::handout::params(&job.scene, NumberFormat::default()),
-                    marked: super::handout::mark(&job.scene, &mesh, &rgb, size, NumberFormat::default()),
-                });
-            }
-            let tile = Tile {
-                width: a.size.width,
-                height: a.size.height,
-                rgb,
-                caption: job.caption.clone(),
-            };
-            tiles.push(tile.scaled(layout.tile_w, layout.tile_h));
-            names.push(name);
-            bar.inc(1);
-        }
-        bar.set_message("contact-sheet.png");
-        let sheet_name = "contact-sheet.png".to_string();
-        contact_sheet::write(&staging.path().join(&sheet_name), &tiles, columns, title.as_deref())
-            .with_context(|| format!("{}: the contact sheet was not written", out.join(&sheet_name).display()))?;
-        names.push(sheet_name);
-        if a.lesson.is_some() {
-            let html_name = "handout.html".to_string();
-            let html = super::handout::html(title.as_deref().unwrap_or("Lesson"), &pages);
-            std::fs::write(staging.path().join(&html_name), html)
-                .with_context(|| format!("{}: the handout was not written", out.join(&html_name).display()))?;
-            names.push(html_name);
-        }
-        for name in &names {
-            lightlab::files::install(&staging.path().join(name), &out.join(name))?;
-        }
-        bar.finish_and_clear();
-        Ok(names)
-    })();
+    let result = write_handout(a, &jobs, title.as_deref(), &layout, columns, out);
     match result {
         Ok(names) => {
             if a.verbose {
-                let images = names.iter().filter(|n| n.ends_with(".png")).count();
-                let others: Vec<&str> = names
-                    .iter()
-                    .filter(|n| !n.ends_with(".png"))
-                    .map(String::as_str)
-                    .collect();
-                eprintln!(
-                    "lightlab: wrote {images} images (contact-sheet.png among them){} into {}",
-                    if others.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" and {}", others.join(", "))
-                    },
-                    lightlab::text::path(out)
-                );
+                report_written(&names, out);
             }
             Ok(ExitCode::SUCCESS)
         }

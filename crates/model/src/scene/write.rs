@@ -10,7 +10,7 @@ use super::{Object, Scene, SceneError};
 use crate::shading::LightKind;
 
 /// A float as TOML: Rust's shortest round-trip form, which TOML reads back to the same bits.
-fn f(x: f64) -> String {
+fn toml_float(x: f64) -> String {
     let s = format!("{x:?}");
     if s.contains(['.', 'e', 'n', 'i']) {
         s
@@ -20,7 +20,7 @@ fn f(x: f64) -> String {
 }
 
 fn v3(v: DVec3) -> String {
-    format!("[{}, {}, {}]", f(v.x), f(v.y), f(v.z))
+    format!("[{}, {}, {}]", toml_float(v.x), toml_float(v.y), toml_float(v.z))
 }
 
 fn quote(s: &str) -> String {
@@ -58,7 +58,7 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
     let c = &scene.camera;
     let _ = writeln!(o, "\n[camera]");
     let _ = writeln!(o, "eye = {}\ntarget = {}\nup = {}", v3(c.eye), v3(c.target), v3(c.up));
-    let _ = writeln!(o, "fov_y = {}\nlocal_viewer = {}", f(c.fov_y), c.local_viewer);
+    let _ = writeln!(o, "fov_y = {}\nlocal_viewer = {}", toml_float(c.fov_y), c.local_viewer);
     let _ = writeln!(o, "\n[ambient]\ncolor = {}", v3(scene.ambient));
     let m = &scene.material;
     let _ = writeln!(o, "\n[material]");
@@ -73,7 +73,12 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
         v3(m.diffuse),
         v3(m.specular)
     );
-    let _ = writeln!(o, "emission = {}\nshininess = {}", v3(m.emission), f(m.shininess));
+    let _ = writeln!(
+        o,
+        "emission = {}\nshininess = {}",
+        v3(m.emission),
+        toml_float(m.shininess)
+    );
     let _ = writeln!(o, "\n[object]");
     match &scene.object {
         Object::Shape { shape, detail } => {
@@ -105,7 +110,13 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
             LightKind::Point { position, attenuation } => {
                 let _ = writeln!(o, "position = {}", v3(position));
                 let a = attenuation.0;
-                let _ = writeln!(o, "attenuation = [{}, {}, {}]", f(a[0]), f(a[1]), f(a[2]));
+                let _ = writeln!(
+                    o,
+                    "attenuation = [{}, {}, {}]",
+                    toml_float(a[0]),
+                    toml_float(a[1]),
+                    toml_float(a[2])
+                );
             }
             LightKind::Spot {
                 position,
@@ -115,9 +126,20 @@ pub fn to_toml(scene: &Scene, dir: Option<&Path>) -> String {
                 attenuation,
             } => {
                 let _ = writeln!(o, "position = {}\ndirection = {}", v3(position), v3(direction));
-                let _ = writeln!(o, "cutoff = {}\nexponent = {}", f(cutoff), f(exponent));
+                let _ = writeln!(
+                    o,
+                    "cutoff = {}\nexponent = {}",
+                    toml_float(cutoff),
+                    toml_float(exponent)
+                );
                 let a = attenuation.0;
-                let _ = writeln!(o, "attenuation = [{}, {}, {}]", f(a[0]), f(a[1]), f(a[2]));
+                let _ = writeln!(
+                    o,
+                    "attenuation = [{}, {}, {}]",
+                    toml_float(a[0]),
+                    toml_float(a[1]),
+                    toml_float(a[2])
+                );
             }
         }
     }

@@ -106,17 +106,17 @@ impl Diagnostics<'_> {
                 );
             }
         };
-        let sp = |o: &Option<Spanned<[f64; 3]>>| o.as_ref().map(|v| v.span());
-        let spf = |o: &Option<Spanned<f64>>| o.as_ref().map(|v| v.span());
+        let vector_span = |o: &Option<Spanned<[f64; 3]>>| o.as_ref().map(|v| v.span());
+        let number_span = |o: &Option<Spanned<f64>>| o.as_ref().map(|v| v.span());
         if matches!(kind, LightKind::Directional { .. }) {
-            unused(sp(&r.attenuation), "attenuation", "point and spot");
+            unused(vector_span(&r.attenuation), "attenuation", "point and spot");
         }
         if !matches!(kind, LightKind::Spot { .. }) {
-            unused(spf(&r.cutoff), "cutoff", "spot");
-            unused(spf(&r.exponent), "exponent", "spot");
+            unused(number_span(&r.cutoff), "cutoff", "spot");
+            unused(number_span(&r.exponent), "exponent", "spot");
         }
         if matches!(kind, LightKind::Point { .. }) {
-            unused(sp(&r.direction), "direction", "directional and spot");
+            unused(vector_span(&r.direction), "direction", "directional and spot");
         }
     }
 
