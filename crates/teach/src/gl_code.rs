@@ -171,7 +171,16 @@ fn light_block(out: &mut Listing, scene: &Scene, l: usize) {
 /// The scene's OpenGL listing, line by line (see the module's documentation for the order).
 pub fn lines(scene: &Scene) -> Vec<Line> {
     let mut out = Listing { lines: Vec::new() };
-    let o = &mut out;
+    camera_and_lights(&mut out, scene);
+    material(&mut out, scene);
+    light_model(&mut out, scene);
+    out.text("glEnable(GL_LIGHTING);", Style::Keyword);
+    out.lines
+}
+
+/// The projection, the modelview matrix with `gluLookAt`, and each light on its side of it
+/// (fixed to the eye before, fixed to the world after).
+fn camera_and_lights(o: &mut Listing, scene: &Scene) {
     o.text("/* projection */", Style::Comment);
     o.text("glMatrixMode(GL_PROJECTION);", Style::Keyword);
     o.text("glLoadIdentity();", Style::Keyword);
@@ -224,6 +233,10 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
             light_block(o, scene, l);
         }
     }
+}
+
+/// The material's arrays and calls, and the energy factor's note where it applies.
+fn material(o: &mut Listing, scene: &Scene) {
     o.text("/* material */", Style::Comment);
     let mats: [(&str, &str, Channel); 4] = [
         ("Ka", "GL_AMBIENT", Cell::MatAmbient),
@@ -272,6 +285,10 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
         );
     }
     o.gap();
+}
+
+/// The light model's ambient and switches, and the shading model.
+fn light_model(o: &mut Listing, scene: &Scene) {
     o.text("/* light model */", Style::Comment);
     let mut pieces = vec![plain("GLfloat lmodel_Ka[] = ", Style::Code)];
     vec4(&mut pieces, Cell::ModelAmbient, None);
@@ -308,8 +325,6 @@ pub fn lines(scene: &Scene) -> Vec<Line> {
             Style::Comment,
         ),
     }
-    o.text("glEnable(GL_LIGHTING);", Style::Keyword);
-    out.lines
 }
 
 /// A number as C source: the command view's text where that is the value exactly, else the
