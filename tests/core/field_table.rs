@@ -186,3 +186,46 @@ fn the_fields_that_change_only_as_a_whole_are_never_set_alone() {
     }
     assert_eq!(s, Scene::default());
 }
+
+/// The free fields in words come from the tables `FieldPath::parse` reads (every path in it
+/// parses and can be free), and docs/lesson-files.md's `fields` row lists the same paths in the
+/// same order.
+#[test]
+fn the_free_field_list_is_the_parsers_and_the_documents() {
+    let text = lightlab::fields::free_fields_text();
+    let listed: Vec<&str> = text
+        .strip_suffix(" (i from 0)")
+        .expect("the list ends with the index's range")
+        .split(", ")
+        .collect();
+    assert_eq!(listed.len(), 26, "{text}");
+    for path in &listed {
+        let p =
+            lightlab::fields::FieldPath::parse(&path.replace("[i]", "[0]")).unwrap_or_else(|e| panic!("{path}: {e}"));
+        assert!(p.can_be_free(), "{path} is listed but cannot be free");
+    }
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/lesson-files.md")).expect("docs");
+    let row = doc
+        .lines()
+        .find(|l| l.starts_with("| `fields` |"))
+        .expect("docs/lesson-files.md has a `fields` row");
+    let row = row.split(". `object`").next().expect("the list before the locked ones");
+    let documented: Vec<String> = row
+        .split('`')
+        .skip(3)
+        .step_by(2)
+        .filter(|t| t.contains('.') || t.chars().all(|c| c.is_ascii_lowercase() || c == '_'))
+        .filter(|t| *t != "i")
+        .map(|t| {
+            if t.starts_with('.') {
+                format!("light[i]{t}")
+            } else {
+                t.to_string()
+            }
+        })
+        .collect();
+    assert_eq!(
+        documented, listed,
+        "docs/lesson-files.md (left) and free_fields_text (right)"
+    );
+}

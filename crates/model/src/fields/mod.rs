@@ -19,7 +19,7 @@ pub use about::{Choice, IL_LABEL, IL_TIP};
 pub use cell::{Cell, LOG_STEP, camera_valid};
 pub use locks::Locks;
 pub use path::{
-    CameraField, FREE_FIELDS_TEXT, FieldPath, FieldValue, LightField, MaterialField, all, locked_changes, with_locks,
+    CameraField, FieldPath, FieldValue, LightField, MaterialField, all, free_fields_text, locked_changes, with_locks,
 };
 pub use set::RangeError;
 pub use tutor_cells::{CellSpec, Scale};

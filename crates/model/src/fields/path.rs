@@ -128,11 +128,32 @@ const CAMERA: [(&str, CameraField); 5] = [
 /// Most lights a path may index (the scene's own limit).
 const MAX_LIGHT_INDEX: usize = crate::scene::MAX_LIGHTS - 1;
 
-/// What the free-field list accepts, in words (for error messages and docs/lesson-files.md).
-pub const FREE_FIELDS_TEXT: &str = "material.ambient, material.diffuse, material.specular, material.emission, \
-material.shininess, ambient.color, background, model, specular_normalisation, shading, two_sided, camera.eye, camera.target, camera.up, \
-camera.fov_y, camera.local_viewer, light[i].enabled, light[i].space, light[i].ambient, light[i].diffuse, light[i].specular, \
-light[i].position, light[i].direction, light[i].cutoff, light[i].exponent, light[i].attenuation (i from 0)";
+/// The fields named without a table (`model`, `ambient.color`), in the order the free-field
+/// list gives them; `object` and `light` are never free.
+const TOP: [(&str, FieldPath); 8] = [
+    ("ambient.color", FieldPath::Ambient),
+    ("background", FieldPath::Background),
+    ("model", FieldPath::Model),
+    ("specular_normalisation", FieldPath::SpecularNormalisation),
+    ("shading", FieldPath::Shading),
+    ("two_sided", FieldPath::TwoSided),
+    ("object", FieldPath::Object),
+    ("light", FieldPath::Lights),
+];
+
+/// What the free-field list accepts, in words (for error messages; docs/lesson-files.md lists
+/// the same), made from the tables [`FieldPath::parse`] reads: every path that can be free.
+pub fn free_fields_text() -> String {
+    let material = MATERIAL.iter().map(|(n, _)| format!("material.{n}"));
+    let top = TOP.iter().filter(|(_, p)| p.can_be_free()).map(|(n, _)| n.to_string());
+    let camera = CAMERA.iter().map(|(n, _)| format!("camera.{n}"));
+    let light = LIGHT
+        .iter()
+        .filter(|(_, f)| FieldPath::Light(0, *f).can_be_free())
+        .map(|(n, _)| format!("light[i].{n}"));
+    let all: Vec<String> = material.chain(top).chain(camera).chain(light).collect();
+    format!("{} (i from 0)", all.join(", "))
+}
 
 /// A value of a field: what [`FieldPath::get`] reads and `FieldPath::set` writes, compared
 /// for the locks and the hints.
@@ -152,20 +173,14 @@ impl FieldPath {
     /// accepted.
     pub fn parse(s: &str) -> Result<FieldPath, String> {
         let s = s.trim();
-        let unknown = || format!("`{s}` is not a scene field; the fields are {FREE_FIELDS_TEXT}, object and light");
-        let simple = match s {
-            "model" => Some(FieldPath::Model),
-            "specular_normalisation" => Some(FieldPath::SpecularNormalisation),
-            "shading" => Some(FieldPath::Shading),
-            "two_sided" => Some(FieldPath::TwoSided),
-            "background" => Some(FieldPath::Background),
-            "ambient.color" => Some(FieldPath::Ambient),
-            "object" => Some(FieldPath::Object),
-            "light" => Some(FieldPath::Lights),
-            _ => None,
+        let unknown = || {
+            format!(
+                "`{s}` is not a scene field; the fields are {}, object and light",
+                free_fields_text()
+            )
         };
-        if let Some(p) = simple {
-            return Ok(p);
+        if let Some((_, p)) = TOP.iter().find(|(n, _)| *n == s) {
+            return Ok(*p);
         }
         if let Some(rest) = s.strip_prefix("material.") {
             return MATERIAL
