@@ -17,7 +17,7 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use lightlab::gpu::{DrawOptions, Headless, Renderer};
+use lightlab::gpu::{DrawOptions, Headless, Renderer, UnclampedTarget};
 use lightlab::mesh::Mesh;
 use lightlab::scene::Scene;
 
@@ -113,16 +113,18 @@ fn main() {
             // A fresh renderer: nothing compiled, nothing uploaded.
             h.renderer = Renderer::new(&h.gpu.device, &h.gpu.queue).expect("renderer");
             let t = Instant::now();
-            h.render(&scene, &mesh, SIZES[0].0, SIZES[0].1, &opts, false)
+            h.render(&scene, &mesh, SIZES[0].0, SIZES[0].1, &opts, UnclampedTarget::Skipped)
                 .expect("first frame");
             let first = t.elapsed();
             let mut cells = Vec::new();
             for (w, hgt) in SIZES {
-                h.render(&scene, &mesh, w, hgt, &opts, false).expect("warm-up");
+                h.render(&scene, &mesh, w, hgt, &opts, UnclampedTarget::Skipped)
+                    .expect("warm-up");
                 let rb: Vec<Duration> = (0..FRAMES)
                     .map(|_| {
                         let t = Instant::now();
-                        h.render(&scene, &mesh, w, hgt, &opts, false).expect("frame");
+                        h.render(&scene, &mesh, w, hgt, &opts, UnclampedTarget::Skipped)
+                            .expect("frame");
                         t.elapsed()
                     })
                     .collect();

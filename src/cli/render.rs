@@ -221,7 +221,15 @@ pub fn render_rgb(scene: &Scene, mesh: &Mesh, a: &RenderArgs, gpu: &mut Gpu) -> 
                 specialised: true,
                 samples: a.msaa,
             };
-            g.render(&scene, mesh, opts.width, opts.height, &draw, false)?.0
+            g.render(
+                &scene,
+                mesh,
+                opts.width,
+                opts.height,
+                &draw,
+                lightlab::gpu::UnclampedTarget::Skipped,
+            )?
+            .0
         }
     })
 }
@@ -316,11 +324,17 @@ fn output_folder(out: &Path) -> anyhow::Result<bool> {
 /// is written to a hidden staging folder inside it first and moved into place at the end, so a
 /// failure leaves nothing half-done behind.
 fn run_handout(a: &RenderArgs) -> anyhow::Result<ExitCode> {
-    use lightlab::output::contact_sheet::{self, Layout, Tile};
+    use lightlab::output::contact_sheet::{self, Layout, Tile, TitleRow};
 
     let (jobs, title, inputs) = jobs(a)?;
     let columns = a.columns.unwrap_or_else(|| contact_sheet::default_columns(jobs.len()));
-    let layout = Layout::fit(jobs.len(), a.size.width, a.size.height, columns, title.is_some())?;
+    let layout = Layout::fit(
+        jobs.len(),
+        a.size.width,
+        a.size.height,
+        columns,
+        TitleRow::of(title.as_deref()),
+    )?;
     let out = a.output.as_path();
     let created = output_folder(out)?;
     // Every file the folder will get is checked before any work starts.

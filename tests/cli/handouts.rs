@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use lightlab::output::contact_sheet::{self, Layout};
+use lightlab::output::contact_sheet::{self, Layout, TitleRow};
 
 fn run(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_lightlab"))
@@ -100,7 +100,7 @@ fn several_scenes_give_numbered_images_and_a_contact_sheet() {
         assert_eq!(dims(&out.join(n)), (120, 90), "{n}");
     }
     // Default columns: ceil(√3) = 2; no title row for plain scenes.
-    let l = Layout::fit(3, 120, 90, contact_sheet::default_columns(3), false).expect("layout");
+    let l = Layout::fit(3, 120, 90, contact_sheet::default_columns(3), TitleRow::Omitted).expect("layout");
     assert_eq!((l.columns, l.rows), (2, 2));
     assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
     assert_eq!(l.width, 2 * l.margin + 2 * 120 + l.gap);
@@ -116,7 +116,7 @@ fn several_scenes_give_numbered_images_and_a_contact_sheet() {
     args.extend(["--columns", "3"]);
     let o = run(&args);
     assert!(o.status.success(), "{}", stderr(&o));
-    let l3 = Layout::fit(3, 120, 90, 3, false).expect("layout");
+    let l3 = Layout::fit(3, 120, 90, 3, TitleRow::Omitted).expect("layout");
     assert_eq!(l3.rows, 1);
     assert_eq!(dims(&out.join("contact-sheet.png")), (l3.width, l3.height));
     assert_eq!(listing(&out).len(), 4);
@@ -140,7 +140,14 @@ fn a_lesson_gives_one_image_per_step_and_a_titled_contact_sheet() {
     for i in 0..lesson.len() {
         assert_eq!(dims(&out.join(format!("{}.png", lesson.file_stem(i)))), (96, 96));
     }
-    let l = Layout::fit(lesson.len(), 96, 96, contact_sheet::default_columns(lesson.len()), true).expect("layout");
+    let l = Layout::fit(
+        lesson.len(),
+        96,
+        96,
+        contact_sheet::default_columns(lesson.len()),
+        TitleRow::Shown,
+    )
+    .expect("layout");
     assert!(l.title_h > 0);
     assert_eq!(dims(&out.join("contact-sheet.png")), (l.width, l.height));
     // The lesson file itself may be given instead of its folder.

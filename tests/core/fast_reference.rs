@@ -1,6 +1,6 @@
 //! The f64 reference renderer's fast path (lights prepared once per image, the model evaluated
 //! without its per-light report) gives, bit for bit, the straightforward evaluation
-//! (`cpu::render_naive`: `shading::evaluate_with` at every covered pixel, one thread): every
+//! (`cpu::render_straightforward`: `shading::evaluate_with` at every covered pixel, one thread): every
 //! shipped scene, every lesson step's scene and every exercise's target, at three sizes (one
 //! with a partial last band of rows), for the one-term image and the RGB8 the command line
 //! writes, and for all terms at once (`cpu::render_terms_into`, into images reused from the
@@ -8,7 +8,7 @@
 //! channel of the clamped and the unclamped colour, and the coverage. The threshold is zero:
 //! one differing bit fails.
 
-use lightlab::cpu::{Image, RenderOptions, render, render_naive, render_rgb8, render_terms_into};
+use lightlab::cpu::{Image, RenderOptions, render, render_rgb8, render_straightforward, render_terms_into};
 use lightlab::output::Encoding;
 use lightlab::shading::Term;
 use lightlab::{mesh, scene};
@@ -60,7 +60,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
                 height: h,
                 term: Term::Full,
             };
-            let want = render_naive(s, &m, &opts);
+            let want = render_straightforward(s, &m, &opts);
             assert!(
                 want.covered.iter().any(|&c| c) || w == 1,
                 "{name} {w}x{h}: nothing covered"
@@ -79,7 +79,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_every_shipped_scene() 
             }
             render_terms_into(s, &m, w, h, &mut images);
             for (term, img) in Term::ALL.into_iter().zip(&images) {
-                let want = render_naive(s, &m, &RenderOptions { term, ..opts });
+                let want = render_straightforward(s, &m, &RenderOptions { term, ..opts });
                 assert!(same_image(img, &want), "{name} {w}x{h}: {term:?} of all terms");
             }
             checked += 1;
@@ -195,7 +195,7 @@ fn fast_renderer_equals_the_straightforward_evaluation_on_awkward_meshes() {
                         height: h,
                         term,
                     };
-                    let want = render_naive(&s, &m, &opts);
+                    let want = render_straightforward(&s, &m, &opts);
                     assert!(
                         want.covered.iter().any(|&c| c),
                         "{file} {seed} {w}x{h}: nothing covered"

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use lightlab::gpu::uniforms::{FrameUniforms, LightsUniform};
 use lightlab::gpu::{
-    BakeValues, Baked, DrawOptions, GpuImage, Headless, MAX_BAKED, Specialisation, specialised_source,
+    BakeValues, Baked, DrawOptions, GpuImage, Headless, MAX_BAKED, Specialisation, UnclampedTarget, specialised_source,
 };
 use lightlab::mesh::{self, Mesh};
 use lightlab::scene::{self, Scene, Shading};
@@ -23,7 +23,7 @@ fn headless() -> Headless {
 fn draw(g: &mut Headless, scene: &Scene, mesh: &Mesh, opts: &DrawOptions, bake: bool) -> GpuImage {
     g.renderer
         .set_bake_values(if bake { BakeValues::Always } else { BakeValues::Never });
-    g.render_image(scene, mesh, SIZE, SIZE, opts, true)
+    g.render_image(scene, mesh, SIZE, SIZE, opts, UnclampedTarget::Drawn)
         .unwrap_or_else(|e| panic!("render: {e}"))
 }
 
@@ -37,9 +37,16 @@ fn three_lights() -> (Scene, Mesh) {
 
 /// The RGB8 image of `scene` with the renderer's bake setting as it stands.
 fn rgb8(g: &mut Headless, scene: &Scene, mesh: &Mesh) -> Vec<u8> {
-    g.render_image(scene, mesh, SIZE, SIZE, &DrawOptions::default(), false)
-        .expect("render")
-        .rgb8
+    g.render_image(
+        scene,
+        mesh,
+        SIZE,
+        SIZE,
+        &DrawOptions::default(),
+        UnclampedTarget::Skipped,
+    )
+    .expect("render")
+    .rgb8
 }
 
 /// Baked and uniform-fed: the unclamped values agree to 1e-4 relative or 1% of an 8-bit step

@@ -3,7 +3,7 @@
 //! and the image is the same as with all of them in.
 
 use glam::DVec3;
-use lightlab::gpu::{DrawOptions, Headless};
+use lightlab::gpu::{DrawOptions, Headless, UnclampedTarget};
 use lightlab::mesh::{self, Mesh};
 use lightlab::scene::{Object, Scene, Shape};
 
@@ -32,7 +32,8 @@ fn with_shape(s: &Scene, shape: Shape, detail: u32) -> (Scene, Mesh) {
 }
 
 fn key_after(g: &mut Headless, s: &Scene, m: &Mesh) -> lightlab::gpu::PipelineKey {
-    g.render_image(s, m, 64, 64, &DrawOptions::default(), false).unwrap();
+    g.render_image(s, m, 64, 64, &DrawOptions::default(), UnclampedTarget::Skipped)
+        .unwrap();
     *g.renderer.current_key().unwrap()
 }
 
@@ -68,7 +69,7 @@ fn back_faces_are_culled_only_where_none_can_show() {
     );
     // From inside, every pixel shows the sphere's back faces.
     let img = g
-        .render_image(&inside, &m, 32, 32, &DrawOptions::default(), true)
+        .render_image(&inside, &m, 32, 32, &DrawOptions::default(), UnclampedTarget::Drawn)
         .unwrap();
     assert!(img.covered.unwrap().iter().all(|&c| c), "the inside is drawn");
 
@@ -85,7 +86,7 @@ fn back_faces_are_culled_only_where_none_can_show() {
         specialised: false,
         ..Default::default()
     };
-    g.render_image(&s, &m, 64, 64, &all, false).unwrap();
+    g.render_image(&s, &m, 64, 64, &all, UnclampedTarget::Skipped).unwrap();
     let k = g.renderer.current_key().unwrap();
     assert!(
         !k.cull_back && k.depth_test,
@@ -107,7 +108,9 @@ fn the_lean_pipeline_draws_the_image_of_the_full_one() {
         s.camera.eye = DVec3::new(1.9, 1.4, 2.3);
         s.shading = shading;
         let shading = (shape, shading);
-        let lean = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), false).unwrap();
+        let lean = g
+            .render_image(&s, &m, 96, 96, &DrawOptions::default(), UnclampedTarget::Skipped)
+            .unwrap();
         let depth_test = g.renderer.current_key().unwrap().depth_test;
         assert_eq!(depth_test, shape == Shape::Torus, "{shading:?}: depth test");
         let full = g
@@ -120,7 +123,7 @@ fn the_lean_pipeline_draws_the_image_of_the_full_one() {
                     specialised: false,
                     ..Default::default()
                 },
-                true,
+                UnclampedTarget::Drawn,
             )
             .unwrap();
         // Same coverage (culling removed only hidden faces); colours within one 8-bit step
@@ -137,7 +140,9 @@ fn the_lean_pipeline_draws_the_image_of_the_full_one() {
         assert!(differ * 100 < lean.rgb8.len(), "{shading:?}: {differ} channels differ");
         assert!(lean.unclamped.is_none() && full.unclamped.is_some());
         // The float target comes back when asked for.
-        let again = g.render_image(&s, &m, 96, 96, &DrawOptions::default(), true).unwrap();
+        let again = g
+            .render_image(&s, &m, 96, 96, &DrawOptions::default(), UnclampedTarget::Drawn)
+            .unwrap();
         assert_eq!(again.rgb8, lean.rgb8);
         assert!(again.covered.unwrap().iter().any(|&c| c));
     }

@@ -4,7 +4,7 @@
 //! checks it on the shader's own `spot_factor`.)
 
 use lightlab::cpu::{RenderOptions, render};
-use lightlab::gpu::{DrawOptions, Headless};
+use lightlab::gpu::{DrawOptions, Headless, UnclampedTarget};
 use lightlab::output::Encoding;
 use lightlab::shading::Term;
 use lightlab::{mesh, scene};
@@ -45,7 +45,7 @@ fn render_both(g: &mut Headless, name: &str, text: &str, size: u32, term: Term) 
         ..DrawOptions::default()
     };
     let gi = g
-        .render_image(&s, &m, size, size, &opts, true)
+        .render_image(&s, &m, size, size, &opts, UnclampedTarget::Drawn)
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     let ci = render(
         &s,

@@ -3,7 +3,7 @@
 //! Needs a GPU adapter (lavapipe is enough); fails, never skips, without one.
 
 use lightlab::cpu::{RenderOptions, render};
-use lightlab::gpu::{DrawOptions, Headless};
+use lightlab::gpu::{DrawOptions, Headless, UnclampedTarget};
 use lightlab::output::Encoding;
 use lightlab::{mesh, scene};
 
@@ -13,7 +13,7 @@ fn case(name: &str, text: &str, g: &mut Headless) -> (usize, u8) {
     let s = scene::parse(text, format!("{name}.toml").as_ref(), None).unwrap_or_else(|e| panic!("{name}: {e}"));
     let m = mesh::build(&s.object).unwrap();
     let gi = g
-        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), UnclampedTarget::Drawn)
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     let un = gi.unclamped.as_ref().expect("unclamped image requested");
     assert!(

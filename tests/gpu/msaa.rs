@@ -5,7 +5,7 @@
 
 use lightlab::bench::reference_image;
 use lightlab::compare::compare;
-use lightlab::gpu::{DrawOptions, GpuError, Headless};
+use lightlab::gpu::{DrawOptions, GpuError, Headless, UnclampedTarget};
 use lightlab::{mesh, scene};
 
 const SIZE: u32 = 128;
@@ -81,7 +81,7 @@ fn multisampling_smooths_the_silhouette_towards_the_reference() {
     let s = scene::Scene::default();
     let m = mesh::build(&s.object).expect("default mesh");
     let one = g
-        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), UnclampedTarget::Drawn)
         .expect("1 sample");
     let covered = one.covered.clone().expect("coverage");
     let edge = edge_mask(&covered, SIZE as usize, SIZE as usize);
@@ -95,7 +95,7 @@ fn multisampling_smooths_the_silhouette_towards_the_reference() {
     let one_edge = rmse_where(reference.as_raw(), &one.rgb8, &edge);
     for &n in counts.iter().filter(|&&n| n > 1) {
         let img = g
-            .render_image(&s, &m, SIZE, SIZE, &msaa(n), false)
+            .render_image(&s, &m, SIZE, SIZE, &msaa(n), UnclampedTarget::Skipped)
             .expect("multisampled render");
         assert_eq!(g.renderer.samples(), n);
         let edge_err = rmse_where(reference.as_raw(), &img.rgb8, &edge);
@@ -161,10 +161,12 @@ fn switching_the_sample_count_back_reproduces_the_single_sample_image() {
     let s = scene::Scene::default();
     let m = mesh::build(&s.object).expect("default mesh");
     let before = g
-        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), UnclampedTarget::Drawn)
         .expect("1 sample");
     let built = g.renderer.pipelines_built();
-    let ms = g.render_image(&s, &m, SIZE, SIZE, &msaa(4), false).expect("4 samples");
+    let ms = g
+        .render_image(&s, &m, SIZE, SIZE, &msaa(4), UnclampedTarget::Skipped)
+        .expect("4 samples");
     assert_eq!(
         g.renderer.pipelines_built(),
         built + 1,
@@ -174,7 +176,7 @@ fn switching_the_sample_count_back_reproduces_the_single_sample_image() {
     assert_ne!(ms.rgb8, before.rgb8, "4 samples change the silhouette");
     // Resizing keeps the sample count; going back to 1 sample draws the unclamped target again.
     let small = g
-        .render_image(&s, &m, SIZE / 2, SIZE / 2, &msaa(4), false)
+        .render_image(&s, &m, SIZE / 2, SIZE / 2, &msaa(4), UnclampedTarget::Skipped)
         .expect("4 samples, resized");
     assert_eq!(small.rgb8.len(), (SIZE * SIZE / 4 * 3) as usize);
     assert!(
@@ -182,7 +184,7 @@ fn switching_the_sample_count_back_reproduces_the_single_sample_image() {
         "the unclamped target is not drawn with MSAA"
     );
     let after = g
-        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+        .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), UnclampedTarget::Drawn)
         .expect("1 sample again");
     assert_eq!(
         after, before,
@@ -201,7 +203,7 @@ fn unavailable_sample_counts_are_refused_with_or_without_the_unclamped_image() {
     let s = scene::Scene::default();
     let m = mesh::build(&s.object).expect("default mesh");
     for bad in [0u32, 3, 5, 64] {
-        match g.render_image(&s, &m, 32, 32, &msaa(bad), false) {
+        match g.render_image(&s, &m, 32, 32, &msaa(bad), UnclampedTarget::Skipped) {
             Err(e @ GpuError::Samples { .. }) => {
                 let text = e.to_string();
                 assert!(
@@ -212,12 +214,15 @@ fn unavailable_sample_counts_are_refused_with_or_without_the_unclamped_image() {
             other => panic!("{bad} samples: expected a Samples error, got {other:?}"),
         }
     }
-    match g.render_image(&s, &m, 32, 32, &msaa(3), true) {
+    match g.render_image(&s, &m, 32, 32, &msaa(3), UnclampedTarget::Drawn) {
         Err(GpuError::Samples { asked: 3, .. }) => {}
         other => panic!("3 samples with the unclamped image: expected a Samples error, got {other:?}"),
     }
     // A refused request leaves the renderer working.
-    assert!(g.render_image(&s, &m, 32, 32, &DrawOptions::default(), true).is_ok());
+    assert!(
+        g.render_image(&s, &m, 32, 32, &DrawOptions::default(), UnclampedTarget::Drawn)
+            .is_ok()
+    );
 }
 
 #[test]
@@ -230,11 +235,13 @@ fn with_multisampling_the_unclamped_image_is_the_single_sample_one() {
     s.lights[0].diffuse = glam::DVec3::splat(1.6); // over 1 where the highlight is
     let m = mesh::build(&s.object).expect("default mesh");
     let single = g
-        .render_image(&s, &m, 96, 96, &DrawOptions::default(), true)
+        .render_image(&s, &m, 96, 96, &DrawOptions::default(), UnclampedTarget::Drawn)
         .expect("1 sample");
-    let smooth_only = g.render_image(&s, &m, 96, 96, &msaa(4), false).expect("4 samples");
+    let smooth_only = g
+        .render_image(&s, &m, 96, 96, &msaa(4), UnclampedTarget::Skipped)
+        .expect("4 samples");
     let both = g
-        .render_image(&s, &m, 96, 96, &msaa(4), true)
+        .render_image(&s, &m, 96, 96, &msaa(4), UnclampedTarget::Drawn)
         .expect("4 samples with the unclamped image");
     assert_eq!(both.rgb8, smooth_only.rgb8, "the RGB8 image is the multisampled one");
     assert_ne!(both.rgb8, single.rgb8, "multisampling changed the edge pixels");

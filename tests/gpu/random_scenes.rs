@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 use lightlab::cpu::{RenderOptions, render};
-use lightlab::gpu::{DrawOptions, Headless};
+use lightlab::gpu::{DrawOptions, Headless, UnclampedTarget};
 use lightlab::mesh;
 use lightlab::output::Encoding;
 use lightlab::scene::{Object, Scene, Shading, Shape};
@@ -125,7 +125,7 @@ fn gpu_equals_cpu_on_random_scenes() {
             let m = mesh::build(&s.object).unwrap();
             let gi = g
                 .borrow_mut()
-                .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), true)
+                .render_image(&s, &m, SIZE, SIZE, &DrawOptions::default(), UnclampedTarget::Drawn)
                 .unwrap();
             prop_assert!(
                 gi.unclamped

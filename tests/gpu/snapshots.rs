@@ -17,7 +17,7 @@
 use std::path::{Path, PathBuf};
 
 use lightlab::compare::{Thresholds, compare};
-use lightlab::gpu::{DrawOptions, Headless};
+use lightlab::gpu::{DrawOptions, Headless, UnclampedTarget};
 
 const SIZE: u32 = 256;
 const LIMITS: Thresholds = Thresholds {
@@ -67,7 +67,14 @@ fn shipped_scenes_match_snapshots() {
         let scene = lightlab::scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
         let mesh = lightlab::mesh::build(&scene.object).unwrap_or_else(|e| panic!("{e}"));
         let (rgb, _) = gpu
-            .render(&scene, &mesh, SIZE, SIZE, &DrawOptions::default(), false)
+            .render(
+                &scene,
+                &mesh,
+                SIZE,
+                SIZE,
+                &DrawOptions::default(),
+                UnclampedTarget::Skipped,
+            )
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let actual = image::RgbImage::from_raw(SIZE, SIZE, rgb).expect("buffer size");
         let reference_path = snap_dir.join(format!("{name}.png"));

@@ -28,7 +28,7 @@ use std::path::{Path, PathBuf};
 
 use glam::DVec3;
 use lightlab::cpu::{self, Coverage, Image, RenderOptions};
-use lightlab::gpu::{DrawOptions, GpuImage, Headless};
+use lightlab::gpu::{DrawOptions, GpuImage, Headless, UnclampedTarget};
 use lightlab::mesh::{self, Mesh};
 use lightlab::output::Encoding;
 use lightlab::scene::{self, Object, Scene, Shading, Shape};
@@ -300,7 +300,7 @@ fn run_case(
         samples: 1,
     };
     let g = gpu
-        .render_image(scene, mesh, SIZE, SIZE, &opts, true)
+        .render_image(scene, mesh, SIZE, SIZE, &opts, UnclampedTarget::Drawn)
         .unwrap_or_else(|e| panic!("{label}: {e}"));
     let compared = Compared {
         cpu_img: &cpu_img,
@@ -418,7 +418,7 @@ fn two_sided_lighting_and_facing() {
                 term: Term::Diffuse,
                 ..DrawOptions::default()
             },
-            true,
+            UnclampedTarget::Drawn,
         )
         .expect("render");
     let lit = g
@@ -567,7 +567,7 @@ fn specialised_and_all_features_agree() {
                     specialised,
                     ..DrawOptions::default()
                 };
-                gpu.render_image(&scene, &mesh, SIZE, SIZE, &o, false)
+                gpu.render_image(&scene, &mesh, SIZE, SIZE, &o, UnclampedTarget::Skipped)
                     .unwrap_or_else(|e| panic!("{name}: {e}"))
                     .rgb8
             };
@@ -616,7 +616,7 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
         .find(|(n, ..)| n.starts_with("three"))
         .expect("three-lights scene");
     let opts = DrawOptions::default();
-    gpu.render_image(&scene, &mesh, 64, 64, &opts, false)
+    gpu.render_image(&scene, &mesh, 64, 64, &opts, UnclampedTarget::Skipped)
         .expect("first render");
     let (built, uploads) = (gpu.renderer.pipelines_built(), gpu.renderer.mesh_uploads());
     assert_eq!((built, uploads), (1, 1));
@@ -632,11 +632,11 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
     edited.camera.eye = DVec3::new(0.5, 0.5, 4.0);
     edited.background = Rgb::splat(0.5);
     let before = gpu
-        .render_image(&scene, &mesh, 64, 64, &opts, false)
+        .render_image(&scene, &mesh, 64, 64, &opts, UnclampedTarget::Skipped)
         .expect("render")
         .rgb8;
     let after = gpu
-        .render_image(&edited, &mesh, 64, 64, &opts, false)
+        .render_image(&edited, &mesh, 64, 64, &opts, UnclampedTarget::Skipped)
         .expect("render")
         .rgb8;
     assert_ne!(before, after, "the edit changed nothing visible");
@@ -656,10 +656,13 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
         term: Term::Specular,
         ..opts
     };
-    gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
+    gpu.render_image(&edited, &mesh, 64, 64, &sel, UnclampedTarget::Skipped)
+        .expect("render");
     assert_eq!(gpu.renderer.pipelines_built(), built + 1);
-    gpu.render_image(&edited, &mesh, 64, 64, &opts, false).expect("render");
-    gpu.render_image(&edited, &mesh, 64, 64, &sel, false).expect("render");
+    gpu.render_image(&edited, &mesh, 64, 64, &opts, UnclampedTarget::Skipped)
+        .expect("render");
+    gpu.render_image(&edited, &mesh, 64, 64, &sel, UnclampedTarget::Skipped)
+        .expect("render");
     assert_eq!(
         gpu.renderer.pipelines_built(),
         built + 1,
@@ -671,11 +674,13 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
         specialised: false,
         ..opts
     };
-    gpu.render_image(&edited, &mesh, 64, 64, &all, false).expect("render");
+    gpu.render_image(&edited, &mesh, 64, 64, &all, UnclampedTarget::Skipped)
+        .expect("render");
     let n = gpu.renderer.pipelines_built();
     let mut fewer = edited.clone();
     fewer.lights.truncate(1);
-    gpu.render_image(&fewer, &mesh, 64, 64, &all, false).expect("render");
+    gpu.render_image(&fewer, &mesh, 64, 64, &all, UnclampedTarget::Skipped)
+        .expect("render");
     assert_eq!(gpu.renderer.pipelines_built(), n);
 
     // A different mesh is uploaded.
@@ -684,7 +689,8 @@ fn unchanged_key_builds_no_pipeline_and_keeps_the_mesh() {
         detail: 16,
     })
     .expect("torus");
-    gpu.render_image(&edited, &other, 64, 64, &opts, false).expect("render");
+    gpu.render_image(&edited, &other, 64, 64, &opts, UnclampedTarget::Skipped)
+        .expect("render");
     assert_eq!(gpu.renderer.mesh_uploads(), uploads + 1);
     println!(
         "pipelines built: {}, mesh uploads: {}",
@@ -739,7 +745,8 @@ fn shared_meshes_are_uploaded_only_when_their_content_changes() {
     assert_eq!(g.renderer.mesh_uploads(), 2);
     // `prepare` with a plain reference forgets the shared mesh: the next `prepare_shared`
     // hashes again and sees the change back.
-    g.render_image(&scene, &a, 48, 48, &opts, false).expect("render");
+    g.render_image(&scene, &a, 48, 48, &opts, UnclampedTarget::Skipped)
+        .expect("render");
     assert_eq!(g.renderer.mesh_uploads(), 3);
     assert_eq!(draw(&mut g, &moved), draw(&mut g, &moved));
     assert_eq!(g.renderer.mesh_uploads(), 4, "back to the moved sphere: uploaded again");

@@ -252,7 +252,7 @@ fn term_images_sum_to_the_full_image_gpu() {
                     ..Default::default()
                 };
                 let img = gpu
-                    .render_image(&s, &m, 96, 96, &opts, true)
+                    .render_image(&s, &m, 96, 96, &opts, lightlab::gpu::UnclampedTarget::Drawn)
                     .unwrap_or_else(|e| panic!("{name}: {e}"));
                 images.push(img.unclamped.expect("unclamped"));
             }

@@ -13,7 +13,7 @@ use super::meshes::MeshCache;
 use super::view_blit::{BlitResources, ViewBlit};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
-use lightlab_render::gpu::{DrawOptions, Renderer};
+use lightlab_render::gpu::{DrawOptions, Renderer, UnclampedTarget};
 
 /// What one image depends on.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,7 +69,7 @@ impl Viewport {
             Ok(mut renderer) => {
                 // The explorer shows the RGB8 image only (the instruments read the f64
                 // reference's unclamped values): the float target is not written.
-                renderer.set_draw_unclamped(false);
+                renderer.set_unclamped_target(UnclampedTarget::Skipped);
                 let info = s.adapter.get_info();
                 // A software rasteriser loads each uniform lane by lane; there the values are
                 // compiled in while they rest (the camera orbiting), and read from uniforms
@@ -295,7 +295,7 @@ impl Viewport {
                 let (device, queue) = (&g.state.device, &g.state.queue);
                 if g.export.is_none() {
                     let mut r = Renderer::new(device, queue).map_err(|e| e.to_string())?;
-                    r.set_draw_unclamped(false);
+                    r.set_unclamped_target(UnclampedTarget::Skipped);
                     g.export = Some(r);
                 }
                 let r = g.export.as_mut().ok_or("no export renderer")?;

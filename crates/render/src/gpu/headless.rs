@@ -1,7 +1,7 @@
 //! Off-screen rendering: a device, a queue and a [`Renderer`], with readback.
 
 use super::readback::ReadbackTarget;
-use super::{DrawOptions, GpuContext, GpuError, Renderer, create_headless};
+use super::{DrawOptions, GpuContext, GpuError, Renderer, UnclampedTarget, create_headless};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 
@@ -55,8 +55,8 @@ impl Headless {
         format!("{} ({:?}, {} {})", i.name, i.backend, i.driver, i.driver_info)
     }
 
-    /// Renders `scene` at `width`×`height` and returns RGB8 and, when `unclamped` is true, the
-    /// unclamped selected term and the coverage.
+    /// Renders `scene` at `width`×`height` and returns RGB8 and, when `unclamped` is
+    /// [`UnclampedTarget::Drawn`], the unclamped selected term and the coverage read back.
     ///
     /// With multisampling the RGB8 image is the multisampled one, while the unclamped values
     /// and the coverage come from a second, single-sample pass (a float target cannot be
@@ -68,12 +68,14 @@ impl Headless {
         width: u32,
         height: u32,
         opts: &DrawOptions,
-        unclamped: bool,
+        unclamped: UnclampedTarget,
     ) -> Result<GpuImage, GpuError> {
-        if unclamped && opts.samples > 1 {
+        let read = unclamped == UnclampedTarget::Drawn;
+        if read && opts.samples > 1 {
             // The multisampled pass first: it refuses a count the device lacks.
-            let smooth = self.render_image(scene, mesh, width, height, opts, false)?;
-            let centres = self.render_image(scene, mesh, width, height, &DrawOptions { samples: 1, ..*opts }, true)?;
+            let smooth = self.render_image(scene, mesh, width, height, opts, UnclampedTarget::Skipped)?;
+            let single = DrawOptions { samples: 1, ..*opts };
+            let centres = self.render_image(scene, mesh, width, height, &single, UnclampedTarget::Drawn)?;
             return Ok(GpuImage {
                 rgb8: smooth.rgb8,
                 ..centres
@@ -82,7 +84,7 @@ impl Headless {
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         self.renderer.resize(device, width, height)?;
         // The float target is drawn only when its values are read.
-        self.renderer.set_draw_unclamped(unclamped);
+        self.renderer.set_unclamped_target(unclamped);
         self.renderer.prepare(device, queue, scene, mesh, opts)?;
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("lightlab headless"),
@@ -97,7 +99,7 @@ impl Headless {
             None => ReadbackTarget::record(device, &mut encoder, color, 4),
         };
         let format = self.renderer.unclamped_format();
-        let unclamped_rb = if unclamped {
+        let unclamped_rb = if read {
             let t = self.renderer.unclamped_texture().ok_or(GpuError::NoTarget)?;
             let bpp = format
                 .block_copy_size(None)
@@ -139,8 +141,9 @@ impl Headless {
         })
     }
 
-    /// Renders and returns tightly packed RGB8 and, when `want_unclamped`, the unclamped
-    /// selected term per pixel (linear, zero on the background).
+    /// Renders and returns tightly packed RGB8 and, when `unclamped` is
+    /// [`UnclampedTarget::Drawn`], the unclamped selected term per pixel (linear, zero on the
+    /// background).
     pub fn render(
         &mut self,
         scene: &Scene,
@@ -148,9 +151,9 @@ impl Headless {
         width: u32,
         height: u32,
         opts: &DrawOptions,
-        want_unclamped: bool,
+        unclamped: UnclampedTarget,
     ) -> Result<Rgb8AndUnclamped, GpuError> {
-        let img = self.render_image(scene, mesh, width, height, opts, want_unclamped)?;
+        let img = self.render_image(scene, mesh, width, height, opts, unclamped)?;
         Ok((img.rgb8, img.unclamped))
     }
 }

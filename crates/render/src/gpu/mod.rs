@@ -42,7 +42,7 @@ pub use error::GpuError;
 pub use headless::{GpuImage, Headless, Rgb8AndUnclamped};
 pub use pipeline::{FROM_UNIFORM, LIGHT_COUNT_FROM_UNIFORM, MAX_BAKED, PipelineKey, Pipelines, TERM_FROM_UNIFORM};
 pub use readback::{ReadbackTarget, read_texture};
-pub use renderer::{BakeValues, DrawOptions, Renderer};
+pub use renderer::{BakeValues, DrawOptions, Renderer, UnclampedTarget};
 pub use shader_source::{Baked, LIGHTING_WGSL, SCENE_WGSL, shader_source, specialised_source};
 pub use specialisation::Specialisation;
 pub use targets::{COLOR_FORMAT, DEPTH_FORMAT, UNCLAMPED_FORMATS};

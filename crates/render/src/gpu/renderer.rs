@@ -60,6 +60,17 @@ pub enum BakeValues {
     WhenResting,
 }
 
+/// Whether a pass draws the unclamped target ([`Renderer::set_unclamped_target`]) and, for
+/// [`crate::gpu::Headless::render_image`], reads it back.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum UnclampedTarget {
+    /// Drawn (and read back by the headless renderer).
+    #[default]
+    Drawn,
+    /// Not written at all.
+    Skipped,
+}
+
 /// Draws a [`Scene`] into its own colour, unclamped and depth targets.
 ///
 /// Use: [`Renderer::new`] once per device, [`Renderer::resize`] whenever the image size
@@ -84,8 +95,8 @@ pub struct Renderer {
     mesh_closed: bool,
     mesh_convex: bool,
     mesh_uploads: usize,
-    /// Whether the pass draws the unclamped target (see [`Renderer::set_draw_unclamped`]).
-    draw_unclamped: bool,
+    /// Whether the pass draws the unclamped target (see [`Renderer::set_unclamped_target`]).
+    unclamped_target: UnclampedTarget,
     /// When specialised pipelines are built with the scene's values as constants (see
     /// [`Renderer::set_bake_values`]).
     bake_values: BakeValues,
@@ -151,7 +162,7 @@ impl Renderer {
             mesh_closed: false,
             mesh_convex: false,
             mesh_uploads: 0,
-            draw_unclamped: true,
+            unclamped_target: UnclampedTarget::Drawn,
             bake_values: BakeValues::Never,
             baked: None,
             last_values: None,
@@ -196,7 +207,7 @@ impl Renderer {
         opts: &DrawOptions,
     ) -> Result<(), GpuError> {
         self.shared_mesh = None;
-        self.prepare_inner(device, queue, scene, mesh, opts, false)
+        self.prepare_inner(device, queue, scene, mesh, opts, MeshState::MayHaveChanged)
     }
 
     /// As [`Renderer::prepare`] for a mesh shared through an `Arc`: when it is the same `Arc`
@@ -215,8 +226,13 @@ impl Renderer {
             .as_ref()
             .is_some_and(|m| std::sync::Arc::ptr_eq(m, mesh))
             && self.mesh_fingerprint.is_some();
+        let state = if same {
+            MeshState::Unchanged
+        } else {
+            MeshState::MayHaveChanged
+        };
         self.shared_mesh = None;
-        self.prepare_inner(device, queue, scene, mesh, opts, same)?;
+        self.prepare_inner(device, queue, scene, mesh, opts, state)?;
         self.shared_mesh = Some(mesh.clone());
         Ok(())
     }
@@ -228,7 +244,7 @@ impl Renderer {
         scene: &Scene,
         mesh: &Mesh,
         opts: &DrawOptions,
-        known_unchanged: bool,
+        mesh_state: MeshState,
     ) -> Result<(), GpuError> {
         // Eye-fixed lights placed in the world for this frame's camera.
         let scene = &*scene.in_world();
@@ -256,10 +272,9 @@ impl Renderer {
         }
 
         // Geometry.
-        let fingerprint = if known_unchanged {
-            self.mesh_fingerprint
-        } else {
-            Some(mesh_fingerprint(mesh))
+        let fingerprint = match mesh_state {
+            MeshState::Unchanged => self.mesh_fingerprint,
+            MeshState::MayHaveChanged => Some(mesh_fingerprint(mesh)),
         };
         if let Some(fingerprint) = fingerprint
             && self.mesh_fingerprint != Some(fingerprint)
@@ -298,7 +313,7 @@ impl Renderer {
             PipelineKey::all_features(scene.shading, COLOR_FORMAT, self.unclamped_format)
         }
         .with_samples(opts.samples);
-        key.unclamped = self.draw_unclamped;
+        key.unclamped = self.unclamped_target == UnclampedTarget::Drawn;
         if let Some(spec) = &mut key.specialisation {
             spec.unclamped_out = key.unclamped && key.samples == 1;
             spec.encoding = opts.encoding;
@@ -432,7 +447,7 @@ impl Renderer {
     pub fn unclamped_view(&self) -> Option<&wgpu::TextureView> {
         self.targets
             .as_ref()
-            .filter(|t| t.sampled.samples == 1 && self.draw_unclamped)
+            .filter(|t| t.sampled.samples == 1 && self.unclamped_target == UnclampedTarget::Drawn)
             .map(|t| &t.unclamped_view)
     }
 
@@ -446,11 +461,11 @@ impl Renderer {
     }
 
     /// Whether the following `prepare`s set the pass to draw the unclamped target (default
-    /// true). Off, the float target is not written at all (faster where nothing reads it, as
+    /// [`UnclampedTarget::Drawn`]). Skipped, the float target is not written at all (faster where nothing reads it, as
     /// for a headless image without its unclamped values), and
     /// [`Renderer::unclamped_view`] and [`Renderer::unclamped_texture`] give `None`.
-    pub fn set_draw_unclamped(&mut self, on: bool) {
-        self.draw_unclamped = on;
+    pub fn set_unclamped_target(&mut self, target: UnclampedTarget) {
+        self.unclamped_target = target;
     }
 
     /// The format of the unclamped target (the first of [`super::UNCLAMPED_FORMATS`] the device can
@@ -463,7 +478,7 @@ impl Renderer {
     pub fn unclamped_texture(&self) -> Option<&wgpu::Texture> {
         self.targets
             .as_ref()
-            .filter(|t| t.sampled.samples == 1 && self.draw_unclamped)
+            .filter(|t| t.sampled.samples == 1 && self.unclamped_target == UnclampedTarget::Drawn)
             .map(|t| &t.unclamped)
     }
 
@@ -503,4 +518,13 @@ impl Renderer {
     pub fn current_key(&self) -> Option<&PipelineKey> {
         self.key.as_ref()
     }
+}
+
+/// What [`Renderer::prepare`] knows of the mesh it is handed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum MeshState {
+    /// The same mesh as last time (the same `Arc`, which cannot have been mutated): not hashed.
+    Unchanged,
+    /// Perhaps another mesh or changed content: hashed and compared.
+    MayHaveChanged,
 }

@@ -95,6 +95,25 @@ pub enum ContactSheetError {
     Write(#[from] WriteError),
 }
 
+/// Whether a sheet has a title row above its grid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TitleRow {
+    /// A title row above the grid.
+    Shown,
+    /// No title row.
+    Omitted,
+}
+
+impl TitleRow {
+    /// [`TitleRow::Shown`] for a title, [`TitleRow::Omitted`] for none.
+    pub fn of(title: Option<&str>) -> Self {
+        match title {
+            Some(_) => TitleRow::Shown,
+            None => TitleRow::Omitted,
+        }
+    }
+}
+
 /// Where everything goes on a sheet. Build it with [`Layout::fit`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Layout {
@@ -137,7 +156,7 @@ pub fn default_columns(count: usize) -> u32 {
 
 impl Layout {
     /// The layout for `count` images of `image_w`×`image_h` in `columns` columns (fewer when
-    /// there are fewer images), with a title row when `title` is true. The tiles are the
+    /// there are fewer images), with a title row when `title` is [`TitleRow::Shown`]. The tiles are the
     /// images scaled to at most [`MAX_TILE_SIDE`] on the long side, then shrunk further
     /// until the sheet fits [`MAX_SHEET_SIDE`] and [`MAX_SHEET_PIXELS`].
     pub fn fit(
@@ -145,7 +164,7 @@ impl Layout {
         image_w: u32,
         image_h: u32,
         columns: u32,
-        title: bool,
+        title: TitleRow,
     ) -> Result<Layout, ContactSheetError> {
         if count == 0 || image_w == 0 || image_h == 0 {
             return Err(ContactSheetError::Empty);
@@ -172,13 +191,16 @@ impl Layout {
         }
     }
 
-    fn with_tile(count: usize, tile_w: u32, tile_h: u32, columns: u32, title: bool) -> Layout {
+    fn with_tile(count: usize, tile_w: u32, tile_h: u32, columns: u32, title: TitleRow) -> Layout {
         let columns = columns.min(count.min(u32::MAX as usize) as u32).max(1);
         let rows = count.div_ceil(columns as usize).min(u32::MAX as usize) as u32;
         let caption_px = (tile_w / 20).clamp(12, 22);
         let caption_h = caption_px * 2;
         let title_px = caption_px * 3 / 2;
-        let title_h = if title { title_px * 2 } else { 0 };
+        let title_h = match title {
+            TitleRow::Shown => title_px * 2,
+            TitleRow::Omitted => 0,
+        };
         let margin = (tile_w / 16).clamp(12, 32);
         let gap = margin / 2;
         let sat = |x: u64| x.min(u32::MAX as u64) as u32;
@@ -253,7 +275,7 @@ pub fn make(tiles: &[Tile], columns: u32, title: Option<&str>) -> Result<Sheet, 
         }
     }
     let title = title.map(str::trim).filter(|t| !t.is_empty());
-    let l = Layout::fit(tiles.len(), first.width, first.height, columns, title.is_some())?;
+    let l = Layout::fit(tiles.len(), first.width, first.height, columns, TitleRow::of(title))?;
     let (w, h) = (l.width as usize, l.height as usize);
     let mut rgb = vec![255u8; w * h * 3];
     let border = [170u8, 170, 170];
@@ -371,14 +393,14 @@ mod tests {
 
     #[test]
     fn layout_follows_the_formula() {
-        let l = Layout::fit(10, 256, 192, 4, true).expect("fits");
+        let l = Layout::fit(10, 256, 192, 4, TitleRow::Shown).expect("fits");
         assert_eq!((l.columns, l.rows, l.tile_w, l.tile_h), (4, 3, 256, 192));
         assert_eq!(l.width, 2 * l.margin + 4 * 256 + 3 * l.gap);
         assert_eq!(l.height, 2 * l.margin + l.title_h + 3 * (192 + l.caption_h) + 2 * l.gap);
         // Fewer images than columns: the grid narrows.
-        assert_eq!(Layout::fit(2, 64, 64, 5, false).expect("fits").columns, 2);
+        assert_eq!(Layout::fit(2, 64, 64, 5, TitleRow::Omitted).expect("fits").columns, 2);
         // Large images are scaled down on the sheet.
-        let big = Layout::fit(4, 2048, 1024, 2, false).expect("fits");
+        let big = Layout::fit(4, 2048, 1024, 2, TitleRow::Omitted).expect("fits");
         assert_eq!((big.tile_w, big.tile_h), (512, 256));
         assert_eq!(default_columns(1), 1);
         assert_eq!(default_columns(9), 3);
@@ -387,14 +409,14 @@ mod tests {
 
     #[test]
     fn huge_grids_shrink_or_are_refused() {
-        let l = Layout::fit(64 * 64, 512, 512, 64, false).expect("shrinks");
+        let l = Layout::fit(64 * 64, 512, 512, 64, TitleRow::Omitted).expect("shrinks");
         assert!(l.width <= MAX_SHEET_SIDE && l.height <= MAX_SHEET_SIDE && l.tile_w < 512);
         assert!(matches!(
-            Layout::fit(100_000, 512, 512, 1, false),
+            Layout::fit(100_000, 512, 512, 1, TitleRow::Omitted),
             Err(ContactSheetError::TooLarge { .. })
         ));
         assert!(matches!(
-            Layout::fit(3, 8, 8, 0, false),
+            Layout::fit(3, 8, 8, 0, TitleRow::Omitted),
             Err(ContactSheetError::Columns(0))
         ));
         assert!(matches!(make(&[], 3, None), Err(ContactSheetError::Empty)));
@@ -407,7 +429,7 @@ mod tests {
             tile(100, 80, 200, "2. A very long caption that cannot possibly fit"),
         ];
         let s = make(&tiles, 2, Some("Title")).expect("draws");
-        let l = Layout::fit(2, 100, 80, 2, true).expect("fits");
+        let l = Layout::fit(2, 100, 80, 2, TitleRow::Shown).expect("fits");
         assert_eq!((s.width, s.height), (l.width, l.height));
         let px = |x: u32, y: u32| &s.rgb[((y * s.width + x) * 3) as usize..((y * s.width + x) * 3 + 3) as usize];
         let (x0, y0) = l.tile_origin(0);

@@ -5,7 +5,7 @@ use super::{Backend, BenchError, Setting};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_render::cpu::RenderOptions;
-use lightlab_render::gpu::{DrawOptions, Headless};
+use lightlab_render::gpu::{DrawOptions, Headless, UnclampedTarget};
 use lightlab_render::output::Encoding;
 
 /// Renders one frame of `setting`; returns RGB8 at the configured size.
@@ -31,7 +31,8 @@ pub(super) fn frame(
                 samples: setting.samples,
                 ..Default::default()
             };
-            g.render_image(scene, mesh, rw, rh, &opts, false)?.rgb8
+            g.render_image(scene, mesh, rw, rh, &opts, UnclampedTarget::Skipped)?
+                .rgb8
         }
         Backend::Cpu => lightlab_render::cpu::render(
             scene,

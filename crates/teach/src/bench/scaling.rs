@@ -8,7 +8,7 @@ use super::median::median;
 use super::{BenchError, LinearFit, fit_line};
 use lightlab_model::mesh::{self, Mesh};
 use lightlab_model::scene::{Scene, Shape};
-use lightlab_render::gpu::{DrawOptions, Headless};
+use lightlab_render::gpu::{DrawOptions, Headless, UnclampedTarget};
 
 /// How frame time grows with one quantity.
 #[derive(Clone, Debug, Serialize)]
@@ -32,12 +32,12 @@ pub fn measure_scaling(
     let time = |gpu: &mut Headless, scene: &Scene, mesh: &Mesh, w: u32, h: u32| -> Result<f64, BenchError> {
         let opts = DrawOptions::default();
         for _ in 0..2 {
-            gpu.render_image(scene, mesh, w, h, &opts, false)?;
+            gpu.render_image(scene, mesh, w, h, &opts, UnclampedTarget::Skipped)?;
         }
         let mut t = Vec::new();
         for _ in 0..frames.max(1) {
             let s = Instant::now();
-            gpu.render_image(scene, mesh, w, h, &opts, false)?;
+            gpu.render_image(scene, mesh, w, h, &opts, UnclampedTarget::Skipped)?;
             t.push(s.elapsed().as_secs_f64() * 1e3);
         }
         Ok(median(t))

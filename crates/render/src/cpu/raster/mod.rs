@@ -12,6 +12,10 @@ use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Frame, Scene};
 use lightlab_model::shading::Facing;
 
+mod straightforward;
+
+pub(crate) use straightforward::fragments_straightforward;
+
 /// The visible surface at one pixel centre.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fragment {
@@ -453,7 +457,7 @@ pub(crate) struct BandHits<'a> {
 /// Pixels `start .. start + len` of a band (row-major; at most [`RUN`], within one row), all
 /// won by the same screen triangle.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Run {
+pub(crate) struct PixelRun {
     /// The band's pixel index of the run's first pixel.
     pub start: usize,
     pub len: usize,
@@ -479,7 +483,7 @@ impl BandHits<'_> {
     /// The covered pixels in runs, in order: a new run where the winning screen triangle
     /// changes, at the end of a row, and after [`RUN`] pixels.
     #[inline(always)]
-    pub fn runs(&self) -> impl Iterator<Item = Run> + '_ {
+    pub fn runs(&self) -> impl Iterator<Item = PixelRun> + '_ {
         let mut i = 0;
         std::iter::from_fn(move || {
             while i < self.setup.len() {
@@ -491,7 +495,7 @@ impl BandHits<'_> {
                 i += len;
                 if hit != NO_HIT {
                     let s = &self.setups[hit as usize];
-                    return Some(Run {
+                    return Some(PixelRun {
                         start,
                         len,
                         triangle: s.triangle,
@@ -507,7 +511,7 @@ impl BandHits<'_> {
     /// The perspective-correct weights of `run`'s triangle at each of its pixels,
     /// `bary[coordinate][j]` for its pixel `j` ([`run_weights`]).
     #[inline(always)]
-    pub fn weights(&self, run: &Run, bary: &mut [[f64; RUN]; 3]) {
+    pub fn weights(&self, run: &PixelRun, bary: &mut [[f64; RUN]; 3]) {
         let (row, x) = (run.start / self.width, run.start % self.width);
         let y = (self.first_row + row) as f64 + 0.5;
         run_weights(&self.setups[run.setup as usize], x, y, bary, run.len);
@@ -561,51 +565,6 @@ fn run_weights(s: &Setup, x: usize, y: f64, bary: &mut [[f64; RUN]; 3], n: usize
     }
 }
 
-/// [`rasterize`]'s fragments found the straightforward way, for tests: the triangles in mesh
-/// order, one pixel at a time over each one's whole box (no row spans, no lanes), each pixel's
-/// edge functions `edge(b, c, p)`, `edge(c, a, p)`, `edge(a, b, p)`, the top-left rule, the
-/// weights, the depth and the depth test, and the winner's barycentrics; row-major, top row
-/// first.
-pub(crate) fn fragments_straightforward(scene: &Scene, mesh: &Mesh, width: u32, height: u32) -> Vec<Option<Fragment>> {
-    let w = width as usize;
-    let binned = bin(scene, mesh, width, height);
-    let mut best: Vec<Option<(f64, [f64; 3], &Setup)>> = vec![None; w * height as usize];
-    for s in &binned.setups {
-        let [a, b, c] = s.pts;
-        for py in s.y0..=s.y1 {
-            for px in s.x0..=s.x1 {
-                let p = DVec2::new(px as f64 + 0.5, py as f64 + 0.5);
-                let e = [edge(b, c, p), edge(c, a, p), edge(a, b, p)];
-                if !(0..3).all(|i| e[i] > 0.0 || (e[i] == 0.0 && s.top_left[i])) {
-                    continue;
-                }
-                let l = [e[0] / s.area, e[1] / s.area, e[2] / s.area];
-                let z = l[0] * s.z[0] + l[1] * s.z[1] + l[2] * s.z[2];
-                let hit = &mut best[py * w + px];
-                if !(0.0..=1.0).contains(&z) || hit.is_some_and(|(near, _, _)| z >= near) {
-                    continue;
-                }
-                *hit = Some((z, l, s));
-            }
-        }
-    }
-    best.into_iter()
-        .map(|hit| {
-            hit.map(|(z, l, s)| {
-                let q = [l[0] * s.inv_w[0], l[1] * s.inv_w[1], l[2] * s.inv_w[2]];
-                let sum = q[0] + q[1] + q[2];
-                let bary = (s.weights[0] * q[0] + s.weights[1] * q[1] + s.weights[2] * q[2]) / sum;
-                Fragment {
-                    triangle: s.triangle,
-                    bary,
-                    facing: s.facing,
-                    depth: z,
-                }
-            })
-        })
-        .collect()
-}
-
 /// Finds the visible triangle at every pixel centre.
 ///
 /// Bands of rows are scanned in parallel, each against its triangles in mesh order, so every
@@ -638,9 +597,15 @@ pub(crate) fn for_each_band<T: Send>(
     outputs: &mut [T],
     f: impl Fn(usize, &[Option<Fragment>], &mut T) + Sync,
 ) -> Frame {
-    each_band(scene, mesh, width, height, outputs, true, |band, _, fragments, out| {
-        f(band, fragments, out)
-    })
+    each_band(
+        scene,
+        mesh,
+        width,
+        height,
+        outputs,
+        Handed::Fragments,
+        |band, _, fragments, out| f(band, fragments, out),
+    )
 }
 
 /// [`for_each_band`] handing `f` each band as the scan leaves it ([`BandHits`]: depths and
@@ -654,20 +619,35 @@ pub(crate) fn for_each_band_hits<T: Send>(
     outputs: &mut [T],
     f: impl Fn(usize, &BandHits, &mut T) + Sync,
 ) -> Frame {
-    each_band(scene, mesh, width, height, outputs, false, |band, hits, _, out| {
-        f(band, hits, out)
-    })
+    each_band(
+        scene,
+        mesh,
+        width,
+        height,
+        outputs,
+        Handed::Hits,
+        |band, hits, _, out| f(band, hits, out),
+    )
+}
+
+/// What [`each_band`] hands its consumer.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Handed {
+    /// The band's hits and its fragments.
+    Fragments,
+    /// The band's hits alone (the fragments handed over are empty).
+    Hits,
 }
 
 /// What [`for_each_band`] and [`for_each_band_hits`] do; the fragments handed over are empty
-/// unless `fragments` is asked for.
+/// unless `handed` asks for them.
 fn each_band<T: Send>(
     scene: &Scene,
     mesh: &Mesh,
     width: u32,
     height: u32,
     outputs: &mut [T],
-    fragments: bool,
+    handed: Handed,
     f: impl Fn(usize, &BandHits, &[Option<Fragment>], &mut T) + Sync,
 ) -> Frame {
     let (w, h) = (width as usize, height as usize);
@@ -682,7 +662,7 @@ fn each_band<T: Send>(
             let taken = next.lock().map(|mut it| it.next());
             let Ok(Some((band, out))) = taken else { break };
             let rows = BAND_ROWS.min(h - band * BAND_ROWS);
-            let wanted = if fragments {
+            let wanted = if handed == Handed::Fragments {
                 frags.resize(rows * w, None);
                 Some(&mut frags[..])
             } else {
@@ -696,7 +676,7 @@ fn each_band<T: Send>(
                 z: &hits.z[..rows * w],
                 setup: &hits.setup[..rows * w],
             };
-            let frags: &[Option<Fragment>] = if fragments { &frags } else { &[] };
+            let frags: &[Option<Fragment>] = if handed == Handed::Fragments { &frags } else { &[] };
             f(band, &band_hits, frags, out);
         }
     });
@@ -704,37 +684,4 @@ fn each_band<T: Send>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::{ceil_whole, floor_whole};
-
-    /// The cast-based floor and ceil equal the library's on fractions, whole numbers and their
-    /// neighbours, around 2^52 and 2^63, and on huge, infinite and NaN input (−0 and +0 compare
-    /// equal, the one difference).
-    #[test]
-    fn whole_floor_and_ceil_equal_the_library_ones() {
-        let mut xs = vec![
-            0.0,
-            -0.0,
-            1e300,
-            -1e300,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::MAX,
-            f64::MIN,
-        ];
-        for k in -40..=40 {
-            let x = k as f64 * 0.25;
-            xs.extend([x, x.next_up(), x.next_down()]);
-        }
-        for big in [2f64.powi(52), 2f64.powi(53), 2f64.powi(63), 2f64.powi(64)] {
-            for x in [big, -big] {
-                xs.extend([x, x.next_up(), x.next_down(), x + 0.5, x - 0.5]);
-            }
-        }
-        for x in xs {
-            assert_eq!(floor_whole(x), x.floor(), "floor {x:e}");
-            assert_eq!(ceil_whole(x), x.ceil(), "ceil {x:e}");
-        }
-        assert!(floor_whole(f64::NAN).is_nan() && ceil_whole(f64::NAN).is_nan());
-    }
-}
+mod tests;

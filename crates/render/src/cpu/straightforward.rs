@@ -7,15 +7,17 @@
 
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading};
-use lightlab_model::shading::{Facing, Rgb, SurfacePoint, evaluate_with};
+use lightlab_model::shading::{Facing, SurfacePoint, evaluate_with};
 
+use super::clamp::with_clamped;
+use super::image::Image;
 use super::raster::fragments_straightforward;
-use super::{Image, RenderOptions};
+use super::render::RenderOptions;
 
 /// [`super::render`]'s image made the straightforward way (see the module's head): what the
 /// renderer must equal bit for bit.
 #[doc(hidden)]
-pub fn render_naive(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
+pub fn render_straightforward(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
     let scene = &*scene.in_world();
     let (lighting, viewer) = (scene.lighting(), scene.viewer());
     let term = |position, normal, facing| {
@@ -24,8 +26,7 @@ pub fn render_naive(scene: &Scene, mesh: &Mesh, opts: &RenderOptions) -> Image {
             normal,
             facing,
         };
-        let v = evaluate_with(&lighting, &scene.material, &point, &viewer, |_| {}).term(opts.term);
-        (v, v.clamp(Rgb::ZERO, Rgb::ONE))
+        with_clamped(evaluate_with(&lighting, &scene.material, &point, &viewer, |_| {}).term(opts.term))
     };
     let lit = |count: usize, at: &dyn Fn(usize) -> (glam::DVec3, glam::DVec3)| {
         [Facing::Front, Facing::Back].map(|facing| {
