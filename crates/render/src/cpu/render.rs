@@ -16,8 +16,9 @@ use super::shader::{FragmentShader, Normals};
 /// What to render: size and which term.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderOptions {
-    /// Image size in pixels, each 1 to 16384.
+    /// Image width in pixels, 1 to 16384.
     pub width: u32,
+    /// Image height in pixels, 1 to 16384.
     pub height: u32,
     /// Which term of the model the image shows.
     pub term: Term,
