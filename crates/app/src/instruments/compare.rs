@@ -11,7 +11,9 @@ use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
 use super::render_cache::Quality;
-use super::{Inputs, note, quality_label, set_texture};
+use super::Inputs;
+use super::textures::set_texture;
+use super::widgets::{note, quality_label};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading, presets};
 use lightlab_model::shading::{Model, SpecularNormalisation, Term};

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::incidence::{DIFFUSE, SPECULAR};
 use super::inspector::InspectorState;
 use super::plots::{REFERENCE_COLORS, REFERENCE_NS};
-use super::{caption, note};
+use super::widgets::{caption, note};
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Material, Model, Rgb, SpecularNormalisation, directional_albedo};
 use lightlab_teach::readout::NumberFormat;
@@ -292,7 +292,7 @@ pub fn show(
         items.push((format!("material ns = {}", format.num(ns)), CURRENT, false));
         legend(ui, &items);
     };
-    super::side_by_side(
+    super::widgets::side_by_side(
         ui,
         900.0,
         &[("energy-theta", &theta_plot), ("energy-ns", &ns_plot)],

@@ -15,7 +15,9 @@ use serde::{Deserialize, Serialize};
 
 use super::colour_map::{ColourMap, UNDEFINED};
 use super::render_cache::RenderCache;
-use super::{Inputs, caption, light_color, note, set_texture, unit_uv};
+use super::Inputs;
+use super::textures::{set_texture, unit_uv};
+use super::widgets::{caption, light_color, note};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::Model;
@@ -345,7 +347,7 @@ pub fn show(
             ui.set_width(side);
             ui.horizontal(|ui| {
                 caption(ui, &format!("{name} of {light_name}"));
-                super::quality_label(ui, renders.quality());
+                super::widgets::quality_label(ui, renders.quality());
             });
             let (rect, resp) = ui.allocate_exact_size(Vec2::new(side, side * aspect), Sense::hover());
             resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "factor map"));

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::inspector::InspectorState;
 use super::plots::REFERENCE_COLORS;
-use super::{caption, note};
+use super::widgets::{caption, note};
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Lighting, Model, SpecularNormalisation, evaluate, evaluate_with_view, safe_normalize};
 use lightlab_teach::readout::NumberFormat;

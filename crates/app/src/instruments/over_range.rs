@@ -8,7 +8,8 @@ use egui::{Color32, RichText, TextureHandle, Ui};
 use serde::{Deserialize, Serialize};
 
 use super::quality::{PREVIEW_STEP, Quality};
-use super::{color_image, note, quality_label, set_texture, to_u8};
+use super::textures::{color_image, set_texture, to_u8};
+use super::widgets::{note, quality_label};
 use lightlab_model::shading::Rgb;
 use lightlab_render::cpu::Image;
 use lightlab_render::output::Encoding;

@@ -8,7 +8,7 @@ use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, Plot, Points, VLine};
 
 use super::inspector::InspectorState;
-use super::{caption, light_color, note};
+use super::widgets::{caption, light_color, note};
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{
     Evaluation, FALLOFF_LEVEL_DEFAULT, FalloffSolve, LightKind, Model, evaluate, falloff_radius, radial_attenuation,
@@ -387,7 +387,7 @@ pub fn show(
     // Wide (a dock below the views, the lesson room's included): the three plots side by
     // side, each at least 280 points wide, so that none waits below the dock's edge.
     let mut parts = Vec::new();
-    super::side_by_side(
+    super::widgets::side_by_side(
         ui,
         840.0,
         &[

@@ -14,7 +14,10 @@ use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
 use super::render_cache::{Quality, RenderCache, max_of};
-use super::{Inputs, caption, color_image, note, paint_quality_tag, quality_label, set_texture, solo};
+use super::Inputs;
+use super::textures::{color_image, set_texture};
+use super::view_hooks::solo;
+use super::widgets::{caption, note, paint_quality_tag, quality_label};
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Rgb, Term};

@@ -14,7 +14,8 @@ mod tables;
 use egui::{Color32, RichText, Sense, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
-use super::{Inputs, note};
+use super::Inputs;
+use super::widgets::note;
 use lightlab_model::shading::Model;
 use lightlab_teach::readout::{NumberFormat, Pin, equations_shown, readout};
 
@@ -68,7 +69,7 @@ pub fn show(
             }
             let [w, h] = f.size;
             ui.label(format!("screen view {w}×{h} px · brightest I = {}", format.num(f.max)));
-            super::quality_label(ui, f.quality);
+            super::widgets::quality_label(ui, f.quality);
         });
     }
     let Some(pin) = state.pin else {

@@ -4,7 +4,7 @@
 
 use egui::{Color32, RichText, Sense, Stroke, Ui, Vec2};
 
-use super::super::light_color;
+use super::super::widgets::light_color;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Evaluation, Model};
 use lightlab_teach::readout::{NumberFormat, fmt_deg};
