@@ -13,9 +13,9 @@ pub const ACCENT: Color32 = Color32::from_rgb(255, 190, 70);
 pub const PANEL: Color32 = Color32::from_rgb(28, 30, 36);
 
 /// For a window whose frame is cleared to [`PANEL`] before egui paints ([`eframe::App::clear_color`]):
-/// the panels then draw no background of their own. The picture is the same; on a software
-/// rasteriser (lavapipe) each window-sized fill costs about 40 ms a frame at 1280×800, and
-/// the clear costs nothing.
+/// the panels then draw no background of their own. The picture is the same, without a
+/// window-sized fill on a software rasteriser (see `docs/performance.md`, "Where the frame
+/// goes").
 pub fn panels_on_cleared_window(ctx: &egui::Context) {
     ctx.style_mut_of(Theme::Dark, |style| style.visuals.panel_fill = Color32::TRANSPARENT);
 }
@@ -101,3 +101,34 @@ pub fn light_color(light: &Light) -> Color32 {
 fn to_u8(v: f64) -> u8 {
     (v.clamp(0.0, 1.0) * 255.0).round() as u8
 }
+
+// The command view's colours.
+
+/// The command view's code: calls, punctuation, the names before a value.
+pub const COMMAND_CODE: Color32 = Color32::from_rgb(170, 178, 190);
+/// The command view's keywords and equations.
+pub const COMMAND_KEYWORD: Color32 = Color32::from_rgb(120, 170, 255);
+/// The command view's comments, and a colour's link switch while linked.
+pub const COMMAND_COMMENT: Color32 = Color32::from_rgb(110, 140, 110);
+/// The command view's dimmed text (a light switched off, what the listing leaves alone).
+pub const COMMAND_DIM: Color32 = Color32::from_gray(100);
+/// A number in the command view that is not a cell (the alpha OpenGL takes, fixed at 1).
+pub const COMMAND_FIXED: Color32 = Color32::from_gray(110);
+/// A colour's link switch while unlinked.
+pub const COMMAND_UNLINKED: Color32 = Color32::from_gray(110);
+/// A cell's number.
+pub const COMMAND_NUMBER: Color32 = Color32::from_rgb(255, 200, 90);
+/// A cell an open exercise locks.
+pub const COMMAND_LOCKED: Color32 = Color32::from_gray(120);
+/// A cell whose value OpenGL would refuse (see [`lightlab_model::scene::ranges::beyond_opengl`]).
+pub const COMMAND_BEYOND_OPENGL: Color32 = Color32::from_rgb(255, 110, 110);
+/// The ground of the cell being dragged, and the outline of the focused one.
+pub const COMMAND_EDITED: Color32 = Color32::from_rgb(255, 200, 90);
+/// The ground of the cell under the pointer.
+pub const COMMAND_HOVERED: Color32 = Color32::from_rgb(70, 60, 30);
+/// The command view's title.
+pub const COMMAND_TITLE: Color32 = Color32::from_gray(150);
+/// The ground of the command view's bottom line, which explains the cell in hand.
+pub const COMMAND_EXPLANATION_BAR: Color32 = Color32::from_rgb(34, 37, 46);
+/// The text of the command view's bottom line.
+pub const COMMAND_EXPLANATION: Color32 = Color32::from_rgb(235, 225, 190);
