@@ -7,7 +7,7 @@ use crate::common;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use lightlab::app::{App, SHIPPED, Tab, UiState};
+use lightlab::app::{App, Tab, UiState, shipped_scenes};
 use lightlab::fields::Cell;
 use lightlab::shading::{LightKind, Model};
 
@@ -222,7 +222,7 @@ fn command_view_opengl_cutoff_makes_a_spotlight() {
 fn every_shipped_scene_loads_and_renders() {
     let mut h = harness();
     h.run();
-    for (name, _) in SHIPPED {
+    for (name, _) in shipped_scenes() {
         let expected = lightlab::app::shipped(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         h.state_mut()
             .open_shipped(name)

@@ -4,7 +4,7 @@
 use egui::RichText;
 
 use super::action::Action;
-use super::files::{SHIPPED, description};
+use super::files::{description, shipped_scenes};
 use super::lesson_view::LessonView;
 use super::state::UiState;
 use super::{layout, theme};
@@ -34,7 +34,7 @@ pub fn top_bar(
                 .selected_text(current)
                 .width(160.0)
                 .show_ui(ui, |ui| {
-                    for (name, text) in SHIPPED {
+                    for (name, text) in shipped_scenes() {
                         if ui
                             .selectable_label(state.scene_name == name, name)
                             .on_hover_text(description(text))

@@ -16,27 +16,39 @@ pub fn scenes_dir() -> PathBuf {
     lightlab_model::files::shipped::path("scenes")
 }
 
-/// The shipped scenes: name and TOML text (compiled in).
-pub const SHIPPED: [(&str, &str); 6] = [
-    (
-        "lecture-point-light",
-        include_str!("../../../assets/scenes/lecture-point-light.toml"),
-    ),
-    (
-        "nate-lightmaterial",
-        include_str!("../../../assets/scenes/nate-lightmaterial.toml"),
-    ),
-    ("three-lights", include_str!("../../../assets/scenes/three-lights.toml")),
-    (
-        "spotlight-attenuation",
-        include_str!("../../../assets/scenes/spotlight-attenuation.toml"),
-    ),
-    (
-        "gouraud-coarse",
-        include_str!("../../../assets/scenes/gouraud-coarse.toml"),
-    ),
-    ("knot-model", include_str!("../../../assets/scenes/knot-model.toml")),
+/// The order the explorer lists the shipped scenes in, by name; a shipped scene not named here
+/// comes after these, by name.
+const LISTED_FIRST: [&str; 6] = [
+    "lecture-point-light",
+    "nate-lightmaterial",
+    "three-lights",
+    "spotlight-attenuation",
+    "gouraud-coarse",
+    "knot-model",
 ];
+
+/// The shipped scenes as the explorer lists them: name and TOML text of each `NAME.toml` in
+/// the shipped files' `scenes` folder (compiled in), in the order of [`LISTED_FIRST`].
+pub fn shipped_scenes() -> impl Iterator<Item = (&'static str, &'static str)> {
+    static SCENES: std::sync::LazyLock<Vec<(String, &'static str)>> = std::sync::LazyLock::new(|| {
+        let mut scenes: Vec<(String, &'static str)> = lightlab_model::files::shipped::files_under(&scenes_dir())
+            .into_iter()
+            .filter_map(|(place, bytes)| {
+                let name = place.strip_suffix(".toml").filter(|n| !n.contains('/'))?;
+                Some((name.to_string(), std::str::from_utf8(bytes).ok()?))
+            })
+            .collect();
+        let rank = |name: &str| {
+            LISTED_FIRST
+                .iter()
+                .position(|n| *n == name)
+                .unwrap_or(LISTED_FIRST.len())
+        };
+        scenes.sort_by(|(a, _), (b, _)| rank(a).cmp(&rank(b)).then_with(|| a.cmp(b)));
+        scenes
+    });
+    SCENES.iter().map(|(name, text)| (name.as_str(), *text))
+}
 
 /// Loads the shipped scene `name` from the shipped files (`shipped:scenes/NAME.toml`).
 pub fn shipped(name: &str) -> Result<Scene, SceneError> {
@@ -226,5 +238,23 @@ pub fn own_copy(own: &Path, path: &Path, lesson: Option<&str>) -> PathBuf {
     match lesson.filter(|l| !l.is_empty()) {
         Some(l) => own.join(l).join(name),
         None => own.join(name),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_scenes_are_listed_in_the_explorers_order() {
+        let names: Vec<&str> = shipped_scenes().map(|(name, _)| name).collect();
+        assert_eq!(
+            names[..LISTED_FIRST.len()],
+            LISTED_FIRST,
+            "every name listed first is shipped"
+        );
+        for (name, text) in shipped_scenes() {
+            assert!(text.contains("model ="), "{name} is a scene file");
+        }
     }
 }

@@ -43,7 +43,7 @@ pub mod world_camera;
 use std::time::Instant;
 
 pub use action::{Action, StepMove};
-pub use files::{SHIPPED, scenes_dir, shipped};
+pub use files::{scenes_dir, shipped, shipped_scenes};
 pub use help::SHORTCUTS as HELP_SHORTCUTS;
 pub use lesson_view::{LessonSession, LessonView};
 pub use state::{LessonPlace, Tab, UiState, Views};

@@ -7,7 +7,7 @@ use egui::{RichText, Ui};
 
 use super::{heading, note};
 use crate::action::Action;
-use crate::files::{SHIPPED, description};
+use crate::files::{description, shipped_scenes};
 
 /// What the files tab edits: the paths typed in it and the export size.
 pub struct Paths<'a> {
@@ -90,7 +90,7 @@ pub fn show(ui: &mut Ui, paths: Paths<'_>, scene_name: &str, status: &str) -> Op
     );
     ui.add_space(8.0);
     heading(ui, "Shipped scenes");
-    for (name, text) in SHIPPED {
+    for (name, text) in shipped_scenes() {
         if ui
             .selectable_label(scene_name == name, name)
             .on_hover_text(description(text))
