@@ -6,6 +6,7 @@ mod factors;
 mod image;
 mod naive;
 mod raster;
+mod vertex_light;
 
 pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
@@ -13,9 +14,10 @@ pub use image::Image;
 pub use naive::render_naive;
 use raster::RUN;
 pub use raster::{Coverage, Fragment, rasterize, scene_frame};
+use vertex_light::light_points;
+pub use vertex_light::light_vertices;
 
 use glam::DVec3;
-use rayon::prelude::*;
 
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading};
@@ -246,24 +248,8 @@ impl<'a> FragmentShader<'a> {
             ViewOf::new(scene.viewer()),
             &scene.material,
         );
-        // Lights `count` points (position and normal of point `i` from `at`), front and back.
         let light_all = |count: usize, at: &(dyn Fn(usize) -> (DVec3, DVec3) + Sync)| {
-            let shade_all = |facing: Facing| -> VertexColours {
-                (0..count)
-                    .into_par_iter()
-                    .map(|i| {
-                        let (p, n) = at(i);
-                        with_clamped(evaluate_point(&lighting, &viewer, material, p, n, facing).term(term))
-                    })
-                    .collect()
-            };
-            let front = shade_all(Facing::Front);
-            let back = if scene.two_sided {
-                shade_all(Facing::Back)
-            } else {
-                front.clone()
-            };
-            (front, back)
+            light_points(&lighting, &viewer, material, scene.two_sided, term, count, at)
         };
         let prelit = match scene.shading {
             Shading::Pixel => Prelit::None,
