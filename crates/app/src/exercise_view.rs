@@ -44,9 +44,9 @@ pub fn explain_figure(name: &str) -> &'static str {
 }
 
 /// The colour of "Solved".
-const SOLVED: Color32 = Color32::from_rgb(90, 200, 110);
+const SOLVED: Color32 = theme::EXERCISE_SOLVED;
 /// The colour of a figure past its limit.
-const OVER: Color32 = Color32::from_rgb(235, 130, 90);
+const OVER: Color32 = theme::EXERCISE_OVER;
 
 /// The exercise part's state: the exercise of the step shown, if it has one.
 #[derive(Default)]

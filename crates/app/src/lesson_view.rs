@@ -248,7 +248,7 @@ impl LessonView {
                     RichText::new("solved")
                         .size(14.0 * scale)
                         .strong()
-                        .color(egui::Color32::from_rgb(90, 200, 110)),
+                        .color(theme::EXERCISE_SOLVED),
                 )
                 .on_hover_text("This step's exercise is solved");
             }

@@ -20,6 +20,7 @@ use glam::{DMat4, DVec3};
 use serde::{Deserialize, Serialize};
 
 use crate::occlusion::{Occlusion, segment_by};
+use crate::theme;
 use lightlab_model::mesh::{Mesh, Solid};
 
 /// Which overlays the screen view draws.
@@ -44,9 +45,9 @@ impl MeshOverlay {
 pub const MAX_LINES: usize = 200_000;
 
 /// Colour of the wireframe's lines.
-pub const WIRE_COLOUR: Color32 = Color32::from_rgba_premultiplied(150, 150, 150, 150);
+pub const WIRE_COLOUR: Color32 = theme::MESH_WIRE;
 /// Colour of the normals and vertex dots.
-pub const NORMAL_COLOUR: Color32 = Color32::from_rgb(255, 205, 60);
+pub const NORMAL_COLOUR: Color32 = theme::MESH_NORMALS;
 
 /// What the overlays are drawn with.
 pub struct OverlayInputs<'a> {

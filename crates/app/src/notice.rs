@@ -2,7 +2,7 @@
 //! lesson step taken, Reset): what happened, with Undo one click away. It goes once the scene
 //! changes again, on Undo, or when dismissed.
 
-use egui::{Color32, RichText};
+use egui::RichText;
 
 use super::action::Action;
 use super::theme;
@@ -46,24 +46,22 @@ impl Notice {
             .anchor(egui::Align2::CENTER_TOP, egui::vec2(0.0, 44.0))
             .order(egui::Order::Foreground)
             .show(ctx, |ui| {
-                egui::Frame::popup(ui.style())
-                    .fill(Color32::from_rgb(48, 44, 30))
-                    .show(ui, |ui| {
-                        ui.set_max_width((ctx.content_rect().width() - 40.0).max(200.0));
-                        ui.horizontal_wrapped(|ui| {
-                            ui.label(RichText::new(format!("{}: your edited scene was replaced.", r.what)).strong());
-                            if ui
-                                .button(RichText::new("Undo").color(theme::ACCENT).strong())
-                                .on_hover_text("Bring back the edited scene (Ctrl+Z)")
-                                .clicked()
-                            {
-                                action = Some(Action::Undo);
-                            }
-                            if ui.button("Dismiss").on_hover_text("Keep the new scene").clicked() {
-                                dismiss = true;
-                            }
-                        });
+                egui::Frame::popup(ui.style()).fill(theme::NOTICE_FILL).show(ui, |ui| {
+                    ui.set_max_width((ctx.content_rect().width() - 40.0).max(200.0));
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(RichText::new(format!("{}: your edited scene was replaced.", r.what)).strong());
+                        if ui
+                            .button(RichText::new("Undo").color(theme::ACCENT).strong())
+                            .on_hover_text("Bring back the edited scene (Ctrl+Z)")
+                            .clicked()
+                        {
+                            action = Some(Action::Undo);
+                        }
+                        if ui.button("Dismiss").on_hover_text("Keep the new scene").clicked() {
+                            dismiss = true;
+                        }
                     });
+                });
             });
         self.rect = Some(shown.response.rect);
         if dismiss || action.is_some() {

@@ -1,6 +1,7 @@
 //! The windows over everything: the keyboard shortcuts (F1) and the problems of a scene or
 //! lesson that did not open.
 
+use crate::theme;
 use egui::RichText;
 
 /// The overlays' state.
@@ -51,11 +52,7 @@ impl Overlays {
                 ui.add_space(4.0);
                 egui::ScrollArea::vertical().max_height(260.0).show(ui, |ui| {
                     for l in &lines {
-                        ui.label(
-                            RichText::new(l)
-                                .monospace()
-                                .color(egui::Color32::from_rgb(255, 140, 120)),
-                        );
+                        ui.label(RichText::new(l).monospace().color(theme::ERROR_LINE));
                     }
                 });
                 ui.add_space(4.0);

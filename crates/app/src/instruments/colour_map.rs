@@ -4,6 +4,7 @@
 //! steadily from one end to the other, red–blue's rises to the middle and falls again, so
 //! equal steps of the factor look like equal steps of colour.
 
+use crate::theme;
 use egui::Color32;
 
 /// Which colour map a bar uses.
@@ -30,7 +31,7 @@ impl ColourMap {
 
 /// The two greys of the stripes that mark pixels where the factor is undefined: no colour of
 /// either map is this grey.
-pub const UNDEFINED: [Color32; 2] = [Color32::from_gray(70), Color32::from_gray(110)];
+pub const UNDEFINED: [Color32; 2] = theme::FACTOR_UNDEFINED;
 
 /// The CIE L* lightness (0 black to 100 white) of an sRGB colour (D65 white).
 pub fn lightness(c: Color32) -> f64 {

@@ -6,14 +6,15 @@
 //! halves and the figures are those of the preview ([`super::render_cache::Quality`]), at rest
 //! those of the f64 images on the screen view's grid.
 
-use egui::{Color32, RichText, TextureHandle, Ui};
+use egui::{RichText, TextureHandle, Ui};
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
-use super::render_cache::Quality;
 use super::Inputs;
+use super::render_cache::Quality;
 use super::textures::set_texture;
 use super::widgets::{note, quality_label};
+use crate::theme;
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading, presets};
 use lightlab_model::shading::{Model, SpecularNormalisation, Term};
@@ -322,7 +323,7 @@ pub fn show(ui: &mut Ui, inputs: Inputs<'_>, state: &mut CompareState, cache: &C
             );
         }
         Some(Err(e)) => {
-            ui.label(RichText::new(e).color(Color32::from_rgb(255, 120, 100)));
+            ui.label(RichText::new(e).color(theme::COMPARE_ERROR));
         }
         None => {}
     }

@@ -12,6 +12,7 @@ use super::incidence::{DIFFUSE, SPECULAR};
 use super::inspector::InspectorState;
 use super::plots::{REFERENCE_COLORS, REFERENCE_NS};
 use super::widgets::{caption, note};
+use crate::theme;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Material, Model, Rgb, SpecularNormalisation, directional_albedo};
 use lightlab_teach::readout::NumberFormat;
@@ -22,7 +23,7 @@ pub const THETA_MAX_DEG: f64 = 85.0;
 pub const SAMPLES: usize = 86;
 
 /// The current θi's and ns's line.
-const CURRENT: Color32 = Color32::from_rgb(255, 110, 110);
+const CURRENT: Color32 = theme::ENERGY_CURRENT;
 
 /// What the energy instrument remembers.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

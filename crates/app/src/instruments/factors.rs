@@ -13,11 +13,12 @@
 use egui::{Color32, Rect, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
+use super::Inputs;
 use super::colour_map::{ColourMap, UNDEFINED};
 use super::render_cache::RenderCache;
-use super::Inputs;
 use super::textures::{set_texture, unit_uv};
 use super::widgets::{caption, light_color, note};
+use crate::theme;
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::Model;
@@ -353,7 +354,7 @@ pub fn show(
             resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, "factor map"));
             ui.painter().image(tex.id(), rect, unit_uv(), Color32::WHITE);
             ui.painter()
-                .rect_stroke(rect, 2.0, Stroke::new(1.0, Color32::from_gray(70)), egui::StrokeKind::Outside);
+                .rect_stroke(rect, 2.0, Stroke::new(1.0, theme::FACTOR_IMAGE_OUTLINE), egui::StrokeKind::Outside);
             if let Some(pos) = resp.hover_pos() {
                 let local = (pos - rect.min) / rect.size();
                 let px = (local.x * size[0] as f32).floor();
@@ -425,7 +426,7 @@ fn colour_bar(
     painter.rect_stroke(
         rect,
         0.0,
-        Stroke::new(1.0, Color32::from_gray(90)),
+        Stroke::new(1.0, theme::FACTOR_BAR_OUTLINE),
         egui::StrokeKind::Outside,
     );
     if let Some([x, y]) = pixel

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::inspector::InspectorState;
 use super::plots::REFERENCE_COLORS;
 use super::widgets::{caption, note};
+use crate::theme;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Lighting, Model, SpecularNormalisation, evaluate, evaluate_with_view, safe_normalize};
 use lightlab_teach::readout::NumberFormat;
@@ -151,13 +152,13 @@ fn polar(state: &IncidenceState, pts: &[[f64; 4]], k: usize, top: f64) -> Vec<[f
 }
 
 /// The diffuse term's colour here and in the energy plots (the accent is their sum's).
-pub const DIFFUSE: Color32 = Color32::from_rgb(240, 228, 66);
+pub const DIFFUSE: Color32 = theme::TERM_DIFFUSE;
 /// The specular term's colour here and in the energy plots.
-pub const SPECULAR: Color32 = Color32::from_rgb(86, 180, 233);
+pub const SPECULAR: Color32 = theme::TERM_SPECULAR;
 /// Ambient, diffuse and specular.
-const TERM_COLORS: [Color32; 3] = [Color32::from_rgb(150, 150, 150), DIFFUSE, SPECULAR];
+const TERM_COLORS: [Color32; 3] = [theme::TERM_AMBIENT, DIFFUSE, SPECULAR];
 /// The light's direction.
-const LIGHT: Color32 = Color32::from_rgb(230, 159, 0);
+const LIGHT: Color32 = theme::INCIDENCE_LIGHT;
 
 /// Draws the plot. Returns where it was drawn (`incidence`).
 pub fn show(
@@ -265,7 +266,7 @@ pub fn show(
             };
             pu.line(
                 Line::new("N", ray(0.0, r_max * 1.05))
-                    .color(Color32::from_gray(200))
+                    .color(theme::INCIDENCE_NORMAL)
                     .width(1.0),
             );
             pu.line(
@@ -276,7 +277,7 @@ pub fn show(
             if theta_v.abs() <= 90.0 {
                 pu.line(
                     Line::new("V (in the plane)", ray(theta_v, r_max * 1.05))
-                        .color(Color32::from_rgb(255, 110, 110))
+                        .color(theme::INCIDENCE_VIEW)
                         .width(1.5)
                         .style(LineStyle::dashed_loose()),
                 );
@@ -290,7 +291,7 @@ pub fn show(
     legend.push(("L".into(), LIGHT, false));
     legend.push((
         format!("V at {}° from N (projected)", format.num(theta_v)),
-        Color32::from_rgb(255, 110, 110),
+        theme::INCIDENCE_VIEW,
         true,
     ));
     ui.horizontal_wrapped(|ui| {

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 use super::quality::{PREVIEW_STEP, Quality};
 use super::textures::{color_image, set_texture, to_u8};
 use super::widgets::{note, quality_label};
+use crate::theme;
 use lightlab_model::shading::Rgb;
 use lightlab_render::cpu::Image;
 use lightlab_render::output::Encoding;
@@ -76,7 +77,7 @@ pub fn marked_image(img: &Image, background: Rgb, encoding: Encoding) -> egui::C
         if is_over(img, i) {
             let (x, y) = (i % w, i / w);
             *px = if on_stripe(x, y) {
-                Color32::from_rgb(255, 0, 220)
+                theme::OVER_RANGE_STRIPE
             } else {
                 Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding))
             };
@@ -102,7 +103,7 @@ pub fn stripes_image(img: &Image, encoding: Encoding, quality: Quality) -> egui:
     let dark = Color32::from_rgb(to_u8(0.25, encoding), 0, to_u8(0.2, encoding));
     let pixels = (0..img.covered.len())
         .map(|i| match is_over(img, i) {
-            true if on_stripe(i % w * step, i / w * step) => Color32::from_rgb(255, 0, 220),
+            true if on_stripe(i % w * step, i / w * step) => theme::OVER_RANGE_STRIPE,
             true => dark,
             false => Color32::TRANSPARENT,
         })
@@ -185,7 +186,7 @@ pub fn show(ui: &mut Ui, state: &mut OverRangeState, figures: Option<Figures>, f
             let v = s.max[k];
             let text = RichText::new(format!("{ch} {}", f(v))).monospace().size(18.0);
             ui.label(if v > 1.0 {
-                text.color(Color32::from_rgb(255, 90, 220))
+                text.color(theme::OVER_RANGE_VALUE)
             } else {
                 text
             });

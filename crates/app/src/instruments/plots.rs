@@ -9,25 +9,17 @@ use egui_plot::{Line, LineStyle, Plot, Points, VLine};
 
 use super::inspector::InspectorState;
 use super::widgets::{caption, light_color, note};
+use crate::theme;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{
-    Evaluation, FALLOFF_LEVEL_DEFAULT, FalloffSolve, LightKind, Model, evaluate, falloff_radius, radial_attenuation,
-    specular_lobe, spot_factor, versine_deg,
+    Evaluation, FALLOFF_LEVEL_DEFAULT, FalloffSolve, LightKind, LightTerms, Model, evaluate, falloff_radius,
+    radial_attenuation, specular_lobe, spot_factor, versine_deg,
 };
 use lightlab_teach::readout::NumberFormat;
 use serde::{Deserialize, Serialize};
 
-/// The reference exponents' colours (sky blue, bluish green, reddish purple, light grey):
-/// apart from each other, from the material's curve (the accent) and from the lights.
-pub const REFERENCE_COLORS: [Color32; 4] = [
-    Color32::from_rgb(86, 180, 233),
-    Color32::from_rgb(0, 170, 120),
-    Color32::from_rgb(214, 110, 180),
-    Color32::from_rgb(190, 190, 190),
-];
-
-/// The spotlight cutoff's line.
-const CUTOFF: Color32 = Color32::from_rgb(255, 110, 110);
+/// The reference exponents' colours ([`theme::PLOT_REFERENCES`]).
+pub const REFERENCE_COLORS: [Color32; 4] = theme::PLOT_REFERENCES;
 
 /// A plot's legend, drawn as a row under it (never over the curves): `(text, colour, dashed)`.
 type Legend = Vec<(String, Color32, bool)>;
@@ -172,218 +164,22 @@ pub fn show(
     let e = inspector
         .pin
         .map(|p| evaluate(&scene.lighting(), &scene.material, &p.surface_point(), &scene.viewer()));
-    let pinned = |i: usize| e.as_ref().and_then(|e| e.lights.iter().find(|t| t.index == i).copied());
     if e.is_none() {
         note(
             ui,
             "Pin a point (click the object in the screen view) to see its values marked on the curves.",
         );
     }
-
-    // The plots are drawn through `Fn` closures: they read the sphere's settings from a cell.
-    let gizmo_cell = std::cell::Cell::new(*gizmo);
-    let radial = |ui: &mut Ui| {
-        let gizmo = gizmo_cell.get();
-        let mut legend = Legend::new();
-        // Radial attenuation.
-        caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
-        let positional: Vec<usize> = scene
-            .lights
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| l.enabled && l.kind.position().is_some())
-            .map(|(i, _)| i)
-            .collect();
-        if positional.is_empty() {
-            note(
-                ui,
-                "No point light or spotlight is on (directional lights are not attenuated).",
-            );
-        } else {
-            let d_max = radial_range(scene, e.as_ref());
-            plot("plot-radial", "distance d", "f_rad")
-                .include_y(1.3)
-                .include_x(0.0)
-                .include_x(d_max)
-                .show(ui, |pu| {
-                    for &i in &positional {
-                        let Some(a) = scene.lights[i].kind.attenuation() else {
-                            continue;
-                        };
-                        let col = light_color(scene, i);
-                        let a_text = a.0.map(|x| format.num(x)).join(", ");
-                        legend.push((format!("light {i}: a = [{a_text}]"), col, false));
-                        pu.line(
-                            Line::new(format!("light {i}: a = {:?}", a.0), radial_curve(a.0, d_max, SAMPLES))
-                                .color(col)
-                                .width(2.5),
-                        );
-                        if gizmo.show
-                            && let Some(r) = falloff_radius(a.0, gizmo.level)
-                        {
-                            let name = format!(
-                                "light {i}: f_rad = {} at d = {}",
-                                format.num(gizmo.level),
-                                format.num(r)
-                            );
-                            legend.push((name.clone(), col, true));
-                            pu.points(
-                                Points::new(name, vec![[r, gizmo.level]])
-                                    .color(col)
-                                    .radius(4.0)
-                                    .filled(false),
-                            );
-                        }
-                        if let Some(t) = pinned(i)
-                            && let Some(d) = t.distance
-                        {
-                            legend.push((format!("light {i}: pinned d = {}", format.num(d)), col, true));
-                            pu.vline(
-                                VLine::new(format!("light {i}: pinned d = {}", format.num(d)), d)
-                                    .color(col)
-                                    .style(LineStyle::dashed_loose()),
-                            );
-                            pu.points(
-                                Points::new(format!("light {i}: pinned d = {}", format.num(d)), vec![[d, t.f_rad]])
-                                    .color(col)
-                                    .radius(5.0),
-                            );
-                        }
-                    }
-                });
-        }
-
-        legend_row(ui, &legend);
+    let reads = Reads {
+        scene,
+        pinned: e.as_ref(),
+        format,
     };
-    let angular = |ui: &mut Ui| {
-        let mut legend = Legend::new();
-        // Angular attenuation.
-        ui.add_space(8.0);
-        caption(
-            ui,
-            if scene.model == Model::OpenGl {
-                "Spotlight factor  spot(φ) = max(cos φ, 0)^e inside the cutoff"
-            } else {
-                "Angular attenuation  f_ang(φ) = cos^al φ for φ ≤ θ"
-            },
-        );
-        let spots: Vec<usize> = scene
-            .lights
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| l.enabled && matches!(l.kind, LightKind::Spot { .. }))
-            .map(|(i, _)| i)
-            .collect();
-        if spots.is_empty() {
-            note(ui, "No spotlight is on.");
-        } else {
-            let mut phi_max: f64 = 90.0;
-            for &i in &spots {
-                if let LightKind::Spot { cutoff, .. } = scene.lights[i].kind
-                    && cutoff < 180.0
-                {
-                    phi_max = phi_max.max((cutoff * 1.25).min(180.0));
-                }
-            }
-            plot("plot-angular", "φ (degrees from the axis)", "f_ang")
-                .include_y(1.35)
-                .include_x(0.0)
-                .include_x(phi_max)
-                .show(ui, |pu| {
-                    for &i in &spots {
-                        let LightKind::Spot { cutoff, exponent, .. } = scene.lights[i].kind else {
-                            continue;
-                        };
-                        let col = light_color(scene, i);
-                        legend.push((format!("light {i}: al = {exponent}"), col, false));
-                        pu.line(
-                            Line::new(
-                                format!("light {i}: al = {exponent}"),
-                                angular_curve(scene.model, cutoff, exponent, phi_max, SAMPLES),
-                            )
-                            .color(col)
-                            .width(2.5),
-                        );
-                        if cutoff < 180.0 {
-                            legend.push((format!("light {i}: cutoff θ = {cutoff}°"), CUTOFF, false));
-                            pu.vline(
-                                VLine::new(format!("light {i}: cutoff θ = {cutoff}°"), cutoff)
-                                    .color(CUTOFF)
-                                    .width(1.5),
-                            );
-                        }
-                        if let Some(t) = pinned(i)
-                            && let Some(c) = t.spot_cos
-                        {
-                            let phi = c.clamp(-1.0, 1.0).acos().to_degrees();
-                            legend.push((format!("light {i}: pinned φ = {}°", format.num(phi)), col, false));
-                            pu.points(
-                                Points::new(
-                                    format!("light {i}: pinned φ = {}°", format.num(phi)),
-                                    vec![[phi, t.f_ang]],
-                                )
-                                .color(col)
-                                .radius(5.0),
-                            );
-                        }
-                    }
-                });
-        }
-
-        legend_row(ui, &legend);
-    };
-    let lobe_plot = |ui: &mut Ui| {
-        let mut legend = Legend::new();
-        // The specular lobe.
-        ui.add_space(8.0);
-        let ns = scene.material.shininess;
-        let gl = scene.model == Model::OpenGl;
-        caption(
-            ui,
-            if gl {
-                "Specular lobe  (N·H)^s = cos^s φ, φ the angle between N and H"
-            } else {
-                "Specular lobe  (V·R)^ns = cos^ns φ, φ the angle between V and R"
-            },
-        );
-        let lobe = plot("plot-lobe", "φ (degrees)", "cos^ns φ")
-            .height(220.0)
-            .include_y(1.1)
-            .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]));
-        lobe.include_x(-90.0).include_x(90.0).show(ui, |pu| {
-            let greys = REFERENCE_COLORS;
-            legend.push((format!("material ns = {ns}"), super::super::theme::ACCENT, false));
-            pu.line(
-                Line::new(format!("material ns = {ns}"), lobe_curve(ns, SAMPLES))
-                    .color(super::super::theme::ACCENT)
-                    .width(3.0),
-            );
-            for (k, r) in REFERENCE_NS.iter().enumerate() {
-                legend.push((format!("ns = {r}"), greys[k], true));
-                pu.line(
-                    Line::new(format!("ns = {r}"), lobe_curve(*r, SAMPLES))
-                        .color(greys[k])
-                        .width(1.2)
-                        .style(LineStyle::dashed_dense()),
-                );
-            }
-            if let Some(e) = &e {
-                for t in &e.lights {
-                    if t.spec_cos > 0.0 {
-                        let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
-                        let name = format!("light {}: pinned φ = {}°", t.index, format.num(phi));
-                        legend.push((name.clone(), light_color(scene, t.index), false));
-                        pu.points(
-                            Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
-                                .color(light_color(scene, t.index))
-                                .radius(5.0),
-                        );
-                    }
-                }
-            }
-        });
-        legend_row(ui, &legend);
-    };
+    // The plots are drawn through `Fn` closures: they read the spheres' settings as they were.
+    let sphere = *gizmo;
+    let radial = |ui: &mut Ui| radial_plot(ui, reads, sphere);
+    let angular = |ui: &mut Ui| angular_plot(ui, reads);
+    let lobe = |ui: &mut Ui| lobe_plot(ui, reads);
     // Wide (a dock below the views, the lesson room's included): the three plots side by
     // side, each at least 280 points wide, so that none waits below the dock's edge.
     let mut parts = Vec::new();
@@ -393,7 +189,7 @@ pub fn show(
         &[
             ("plot-radial", &radial),
             ("plot-angular", &angular),
-            ("plot-lobe", &lobe_plot),
+            ("plot-lobe", &lobe),
         ],
         &mut parts,
     );
@@ -406,4 +202,229 @@ pub fn show(
             .color(ui.visuals().weak_text_color()),
     );
     parts
+}
+
+/// What the plots read: the scene (its lights in world space), the pinned point's evaluation
+/// (`None` while nothing is pinned) and how numbers are written.
+#[derive(Clone, Copy)]
+struct Reads<'a> {
+    scene: &'a Scene,
+    pinned: Option<&'a Evaluation>,
+    format: NumberFormat,
+}
+
+impl Reads<'_> {
+    /// Light `i`'s terms at the pinned point.
+    fn pinned_light(&self, i: usize) -> Option<LightTerms> {
+        self.pinned
+            .and_then(|e| e.lights.iter().find(|t| t.index == i).copied())
+    }
+}
+
+/// f_rad(d) of each positional light that is on, with the spheres' level (while shown) and the
+/// pinned point's distance marked, and its legend.
+fn radial_plot(ui: &mut Ui, reads: Reads<'_>, gizmo: FalloffGizmo) {
+    let Reads { scene, format, .. } = reads;
+    let mut legend = Legend::new();
+    caption(ui, "Radial attenuation  f_rad(d) = 1 / (a0 + a1·d + a2·d²)");
+    let positional: Vec<usize> = scene
+        .lights
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.enabled && l.kind.position().is_some())
+        .map(|(i, _)| i)
+        .collect();
+    if positional.is_empty() {
+        note(
+            ui,
+            "No point light or spotlight is on (directional lights are not attenuated).",
+        );
+    } else {
+        let d_max = radial_range(scene, reads.pinned);
+        plot("plot-radial", "distance d", "f_rad")
+            .include_y(1.3)
+            .include_x(0.0)
+            .include_x(d_max)
+            .show(ui, |pu| {
+                for &i in &positional {
+                    let Some(a) = scene.lights[i].kind.attenuation() else {
+                        continue;
+                    };
+                    let col = light_color(scene, i);
+                    let a_text = a.0.map(|x| format.num(x)).join(", ");
+                    legend.push((format!("light {i}: a = [{a_text}]"), col, false));
+                    pu.line(
+                        Line::new(format!("light {i}: a = {:?}", a.0), radial_curve(a.0, d_max, SAMPLES))
+                            .color(col)
+                            .width(2.5),
+                    );
+                    if gizmo.show
+                        && let Some(r) = falloff_radius(a.0, gizmo.level)
+                    {
+                        let name = format!(
+                            "light {i}: f_rad = {} at d = {}",
+                            format.num(gizmo.level),
+                            format.num(r)
+                        );
+                        legend.push((name.clone(), col, true));
+                        pu.points(
+                            Points::new(name, vec![[r, gizmo.level]])
+                                .color(col)
+                                .radius(4.0)
+                                .filled(false),
+                        );
+                    }
+                    if let Some(t) = reads.pinned_light(i)
+                        && let Some(d) = t.distance
+                    {
+                        legend.push((format!("light {i}: pinned d = {}", format.num(d)), col, true));
+                        pu.vline(
+                            VLine::new(format!("light {i}: pinned d = {}", format.num(d)), d)
+                                .color(col)
+                                .style(LineStyle::dashed_loose()),
+                        );
+                        pu.points(
+                            Points::new(format!("light {i}: pinned d = {}", format.num(d)), vec![[d, t.f_rad]])
+                                .color(col)
+                                .radius(5.0),
+                        );
+                    }
+                }
+            });
+    }
+    legend_row(ui, &legend);
+}
+
+/// f_ang(φ) (the spotlight factor, in the OpenGL model) of each spotlight that is on, with its
+/// cutoff and the pinned point's angle marked, and its legend.
+fn angular_plot(ui: &mut Ui, reads: Reads<'_>) {
+    let Reads { scene, format, .. } = reads;
+    let mut legend = Legend::new();
+    ui.add_space(8.0);
+    caption(
+        ui,
+        if scene.model == Model::OpenGl {
+            "Spotlight factor  spot(φ) = max(cos φ, 0)^e inside the cutoff"
+        } else {
+            "Angular attenuation  f_ang(φ) = cos^al φ for φ ≤ θ"
+        },
+    );
+    let spots: Vec<usize> = scene
+        .lights
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.enabled && matches!(l.kind, LightKind::Spot { .. }))
+        .map(|(i, _)| i)
+        .collect();
+    if spots.is_empty() {
+        note(ui, "No spotlight is on.");
+    } else {
+        let mut phi_max: f64 = 90.0;
+        for &i in &spots {
+            if let LightKind::Spot { cutoff, .. } = scene.lights[i].kind
+                && cutoff < 180.0
+            {
+                phi_max = phi_max.max((cutoff * 1.25).min(180.0));
+            }
+        }
+        plot("plot-angular", "φ (degrees from the axis)", "f_ang")
+            .include_y(1.35)
+            .include_x(0.0)
+            .include_x(phi_max)
+            .show(ui, |pu| {
+                for &i in &spots {
+                    let LightKind::Spot { cutoff, exponent, .. } = scene.lights[i].kind else {
+                        continue;
+                    };
+                    let col = light_color(scene, i);
+                    legend.push((format!("light {i}: al = {exponent}"), col, false));
+                    pu.line(
+                        Line::new(
+                            format!("light {i}: al = {exponent}"),
+                            angular_curve(scene.model, cutoff, exponent, phi_max, SAMPLES),
+                        )
+                        .color(col)
+                        .width(2.5),
+                    );
+                    if cutoff < 180.0 {
+                        legend.push((format!("light {i}: cutoff θ = {cutoff}°"), theme::PLOT_CUTOFF, false));
+                        pu.vline(
+                            VLine::new(format!("light {i}: cutoff θ = {cutoff}°"), cutoff)
+                                .color(theme::PLOT_CUTOFF)
+                                .width(1.5),
+                        );
+                    }
+                    if let Some(t) = reads.pinned_light(i)
+                        && let Some(c) = t.spot_cos
+                    {
+                        let phi = c.clamp(-1.0, 1.0).acos().to_degrees();
+                        legend.push((format!("light {i}: pinned φ = {}°", format.num(phi)), col, false));
+                        pu.points(
+                            Points::new(
+                                format!("light {i}: pinned φ = {}°", format.num(phi)),
+                                vec![[phi, t.f_ang]],
+                            )
+                            .color(col)
+                            .radius(5.0),
+                        );
+                    }
+                }
+            });
+    }
+    legend_row(ui, &legend);
+}
+
+/// The specular lobe cos^ns φ of the material's ns beside the reference exponents, with each
+/// light's angle at the pinned point marked, and its legend.
+fn lobe_plot(ui: &mut Ui, reads: Reads<'_>) {
+    let Reads { scene, format, .. } = reads;
+    let mut legend = Legend::new();
+    ui.add_space(8.0);
+    let ns = scene.material.shininess;
+    let gl = scene.model == Model::OpenGl;
+    caption(
+        ui,
+        if gl {
+            "Specular lobe  (N·H)^s = cos^s φ, φ the angle between N and H"
+        } else {
+            "Specular lobe  (V·R)^ns = cos^ns φ, φ the angle between V and R"
+        },
+    );
+    let lobe = plot("plot-lobe", "φ (degrees)", "cos^ns φ")
+        .height(220.0)
+        .include_y(1.1)
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(|_| [10.0, 30.0, 90.0]));
+    lobe.include_x(-90.0).include_x(90.0).show(ui, |pu| {
+        let greys = REFERENCE_COLORS;
+        legend.push((format!("material ns = {ns}"), theme::ACCENT, false));
+        pu.line(
+            Line::new(format!("material ns = {ns}"), lobe_curve(ns, SAMPLES))
+                .color(theme::ACCENT)
+                .width(3.0),
+        );
+        for (k, r) in REFERENCE_NS.iter().enumerate() {
+            legend.push((format!("ns = {r}"), greys[k], true));
+            pu.line(
+                Line::new(format!("ns = {r}"), lobe_curve(*r, SAMPLES))
+                    .color(greys[k])
+                    .width(1.2)
+                    .style(LineStyle::dashed_dense()),
+            );
+        }
+        if let Some(e) = reads.pinned {
+            for t in &e.lights {
+                if t.spec_cos > 0.0 {
+                    let phi = t.spec_cos.clamp(-1.0, 1.0).acos().to_degrees();
+                    let name = format!("light {}: pinned φ = {}°", t.index, format.num(phi));
+                    legend.push((name.clone(), light_color(scene, t.index), false));
+                    pu.points(
+                        Points::new(name, vec![[phi, specular_lobe(phi, ns)]])
+                            .color(light_color(scene, t.index))
+                            .radius(5.0),
+                    );
+                }
+            }
+        }
+    });
+    legend_row(ui, &legend);
 }

@@ -13,11 +13,12 @@
 use egui::{Color32, RichText, Sense, Stroke, TextureHandle, Ui, Vec2};
 use serde::{Deserialize, Serialize};
 
-use super::render_cache::{Quality, RenderCache, max_of};
 use super::Inputs;
+use super::render_cache::{Quality, RenderCache, max_of};
 use super::textures::{color_image, set_texture};
 use super::view_hooks::solo;
 use super::widgets::{caption, note, paint_quality_tag, quality_label};
+use crate::theme;
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Rgb, Term};
@@ -200,7 +201,7 @@ pub fn show(
                     let stroke = if selected {
                         Stroke::new(3.0, super::super::theme::ACCENT)
                     } else {
-                        Stroke::new(1.0, Color32::from_gray(70))
+                        Stroke::new(1.0, theme::TERMS_THUMBNAIL_OUTLINE)
                     };
                     ui.painter().rect_stroke(rect, 2.0, stroke, egui::StrokeKind::Outside);
                     paint_quality_tag(ui.painter(), rect, quality);

@@ -7,6 +7,7 @@ use egui::{Color32, Rect, RichText};
 use lightlab_model::scene::Scene;
 
 use super::render_cache;
+use crate::theme;
 
 /// A bold caption over a thumbnail.
 pub(super) fn caption(ui: &mut egui::Ui, text: &str) {
@@ -23,8 +24,8 @@ pub(super) fn note(ui: &mut egui::Ui, text: &str) {
 pub fn paint_quality_tag(painter: &egui::Painter, rect: Rect, quality: render_cache::Quality) {
     let text = quality.label();
     let color = match quality {
-        render_cache::Quality::Full => Color32::from_gray(225),
-        render_cache::Quality::Preview => Color32::from_rgb(255, 200, 90),
+        render_cache::Quality::Full => theme::QUALITY_FULL,
+        render_cache::Quality::Preview => theme::QUALITY_PREVIEW,
     };
     let galley = painter.layout_no_wrap(text.to_string(), egui::FontId::proportional(12.0), color);
     let at = egui::pos2(rect.right() - galley.size().x - 6.0, rect.top() + 4.0);
@@ -42,7 +43,7 @@ pub(super) fn quality_label(ui: &mut egui::Ui, quality: render_cache::Quality) -
     let text = RichText::new(quality.label()).monospace().size(13.0);
     let text = match quality {
         render_cache::Quality::Full => text,
-        render_cache::Quality::Preview => text.color(Color32::from_rgb(255, 200, 90)),
+        render_cache::Quality::Preview => text.color(theme::QUALITY_PREVIEW),
     };
     ui.label(text).on_hover_text(quality.help())
 }

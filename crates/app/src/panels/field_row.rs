@@ -5,9 +5,10 @@
 //! [`FieldPath::unit`], [`FieldPath::allowed`]), so a panel holds no number of the scene and no
 //! range of its own.
 
-use egui::{Color32, DragValue, Response, RichText, Ui};
+use egui::{DragValue, Response, RichText, Ui};
 
 use super::{exponent_row, rgb_row, vec3_row};
+use crate::theme;
 use lightlab_model::fields::{FieldPath, FieldValue, Locks};
 use lightlab_model::scene::{Allowed, Scene, ranges};
 use lightlab_model::shading::{Model, Rgb};
@@ -199,7 +200,7 @@ fn cutoff_row(ui: &mut Ui, field: FieldPath, label: &str, tip: &str, cutoff: &mu
                 ranges::OPENGL_REJECTS
             ))
             .small()
-            .color(Color32::from_rgb(255, 120, 120)),
+            .color(theme::BEYOND_OPENGL_NOTE),
         );
     }
     changed

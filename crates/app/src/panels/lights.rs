@@ -1,13 +1,14 @@
 //! The lights tab: add, remove, enable, and edit the selected light (kind, position,
 //! direction, colours, attenuation, cone).
 
-use egui::{Color32, RichText, Ui};
+use egui::{RichText, Ui};
 use glam::DVec3;
 
 use super::field_row::{field_checkbox, field_row, shared_row};
 use super::{heading, note};
 use crate::action::Action;
 use crate::locks::{LockedUi, Locks};
+use crate::theme;
 use crate::theme::light_color;
 use lightlab_model::fields::LightField as LF;
 use lightlab_model::fields::{Choice, FieldPath, FieldValue, IL_LABEL, IL_TIP};
@@ -119,7 +120,7 @@ pub fn show(ui: &mut Ui, scene: &mut Scene, selected: &mut usize, locks: &Locks)
                     if l.enabled {
                         light_color(l)
                     } else {
-                        Color32::from_gray(80)
+                        theme::PANEL_LIGHT_OFF
                     },
                 );
                 let text = format!("L{i}  {}", l.kind.name());

@@ -16,6 +16,7 @@ use glam::DVec3;
 use super::action::Action;
 use super::locks::{LockedUi, Locks};
 use super::state::{Tab, UiState};
+use crate::theme;
 use lightlab_model::scene::ranges;
 use lightlab_model::shading::{Model, Rgb};
 
@@ -252,7 +253,7 @@ pub fn exponent_row(ui: &mut Ui, label: &str, tip: &str, value: &mut f64, model:
                 ranges::OPENGL_REJECTS
             ))
             .small()
-            .color(egui::Color32::from_rgb(255, 120, 120)),
+            .color(theme::BEYOND_OPENGL_NOTE),
         );
     }
     changed

@@ -11,6 +11,7 @@ use crate::instruments::Instruments;
 use crate::mesh_overlay::{self, MeshOverlay, OverlayInputs, needs_occlusion};
 use crate::meshes::MeshCache;
 use crate::occlusion::Occlusion;
+use crate::theme;
 use crate::viewport::Viewport;
 use lightlab_model::scene::{Camera, Scene};
 use lightlab_render::gpu::DrawOptions;
@@ -237,7 +238,7 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             Align2::CENTER_CENTER,
             e,
             FontId::proportional(15.0),
-            Color32::from_rgb(255, 120, 100),
+            theme::VIEW_ERROR,
         );
     }
     let s = &*scene;
@@ -271,14 +272,14 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
     let galley = painter.layout(
         label,
         FontId::proportional(13.0),
-        Color32::from_gray(150),
+        theme::VIEW_LABEL,
         (rect.width() - 16.0).max(40.0),
     );
     let caption = egui::Rect::from_min_size(
         rect.right_top() + egui::vec2(-8.0 - galley.size().x, 6.0),
         galley.size(),
     );
-    painter.galley(caption.min, galley, Color32::from_gray(150));
+    painter.galley(caption.min, galley, theme::VIEW_LABEL);
     // The view's name only where the caption leaves room for it.
     if caption.left() - rect.left() > 80.0 {
         painter.text(
@@ -286,14 +287,14 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             Align2::LEFT_TOP,
             "SCREEN",
             FontId::proportional(13.0),
-            Color32::from_gray(150),
+            theme::VIEW_TITLE,
         );
     }
     if let Some(note) = &look.command_hidden {
         let galley = painter.layout(
             note.clone(),
             FontId::proportional(13.0),
-            Color32::from_gray(190),
+            theme::VIEW_NOTE,
             (rect.width() - 16.0).max(40.0),
         );
         let at = rect.left_bottom() + egui::vec2(8.0, -6.0 - galley.size().y);
@@ -302,7 +303,7 @@ fn show(ui: &mut Ui, rect: Rect, scene: &mut Scene, look: &Look, tools: Tools<'_
             3.0,
             Color32::from_black_alpha(170),
         );
-        painter.galley(at, galley, Color32::from_gray(190));
+        painter.galley(at, galley, theme::VIEW_NOTE);
     }
     let mesh = meshes.full(&shown.object).ok()?;
     let grid = crate::instruments::render_cache::Grid {

@@ -17,11 +17,12 @@ use crate::instruments::plots::FalloffGizmo;
 use crate::locks::Locks;
 use crate::meshes::MeshCache;
 use crate::occlusion::{self, Occlusion, faint};
+use crate::theme;
 use crate::theme::light_color;
 use crate::world_camera::{Projector, WorldCamera};
 use lightlab_model::scene::Scene;
-use lightlab_model::shading::{Facing, Light, LightKind, LightSpace, Rgb, SurfacePoint, evaluate_with};
-use lightlab_render::output::{Encoding, encode_channel};
+use lightlab_model::shading::{Light, LightKind, LightSpace, Rgb, Term};
+use lightlab_render::output::{Encoding, encode_rgb};
 
 /// How close (points) the pointer must be to grab a light: more than twice the drawn disc's
 /// radius ([`DISC_RADIUS`]).
@@ -270,17 +271,17 @@ fn show(
         Align2::LEFT_TOP,
         "WORLD",
         FontId::proportional(13.0),
-        Color32::from_gray(150),
+        theme::VIEW_TITLE,
     );
     // Wrapped on a view too narrow for one line.
     let footer = painter.layout(
         "drag a light (Shift: depth), a spot's tip or rim · elsewhere: orbit".into(),
         FontId::proportional(13.0),
-        Color32::from_gray(130),
+        theme::VIEW_FOOTER,
         (rect.width() - 16.0).max(40.0),
     );
     let at = rect.left_bottom() + egui::vec2(8.0, -6.0 - footer.size().y);
-    painter.galley(at, footer, Color32::from_gray(130));
+    painter.galley(at, footer, theme::VIEW_FOOTER);
     // The pinned point over everything else, clipped to the view.
     let marker = ui.ctx().layer_painter(egui::LayerId::background()).with_clip_rect(rect);
     reads.instruments.paint_world_marker(&marker, &proj, scene);
@@ -321,7 +322,7 @@ fn visible_part(occ: Option<&Occlusion>, a: (DVec3, Pos2), b: (DVec3, Pos2)) -> 
 }
 
 fn draw_grid(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>) {
-    let stroke = Stroke::new(1.0, Color32::from_rgb(38, 42, 52));
+    let stroke = Stroke::new(1.0, theme::WORLD_GRID);
     for k in -4..=4 {
         let t = k as f64;
         // The floor is not shown through the object.
@@ -338,9 +339,9 @@ fn draw_grid(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>)
 
 fn draw_axes(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion>) {
     let axes = [
-        (DVec3::X, Color32::from_rgb(230, 80, 80), "x"),
-        (DVec3::Y, Color32::from_rgb(90, 210, 90), "y"),
-        (DVec3::Z, Color32::from_rgb(90, 140, 255), "z"),
+        (DVec3::X, theme::WORLD_AXIS_X, "x"),
+        (DVec3::Y, theme::WORLD_AXIS_Y, "y"),
+        (DVec3::Z, theme::WORLD_AXIS_Z, "z"),
     ];
     for (dir, color, name) in axes {
         line(painter, proj, occ, DVec3::ZERO, dir * 2.0, Stroke::new(2.0, color));
@@ -362,30 +363,20 @@ fn shaded_object(
     scene: &Scene,
     mesh: &lightlab_model::mesh::Mesh,
     proj: &Projector,
-    encoding: lightlab_render::output::Encoding,
+    encoding: Encoding,
     cull: bool,
 ) -> egui::Shape {
-    let lighting = scene.lighting();
-    let viewer = scene.viewer();
-    let shade = |i: usize, facing: Facing| -> Color32 {
-        let p = SurfacePoint {
-            position: mesh.positions[i],
-            normal: mesh.normals[i],
-            facing,
-        };
-        let c: Rgb = evaluate_with(&lighting, &scene.material, &p, &viewer, |_| {}).color;
-        Color32::from_rgb(
-            encode_channel(c.x, encoding),
-            encode_channel(c.y, encoding),
-            encode_channel(c.z, encoding),
-        )
+    // The colours the CPU renderer's per-vertex shading gives the vertices, encoded like its pixels.
+    let (front, back) = lightlab_render::cpu::light_vertices(scene, mesh, Term::Full);
+    let encoded = |lit: Vec<(Rgb, Rgb)>| -> Vec<Color32> {
+        lit.into_iter()
+            .map(|(_, c)| {
+                let [r, g, b] = encode_rgb(c, encoding);
+                Color32::from_rgb(r, g, b)
+            })
+            .collect()
     };
-    let front: Vec<Color32> = (0..mesh.positions.len()).map(|i| shade(i, Facing::Front)).collect();
-    let back: Vec<Color32> = if scene.two_sided {
-        (0..mesh.positions.len()).map(|i| shade(i, Facing::Back)).collect()
-    } else {
-        front.clone()
-    };
+    let (front, back) = (encoded(front), encoded(back));
     let projected: Vec<Option<(Pos2, f64)>> = mesh.positions.iter().map(|p| proj.project(*p)).collect();
     let mut tris: Vec<(f64, [usize; 3], bool)> = Vec::with_capacity(mesh.triangle_count());
     for t in mesh.indices.chunks_exact(3) {
@@ -434,7 +425,7 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
         c + right * hw + up * hh,
         c - right * hw + up * hh,
     ];
-    let stroke = Stroke::new(1.5, Color32::from_rgb(220, 220, 230));
+    let stroke = Stroke::new(1.5, theme::WORLD_CAMERA);
     for k in 0..4 {
         line(painter, proj, occ, cam.eye, corners[k], stroke);
         line(painter, proj, occ, corners[k], corners[(k + 1) % 4], stroke);
@@ -443,7 +434,7 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
     line(painter, proj, occ, c + up * hh, c + up * hh * 1.4, stroke);
     if let (Some((e, _)), Some((t, _))) = (proj.project(cam.eye), proj.project(cam.target)) {
         // The line of sight ends inside the object: only its visible part is dashed.
-        let sight = Stroke::new(1.0, Color32::from_gray(120));
+        let sight = Stroke::new(1.0, theme::WORLD_LINE_OF_SIGHT);
         painter.add(egui::Shape::dashed_line(
             &visible_part(occ, (cam.eye, e), (cam.target, t)),
             sight,
@@ -466,7 +457,7 @@ fn draw_camera(painter: &egui::Painter, proj: &Projector, occ: Option<&Occlusion
             align,
             "eye",
             FontId::proportional(14.0),
-            seen(occ, cam.eye, e, Color32::from_gray(220)),
+            seen(occ, cam.eye, e, theme::WORLD_EYE_LABEL),
         );
     }
 }
@@ -500,7 +491,7 @@ fn draw_light(
     let color = if light.enabled {
         light_color(light)
     } else {
-        Color32::from_gray(90)
+        theme::WORLD_LIGHT_OFF
     };
     let thin = Stroke::new(1.0, color.gamma_multiply(0.6));
     let thick = Stroke::new(2.0, color);

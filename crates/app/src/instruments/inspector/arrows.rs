@@ -1,15 +1,11 @@
 //! The arrows the inspector draws, in its diagram and over the screen and world views: their
 //! colours and a labelled arrow.
 
+use crate::theme;
 use egui::{Align2, Color32, FontId, Painter, Pos2, Stroke, Vec2};
 
 /// Arrow colours: N, L, V, R/H.
-pub const ARROW_COLORS: [Color32; 4] = [
-    Color32::from_rgb(235, 235, 235),
-    Color32::from_rgb(255, 200, 60),
-    Color32::from_rgb(110, 220, 120),
-    Color32::from_rgb(90, 200, 255),
-];
+pub const ARROW_COLORS: [Color32; 4] = theme::INSPECTOR_ARROWS;
 
 pub(super) fn arrow(p: &Painter, from: Pos2, to: Pos2, color: Color32, label: &str, width: f32) {
     arrow_label_offset(p, from, to, color, label, width, Vec2::ZERO);

@@ -5,6 +5,7 @@ use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Stroke, Vec2};
 use glam::DVec3;
 
 use super::arrows::{ARROW_COLORS, arrow, arrow_label_offset};
+use crate::theme;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Evaluation, Model};
 use lightlab_teach::readout::fmt_deg;
@@ -12,7 +13,7 @@ use lightlab_teach::readout::fmt_deg;
 /// The arrow diagram: the tangent plane seen edge-on with N up and L in the drawing plane
 /// (the plane of incidence, where R lies too), V drawn with its out-of-plane part tilted.
 pub(super) fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluation, light: usize) {
-    p.rect_filled(rect, 6.0, Color32::from_rgb(18, 19, 24));
+    p.rect_filled(rect, 6.0, theme::DIAGRAM_GROUND);
     let n = e.point.normal;
     let t = e.lights.iter().find(|t| t.index == light);
     let up = if n.length_squared() > 0.0 { n } else { DVec3::Y };
@@ -36,13 +37,13 @@ pub(super) fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluati
     };
     // The surface, edge-on, hatched underneath.
     let half = rect.width() * 0.45;
-    let surf = Stroke::new(2.0, Color32::from_gray(150));
+    let surf = Stroke::new(2.0, theme::DIAGRAM_SURFACE);
     p.line_segment([origin - Vec2::new(half, 0.0), origin + Vec2::new(half, 0.0)], surf);
     let mut x = -half;
     while x < half {
         p.line_segment(
             [origin + Vec2::new(x, 0.0), origin + Vec2::new(x - 8.0, 8.0)],
-            Stroke::new(1.0, Color32::from_gray(90)),
+            Stroke::new(1.0, theme::DIAGRAM_HATCHING),
         );
         x += 12.0;
     }
@@ -68,7 +69,7 @@ pub(super) fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluati
                 let at = proj(mid * (radius + 0.2));
                 let galley = p.layout_no_wrap(text, FontId::proportional(15.0), color);
                 let r = Align2::CENTER_CENTER.anchor_size(at, galley.size());
-                p.rect_filled(r.expand(2.0), 3.0, Color32::from_rgba_unmultiplied(18, 19, 24, 220));
+                p.rect_filled(r.expand(2.0), 3.0, theme::diagram_label_ground());
                 p.galley(r.min, galley, color);
             }
         };
@@ -84,6 +85,6 @@ pub(super) fn paint_diagram(p: &Painter, rect: Rect, scene: &Scene, e: &Evaluati
         Align2::LEFT_BOTTOM,
         format!("at the pin, light {light}"),
         FontId::proportional(13.0),
-        Color32::from_gray(150),
+        theme::DIAGRAM_CAPTION,
     );
 }

@@ -6,6 +6,7 @@ use glam::DVec3;
 
 use super::InspectorState;
 use super::arrows::{ARROW_COLORS, arrow};
+use crate::theme;
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::Model;
@@ -57,7 +58,7 @@ pub fn paint_screen_marker(
     // V points at the eye, so it is drawn foreshortened; a ring marks the point.
     draw(e.point.view, ARROW_COLORS[2], "V");
     p.circle_stroke(at, 7.0, Stroke::new(3.0, Color32::BLACK));
-    p.circle_stroke(at, 7.0, Stroke::new(1.5, Color32::from_rgb(255, 80, 200)));
+    p.circle_stroke(at, 7.0, Stroke::new(1.5, theme::PIN_MARKER));
 }
 
 /// Marks the pinned point in the world view: its N, L, V and R (H) arrows, and a dashed ray
@@ -113,5 +114,5 @@ pub fn paint_world_marker(
         );
     }
     draw(e.point.view, ARROW_COLORS[2], "V");
-    p.circle_filled(at, 4.5, Color32::from_rgb(255, 80, 200));
+    p.circle_filled(at, 4.5, theme::PIN_MARKER);
 }

@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use super::Inputs;
 use super::widgets::note;
+use crate::theme;
 use lightlab_model::shading::Model;
 use lightlab_teach::readout::{NumberFormat, Pin, equations_shown, readout};
 
@@ -145,7 +146,7 @@ pub fn show(
         let shown = equations_shown(&r);
         for (c, (label, eq)) in shown.iter().enumerate() {
             let col = if shown.len() == 1 {
-                Color32::from_gray(235)
+                theme::INSPECTOR_EQUATION
             } else {
                 CHANNEL_COLORS[c]
             };
@@ -199,8 +200,4 @@ pub fn show(
 const NUMBERS_BESIDE: f32 = 300.0;
 
 /// The colours of the equations of the red, green and blue channels.
-const CHANNEL_COLORS: [Color32; 3] = [
-    Color32::from_rgb(255, 130, 120),
-    Color32::from_rgb(130, 230, 130),
-    Color32::from_rgb(140, 170, 255),
-];
+const CHANNEL_COLORS: [Color32; 3] = theme::INSPECTOR_CHANNELS;

@@ -5,6 +5,7 @@
 use egui::{Color32, RichText, Sense, Stroke, Ui, Vec2};
 
 use super::super::widgets::light_color;
+use crate::theme;
 use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Evaluation, Model};
 use lightlab_teach::readout::{NumberFormat, fmt_deg};
@@ -21,7 +22,7 @@ pub(super) fn result(ui: &mut Ui, e: &Evaluation, encoding: lightlab_render::out
         ui.painter().rect_stroke(
             rect,
             4.0,
-            Stroke::new(1.5, Color32::from_gray(200)),
+            Stroke::new(1.5, theme::INSPECTOR_SWATCH_OUTLINE),
             egui::StrokeKind::Outside,
         );
         ui.vertical(|ui| {

@@ -253,7 +253,11 @@ pub(super) fn link(ui: &mut Ui, vs: &mut ViewAndScene<'_>, red: Cell) {
     let on = vs.view.linked(group, vs.scene);
     let text = RichText::new(if on { "  =rgb" } else { "  ≠rgb" })
         .monospace()
-        .color(if on { theme::COMMAND_COMMENT } else { theme::COMMAND_UNLINKED });
+        .color(if on {
+            theme::COMMAND_COMMENT
+        } else {
+            theme::COMMAND_UNLINKED
+        });
     let resp = ui
         .add(Label::new(text).selectable(false).sense(Sense::click()))
         .on_hover_text(if on {

@@ -18,9 +18,15 @@ type Channel = fn(usize) -> Cell;
 pub(super) fn textbook(ui: &mut Ui, vs: &mut ViewAndScene<'_>) {
     row(ui, |ui| t(ui, "I = ke + ka·Ia", theme::COMMAND_KEYWORD));
     row(ui, |ui| {
-        t(ui, "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )", theme::COMMAND_KEYWORD)
+        t(
+            ui,
+            "    + Σ f_rad·f_ang·( kd·Il·(N·L) + ks·Il·(V·R)^ns )",
+            theme::COMMAND_KEYWORD,
+        )
     });
-    row(ui, |ui| t(ui, "R = 2(N·L)N − L       f_ang = cos^al φ", theme::COMMAND_COMMENT));
+    row(ui, |ui| {
+        t(ui, "R = 2(N·L)N − L       f_ang = cos^al φ", theme::COMMAND_COMMENT)
+    });
     row(ui, |ui| t(ui, "f_rad = 1/(a0 + a1·d + a2·d²)", theme::COMMAND_COMMENT));
     ui.add_space(6.0);
     let mats: [(&str, &str, Channel); 4] = [
@@ -71,7 +77,11 @@ fn light_rows(ui: &mut Ui, vs: &mut ViewAndScene<'_>, l: usize, light: &Light) {
         LightSpace::Eye => ", fixed to the eye (eye coordinates)",
     };
     row(ui, |ui| {
-        t(ui, &format!("light {l}: {}{fixed}{state}", light.kind.name()), theme::COMMAND_KEYWORD)
+        t(
+            ui,
+            &format!("light {l}: {}{fixed}{state}", light.kind.name()),
+            theme::COMMAND_KEYWORD,
+        )
     });
     row(ui, |ui| {
         let what = if light.kind.position().is_some() {
