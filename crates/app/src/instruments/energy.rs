@@ -226,73 +226,9 @@ pub fn show(
         "the lecture's Phong"
     };
     let mut parts = Vec::new();
-    let theta_plot = |ui: &mut Ui| {
-        caption(
-            ui,
-            &format!(
-                "Share of a collimated beam sent back against θi: Lambert π·kd, {model}{}",
-                if norm { " (normalised)" } else { "" }
-            ),
-        );
-        let mut items = vec![
-            ("diffuse".to_string(), DIFFUSE, false),
-            ("specular".to_string(), SPECULAR, false),
-            ("sum".to_string(), super::super::theme::ACCENT, false),
-        ];
-        plot("energy-theta", "θi (degrees)")
-            .include_x(0.0)
-            .include_x(THETA_MAX_DEG)
-            .show(ui, |pu| {
-                let [d, s, t] = &cache.theta;
-                pu.line(Line::new("diffuse", d.clone()).color(DIFFUSE).width(2.5));
-                pu.line(Line::new("specular", s.clone()).color(SPECULAR).width(2.5));
-                pu.line(
-                    Line::new("sum", t.clone())
-                        .color(super::super::theme::ACCENT)
-                        .width(3.0),
-                );
-                for (k, (name, c)) in cache.overlay.iter().enumerate() {
-                    let col = REFERENCE_COLORS[k % REFERENCE_COLORS.len()];
-                    pu.line(
-                        Line::new(name.clone(), c.clone())
-                            .color(col)
-                            .width(1.2)
-                            .style(LineStyle::dashed_dense()),
-                    );
-                }
-                pu.vline(VLine::new("current θi", theta).color(CURRENT).width(1.5));
-            });
-        for (k, (name, _)) in cache.overlay.iter().enumerate() {
-            items.push((name.clone(), REFERENCE_COLORS[k % REFERENCE_COLORS.len()], true));
-        }
-        items.push((format!("θi = {}°", format.num(theta)), CURRENT, false));
-        legend(ui, &items);
-    };
-    let ns_plot = |ui: &mut Ui| {
-        ui.add_space(8.0);
-        let ns = scene.material.shininess;
-        caption(
-            ui,
-            &format!("The specular term's share against ns at θi = {}°", format.num(theta)),
-        );
-        let mut items = vec![("specular".to_string(), SPECULAR, false)];
-        plot("energy-ns", "ns").include_x(0.0).show(ui, |pu| {
-            pu.line(Line::new("specular", cache.ns.clone()).color(SPECULAR).width(2.5));
-            for (k, r) in REFERENCE_NS.iter().enumerate() {
-                pu.vline(
-                    VLine::new(format!("ns = {r}"), *r)
-                        .color(REFERENCE_COLORS[k])
-                        .style(LineStyle::dashed_loose()),
-                );
-            }
-            pu.vline(VLine::new("material ns", ns).color(CURRENT).width(1.5));
-        });
-        for (k, r) in REFERENCE_NS.iter().enumerate() {
-            items.push((format!("ns = {r}"), REFERENCE_COLORS[k], true));
-        }
-        items.push((format!("material ns = {}", format.num(ns)), CURRENT, false));
-        legend(ui, &items);
-    };
+    let cache = &*cache;
+    let theta_plot = |ui: &mut Ui| theta_plot(ui, cache, theta, model, norm, format);
+    let ns_plot = |ui: &mut Ui| ns_plot(ui, scene, cache, theta, format);
     super::widgets::side_by_side(
         ui,
         900.0,
@@ -321,4 +257,77 @@ pub fn show(
         ),
     );
     parts
+}
+
+/// The share of a collimated beam each term sends back against θi (`model` names the
+/// specular term, `norm` whether it is normalised), with the current θi marked, and its legend.
+fn theta_plot(ui: &mut Ui, cache: &EnergyCache, theta: f64, model: &str, norm: bool, format: NumberFormat) {
+    caption(
+        ui,
+        &format!(
+            "Share of a collimated beam sent back against θi: Lambert π·kd, {model}{}",
+            if norm { " (normalised)" } else { "" }
+        ),
+    );
+    let mut items = vec![
+        ("diffuse".to_string(), DIFFUSE, false),
+        ("specular".to_string(), SPECULAR, false),
+        ("sum".to_string(), super::super::theme::ACCENT, false),
+    ];
+    plot("energy-theta", "θi (degrees)")
+        .include_x(0.0)
+        .include_x(THETA_MAX_DEG)
+        .show(ui, |pu| {
+            let [d, s, t] = &cache.theta;
+            pu.line(Line::new("diffuse", d.clone()).color(DIFFUSE).width(2.5));
+            pu.line(Line::new("specular", s.clone()).color(SPECULAR).width(2.5));
+            pu.line(
+                Line::new("sum", t.clone())
+                    .color(super::super::theme::ACCENT)
+                    .width(3.0),
+            );
+            for (k, (name, c)) in cache.overlay.iter().enumerate() {
+                let col = REFERENCE_COLORS[k % REFERENCE_COLORS.len()];
+                pu.line(
+                    Line::new(name.clone(), c.clone())
+                        .color(col)
+                        .width(1.2)
+                        .style(LineStyle::dashed_dense()),
+                );
+            }
+            pu.vline(VLine::new("current θi", theta).color(CURRENT).width(1.5));
+        });
+    for (k, (name, _)) in cache.overlay.iter().enumerate() {
+        items.push((name.clone(), REFERENCE_COLORS[k % REFERENCE_COLORS.len()], true));
+    }
+    items.push((format!("θi = {}°", format.num(theta)), CURRENT, false));
+    legend(ui, &items);
+}
+
+/// The specular term's share against ns at θi = `theta`, with the reference exponents and the
+/// material's ns marked, and its legend.
+fn ns_plot(ui: &mut Ui, scene: &Scene, cache: &EnergyCache, theta: f64, format: NumberFormat) {
+    ui.add_space(8.0);
+    let ns = scene.material.shininess;
+    caption(
+        ui,
+        &format!("The specular term's share against ns at θi = {}°", format.num(theta)),
+    );
+    let mut items = vec![("specular".to_string(), SPECULAR, false)];
+    plot("energy-ns", "ns").include_x(0.0).show(ui, |pu| {
+        pu.line(Line::new("specular", cache.ns.clone()).color(SPECULAR).width(2.5));
+        for (k, r) in REFERENCE_NS.iter().enumerate() {
+            pu.vline(
+                VLine::new(format!("ns = {r}"), *r)
+                    .color(REFERENCE_COLORS[k])
+                    .style(LineStyle::dashed_loose()),
+            );
+        }
+        pu.vline(VLine::new("material ns", ns).color(CURRENT).width(1.5));
+    });
+    for (k, r) in REFERENCE_NS.iter().enumerate() {
+        items.push((format!("ns = {r}"), REFERENCE_COLORS[k], true));
+    }
+    items.push((format!("material ns = {}", format.num(ns)), CURRENT, false));
+    legend(ui, &items);
 }

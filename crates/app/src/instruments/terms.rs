@@ -116,26 +116,7 @@ pub fn show(
     if state.solo.is_some_and(|i| i >= scene.lights.len()) {
         state.solo = None;
     }
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("Screen view shows").strong());
-        for t in Term::ALL {
-            ui.selectable_value(term, t, t.name())
-                .on_hover_text(format!("Show the {} term in the screen view (key t cycles)", t.name()));
-        }
-    });
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("Lights").strong());
-        ui.selectable_value(&mut state.solo, None, "all");
-        for i in 0..scene.lights.len() {
-            ui.selectable_value(&mut state.solo, Some(i), format!("light {i} only"));
-        }
-        if state.solo.is_some() {
-            ui.checkbox(&mut state.solo_in_screen, "in the screen view too");
-        }
-        ui.separator();
-        ui.checkbox(&mut state.normalise, "normalise each image")
-            .on_hover_text("Scale each image so that its brightest pixel is white; the factor is written under it");
-    });
+    controls(ui, state, term, scene.lights.len());
     let Some(mesh) = inputs.mesh else {
         note(ui, "The object has no mesh.");
         return;
@@ -149,24 +130,8 @@ pub fn show(
     let quality = renders.quality();
     let key = (shown.clone(), g.size, inputs.encoding, state.normalise, quality);
     if cache.key.as_ref() != Some(&key) || cache.textures.iter().any(Option::is_none) {
-        renders.strip_all(mesh, &shown);
-        for (k, t) in STRIP.iter().enumerate() {
-            let Some(img) = renders.strip(mesh, &shown, *t) else {
-                return;
-            };
-            let max = max_of(img);
-            cache.max[k] = max;
-            let image = if state.normalise {
-                color_image(&scaled(img, normalising_scale(max)), shown.background, inputs.encoding)
-            } else {
-                color_image(img, shown.background, inputs.encoding)
-            };
-            set_texture(
-                ui.ctx(),
-                &mut cache.textures[k],
-                &format!("lightlab-term-{}", t.name()),
-                image,
-            );
+        if !make_textures(ui.ctx(), renders, cache, mesh, &shown, inputs.encoding, state.normalise) {
+            return;
         }
         cache.key = Some(key);
     }
@@ -256,6 +221,65 @@ pub fn show(
         }
         .as_str(),
     );
+}
+
+/// Which term the screen view shows, which lights the strip lights (all, or one of `lights`
+/// alone, in the screen view too), and whether each image is normalised.
+fn controls(ui: &mut Ui, state: &mut TermsState, term: &mut Term, lights: usize) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("Screen view shows").strong());
+        for t in Term::ALL {
+            ui.selectable_value(term, t, t.name())
+                .on_hover_text(format!("Show the {} term in the screen view (key t cycles)", t.name()));
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("Lights").strong());
+        ui.selectable_value(&mut state.solo, None, "all");
+        for i in 0..lights {
+            ui.selectable_value(&mut state.solo, Some(i), format!("light {i} only"));
+        }
+        if state.solo.is_some() {
+            ui.checkbox(&mut state.solo_in_screen, "in the screen view too");
+        }
+        ui.separator();
+        ui.checkbox(&mut state.normalise, "normalise each image")
+            .on_hover_text("Scale each image so that its brightest pixel is white; the factor is written under it");
+    });
+}
+
+/// Renders the strip's terms of `shown` and loads them as the cache's textures with their
+/// maxima (each scaled to white when `normalise`). Returns false when a term's image is not
+/// made (the cache is then left part-filled).
+fn make_textures(
+    ctx: &egui::Context,
+    renders: &mut RenderCache,
+    cache: &mut TermsCache,
+    mesh: &Mesh,
+    shown: &Scene,
+    encoding: Encoding,
+    normalise: bool,
+) -> bool {
+    renders.strip_all(mesh, shown);
+    for (k, t) in STRIP.iter().enumerate() {
+        let Some(img) = renders.strip(mesh, shown, *t) else {
+            return false;
+        };
+        let max = max_of(img);
+        cache.max[k] = max;
+        let image = if normalise {
+            color_image(&scaled(img, normalising_scale(max)), shown.background, encoding)
+        } else {
+            color_image(img, shown.background, encoding)
+        };
+        set_texture(
+            ctx,
+            &mut cache.textures[k],
+            &format!("lightlab-term-{}", t.name()),
+            image,
+        );
+    }
+    true
 }
 
 /// What the strip says about the images' scale.

@@ -26,7 +26,7 @@ use lightlab_model::shading::{
 };
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
-type VertexColours = Vec<(Rgb, Rgb)>;
+pub type VertexColours = Vec<(Rgb, Rgb)>;
 
 /// What to render: size and which term.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::Scene;
-use lightlab_model::shading::{Facing, Material, PreparedLighting, Rgb, Term};
+use lightlab_model::shading::{Facing, Material, PreparedLighting, Term};
 
 use super::{VertexColours, ViewOf, evaluate_point, with_clamped};
 
@@ -43,7 +43,7 @@ pub(super) fn light_points(
 /// What per-vertex shading lights ahead of the fragments: for each vertex of `mesh` (in
 /// `scene`), term `term`'s (unclamped, clamped) colour, front-facing and back-facing (for a
 /// scene that is not two-sided, the front colours again).
-pub fn light_vertices(scene: &Scene, mesh: &Mesh, term: Term) -> (Vec<(Rgb, Rgb)>, Vec<(Rgb, Rgb)>) {
+pub fn light_vertices(scene: &Scene, mesh: &Mesh, term: Term) -> (VertexColours, VertexColours) {
     let scene = &*scene.in_world();
     let lighting = PreparedLighting::new(&scene.lighting());
     let viewer = ViewOf::new(scene.viewer());

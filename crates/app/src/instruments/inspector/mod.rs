@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use super::Inputs;
 use super::widgets::note;
 use crate::theme;
-use lightlab_model::shading::Model;
+use lightlab_model::shading::{Model, Rgb};
 use lightlab_teach::readout::{NumberFormat, Pin, equations_shown, readout};
 
 pub use arrows::ARROW_COLORS;
@@ -59,19 +59,7 @@ pub fn show(
 ) {
     let scene = &*inputs.scene.in_world();
     if let Some(f) = facts {
-        ui.horizontal_wrapped(|ui| {
-            if let Some(b) = f.brightest
-                && ui
-                    .button("Pin the brightest pixel")
-                    .on_hover_text("The pixel of the screen view's image with the largest unclamped value")
-                    .clicked()
-            {
-                state.pin = Some(b);
-            }
-            let [w, h] = f.size;
-            ui.label(format!("screen view {w}×{h} px · brightest I = {}", format.num(f.max)));
-            super::widgets::quality_label(ui, f.quality);
-        });
+        grid_row(ui, state, f, format);
     }
     let Some(pin) = state.pin else {
         ui.add_space(8.0);
@@ -84,27 +72,7 @@ pub fn show(
     };
     let r = readout(scene, &pin, format);
     let e = &r.evaluation;
-    ui.horizontal_wrapped(|ui| {
-        ui.label(
-            RichText::new(format!("Pixel ({}, {})", pin.pixel[0], pin.pixel[1]))
-                .strong()
-                .size(16.0),
-        );
-        ui.label(format!("P = {}", format.vec(pin.position)));
-        ui.label(if pin.front { "front face" } else { "back face" });
-        if ui.button("Unpin").clicked() {
-            state.pin = None;
-        }
-        if let Some(v) = facts.and_then(|f| f.at_pin) {
-            ui.label(RichText::new(format!("screen pixel max I = {}", format.num(v.max_element()))).strong())
-                .on_hover_text(format!(
-                    "The screen view's image here: R {}, G {}, B {}",
-                    format.num(v.x),
-                    format.num(v.y),
-                    format.num(v.z)
-                ));
-        }
-    });
+    pin_row(ui, state, &pin, facts.and_then(|f| f.at_pin), format);
     if e.lights.is_empty() {
         note(ui, "No light is on: only emission and ambient light remain.");
     }
@@ -193,6 +161,50 @@ pub fn show(
         ui.add_space(6.0);
         equation(ui, state);
     }
+}
+
+/// What the inspector reads from the screen view's grid `f`: its size and brightest value,
+/// the button that pins the brightest pixel, and which image it is.
+fn grid_row(ui: &mut Ui, state: &mut InspectorState, f: &GridFacts, format: NumberFormat) {
+    ui.horizontal_wrapped(|ui| {
+        if let Some(b) = f.brightest
+            && ui
+                .button("Pin the brightest pixel")
+                .on_hover_text("The pixel of the screen view's image with the largest unclamped value")
+                .clicked()
+        {
+            state.pin = Some(b);
+        }
+        let [w, h] = f.size;
+        ui.label(format!("screen view {w}×{h} px · brightest I = {}", format.num(f.max)));
+        super::widgets::quality_label(ui, f.quality);
+    });
+}
+
+/// The pinned pixel, its point and face, the Unpin button, and the screen view's value there
+/// (`at_pin`, when the pin is on its grid).
+fn pin_row(ui: &mut Ui, state: &mut InspectorState, pin: &Pin, at_pin: Option<Rgb>, format: NumberFormat) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(
+            RichText::new(format!("Pixel ({}, {})", pin.pixel[0], pin.pixel[1]))
+                .strong()
+                .size(16.0),
+        );
+        ui.label(format!("P = {}", format.vec(pin.position)));
+        ui.label(if pin.front { "front face" } else { "back face" });
+        if ui.button("Unpin").clicked() {
+            state.pin = None;
+        }
+        if let Some(v) = at_pin {
+            ui.label(RichText::new(format!("screen pixel max I = {}", format.num(v.max_element()))).strong())
+                .on_hover_text(format!(
+                    "The screen view's image here: R {}, G {}, B {}",
+                    format.num(v.x),
+                    format.num(v.y),
+                    format.num(v.z)
+                ));
+        }
+    });
 }
 
 /// The least width the numbers get beside the diagram, points; a narrower dock puts them
