@@ -9,6 +9,8 @@
 //! - `shader.rs`: the fragment shader, what shading a fragment needs and its colour;
 //! - `batch.rs`: a band's covered pixels shaded in batches of surface points, to RGB8 (with
 //!   its AVX2 dispatch) or to f64 images;
+//! - `vertex_light.rs`: the colours lit ahead of the fragments, at the vertices of per-vertex
+//!   shading and the triangles of flat shading ([`light_vertices`]);
 //! - `clamp.rs`: the one clamp of a colour channel to `[0, 1]`;
 //! - `raster/`: visibility, which triangle covers each pixel centre, and where;
 //! - `factors.rs`: factor maps, one factor of one light at every pixel;
@@ -26,6 +28,7 @@ mod render;
 mod run_tests;
 mod shader;
 mod straightforward;
+mod vertex_light;
 
 pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
@@ -34,5 +37,7 @@ pub use render::{
     ReferenceOptions, RenderOptions, render, render_into, render_reference, render_rgb8, render_rgb8_banded,
     render_terms, render_terms_into,
 };
+pub use shader::VertexColours;
 #[doc(hidden)]
 pub use straightforward::render_straightforward;
+pub use vertex_light::light_vertices;

@@ -3,7 +3,6 @@
 //! shading, the vertices or triangles lit ahead), and a fragment's colour.
 
 use glam::DVec3;
-use rayon::prelude::*;
 
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading};
@@ -13,6 +12,7 @@ use lightlab_model::shading::{
 
 use super::clamp::with_clamped;
 use super::raster::Fragment;
+use super::vertex_light::light_points;
 
 /// Which normal a fragment is shaded with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,24 +49,8 @@ impl<'a> FragmentShader<'a> {
             ViewOf::new(scene.viewer()),
             &scene.material,
         );
-        // Lights `count` points (position and normal of point `i` from `at`), front and back.
         let light_all = |count: usize, at: &(dyn Fn(usize) -> (DVec3, DVec3) + Sync)| {
-            let shade_all = |facing: Facing| -> VertexColours {
-                (0..count)
-                    .into_par_iter()
-                    .map(|i| {
-                        let (p, n) = at(i);
-                        with_clamped(evaluate_point(&lighting, &viewer, material, p, n, facing).term(term))
-                    })
-                    .collect()
-            };
-            let front = shade_all(Facing::Front);
-            let back = if scene.two_sided {
-                shade_all(Facing::Back)
-            } else {
-                front.clone()
-            };
-            (front, back)
+            light_points(&lighting, &viewer, material, scene.two_sided, term, count, at)
         };
         let prelit = match scene.shading {
             Shading::Pixel => Prelit::None,
@@ -244,7 +228,7 @@ enum Prelit {
 }
 
 /// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
-type VertexColours = Vec<(Rgb, Rgb)>;
+pub type VertexColours = Vec<(Rgb, Rgb)>;
 
 /// The viewer, and its view vector where it is the same at every point (an infinite viewer).
 pub(super) struct ViewOf {
@@ -253,7 +237,7 @@ pub(super) struct ViewOf {
 }
 
 impl ViewOf {
-    fn new(viewer: Viewer) -> Self {
+    pub(super) fn new(viewer: Viewer) -> Self {
         let fixed = (!viewer.local).then(|| view_vector(&viewer, DVec3::ZERO));
         ViewOf { viewer, fixed }
     }
@@ -261,7 +245,7 @@ impl ViewOf {
 
 /// The model at one point, every term (unclamped).
 #[inline(always)]
-fn evaluate_point(
+pub(super) fn evaluate_point(
     lighting: &PreparedLighting,
     viewer: &ViewOf,
     material: &Material,
