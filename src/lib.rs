@@ -13,7 +13,7 @@ pub use lightlab_render::gpu;
 pub use lightlab_render::{compare, cpu, output};
 #[cfg(feature = "gpu")]
 pub use lightlab_teach::bench;
-pub use lightlab_teach::{gl_code, grade, lesson, readout};
+pub use lightlab_teach::{class, gl_code, grade, lesson, readout};
 
 /// The explorer (eframe + egui).
 #[cfg(feature = "app")]

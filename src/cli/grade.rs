@@ -1,6 +1,6 @@
 //! `lightlab grade`: a submitted scene against an exercise's target (or a target scene), on
 //! the f64 CPU reference, with exit status 0 (passed) or 2 (failed); several submissions or a
-//! folder of them at once as a class table (see [`super::class`]).
+//! folder of them at once as a class table (see [`super::class`], [`lightlab::class`]).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -118,7 +118,7 @@ fn exercise_task(
     submission: &Scene,
     sub_path: &Path,
 ) -> anyhow::Result<(Task, Scene)> {
-    let which = super::submission_step::exercise_steps(l);
+    let which = lightlab::class::exercise_steps(l);
     let Some(s) = l.step(step as usize - 1) else {
         anyhow::bail!(
             "{}: --step {step} is out of range; the lesson has {} steps ({which})",
@@ -208,7 +208,7 @@ pub fn run(a: GradeArgs) -> anyhow::Result<ExitCode> {
         (Some(dir), _) => {
             let loaded = submission::load(&sub_path)?;
             let l = lesson::open(dir)?;
-            let (step, warning) = super::submission_step::step_of(&l, a.step, loaded.header.as_ref())
+            let (step, warning) = lightlab::class::step_of(&l, a.step, loaded.header.as_ref())
                 .map_err(|m| anyhow::anyhow!("{}: {m}", lightlab::files::shown(&sub_path)))?;
             if let Some(w) = warning {
                 eprintln!("lightlab: warning: {}: {w}", lightlab::text::path(&sub_path));

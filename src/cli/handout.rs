@@ -14,6 +14,7 @@ use lightlab::mesh::Mesh;
 use lightlab::readout::{self, NumberFormat};
 use lightlab::scene::{Scene, Shading};
 use lightlab::shading::{LightKind, Model, Rgb};
+use lightlab::text;
 
 /// The marked point of a page.
 pub struct Marked {
@@ -209,17 +210,12 @@ pub fn params(scene: &Scene, format: NumberFormat) -> Vec<(String, Vec<(String, 
     out
 }
 
-/// Escapes text for HTML, with control characters (a NUL in a step title) replaced.
-pub fn esc(s: &str) -> String {
-    lightlab::text::html(s)
-}
-
 /// Inline Markdown of one line: `code`, **bold** and *emphasis*, escaped.
 fn inline(s: &str) -> String {
     let mut o = String::new();
     let mut rest = s;
     while let Some(i) = rest.find(['`', '*']) {
-        o += &esc(&rest[..i]);
+        o += &text::html(&rest[..i]);
         let tail = &rest[i..];
         let (open, tag) = if tail.starts_with('`') {
             ("`", "code")
@@ -233,17 +229,21 @@ fn inline(s: &str) -> String {
         match after.find(open) {
             Some(j) if j > 0 && opens => {
                 let inner = &after[..j];
-                let body = if tag == "code" { esc(inner) } else { inline(inner) };
+                let body = if tag == "code" {
+                    text::html(inner)
+                } else {
+                    inline(inner)
+                };
                 let _ = write!(o, "<{tag}>{body}</{tag}>");
                 rest = &after[j + open.len()..];
             }
             _ => {
-                o += &esc(open);
+                o += &text::html(open);
                 rest = after;
             }
         }
     }
-    o + &esc(rest)
+    o + &text::html(rest)
 }
 
 /// The lessons' Markdown as HTML: paragraphs, indented code blocks, `-`/`*` lists, `#`
@@ -259,7 +259,7 @@ pub fn markdown(md: &str) -> String {
             para.clear();
         }
         if !code.is_empty() {
-            let _ = writeln!(out, "<pre>{}</pre>", esc(&code.join("\n")));
+            let _ = writeln!(out, "<pre>{}</pre>", text::html(&code.join("\n")));
             code.clear();
         }
         if !list.is_empty() {
@@ -307,23 +307,6 @@ pub fn markdown(md: &str) -> String {
     out
 }
 
-/// Standard base64 (RFC 4648, with padding).
-pub fn base64(bytes: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut o = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                o.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                o.push('=');
-            }
-        }
-    }
-    o
-}
-
 const STYLE: &str = r#"
 :root { color-scheme: light; }
 body { font-family: "DejaVu Sans", Arial, Helvetica, sans-serif; color: #111; background: #fff; margin: 0; font-size: 9.5pt; line-height: 1.3; }
@@ -362,24 +345,24 @@ pub fn html(title: &str, pages: &[Page]) -> String {
     let _ = write!(
         o,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n",
-        esc(title)
+        text::html(title)
     );
     let _ = writeln!(
         o,
         "<header class=\"cover\"><h1>{}</h1><p>{} steps · made by lightlab render --lesson · the marked point's numbers are those the explorer's pixel inspector shows there</p></header>",
-        esc(title),
+        text::html(title),
         pages.len()
     );
     for (k, p) in pages.iter().enumerate() {
         let first = if k == 0 { " first" } else { "" };
         let _ = writeln!(o, "<section class=\"step{first}\" id=\"step-{}\">", k + 1);
-        let _ = writeln!(o, "<h2>{}</h2>", esc(&p.title));
+        let _ = writeln!(o, "<h2>{}</h2>", text::html(&p.title));
         let _ = writeln!(o, "<div class=\"row\">");
         let _ = write!(
             o,
             "<div class=\"figure\"><img alt=\"{}\" src=\"data:image/png;base64,{}\">",
-            esc(&p.title),
-            base64(&p.png)
+            text::html(&p.title),
+            text::base64(&p.png)
         );
         let [w, h] = p.size;
         if let Some(m) = &p.marked {
@@ -407,26 +390,26 @@ pub fn html(title: &str, pages: &[Page]) -> String {
             let _ = write!(
                 o,
                 "<table class=\"params\"><tr><th colspan=\"2\">{}</th></tr>",
-                esc(group)
+                text::html(group)
             );
             for (n, v) in rows {
-                let _ = write!(o, "<tr><td>{}</td><td>{}</td></tr>", esc(n), esc(v));
+                let _ = write!(o, "<tr><td>{}</td><td>{}</td></tr>", text::html(n), text::html(v));
             }
             let _ = writeln!(o, "</table>");
         }
         let _ = writeln!(o, "</div>");
         if let Some(m) = &p.marked {
             let _ = writeln!(o, "<h3>The equation at the ringed point</h3>");
-            let _ = writeln!(o, "<div class=\"eq\">{}</div>", esc(&m.symbolic));
+            let _ = writeln!(o, "<div class=\"eq\">{}</div>", text::html(&m.symbolic));
             let facts: Vec<String> = m
                 .facts
                 .iter()
-                .map(|(n, v)| format!("{} = {}", esc(n), esc(v)))
+                .map(|(n, v)| format!("{} = {}", text::html(n), text::html(v)))
                 .collect();
             let _ = writeln!(o, "<p class=\"facts\">{}</p>", facts.join(" · "));
             o += "<div class=\"eqs\">";
             for (label, text) in &m.equations {
-                let _ = writeln!(o, "<div class=\"eq\">{}{}</div>", esc(label), esc(text));
+                let _ = writeln!(o, "<div class=\"eq\">{}{}</div>", text::html(label), text::html(text));
             }
             o += "</div>\n";
         }
@@ -446,21 +429,6 @@ pub fn html(title: &str, pages: &[Page]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_matches_rfc_4648_examples() {
-        for (i, o) in [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foob", "Zm9vYg=="),
-            ("fooba", "Zm9vYmE="),
-            ("foobar", "Zm9vYmFy"),
-        ] {
-            assert_eq!(base64(i.as_bytes()), o, "{i:?}");
-        }
-    }
 
     #[test]
     fn markdown_subset() {

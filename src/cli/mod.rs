@@ -29,8 +29,6 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
 #[cfg(feature = "gpu")]
 mod bench;
 mod class;
-mod class_report;
-mod class_table;
 mod code;
 mod compare;
 mod eval;
@@ -41,7 +39,6 @@ mod lessons;
 mod new_folder;
 mod pack;
 mod render;
-mod submission_step;
 
 use std::process::ExitCode;
 

@@ -45,7 +45,7 @@ const CRATES: &[(&str, Layers)] = &[
     (
         "teach",
         &[
-            ("the speed-for-accuracy benchmark", &["bench"]),
+            ("the benchmark, a class graded at once", &["bench", "class"]),
             ("grading, the inspector's readout", &["grade", "readout"]),
             ("lessons, the OpenGL listing", &["lesson", "gl_code"]),
         ],

@@ -8,6 +8,9 @@
 //!
 //! Backslashes are left as they are, so escaping is idempotent: an escaped text holds no
 //! control character, and escaping it again changes nothing.
+//!
+//! Text for an HTML page (the lesson handout, the class report) goes through [`html`], the
+//! one HTML escape of the workspace; [`base64`] inlines an image's bytes there.
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -124,6 +127,24 @@ pub fn html(s: &str) -> String {
     o
 }
 
+/// Standard base64 (RFC 4648, with padding): the bytes of an image inlined in an HTML page
+/// (`data:image/png;base64,…`).
+pub fn base64(bytes: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut o = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let n = (c[0] as u32) << 16 | (*c.get(1).unwrap_or(&0) as u32) << 8 | *c.get(2).unwrap_or(&0) as u32;
+        for k in 0..4 {
+            if k <= c.len() {
+                o.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                o.push('=');
+            }
+        }
+    }
+    o
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -164,5 +185,20 @@ mod tests {
     #[test]
     fn html_text_has_no_raw_controls() {
         assert_eq!(html("<b>a\0b\u{1b}</b>\n"), "&lt;b&gt;a\u{FFFD}b\u{FFFD}&lt;/b&gt;\n");
+    }
+
+    #[test]
+    fn base64_matches_rfc_4648_examples() {
+        for (i, o) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(i.as_bytes()), o, "{i:?}");
+        }
     }
 }

@@ -3,15 +3,15 @@
 //! failed and not graded per step; then one row per submission: the student's name, the step,
 //! the verdict, the figures against their limits, the student's image beside the target's,
 //! and the direction-only hints (or why it was not graded). Every text from a file (names,
-//! file names, titles) is escaped for HTML.
+//! file names, titles) is escaped for HTML ([`lightlab_model::text::html`]).
 
 use std::fmt::Write as _;
 
-use lightlab::lesson::{Lesson, fingerprint};
-use lightlab::text::html as esc;
+use lightlab_model::text;
 
-use super::class_table::{Row, StepTarget, Verdict, summary};
-use super::handout::base64;
+use super::rows::{Row, StepTarget, Verdict, summary};
+use crate::grade::submission;
+use crate::lesson::{Lesson, fingerprint};
 
 const STYLE: &str = r#"
 :root { color-scheme: light; }
@@ -44,27 +44,28 @@ ul.hints { margin: 0; padding-left: 4mm; }
 fn img(png: &[u8], alt: &str) -> String {
     format!(
         "<img alt=\"{}\" src=\"data:image/png;base64,{}\">",
-        esc(alt),
-        base64(png)
+        text::html(alt),
+        text::base64(png)
     )
 }
 
-/// The report as one HTML document.
+/// The report of a graded class as one HTML document: `targets` from the class's grader
+/// ([`super::Grader::targets`]), `rows` graded with images (`with_png`) to show them.
 pub fn html(l: &Lesson, targets: &[StepTarget], rows: &[Row]) -> String {
     let mut o = String::new();
     let title = format!("Class report: {}", l.title);
     let _ = write!(
         o,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n",
-        esc(&title)
+        text::html(&title)
     );
-    let _ = writeln!(o, "<header><h1>{}</h1>", esc(&title));
+    let _ = writeln!(o, "<header><h1>{}</h1>", text::html(&title));
     let _ = writeln!(
         o,
         "<p>{} submissions · lesson fingerprint {} · graded by lightlab {} on the f64 CPU reference</p>",
         rows.len(),
-        esc(&fingerprint::short(&l.fingerprint)),
-        esc(lightlab::grade::submission::VERSION)
+        text::html(&fingerprint::short(&l.fingerprint)),
+        text::html(submission::VERSION)
     );
     o += "<table class=\"summary\"><tr><th>step</th><th>passed</th><th>failed</th><th>not graded</th></tr>\n";
     for (s, c) in summary(rows) {
@@ -75,7 +76,7 @@ pub fn html(l: &Lesson, targets: &[StepTarget], rows: &[Row]) -> String {
                     .find(|t| t.step == s)
                     .map(|t| t.title.as_str())
                     .unwrap_or("");
-                format!("{s}. {}", esc(t))
+                format!("{s}. {}", text::html(t))
             }
             None => "no step".into(),
         };
@@ -103,8 +104,8 @@ pub fn html(l: &Lesson, targets: &[StepTarget], rows: &[Row]) -> String {
         let _ = write!(
             o,
             "<tr class=\"row {class}\"><td>{}<div class=\"file\">{}</div></td><td>{step}</td><td class=\"{class}\">{word}</td>",
-            esc(student),
-            esc(&file)
+            text::html(student),
+            text::html(&file)
         );
         o += "<td><div class=\"imgs\">";
         if let Some(p) = &r.png {
@@ -137,7 +138,7 @@ pub fn html(l: &Lesson, targets: &[StepTarget], rows: &[Row]) -> String {
                 let _ = write!(
                     o,
                     "<tr><td>{}</td><td{over}>{v}</td><td>≤ {}</td></tr>",
-                    esc(c.name),
+                    text::html(c.name),
                     c.limit
                 );
             }
@@ -145,16 +146,16 @@ pub fn html(l: &Lesson, targets: &[StepTarget], rows: &[Row]) -> String {
         }
         o += "</td><td>";
         if let Some(why) = &r.reason {
-            let _ = write!(o, "{}", esc(why));
+            let _ = write!(o, "{}", text::html(why));
         } else if !r.hints.is_empty() {
             o += "<ul class=\"hints\">";
             for h in &r.hints {
-                let _ = write!(o, "<li>{}</li>", esc(h));
+                let _ = write!(o, "<li>{}</li>", text::html(h));
             }
             o += "</ul>";
         }
         if let Some(w) = &r.warning {
-            let _ = write!(o, "<div class=\"file\">warning: {}</div>", esc(w));
+            let _ = write!(o, "<div class=\"file\">warning: {}</div>", text::html(w));
         }
         o += "</td></tr>\n";
     }

@@ -1,10 +1,11 @@
-//! The rows of a graded class and their count per step: what `grade`'s class table, CSV, JSON
-//! and HTML report ([`super::class_report`]) are made from.
+//! The rows of a graded class and their count per step: what the class table, CSV, JSON and
+//! HTML report are made from.
 
 use std::path::PathBuf;
 
 use image::RgbImage;
-use lightlab::grade::Grade;
+
+use crate::grade::Grade;
 
 /// A row's verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,6 +30,7 @@ impl Verdict {
 }
 
 /// One submission's row.
+#[derive(Clone, Debug)]
 pub struct Row {
     /// The file as found (given, or joined to its folder).
     pub file: PathBuf,
@@ -46,11 +48,12 @@ pub struct Row {
     pub grade: Option<Grade>,
     /// Direction-only hints, when failed.
     pub hints: Vec<String>,
-    /// The student's image as PNG (for the report), when graded and a report is written.
+    /// The student's image as PNG (for the report), when graded and images were asked for.
     pub png: Option<Vec<u8>>,
 }
 
 /// An exercise step's target, made once for the class.
+#[derive(Clone, Debug)]
 pub struct StepTarget {
     /// The step, 1-based.
     pub step: u32,
@@ -62,7 +65,7 @@ pub struct StepTarget {
     pub png: Option<Vec<u8>>,
 }
 
-/// Passed, failed and not graded per step (rows whose step is unknown under `None`).
+/// Passed, failed and not graded per step (rows whose step is unknown under `None`, last).
 pub fn summary(rows: &[Row]) -> Vec<(Option<u32>, [usize; 3])> {
     let mut out: Vec<(Option<u32>, [usize; 3])> = Vec::new();
     for r in rows {
@@ -82,4 +85,16 @@ pub fn summary(rows: &[Row]) -> Vec<(Option<u32>, [usize; 3])> {
     }
     out.sort_by_key(|(s, _)| s.map_or(u32::MAX, |s| s));
     out
+}
+
+/// The class's exit status (`lightlab grade`'s): 1 when any is not graded, else 2 when any
+/// failed, else 0.
+pub fn exit_status(rows: &[Row]) -> u8 {
+    if rows.iter().any(|r| r.verdict == Verdict::NotGraded) {
+        1
+    } else if rows.iter().any(|r| r.verdict == Verdict::Failed) {
+        2
+    } else {
+        0
+    }
 }
