@@ -6,7 +6,7 @@
 
 use egui_kittest::Harness;
 use glam::DVec3;
-use lightlab::app::views::light_handles::{Grab, Part};
+use lightlab::app::views::light_handles::{Grab, LightPart};
 use lightlab::app::world_camera::Projector;
 use lightlab::app::{App, UiState, Views};
 use lightlab::shading::{Attenuation, Light, LightKind, LightSpace};
@@ -46,7 +46,7 @@ fn spot(h: &Harness<'_, App>) -> (DVec3, DVec3, f64) {
 
 /// Presses at `part`'s handle and moves the pointer by `by` in 5 steps; returns the spot as it
 /// is before the button is released, and drops.
-fn drag(h: &mut Harness<'_, App>, part: Part, by: egui::Vec2) -> (DVec3, DVec3, f64) {
+fn drag(h: &mut Harness<'_, App>, part: LightPart, by: egui::Vec2) -> (DVec3, DVec3, f64) {
     let at = h.state().world_light_handle(0, part).expect("handle on screen");
     h.hover_at(at);
     h.step();
@@ -93,7 +93,10 @@ fn the_aim_tip_puts_the_axis_through_the_point_under_the_pointer_on_the_object_o
     let proj = projector(&h);
     // Over the sphere (the unit sphere at the origin), right of and below its centre.
     let to = proj.project(DVec3::ZERO).expect("origin").0 + egui::vec2(14.0, 10.0);
-    let tip = h.state().world_light_handle(0, Part::Aim).expect("the tip is drawn");
+    let tip = h
+        .state()
+        .world_light_handle(0, LightPart::Aim)
+        .expect("the tip is drawn");
     let (p1, d1, c1) = drag_to(&mut h, tip, to);
     assert_eq!((p1, c1), (p0, c0), "only the aim changes");
     // Where the ray through the pointer meets the sphere: t = b − sqrt(b² − (|o|² − 1)), b = −o·d.
@@ -109,7 +112,10 @@ fn the_aim_tip_puts_the_axis_through_the_point_under_the_pointer_on_the_object_o
 
     // Off the object, up and left of the light: the axis lies in the plane through the light
     // facing the view, and is drawn through the pointer (within 0.5° seen from the light).
-    let tip = h.state().world_light_handle(0, Part::Aim).expect("the tip is drawn");
+    let tip = h
+        .state()
+        .world_light_handle(0, LightPart::Aim)
+        .expect("the tip is drawn");
     let light = h.state().world_gizmo(0).expect("the light is drawn");
     let to = light + egui::vec2(-70.0, -45.0);
     let (p2, d2, _) = drag_to(&mut h, tip, to);
@@ -129,13 +135,13 @@ fn the_cone_handle_moves_the_cutoff_about_a_degree_a_point() {
     let mut h = harness();
     let (p0, d0, c0) = spot(&h);
     // Outwards: from the axis tip through the rim handle.
-    let tip = h.state().world_light_handle(0, Part::Aim).expect("tip");
-    let rim = h.state().world_light_handle(0, Part::Cone).expect("rim");
+    let tip = h.state().world_light_handle(0, LightPart::Aim).expect("tip");
+    let rim = h.state().world_light_handle(0, LightPart::Cone).expect("rim");
     let out = (rim - tip).normalized();
-    let (p1, d1, c1) = drag(&mut h, Part::Cone, out * 30.0);
+    let (p1, d1, c1) = drag(&mut h, LightPart::Cone, out * 30.0);
     assert!((c1 - (c0 + 30.0)).abs() <= 3.0, "30 points outwards: {c0}° → {c1}°");
     assert_eq!((p1, d1), (p0, d0), "only the cutoff changes");
-    let (_, _, c2) = drag(&mut h, Part::Cone, -out * 20.0);
+    let (_, _, c2) = drag(&mut h, LightPart::Cone, -out * 20.0);
     assert!((c2 - (c1 - 20.0)).abs() <= 3.0, "20 points inwards: {c1}° → {c2}°");
     assert_eq!(spot(&h).2, c2, "the cutoff stays where the drag left it");
 }
@@ -242,7 +248,7 @@ fn shift_drags_the_light_in_depth() {
     let e = eye(&h);
     let at = h
         .state()
-        .world_light_handle(0, Part::Position)
+        .world_light_handle(0, LightPart::Position)
         .expect("light on screen");
     h.hover_at(at);
     h.step();
@@ -265,7 +271,7 @@ fn shift_drags_the_light_in_depth() {
     // Along the line of sight: where the light is drawn hardly moves.
     let now = h
         .state()
-        .world_light_handle(0, Part::Position)
+        .world_light_handle(0, LightPart::Position)
         .expect("light on screen");
     assert!(now.distance(at) < 12.0, "{at:?} → {now:?}");
 }

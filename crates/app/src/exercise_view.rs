@@ -16,7 +16,7 @@ use lightlab_teach::lesson::{Exercise, FieldPath, Step};
 
 /// Which part of an exercise [`ExerciseView::show`] draws.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Part {
+pub enum ExercisePart {
     /// The target's and the student's images (kept in view above the step's scrolled text).
     Images,
     /// The score, "Solved" or the hints, the free fields and Reset (scrolled with the text).
@@ -172,18 +172,25 @@ impl ExerciseView {
     }
 
     /// Draws `part` of the exercise (nothing when the step has none): the two images side by
-    /// side ([`Part::Images`], kept in view above the scrolled text), or the score, "Solved"
-    /// with the next step or the hints, the free fields and Reset ([`Part::Score`]). `scene`
+    /// side ([`ExercisePart::Images`], kept in view above the scrolled text), or the score, "Solved"
+    /// with the next step or the hints, the free fields and Reset ([`ExercisePart::Score`]). `scene`
     /// is the student's; `scale` the text scale (presentation mode is larger); `has_next`
     /// whether the lesson has a step after this one. Returns Reset or Next when pressed.
-    pub fn show(&mut self, ui: &mut Ui, scene: &Scene, scale: f32, part: Part, has_next: bool) -> Option<Action> {
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        scene: &Scene,
+        scale: f32,
+        part: ExercisePart,
+        has_next: bool,
+    ) -> Option<Action> {
         self.score(scene);
         match part {
-            Part::Images => {
+            ExercisePart::Images => {
                 self.images(ui, scale);
                 None
             }
-            Part::Score => self.score_part(ui, scale, has_next),
+            ExercisePart::Score => self.score_part(ui, scale, has_next),
         }
     }
 

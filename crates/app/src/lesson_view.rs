@@ -8,7 +8,7 @@ use egui::{FontFamily, FontId, RichText, TextStyle, Ui};
 use egui_commonmark::{CommonMarkCache, CommonMarkViewer};
 
 use super::action::{Action, Loaded, Outcome, StepMove};
-use super::exercise_view::Part as ExercisePart;
+use super::exercise_view::ExercisePart;
 use super::state::LessonPlace;
 use super::theme;
 use lightlab_teach::lesson::{self, Lesson};

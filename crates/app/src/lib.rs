@@ -201,7 +201,7 @@ impl App {
 
     /// Where part `part` of light `i`'s gizmo is in the world view (the last layout): its
     /// position, a spotlight's aim or its cone's rim.
-    pub fn world_light_handle(&self, i: usize, part: views::light_handles::Part) -> Option<egui::Pos2> {
+    pub fn world_light_handle(&self, i: usize, part: views::light_handles::LightPart) -> Option<egui::Pos2> {
         self.world
             .light_handle(&self.state.world_camera, &self.state.scene, i, part)
     }

@@ -106,7 +106,7 @@ impl egui::Plugin for UiPaint {
 }
 
 /// One frame's meshes, in the batches its callbacks draw.
-struct Frame {
+struct FrameMeshes {
     id: u64,
     pending: Arc<Mutex<Pending>>,
     batches: Vec<Vec<(egui::Rect, Mesh)>>,
@@ -137,7 +137,7 @@ fn regroup(primitives: Vec<ClippedPrimitive>, screen: egui::Rect, pending: &Arc<
             }
         }
     }
-    let frame = Arc::new(Frame {
+    let frame = Arc::new(FrameMeshes {
         id: FRAMES.fetch_add(1, Ordering::Relaxed),
         pending: Arc::clone(pending),
         batches,
@@ -406,7 +406,7 @@ impl UiPaintResources {
 
     /// Uploads every batch of `frame` into one vertex and one index buffer and records the
     /// draws; the window is `screen`.
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, screen: &ScreenDescriptor, frame: &Frame) {
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, screen: &ScreenDescriptor, frame: &FrameMeshes) {
         let ppp = screen.pixels_per_point;
         let [sw, sh] = screen.size_in_pixels;
         let uniform = ScreenUniform {
@@ -517,7 +517,7 @@ pub fn scissor(clip: egui::Rect, pixels_per_point: f32, target: [u32; 2]) -> [u3
 
 /// One run of meshes of a frame, drawn as a paint callback in its place among the shapes.
 struct UiBatch {
-    frame: Arc<Frame>,
+    frame: Arc<FrameMeshes>,
     index: usize,
 }
 

@@ -13,7 +13,7 @@ use lightlab_model::scene::{Object, Scene};
 use lightlab_teach::bench::{Config, Measurement, Setting, apply_setting, measure_scene};
 
 #[derive(Default)]
-struct Quality {
+struct Measuring {
     running: bool,
     rows: Vec<Measurement>,
     /// The scene the rows were measured for.
@@ -21,7 +21,7 @@ struct Quality {
     error: Option<String>,
 }
 
-type Shared = Arc<Mutex<Quality>>;
+type Shared = Arc<Mutex<Measuring>>;
 
 /// The quick benchmark: small image, few frames, the scene's own detail ×1, ×2, ×4 (and ÷2).
 fn config(scene: &Scene) -> Config {

@@ -53,7 +53,7 @@ pub const CONE_DEGREES_PER_POINT: f64 = 1.0;
 
 /// A grabbable part of a light.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Part {
+pub enum LightPart {
     /// The light itself (a directional light's handle at its distance): a drag moves it in
     /// the view plane, with Shift in depth (pointer up: away from the outside camera).
     Position,
@@ -68,17 +68,17 @@ pub enum Part {
     Falloff,
 }
 
-impl Part {
+impl LightPart {
     /// The field of light `light` that a drag of this part changes (a directional light's
     /// handle changes its direction).
     pub fn field(self, light: usize, kind: &LightKind) -> FieldPath {
         FieldPath::Light(
             light,
             match (self, kind) {
-                (Part::Position, LightKind::Directional { .. }) | (Part::Aim, _) => LightField::Direction,
-                (Part::Position, _) => LightField::Position,
-                (Part::Cone, _) => LightField::Cutoff,
-                (Part::Falloff, _) => LightField::Attenuation,
+                (LightPart::Position, LightKind::Directional { .. }) | (LightPart::Aim, _) => LightField::Direction,
+                (LightPart::Position, _) => LightField::Position,
+                (LightPart::Cone, _) => LightField::Cutoff,
+                (LightPart::Falloff, _) => LightField::Attenuation,
             },
         )
     }
@@ -90,7 +90,7 @@ pub struct Grab {
     /// Index of the light in the scene.
     pub light: usize,
     /// What of it is dragged.
-    pub part: Part,
+    pub part: LightPart,
     /// The open exercise locks what this part changes: the drag changes nothing and says so.
     pub locked: bool,
 }
@@ -115,8 +115,8 @@ fn spot_frame(direction: DVec3) -> (DVec3, DVec3) {
 }
 
 /// Where each part of `light` (world space) is grabbed.
-pub fn handles(light: &Light) -> Vec<(Part, DVec3)> {
-    let mut out = vec![(Part::Position, handle(light))];
+pub fn handles(light: &Light) -> Vec<(LightPart, DVec3)> {
+    let mut out = vec![(LightPart::Position, handle(light))];
     if let LightKind::Spot {
         position,
         direction,
@@ -125,10 +125,10 @@ pub fn handles(light: &Light) -> Vec<(Part, DVec3)> {
     } = light.kind
     {
         let (axis, across) = spot_frame(direction);
-        out.push((Part::Aim, position + axis * SPOT_AXIS));
+        out.push((LightPart::Aim, position + axis * SPOT_AXIS));
         if cutoff < 89.0 {
             let r = SPOT_AXIS * cutoff.to_radians().tan();
-            out.push((Part::Cone, position + axis * SPOT_AXIS + across * r));
+            out.push((LightPart::Cone, position + axis * SPOT_AXIS + across * r));
         }
     }
     out
@@ -163,13 +163,13 @@ pub fn aim_at(light: &mut Light, target: DVec3) {
 /// `proj`: the position follows the pointer in the view plane (with Shift along the line of
 /// sight), the aim tip turns the axis through the point under the pointer, the rim changes
 /// the cutoff by [`CONE_DEGREES_PER_POINT`] for each point moved outwards.
-pub fn drag(light: &mut Light, part: Part, proj: &Projector, pointer: &Pointer<'_>) {
+pub fn drag(light: &mut Light, part: LightPart, proj: &Projector, pointer: &Pointer<'_>) {
     let Some(&(_, at)) = handles(light).iter().find(|(p, _)| *p == part) else {
         return;
     };
     let d = pointer.delta;
     match part {
-        Part::Position => {
+        LightPart::Position => {
             let delta = if pointer.depth {
                 proj.depth_delta(at, d.y)
             } else {
@@ -177,14 +177,14 @@ pub fn drag(light: &mut Light, part: Part, proj: &Projector, pointer: &Pointer<'
             };
             move_light(light, delta);
         }
-        Part::Aim => {
+        LightPart::Aim => {
             if let LightKind::Spot { position, .. } = light.kind
                 && let Some(target) = aim_target(proj, pointer.at, position, pointer.object)
             {
                 aim_at(light, target);
             }
         }
-        Part::Cone => {
+        LightPart::Cone => {
             if let LightKind::Spot {
                 position,
                 direction,
@@ -205,7 +205,7 @@ pub fn drag(light: &mut Light, part: Part, proj: &Projector, pointer: &Pointer<'
             }
         }
         // The sphere's drag needs its level and what it solves for: see drag_falloff.
-        Part::Falloff => {}
+        LightPart::Falloff => {}
     }
 }
 
@@ -344,7 +344,11 @@ mod tests {
     #[test]
     fn the_cone_handle_is_on_the_rim() {
         let h = handles(&spot());
-        let (_, cone) = h.iter().find(|(p, _)| *p == Part::Cone).copied().expect("cone handle");
+        let (_, cone) = h
+            .iter()
+            .find(|(p, _)| *p == LightPart::Cone)
+            .copied()
+            .expect("cone handle");
         let (axis, across) = spot_frame(DVec3::NEG_Y);
         let want = DVec3::new(0.0, 1.0, 0.0) + across * 30f64.to_radians().tan();
         assert!((cone - want).length() < 1e-12 && axis == DVec3::NEG_Y, "{cone}");
@@ -380,13 +384,18 @@ mod tests {
         let (_, cone) = handles(&l)[2];
         let out = p.project(cone).expect("on screen").0 - p.project(DVec3::new(0.0, 1.0, 0.0)).expect("tip").0;
         let out = out.normalized();
-        drag(&mut l, Part::Cone, &p, &pointer(Pos2::ZERO, out * 20.0, None));
+        drag(&mut l, LightPart::Cone, &p, &pointer(Pos2::ZERO, out * 20.0, None));
         assert!((spot_parts(&l).2 - 50.0).abs() < 1e-4, "{}", spot_parts(&l).2);
-        drag(&mut l, Part::Cone, &p, &pointer(Pos2::ZERO, -out * 12.0, None));
+        drag(&mut l, LightPart::Cone, &p, &pointer(Pos2::ZERO, -out * 12.0, None));
         assert!((spot_parts(&l).2 - 38.0).abs() < 1e-4, "{}", spot_parts(&l).2);
-        drag(&mut l, Part::Cone, &p, &pointer(Pos2::ZERO, out.rot90() * 15.0, None));
+        drag(
+            &mut l,
+            LightPart::Cone,
+            &p,
+            &pointer(Pos2::ZERO, out.rot90() * 15.0, None),
+        );
         assert!((spot_parts(&l).2 - 38.0).abs() < 1e-3, "{}", spot_parts(&l).2);
-        drag(&mut l, Part::Cone, &p, &pointer(Pos2::ZERO, out * 500.0, None));
+        drag(&mut l, LightPart::Cone, &p, &pointer(Pos2::ZERO, out * 500.0, None));
         assert_eq!(spot_parts(&l).2, CONE_MAX);
     }
 
@@ -403,7 +412,7 @@ mod tests {
             egui::pos2(380.0, 280.0),
         ] {
             let mut l = spot();
-            drag(&mut l, Part::Aim, &p, &pointer(at, Vec2::ZERO, None));
+            drag(&mut l, LightPart::Aim, &p, &pointer(at, Vec2::ZERO, None));
             let (position, direction, _) = spot_parts(&l);
             assert!((direction.length() - 1.0).abs() < 1e-12, "{direction}");
             assert!(direction.dot(forward).abs() < 1e-9, "in the view plane: {direction}");
@@ -425,7 +434,7 @@ mod tests {
         let center = p.project(DVec3::ZERO).expect("origin").0;
         for at in [center, center + egui::vec2(12.0, -6.0), center + egui::vec2(-9.0, 10.0)] {
             let mut l = spot();
-            drag(&mut l, Part::Aim, &p, &pointer(at, Vec2::ZERO, Some(&mesh)));
+            drag(&mut l, LightPart::Aim, &p, &pointer(at, Vec2::ZERO, Some(&mesh)));
             let (position, direction, _) = spot_parts(&l);
             // The ray meets the unit sphere at t = b − sqrt(b² − (|o|² − 1)), b = −o·d.
             let (o, d) = p.ray(at).expect("ray");
@@ -448,7 +457,7 @@ mod tests {
             depth: true,
             ..pointer(Pos2::ZERO, egui::vec2(0.0, -25.0), None)
         };
-        drag(&mut l, Part::Position, &p, &shifted);
+        drag(&mut l, LightPart::Position, &p, &shifted);
         let moved = handle(&l) - before;
         let forward = (p.camera.target - p.camera.eye).normalize();
         assert!(

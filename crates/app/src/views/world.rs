@@ -11,7 +11,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Ui};
 use glam::DVec3;
 
-use super::light_handles::{self, Grab, Part, Pointer, handle};
+use super::light_handles::{self, Grab, LightPart, Pointer, handle};
 use crate::instruments::Instruments;
 use crate::instruments::plots::FalloffGizmo;
 use crate::locks::Locks;
@@ -73,7 +73,7 @@ impl WorldView {
 
     /// Where part `part` of `scene`'s light `i` was drawn (the last layout), seen by `camera`;
     /// `None` where the light has no such part or it is off screen.
-    pub fn light_handle(&self, camera: &WorldCamera, scene: &Scene, i: usize, part: Part) -> Option<Pos2> {
+    pub fn light_handle(&self, camera: &WorldCamera, scene: &Scene, i: usize, part: LightPart) -> Option<Pos2> {
         let light = scene.light_in_world(scene.lights.get(i)?);
         let (_, at) = light_handles::handles(&light).into_iter().find(|(p, _)| *p == part)?;
         Projector::new(camera, self.rect?).project(at).map(|(p, _)| p)
@@ -136,7 +136,7 @@ fn show(
                 let sphere = (gizmo.show && l.enabled)
                     .then(|| light_handles::falloff_handle(&w, gizmo.level, proj.right()))
                     .flatten()
-                    .map(|at| (Part::Falloff, at));
+                    .map(|at| (LightPart::Falloff, at));
                 for (part, at) in light_handles::handles(&w).into_iter().chain(sphere) {
                     if let Some((s, _)) = proj.project(at) {
                         let d = s.distance(p);
@@ -170,7 +170,7 @@ fn show(
                 if let (Some(l), Some(at)) = (scene.lights.get(i).copied(), response.interact_pointer_pos()) {
                     // Moved in the world, written back in the light's own space.
                     let mut w = scene.light_in_world(&l);
-                    if part == Part::Falloff {
+                    if part == LightPart::Falloff {
                         let max = lightlab_model::scene::ranges::ATTENUATION_MAX;
                         light_handles::drag_falloff(&mut w, gizmo.level, gizmo.solve, &proj, d, max);
                     } else {
@@ -257,7 +257,7 @@ fn show(
                 &proj,
                 l,
                 &gizmo,
-                grabbed.map(|g| g.part) == Some(Part::Falloff),
+                grabbed.map(|g| g.part) == Some(LightPart::Falloff),
             );
         }
     }
@@ -623,7 +623,7 @@ fn draw_spot_handles(
     for (part, at) in light_handles::handles(light) {
         let Some((p, _)) = proj.project(at) else { continue };
         let this = grabbed.filter(|g| g.part == part);
-        if part != Part::Position {
+        if part != LightPart::Position {
             if this.is_some() {
                 painter.circle_filled(p, 5.0, color);
             } else {
@@ -632,9 +632,9 @@ fn draw_spot_handles(
         }
         let Some(grab) = this else { continue };
         let text = match (part, own.kind) {
-            (Part::Cone, LightKind::Spot { cutoff, .. }) => format!("cutoff {cutoff:.1}°"),
-            (Part::Aim, LightKind::Spot { direction: d, .. })
-            | (Part::Position, LightKind::Directional { direction: d }) => {
+            (LightPart::Cone, LightKind::Spot { cutoff, .. }) => format!("cutoff {cutoff:.1}°"),
+            (LightPart::Aim, LightKind::Spot { direction: d, .. })
+            | (LightPart::Position, LightKind::Directional { direction: d }) => {
                 format!("{space} direction ({:.2}, {:.2}, {:.2})", d.x, d.y, d.z)
             }
             (_, LightKind::Point { position: q, .. } | LightKind::Spot { position: q, .. }) => {
@@ -667,11 +667,11 @@ fn draw_spot_handles(
 }
 
 /// What a drag of `part` of a light of kind `kind` changes, in words.
-fn what_part(part: Part, kind: &LightKind) -> &'static str {
+fn what_part(part: LightPart, kind: &LightKind) -> &'static str {
     match (part, kind) {
-        (Part::Cone, _) => "cutoff",
-        (Part::Falloff, _) => "attenuation",
-        (Part::Aim, _) | (Part::Position, LightKind::Directional { .. }) => "direction",
-        (Part::Position, _) => "position",
+        (LightPart::Cone, _) => "cutoff",
+        (LightPart::Falloff, _) => "attenuation",
+        (LightPart::Aim, _) | (LightPart::Position, LightKind::Directional { .. }) => "direction",
+        (LightPart::Position, _) => "position",
     }
 }

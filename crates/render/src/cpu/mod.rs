@@ -7,6 +7,7 @@
 //! - `render.rs`: the entry points ([`render`], [`render_into`], [`render_terms`],
 //!   [`render_reference`], [`render_rgb8`], [`render_rgb8_banded`]) and their options;
 //! - `shader.rs`: the fragment shader, what shading a fragment needs and its colour;
+//! - `point.rs`: one surface point shaded, what the shader and the vertex lighting share;
 //! - `batch.rs`: a band's covered pixels shaded in batches of surface points, to RGB8 (with
 //!   its AVX2 dispatch) or to f64 images;
 //! - `vertex_light.rs`: the colours lit ahead of the fragments, at the vertices of per-vertex
@@ -22,6 +23,7 @@ mod batch;
 mod clamp;
 mod factors;
 mod image;
+mod point;
 mod raster;
 mod render;
 #[cfg(test)]
@@ -32,12 +34,12 @@ mod vertex_light;
 
 pub use factors::{Factor, FactorMap, FactorValue, Undefined, factor_map};
 pub use image::Image;
+pub use point::VertexColours;
 pub use raster::{Coverage, Fragment, rasterize, scene_frame};
 pub use render::{
     ReferenceOptions, RenderOptions, render, render_into, render_reference, render_rgb8, render_rgb8_banded,
     render_terms, render_terms_into,
 };
-pub use shader::VertexColours;
 #[doc(hidden)]
 pub use straightforward::render_straightforward;
 pub use vertex_light::light_vertices;

@@ -6,11 +6,10 @@ use glam::DVec3;
 
 use lightlab_model::mesh::Mesh;
 use lightlab_model::scene::{Scene, Shading};
-use lightlab_model::shading::{
-    BATCH, Facing, Material, PointTerms, Points, PreparedLighting, Rgb, SurfacePoint, Term, Viewer, view_vector,
-};
+use lightlab_model::shading::{BATCH, Facing, Material, PointTerms, Points, PreparedLighting, Rgb, SurfacePoint, Term};
 
 use super::clamp::with_clamped;
+use super::point::{VertexColours, ViewOf, evaluate_point};
 use super::raster::Fragment;
 use super::vertex_light::light_points;
 
@@ -225,43 +224,4 @@ enum Prelit {
     Vertices(VertexColours, VertexColours),
     /// One pair per triangle, the same at every pixel of it.
     Faces(VertexColours, VertexColours),
-}
-
-/// Per-vertex or per-triangle `(unclamped, clamped)` colours of a Gouraud- or flat-shaded mesh.
-pub type VertexColours = Vec<(Rgb, Rgb)>;
-
-/// The viewer, and its view vector where it is the same at every point (an infinite viewer).
-pub(super) struct ViewOf {
-    pub(super) viewer: Viewer,
-    fixed: Option<DVec3>,
-}
-
-impl ViewOf {
-    pub(super) fn new(viewer: Viewer) -> Self {
-        let fixed = (!viewer.local).then(|| view_vector(&viewer, DVec3::ZERO));
-        ViewOf { viewer, fixed }
-    }
-}
-
-/// The model at one point, every term (unclamped).
-#[inline(always)]
-pub(super) fn evaluate_point(
-    lighting: &PreparedLighting,
-    viewer: &ViewOf,
-    material: &Material,
-    p: DVec3,
-    n: DVec3,
-    facing: Facing,
-) -> PointTerms {
-    let point = SurfacePoint {
-        position: p,
-        normal: n,
-        facing,
-    };
-    // An infinite viewer's V is the same at every point: computed once per image.
-    let view = match viewer.fixed {
-        Some(v) => v,
-        None => view_vector(&viewer.viewer, p),
-    };
-    lighting.evaluate(material, &point, view)
 }

@@ -9,7 +9,7 @@ use lightlab_model::scene::Scene;
 use lightlab_model::shading::{Facing, Material, PreparedLighting, Term};
 
 use super::clamp::with_clamped;
-use super::shader::{VertexColours, ViewOf, evaluate_point};
+use super::point::{VertexColours, ViewOf, evaluate_point};
 
 /// Lights `count` points (position and normal of point `i` from `at`): term `term`'s
 /// (unclamped, clamped) colour of each, front-facing and back-facing (for a scene that is not
