@@ -56,12 +56,7 @@ fn manifest_graph(meta: &serde_json::Value) -> Graph {
 /// crate, `NAME → A, B` or `NAME (uses no other crate)`; the text after two spaces following
 /// the arrows is a comment.
 fn drawn_graph(text: &str) -> Result<Graph, String> {
-    let after = text
-        .split_once("\n## The crates\n")
-        .ok_or("no heading `## The crates`")?
-        .1;
-    let block = after.split_once("```\n").ok_or("no fenced block after the heading")?.1;
-    let block = block.split_once("```").ok_or("the fenced block does not end")?.0;
+    let block = fenced_block_after(text, "## The crates")?;
     let mut graph = Graph::new();
     for line in block.lines().filter(|l| !l.trim().is_empty()) {
         let (name, rest) = line.split_once(char::is_whitespace).unwrap_or((line, ""));
@@ -84,6 +79,22 @@ fn drawn_graph(text: &str) -> Result<Graph, String> {
         }
     }
     Ok(graph)
+}
+
+/// The first fenced block after the heading line `heading` of the Markdown `text`.
+pub fn fenced_block_after<'a>(text: &'a str, heading: &str) -> Result<&'a str, String> {
+    let after = text
+        .split_once(&format!("\n{heading}\n"))
+        .ok_or_else(|| format!("no heading `{heading}`"))?
+        .1;
+    let block = after
+        .split_once("```\n")
+        .ok_or_else(|| format!("no fenced block after `{heading}`"))?
+        .1;
+    Ok(block
+        .split_once("```")
+        .ok_or_else(|| format!("the fenced block after `{heading}` does not end"))?
+        .0)
 }
 
 #[test]

@@ -330,12 +330,8 @@ fn an_arrow_up_a_module_outside_the_layers_and_a_circle_of_files_are_found() {
 /// crate": a line `lightlab-NAME` starts a crate (any other line at the margin ends it), and
 /// each line indented by two spaces names a module (`mesh/`, `gl_code.rs`) as its first word.
 fn drawn_layers(doc: &str) -> BTreeMap<String, Vec<String>> {
-    let section = doc
-        .split_once("\n## The layers inside each crate\n")
-        .expect("docs/architecture.md has the section")
-        .1;
-    let block = section.split_once("```\n").expect("a fenced block").1;
-    let block = block.split_once("```").expect("the block ends").0;
+    let block = super::crate_graph::fenced_block_after(doc, "## The layers inside each crate")
+        .unwrap_or_else(|e| panic!("docs/architecture.md: {e}"));
     let mut out: BTreeMap<String, Vec<String>> = BTreeMap::new();
     let mut current = None;
     for line in block.lines() {
